@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(remps VERSION 0.1.0 LANGUAGES CXX)
+
+# C++23 for std::expected: errors are values at every module boundary.
+set(CMAKE_CXX_STANDARD 23)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(REMPS_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(REMPS_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(REMPS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Designated initialisers rely on default member values, so omitted fields are intended.
+set(REMPS_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
+if(REMPS_WERROR)
+  list(APPEND REMPS_WARNINGS -Werror)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(RempsHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+if(REMPS_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+endif()
+if(REMPS_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_subdirectory(idl)
+add_subdirectory(common)
+add_subdirectory(actor)
+add_subdirectory(learner)
+add_subdirectory(configurator)
+add_subdirectory(deploy)
+add_subdirectory(tests)

@@ -1,0 +1,62 @@
+# One helper per kind of target, so that every folder's CMakeLists.txt reads like a
+# manifest: NAME, SRCS, HDRS, DEPS. Targets are named remps_<folder>_<name>; an alias
+# remps::<folder>::<name> is what other folders link against.
+
+include_guard(GLOBAL)
+
+# remps_library(NAME name [SRCS ...] [HDRS ...] [DEPS ...])
+# A header-only library is declared by giving no SRCS.
+function(remps_library)
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;HDRS;DEPS" ${ARGN})
+  if(ARG_SRCS)
+    add_library(${ARG_NAME} STATIC ${ARG_SRCS} ${ARG_HDRS})
+    target_include_directories(${ARG_NAME} PUBLIC ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${ARG_NAME} PUBLIC ${ARG_DEPS})
+    target_compile_options(${ARG_NAME} PRIVATE ${REMPS_WARNINGS})
+  else()
+    add_library(${ARG_NAME} INTERFACE ${ARG_HDRS})
+    target_include_directories(${ARG_NAME} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${ARG_NAME} INTERFACE ${ARG_DEPS})
+  endif()
+endfunction()
+
+# remps_test(NAME name SRCS ... [DEPS ...])
+# A GoogleTest executable whose cases are registered with ctest one by one.
+function(remps_test)
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS" ${ARGN})
+  if(NOT REMPS_BUILD_TESTS)
+    return()
+  endif()
+  add_executable(${ARG_NAME} ${ARG_SRCS})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gmock GTest::gtest_main)
+  target_compile_options(${ARG_NAME} PRIVATE ${REMPS_WARNINGS})
+  set_target_properties(${ARG_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                               ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 240)
+endfunction()
+
+# remps_binary(NAME name SRCS ... [DEPS ...])
+# An executable installed into build/bin.
+function(remps_binary)
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SRCS})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS})
+  target_compile_options(${ARG_NAME} PRIVATE ${REMPS_WARNINGS})
+  set_target_properties(${ARG_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                               ${PROJECT_BINARY_DIR}/bin)
+endfunction()
+
+# remps_benchmark(NAME name SRCS ... [DEPS ...])
+# A Google Benchmark executable in build/bench; never run by ctest.
+function(remps_benchmark)
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS" ${ARGN})
+  if(NOT REMPS_BUILD_BENCHMARKS)
+    return()
+  endif()
+  add_executable(${ARG_NAME} ${ARG_SRCS})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} benchmark::benchmark_main)
+  target_compile_options(${ARG_NAME} PRIVATE ${REMPS_WARNINGS})
+  set_target_properties(${ARG_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                               ${PROJECT_BINARY_DIR}/bench)
+endfunction()

@@ -1,0 +1,8 @@
+add_subdirectory(base)
+add_subdirectory(math)
+add_subdirectory(cmdp)
+add_subdirectory(policy)
+add_subdirectory(model)
+add_subdirectory(rollout)
+add_subdirectory(config)
+add_subdirectory(registry)

@@ -1,0 +1,10 @@
+find_package(Boost 1.74 REQUIRED)
+
+remps_library(NAME remps_base
+  SRCS status.cc check.cc logging.cc
+  HDRS status.h check.h logging.h random.h
+  DEPS spdlog::spdlog Boost::headers)
+
+remps_test(NAME base_test
+  SRCS status_test.cc random_test.cc check_test.cc
+  DEPS remps_base)

@@ -1,0 +1,39 @@
+#include "common/base/status.h"
+
+namespace remps {
+
+std::string_view ErrorCodeName(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::kInvalidArgument:
+      return "invalid argument";
+    case ErrorCode::kOutOfRange:
+      return "out of range";
+    case ErrorCode::kNotFound:
+      return "not found";
+    case ErrorCode::kFailedPrecondition:
+      return "failed precondition";
+    case ErrorCode::kNotIdentifiable:
+      return "not identifiable";
+    case ErrorCode::kNumerical:
+      return "numerical failure";
+    case ErrorCode::kIo:
+      return "i/o error";
+    case ErrorCode::kUnavailable:
+      return "unavailable";
+    case ErrorCode::kDeadlineExceeded:
+      return "deadline exceeded";
+    case ErrorCode::kInternal:
+      return "internal error";
+  }
+  return "unknown error";
+}
+
+std::string Error::ToString() const {
+  return std::string(ErrorCodeName(code_)) + ": " + message_;
+}
+
+Error Error::WithContext(std::string_view context) const {
+  return Error(code_, std::string(context) + ": " + message_);
+}
+
+}  // namespace remps

@@ -1,0 +1,249 @@
+#include "common/config/experiment_config.h"
+
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace remps {
+namespace {
+
+using config::ExperimentConfig;
+
+// The identifier of the field whose value starts before `column` on `line`, e.g.
+// "epsilon" for "  epsilon: abc" — protobuf's own messages do not always name it.
+std::string FieldNameBefore(const std::string& line, int column) {
+  const size_t colon = line.rfind(':', column > 0 ? column - 1 : 0);
+  if (colon == std::string::npos) return "";
+  size_t end = colon;
+  while (end > 0 && std::isspace(static_cast<unsigned char>(line[end - 1]))) --end;
+  size_t begin = end;
+  while (begin > 0 && (std::isalnum(static_cast<unsigned char>(line[begin - 1])) ||
+                       line[begin - 1] == '_')) {
+    --begin;
+  }
+  return line.substr(begin, end - begin);
+}
+
+class CollectFirstError : public google::protobuf::io::ErrorCollector {
+ public:
+  CollectFirstError(std::string_view text, std::string_view source)
+      : source_(source) {
+    std::istringstream in{std::string(text)};
+    for (std::string line; std::getline(in, line);) lines_.push_back(line);
+  }
+
+  void AddError(int line, int column, const std::string& message) override {
+    if (!first_.empty()) return;
+    std::string located = source_ + ":" + std::to_string(line + 1) + ":" +
+                          std::to_string(column + 1) + ": " + message;
+    if (line >= 0 && line < static_cast<int>(lines_.size())) {
+      const std::string field = FieldNameBefore(lines_[line], column);
+      if (!field.empty() && message.find('"' + field + '"') == std::string::npos) {
+        located += " (in field '" + field + "')";
+      }
+    }
+    first_ = located;
+  }
+
+  const std::string& first() const { return first_; }
+
+ private:
+  std::string source_;
+  std::vector<std::string> lines_;
+  std::string first_;
+};
+
+Status RequirePositive(double value, const std::string& path) {
+  if (!(std::isfinite(value) && value > 0)) {
+    return OutOfRangeError(path + " must be finite and > 0, got " +
+                           std::to_string(value));
+  }
+  return OkStatus();
+}
+
+Status RequireNonNegative(double value, const std::string& path) {
+  if (!(std::isfinite(value) && value >= 0)) {
+    return OutOfRangeError(path + " must be finite and >= 0, got " +
+                           std::to_string(value));
+  }
+  return OkStatus();
+}
+
+Status ValidateEnvironment(const config::EnvironmentConfig& env) {
+  switch (env.kind_case()) {
+    case config::EnvironmentConfig::kChain: {
+      const auto& chain = env.chain();
+      if (chain.has_slip_ratio_k() &&
+          !(chain.slip_ratio_k() >= 0 && chain.slip_ratio_k() <= 1)) {
+        return OutOfRangeError("environment.chain.slip_ratio_k must be in [0, 1], got " +
+                               std::to_string(chain.slip_ratio_k()));
+      }
+      if (chain.has_episode_length() && chain.episode_length() == 0) {
+        return OutOfRangeError("environment.chain.episode_length must be positive");
+      }
+      return OkStatus();
+    }
+    case config::EnvironmentConfig::kCartpole: {
+      const auto& cp = env.cartpole();
+      if (cp.has_action_noise_std()) {
+        REMPS_RETURN_IF_ERROR(RequireNonNegative(cp.action_noise_std(),
+                                                 "environment.cartpole.action_noise_std"));
+      }
+      if (cp.has_state_noise_std()) {
+        REMPS_RETURN_IF_ERROR(RequireNonNegative(cp.state_noise_std(),
+                                                 "environment.cartpole.state_noise_std"));
+      }
+      if (cp.has_max_steps() && cp.max_steps() == 0) {
+        return OutOfRangeError("environment.cartpole.max_steps must be positive");
+      }
+      return OkStatus();
+    }
+    case config::EnvironmentConfig::KIND_NOT_SET:
+      return InvalidArgumentError(
+          "environment: choose one of 'chain { ... }' or 'cartpole { ... }'");
+  }
+  return OkStatus();
+}
+
+Status ValidatePolicyConfig(const config::PolicyConfig& policy) {
+  switch (policy.kind_case()) {
+    case config::PolicyConfig::kChain:
+      if (policy.chain().has_initial_theta() &&
+          !(policy.chain().initial_theta() >= 0 && policy.chain().initial_theta() <= 1)) {
+        return OutOfRangeError("policy.chain.initial_theta must be in [0, 1], got " +
+                               std::to_string(policy.chain().initial_theta()));
+      }
+      return OkStatus();
+    case config::PolicyConfig::kLinearSoftmax:
+      return RequireNonNegative(policy.linear_softmax().initial_weight_scale(),
+                                "policy.linear_softmax.initial_weight_scale");
+    case config::PolicyConfig::kGaussian:
+      for (int i = 0; i < policy.gaussian().hidden_units_size(); ++i) {
+        if (policy.gaussian().hidden_units(i) == 0) {
+          return OutOfRangeError("policy.gaussian.hidden_units[" + std::to_string(i) +
+                                 "] must be positive");
+        }
+      }
+      return RequireNonNegative(policy.gaussian().initial_weight_scale(),
+                                "policy.gaussian.initial_weight_scale");
+    case config::PolicyConfig::KIND_NOT_SET:
+      return InvalidArgumentError(
+          "policy: choose one of 'chain', 'linear_softmax' or 'gaussian'");
+  }
+  return OkStatus();
+}
+
+Status ValidateAlgorithm(const config::AlgorithmConfig& algorithm) {
+  switch (algorithm.kind_case()) {
+    case config::AlgorithmConfig::kRemps: {
+      const auto& remps = algorithm.remps();
+      if (remps.has_epsilon()) {
+        REMPS_RETURN_IF_ERROR(RequirePositive(remps.epsilon(), "algorithm.remps.epsilon"));
+      }
+      REMPS_RETURN_IF_ERROR(RequireNonNegative(remps.dual_regularisation(),
+                                               "algorithm.remps.dual_regularisation"));
+      REMPS_RETURN_IF_ERROR(
+          RequireNonNegative(remps.policy_l2(), "algorithm.remps.policy_l2"));
+      if (remps.projection() == config::PROJECTION_UNSPECIFIED) {
+        return InvalidArgumentError(
+            "algorithm.remps.projection is required (PROJECTION_STATIONARY, "
+            "PROJECTION_STATE_KERNEL or PROJECTION_DISJOINT)");
+      }
+      return OkStatus();
+    }
+    case config::AlgorithmConfig::kGpomdp: {
+      const auto& g = algorithm.gpomdp();
+      if (g.has_learning_rate()) {
+        REMPS_RETURN_IF_ERROR(
+            RequirePositive(g.learning_rate(), "algorithm.gpomdp.learning_rate"));
+      }
+      if (g.has_discount() && !(g.discount() > 0 && g.discount() <= 1)) {
+        return OutOfRangeError("algorithm.gpomdp.discount must be in (0, 1]");
+      }
+      return OkStatus();
+    }
+    case config::AlgorithmConfig::kReps:
+      if (algorithm.reps().has_epsilon()) {
+        REMPS_RETURN_IF_ERROR(
+            RequirePositive(algorithm.reps().epsilon(), "algorithm.reps.epsilon"));
+      }
+      return OkStatus();
+    case config::AlgorithmConfig::kSpmi:
+      if (algorithm.spmi().variant() == config::SPMI_UNSPECIFIED) {
+        return InvalidArgumentError("algorithm.spmi.variant is required");
+      }
+      if (algorithm.spmi().has_discount() &&
+          !(algorithm.spmi().discount() >= 0 && algorithm.spmi().discount() < 1)) {
+        return OutOfRangeError("algorithm.spmi.discount must be in [0, 1)");
+      }
+      return OkStatus();
+    case config::AlgorithmConfig::KIND_NOT_SET:
+      return InvalidArgumentError(
+          "algorithm: choose one of 'remps', 'gpomdp', 'reps' or 'spmi'");
+  }
+  return OkStatus();
+}
+
+}  // namespace
+
+Result<ExperimentConfig> ParseExperimentConfig(std::string_view text,
+                                               std::string_view source) {
+  ExperimentConfig config;
+  CollectFirstError errors(text, source);
+  google::protobuf::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&errors);
+  if (!parser.ParseFromString(std::string(text), &config)) {
+    return InvalidArgumentError(errors.first().empty()
+                                    ? std::string(source) + ": malformed config"
+                                    : errors.first());
+  }
+  return config;
+}
+
+Result<ExperimentConfig> LoadExperimentConfig(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) return IoError("cannot open config file '" + path.string() + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  REMPS_ASSIGN_OR_RETURN(ExperimentConfig config,
+                         ParseExperimentConfig(text.str(), path.string()));
+  const Status valid = ValidateExperimentConfig(config);
+  if (!valid) return std::unexpected(valid.error().WithContext(path.string()));
+  return config;
+}
+
+Status ValidateExperimentConfig(const ExperimentConfig& config) {
+  if (config.name().empty()) return InvalidArgumentError("name is required");
+  if (!config.has_environment()) return InvalidArgumentError("environment is required");
+  if (!config.has_policy()) return InvalidArgumentError("policy is required");
+  if (!config.has_algorithm()) return InvalidArgumentError("algorithm is required");
+  REMPS_RETURN_IF_ERROR(ValidateEnvironment(config.environment()));
+  REMPS_RETURN_IF_ERROR(ValidatePolicyConfig(config.policy()));
+  REMPS_RETURN_IF_ERROR(ValidateAlgorithm(config.algorithm()));
+  for (int i = 0; i < config.environment().initial_omega_size(); ++i) {
+    if (!std::isfinite(config.environment().initial_omega(i))) {
+      return InvalidArgumentError("environment.initial_omega[" + std::to_string(i) +
+                                  "] is not finite");
+    }
+  }
+  if (config.has_transitions_per_iteration() && config.transitions_per_iteration() == 0) {
+    return OutOfRangeError("transitions_per_iteration must be positive");
+  }
+  if (config.has_iterations() && config.iterations() == 0) {
+    return OutOfRangeError("iterations must be positive");
+  }
+  if (config.has_sampler_threads() &&
+      (config.sampler_threads() == 0 || config.sampler_threads() > 1024)) {
+    return OutOfRangeError("sampler_threads must be in [1, 1024], got " +
+                           std::to_string(config.sampler_threads()));
+  }
+  return OkStatus();
+}
+
+}  // namespace remps

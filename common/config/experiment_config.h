@@ -1,0 +1,31 @@
+// Loading and validating experiment configs (idl/experiment.proto, text format).
+//
+// Parse errors report "<source>:<line>:<column>: <what>" and name the field being read;
+// validation errors name the field by its full path ("algorithm.remps.epsilon"). A
+// config that passes ValidateExperimentConfig() can be turned into objects without
+// further checks.
+
+#ifndef REMPS_COMMON_CONFIG_EXPERIMENT_CONFIG_H_
+#define REMPS_COMMON_CONFIG_EXPERIMENT_CONFIG_H_
+
+#include <filesystem>
+#include <string_view>
+
+#include "common/base/status.h"
+#include "experiment.pb.h"
+
+namespace remps {
+
+// Parses text-format `text`; `source` names it in messages (a file name).
+Result<config::ExperimentConfig> ParseExperimentConfig(std::string_view text,
+                                                       std::string_view source);
+
+// Reads and parses a config file, then validates it.
+Result<config::ExperimentConfig> LoadExperimentConfig(const std::filesystem::path& path);
+
+// Checks that required parts are present and every value is in its domain.
+Status ValidateExperimentConfig(const config::ExperimentConfig& config);
+
+}  // namespace remps
+
+#endif  // REMPS_COMMON_CONFIG_EXPERIMENT_CONFIG_H_

@@ -1,0 +1,93 @@
+#include "common/config/experiment_config.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace remps {
+namespace {
+
+constexpr char kValid[] = R"pb(
+  name: "chain-remps"
+  environment { chain { slip_ratio_k: 0.5 } initial_omega: 0.8 }
+  policy { chain { initial_theta: 0.2 } }
+  algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY } }
+  transitions_per_iteration: 10000
+  iterations: 30
+  seed: 4
+)pb";
+
+std::string ErrorOf(const std::string& text) {
+  const auto parsed = ParseExperimentConfig(text, "test.txt");
+  if (!parsed) return parsed.error().message();
+  const Status valid = ValidateExperimentConfig(*parsed);
+  return valid ? "" : valid.error().message();
+}
+
+TEST(ExperimentConfigTest, ParsesAValidConfig) {
+  const auto config = ParseExperimentConfig(kValid, "test.txt");
+  ASSERT_TRUE(config.has_value()) << config.error().message();
+  EXPECT_TRUE(ValidateExperimentConfig(*config).has_value());
+  EXPECT_EQ(config->environment().initial_omega(0), 0.8);
+  EXPECT_EQ(config->algorithm().remps().epsilon(), 0.01);
+  EXPECT_EQ(config->seed(), 4u);
+}
+
+TEST(ExperimentConfigTest, UnknownFieldIsNamedWithItsLine) {
+  const std::string error = ErrorOf("name: \"x\"\nbogus_field: 3\n");
+  EXPECT_NE(error.find("test.txt:2:"), std::string::npos) << error;
+  EXPECT_NE(error.find("bogus_field"), std::string::npos) << error;
+}
+
+TEST(ExperimentConfigTest, MalformedValueNamesTheField) {
+  const std::string error = ErrorOf("name: \"x\"\niterations: many\n");
+  EXPECT_NE(error.find("test.txt:2:"), std::string::npos) << error;
+  EXPECT_NE(error.find("iterations"), std::string::npos) << error;
+}
+
+TEST(ExperimentConfigTest, UnbalancedBracesAreReported) {
+  EXPECT_NE(ErrorOf("name: \"x\" environment { chain {}\n").find("test.txt:"),
+            std::string::npos);
+}
+
+TEST(ExperimentConfigTest, ValidationNamesTheFieldPath) {
+  std::string text = kValid;
+  EXPECT_NE(ErrorOf(std::string(text).replace(text.find("epsilon: 0.01"), 13,
+                                              "epsilon: -1"))
+                .find("algorithm.remps.epsilon"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(text).replace(text.find("projection: PROJECTION_STATIONARY"),
+                                              33, ""))
+                .find("algorithm.remps.projection is required"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(text).replace(text.find("initial_theta: 0.2"), 18,
+                                              "initial_theta: 1.5"))
+                .find("policy.chain.initial_theta"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(text).replace(text.find("initial_omega: 0.8"), 18,
+                                              "initial_omega: nan"))
+                .find("environment.initial_omega[0]"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("name: \"x\"").find("environment is required"), std::string::npos);
+}
+
+TEST(ExperimentConfigTest, LoadReportsMissingFilesAndPrefixesErrorsWithThePath) {
+  const auto missing = LoadExperimentConfig("/nonexistent/remps.txt");
+  ASSERT_FALSE(missing.has_value());
+  EXPECT_EQ(missing.error().code(), ErrorCode::kIo);
+
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("remps_config_test_" + std::to_string(::getpid()) + ".txt");
+  {
+    std::ofstream out(path);
+    out << "name: \"x\"\n";
+  }
+  const auto invalid = LoadExperimentConfig(path);
+  std::filesystem::remove(path);
+  ASSERT_FALSE(invalid.has_value());
+  EXPECT_EQ(invalid.error().message().rfind(path.string(), 0), 0u);
+}
+
+}  // namespace
+}  // namespace remps

@@ -1,0 +1,74 @@
+#include "common/model/cartpole_model.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace remps {
+namespace {
+
+struct GaussianTerms {
+  double log_density;
+  double d_log_density_d_mean_along_v;  // (s' − μ)ᵀ Σ⁻¹ v
+};
+
+// log N(s'; μ, σ_a² v vᵀ + σ_s² I) with μ = base + force·v, via Sherman–Morrison:
+// Σ⁻¹ = (I − c v vᵀ)/σ_s² with c = σ_a² / (σ_s² + σ_a² |v|²), and
+// log det Σ = d log σ_s² + log(1 + σ_a² |v|² / σ_s²).
+GaussianTerms Evaluate(const CartPoleParams& params, std::span<const double> s,
+                       double force, std::span<const double> s_next) {
+  const CartPoleState state{s[0], s[1], s[2], s[3]};
+  const CartPoleForceResponse response = CartPoleStepResponse(state);
+  const double var_s = params.state_noise_std * params.state_noise_std;
+  const double var_a = params.action_noise_std * params.action_noise_std;
+  double residual_sq = 0, residual_dot_v = 0, v_sq = 0;
+  for (int i = 0; i < kCartPoleStateDim; ++i) {
+    const double v = response.sensitivity[i];
+    const double residual = s_next[i] - (response.base[i] + force * v);
+    residual_sq += residual * residual;
+    residual_dot_v += residual * v;
+    v_sq += v * v;
+  }
+  const double c = var_a / (var_s + var_a * v_sq);
+  const double mahalanobis = (residual_sq - c * residual_dot_v * residual_dot_v) / var_s;
+  const double log_det =
+      kCartPoleStateDim * std::log(var_s) + std::log1p(var_a * v_sq / var_s);
+  const double log_density =
+      -0.5 * (mahalanobis + log_det + kCartPoleStateDim * std::log(2 * std::numbers::pi));
+  // Σ⁻¹ v = v (1 − c|v|²)/σ_s², so (s' − μ)ᵀ Σ⁻¹ v = residual·v (1 − c|v|²)/σ_s².
+  return {log_density, residual_dot_v * (1.0 - c * v_sq) / var_s};
+}
+
+}  // namespace
+
+Result<CartPoleTransitionModel> CartPoleTransitionModel::Create(
+    const CartPoleParams& params) {
+  REMPS_RETURN_IF_ERROR(params.Validate());
+  if (!(params.state_noise_std > 0)) {
+    return InvalidArgumentError(
+        "the exact cart-pole model needs state_noise_std > 0 (the density is "
+        "singular without state noise)");
+  }
+  return CartPoleTransitionModel(params);
+}
+
+double CartPoleTransitionModel::LogDensity(std::span<const double> s,
+                                           std::span<const double> a,
+                                           std::span<const double> s_next,
+                                           std::span<const double> omega) const {
+  const double force = CartPoleForceSign(static_cast<int>(a[0])) * omega[0];
+  return Evaluate(params_, s, force, s_next).log_density;
+}
+
+double CartPoleTransitionModel::LogDensityGradient(std::span<const double> s,
+                                                   std::span<const double> a,
+                                                   std::span<const double> s_next,
+                                                   std::span<const double> omega,
+                                                   std::span<double> grad_omega) const {
+  const double sign = CartPoleForceSign(static_cast<int>(a[0]));
+  const GaussianTerms terms = Evaluate(params_, s, sign * omega[0], s_next);
+  // ∂μ/∂ω = sign · v, and ∂ log N/∂μ = Σ⁻¹ (s' − μ).
+  grad_omega[0] = sign * terms.d_log_density_d_mean_along_v;
+  return terms.log_density;
+}
+
+}  // namespace remps

@@ -1,0 +1,53 @@
+// Linear softmax (Boltzmann) policy over a finite action set:
+// π(a|s) ∝ exp(w_aᵀ s + b_a). θ is laid out action by action: w_0, b_0, w_1, b_1, …
+// (num_actions × (state_dim + 1) values). θ = 0 is the uniform policy.
+
+#ifndef REMPS_COMMON_POLICY_LINEAR_SOFTMAX_POLICY_H_
+#define REMPS_COMMON_POLICY_LINEAR_SOFTMAX_POLICY_H_
+
+#include <vector>
+
+#include "common/policy/policy.h"
+
+namespace remps {
+
+class LinearSoftmaxPolicy final : public Policy {
+ public:
+  // A zero-initialised (uniform) policy. Fails unless state_dim > 0, num_actions >= 2.
+  static Result<std::unique_ptr<LinearSoftmaxPolicy>> Create(int state_dim,
+                                                             int num_actions);
+
+  std::string name() const override { return "linear_softmax"; }
+  int state_dim() const override { return state_dim_; }
+  int action_dim() const override { return 1; }
+  int num_actions() const { return num_actions_; }
+  int num_params() const override { return static_cast<int>(theta_.size()); }
+  std::span<const double> params() const override { return theta_; }
+  ParameterBounds bounds() const override;
+  Status SetParams(std::span<const double> theta) override;
+
+  double Sample(std::span<const double> state, Rng& rng,
+                std::span<double> action) const override;
+  double LogProb(std::span<const double> state,
+                 std::span<const double> action) const override;
+  double LogProbGradient(std::span<const double> state, std::span<const double> action,
+                         std::span<double> grad) const override;
+  std::unique_ptr<Policy> Clone() const override;
+
+  // Writes π(·|s) into probabilities (num_actions values) and returns log Σ exp(logits).
+  double Probabilities(std::span<const double> state,
+                       std::span<double> probabilities) const;
+
+ private:
+  LinearSoftmaxPolicy(int state_dim, int num_actions);
+
+  int state_dim_;
+  int num_actions_;
+  std::vector<double> theta_;
+  mutable std::vector<double> logits_;
+  mutable std::vector<double> probabilities_;
+};
+
+}  // namespace remps
+
+#endif  // REMPS_COMMON_POLICY_LINEAR_SOFTMAX_POLICY_H_

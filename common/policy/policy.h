@@ -1,0 +1,64 @@
+// The policy interface π_θ(a|s): sampling, log-probabilities and their gradient in θ,
+// with θ one flat vector (so that NLopt, Adam and the wire all see the same thing).
+//
+// A policy may keep scratch buffers (an MLP's activations), so an instance is not
+// thread-safe: give each thread its own Clone(). Sample(), LogProb() and
+// LogProbGradient() trust their input (sizes, finiteness): the rollout validates once;
+// SetParams() validates what it is given.
+
+#ifndef REMPS_COMMON_POLICY_POLICY_H_
+#define REMPS_COMMON_POLICY_POLICY_H_
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/base/random.h"
+#include "common/base/status.h"
+#include "common/cmdp/space.h"
+
+namespace remps {
+
+// Box constraints on θ (±inf where unconstrained), for projections that must keep θ in
+// its domain (the chain policy's θ ∈ [0, 1]).
+struct ParameterBounds {
+  std::vector<double> low, high;
+};
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+
+  virtual std::string name() const = 0;
+  virtual int state_dim() const = 0;
+  virtual int action_dim() const = 0;
+  virtual int num_params() const = 0;
+  virtual std::span<const double> params() const = 0;
+  virtual ParameterBounds bounds() const = 0;
+
+  // Fails (leaving θ unchanged) if θ has the wrong size, is not finite or is outside
+  // its bounds.
+  virtual Status SetParams(std::span<const double> theta) = 0;
+
+  // Draws a ~ π(·|s) into `action`; returns log π(a|s).
+  virtual double Sample(std::span<const double> state, Rng& rng,
+                        std::span<double> action) const = 0;
+
+  virtual double LogProb(std::span<const double> state,
+                         std::span<const double> action) const = 0;
+
+  // Returns log π(a|s) and writes ∇θ log π(a|s) into grad (num_params values).
+  virtual double LogProbGradient(std::span<const double> state,
+                                 std::span<const double> action,
+                                 std::span<double> grad) const = 0;
+
+  virtual std::unique_ptr<Policy> Clone() const = 0;
+};
+
+// The shared part of SetParams(): size, finiteness and bounds, naming θ's index.
+Status ValidateParams(std::span<const double> theta, const ParameterBounds& bounds);
+
+}  // namespace remps
+
+#endif  // REMPS_COMMON_POLICY_POLICY_H_

@@ -1,0 +1,44 @@
+// Builds environments, exact models and policies from their config messages
+// (idl/experiment.proto), applying the documented defaults in one place. Every factory
+// returns an error, never a half-built object, for input that ValidateExperimentConfig()
+// would reject.
+
+#ifndef REMPS_COMMON_REGISTRY_REGISTRY_H_
+#define REMPS_COMMON_REGISTRY_REGISTRY_H_
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "common/cmdp/cartpole.h"
+#include "common/cmdp/chain.h"
+#include "common/cmdp/conf_mdp.h"
+#include "common/model/transition_model.h"
+#include "common/policy/policy.h"
+#include "experiment.pb.h"
+
+namespace remps {
+
+ChainParams ToChainParams(const config::ChainConfig& chain);
+CartPoleParams ToCartPoleParams(const config::CartPoleConfig& cartpole);
+
+// The environment, configured with environment.initial_omega (or its default ω).
+Result<std::unique_ptr<ConfMdp>> MakeEnvironment(const config::EnvironmentConfig& env);
+
+// The environment's exact transition model (chain, cart-pole).
+Result<std::unique_ptr<TransitionModel>> MakeExactModel(
+    const config::EnvironmentConfig& env);
+
+// The policy for an environment with `spec`; `seed` initialises random weights.
+Result<std::unique_ptr<Policy>> MakePolicy(const config::PolicyConfig& policy,
+                                           const EnvSpec& spec, uint64_t seed);
+
+// The exact average reward J(θ, ω) where it is known in closed form (the chain);
+// nullopt elsewhere.
+std::optional<double> ExactAverageReward(const config::EnvironmentConfig& env,
+                                         std::span<const double> theta,
+                                         std::span<const double> omega);
+
+}  // namespace remps
+
+#endif  // REMPS_COMMON_REGISTRY_REGISTRY_H_

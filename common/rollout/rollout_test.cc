@@ -1,0 +1,111 @@
+#include "common/rollout/rollout.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "common/cmdp/cartpole.h"
+#include "common/cmdp/chain.h"
+#include "common/policy/chain_policy.h"
+#include "common/policy/linear_softmax_policy.h"
+
+namespace remps {
+namespace {
+
+RolloutWorker CartPoleWorker() {
+  auto env = *CartPoleCmdp::Create({});
+  EXPECT_TRUE(env->Configure(std::vector<double>{8.0}).has_value());
+  return *RolloutWorker::Create(std::move(env), *LinearSoftmaxPolicy::Create(4, 2));
+}
+
+bool SameBatch(const TransitionBatch& a, const TransitionBatch& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    for (int k = 0; k < a.state_dim(); ++k) {
+      if (a.state(i)[k] != b.state(i)[k] || a.next_state(i)[k] != b.next_state(i)[k]) {
+        return false;
+      }
+    }
+    if (a.action(i)[0] != b.action(i)[0] || a.reward(i) != b.reward(i) ||
+        a.done(i) != b.done(i) || a.episode_id(i) != b.episode_id(i) ||
+        a.behaviour_log_prob(i) != b.behaviour_log_prob(i)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(RolloutTest, SameSeedSameTrajectoryDifferentSeedDifferent) {
+  RolloutWorker worker = CartPoleWorker();
+  TransitionBatch a(4, 1, 5000), b(4, 1, 5000), c(4, 1, 5000);
+  worker.FillBatch(7, 0, a);
+  worker.FillBatch(7, 0, b);
+  worker.FillBatch(8, 0, c);
+  EXPECT_TRUE(SameBatch(a, b));
+  EXPECT_FALSE(SameBatch(a, c));
+}
+
+TEST(RolloutTest, AnEpisodeDoesNotDependOnWhatRanBefore) {
+  // Episode 3 simulated on its own equals episode 3 inside a longer fill: the property
+  // that lets several actors share one sample set reproducibly.
+  RolloutWorker worker = CartPoleWorker();
+  TransitionBatch all(4, 1, 20'000);
+  worker.FillBatch(11, 0, all);
+  TransitionBatch alone(4, 1, 20'000);
+  RolloutWorker other = CartPoleWorker();
+  other.RunEpisode(EpisodeSeed(11, 3), 3, alone);
+  size_t first = 0;
+  while (all.episode_id(first) != 3) ++first;
+  ASSERT_GT(alone.size(), 0u);
+  for (size_t i = 0; i < alone.size(); ++i) {
+    EXPECT_EQ(all.episode_id(first + i), 3u);
+    EXPECT_EQ(all.state(first + i)[2], alone.state(i)[2]);
+    EXPECT_EQ(all.reward(first + i), alone.reward(i));
+  }
+}
+
+TEST(RolloutTest, EpisodeBoundariesAndBudgetCutAreRecorded) {
+  auto env = *ChainCmdp::Create({.episode_length = 10});
+  RolloutWorker worker =
+      *RolloutWorker::Create(std::move(env), *ChainPolicy::Create(2, 0.5));
+  TransitionBatch batch(2, 1, 25);
+  const RolloutStats stats = worker.FillBatch(1, 0, batch);
+  EXPECT_EQ(stats.transitions, 25u);
+  EXPECT_EQ(stats.episodes_started, 3u);
+  EXPECT_EQ(stats.episodes_finished, 2u);
+  EXPECT_EQ(batch.done(9), DoneFlag::kTimeLimit);
+  EXPECT_EQ(batch.done(19), DoneFlag::kTimeLimit);
+  EXPECT_EQ(batch.done(24), DoneFlag::kBudgetCut);
+  EXPECT_EQ(batch.done(0), DoneFlag::kRunning);
+  EXPECT_EQ(batch.episode_id(10), 1u);
+  EXPECT_EQ(batch.episode_id(24), 2u);
+  // Each step's next state is the following step's state within an episode.
+  for (size_t i = 0; i + 1 < batch.size(); ++i) {
+    if (batch.done(i) != DoneFlag::kRunning) continue;
+    EXPECT_EQ(batch.next_state(i)[1], batch.state(i + 1)[1]);
+  }
+}
+
+TEST(RolloutTest, RecordedLogProbIsThePolicysLogProb) {
+  RolloutWorker worker = CartPoleWorker();
+  std::vector<double> theta{0.5, -1, 2, 0.3, 0.1, 0, 1, -2, 0.4, 0};
+  ASSERT_TRUE(worker.policy().SetParams(theta).has_value());
+  TransitionBatch batch(4, 1, 1000);
+  worker.FillBatch(3, 0, batch);
+  for (size_t i = 0; i < batch.size(); i += 37) {
+    const std::vector<double> s(batch.state(i).begin(), batch.state(i).end());
+    const std::vector<double> a{batch.action(i)[0]};
+    EXPECT_NEAR(batch.behaviour_log_prob(i), worker.policy().LogProb(s, a), 1e-5);
+  }
+}
+
+TEST(RolloutTest, MismatchedPolicyIsRejected) {
+  auto env = *CartPoleCmdp::Create({});
+  const auto worker =
+      RolloutWorker::Create(std::move(env), *LinearSoftmaxPolicy::Create(3, 2));
+  ASSERT_FALSE(worker.has_value());
+  EXPECT_NE(worker.error().message().find("3-dimensional states"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace remps

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs the Debian packages remps needs to build, test and run. Idempotent: packages
+# already present are left alone, and `apt-get update` runs only when something is missing.
+# Every package and why it is here is listed in docs/dependencies.md.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config          # compiler and build system
+  default-jre-headless                      # fastddsgen is a Java program
+  libfastrtps-dev libfastcdr-dev fastddsgen # DDS transport and its type generator
+  libeigen3-dev libnlopt-cxx-dev            # linear algebra, optimisation
+  libprotobuf-dev protobuf-compiler         # config, checkpoint and summary schemas
+  libspdlog-dev                             # logging
+  libboost-dev                              # ziggurat normal sampler (Boost.Random, header-only)
+  libgtest-dev libgmock-dev libbenchmark-dev # tests and benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install_deps: missing packages: ${missing[*]}" >&2
+  echo "install_deps: run this script as root (or install them with sudo apt-get install)" >&2
+  exit 1
+fi
+
+echo "install_deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"

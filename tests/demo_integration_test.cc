@@ -1,0 +1,46 @@
+// The README's main job, run in-process: the demonstration must simulate both
+// environments and agree with the exact average reward where it is known.
+
+#include "deploy/demo.h"
+
+#include <gtest/gtest.h>
+
+namespace remps {
+namespace {
+
+TEST(DemoIntegrationTest, ChainMatchesExactJAndCartPoleRuns) {
+  const auto reports = RunDemo({.transitions = 200'000, .seed = 3});
+  ASSERT_TRUE(reports.has_value()) << reports.error().ToString();
+  ASSERT_EQ(reports->size(), 2u);
+  const DemoReport& chain = (*reports)[0];
+  EXPECT_EQ(chain.environment, "chain");
+  ASSERT_TRUE(chain.exact_average_reward.has_value());
+  // J(0.2, 0.8) = 2.3248; episodes start in s0, which lowers the first step's
+  // reward, so allow that bias (≤ 10/500) on top of the sampling error.
+  EXPECT_NEAR(chain.mean_reward, *chain.exact_average_reward,
+              6 * chain.reward_standard_error + 0.02);
+  EXPECT_EQ(chain.episodes_finished, 400u);
+  EXPECT_DOUBLE_EQ(chain.mean_episode_length, 500.0);
+
+  const DemoReport& cartpole = (*reports)[1];
+  EXPECT_EQ(cartpole.environment, "cartpole");
+  EXPECT_FALSE(cartpole.exact_average_reward.has_value());
+  EXPECT_GT(cartpole.episodes_finished, 0u);
+  EXPECT_LE(cartpole.mean_episode_length, 200.0);
+  EXPECT_EQ(cartpole.omega, std::vector<double>{8.0});
+}
+
+TEST(DemoIntegrationTest, BadFlagsAreRejectedWithAClearMessage) {
+  const auto unknown = ParseDemoOptions({"--episodes", "3"});
+  ASSERT_FALSE(unknown.has_value());
+  EXPECT_NE(unknown.error().message().find("--episodes"), std::string::npos);
+  const auto negative = ParseDemoOptions({"--transitions", "-5"});
+  ASSERT_FALSE(negative.has_value());
+  EXPECT_NE(negative.error().message().find("non-negative integer"), std::string::npos);
+  EXPECT_FALSE(ParseDemoOptions({"--seed"}).has_value());
+  EXPECT_FALSE(ParseDemoOptions({"--transitions", "12abc"}).has_value());
+  EXPECT_TRUE(ParseDemoOptions({"--transitions", "1000", "--seed", "9"}).has_value());
+}
+
+}  // namespace
+}  // namespace remps
