@@ -14,14 +14,20 @@ namespace {
 
 constexpr char kChainDemo[] = R"pb(
   name: "demo-chain"
-  environment { chain {} initial_omega: 0.8 }
+  environment {
+    chain {}
+    initial_omega: 0.8
+  }
   policy { chain { initial_theta: 0.2 } }
   algorithm { remps { projection: PROJECTION_STATIONARY } }
 )pb";
 
 constexpr char kCartPoleDemo[] = R"pb(
   name: "demo-cartpole"
-  environment { cartpole {} initial_omega: 8 }
+  environment {
+    cartpole {}
+    initial_omega: 8
+  }
   policy { linear_softmax {} }
   algorithm { remps { projection: PROJECTION_STATE_KERNEL } }
 )pb";
@@ -30,11 +36,12 @@ Result<uint64_t> ParseCount(const std::string& flag, const std::string& value) {
   try {
     size_t used = 0;
     const unsigned long long parsed = std::stoull(value, &used);
-    if (used != value.size() || value.front() == '-') throw std::invalid_argument(value);
+    if (used != value.size() || value.front() == '-')
+      throw std::invalid_argument(value);
     return parsed;
   } catch (const std::exception&) {
-    return InvalidArgumentError(flag + " expects a non-negative integer, got '" +
-                                value + "'");
+    return InvalidArgumentError(
+        flag + " expects a non-negative integer, got '" + value + "'");
   }
 }
 
@@ -43,32 +50,37 @@ Result<DemoReport> RunOne(const char* text, const DemoOptions& options) {
                          ParseExperimentConfig(text, "built-in demo"));
   REMPS_RETURN_IF_ERROR(ValidateExperimentConfig(config));
   REMPS_ASSIGN_OR_RETURN(auto env, MakeEnvironment(config.environment()));
-  REMPS_ASSIGN_OR_RETURN(auto policy,
-                         MakePolicy(config.policy(), env->spec(), options.seed));
+  REMPS_ASSIGN_OR_RETURN(
+      auto policy, MakePolicy(config.policy(), env->spec(), options.seed));
   DemoReport report;
   report.environment = env->spec().name;
   const auto theta = policy->params();
-  report.theta_head.assign(theta.begin(), theta.begin() + std::min<size_t>(4, theta.size()));
+  report.theta_head.assign(theta.begin(),
+                           theta.begin() + std::min<size_t>(4, theta.size()));
   const auto omega = env->configuration();
   report.omega.assign(omega.begin(), omega.end());
-  report.exact_average_reward = ExactAverageReward(config.environment(), theta, omega);
+  report.exact_average_reward =
+      ExactAverageReward(config.environment(), theta, omega);
 
   const int state_dim = env->spec().observation_space.dim();
   const int action_dim = env->spec().action_space.dim();
-  REMPS_ASSIGN_OR_RETURN(RolloutWorker worker,
-                         RolloutWorker::Create(std::move(env), std::move(policy)));
+  REMPS_ASSIGN_OR_RETURN(
+      RolloutWorker worker,
+      RolloutWorker::Create(std::move(env), std::move(policy)));
   TransitionBatch batch(state_dim, action_dim, options.transitions);
   const auto start = std::chrono::steady_clock::now();
   const RolloutStats stats = worker.FillBatch(options.seed, 0, batch);
   report.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
 
   report.transitions = stats.transitions;
   report.episodes_finished = stats.episodes_finished;
   if (stats.episodes_finished > 0) {
     report.mean_return = stats.finished_return_sum / stats.episodes_finished;
     report.mean_episode_length =
-        static_cast<double>(stats.finished_length_sum) / stats.episodes_finished;
+        static_cast<double>(stats.finished_length_sum) /
+        stats.episodes_finished;
   }
   report.mean_reward = stats.reward_sum / stats.transitions;
   double sum_sq = 0;
@@ -76,9 +88,10 @@ Result<DemoReport> RunOne(const char* text, const DemoOptions& options) {
     const double d = batch.reward(i) - report.mean_reward;
     sum_sq += d * d;
   }
-  // Naive i.i.d. standard error: transitions within an episode are correlated, so the
-  // true uncertainty of the chain's mean reward is somewhat larger.
-  report.reward_standard_error = std::sqrt(sum_sq / (batch.size() - 1) / batch.size());
+  // Naive i.i.d. standard error: transitions within an episode are correlated,
+  // so the true uncertainty of the chain's mean reward is somewhat larger.
+  report.reward_standard_error =
+      std::sqrt(sum_sq / (batch.size() - 1) / batch.size());
   return report;
 }
 
@@ -102,7 +115,8 @@ Result<DemoOptions> ParseDemoOptions(const std::vector<std::string>& args) {
       return InvalidArgumentError("unknown demo flag '" + flag +
                                   "' (use --transitions N, --seed S)");
     }
-    if (i + 1 == args.size()) return InvalidArgumentError(flag + " needs a value");
+    if (i + 1 == args.size())
+      return InvalidArgumentError(flag + " needs a value");
     REMPS_ASSIGN_OR_RETURN(const uint64_t value, ParseCount(flag, args[++i]));
     if (flag == "--transitions") {
       if (value < 2 || value > 100'000'000) {
@@ -127,13 +141,14 @@ Result<std::vector<DemoReport>> RunDemo(const DemoOptions& options) {
 
 std::string FormatDemoReport(const DemoReport& r) {
   char line[512];
-  std::snprintf(line, sizeof line,
-                "%-9s theta=[%s] omega=[%s]  %llu transitions, %llu episodes, "
-                "return %.2f, length %.1f, reward/step %.4f ± %.4f",
-                r.environment.c_str(), Join(r.theta_head).c_str(), Join(r.omega).c_str(),
-                static_cast<unsigned long long>(r.transitions),
-                static_cast<unsigned long long>(r.episodes_finished), r.mean_return,
-                r.mean_episode_length, r.mean_reward, r.reward_standard_error);
+  std::snprintf(
+      line, sizeof line,
+      "%-9s theta=[%s] omega=[%s]  %llu transitions, %llu episodes, "
+      "return %.2f, length %.1f, reward/step %.4f ± %.4f",
+      r.environment.c_str(), Join(r.theta_head).c_str(), Join(r.omega).c_str(),
+      static_cast<unsigned long long>(r.transitions),
+      static_cast<unsigned long long>(r.episodes_finished), r.mean_return,
+      r.mean_episode_length, r.mean_reward, r.reward_standard_error);
   std::string out = line;
   if (r.exact_average_reward) {
     std::snprintf(line, sizeof line, ", exact J %.4f", *r.exact_average_reward);

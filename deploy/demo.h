@@ -1,7 +1,7 @@
 // `remps demo`: simulates the chain and the cart-pole under their thesis start
-// parameters and reports sample statistics next to the exact average reward where it is
-// known. It exercises the whole CMDP library (environments, policies, rollout, exact
-// tools) in a few seconds.
+// parameters and reports sample statistics next to the exact average reward
+// where it is known. It exercises the whole CMDP library (environments,
+// policies, rollout, exact tools) in a few seconds.
 
 #ifndef REMPS_DEPLOY_DEMO_H_
 #define REMPS_DEPLOY_DEMO_H_
@@ -26,9 +26,9 @@ struct DemoReport {
   std::vector<double> omega;
   uint64_t transitions = 0;
   uint64_t episodes_finished = 0;
-  double mean_return = 0;          // over finished episodes
+  double mean_return = 0;  // over finished episodes
   double mean_episode_length = 0;
-  double mean_reward = 0;          // per transition
+  double mean_reward = 0;  // per transition
   double reward_standard_error = 0;
   std::optional<double> exact_average_reward;
   double seconds = 0;

@@ -1,8 +1,10 @@
 // `remps`: the command-line entry point of the system.
 //
-//   remps demo [--transitions N] [--seed S]   simulate chain and cart-pole, print stats
+//   remps demo [--transitions N] [--seed S]   simulate chain and cart-pole,
+//   print stats
 //
-// Exit status: 0 on success, 2 for bad usage or input, 1 for a failure while running.
+// Exit status: 0 on success, 2 for bad usage or input, 1 for a failure while
+// running.
 
 #include <cstdio>
 #include <string>
@@ -15,9 +17,12 @@ namespace {
 constexpr char kUsage[] =
     "usage: remps <command> [flags]\n"
     "commands:\n"
-    "  demo [--transitions N] [--seed S]  simulate the chain and the cart-pole under\n"
-    "                                     their thesis start parameters and print the\n"
-    "                                     sample statistics and the exact J where known\n";
+    "  demo [--transitions N] [--seed S]  simulate the chain and the cart-pole "
+    "under\n"
+    "                                     their thesis start parameters and "
+    "print the\n"
+    "                                     sample statistics and the exact J "
+    "where known\n";
 
 int Demo(const std::vector<std::string>& args) {
   const auto options = remps::ParseDemoOptions(args);
@@ -30,7 +35,8 @@ int Demo(const std::vector<std::string>& args) {
               static_cast<unsigned long long>(options->seed));
   const auto reports = remps::RunDemo(*options);
   if (!reports) {
-    std::fprintf(stderr, "remps demo: %s\n", reports.error().ToString().c_str());
+    std::fprintf(stderr, "remps demo: %s\n",
+                 reports.error().ToString().c_str());
     return 1;
   }
   for (const auto& report : *reports) {
@@ -53,6 +59,7 @@ int main(int argc, char** argv) {
     std::fputs(kUsage, stdout);
     return 0;
   }
-  std::fprintf(stderr, "remps: unknown command '%s'\n%s", command.c_str(), kUsage);
+  std::fprintf(stderr, "remps: unknown command '%s'\n%s", command.c_str(),
+               kUsage);
   return 2;
 }

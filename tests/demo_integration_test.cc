@@ -1,9 +1,9 @@
 // The README's main job, run in-process: the demonstration must simulate both
 // environments and agree with the exact average reward where it is known.
 
-#include "deploy/demo.h"
-
 #include <gtest/gtest.h>
+
+#include "deploy/demo.h"
 
 namespace remps {
 namespace {
@@ -15,7 +15,7 @@ TEST(DemoIntegrationTest, ChainMatchesExactJAndCartPoleRuns) {
   const DemoReport& chain = (*reports)[0];
   EXPECT_EQ(chain.environment, "chain");
   ASSERT_TRUE(chain.exact_average_reward.has_value());
-  // J(0.2, 0.8) = 2.3248; episodes start in s0, which lowers the first step's
+  // J(0.2, 0.8) = 2.3456; episodes start in s0, which lowers the first step's
   // reward, so allow that bias (≤ 10/500) on top of the sampling error.
   EXPECT_NEAR(chain.mean_reward, *chain.exact_average_reward,
               6 * chain.reward_standard_error + 0.02);
@@ -36,10 +36,12 @@ TEST(DemoIntegrationTest, BadFlagsAreRejectedWithAClearMessage) {
   EXPECT_NE(unknown.error().message().find("--episodes"), std::string::npos);
   const auto negative = ParseDemoOptions({"--transitions", "-5"});
   ASSERT_FALSE(negative.has_value());
-  EXPECT_NE(negative.error().message().find("non-negative integer"), std::string::npos);
+  EXPECT_NE(negative.error().message().find("non-negative integer"),
+            std::string::npos);
   EXPECT_FALSE(ParseDemoOptions({"--seed"}).has_value());
   EXPECT_FALSE(ParseDemoOptions({"--transitions", "12abc"}).has_value());
-  EXPECT_TRUE(ParseDemoOptions({"--transitions", "1000", "--seed", "9"}).has_value());
+  EXPECT_TRUE(
+      ParseDemoOptions({"--transitions", "1000", "--seed", "9"}).has_value());
 }
 
 }  // namespace

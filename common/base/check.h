@@ -1,12 +1,14 @@
-// CHECK macros for programming errors: a violated invariant is a bug, not an input
-// error, so it logs where it happened and aborts. Input from files, the network or users
-// is validated with Status (status.h) and never reaches a CHECK.
+// CHECK macros for programming errors: a violated invariant is a bug, not an
+// input error, so it logs where it happened and aborts. Input from files, the
+// network or users is validated with Status (status.h) and never reaches a
+// CHECK.
 
 #ifndef REMPS_COMMON_BASE_CHECK_H_
 #define REMPS_COMMON_BASE_CHECK_H_
 
 namespace remps::internal {
-[[noreturn]] void CheckFailed(const char* file, int line, const char* condition);
+[[noreturn]] void CheckFailed(const char* file, int line,
+                              const char* condition);
 }  // namespace remps::internal
 
 #define REMPS_CHECK(condition)                                        \
@@ -16,7 +18,8 @@ namespace remps::internal {
     }                                                                 \
   } while (false)
 
-// Checks only in debug builds: for hot paths whose callers validated the input once.
+// Checks only in debug builds: for hot paths whose callers validated the input
+// once.
 #ifdef NDEBUG
 #define REMPS_DCHECK(condition) \
   do {                          \

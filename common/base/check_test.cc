@@ -6,7 +6,8 @@ namespace {
 
 TEST(CheckDeathTest, FailedCheckAbortsWithConditionAndLocation) {
   const int size = 3;
-  EXPECT_DEATH(REMPS_CHECK(size == 4), "check_test.cc:.*check failed: size == 4");
+  EXPECT_DEATH(REMPS_CHECK(size == 4),
+               "check_test.cc:.*check failed: size == 4");
 }
 
 TEST(CheckDeathTest, PassingCheckDoesNothing) {

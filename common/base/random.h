@@ -1,11 +1,12 @@
-// Seeded random numbers. Every stochastic routine in remps takes an `Rng&` explicitly, so
-// that a run is a pure function of its seed: the same seed gives the same trajectory on
-// any machine and with any number of threads or processes.
+// Seeded random numbers. Every stochastic routine in remps takes an `Rng&`
+// explicitly, so that a run is a pure function of its seed: the same seed gives
+// the same trajectory on any machine and with any number of threads or
+// processes.
 //
-// Rng is xoshiro256++ (Blackman & Vigna): 32 bytes of state, so one generator per episode
-// is cheap to seed, which is what makes per-episode seeding (DeriveSeed) affordable.
-// Normal variates use Boost.Random's ziggurat sampler. An Rng is not thread-safe; give
-// each thread its own.
+// Rng is xoshiro256++ (Blackman & Vigna): 32 bytes of state, so one generator
+// per episode is cheap to seed, which is what makes per-episode seeding
+// (DeriveSeed) affordable. Normal variates use Boost.Random's ziggurat sampler.
+// An Rng is not thread-safe; give each thread its own.
 
 #ifndef REMPS_COMMON_BASE_RANDOM_H_
 #define REMPS_COMMON_BASE_RANDOM_H_
@@ -26,10 +27,11 @@ constexpr uint64_t MixBits(uint64_t x) {
   return x ^ (x >> 31);
 }
 
-// A seed for a sub-stream identified by `path`, e.g. DeriveSeed(run_seed, {iteration,
-// episode}). Different paths give statistically independent streams; the result depends
-// only on the arguments.
-constexpr uint64_t DeriveSeed(uint64_t base, std::initializer_list<uint64_t> path) {
+// A seed for a sub-stream identified by `path`, e.g. DeriveSeed(run_seed,
+// {iteration, episode}). Different paths give statistically independent
+// streams; the result depends only on the arguments.
+constexpr uint64_t DeriveSeed(uint64_t base,
+                              std::initializer_list<uint64_t> path) {
   uint64_t h = MixBits(base);
   for (uint64_t p : path) h = MixBits(h ^ MixBits(p + 0x632be59bd9b4e019ULL));
   return h;

@@ -41,7 +41,8 @@ TEST(RngTest, UniformIsInUnitIntervalWithMeanAndVarianceOfU01) {
   }
   const double mean = sum / n;
   const double var = sum_sq / n - mean * mean;
-  // Standard errors: 0.289/sqrt(n) for the mean, ~0.0745/sqrt(n) for the variance.
+  // Standard errors: 0.289/sqrt(n) for the mean, ~0.0745/sqrt(n) for the
+  // variance.
   EXPECT_NEAR(mean, 0.5, 5 * 0.289 / std::sqrt(n));
   EXPECT_NEAR(var, 1.0 / 12, 5 * 0.0745 / std::sqrt(n));
 }

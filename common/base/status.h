@@ -1,9 +1,10 @@
-// Errors as values. Every function that can fail because of its input (a file, the
-// network, a user) returns Result<T> or Status instead of throwing or aborting; bugs are
-// caught by REMPS_CHECK (check.h) instead.
+// Errors as values. Every function that can fail because of its input (a file,
+// the network, a user) returns Result<T> or Status instead of throwing or
+// aborting; bugs are caught by REMPS_CHECK (check.h) instead.
 //
-// An Error carries a code, for callers that branch on the kind of failure, and a message
-// that names what was wrong (the field, the value, the bound) for people who read it.
+// An Error carries a code, for callers that branch on the kind of failure, and
+// a message that names what was wrong (the field, the value, the bound) for
+// people who read it.
 
 #ifndef REMPS_COMMON_BASE_STATUS_H_
 #define REMPS_COMMON_BASE_STATUS_H_
@@ -20,12 +21,13 @@ enum class ErrorCode {
   kOutOfRange,          // input is well-formed but outside the allowed bounds
   kNotFound,            // a named file, field or entity does not exist
   kFailedPrecondition,  // the call is not valid in the current state
-  kNotIdentifiable,     // the question asked has no unique answer (see projections)
-  kNumerical,           // a numerical procedure failed (non-finite, no convergence)
-  kIo,                  // reading or writing a file failed
-  kUnavailable,         // a peer is not (yet) reachable
-  kDeadlineExceeded,    // a bounded wait ran out
-  kInternal,            // a failure inside a library we call
+  kNotIdentifiable,     // the question asked has no unique answer (see
+                        // projections)
+  kNumerical,    // a numerical procedure failed (non-finite, no convergence)
+  kIo,           // reading or writing a file failed
+  kUnavailable,  // a peer is not (yet) reachable
+  kDeadlineExceeded,  // a bounded wait ran out
+  kInternal,          // a failure inside a library we call
 };
 
 std::string_view ErrorCodeName(ErrorCode code);
@@ -41,8 +43,8 @@ class Error {
   // "<code name>: <message>", for logs and command-line output.
   std::string ToString() const;
 
-  // Returns a copy whose message is prefixed with `context: `, for callers that add
-  // where the error happened (a file name, a field path).
+  // Returns a copy whose message is prefixed with `context: `, for callers that
+  // add where the error happened (a file name, a field path).
   Error WithContext(std::string_view context) const;
 
  private:
@@ -77,23 +79,26 @@ inline std::unexpected<Error> IoError(std::string message) {
 
 }  // namespace remps
 
-// Evaluates `expr` (a Status or Result); returns its error from the enclosing function.
-#define REMPS_RETURN_IF_ERROR(expr)                               \
-  do {                                                            \
-    auto remps_status_ = (expr);                                  \
-    if (!remps_status_) {                                         \
+// Evaluates `expr` (a Status or Result); returns its error from the enclosing
+// function.
+#define REMPS_RETURN_IF_ERROR(expr)                                  \
+  do {                                                               \
+    auto remps_status_ = (expr);                                     \
+    if (!remps_status_) {                                            \
       return std::unexpected<::remps::Error>(remps_status_.error()); \
-    }                                                             \
+    }                                                                \
   } while (false)
 
 #define REMPS_CONCAT_INNER_(a, b) a##b
 #define REMPS_CONCAT_(a, b) REMPS_CONCAT_INNER_(a, b)
 
-// `REMPS_ASSIGN_OR_RETURN(auto x, MakeX());` binds the value or returns the error.
-#define REMPS_ASSIGN_OR_RETURN(lhs, expr) \
-  REMPS_ASSIGN_OR_RETURN_IMPL_(REMPS_CONCAT_(remps_result_, __LINE__), lhs, expr)
-#define REMPS_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, expr)         \
-  auto tmp = (expr);                                         \
+// `REMPS_ASSIGN_OR_RETURN(auto x, MakeX());` binds the value or returns the
+// error.
+#define REMPS_ASSIGN_OR_RETURN(lhs, expr)                                   \
+  REMPS_ASSIGN_OR_RETURN_IMPL_(REMPS_CONCAT_(remps_result_, __LINE__), lhs, \
+                               expr)
+#define REMPS_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, expr)             \
+  auto tmp = (expr);                                             \
   if (!tmp) return std::unexpected<::remps::Error>(tmp.error()); \
   lhs = std::move(*tmp)
 

@@ -6,7 +6,8 @@ namespace remps {
 namespace {
 
 Result<int> ParsePositive(int x) {
-  if (x <= 0) return InvalidArgumentError("x must be positive, got " + std::to_string(x));
+  if (x <= 0)
+    return InvalidArgumentError("x must be positive, got " + std::to_string(x));
   return x;
 }
 

@@ -16,14 +16,14 @@ struct Accelerations {
   double x0, x_per_force, angle0, angle_per_force;
 };
 
-Accelerations ComputeAccelerations(const CartPoleState& s) {
-  const double cos_a = std::cos(s[2]);
-  const double sin_a = std::sin(s[2]);
+Accelerations ComputeAccelerations(const CartPoleState& s, double sin_a,
+                                   double cos_a) {
   const double centripetal = P::kPoleMassLength * s[3] * s[3] * sin_a;
   const double denominator =
-      P::kHalfLength * (4.0 / 3.0 - P::kPoleMass * cos_a * cos_a / P::kTotalMass);
-  // temp = (F + centripetal) / M; angle_acc = (g sin − cos · temp) / denominator;
-  // x_acc = temp − ml · angle_acc · cos / M.
+      P::kHalfLength *
+      (4.0 / 3.0 - P::kPoleMass * cos_a * cos_a / P::kTotalMass);
+  // temp = (F + centripetal) / M; angle_acc = (g sin − cos · temp) /
+  // denominator; x_acc = temp − ml · angle_acc · cos / M.
   const double temp0 = centripetal / P::kTotalMass;
   const double temp_per_force = 1.0 / P::kTotalMass;
   const double angle0 = (P::kGravity * sin_a - cos_a * temp0) / denominator;
@@ -52,16 +52,24 @@ Status CartPoleParams::Validate() const {
 }
 
 CartPoleForceResponse CartPoleStepResponse(const CartPoleState& s) {
-  const Accelerations acc = ComputeAccelerations(s);
+  return CartPoleStepResponse(s, std::sin(s[2]), std::cos(s[2]));
+}
+
+CartPoleForceResponse CartPoleStepResponse(const CartPoleState& s,
+                                           double sin_angle, double cos_angle) {
+  const Accelerations acc = ComputeAccelerations(s, sin_angle, cos_angle);
   const double tau = P::kTau;
   const double x_dot = s[1] + tau * acc.x0;
   const double angle_dot = s[3] + tau * acc.angle0;
-  return {.base = {s[0] + tau * x_dot, x_dot, s[2] + tau * angle_dot, angle_dot},
-          .sensitivity = {tau * tau * acc.x_per_force, tau * acc.x_per_force,
-                          tau * tau * acc.angle_per_force, tau * acc.angle_per_force}};
+  return {
+      .base = {s[0] + tau * x_dot, x_dot, s[2] + tau * angle_dot, angle_dot},
+      .sensitivity = {tau * tau * acc.x_per_force, tau * acc.x_per_force,
+                      tau * tau * acc.angle_per_force,
+                      tau * acc.angle_per_force}};
 }
 
-CartPoleState CartPoleDeterministicStep(const CartPoleState& state, double force) {
+CartPoleState CartPoleDeterministicStep(const CartPoleState& state,
+                                        double force) {
   const CartPoleForceResponse response = CartPoleStepResponse(state);
   CartPoleState next;
   for (int i = 0; i < kCartPoleStateDim; ++i) {
@@ -82,16 +90,17 @@ Result<std::unique_ptr<CartPoleCmdp>> CartPoleCmdp::Create(
 
 CartPoleCmdp::CartPoleCmdp(const CartPoleParams& params)
     : params_(params),
-      spec_{.name = "cartpole",
-            .observation_space =
-                Space::Box(std::vector<double>(4, -std::numeric_limits<double>::infinity()),
-                           std::vector<double>(4, std::numeric_limits<double>::infinity())),
-            .action_space = Space::Discrete(2),
-            .configuration_space = {.names = {"force_magnitude"},
-                                    .low = {0.0},
-                                    .high = {30.0},
-                                    .default_value = {8.0}},
-            .max_episode_steps = params.max_steps} {}
+      spec_{
+          .name = "cartpole",
+          .observation_space = Space::Box(
+              std::vector<double>(4, -std::numeric_limits<double>::infinity()),
+              std::vector<double>(4, std::numeric_limits<double>::infinity())),
+          .action_space = Space::Discrete(2),
+          .configuration_space = {.names = {"force_magnitude"},
+                                  .low = {0.0},
+                                  .high = {30.0},
+                                  .default_value = {8.0}},
+          .max_episode_steps = params.max_steps} {}
 
 Status CartPoleCmdp::Configure(std::span<const double> omega) {
   REMPS_RETURN_IF_ERROR(spec_.configuration_space.Validate(omega));
@@ -105,15 +114,23 @@ void CartPoleCmdp::Reset(Rng& rng, std::span<double> observation) {
     state_[i] = -0.05 + 0.1 * rng.Uniform();
     observation[i] = state_[i];
   }
+  UpdateAngleCache();
   steps_ = 0;
   running_ = true;
 }
 
+void CartPoleCmdp::UpdateAngleCache() {
+  sin_angle_ = std::sin(state_[2]);
+  cos_angle_ = std::cos(state_[2]);
+}
+
 Status CartPoleCmdp::ResetTo(const CartPoleState& state) {
   for (double v : state) {
-    if (!std::isfinite(v)) return InvalidArgumentError("cartpole state is not finite");
+    if (!std::isfinite(v))
+      return InvalidArgumentError("cartpole state is not finite");
   }
   state_ = state;
+  UpdateAngleCache();
   steps_ = 0;
   running_ = true;
   return OkStatus();
@@ -124,18 +141,21 @@ StepOutcome CartPoleCmdp::Step(std::span<const double> action, Rng& rng,
   REMPS_DCHECK(running_);
   const double force = CartPoleForceSign(static_cast<int>(action[0])) * omega_ +
                        params_.action_noise_std * rng.Normal();
-  state_ = CartPoleDeterministicStep(state_, force);
+  const CartPoleForceResponse response =
+      CartPoleStepResponse(state_, sin_angle_, cos_angle_);
   for (int i = 0; i < kCartPoleStateDim; ++i) {
-    state_[i] += params_.state_noise_std * rng.Normal();
+    state_[i] = response.base[i] + force * response.sensitivity[i] +
+                params_.state_noise_std * rng.Normal();
     observation[i] = state_[i];
   }
+  UpdateAngleCache();
   ++steps_;
   if (CartPoleFailed(state_)) {
     running_ = false;
     return {.reward = 0.0, .kind = StepKind::kTerminal};
   }
   StepOutcome outcome{.reward = 10.0 - force * force / 20.0 -
-                                20.0 * (1.0 - std::cos(state_[2]))};
+                                20.0 * (1.0 - cos_angle_)};
   if (steps_ >= params_.max_steps) {
     running_ = false;
     outcome.kind = StepKind::kTimeLimit;

@@ -1,16 +1,17 @@
 // The configurable cart-pole of thesis §5.2, exactly as pinned down in
 // shared/spec/cmdp-reference.md §2.
 //
-// State (x, ẋ, angle, angular velocity); actions 0 (push left) and 1 (push right);
-// ω ∈ [0, 30] is the force magnitude. The applied force is F = ±ω + n_a with
-// n_a ~ N(0, 0.1²); the classic dynamics advance by one semi-implicit Euler step
-// (velocities first, positions with the new velocities), then N(0, (1e-3)²) noise is
-// added to each state component. Reward 10 − F²/20 − 20(1 − cos angle'), and 0 on the
-// step that fails (|x| > 2.4 or |angle| > 12°). An episode has at most max_steps steps;
-// the last is a time-limit step and pays the formula.
+// State (x, ẋ, angle, angular velocity); actions 0 (push left) and 1 (push
+// right); ω ∈ [0, 30] is the force magnitude. The applied force is F = ±ω + n_a
+// with n_a ~ N(0, 0.1²); the classic dynamics advance by one semi-implicit
+// Euler step (velocities first, positions with the new velocities), then N(0,
+// (1e-3)²) noise is added to each state component. Reward 10 − F²/20 − 20(1 −
+// cos angle'), and 0 on the step that fails (|x| > 2.4 or |angle| > 12°). An
+// episode has at most max_steps steps; the last is a time-limit step and pays
+// the formula.
 //
-// Because the step is affine in F, the next state is exactly Gaussian given (s, a):
-// see CartPoleForceResponse() and common/model/cartpole_model.h.
+// Because the step is affine in F, the next state is exactly Gaussian given (s,
+// a): see CartPoleForceResponse() and common/model/cartpole_model.h.
 
 #ifndef REMPS_COMMON_CMDP_CARTPOLE_H_
 #define REMPS_COMMON_CMDP_CARTPOLE_H_
@@ -42,18 +43,25 @@ struct CartPolePhysics {
   static constexpr double kPoleMassLength = kPoleMass * kHalfLength;
   static constexpr double kTau = 0.02;
   static constexpr double kXThreshold = 2.4;
-  static constexpr double kAngleThreshold = 12.0 * 2.0 * 3.14159265358979323846 / 360.0;
+  static constexpr double kAngleThreshold =
+      12.0 * 2.0 * 3.14159265358979323846 / 360.0;
 };
 
-// The step as an affine map of the force: s' = base + F · sensitivity (no state noise).
+// The step as an affine map of the force: s' = base + F · sensitivity (no state
+// noise).
 struct CartPoleForceResponse {
   CartPoleState base;         // the noiseless next state with F = 0
   CartPoleState sensitivity;  // v = ∂s'/∂F, which depends on the current angle
 };
 CartPoleForceResponse CartPoleStepResponse(const CartPoleState& state);
+// The same, with sin and cos of the current angle supplied by a caller that has
+// them.
+CartPoleForceResponse CartPoleStepResponse(const CartPoleState& state,
+                                           double sin_angle, double cos_angle);
 
 // The noiseless next state under force F.
-CartPoleState CartPoleDeterministicStep(const CartPoleState& state, double force);
+CartPoleState CartPoleDeterministicStep(const CartPoleState& state,
+                                        double force);
 
 // +1 for action 1 (push right), −1 for action 0.
 inline double CartPoleForceSign(int action) { return action == 1 ? 1.0 : -1.0; }
@@ -62,11 +70,14 @@ bool CartPoleFailed(const CartPoleState& state);
 
 class CartPoleCmdp final : public ConfMdp {
  public:
-  static Result<std::unique_ptr<CartPoleCmdp>> Create(const CartPoleParams& params);
+  static Result<std::unique_ptr<CartPoleCmdp>> Create(
+      const CartPoleParams& params);
 
   const EnvSpec& spec() const override { return spec_; }
   Status Configure(std::span<const double> omega) override;
-  std::span<const double> configuration() const override { return {&omega_, 1}; }
+  std::span<const double> configuration() const override {
+    return {&omega_, 1};
+  }
   void Reset(Rng& rng, std::span<double> observation) override;
   StepOutcome Step(std::span<const double> action, Rng& rng,
                    std::span<double> observation) override;
@@ -80,11 +91,15 @@ class CartPoleCmdp final : public ConfMdp {
 
  private:
   explicit CartPoleCmdp(const CartPoleParams& params);
+  void UpdateAngleCache();
 
   CartPoleParams params_;
   EnvSpec spec_;
   double omega_ = 8.0;
   CartPoleState state_{};
+  // sin and cos of state_[2]: the reward needs the cosine of the new angle and
+  // the next step needs both, so each step computes them once.
+  double sin_angle_ = 0, cos_angle_ = 1;
   int steps_ = 0;
   bool running_ = false;
 };

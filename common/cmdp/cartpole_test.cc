@@ -13,14 +13,17 @@ const CartPoleState kState = {0.01, -0.02, 0.03, 0.04};
 TEST(CartPoleTest, GoldenDeterministicSteps) {
   // Hand-derived from the classic equations (semi-implicit Euler, τ = 0.02).
   const CartPoleState right = CartPoleDeterministicStep(kState, 10.0);
-  const CartPoleState expected_right = {0.013493583914951104, 0.17467919574755525,
-                                        0.025138625640799835, -0.24306871796000815};
+  const CartPoleState expected_right = {
+      0.013493583914951104, 0.17467919574755525, 0.025138625640799835,
+      -0.24306871796000815};
   const CartPoleState left = CartPoleDeterministicStep(kState, -10.0);
-  const CartPoleState expected_left = {0.0056892196579442127, -0.21553901710278936,
-                                       0.036839904475520782, 0.34199522377603919};
+  const CartPoleState expected_left = {
+      0.0056892196579442127, -0.21553901710278936, 0.036839904475520782,
+      0.34199522377603919};
   const CartPoleState still = CartPoleDeterministicStep(kState, 0.0);
-  const CartPoleState expected_still = {0.0095914017864476581, -0.020429910677617076,
-                                        0.030989265058160308, 0.049463252908015523};
+  const CartPoleState expected_still = {
+      0.0095914017864476581, -0.020429910677617076, 0.030989265058160308,
+      0.049463252908015523};
   for (int i = 0; i < 4; ++i) {
     EXPECT_NEAR(right[i], expected_right[i], 1e-15);
     EXPECT_NEAR(left[i], expected_left[i], 1e-15);
@@ -32,12 +35,14 @@ TEST(CartPoleTest, StepIsAffineInTheForce) {
   const CartPoleForceResponse response = CartPoleStepResponse(kState);
   const CartPoleState at3 = CartPoleDeterministicStep(kState, 3.0);
   for (int i = 0; i < 4; ++i) {
-    EXPECT_NEAR(at3[i], response.base[i] + 3.0 * response.sensitivity[i], 1e-15);
+    EXPECT_NEAR(at3[i], response.base[i] + 3.0 * response.sensitivity[i],
+                1e-15);
   }
 }
 
 TEST(CartPoleTest, NoiselessEnvironmentStepsAndPaysTheFormula) {
-  auto env = *CartPoleCmdp::Create({.action_noise_std = 0, .state_noise_std = 0});
+  auto env =
+      *CartPoleCmdp::Create({.action_noise_std = 0, .state_noise_std = 0});
   ASSERT_TRUE(env->Configure(std::vector<double>{10.0}).has_value());
   ASSERT_TRUE(env->ResetTo(kState).has_value());
   Rng rng(1);
@@ -51,7 +56,8 @@ TEST(CartPoleTest, NoiselessEnvironmentStepsAndPaysTheFormula) {
 }
 
 TEST(CartPoleTest, FailureEndsTheEpisodeAndPaysZero) {
-  auto env = *CartPoleCmdp::Create({.action_noise_std = 0, .state_noise_std = 0});
+  auto env =
+      *CartPoleCmdp::Create({.action_noise_std = 0, .state_noise_std = 0});
   ASSERT_TRUE(env->ResetTo({0, 0, 0.25, 0}).has_value());
   Rng rng(1);
   std::vector<double> obs(4);
@@ -60,7 +66,8 @@ TEST(CartPoleTest, FailureEndsTheEpisodeAndPaysZero) {
   EXPECT_EQ(outcome.reward, 0.0);
   EXPECT_FALSE(env->episode_running());
   ASSERT_TRUE(env->ResetTo({2.39, 2.0, 0, 0}).has_value());
-  EXPECT_EQ(env->Step(std::vector<double>{1}, rng, obs).kind, StepKind::kTerminal);
+  EXPECT_EQ(env->Step(std::vector<double>{1}, rng, obs).kind,
+            StepKind::kTerminal);
 }
 
 TEST(CartPoleTest, TimeLimitStepPaysTheFormula) {
@@ -152,14 +159,16 @@ TEST(CartPoleTest, BadInputIsRejected) {
   auto env = *CartPoleCmdp::Create({});
   const auto too_strong = env->Configure(std::vector<double>{31});
   ASSERT_FALSE(too_strong.has_value());
-  EXPECT_NE(too_strong.error().message().find("force_magnitude"), std::string::npos);
+  EXPECT_NE(too_strong.error().message().find("force_magnitude"),
+            std::string::npos);
   EXPECT_FALSE(env->Configure(std::vector<double>{-0.1}).has_value());
   EXPECT_FALSE(env->Configure(std::vector<double>{NAN}).has_value());
   EXPECT_FALSE(env->ResetTo({0, NAN, 0, 0}).has_value());
   Rng rng(1);
   std::vector<double> obs(4);
   env->Reset(rng, obs);
-  EXPECT_FALSE(CheckedStep(*env, std::vector<double>{0.5}, rng, obs).has_value());
+  EXPECT_FALSE(
+      CheckedStep(*env, std::vector<double>{0.5}, rng, obs).has_value());
   EXPECT_FALSE(CheckedStep(*env, std::vector<double>{}, rng, obs).has_value());
 }
 

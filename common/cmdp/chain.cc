@@ -19,7 +19,8 @@ bool SlipUsesK(const ChainParams& params, int state, int action) {
   return action == kBackward && (!params.k_only_in_s1 || state == 1);
 }
 
-// The state reached and reward paid when `effective` is executed after `chosen`.
+// The state reached and reward paid when `effective` is executed after
+// `chosen`.
 int NextState(int effective) { return effective == kBackward ? 0 : 1; }
 
 }  // namespace
@@ -46,8 +47,8 @@ double ChainSlipProbabilityDerivative(const ChainParams& params, int state,
   return SlipUsesK(params, state, action) ? params.slip_ratio_k : 1.0;
 }
 
-double ChainTransitionProbability(const ChainParams& params, int state, int action,
-                                  int next_state, double omega) {
+double ChainTransitionProbability(const ChainParams& params, int state,
+                                  int action, int next_state, double omega) {
   const double slip = ChainSlipProbability(params, state, action, omega);
   const double p_intended = NextState(action) == next_state ? 1.0 - slip : 0.0;
   const double p_slipped = NextState(1 - action) == next_state ? slip : 0.0;
@@ -55,9 +56,9 @@ double ChainTransitionProbability(const ChainParams& params, int state, int acti
 }
 
 double ChainReward(int state, int action, int next_state) {
-  if (next_state == 0) return 2.0;                 // an effective backward move
-  if (state == 0) return 0.0;                      // s0 → s1
-  return action == kForward ? 10.0 : 8.0;          // staying in s1
+  if (next_state == 0) return 2.0;         // an effective backward move
+  if (state == 0) return 0.0;              // s0 → s1
+  return action == kForward ? 10.0 : 8.0;  // staying in s1
 }
 
 FiniteCmdp ChainFiniteCmdp(const ChainParams& params, double omega) {
@@ -66,7 +67,8 @@ FiniteCmdp ChainFiniteCmdp(const ChainParams& params, double omega) {
   cmdp.num_actions = kChainActions;
   cmdp.initial = Eigen::Vector2d(1.0, 0.0);
   for (int a = 0; a < kChainActions; ++a) {
-    Eigen::MatrixXd p(kChainStates, kChainStates), r(kChainStates, kChainStates);
+    Eigen::MatrixXd p(kChainStates, kChainStates),
+        r(kChainStates, kChainStates);
     for (int s = 0; s < kChainStates; ++s) {
       for (int next = 0; next < kChainStates; ++next) {
         p(s, next) = ChainTransitionProbability(params, s, a, next, omega);
@@ -92,7 +94,8 @@ double ChainAverageRewardClosedForm(double theta, double omega, double k) {
   return 2.0 * (1.0 - q) + q * (10.0 * a + 8.0 * b);
 }
 
-Result<std::unique_ptr<ChainCmdp>> ChainCmdp::Create(const ChainParams& params) {
+Result<std::unique_ptr<ChainCmdp>> ChainCmdp::Create(
+    const ChainParams& params) {
   REMPS_RETURN_IF_ERROR(params.Validate());
   return std::unique_ptr<ChainCmdp>(new ChainCmdp(params));
 }
@@ -126,7 +129,8 @@ StepOutcome ChainCmdp::Step(std::span<const double> action, Rng& rng,
                             std::span<double> observation) {
   REMPS_DCHECK(running_);
   const int chosen = static_cast<int>(action[0]);
-  const bool slipped = rng.Uniform() < ChainSlipProbability(params_, state_, chosen, omega_);
+  const bool slipped =
+      rng.Uniform() < ChainSlipProbability(params_, state_, chosen, omega_);
   const int effective = slipped ? 1 - chosen : chosen;
   const int next = NextState(effective);
   StepOutcome outcome{.reward = ChainReward(state_, chosen, next)};

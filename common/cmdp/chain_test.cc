@@ -36,7 +36,8 @@ TEST(ChainTest, ClosedFormMatchesExactTools) {
   const ChainParams params;
   for (double theta = 0; theta <= 1.0; theta += 0.125) {
     for (double omega = 0; omega <= 1.0; omega += 0.125) {
-      const auto j = AverageReward(ChainFiniteCmdp(params, omega), ChainPolicyTable(theta));
+      const auto j = AverageReward(ChainFiniteCmdp(params, omega),
+                                   ChainPolicyTable(theta));
       if (!j) continue;  // θ = 1, ω = 0 and similar are absorbing: not unique
       EXPECT_NEAR(*j, ChainAverageRewardClosedForm(theta, omega, 0.5), 1e-10)
           << theta << " " << omega;
@@ -59,7 +60,8 @@ TEST(ChainTest, ExtremaAndSymmetryOfJ) {
   }
 }
 
-double SimulatedMeanReward(double theta, double omega, uint64_t seed, double* se) {
+double SimulatedMeanReward(double theta, double omega, uint64_t seed,
+                           double* se) {
   // Long episodes so that the start in s0 does not bias the average.
   auto env = *ChainCmdp::Create({.episode_length = 100'000});
   EXPECT_TRUE(env->Configure(std::vector<double>{omega}).has_value());
@@ -88,8 +90,9 @@ TEST(ChainTest, ClosedFormMatchesLongSimulations) {
   for (const auto& p : points) {
     double se = 0;
     const double mean = SimulatedMeanReward(p[0], p[1], seed++, &se);
-    // Rewards are 1-dependent here (the next state is a fresh draw), so a margin of
-    // 6 naive standard errors is generous but still tight (se ≈ 0.003).
+    // Rewards are 1-dependent here (the next state is a fresh draw), so a
+    // margin of 6 naive standard errors is generous but still tight (se ≈
+    // 0.003).
     EXPECT_NEAR(mean, ChainAverageRewardClosedForm(p[0], p[1], 0.5), 6 * se)
         << "theta " << p[0] << " omega " << p[1];
   }
@@ -127,7 +130,8 @@ TEST(ChainTest, BadInputIsRejected) {
   env->Reset(rng, obs);
   EXPECT_FALSE(CheckedStep(*env, std::vector<double>{2}, rng, obs).has_value());
   EXPECT_FALSE(CheckedStep(*env, std::vector<double>{0}, rng,
-                           std::span<double>(obs).first(1)).has_value());
+                           std::span<double>(obs).first(1))
+                   .has_value());
   EXPECT_TRUE(CheckedStep(*env, std::vector<double>{1}, rng, obs).has_value());
 }
 

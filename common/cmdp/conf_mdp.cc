@@ -2,8 +2,8 @@
 
 namespace remps {
 
-Result<StepOutcome> CheckedStep(ConfMdp& env, std::span<const double> action, Rng& rng,
-                                std::span<double> observation) {
+Result<StepOutcome> CheckedStep(ConfMdp& env, std::span<const double> action,
+                                Rng& rng, std::span<double> observation) {
   if (!env.episode_running()) {
     return FailedPreconditionError(
         "step called with no running episode; call Reset() first");

@@ -1,10 +1,11 @@
-// The Conf-MDP interface: an environment whose transition model is configured by ω.
+// The Conf-MDP interface: an environment whose transition model is configured
+// by ω.
 //
-// An environment instance holds the state of one episode. Reset() and Step() draw all
-// their randomness from the Rng they are given, so an episode is a pure function of
-// (ω, the policy's actions, the Rng's seed). Step() is the hot path: it does not
-// allocate, and it trusts its input (the rollout validated the policy and ω once); use
-// CheckedStep() for input that comes from outside.
+// An environment instance holds the state of one episode. Reset() and Step()
+// draw all their randomness from the Rng they are given, so an episode is a
+// pure function of (ω, the policy's actions, the Rng's seed). Step() is the hot
+// path: it does not allocate, and it trusts its input (the rollout validated
+// the policy and ω once); use CheckedStep() for input that comes from outside.
 //
 // Not thread-safe: one instance per thread, made with Clone().
 
@@ -34,9 +35,10 @@ struct EnvSpec {
 
 // How a step ended. The values are those of the wire's `done` flags.
 enum class StepKind : uint8_t {
-  kRunning = 0,    // the episode goes on
-  kTerminal = 1,   // a terminal state was reached (failure, goal)
-  kTimeLimit = 2,  // the step limit was reached; the state itself is not terminal
+  kRunning = 0,   // the episode goes on
+  kTerminal = 1,  // a terminal state was reached (failure, goal)
+  kTimeLimit =
+      2,  // the step limit was reached; the state itself is not terminal
 };
 
 struct StepOutcome {
@@ -50,16 +52,17 @@ class ConfMdp {
 
   virtual const EnvSpec& spec() const = 0;
 
-  // Applies ω to all subsequent steps. Fails, leaving the current ω, if ω is outside
-  // the configuration space.
+  // Applies ω to all subsequent steps. Fails, leaving the current ω, if ω is
+  // outside the configuration space.
   virtual Status Configure(std::span<const double> omega) = 0;
   virtual std::span<const double> configuration() const = 0;
 
   // Starts an episode and writes the first observation (size observation dim).
   virtual void Reset(Rng& rng, std::span<double> observation) = 0;
 
-  // Advances one step. Preconditions: Reset() was called and the episode has not ended;
-  // `action` is a valid element of the action space; observation has the right size.
+  // Advances one step. Preconditions: Reset() was called and the episode has
+  // not ended; `action` is a valid element of the action space; observation has
+  // the right size.
   virtual StepOutcome Step(std::span<const double> action, Rng& rng,
                            std::span<double> observation) = 0;
 
@@ -69,9 +72,10 @@ class ConfMdp {
   virtual std::unique_ptr<ConfMdp> Clone() const = 0;
 };
 
-// Step() for untrusted input: validates the action and the observation buffer first.
-Result<StepOutcome> CheckedStep(ConfMdp& env, std::span<const double> action, Rng& rng,
-                                std::span<double> observation);
+// Step() for untrusted input: validates the action and the observation buffer
+// first.
+Result<StepOutcome> CheckedStep(ConfMdp& env, std::span<const double> action,
+                                Rng& rng, std::span<double> observation);
 
 }  // namespace remps
 

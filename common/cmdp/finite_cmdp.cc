@@ -26,17 +26,20 @@ bool IsProbabilityVector(const Eigen::VectorXd& p) {
 
 Status FiniteCmdp::Validate() const {
   if (num_states <= 0 || num_actions <= 0) {
-    return InvalidArgumentError("finite cmdp needs at least one state and action");
+    return InvalidArgumentError(
+        "finite cmdp needs at least one state and action");
   }
   if (static_cast<int>(transition.size()) != num_actions ||
       static_cast<int>(reward.size()) != num_actions) {
-    return InvalidArgumentError("finite cmdp needs one transition and reward table "
-                                "per action");
+    return InvalidArgumentError(
+        "finite cmdp needs one transition and reward table "
+        "per action");
   }
   for (int a = 0; a < num_actions; ++a) {
     const std::string which = "action " + std::to_string(a);
-    if (transition[a].rows() != num_states || transition[a].cols() != num_states ||
-        reward[a].rows() != num_states || reward[a].cols() != num_states) {
+    if (transition[a].rows() != num_states ||
+        transition[a].cols() != num_states || reward[a].rows() != num_states ||
+        reward[a].cols() != num_states) {
       return InvalidArgumentError(which + ": tables must be S × S");
     }
     if (!reward[a].allFinite()) {
@@ -50,8 +53,9 @@ Status FiniteCmdp::Validate() const {
     }
   }
   if (initial.size() != num_states || !IsProbabilityVector(initial)) {
-    return InvalidArgumentError("initial distribution is not a probability vector "
-                                "over the states");
+    return InvalidArgumentError(
+        "initial distribution is not a probability vector "
+        "over the states");
   }
   return OkStatus();
 }
@@ -71,15 +75,18 @@ Status ValidatePolicy(const FiniteCmdp& cmdp, const TabularPolicy& policy) {
   return OkStatus();
 }
 
-Eigen::MatrixXd StateKernel(const FiniteCmdp& cmdp, const TabularPolicy& policy) {
-  Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(cmdp.num_states, cmdp.num_states);
+Eigen::MatrixXd StateKernel(const FiniteCmdp& cmdp,
+                            const TabularPolicy& policy) {
+  Eigen::MatrixXd kernel =
+      Eigen::MatrixXd::Zero(cmdp.num_states, cmdp.num_states);
   for (int a = 0; a < cmdp.num_actions; ++a) {
     kernel += policy.col(a).asDiagonal() * cmdp.transition[a];
   }
   return kernel;
 }
 
-Eigen::VectorXd ExpectedReward(const FiniteCmdp& cmdp, const TabularPolicy& policy) {
+Eigen::VectorXd ExpectedReward(const FiniteCmdp& cmdp,
+                               const TabularPolicy& policy) {
   Eigen::VectorXd r = Eigen::VectorXd::Zero(cmdp.num_states);
   for (int a = 0; a < cmdp.num_actions; ++a) {
     const Eigen::VectorXd r_a =
@@ -92,10 +99,11 @@ Eigen::VectorXd ExpectedReward(const FiniteCmdp& cmdp, const TabularPolicy& poli
 Result<Eigen::VectorXd> StationaryDistribution(const Eigen::MatrixXd& kernel) {
   const int n = static_cast<int>(kernel.rows());
   if (n == 0 || kernel.cols() != n || !kernel.allFinite()) {
-    return InvalidArgumentError("state kernel must be a finite non-empty square matrix");
+    return InvalidArgumentError(
+        "state kernel must be a finite non-empty square matrix");
   }
-  // Solve (Kᵀ − I) μ = 0 together with 1ᵀμ = 1, as a least-squares system. A unique
-  // stationary distribution exists iff Kᵀ − I has rank n − 1.
+  // Solve (Kᵀ − I) μ = 0 together with 1ᵀμ = 1, as a least-squares system. A
+  // unique stationary distribution exists iff Kᵀ − I has rank n − 1.
   Eigen::MatrixXd system(n + 1, n);
   system.topRows(n) = kernel.transpose() - Eigen::MatrixXd::Identity(n, n);
   system.row(n).setOnes();
@@ -104,9 +112,10 @@ Result<Eigen::VectorXd> StationaryDistribution(const Eigen::MatrixXd& kernel) {
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(system);
   qr.setThreshold(1e-10);
   if (qr.rank() < n) {
-    return MakeError(ErrorCode::kNotIdentifiable,
-                     "the state kernel has several recurrent classes; its stationary "
-                     "distribution is not unique");
+    return MakeError(
+        ErrorCode::kNotIdentifiable,
+        "the state kernel has several recurrent classes; its stationary "
+        "distribution is not unique");
   }
   Eigen::VectorXd mu = qr.solve(rhs);
   mu = mu.cwiseMax(0.0);
@@ -114,7 +123,8 @@ Result<Eigen::VectorXd> StationaryDistribution(const Eigen::MatrixXd& kernel) {
   return mu;
 }
 
-Result<double> AverageReward(const FiniteCmdp& cmdp, const TabularPolicy& policy) {
+Result<double> AverageReward(const FiniteCmdp& cmdp,
+                             const TabularPolicy& policy) {
   REMPS_RETURN_IF_ERROR(cmdp.Validate());
   REMPS_RETURN_IF_ERROR(ValidatePolicy(cmdp, policy));
   REMPS_ASSIGN_OR_RETURN(const Eigen::VectorXd mu,
@@ -123,7 +133,8 @@ Result<double> AverageReward(const FiniteCmdp& cmdp, const TabularPolicy& policy
 }
 
 Result<DiscountedValues> EvaluatePolicy(const FiniteCmdp& cmdp,
-                                        const TabularPolicy& policy, double gamma) {
+                                        const TabularPolicy& policy,
+                                        double gamma) {
   REMPS_RETURN_IF_ERROR(ValidateGamma(gamma));
   REMPS_RETURN_IF_ERROR(cmdp.Validate());
   REMPS_RETURN_IF_ERROR(ValidatePolicy(cmdp, policy));
@@ -136,7 +147,8 @@ Result<DiscountedValues> EvaluatePolicy(const FiniteCmdp& cmdp,
   values.u.resize(cmdp.num_actions);
   for (int a = 0; a < cmdp.num_actions; ++a) {
     values.u[a] = cmdp.reward[a].rowwise() + gamma * values.v.transpose();
-    values.q.col(a) = cmdp.transition[a].cwiseProduct(values.u[a]).rowwise().sum();
+    values.q.col(a) =
+        cmdp.transition[a].cwiseProduct(values.u[a]).rowwise().sum();
   }
   return values;
 }
@@ -148,18 +160,21 @@ Result<Eigen::VectorXd> DiscountedStateDistribution(const FiniteCmdp& cmdp,
   REMPS_RETURN_IF_ERROR(cmdp.Validate());
   REMPS_RETURN_IF_ERROR(ValidatePolicy(cmdp, policy));
   const int n = cmdp.num_states;
-  const Eigen::MatrixXd system =
-      Eigen::MatrixXd::Identity(n, n) - gamma * StateKernel(cmdp, policy).transpose();
-  return Eigen::VectorXd((1.0 - gamma) * system.partialPivLu().solve(cmdp.initial));
+  const Eigen::MatrixXd system = Eigen::MatrixXd::Identity(n, n) -
+                                 gamma * StateKernel(cmdp, policy).transpose();
+  return Eigen::VectorXd((1.0 - gamma) *
+                         system.partialPivLu().solve(cmdp.initial));
 }
 
-Result<ValueIterationResult> ValueIteration(const FiniteCmdp& cmdp, double gamma,
-                                            double tolerance, int max_iterations) {
+Result<ValueIterationResult> ValueIteration(const FiniteCmdp& cmdp,
+                                            double gamma, double tolerance,
+                                            int max_iterations) {
   REMPS_RETURN_IF_ERROR(ValidateGamma(gamma));
   REMPS_RETURN_IF_ERROR(cmdp.Validate());
   if (!(tolerance > 0) || max_iterations <= 0) {
-    return InvalidArgumentError("value iteration needs tolerance > 0 and "
-                                "max_iterations > 0");
+    return InvalidArgumentError(
+        "value iteration needs tolerance > 0 and "
+        "max_iterations > 0");
   }
   const int n = cmdp.num_states;
   ValueIterationResult result;
@@ -167,7 +182,8 @@ Result<ValueIterationResult> ValueIteration(const FiniteCmdp& cmdp, double gamma
   result.q = Eigen::MatrixXd::Zero(n, cmdp.num_actions);
   for (int it = 1; it <= max_iterations; ++it) {
     for (int a = 0; a < cmdp.num_actions; ++a) {
-      const Eigen::MatrixXd u = cmdp.reward[a].rowwise() + gamma * result.v.transpose();
+      const Eigen::MatrixXd u =
+          cmdp.reward[a].rowwise() + gamma * result.v.transpose();
       result.q.col(a) = cmdp.transition[a].cwiseProduct(u).rowwise().sum();
     }
     const Eigen::VectorXd next = result.q.rowwise().maxCoeff();

@@ -95,13 +95,15 @@ TEST(FiniteCmdpTest, ValueIterationFindsTheBestDeterministicPolicy) {
     best = std::max(best, EvaluatePolicy(cmdp, pi, gamma)->v.sum());
   }
   EXPECT_NEAR(vi->v.sum(), best, 1e-9);
-  EXPECT_NEAR(EvaluatePolicy(cmdp, vi->greedy_policy, gamma)->v.sum(), best, 1e-9);
+  EXPECT_NEAR(EvaluatePolicy(cmdp, vi->greedy_policy, gamma)->v.sum(), best,
+              1e-9);
 }
 
 TEST(FiniteCmdpTest, BadInputGivesErrors) {
   FiniteCmdp cmdp = ThreeStateCmdp();
   EXPECT_FALSE(EvaluatePolicy(cmdp, MixedPolicy(), 1.0).has_value());
-  EXPECT_FALSE(EvaluatePolicy(cmdp, TabularPolicy::Ones(2, 2), 0.5).has_value());
+  EXPECT_FALSE(
+      EvaluatePolicy(cmdp, TabularPolicy::Ones(2, 2), 0.5).has_value());
   EXPECT_FALSE(ValueIteration(cmdp, 0.9, 1e-12, 1).has_value());
   cmdp.transition[0](0, 0) = 0.9;  // the row no longer sums to one
   const auto j = AverageReward(cmdp, MixedPolicy());

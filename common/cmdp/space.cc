@@ -67,23 +67,23 @@ Status Space::Validate(std::span<const double> x, std::string_view what) const {
       int ones = 0;
       for (int i = 0; i < dim_; ++i) {
         if (x[i] != 0.0 && x[i] != 1.0) {
-          return OutOfRangeError(name + "[" + std::to_string(i) + "] = " +
-                                 Num(x[i]) + " in a one-hot vector");
+          return OutOfRangeError(name + "[" + std::to_string(i) +
+                                 "] = " + Num(x[i]) + " in a one-hot vector");
         }
         ones += x[i] == 1.0;
       }
       if (ones != 1) {
-        return OutOfRangeError(name + " is not one-hot (" + std::to_string(ones) +
-                               " ones)");
+        return OutOfRangeError(name + " is not one-hot (" +
+                               std::to_string(ones) + " ones)");
       }
       return OkStatus();
     }
     case Kind::kBox:
       for (int i = 0; i < dim_; ++i) {
         if (x[i] < low_[i] || x[i] > high_[i]) {
-          return OutOfRangeError(name + "[" + std::to_string(i) + "] = " +
-                                 Num(x[i]) + " is outside [" + Num(low_[i]) + ", " +
-                                 Num(high_[i]) + "]");
+          return OutOfRangeError(name + "[" + std::to_string(i) +
+                                 "] = " + Num(x[i]) + " is outside [" +
+                                 Num(low_[i]) + ", " + Num(high_[i]) + "]");
         }
       }
       return OkStatus();
@@ -125,17 +125,19 @@ Status ConfigurationSpace::Validate(std::span<const double> omega) const {
   if (static_cast<int>(omega.size()) != dim()) {
     return InvalidArgumentError("omega has " + std::to_string(omega.size()) +
                                 " values; this environment has " +
-                                std::to_string(dim()) + " configuration parameters");
+                                std::to_string(dim()) +
+                                " configuration parameters");
   }
   for (int i = 0; i < dim(); ++i) {
     if (!std::isfinite(omega[i])) {
-      return InvalidArgumentError("omega[" + std::to_string(i) + "] (" + names[i] +
-                                  ") is not finite (" + Num(omega[i]) + ")");
+      return InvalidArgumentError("omega[" + std::to_string(i) + "] (" +
+                                  names[i] + ") is not finite (" +
+                                  Num(omega[i]) + ")");
     }
     if (omega[i] < low[i] || omega[i] > high[i]) {
       return OutOfRangeError("omega[" + std::to_string(i) + "] (" + names[i] +
-                             ") = " + Num(omega[i]) + " is outside [" + Num(low[i]) +
-                             ", " + Num(high[i]) + "]");
+                             ") = " + Num(omega[i]) + " is outside [" +
+                             Num(low[i]) + ", " + Num(high[i]) + "]");
     }
   }
   return OkStatus();

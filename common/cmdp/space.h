@@ -1,8 +1,10 @@
-// State, action and configuration spaces. An element of any space is a flat span of
-// doubles, so that batches, the wire and the optimisers see one representation:
+// State, action and configuration spaces. An element of any space is a flat
+// span of doubles, so that batches, the wire and the optimisers see one
+// representation:
 //   kDiscrete(n): one coordinate holding an integer in {0, …, n-1};
-//   kOneHot(n):   n coordinates, exactly one of them 1 (finite states shown to policies);
-//   kBox:         `dim` real coordinates, each within [low_i, high_i] (±inf allowed).
+//   kOneHot(n):   n coordinates, exactly one of them 1 (finite states shown to
+//   policies); kBox:         `dim` real coordinates, each within [low_i,
+//   high_i] (±inf allowed).
 
 #ifndef REMPS_COMMON_CMDP_SPACE_H_
 #define REMPS_COMMON_CMDP_SPACE_H_
@@ -38,7 +40,8 @@ class Space {
   // ("action", "omega").
   Status Validate(std::span<const double> x, std::string_view what) const;
 
-  // The index of an element of a finite space. Precondition: Validate(x) succeeded.
+  // The index of an element of a finite space. Precondition: Validate(x)
+  // succeeded.
   int IndexOf(std::span<const double> x) const;
   // Writes element `index` of a finite space into x (size dim()).
   void ElementAt(int index, std::span<double> x) const;

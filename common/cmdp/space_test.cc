@@ -29,7 +29,8 @@ TEST(SpaceTest, OneHotNeedsExactlyOneOne) {
   EXPECT_TRUE(space.Validate(std::vector<double>{0, 1}, "state").has_value());
   EXPECT_EQ(space.IndexOf(std::vector<double>{0, 1}), 1);
   EXPECT_FALSE(space.Validate(std::vector<double>{1, 1}, "state").has_value());
-  EXPECT_FALSE(space.Validate(std::vector<double>{0.5, 0.5}, "state").has_value());
+  EXPECT_FALSE(
+      space.Validate(std::vector<double>{0.5, 0.5}, "state").has_value());
   std::vector<double> element(2);
   space.ElementAt(0, element);
   EXPECT_EQ(element, (std::vector<double>{1, 0}));
@@ -43,13 +44,15 @@ TEST(SpaceTest, BoxChecksEachCoordinate) {
 }
 
 TEST(ConfigurationSpaceTest, ErrorsNameTheCoordinate) {
-  const ConfigurationSpace omega{.names = {"force"}, .low = {0}, .high = {30},
-                                 .default_value = {8}};
+  const ConfigurationSpace omega{
+      .names = {"force"}, .low = {0}, .high = {30}, .default_value = {8}};
   EXPECT_TRUE(omega.Validate(std::vector<double>{30.0}).has_value());
   EXPECT_TRUE(HasText(omega.Validate(std::vector<double>{31.0}),
                       "omega[0] (force) = 31 is outside [0, 30]"));
-  EXPECT_TRUE(HasText(omega.Validate(std::vector<double>{INFINITY}), "not finite"));
-  EXPECT_TRUE(HasText(omega.Validate(std::vector<double>{}), "1 configuration"));
+  EXPECT_TRUE(
+      HasText(omega.Validate(std::vector<double>{INFINITY}), "not finite"));
+  EXPECT_TRUE(
+      HasText(omega.Validate(std::vector<double>{}), "1 configuration"));
 }
 
 }  // namespace

@@ -15,16 +15,19 @@ namespace {
 
 using config::ExperimentConfig;
 
-// The identifier of the field whose value starts before `column` on `line`, e.g.
-// "epsilon" for "  epsilon: abc" — protobuf's own messages do not always name it.
+// The identifier of the field whose value starts before `column` on `line`,
+// e.g. "epsilon" for "  epsilon: abc" — protobuf's own messages do not always
+// name it.
 std::string FieldNameBefore(const std::string& line, int column) {
   const size_t colon = line.rfind(':', column > 0 ? column - 1 : 0);
   if (colon == std::string::npos) return "";
   size_t end = colon;
-  while (end > 0 && std::isspace(static_cast<unsigned char>(line[end - 1]))) --end;
+  while (end > 0 && std::isspace(static_cast<unsigned char>(line[end - 1])))
+    --end;
   size_t begin = end;
-  while (begin > 0 && (std::isalnum(static_cast<unsigned char>(line[begin - 1])) ||
-                       line[begin - 1] == '_')) {
+  while (begin > 0 &&
+         (std::isalnum(static_cast<unsigned char>(line[begin - 1])) ||
+          line[begin - 1] == '_')) {
     --begin;
   }
   return line.substr(begin, end - begin);
@@ -44,7 +47,8 @@ class CollectFirstError : public google::protobuf::io::ErrorCollector {
                           std::to_string(column + 1) + ": " + message;
     if (line >= 0 && line < static_cast<int>(lines_.size())) {
       const std::string field = FieldNameBefore(lines_[line], column);
-      if (!field.empty() && message.find('"' + field + '"') == std::string::npos) {
+      if (!field.empty() &&
+          message.find('"' + field + '"') == std::string::npos) {
         located += " (in field '" + field + "')";
       }
     }
@@ -81,26 +85,29 @@ Status ValidateEnvironment(const config::EnvironmentConfig& env) {
       const auto& chain = env.chain();
       if (chain.has_slip_ratio_k() &&
           !(chain.slip_ratio_k() >= 0 && chain.slip_ratio_k() <= 1)) {
-        return OutOfRangeError("environment.chain.slip_ratio_k must be in [0, 1], got " +
-                               std::to_string(chain.slip_ratio_k()));
+        return OutOfRangeError(
+            "environment.chain.slip_ratio_k must be in [0, 1], got " +
+            std::to_string(chain.slip_ratio_k()));
       }
       if (chain.has_episode_length() && chain.episode_length() == 0) {
-        return OutOfRangeError("environment.chain.episode_length must be positive");
+        return OutOfRangeError(
+            "environment.chain.episode_length must be positive");
       }
       return OkStatus();
     }
     case config::EnvironmentConfig::kCartpole: {
       const auto& cp = env.cartpole();
       if (cp.has_action_noise_std()) {
-        REMPS_RETURN_IF_ERROR(RequireNonNegative(cp.action_noise_std(),
-                                                 "environment.cartpole.action_noise_std"));
+        REMPS_RETURN_IF_ERROR(RequireNonNegative(
+            cp.action_noise_std(), "environment.cartpole.action_noise_std"));
       }
       if (cp.has_state_noise_std()) {
-        REMPS_RETURN_IF_ERROR(RequireNonNegative(cp.state_noise_std(),
-                                                 "environment.cartpole.state_noise_std"));
+        REMPS_RETURN_IF_ERROR(RequireNonNegative(
+            cp.state_noise_std(), "environment.cartpole.state_noise_std"));
       }
       if (cp.has_max_steps() && cp.max_steps() == 0) {
-        return OutOfRangeError("environment.cartpole.max_steps must be positive");
+        return OutOfRangeError(
+            "environment.cartpole.max_steps must be positive");
       }
       return OkStatus();
     }
@@ -115,9 +122,11 @@ Status ValidatePolicyConfig(const config::PolicyConfig& policy) {
   switch (policy.kind_case()) {
     case config::PolicyConfig::kChain:
       if (policy.chain().has_initial_theta() &&
-          !(policy.chain().initial_theta() >= 0 && policy.chain().initial_theta() <= 1)) {
-        return OutOfRangeError("policy.chain.initial_theta must be in [0, 1], got " +
-                               std::to_string(policy.chain().initial_theta()));
+          !(policy.chain().initial_theta() >= 0 &&
+            policy.chain().initial_theta() <= 1)) {
+        return OutOfRangeError(
+            "policy.chain.initial_theta must be in [0, 1], got " +
+            std::to_string(policy.chain().initial_theta()));
       }
       return OkStatus();
     case config::PolicyConfig::kLinearSoftmax:
@@ -126,8 +135,8 @@ Status ValidatePolicyConfig(const config::PolicyConfig& policy) {
     case config::PolicyConfig::kGaussian:
       for (int i = 0; i < policy.gaussian().hidden_units_size(); ++i) {
         if (policy.gaussian().hidden_units(i) == 0) {
-          return OutOfRangeError("policy.gaussian.hidden_units[" + std::to_string(i) +
-                                 "] must be positive");
+          return OutOfRangeError("policy.gaussian.hidden_units[" +
+                                 std::to_string(i) + "] must be positive");
         }
       }
       return RequireNonNegative(policy.gaussian().initial_weight_scale(),
@@ -144,10 +153,11 @@ Status ValidateAlgorithm(const config::AlgorithmConfig& algorithm) {
     case config::AlgorithmConfig::kRemps: {
       const auto& remps = algorithm.remps();
       if (remps.has_epsilon()) {
-        REMPS_RETURN_IF_ERROR(RequirePositive(remps.epsilon(), "algorithm.remps.epsilon"));
+        REMPS_RETURN_IF_ERROR(
+            RequirePositive(remps.epsilon(), "algorithm.remps.epsilon"));
       }
-      REMPS_RETURN_IF_ERROR(RequireNonNegative(remps.dual_regularisation(),
-                                               "algorithm.remps.dual_regularisation"));
+      REMPS_RETURN_IF_ERROR(RequireNonNegative(
+          remps.dual_regularisation(), "algorithm.remps.dual_regularisation"));
       REMPS_RETURN_IF_ERROR(
           RequireNonNegative(remps.policy_l2(), "algorithm.remps.policy_l2"));
       if (remps.projection() == config::PROJECTION_UNSPECIFIED) {
@@ -160,8 +170,8 @@ Status ValidateAlgorithm(const config::AlgorithmConfig& algorithm) {
     case config::AlgorithmConfig::kGpomdp: {
       const auto& g = algorithm.gpomdp();
       if (g.has_learning_rate()) {
-        REMPS_RETURN_IF_ERROR(
-            RequirePositive(g.learning_rate(), "algorithm.gpomdp.learning_rate"));
+        REMPS_RETURN_IF_ERROR(RequirePositive(
+            g.learning_rate(), "algorithm.gpomdp.learning_rate"));
       }
       if (g.has_discount() && !(g.discount() > 0 && g.discount() <= 1)) {
         return OutOfRangeError("algorithm.gpomdp.discount must be in (0, 1]");
@@ -170,8 +180,8 @@ Status ValidateAlgorithm(const config::AlgorithmConfig& algorithm) {
     }
     case config::AlgorithmConfig::kReps:
       if (algorithm.reps().has_epsilon()) {
-        REMPS_RETURN_IF_ERROR(
-            RequirePositive(algorithm.reps().epsilon(), "algorithm.reps.epsilon"));
+        REMPS_RETURN_IF_ERROR(RequirePositive(algorithm.reps().epsilon(),
+                                              "algorithm.reps.epsilon"));
       }
       return OkStatus();
     case config::AlgorithmConfig::kSpmi:
@@ -179,7 +189,8 @@ Status ValidateAlgorithm(const config::AlgorithmConfig& algorithm) {
         return InvalidArgumentError("algorithm.spmi.variant is required");
       }
       if (algorithm.spmi().has_discount() &&
-          !(algorithm.spmi().discount() >= 0 && algorithm.spmi().discount() < 1)) {
+          !(algorithm.spmi().discount() >= 0 &&
+            algorithm.spmi().discount() < 1)) {
         return OutOfRangeError("algorithm.spmi.discount must be in [0, 1)");
       }
       return OkStatus();
@@ -206,7 +217,8 @@ Result<ExperimentConfig> ParseExperimentConfig(std::string_view text,
   return config;
 }
 
-Result<ExperimentConfig> LoadExperimentConfig(const std::filesystem::path& path) {
+Result<ExperimentConfig> LoadExperimentConfig(
+    const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) return IoError("cannot open config file '" + path.string() + "'");
   std::ostringstream text;
@@ -220,19 +232,22 @@ Result<ExperimentConfig> LoadExperimentConfig(const std::filesystem::path& path)
 
 Status ValidateExperimentConfig(const ExperimentConfig& config) {
   if (config.name().empty()) return InvalidArgumentError("name is required");
-  if (!config.has_environment()) return InvalidArgumentError("environment is required");
+  if (!config.has_environment())
+    return InvalidArgumentError("environment is required");
   if (!config.has_policy()) return InvalidArgumentError("policy is required");
-  if (!config.has_algorithm()) return InvalidArgumentError("algorithm is required");
+  if (!config.has_algorithm())
+    return InvalidArgumentError("algorithm is required");
   REMPS_RETURN_IF_ERROR(ValidateEnvironment(config.environment()));
   REMPS_RETURN_IF_ERROR(ValidatePolicyConfig(config.policy()));
   REMPS_RETURN_IF_ERROR(ValidateAlgorithm(config.algorithm()));
   for (int i = 0; i < config.environment().initial_omega_size(); ++i) {
     if (!std::isfinite(config.environment().initial_omega(i))) {
-      return InvalidArgumentError("environment.initial_omega[" + std::to_string(i) +
-                                  "] is not finite");
+      return InvalidArgumentError("environment.initial_omega[" +
+                                  std::to_string(i) + "] is not finite");
     }
   }
-  if (config.has_transitions_per_iteration() && config.transitions_per_iteration() == 0) {
+  if (config.has_transitions_per_iteration() &&
+      config.transitions_per_iteration() == 0) {
     return OutOfRangeError("transitions_per_iteration must be positive");
   }
   if (config.has_iterations() && config.iterations() == 0) {

@@ -1,9 +1,10 @@
-// Loading and validating experiment configs (idl/experiment.proto, text format).
+// Loading and validating experiment configs (idl/experiment.proto, text
+// format).
 //
-// Parse errors report "<source>:<line>:<column>: <what>" and name the field being read;
-// validation errors name the field by its full path ("algorithm.remps.epsilon"). A
-// config that passes ValidateExperimentConfig() can be turned into objects without
-// further checks.
+// Parse errors report "<source>:<line>:<column>: <what>" and name the field
+// being read; validation errors name the field by its full path
+// ("algorithm.remps.epsilon"). A config that passes ValidateExperimentConfig()
+// can be turned into objects without further checks.
 
 #ifndef REMPS_COMMON_CONFIG_EXPERIMENT_CONFIG_H_
 #define REMPS_COMMON_CONFIG_EXPERIMENT_CONFIG_H_
@@ -21,7 +22,8 @@ Result<config::ExperimentConfig> ParseExperimentConfig(std::string_view text,
                                                        std::string_view source);
 
 // Reads and parses a config file, then validates it.
-Result<config::ExperimentConfig> LoadExperimentConfig(const std::filesystem::path& path);
+Result<config::ExperimentConfig> LoadExperimentConfig(
+    const std::filesystem::path& path);
 
 // Checks that required parts are present and every value is in its domain.
 Status ValidateExperimentConfig(const config::ExperimentConfig& config);

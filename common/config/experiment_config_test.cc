@@ -10,7 +10,10 @@ namespace {
 
 constexpr char kValid[] = R"pb(
   name: "chain-remps"
-  environment { chain { slip_ratio_k: 0.5 } initial_omega: 0.8 }
+  environment {
+    chain { slip_ratio_k: 0.5 }
+    initial_omega: 0.8
+  }
   policy { chain { initial_theta: 0.2 } }
   algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY } }
   transitions_per_iteration: 10000
@@ -57,28 +60,31 @@ TEST(ExperimentConfigTest, ValidationNamesTheFieldPath) {
                                               "epsilon: -1"))
                 .find("algorithm.remps.epsilon"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(text).replace(text.find("projection: PROJECTION_STATIONARY"),
-                                              33, ""))
+  EXPECT_NE(ErrorOf(std::string(text).replace(
+                        text.find("projection: PROJECTION_STATIONARY"), 33, ""))
                 .find("algorithm.remps.projection is required"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(text).replace(text.find("initial_theta: 0.2"), 18,
-                                              "initial_theta: 1.5"))
+  EXPECT_NE(ErrorOf(std::string(text).replace(text.find("initial_theta: 0.2"),
+                                              18, "initial_theta: 1.5"))
                 .find("policy.chain.initial_theta"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(text).replace(text.find("initial_omega: 0.8"), 18,
-                                              "initial_omega: nan"))
+  EXPECT_NE(ErrorOf(std::string(text).replace(text.find("initial_omega: 0.8"),
+                                              18, "initial_omega: nan"))
                 .find("environment.initial_omega[0]"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("name: \"x\"").find("environment is required"), std::string::npos);
+  EXPECT_NE(ErrorOf("name: \"x\"").find("environment is required"),
+            std::string::npos);
 }
 
-TEST(ExperimentConfigTest, LoadReportsMissingFilesAndPrefixesErrorsWithThePath) {
+TEST(ExperimentConfigTest,
+     LoadReportsMissingFilesAndPrefixesErrorsWithThePath) {
   const auto missing = LoadExperimentConfig("/nonexistent/remps.txt");
   ASSERT_FALSE(missing.has_value());
   EXPECT_EQ(missing.error().code(), ErrorCode::kIo);
 
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("remps_config_test_" + std::to_string(::getpid()) + ".txt");
+  const auto path =
+      std::filesystem::temp_directory_path() /
+      ("remps_config_test_" + std::to_string(::getpid()) + ".txt");
   {
     std::ofstream out(path);
     out << "name: \"x\"\n";

@@ -10,8 +10,8 @@ namespace {
 
 TEST(LogSumExpTest, MatchesNaiveFormulaOnModerateInput) {
   const std::vector<double> x = {0.1, -1.5, 2.0};
-  EXPECT_NEAR(LogSumExp(x), std::log(std::exp(0.1) + std::exp(-1.5) + std::exp(2.0)),
-              1e-14);
+  EXPECT_NEAR(LogSumExp(x),
+              std::log(std::exp(0.1) + std::exp(-1.5) + std::exp(2.0)), 1e-14);
 }
 
 TEST(LogSumExpTest, StaysFiniteWhereNaiveFormulaOverflows) {

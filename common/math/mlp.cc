@@ -54,7 +54,8 @@ void Mlp::InitRandom(Rng& rng, double scale) {
   for (int l = 0; l < num_layers(); ++l) {
     const double std = scale / std::sqrt(static_cast<double>(widths_[l]));
     const int count = widths_[l + 1] * widths_[l];
-    for (int i = 0; i < count; ++i) params_[WeightOffset(l) + i] = std * rng.Normal();
+    for (int i = 0; i < count; ++i)
+      params_[WeightOffset(l) + i] = std * rng.Normal();
   }
 }
 
@@ -64,7 +65,8 @@ void Mlp::Forward(std::span<const double> x, std::span<double> y) const {
   activations_[0] = Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
   for (int l = 0; l < num_layers(); ++l) {
     const int in = widths_[l], out = widths_[l + 1];
-    Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out, in);
+    Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
+                                       in);
     Eigen::Map<const Eigen::VectorXd> b(params_.data() + BiasOffset(l), out);
     if (l + 1 == num_layers()) {
       Eigen::Map<Eigen::VectorXd>(y.data(), out).noalias() =
@@ -88,7 +90,8 @@ void Mlp::Backward(std::span<const double> dy, std::span<double> grad) const {
     gw.noalias() += deltas_[l] * activations_[l].transpose();
     gb += deltas_[l];
     if (l > 0) {
-      Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out, in);
+      Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
+                                         in);
       deltas_[l - 1].noalias() = w.transpose() * deltas_[l];
       deltas_[l - 1].array() *= 1.0 - activations_[l].array().square();
     }

@@ -11,7 +11,8 @@ namespace {
 TEST(MlpTest, RejectsNonPositiveWidths) {
   const auto mlp = Mlp::Create(3, {0}, 2);
   ASSERT_FALSE(mlp.has_value());
-  EXPECT_NE(mlp.error().message().find("layer 1 has width 0"), std::string::npos);
+  EXPECT_NE(mlp.error().message().find("layer 1 has width 0"),
+            std::string::npos);
 }
 
 TEST(MlpTest, WithoutHiddenLayersIsAffine) {
@@ -49,7 +50,8 @@ TEST(MlpTest, BackwardMatchesFiniteDifferences) {
     auto plus = theta, minus = theta;
     plus[i] += h;
     minus[i] -= h;
-    EXPECT_NEAR(grad[i], (loss(plus) - loss(minus)) / (2 * h), 1e-7) << "param " << i;
+    EXPECT_NEAR(grad[i], (loss(plus) - loss(minus)) / (2 * h), 1e-7)
+        << "param " << i;
   }
 }
 

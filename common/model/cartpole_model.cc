@@ -11,9 +11,9 @@ struct GaussianTerms {
   double d_log_density_d_mean_along_v;  // (s' − μ)ᵀ Σ⁻¹ v
 };
 
-// log N(s'; μ, σ_a² v vᵀ + σ_s² I) with μ = base + force·v, via Sherman–Morrison:
-// Σ⁻¹ = (I − c v vᵀ)/σ_s² with c = σ_a² / (σ_s² + σ_a² |v|²), and
-// log det Σ = d log σ_s² + log(1 + σ_a² |v|² / σ_s²).
+// log N(s'; μ, σ_a² v vᵀ + σ_s² I) with μ = base + force·v, via
+// Sherman–Morrison: Σ⁻¹ = (I − c v vᵀ)/σ_s² with c = σ_a² / (σ_s² + σ_a² |v|²),
+// and log det Σ = d log σ_s² + log(1 + σ_a² |v|² / σ_s²).
 GaussianTerms Evaluate(const CartPoleParams& params, std::span<const double> s,
                        double force, std::span<const double> s_next) {
   const CartPoleState state{s[0], s[1], s[2], s[3]};
@@ -29,12 +29,15 @@ GaussianTerms Evaluate(const CartPoleParams& params, std::span<const double> s,
     v_sq += v * v;
   }
   const double c = var_a / (var_s + var_a * v_sq);
-  const double mahalanobis = (residual_sq - c * residual_dot_v * residual_dot_v) / var_s;
+  const double mahalanobis =
+      (residual_sq - c * residual_dot_v * residual_dot_v) / var_s;
   const double log_det =
       kCartPoleStateDim * std::log(var_s) + std::log1p(var_a * v_sq / var_s);
   const double log_density =
-      -0.5 * (mahalanobis + log_det + kCartPoleStateDim * std::log(2 * std::numbers::pi));
-  // Σ⁻¹ v = v (1 − c|v|²)/σ_s², so (s' − μ)ᵀ Σ⁻¹ v = residual·v (1 − c|v|²)/σ_s².
+      -0.5 * (mahalanobis + log_det +
+              kCartPoleStateDim * std::log(2 * std::numbers::pi));
+  // Σ⁻¹ v = v (1 − c|v|²)/σ_s², so (s' − μ)ᵀ Σ⁻¹ v = residual·v (1 −
+  // c|v|²)/σ_s².
   return {log_density, residual_dot_v * (1.0 - c * v_sq) / var_s};
 }
 
@@ -51,19 +54,17 @@ Result<CartPoleTransitionModel> CartPoleTransitionModel::Create(
   return CartPoleTransitionModel(params);
 }
 
-double CartPoleTransitionModel::LogDensity(std::span<const double> s,
-                                           std::span<const double> a,
-                                           std::span<const double> s_next,
-                                           std::span<const double> omega) const {
+double CartPoleTransitionModel::LogDensity(
+    std::span<const double> s, std::span<const double> a,
+    std::span<const double> s_next, std::span<const double> omega) const {
   const double force = CartPoleForceSign(static_cast<int>(a[0])) * omega[0];
   return Evaluate(params_, s, force, s_next).log_density;
 }
 
-double CartPoleTransitionModel::LogDensityGradient(std::span<const double> s,
-                                                   std::span<const double> a,
-                                                   std::span<const double> s_next,
-                                                   std::span<const double> omega,
-                                                   std::span<double> grad_omega) const {
+double CartPoleTransitionModel::LogDensityGradient(
+    std::span<const double> s, std::span<const double> a,
+    std::span<const double> s_next, std::span<const double> omega,
+    std::span<double> grad_omega) const {
   const double sign = CartPoleForceSign(static_cast<int>(a[0]));
   const GaussianTerms terms = Evaluate(params_, s, sign * omega[0], s_next);
   // ∂μ/∂ω = sign · v, and ∂ log N/∂μ = Σ⁻¹ (s' − μ).

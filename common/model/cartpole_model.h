@@ -1,9 +1,11 @@
-// The exact transition model of the configurable cart-pole (common/cmdp/cartpole.h).
+// The exact transition model of the configurable cart-pole
+// (common/cmdp/cartpole.h).
 //
-// The step is affine in the force F = ±ω + n_a, so given (s, a) the next state is
-// Gaussian with mean base(s) ± ω·v(s) and covariance σ_a² v vᵀ + σ_s² I, where
-// v = ∂s'/∂F. The density uses Sherman–Morrison, so it costs O(dim) per sample and
-// needs no matrix factorisation. Requires σ_s > 0 (otherwise the density is singular).
+// The step is affine in the force F = ±ω + n_a, so given (s, a) the next state
+// is Gaussian with mean base(s) ± ω·v(s) and covariance σ_a² v vᵀ + σ_s² I,
+// where v = ∂s'/∂F. The density uses Sherman–Morrison, so it costs O(dim) per
+// sample and needs no matrix factorisation. Requires σ_s > 0 (otherwise the
+// density is singular).
 
 #ifndef REMPS_COMMON_MODEL_CARTPOLE_MODEL_H_
 #define REMPS_COMMON_MODEL_CARTPOLE_MODEL_H_
@@ -25,13 +27,15 @@ class CartPoleTransitionModel final : public TransitionModel {
   double LogDensity(std::span<const double> s, std::span<const double> a,
                     std::span<const double> s_next,
                     std::span<const double> omega) const override;
-  double LogDensityGradient(std::span<const double> s, std::span<const double> a,
+  double LogDensityGradient(std::span<const double> s,
+                            std::span<const double> a,
                             std::span<const double> s_next,
                             std::span<const double> omega,
                             std::span<double> grad_omega) const override;
 
  private:
-  explicit CartPoleTransitionModel(const CartPoleParams& params) : params_(params) {}
+  explicit CartPoleTransitionModel(const CartPoleParams& params)
+      : params_(params) {}
 
   CartPoleParams params_;
 };

@@ -12,27 +12,33 @@ namespace {
 
 const CartPoleState kState = {0.1, -0.3, 0.05, 0.2};
 
-// The covariance σ_a² v vᵀ + σ_s² I and mean of the next state, built independently of
-// the model's Sherman–Morrison code.
+// The covariance σ_a² v vᵀ + σ_s² I and mean of the next state, built
+// independently of the model's Sherman–Morrison code.
 struct Gaussian {
   Eigen::Vector4d mean;
   Eigen::Matrix4d covariance;
 };
 
-Gaussian NextStateGaussian(const CartPoleParams& params, int action, double omega) {
+Gaussian NextStateGaussian(const CartPoleParams& params, int action,
+                           double omega) {
   const CartPoleForceResponse r = CartPoleStepResponse(kState);
   const Eigen::Vector4d v(r.sensitivity.data());
-  const CartPoleState mean = CartPoleDeterministicStep(kState, CartPoleForceSign(action) * omega);
-  return {Eigen::Vector4d(mean.data()),
-          params.action_noise_std * params.action_noise_std * v * v.transpose() +
-              params.state_noise_std * params.state_noise_std * Eigen::Matrix4d::Identity()};
+  const CartPoleState mean =
+      CartPoleDeterministicStep(kState, CartPoleForceSign(action) * omega);
+  return {
+      Eigen::Vector4d(mean.data()),
+      params.action_noise_std * params.action_noise_std * v * v.transpose() +
+          params.state_noise_std * params.state_noise_std *
+              Eigen::Matrix4d::Identity()};
 }
 
 double DenseLogDensity(const Gaussian& g, const Eigen::Vector4d& x) {
   const Eigen::LLT<Eigen::Matrix4d> llt(g.covariance);
   const Eigen::Vector4d z = llt.matrixL().solve(x - g.mean);
-  const double log_det = 2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
-  return -0.5 * (z.squaredNorm() + log_det + 4 * std::log(2 * std::numbers::pi));
+  const double log_det =
+      2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+  return -0.5 *
+         (z.squaredNorm() + log_det + 4 * std::log(2 * std::numbers::pi));
 }
 
 std::vector<double> StateVector() { return {kState.begin(), kState.end()}; }
@@ -45,7 +51,8 @@ TEST(CartPoleModelTest, LogDensityEqualsTheDenseGaussianFormula) {
   for (int k = 0; k < 20; ++k) {
     Eigen::Vector4d x = g.mean;
     for (int i = 0; i < 4; ++i) x(i) += 3e-3 * rng.Normal();
-    x += 0.05 * rng.Normal() * Eigen::Vector4d(CartPoleStepResponse(kState).sensitivity.data());
+    x += 0.05 * rng.Normal() *
+         Eigen::Vector4d(CartPoleStepResponse(kState).sensitivity.data());
     const std::vector<double> next(x.data(), x.data() + 4);
     EXPECT_NEAR(model.LogDensity(StateVector(), std::vector<double>{1}, next,
                                  std::vector<double>{8.0}),
@@ -68,9 +75,10 @@ TEST(CartPoleModelTest, DensityIntegratesToOne) {
     for (int i = 0; i < 4; ++i) z(i) = rng.Normal();
     const Eigen::Vector4d x = q.mean + l * z;
     const std::vector<double> next(x.data(), x.data() + 4);
-    const double ratio = std::exp(model.LogDensity(StateVector(), std::vector<double>{0},
-                                                   next, std::vector<double>{5.0}) -
-                                  DenseLogDensity(q, x));
+    const double ratio =
+        std::exp(model.LogDensity(StateVector(), std::vector<double>{0}, next,
+                                  std::vector<double>{5.0}) -
+                 DenseLogDensity(q, x));
     sum += ratio;
     sum_sq += ratio * ratio;
   }
@@ -106,7 +114,8 @@ TEST(CartPoleModelTest, MatchesTheEmpiricalDistributionOfSampledNextStates) {
   for (int i = 0; i < 4; ++i) {
     EXPECT_NEAR(mean_z(i), 0, 5 * se);
     for (int j = 0; j < 4; ++j) {
-      EXPECT_NEAR(cov_z(i, j), i == j ? 1 : 0, 5 * (i == j ? std::sqrt(2.0) : 1) * se);
+      EXPECT_NEAR(cov_z(i, j), i == j ? 1 : 0,
+                  5 * (i == j ? std::sqrt(2.0) : 1) * se);
     }
   }
 }
@@ -118,18 +127,21 @@ TEST(CartPoleModelTest, OmegaGradientMatchesFiniteDifferences) {
   for (int action = 0; action < 2; ++action) {
     for (double omega : {2.0, 8.0, 25.0}) {
       // A next state drawn near, but not at, the mean for a different ω.
-      CartPoleState next = CartPoleDeterministicStep(kState, CartPoleForceSign(action) * (omega + 0.03));
+      CartPoleState next = CartPoleDeterministicStep(
+          kState, CartPoleForceSign(action) * (omega + 0.03));
       for (double& x : next) x += 1e-3 * rng.Normal();
       const std::vector<double> s_next(next.begin(), next.end());
       const std::vector<double> a{double(action)};
       double grad = 0;
-      model.LogDensityGradient(StateVector(), a, s_next, std::vector<double>{omega},
-                               {&grad, 1});
-      const double fd =
-          (model.LogDensity(StateVector(), a, s_next, std::vector<double>{omega + h}) -
-           model.LogDensity(StateVector(), a, s_next, std::vector<double>{omega - h})) /
-          (2 * h);
-      EXPECT_NEAR(grad, fd, 1e-4 * std::max(1.0, std::abs(fd))) << action << " " << omega;
+      model.LogDensityGradient(StateVector(), a, s_next,
+                               std::vector<double>{omega}, {&grad, 1});
+      const double fd = (model.LogDensity(StateVector(), a, s_next,
+                                          std::vector<double>{omega + h}) -
+                         model.LogDensity(StateVector(), a, s_next,
+                                          std::vector<double>{omega - h})) /
+                        (2 * h);
+      EXPECT_NEAR(grad, fd, 1e-4 * std::max(1.0, std::abs(fd)))
+          << action << " " << omega;
     }
   }
 }

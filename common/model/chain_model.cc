@@ -6,7 +6,9 @@
 namespace remps {
 namespace {
 
-int StateIndex(std::span<const double> one_hot) { return one_hot[1] > 0.5 ? 1 : 0; }
+int StateIndex(std::span<const double> one_hot) {
+  return one_hot[1] > 0.5 ? 1 : 0;
+}
 
 }  // namespace
 
@@ -19,14 +21,14 @@ double ChainTransitionModel::LogDensity(std::span<const double> s,
                                              StateIndex(s_next), omega[0]));
 }
 
-double ChainTransitionModel::LogDensityGradient(std::span<const double> s,
-                                                std::span<const double> a,
-                                                std::span<const double> s_next,
-                                                std::span<const double> omega,
-                                                std::span<double> grad_omega) const {
+double ChainTransitionModel::LogDensityGradient(
+    std::span<const double> s, std::span<const double> a,
+    std::span<const double> s_next, std::span<const double> omega,
+    std::span<double> grad_omega) const {
   const int state = StateIndex(s), action = static_cast<int>(a[0]);
   const int next = StateIndex(s_next);
-  const double p = ChainTransitionProbability(params_, state, action, next, omega[0]);
+  const double p =
+      ChainTransitionProbability(params_, state, action, next, omega[0]);
   if (p <= 0.0) {
     grad_omega[0] = 0.0;
     return -std::numeric_limits<double>::infinity();

@@ -8,8 +8,9 @@
 namespace remps {
 namespace {
 
-std::vector<double> OneHot(int s) { return s == 0 ? std::vector<double>{1, 0}
-                                                  : std::vector<double>{0, 1}; }
+std::vector<double> OneHot(int s) {
+  return s == 0 ? std::vector<double>{1, 0} : std::vector<double>{0, 1};
+}
 
 TEST(ChainModelTest, ProbabilitiesMatchTheTableAndSumToOne) {
   for (const bool variant : {false, true}) {
@@ -20,9 +21,10 @@ TEST(ChainModelTest, ProbabilitiesMatchTheTableAndSumToOne) {
       for (int a = 0; a < 2; ++a) {
         double total = 0;
         for (int next = 0; next < 2; ++next) {
-          const double p = std::exp(model.LogDensity(OneHot(s), std::vector<double>{double(a)},
-                                                     OneHot(next), omega));
-          EXPECT_NEAR(p, ChainTransitionProbability(params, s, a, next, 0.35), 1e-15);
+          const double p = std::exp(model.LogDensity(
+              OneHot(s), std::vector<double>{double(a)}, OneHot(next), omega));
+          EXPECT_NEAR(p, ChainTransitionProbability(params, s, a, next, 0.35),
+                      1e-15);
           total += p;
         }
         EXPECT_NEAR(total, 1.0, 1e-15);
@@ -56,9 +58,9 @@ TEST(ChainModelTest, ImpossibleTransitionHasMinusInfinityAndZeroGradient) {
   const ChainTransitionModel model(ChainParams{});
   double grad = 1;
   // ω = 0: a0 never fails, so s0 --a0--> s0 is impossible.
-  const double log_p = model.LogDensityGradient(OneHot(0), std::vector<double>{0},
-                                                OneHot(0), std::vector<double>{0.0},
-                                                {&grad, 1});
+  const double log_p =
+      model.LogDensityGradient(OneHot(0), std::vector<double>{0}, OneHot(0),
+                               std::vector<double>{0.0}, {&grad, 1});
   EXPECT_EQ(log_p, -INFINITY);
   EXPECT_EQ(grad, 0.0);
 }

@@ -1,11 +1,12 @@
-// Parametric transition models P_ω(s'|s, a): what the REMPS projections maximise a
-// weighted likelihood of. An exact model (the environment's own density) and a learned
-// one implement the same interface, so the projection code cannot tell them apart.
+// Parametric transition models P_ω(s'|s, a): what the REMPS projections
+// maximise a weighted likelihood of. An exact model (the environment's own
+// density) and a learned one implement the same interface, so the projection
+// code cannot tell them apart.
 //
-// States and actions are flat spans in the environment's representation (one-hot states
-// and integer-valued discrete actions are plain doubles). For discrete states the
-// "density" is a probability. Methods are const and keep no scratch state, so one model
-// may be shared by several threads.
+// States and actions are flat spans in the environment's representation
+// (one-hot states and integer-valued discrete actions are plain doubles). For
+// discrete states the "density" is a probability. Methods are const and keep no
+// scratch state, so one model may be shared by several threads.
 
 #ifndef REMPS_COMMON_MODEL_TRANSITION_MODEL_H_
 #define REMPS_COMMON_MODEL_TRANSITION_MODEL_H_
@@ -23,13 +24,16 @@ class TransitionModel {
   virtual int configuration_dim() const = 0;
 
   // log P_ω(s'|s, a). May be -inf where the transition is impossible under ω.
-  // Preconditions: sizes match the dims above; ω is inside the configuration space.
-  virtual double LogDensity(std::span<const double> s, std::span<const double> a,
+  // Preconditions: sizes match the dims above; ω is inside the configuration
+  // space.
+  virtual double LogDensity(std::span<const double> s,
+                            std::span<const double> a,
                             std::span<const double> s_next,
                             std::span<const double> omega) const = 0;
 
-  // Returns log P_ω(s'|s, a) and writes ∂/∂ω of it into grad_omega (configuration_dim
-  // values). Where the log-density is -inf the gradient is set to zero.
+  // Returns log P_ω(s'|s, a) and writes ∂/∂ω of it into grad_omega
+  // (configuration_dim values). Where the log-density is -inf the gradient is
+  // set to zero.
   virtual double LogDensityGradient(std::span<const double> s,
                                     std::span<const double> a,
                                     std::span<const double> s_next,

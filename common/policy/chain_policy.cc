@@ -4,8 +4,10 @@
 
 namespace remps {
 
-Result<std::unique_ptr<ChainPolicy>> ChainPolicy::Create(int state_dim, double theta) {
-  if (state_dim <= 0) return InvalidArgumentError("chain policy needs state_dim > 0");
+Result<std::unique_ptr<ChainPolicy>> ChainPolicy::Create(int state_dim,
+                                                         double theta) {
+  if (state_dim <= 0)
+    return InvalidArgumentError("chain policy needs state_dim > 0");
   auto policy = std::unique_ptr<ChainPolicy>(new ChainPolicy(state_dim, 0.5));
   REMPS_RETURN_IF_ERROR(policy->SetParams({&theta, 1}));
   return policy;

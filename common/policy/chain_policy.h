@@ -1,6 +1,6 @@
-// The one-parameter chain policy of thesis §5.1: π(a0|s) = θ, π(a1|s) = 1 − θ in every
-// state, θ ∈ [0, 1]. At θ = 0 or 1 one action has probability zero: its log-probability
-// is -inf and its gradient is reported as zero.
+// The one-parameter chain policy of thesis §5.1: π(a0|s) = θ, π(a1|s) = 1 − θ
+// in every state, θ ∈ [0, 1]. At θ = 0 or 1 one action has probability zero:
+// its log-probability is -inf and its gradient is reported as zero.
 
 #ifndef REMPS_COMMON_POLICY_CHAIN_POLICY_H_
 #define REMPS_COMMON_POLICY_CHAIN_POLICY_H_
@@ -12,7 +12,8 @@ namespace remps {
 class ChainPolicy final : public Policy {
  public:
   // Fails if theta is outside [0, 1] or not finite.
-  static Result<std::unique_ptr<ChainPolicy>> Create(int state_dim, double theta);
+  static Result<std::unique_ptr<ChainPolicy>> Create(int state_dim,
+                                                     double theta);
 
   std::string name() const override { return "chain"; }
   int state_dim() const override { return state_dim_; }
@@ -26,12 +27,14 @@ class ChainPolicy final : public Policy {
                 std::span<double> action) const override;
   double LogProb(std::span<const double> state,
                  std::span<const double> action) const override;
-  double LogProbGradient(std::span<const double> state, std::span<const double> action,
+  double LogProbGradient(std::span<const double> state,
+                         std::span<const double> action,
                          std::span<double> grad) const override;
   std::unique_ptr<Policy> Clone() const override;
 
  private:
-  ChainPolicy(int state_dim, double theta) : state_dim_(state_dim), theta_(theta) {}
+  ChainPolicy(int state_dim, double theta)
+      : state_dim_(state_dim), theta_(theta) {}
 
   int state_dim_;
   double theta_;

@@ -15,14 +15,17 @@ constexpr double kMaxLogStd = 5.0;
 
 Result<std::unique_ptr<GaussianPolicy>> GaussianPolicy::Create(
     int state_dim, int action_dim, const GaussianPolicyOptions& options) {
-  REMPS_ASSIGN_OR_RETURN(Mlp mean, Mlp::Create(state_dim, options.hidden_widths,
-                                               action_dim));
-  if (!(options.initial_log_std >= kMinLogStd && options.initial_log_std <= kMaxLogStd)) {
-    return OutOfRangeError("gaussian policy initial_log_std must be in [-20, 5]");
+  REMPS_ASSIGN_OR_RETURN(
+      Mlp mean, Mlp::Create(state_dim, options.hidden_widths, action_dim));
+  if (!(options.initial_log_std >= kMinLogStd &&
+        options.initial_log_std <= kMaxLogStd)) {
+    return OutOfRangeError(
+        "gaussian policy initial_log_std must be in [-20, 5]");
   }
   Rng rng(options.init_seed);
   mean.InitRandom(rng, options.initial_weight_scale);
-  auto policy = std::unique_ptr<GaussianPolicy>(new GaussianPolicy(std::move(mean)));
+  auto policy =
+      std::unique_ptr<GaussianPolicy>(new GaussianPolicy(std::move(mean)));
   for (int j = 0; j < action_dim; ++j) {
     policy->theta_[policy->mean_.num_params() + j] = options.initial_log_std;
   }
@@ -89,7 +92,7 @@ double GaussianPolicy::LogProbGradient(std::span<const double> state,
   for (int j = 0; j < action_dim(); ++j) {
     const double inv_var = std::exp(-2 * ls[j]);
     const double diff = action[j] - mean_out_[j];
-    d_mean_[j] = diff * inv_var;                       // ∂/∂m_j
+    d_mean_[j] = diff * inv_var;                        // ∂/∂m_j
     grad[mean_params + j] = diff * diff * inv_var - 1;  // ∂/∂ log σ_j
   }
   std::fill(grad.begin(), grad.begin() + mean_params, 0.0);

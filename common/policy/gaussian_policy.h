@@ -1,6 +1,7 @@
-// Gaussian policy over continuous actions: a ~ N(m_φ(s), diag σ²) with the mean m_φ an
-// Mlp (common/math/mlp.h; no hidden layers gives a linear mean) and a state-independent
-// log σ. θ = (φ, log σ): the MLP's parameters, then action_dim log-stds.
+// Gaussian policy over continuous actions: a ~ N(m_φ(s), diag σ²) with the mean
+// m_φ an Mlp (common/math/mlp.h; no hidden layers gives a linear mean) and a
+// state-independent log σ. θ = (φ, log σ): the MLP's parameters, then
+// action_dim log-stds.
 //
 // Actions are not clipped here: the environment clips what it executes, and the
 // learner needs the log-probability of the action that was actually sampled.
@@ -39,7 +40,8 @@ class GaussianPolicy final : public Policy {
                 std::span<double> action) const override;
   double LogProb(std::span<const double> state,
                  std::span<const double> action) const override;
-  double LogProbGradient(std::span<const double> state, std::span<const double> action,
+  double LogProbGradient(std::span<const double> state,
+                         std::span<const double> action,
                          std::span<double> grad) const override;
   std::unique_ptr<Policy> Clone() const override;
 

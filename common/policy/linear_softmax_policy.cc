@@ -1,5 +1,6 @@
 #include "common/policy/linear_softmax_policy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -11,7 +12,8 @@ Result<std::unique_ptr<LinearSoftmaxPolicy>> LinearSoftmaxPolicy::Create(
     int state_dim, int num_actions) {
   if (state_dim <= 0 || num_actions < 2) {
     return InvalidArgumentError(
-        "linear softmax policy needs state_dim > 0 and at least 2 actions, got " +
+        "linear softmax policy needs state_dim > 0 and at least 2 actions, "
+        "got " +
         std::to_string(state_dim) + " and " + std::to_string(num_actions));
   }
   return std::unique_ptr<LinearSoftmaxPolicy>(
@@ -37,8 +39,8 @@ Status LinearSoftmaxPolicy::SetParams(std::span<const double> theta) {
   return OkStatus();
 }
 
-double LinearSoftmaxPolicy::Probabilities(std::span<const double> state,
-                                          std::span<double> probabilities) const {
+double LinearSoftmaxPolicy::Probabilities(
+    std::span<const double> state, std::span<double> probabilities) const {
   const int stride = state_dim_ + 1;
   for (int a = 0; a < num_actions_; ++a) {
     const double* w = theta_.data() + a * stride;
@@ -51,19 +53,37 @@ double LinearSoftmaxPolicy::Probabilities(std::span<const double> state,
 
 double LinearSoftmaxPolicy::Sample(std::span<const double> state, Rng& rng,
                                    std::span<double> action) const {
-  Probabilities(state, probabilities_);
-  const double u = rng.Uniform();
+  // The hot path of every discrete-action rollout: one exp per non-maximal
+  // action and one log, by sampling from the unnormalised weights exp(logit −
+  // max).
+  const int stride = state_dim_ + 1;
+  double max_logit = -std::numeric_limits<double>::infinity();
+  for (int a = 0; a < num_actions_; ++a) {
+    const double* w = theta_.data() + a * stride;
+    double logit = w[state_dim_];
+    for (int i = 0; i < state_dim_; ++i) logit += w[i] * state[i];
+    logits_[a] = logit;
+    max_logit = std::max(max_logit, logit);
+  }
+  double total = 0;
+  for (int a = 0; a < num_actions_; ++a) {
+    const double weight =
+        logits_[a] == max_logit ? 1.0 : std::exp(logits_[a] - max_logit);
+    probabilities_[a] = weight;
+    total += weight;
+  }
+  const double threshold = rng.Uniform() * total;
   double cumulative = 0;
   int chosen = num_actions_ - 1;
   for (int a = 0; a + 1 < num_actions_; ++a) {
     cumulative += probabilities_[a];
-    if (u < cumulative) {
+    if (threshold < cumulative) {
       chosen = a;
       break;
     }
   }
   action[0] = chosen;
-  return std::log(probabilities_[chosen]);
+  return logits_[chosen] - max_logit - std::log(total);
 }
 
 double LinearSoftmaxPolicy::LogProb(std::span<const double> state,

@@ -1,6 +1,6 @@
 // Linear softmax (Boltzmann) policy over a finite action set:
-// π(a|s) ∝ exp(w_aᵀ s + b_a). θ is laid out action by action: w_0, b_0, w_1, b_1, …
-// (num_actions × (state_dim + 1) values). θ = 0 is the uniform policy.
+// π(a|s) ∝ exp(w_aᵀ s + b_a). θ is laid out action by action: w_0, b_0, w_1,
+// b_1, … (num_actions × (state_dim + 1) values). θ = 0 is the uniform policy.
 
 #ifndef REMPS_COMMON_POLICY_LINEAR_SOFTMAX_POLICY_H_
 #define REMPS_COMMON_POLICY_LINEAR_SOFTMAX_POLICY_H_
@@ -13,7 +13,8 @@ namespace remps {
 
 class LinearSoftmaxPolicy final : public Policy {
  public:
-  // A zero-initialised (uniform) policy. Fails unless state_dim > 0, num_actions >= 2.
+  // A zero-initialised (uniform) policy. Fails unless state_dim > 0,
+  // num_actions >= 2.
   static Result<std::unique_ptr<LinearSoftmaxPolicy>> Create(int state_dim,
                                                              int num_actions);
 
@@ -30,11 +31,13 @@ class LinearSoftmaxPolicy final : public Policy {
                 std::span<double> action) const override;
   double LogProb(std::span<const double> state,
                  std::span<const double> action) const override;
-  double LogProbGradient(std::span<const double> state, std::span<const double> action,
+  double LogProbGradient(std::span<const double> state,
+                         std::span<const double> action,
                          std::span<double> grad) const override;
   std::unique_ptr<Policy> Clone() const override;
 
-  // Writes π(·|s) into probabilities (num_actions values) and returns log Σ exp(logits).
+  // Writes π(·|s) into probabilities (num_actions values) and returns log Σ
+  // exp(logits).
   double Probabilities(std::span<const double> state,
                        std::span<double> probabilities) const;
 

@@ -1,10 +1,11 @@
-// The policy interface π_θ(a|s): sampling, log-probabilities and their gradient in θ,
-// with θ one flat vector (so that NLopt, Adam and the wire all see the same thing).
+// The policy interface π_θ(a|s): sampling, log-probabilities and their gradient
+// in θ, with θ one flat vector (so that NLopt, Adam and the wire all see the
+// same thing).
 //
-// A policy may keep scratch buffers (an MLP's activations), so an instance is not
-// thread-safe: give each thread its own Clone(). Sample(), LogProb() and
-// LogProbGradient() trust their input (sizes, finiteness): the rollout validates once;
-// SetParams() validates what it is given.
+// A policy may keep scratch buffers (an MLP's activations), so an instance is
+// not thread-safe: give each thread its own Clone(). Sample(), LogProb() and
+// LogProbGradient() trust their input (sizes, finiteness): the rollout
+// validates once; SetParams() validates what it is given.
 
 #ifndef REMPS_COMMON_POLICY_POLICY_H_
 #define REMPS_COMMON_POLICY_POLICY_H_
@@ -20,8 +21,8 @@
 
 namespace remps {
 
-// Box constraints on θ (±inf where unconstrained), for projections that must keep θ in
-// its domain (the chain policy's θ ∈ [0, 1]).
+// Box constraints on θ (±inf where unconstrained), for projections that must
+// keep θ in its domain (the chain policy's θ ∈ [0, 1]).
 struct ParameterBounds {
   std::vector<double> low, high;
 };
@@ -37,8 +38,8 @@ class Policy {
   virtual std::span<const double> params() const = 0;
   virtual ParameterBounds bounds() const = 0;
 
-  // Fails (leaving θ unchanged) if θ has the wrong size, is not finite or is outside
-  // its bounds.
+  // Fails (leaving θ unchanged) if θ has the wrong size, is not finite or is
+  // outside its bounds.
   virtual Status SetParams(std::span<const double> theta) = 0;
 
   // Draws a ~ π(·|s) into `action`; returns log π(a|s).
@@ -56,8 +57,10 @@ class Policy {
   virtual std::unique_ptr<Policy> Clone() const = 0;
 };
 
-// The shared part of SetParams(): size, finiteness and bounds, naming θ's index.
-Status ValidateParams(std::span<const double> theta, const ParameterBounds& bounds);
+// The shared part of SetParams(): size, finiteness and bounds, naming θ's
+// index.
+Status ValidateParams(std::span<const double> theta,
+                      const ParameterBounds& bounds);
 
 }  // namespace remps
 

@@ -28,7 +28,8 @@ void ExpectGradientMatchesFiniteDifferences(Policy& policy,
     const double up = policy.LogProb(state, action);
     ASSERT_TRUE(policy.SetParams(minus).has_value());
     const double down = policy.LogProb(state, action);
-    EXPECT_NEAR(grad[i], (up - down) / (2 * h), 1e-6 * std::max(1.0, std::abs(grad[i])))
+    EXPECT_NEAR(grad[i], (up - down) / (2 * h),
+                1e-6 * std::max(1.0, std::abs(grad[i])))
         << policy.name() << " param " << i;
   }
   ASSERT_TRUE(policy.SetParams(theta).has_value());
@@ -68,16 +69,21 @@ TEST(LinearSoftmaxPolicyTest, GradientMatchesFiniteDifferences) {
   for (double& t : theta) t = rng.Normal();
   ASSERT_TRUE(policy->SetParams(theta).has_value());
   const std::vector<double> s{0.1, -0.5, 0.3, 1.2};
-  for (int a = 0; a < 3; ++a) ExpectGradientMatchesFiniteDifferences(*policy, s, {double(a)});
+  for (int a = 0; a < 3; ++a)
+    ExpectGradientMatchesFiniteDifferences(*policy, s, {double(a)});
 }
 
-TEST(LinearSoftmaxPolicyTest, ZeroParametersAreUniformAndSamplesFollowProbabilities) {
+TEST(LinearSoftmaxPolicyTest,
+     ZeroParametersAreUniformAndSamplesFollowProbabilities) {
   auto policy = *LinearSoftmaxPolicy::Create(2, 3);
   const std::vector<double> s{0.4, -0.2};
   for (int a = 0; a < 3; ++a) {
-    EXPECT_NEAR(policy->LogProb(s, std::vector<double>{double(a)}), -std::log(3.0), 1e-15);
+    EXPECT_NEAR(policy->LogProb(s, std::vector<double>{double(a)}),
+                -std::log(3.0), 1e-15);
   }
-  ASSERT_TRUE(policy->SetParams(std::vector<double>{1, 0, 0.5, 0, 0, 0, -1, 2, 0}).has_value());
+  ASSERT_TRUE(
+      policy->SetParams(std::vector<double>{1, 0, 0.5, 0, 0, 0, -1, 2, 0})
+          .has_value());
   std::vector<double> p(3);
   policy->Probabilities(s, p);
   Rng rng(3);
@@ -89,7 +95,8 @@ TEST(LinearSoftmaxPolicyTest, ZeroParametersAreUniformAndSamplesFollowProbabilit
     ++counts[static_cast<int>(a[0])];
   }
   for (int k = 0; k < 3; ++k) {
-    EXPECT_NEAR(counts[k] / double(n), p[k], 5 * std::sqrt(p[k] * (1 - p[k]) / n));
+    EXPECT_NEAR(counts[k] / double(n), p[k],
+                5 * std::sqrt(p[k] * (1 - p[k]) / n));
   }
 }
 
@@ -99,17 +106,19 @@ TEST(LinearSoftmaxPolicyTest, RejectsBadShapesAndParameters) {
   auto policy = *LinearSoftmaxPolicy::Create(4, 2);
   const auto wrong_size = policy->SetParams(std::vector<double>(9, 0.0));
   ASSERT_FALSE(wrong_size.has_value());
-  EXPECT_NE(wrong_size.error().message().find("10 parameters"), std::string::npos);
+  EXPECT_NE(wrong_size.error().message().find("10 parameters"),
+            std::string::npos);
   std::vector<double> with_inf(10, 0.0);
   with_inf[3] = INFINITY;
   EXPECT_FALSE(policy->SetParams(with_inf).has_value());
 }
 
 std::unique_ptr<GaussianPolicy> RandomGaussian(std::vector<int> hidden) {
-  auto policy = *GaussianPolicy::Create(3, 2, {.hidden_widths = hidden,
-                                               .initial_log_std = -0.5,
-                                               .initial_weight_scale = 1.0,
-                                               .init_seed = 4});
+  auto policy = *GaussianPolicy::Create(3, 2,
+                                        {.hidden_widths = hidden,
+                                         .initial_log_std = -0.5,
+                                         .initial_weight_scale = 1.0,
+                                         .init_seed = 4});
   std::vector<double> theta(policy->params().begin(), policy->params().end());
   Rng rng(5);
   for (double& t : theta) t += 0.1 * rng.Normal();
@@ -127,9 +136,12 @@ TEST(GaussianPolicyTest, LinearAndMlpGradientsMatchFiniteDifferences) {
 }
 
 TEST(GaussianPolicyTest, SamplesHaveTheMeanAndStdOfThePolicy) {
-  auto policy = *GaussianPolicy::Create(3, 1, {.initial_log_std = std::log(0.5)});
+  auto policy =
+      *GaussianPolicy::Create(3, 1, {.initial_log_std = std::log(0.5)});
   // Linear mean with weights (1, 2, 0) and bias 0.5.
-  ASSERT_TRUE(policy->SetParams(std::vector<double>{1, 2, 0, 0.5, std::log(0.5)}).has_value());
+  ASSERT_TRUE(
+      policy->SetParams(std::vector<double>{1, 2, 0, 0.5, std::log(0.5)})
+          .has_value());
   const std::vector<double> s{0.1, 0.2, 9.0};
   Rng rng(6);
   std::vector<double> a(1);
@@ -159,7 +171,8 @@ TEST(GaussianPolicyTest, RejectsOutOfRangeLogStd) {
   std::vector<double> theta(policy->params().begin(), policy->params().end());
   theta.back() = 50;
   EXPECT_FALSE(policy->SetParams(theta).has_value());
-  EXPECT_FALSE(GaussianPolicy::Create(3, 1, {.initial_log_std = -100}).has_value());
+  EXPECT_FALSE(
+      GaussianPolicy::Create(3, 1, {.initial_log_std = -100}).has_value());
 }
 
 }  // namespace

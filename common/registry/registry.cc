@@ -23,21 +23,25 @@ CartPoleParams ToCartPoleParams(const config::CartPoleConfig& cartpole) {
   if (cartpole.has_action_noise_std()) {
     params.action_noise_std = cartpole.action_noise_std();
   }
-  if (cartpole.has_state_noise_std()) params.state_noise_std = cartpole.state_noise_std();
-  if (cartpole.has_max_steps()) params.max_steps = static_cast<int>(cartpole.max_steps());
+  if (cartpole.has_state_noise_std())
+    params.state_noise_std = cartpole.state_noise_std();
+  if (cartpole.has_max_steps())
+    params.max_steps = static_cast<int>(cartpole.max_steps());
   return params;
 }
 
-Result<std::unique_ptr<ConfMdp>> MakeEnvironment(const config::EnvironmentConfig& env) {
+Result<std::unique_ptr<ConfMdp>> MakeEnvironment(
+    const config::EnvironmentConfig& env) {
   std::unique_ptr<ConfMdp> made;
   switch (env.kind_case()) {
     case config::EnvironmentConfig::kChain: {
-      REMPS_ASSIGN_OR_RETURN(made, ChainCmdp::Create(ToChainParams(env.chain())));
+      REMPS_ASSIGN_OR_RETURN(made,
+                             ChainCmdp::Create(ToChainParams(env.chain())));
       break;
     }
     case config::EnvironmentConfig::kCartpole: {
-      REMPS_ASSIGN_OR_RETURN(made,
-                             CartPoleCmdp::Create(ToCartPoleParams(env.cartpole())));
+      REMPS_ASSIGN_OR_RETURN(
+          made, CartPoleCmdp::Create(ToCartPoleParams(env.cartpole())));
       break;
     }
     case config::EnvironmentConfig::KIND_NOT_SET:
@@ -48,10 +52,12 @@ Result<std::unique_ptr<ConfMdp>> MakeEnvironment(const config::EnvironmentConfig
                                     env.initial_omega().end());
     const Status configured = made->Configure(omega);
     if (!configured) {
-      return std::unexpected(configured.error().WithContext("environment.initial_omega"));
+      return std::unexpected(
+          configured.error().WithContext("environment.initial_omega"));
     }
   } else {
-    REMPS_RETURN_IF_ERROR(made->Configure(made->spec().configuration_space.default_value));
+    REMPS_RETURN_IF_ERROR(
+        made->Configure(made->spec().configuration_space.default_value));
   }
   return made;
 }
@@ -65,9 +71,8 @@ Result<std::unique_ptr<TransitionModel>> MakeExactModel(
       return std::unique_ptr<TransitionModel>(new ChainTransitionModel(params));
     }
     case config::EnvironmentConfig::kCartpole: {
-      REMPS_ASSIGN_OR_RETURN(auto model,
-                             CartPoleTransitionModel::Create(
-                                 ToCartPoleParams(env.cartpole())));
+      REMPS_ASSIGN_OR_RETURN(auto model, CartPoleTransitionModel::Create(
+                                             ToCartPoleParams(env.cartpole())));
       return std::unique_ptr<TransitionModel>(
           new CartPoleTransitionModel(std::move(model)));
     }
@@ -82,16 +87,17 @@ Result<std::unique_ptr<Policy>> MakePolicy(const config::PolicyConfig& policy,
   const int state_dim = spec.observation_space.dim();
   switch (policy.kind_case()) {
     case config::PolicyConfig::kChain: {
-      const double theta =
-          policy.chain().has_initial_theta() ? policy.chain().initial_theta() : 0.2;
+      const double theta = policy.chain().has_initial_theta()
+                               ? policy.chain().initial_theta()
+                               : 0.2;
       REMPS_ASSIGN_OR_RETURN(auto made, ChainPolicy::Create(state_dim, theta));
       return std::unique_ptr<Policy>(std::move(made));
     }
     case config::PolicyConfig::kLinearSoftmax: {
       if (spec.action_space.kind() != Space::Kind::kDiscrete) {
-        return InvalidArgumentError("policy.linear_softmax needs discrete actions; " +
-                                    spec.name + " has " +
-                                    spec.action_space.DebugString());
+        return InvalidArgumentError(
+            "policy.linear_softmax needs discrete actions; " + spec.name +
+            " has " + spec.action_space.DebugString());
       }
       REMPS_ASSIGN_OR_RETURN(auto made,
                              LinearSoftmaxPolicy::Create(
@@ -107,20 +113,24 @@ Result<std::unique_ptr<Policy>> MakePolicy(const config::PolicyConfig& policy,
     }
     case config::PolicyConfig::kGaussian: {
       if (spec.action_space.kind() != Space::Kind::kBox) {
-        return InvalidArgumentError("policy.gaussian needs continuous actions; " +
-                                    spec.name + " has " +
-                                    spec.action_space.DebugString());
+        return InvalidArgumentError(
+            "policy.gaussian needs continuous actions; " + spec.name + " has " +
+            spec.action_space.DebugString());
       }
       const auto& g = policy.gaussian();
       GaussianPolicyOptions options;
-      options.hidden_widths.assign(g.hidden_units().begin(), g.hidden_units().end());
-      options.initial_log_std = g.has_initial_log_std() ? g.initial_log_std() : 0.0;
+      options.hidden_widths.assign(g.hidden_units().begin(),
+                                   g.hidden_units().end());
+      options.initial_log_std =
+          g.has_initial_log_std() ? g.initial_log_std() : 0.0;
       options.initial_weight_scale =
-          g.has_initial_weight_scale() ? g.initial_weight_scale()
-                                       : (options.hidden_widths.empty() ? 0.0 : 0.1);
+          g.has_initial_weight_scale()
+              ? g.initial_weight_scale()
+              : (options.hidden_widths.empty() ? 0.0 : 0.1);
       options.init_seed = seed;
-      REMPS_ASSIGN_OR_RETURN(auto made, GaussianPolicy::Create(
-                                            state_dim, spec.action_space.dim(), options));
+      REMPS_ASSIGN_OR_RETURN(
+          auto made,
+          GaussianPolicy::Create(state_dim, spec.action_space.dim(), options));
       return std::unique_ptr<Policy>(std::move(made));
     }
     case config::PolicyConfig::KIND_NOT_SET:
@@ -132,13 +142,14 @@ Result<std::unique_ptr<Policy>> MakePolicy(const config::PolicyConfig& policy,
 std::optional<double> ExactAverageReward(const config::EnvironmentConfig& env,
                                          std::span<const double> theta,
                                          std::span<const double> omega) {
-  if (env.kind_case() != config::EnvironmentConfig::kChain || theta.size() != 1 ||
-      omega.size() != 1) {
+  if (env.kind_case() != config::EnvironmentConfig::kChain ||
+      theta.size() != 1 || omega.size() != 1) {
     return std::nullopt;
   }
   const ChainParams params = ToChainParams(env.chain());
   if (!params.k_only_in_s1) {
-    return ChainAverageRewardClosedForm(theta[0], omega[0], params.slip_ratio_k);
+    return ChainAverageRewardClosedForm(theta[0], omega[0],
+                                        params.slip_ratio_k);
   }
   // The variant has no closed form; use the exact tools.
   const auto j = AverageReward(ChainFiniteCmdp(params, omega[0]),

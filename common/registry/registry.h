@@ -1,7 +1,7 @@
 // Builds environments, exact models and policies from their config messages
-// (idl/experiment.proto), applying the documented defaults in one place. Every factory
-// returns an error, never a half-built object, for input that ValidateExperimentConfig()
-// would reject.
+// (idl/experiment.proto), applying the documented defaults in one place. Every
+// factory returns an error, never a half-built object, for input that
+// ValidateExperimentConfig() would reject.
 
 #ifndef REMPS_COMMON_REGISTRY_REGISTRY_H_
 #define REMPS_COMMON_REGISTRY_REGISTRY_H_
@@ -22,8 +22,10 @@ namespace remps {
 ChainParams ToChainParams(const config::ChainConfig& chain);
 CartPoleParams ToCartPoleParams(const config::CartPoleConfig& cartpole);
 
-// The environment, configured with environment.initial_omega (or its default ω).
-Result<std::unique_ptr<ConfMdp>> MakeEnvironment(const config::EnvironmentConfig& env);
+// The environment, configured with environment.initial_omega (or its default
+// ω).
+Result<std::unique_ptr<ConfMdp>> MakeEnvironment(
+    const config::EnvironmentConfig& env);
 
 // The environment's exact transition model (chain, cart-pole).
 Result<std::unique_ptr<TransitionModel>> MakeExactModel(
@@ -33,8 +35,8 @@ Result<std::unique_ptr<TransitionModel>> MakeExactModel(
 Result<std::unique_ptr<Policy>> MakePolicy(const config::PolicyConfig& policy,
                                            const EnvSpec& spec, uint64_t seed);
 
-// The exact average reward J(θ, ω) where it is known in closed form (the chain);
-// nullopt elsewhere.
+// The exact average reward J(θ, ω) where it is known in closed form (the
+// chain); nullopt elsewhere.
 std::optional<double> ExactAverageReward(const config::EnvironmentConfig& env,
                                          std::span<const double> theta,
                                          std::span<const double> omega);

@@ -7,13 +7,15 @@ namespace remps {
 Result<RolloutWorker> RolloutWorker::Create(std::unique_ptr<ConfMdp> env,
                                             std::unique_ptr<Policy> policy) {
   if (env == nullptr || policy == nullptr) {
-    return InvalidArgumentError("rollout worker needs an environment and a policy");
+    return InvalidArgumentError(
+        "rollout worker needs an environment and a policy");
   }
   const EnvSpec& spec = env->spec();
   if (policy->state_dim() != spec.observation_space.dim()) {
     return InvalidArgumentError(
-        "policy '" + policy->name() + "' reads " + std::to_string(policy->state_dim()) +
-        "-dimensional states but " + spec.name + " observations have " +
+        "policy '" + policy->name() + "' reads " +
+        std::to_string(policy->state_dim()) + "-dimensional states but " +
+        spec.name + " observations have " +
         std::to_string(spec.observation_space.dim()) + " dimensions");
   }
   if (policy->action_dim() != spec.action_space.dim()) {
@@ -34,7 +36,8 @@ RolloutWorker::RolloutWorker(std::unique_ptr<ConfMdp> env,
       next_observation_(env_->spec().observation_space.dim()),
       action_(env_->spec().action_space.dim()) {}
 
-EpisodeResult RolloutWorker::RunEpisode(uint64_t episode_seed, uint64_t episode_id,
+EpisodeResult RolloutWorker::RunEpisode(uint64_t episode_seed,
+                                        uint64_t episode_id,
                                         TransitionBatch& batch) {
   REMPS_DCHECK(!batch.full());
   Rng rng(episode_seed);
@@ -62,7 +65,8 @@ RolloutStats RolloutWorker::FillBatch(uint64_t seed, uint64_t first_episode,
   RolloutStats stats;
   const size_t start = batch.size();
   for (uint64_t episode = first_episode; !batch.full(); ++episode) {
-    const EpisodeResult result = RunEpisode(EpisodeSeed(seed, episode), episode, batch);
+    const EpisodeResult result =
+        RunEpisode(EpisodeSeed(seed, episode), episode, batch);
     ++stats.episodes_started;
     if (result.finished) {
       ++stats.episodes_finished;
@@ -71,7 +75,8 @@ RolloutStats RolloutWorker::FillBatch(uint64_t seed, uint64_t first_episode,
     }
   }
   stats.transitions = batch.size() - start;
-  for (size_t i = start; i < batch.size(); ++i) stats.reward_sum += batch.reward(i);
+  for (size_t i = start; i < batch.size(); ++i)
+    stats.reward_sum += batch.reward(i);
   return stats;
 }
 

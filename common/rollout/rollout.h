@@ -1,13 +1,14 @@
 // Simulating a Conf-MDP under a policy into a TransitionBatch.
 //
-// Episodes are the unit of reproducibility: episode `e` of a sample set draws all its
-// randomness (initial state, actions, dynamics) from Rng(EpisodeSeed(seed, e)), so its
-// transitions do not depend on which thread or process simulated it, or on what ran
-// before. The distributed runtime hands out episode indices; assembling the sample set
-// in index order then reproduces a single-process run exactly.
+// Episodes are the unit of reproducibility: episode `e` of a sample set draws
+// all its randomness (initial state, actions, dynamics) from
+// Rng(EpisodeSeed(seed, e)), so its transitions do not depend on which thread
+// or process simulated it, or on what ran before. The distributed runtime hands
+// out episode indices; assembling the sample set in index order then reproduces
+// a single-process run exactly.
 //
-// A RolloutWorker owns one environment and one policy (clones; not shared) and the
-// observation buffers, so RunEpisode() does not allocate.
+// A RolloutWorker owns one environment and one policy (clones; not shared) and
+// the observation buffers, so RunEpisode() does not allocate.
 
 #ifndef REMPS_COMMON_ROLLOUT_ROLLOUT_H_
 #define REMPS_COMMON_ROLLOUT_ROLLOUT_H_
@@ -40,26 +41,28 @@ struct RolloutStats {
   size_t episodes_finished = 0;
   double finished_return_sum = 0;  // over finished episodes
   size_t finished_length_sum = 0;
-  double reward_sum = 0;           // over all transitions
+  double reward_sum = 0;  // over all transitions
 };
 
 class RolloutWorker {
  public:
-  // Fails if the policy's state or action dimension does not match the environment.
+  // Fails if the policy's state or action dimension does not match the
+  // environment.
   static Result<RolloutWorker> Create(std::unique_ptr<ConfMdp> env,
                                       std::unique_ptr<Policy> policy);
 
   ConfMdp& env() { return *env_; }
   Policy& policy() { return *policy_; }
 
-  // Simulates one episode with Rng(episode_seed), appending to `batch` until the episode
-  // ends or the batch is full (then the last transition is marked kBudgetCut).
-  // Precondition: batch dims match and the batch is not full.
+  // Simulates one episode with Rng(episode_seed), appending to `batch` until
+  // the episode ends or the batch is full (then the last transition is marked
+  // kBudgetCut). Precondition: batch dims match and the batch is not full.
   EpisodeResult RunEpisode(uint64_t episode_seed, uint64_t episode_id,
                            TransitionBatch& batch);
 
   // Runs episodes first_episode, first_episode + 1, … until the batch is full.
-  RolloutStats FillBatch(uint64_t seed, uint64_t first_episode, TransitionBatch& batch);
+  RolloutStats FillBatch(uint64_t seed, uint64_t first_episode,
+                         TransitionBatch& batch);
 
  private:
   RolloutWorker(std::unique_ptr<ConfMdp> env, std::unique_ptr<Policy> policy);

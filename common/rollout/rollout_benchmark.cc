@@ -1,5 +1,5 @@
-// Single-thread simulation throughput, transitions recorded into a batch buffer: the
-// actor's hot path. Reported in docs/performance.md.
+// Single-thread simulation throughput, transitions recorded into a batch
+// buffer: the actor's hot path. Reported in docs/performance.md.
 
 #include <benchmark/benchmark.h>
 
@@ -18,12 +18,13 @@ constexpr size_t kBatch = 100'000;
 
 void ReportRate(benchmark::State& state, size_t per_iteration) {
   state.counters["transitions/s"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * per_iteration), benchmark::Counter::kIsRate);
+      static_cast<double>(state.iterations() * per_iteration),
+      benchmark::Counter::kIsRate);
 }
 
 void BM_ChainRollout(benchmark::State& state) {
-  RolloutWorker worker =
-      *RolloutWorker::Create(*ChainCmdp::Create({}), *ChainPolicy::Create(2, 0.2));
+  RolloutWorker worker = *RolloutWorker::Create(*ChainCmdp::Create({}),
+                                                *ChainPolicy::Create(2, 0.2));
   TransitionBatch batch(2, 1, kBatch);
   uint64_t seed = 1;
   for (auto _ : state) {
@@ -35,17 +36,22 @@ void BM_ChainRollout(benchmark::State& state) {
 }
 BENCHMARK(BM_ChainRollout)->Unit(benchmark::kMillisecond);
 
-RolloutWorker CartPoleWorker() {
+// balancing: a policy that balances somewhat (episodes of ~200 steps, as late
+// in training); otherwise the thesis's zero-initialised uniform policy (~23
+// steps, so resets weigh more).
+RolloutWorker CartPoleWorker(bool balancing) {
   auto env = *CartPoleCmdp::Create({});
   (void)env->Configure(std::vector<double>{8.0});
   auto policy = *LinearSoftmaxPolicy::Create(4, 2);
-  // A policy that balances somewhat, so episodes are not all a few steps long.
-  (void)policy->SetParams(std::vector<double>{0, 0, -10, -2, 0, 0, 0, 10, 2, 0});
+  if (balancing) {
+    (void)policy->SetParams(
+        std::vector<double>{0, 0, -10, -2, 0, 0, 0, 10, 2, 0});
+  }
   return *RolloutWorker::Create(std::move(env), std::move(policy));
 }
 
 void BM_CartPoleRollout(benchmark::State& state) {
-  RolloutWorker worker = CartPoleWorker();
+  RolloutWorker worker = CartPoleWorker(state.range(0) == 1);
   TransitionBatch batch(4, 1, kBatch);
   uint64_t seed = 1;
   for (auto _ : state) {
@@ -55,9 +61,14 @@ void BM_CartPoleRollout(benchmark::State& state) {
   }
   ReportRate(state, kBatch);
 }
-BENCHMARK(BM_CartPoleRollout)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CartPoleRollout)
+    ->ArgName("balancing")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
 
-// The raw environment step, no policy and no recording: the ceiling for the above.
+// The raw environment step, no policy and no recording: the ceiling for the
+// above.
 void BM_CartPoleRawStep(benchmark::State& state) {
   auto env = *CartPoleCmdp::Create({});
   (void)env->Configure(std::vector<double>{8.0});
@@ -68,13 +79,14 @@ void BM_CartPoleRawStep(benchmark::State& state) {
   for (auto _ : state) {
     for (int i = 0; i < 1000; ++i) {
       action[0] = obs[2] + 0.2 * obs[3] > 0 ? 1.0 : 0.0;
-      if (env->Step(action, rng, obs).kind != StepKind::kRunning) env->Reset(rng, obs);
+      if (env->Step(action, rng, obs).kind != StepKind::kRunning)
+        env->Reset(rng, obs);
     }
     steps += 1000;
     benchmark::DoNotOptimize(obs[0]);
   }
-  state.counters["steps/s"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps),
+                                                 benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_CartPoleRawStep);
 
@@ -87,13 +99,14 @@ void BM_ChainRawStep(benchmark::State& state) {
   for (auto _ : state) {
     for (int i = 0; i < 1000; ++i) {
       action[0] = rng.Uniform() < 0.2 ? 0.0 : 1.0;
-      if (env->Step(action, rng, obs).kind != StepKind::kRunning) env->Reset(rng, obs);
+      if (env->Step(action, rng, obs).kind != StepKind::kRunning)
+        env->Reset(rng, obs);
     }
     steps += 1000;
     benchmark::DoNotOptimize(obs[0]);
   }
-  state.counters["steps/s"] =
-      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps),
+                                                 benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ChainRawStep);
 

@@ -15,14 +15,16 @@ namespace {
 RolloutWorker CartPoleWorker() {
   auto env = *CartPoleCmdp::Create({});
   EXPECT_TRUE(env->Configure(std::vector<double>{8.0}).has_value());
-  return *RolloutWorker::Create(std::move(env), *LinearSoftmaxPolicy::Create(4, 2));
+  return *RolloutWorker::Create(std::move(env),
+                                *LinearSoftmaxPolicy::Create(4, 2));
 }
 
 bool SameBatch(const TransitionBatch& a, const TransitionBatch& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i) {
     for (int k = 0; k < a.state_dim(); ++k) {
-      if (a.state(i)[k] != b.state(i)[k] || a.next_state(i)[k] != b.next_state(i)[k]) {
+      if (a.state(i)[k] != b.state(i)[k] ||
+          a.next_state(i)[k] != b.next_state(i)[k]) {
         return false;
       }
     }
@@ -46,8 +48,8 @@ TEST(RolloutTest, SameSeedSameTrajectoryDifferentSeedDifferent) {
 }
 
 TEST(RolloutTest, AnEpisodeDoesNotDependOnWhatRanBefore) {
-  // Episode 3 simulated on its own equals episode 3 inside a longer fill: the property
-  // that lets several actors share one sample set reproducibly.
+  // Episode 3 simulated on its own equals episode 3 inside a longer fill: the
+  // property that lets several actors share one sample set reproducibly.
   RolloutWorker worker = CartPoleWorker();
   TransitionBatch all(4, 1, 20'000);
   worker.FillBatch(11, 0, all);
@@ -95,7 +97,8 @@ TEST(RolloutTest, RecordedLogProbIsThePolicysLogProb) {
   for (size_t i = 0; i < batch.size(); i += 37) {
     const std::vector<double> s(batch.state(i).begin(), batch.state(i).end());
     const std::vector<double> a{batch.action(i)[0]};
-    EXPECT_NEAR(batch.behaviour_log_prob(i), worker.policy().LogProb(s, a), 1e-5);
+    EXPECT_NEAR(batch.behaviour_log_prob(i), worker.policy().LogProb(s, a),
+                1e-5);
   }
 }
 
@@ -104,7 +107,8 @@ TEST(RolloutTest, MismatchedPolicyIsRejected) {
   const auto worker =
       RolloutWorker::Create(std::move(env), *LinearSoftmaxPolicy::Create(3, 2));
   ASSERT_FALSE(worker.has_value());
-  EXPECT_NE(worker.error().message().find("3-dimensional states"), std::string::npos);
+  EXPECT_NE(worker.error().message().find("3-dimensional states"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -1,10 +1,11 @@
-// A pre-allocated block of transitions (s, a, s', r, done, episode id, log μ(a|s)): the
-// in-memory twin of the wire's TransitionBatch. Storage is allocated once, at
-// construction, for `capacity` transitions; Append() writes in place and never
-// allocates, which keeps the rollout hot path allocation-free.
+// A pre-allocated block of transitions (s, a, s', r, done, episode id, log
+// μ(a|s)): the in-memory twin of the wire's TransitionBatch. Storage is
+// allocated once, at construction, for `capacity` transitions; Append() writes
+// in place and never allocates, which keeps the rollout hot path
+// allocation-free.
 //
-// Values are stored as float, exactly as they travel on the wire, so an in-process run
-// and a run over DDS see bit-identical samples.
+// Values are stored as float, exactly as they travel on the wire, so an
+// in-process run and a run over DDS see bit-identical samples.
 
 #ifndef REMPS_COMMON_ROLLOUT_TRANSITION_BATCH_H_
 #define REMPS_COMMON_ROLLOUT_TRANSITION_BATCH_H_
@@ -56,7 +57,8 @@ class TransitionBatch {
     log_probs_[i] = static_cast<float>(behaviour_log_prob);
   }
 
-  // Marks the last transition as cut by the budget (its episode did not finish).
+  // Marks the last transition as cut by the budget (its episode did not
+  // finish).
   void MarkLastAsBudgetCut() {
     REMPS_DCHECK(size_ > 0);
     done_[size_ - 1] = static_cast<uint8_t>(DoneFlag::kBudgetCut);
@@ -66,10 +68,12 @@ class TransitionBatch {
     return {states_.data() + i * state_dim_, static_cast<size_t>(state_dim_)};
   }
   std::span<const float> action(size_t i) const {
-    return {actions_.data() + i * action_dim_, static_cast<size_t>(action_dim_)};
+    return {actions_.data() + i * action_dim_,
+            static_cast<size_t>(action_dim_)};
   }
   std::span<const float> next_state(size_t i) const {
-    return {next_states_.data() + i * state_dim_, static_cast<size_t>(state_dim_)};
+    return {next_states_.data() + i * state_dim_,
+            static_cast<size_t>(state_dim_)};
   }
   float reward(size_t i) const { return rewards_[i]; }
   DoneFlag done(size_t i) const { return static_cast<DoneFlag>(done_[i]); }
