@@ -1,1 +1,1 @@
-# The learner process and its transport-free core arrive with the DDS runtime (docs/architecture.md).
+add_subdirectory(remps)

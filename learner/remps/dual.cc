@@ -1,0 +1,197 @@
+#include "learner/remps/dual.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/math/bounded_minimizer.h"
+
+namespace remps {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// In scaled units (rewards in [-1, 0]) x̃ beyond this puts all weight on the best
+// samples to double precision whenever the second-best reward is 1e-6 below the best.
+constexpr double kMaxScaledX = 1e9;
+
+struct Problem {
+  std::span<const double> scaled;     // (r − max) / range, in [−1, 0]
+  std::span<const double> log_base;   // log p_i
+  double epsilon;
+  double range;
+  double regularisation;
+};
+
+// Weights q ∝ p exp(x̃ r̃) and h(x̃) = log Σ p exp(x̃ r̃); returns h and writes q.
+double Reweight(const Problem& p, double scaled_x, std::vector<double>& q) {
+  const size_t n = p.scaled.size();
+  double max_log = -kInf;
+  for (size_t i = 0; i < n; ++i) {
+    q[i] = p.log_base[i] + scaled_x * p.scaled[i];
+    max_log = std::max(max_log, q[i]);
+  }
+  double total = 0;
+  for (size_t i = 0; i < n; ++i) {
+    q[i] = std::exp(q[i] - max_log);
+    total += q[i];
+  }
+  for (size_t i = 0; i < n; ++i) q[i] /= total;
+  return max_log + std::log(total);
+}
+
+// The dual in scaled units as a function of u = log x̃, g̃(x̃) = (ε + h(x̃)) / x̃, with the
+// regularisation λ (η² + η⁻²)/range, η = range / x̃. dg̃/du = x̃ dg̃/dx̃.
+double ScaledDual(const Problem& p, double u, std::vector<double>& q, double* d_du) {
+  const double x = std::exp(u);
+  const double h = Reweight(p, x, q);
+  double mean_scaled = 0;  // h'(x̃) = E_q[r̃]
+  for (size_t i = 0; i < q.size(); ++i) mean_scaled += q[i] * p.scaled[i];
+  double value = (p.epsilon + h) / x;
+  double d_dx = -(p.epsilon + h) / (x * x) + mean_scaled / x;
+  if (p.regularisation > 0) {
+    const double eta = p.range / x;
+    value += p.regularisation * (eta * eta + 1 / (eta * eta)) / p.range;
+    // d/dx̃ of η² + η⁻² with η = range/x̃: (−2η² + 2η⁻²)/x̃.
+    d_dx += p.regularisation * (-2 * eta * eta + 2 / (eta * eta)) / (x * p.range);
+  }
+  if (d_du) *d_du = x * d_dx;
+  return value;
+}
+
+void FillDiagnostics(std::span<const double> rewards, std::span<const double> log_base,
+                     DualSolution& s) {
+  s.primal = s.baseline_mean = s.kl = 0;
+  double sum_sq = 0;
+  for (size_t i = 0; i < rewards.size(); ++i) {
+    const double q = s.weights[i];
+    s.primal += q * rewards[i];
+    s.baseline_mean += std::exp(log_base[i]) * rewards[i];
+    if (q > 0) s.kl += q * (std::log(q) - log_base[i]);
+    sum_sq += q * q;
+  }
+  s.kl = std::max(s.kl, 0.0);
+  s.effective_sample_size = 1 / sum_sq;
+}
+
+Status ValidateInput(std::span<const double> rewards, std::span<const double> base,
+                     const DualOptions& options) {
+  if (rewards.empty()) return InvalidArgumentError("dual: the sample set is empty");
+  if (!(std::isfinite(options.epsilon) && options.epsilon > 0)) {
+    return InvalidArgumentError("dual: epsilon must be finite and > 0, got " +
+                                std::to_string(options.epsilon));
+  }
+  if (!(std::isfinite(options.regularisation) && options.regularisation >= 0)) {
+    return InvalidArgumentError("dual: regularisation must be finite and >= 0");
+  }
+  for (size_t i = 0; i < rewards.size(); ++i) {
+    if (!std::isfinite(rewards[i])) {
+      return InvalidArgumentError("dual: reward " + std::to_string(i) +
+                                  " is not finite");
+    }
+  }
+  if (base.empty()) return OkStatus();
+  if (base.size() != rewards.size()) {
+    return InvalidArgumentError("dual: " + std::to_string(base.size()) +
+                                " base probabilities for " +
+                                std::to_string(rewards.size()) + " rewards");
+  }
+  double total = 0;
+  for (double p : base) {
+    if (!(std::isfinite(p) && p >= 0)) {
+      return InvalidArgumentError("dual: base probabilities must be finite and >= 0");
+    }
+    total += p;
+  }
+  if (std::abs(total - 1) > 1e-9) {
+    return InvalidArgumentError("dual: base probabilities sum to " +
+                                std::to_string(total) + ", not 1");
+  }
+  return OkStatus();
+}
+
+}  // namespace
+
+Result<DualSolution> SolveDual(std::span<const double> rewards,
+                               std::span<const double> base_probabilities,
+                               const DualOptions& options) {
+  REMPS_RETURN_IF_ERROR(ValidateInput(rewards, base_probabilities, options));
+  const size_t n = rewards.size();
+  std::vector<double> log_base(n);
+  for (size_t i = 0; i < n; ++i) {
+    log_base[i] = base_probabilities.empty() ? -std::log(static_cast<double>(n))
+                                             : std::log(base_probabilities[i]);
+  }
+  // Only samples with positive base probability take part in the range.
+  double r_max = -kInf, r_min = kInf;
+  for (size_t i = 0; i < n; ++i) {
+    if (log_base[i] == -kInf) continue;
+    r_max = std::max(r_max, rewards[i]);
+    r_min = std::min(r_min, rewards[i]);
+  }
+  DualSolution solution;
+  solution.weights.resize(n);
+  const double range = r_max - r_min;
+  if (!(range > 0)) {
+    for (size_t i = 0; i < n; ++i) solution.weights[i] = std::exp(log_base[i]);
+    solution.eta = kInf;
+    solution.x = 0;
+    solution.status = "constant rewards: weights left at the sampling distribution";
+    FillDiagnostics(rewards, log_base, solution);
+    solution.dual_value = r_max;
+    return solution;
+  }
+
+  std::vector<double> scaled(n);
+  double best_mass = 0;  // p-mass of the samples at the maximum reward
+  for (size_t i = 0; i < n; ++i) {
+    scaled[i] = (rewards[i] - r_max) / range;
+    if (rewards[i] == r_max) best_mass += std::exp(log_base[i]);
+  }
+  const Problem problem{scaled, log_base, options.epsilon, range,
+                        options.regularisation};
+  std::vector<double> q(n);
+  const double max_reachable_kl = -std::log(best_mass);
+  if (options.epsilon >= max_reachable_kl && options.regularisation == 0) {
+    // The constraint cannot bind: the optimum is η → 0, all weight on the best samples.
+    for (size_t i = 0; i < n; ++i) {
+      solution.weights[i] = rewards[i] == r_max ? std::exp(log_base[i]) / best_mass : 0;
+    }
+    solution.eta = 0;
+    solution.x = kInf;
+    solution.status = "epsilon exceeds the largest reachable KL (" +
+                      std::to_string(max_reachable_kl) +
+                      "): all weight on the best samples";
+    FillDiagnostics(rewards, log_base, solution);
+    solution.dual_value = r_max;
+    return solution;
+  }
+
+  const double low_u = std::log(std::max(options.min_x * range, 1e-300));
+  const double high_u = std::log(kMaxScaledX);
+  const double start_x = options.initial_x > 0 ? options.initial_x * range : 1.0;
+  const double start_u = std::clamp(std::log(start_x), low_u, high_u);
+  const Objective objective = [&](std::span<const double> u, std::span<double> grad) {
+    double d_du = 0;
+    const double value = ScaledDual(problem, u[0], q, grad.empty() ? nullptr : &d_du);
+    if (!grad.empty()) grad[0] = d_du;
+    return value;
+  };
+  REMPS_ASSIGN_OR_RETURN(
+      const MinimizerResult minimum,
+      MinimizeBounded(objective, {start_u}, {low_u}, {high_u},
+                      {.relative_x_tolerance = 1e-12, .relative_f_tolerance = 1e-15,
+                       .max_evaluations = 200}));
+  const double scaled_x = std::exp(minimum.x[0]);
+  Reweight(problem, scaled_x, solution.weights);
+  solution.x = scaled_x / range;
+  solution.eta = range / scaled_x;
+  solution.evaluations = minimum.evaluations;
+  solution.status = minimum.status;
+  if (minimum.x[0] <= low_u) solution.status += " (at the lower bound of 1/eta)";
+  if (minimum.x[0] >= high_u) solution.status += " (at the upper bound of 1/eta)";
+  FillDiagnostics(rewards, log_base, solution);
+  solution.dual_value = minimum.value * range + r_max;
+  return solution;
+}
+
+}  // namespace remps
