@@ -9,6 +9,7 @@ namespace {
 
 struct Context {
   const Objective* objective;
+  nlopt::opt* opt = nullptr;
   int evaluations = 0;
   bool non_finite = false;
   std::vector<double> bad_point;
@@ -24,7 +25,9 @@ double Trampoline(unsigned n, const double* x, double* grad, void* data) {
   if (!finite) {
     context->non_finite = true;
     context->bad_point.assign(x, x + n);
-    throw nlopt::forced_stop();
+    // Exceptions must not cross NLopt's C code: ask it to stop instead.
+    context->opt->force_stop();
+    return 0.0;
   }
   return value;
 }
@@ -78,6 +81,7 @@ Result<MinimizerResult> MinimizeBounded(const Objective& objective,
   MinimizerResult result;
   try {
     nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(x0.size()));
+    context.opt = &opt;
     opt.set_lower_bounds(low);
     opt.set_upper_bounds(high);
     opt.set_min_objective(Trampoline, &context);
@@ -88,6 +92,7 @@ Result<MinimizerResult> MinimizeBounded(const Objective& objective,
   } catch (const nlopt::roundoff_limited&) {
     result.status = "converged (round-off limited)";
   } catch (const nlopt::forced_stop&) {
+    // Reported below from the context.
     if (context.non_finite) {
       return MakeError(ErrorCode::kNumerical, "objective is not finite at " +
                                                   PointString(context.bad_point));
