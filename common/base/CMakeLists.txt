@@ -2,7 +2,7 @@ find_package(Boost 1.74 REQUIRED)
 
 remps_library(NAME remps_base
   SRCS status.cc check.cc logging.cc
-  HDRS status.h check.h logging.h random.h
+  HDRS status.h check.h logging.h random.h parallel.h
   DEPS spdlog::spdlog Boost::headers)
 
 remps_test(NAME base_test

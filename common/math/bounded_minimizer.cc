@@ -59,6 +59,20 @@ std::string PointString(const std::vector<double>& x) {
   return out + (x.size() > 6 ? ", …)" : ")");
 }
 
+// True if no coordinate can decrease f to first order without leaving the box, within
+// a tolerance relative to the size of f.
+bool IsStationary(const Objective& objective, const std::vector<double>& x,
+                  const std::vector<double>& low, const std::vector<double>& high) {
+  std::vector<double> grad(x.size());
+  const double value = objective(x, grad);
+  const double tolerance = 1e-5 * std::max(1.0, std::abs(value));
+  for (size_t i = 0; i < x.size(); ++i) {
+    const bool blocked = (grad[i] > 0 && x[i] <= low[i]) || (grad[i] < 0 && x[i] >= high[i]);
+    if (!blocked && std::abs(grad[i]) > tolerance) return false;
+  }
+  return std::isfinite(value);
+}
+
 }  // namespace
 
 Result<MinimizerResult> MinimizeBounded(const Objective& objective,
@@ -98,13 +112,24 @@ Result<MinimizerResult> MinimizeBounded(const Objective& objective,
                                                   PointString(context.bad_point));
     }
     return MakeError(ErrorCode::kInternal, "nlopt stopped the search");
+  } catch (const std::invalid_argument& e) {
+    return MakeError(ErrorCode::kInternal, std::string("nlopt rejected its input: ") +
+                                               e.what());
   } catch (const std::bad_alloc&) {
     return MakeError(ErrorCode::kInternal, "nlopt ran out of memory");
-  } catch (const std::exception& e) {
-    return MakeError(ErrorCode::kInternal, std::string("nlopt failed: ") + e.what());
+  } catch (const std::runtime_error& e) {
+    // L-BFGS reports a generic failure when its line search can make no more progress,
+    // which happens at an optimum whose f tolerance is below round-off. Accept the best
+    // point if it is stationary (projected gradient small), otherwise report.
+    if (!IsStationary(objective, x0, low, high)) {
+      return MakeError(ErrorCode::kNumerical, std::string("nlopt failed: ") + e.what() +
+                                                  " away from a stationary point " +
+                                                  PointString(x0));
+    }
+    result.status = "converged (line search stopped at round-off)";
   }
   // After round-off, x0 holds the best point found; recompute its value.
-  if (result.status == "converged (round-off limited)") {
+  if (result.status.find("round-off") != std::string::npos) {
     result.value = objective(x0, {});
   }
   result.x = std::move(x0);

@@ -1,8 +1,8 @@
 remps_library(NAME remps_learner_core
-  SRCS dual.cc
-  HDRS dual.h
-  DEPS remps_math)
+  SRCS dual.cc sample_set.cc projection.cc stationary_projection.cc
+  HDRS dual.h sample_set.h projection.h
+  DEPS remps_math remps_cmdp remps_policy remps_model remps_rollout)
 
 remps_test(NAME remps_core_test
-  SRCS dual_test.cc
+  SRCS dual_test.cc projection_test.cc
   DEPS remps_learner_core)

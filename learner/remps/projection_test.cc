@@ -1,0 +1,177 @@
+#include "learner/remps/projection.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "common/cmdp/cartpole.h"
+#include "common/cmdp/chain.h"
+#include "common/model/cartpole_model.h"
+#include "common/model/chain_model.h"
+#include "common/policy/chain_policy.h"
+#include "common/policy/linear_softmax_policy.h"
+#include "common/rollout/rollout.h"
+
+namespace remps {
+namespace {
+
+const std::vector<double> kCartPoleTheta = {0.2, -0.5, 1.0, 0.3, 0.1,
+                                            -0.2, 0.5, -1.0, -0.3, -0.1};
+
+struct CartPoleFixture {
+  std::unique_ptr<CartPoleCmdp> env = *CartPoleCmdp::Create({});
+  CartPoleTransitionModel model = *CartPoleTransitionModel::Create({});
+  TransitionBatch batch{4, 1, 40'000};
+  std::unique_ptr<LinearSoftmaxPolicy> start_policy = *LinearSoftmaxPolicy::Create(4, 2);
+  std::vector<double> uniform;
+
+  CartPoleFixture() {
+    EXPECT_TRUE(env->Configure(std::vector<double>{8.0}).has_value());
+    auto policy = *LinearSoftmaxPolicy::Create(4, 2);
+    EXPECT_TRUE(policy->SetParams(kCartPoleTheta).has_value());
+    auto worker = *RolloutWorker::Create(env->Clone(), std::move(policy));
+    worker.FillBatch(5, 0, batch);
+    uniform.assign(batch.size(), 1.0);
+  }
+};
+
+// θ itself is not identified (adding one vector to every action's weights leaves the
+// policy unchanged, and |x| stays small, so its weight is poorly determined), so
+// compare the policies: the mean |π̂(a0|s) − π(a0|s)| over the sample states.
+double MeanPolicyGap(const TransitionBatch& batch, std::span<const double> theta) {
+  auto truth = *LinearSoftmaxPolicy::Create(4, 2);
+  auto fitted = *LinearSoftmaxPolicy::Create(4, 2);
+  EXPECT_TRUE(truth->SetParams(kCartPoleTheta).has_value());
+  EXPECT_TRUE(fitted->SetParams(theta).has_value());
+  double gap = 0;
+  std::vector<double> s(4), a{0.0};
+  for (size_t i = 0; i < batch.size(); ++i) {
+    for (int k = 0; k < 4; ++k) s[k] = batch.state(i)[k];
+    gap += std::abs(std::exp(truth->LogProb(s, a)) - std::exp(fitted->LogProb(s, a)));
+  }
+  return gap / batch.size();
+}
+
+void ExpectRecoversCartPole(const CartPoleFixture& f, const ProjectionResult& r) {
+  EXPECT_NEAR(r.omega[0], 8.0, 0.02) << r.status;
+  EXPECT_LT(MeanPolicyGap(f.batch, r.theta), 0.01) << r.status;
+  EXPECT_GE(r.final_objective, r.initial_objective);
+}
+
+TEST(ProjectionTest, StateKernelRecoversTheSamplingParametersOnCartPole) {
+  CartPoleFixture f;
+  const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
+  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
+                              .model = &f.model, .omega = {12.0}, .spec = &f.env->spec(),
+                              .num_threads = 2};
+  const auto result = ProjectStateKernel(input);
+  ASSERT_TRUE(result.has_value()) << result.error().message();
+  ExpectRecoversCartPole(f, *result);
+}
+
+TEST(ProjectionTest, DisjointRecoversTheSamplingParametersOnCartPole) {
+  CartPoleFixture f;
+  const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
+  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
+                              .model = &f.model, .omega = {4.0}, .spec = &f.env->spec()};
+  const auto result = ProjectDisjoint(input);
+  ASSERT_TRUE(result.has_value()) << result.error().message();
+  ExpectRecoversCartPole(f, *result);
+}
+
+TEST(ProjectionTest, ThreadCountDoesNotChangeTheResultBeyondRoundOff) {
+  CartPoleFixture f;
+  const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
+  ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
+                        .model = &f.model, .omega = {10.0}, .spec = &f.env->spec()};
+  const auto one = ProjectStateKernel(input);
+  input.num_threads = 2;
+  const auto two = ProjectStateKernel(input);
+  ASSERT_TRUE(one.has_value() && two.has_value());
+  EXPECT_NEAR(one->omega[0], two->omega[0], 1e-6);
+}
+
+struct ChainFixture {
+  ChainParams params;
+  std::unique_ptr<ChainCmdp> env = *ChainCmdp::Create(params);
+  ChainTransitionModel model{params};
+  TransitionBatch batch{2, 1, 100'000};
+  std::unique_ptr<ChainPolicy> start_policy = *ChainPolicy::Create(2, 0.5);
+  std::vector<double> uniform;
+
+  ChainFixture(double theta, double omega) {
+    EXPECT_TRUE(env->Configure(std::vector<double>{omega}).has_value());
+    auto worker = *RolloutWorker::Create(env->Clone(), *ChainPolicy::Create(2, theta));
+    worker.FillBatch(9, 0, batch);
+    uniform.assign(batch.size(), 1.0);
+  }
+};
+
+TEST(ProjectionTest, StationaryRecoversTheSamplingParametersOnTheChain) {
+  ChainFixture f(0.3, 0.6);
+  const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
+  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
+                              .model = &f.model, .omega = {0.5}, .spec = &f.env->spec()};
+  const auto result = ProjectStationary(input);
+  ASSERT_TRUE(result.has_value()) << result.error().message();
+  // Standard errors with 1e5 samples are about 0.002.
+  EXPECT_NEAR(result->theta[0], 0.3, 0.01);
+  EXPECT_NEAR(result->omega[0], 0.6, 0.01);
+}
+
+TEST(ProjectionTest, DisjointRecoversTheSamplingParametersOnTheChain) {
+  ChainFixture f(0.7, 0.2);
+  const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
+  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
+                              .model = &f.model, .omega = {0.5}, .spec = &f.env->spec()};
+  const auto result = ProjectDisjoint(input);
+  ASSERT_TRUE(result.has_value()) << result.error().message();
+  EXPECT_NEAR(result->theta[0], 0.7, 0.01);
+  EXPECT_NEAR(result->omega[0], 0.2, 0.01);
+}
+
+TEST(ProjectionTest, StateKernelOnTheChainIsNotIdentifiable) {
+  ChainFixture f(0.2, 0.8);
+  const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
+  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
+                              .model = &f.model, .omega = {0.8}, .spec = &f.env->spec()};
+  const auto result = ProjectStateKernel(input);
+  ASSERT_FALSE(result.has_value());
+  EXPECT_EQ(result.error().code(), ErrorCode::kNotIdentifiable);
+  EXPECT_NE(result.error().message().find("stationary or the disjoint"), std::string::npos);
+}
+
+TEST(ProjectionTest, PolicyOnlyLeavesOmegaAlone) {
+  ChainFixture f(0.7, 0.2);
+  const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
+  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
+                              .model = &f.model, .omega = {0.5}, .spec = &f.env->spec()};
+  const auto result = ProjectPolicyOnly(input);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(result->omega[0], 0.5);
+  EXPECT_NEAR(result->theta[0], 0.7, 0.01);
+}
+
+TEST(ProjectionTest, BadInputIsAnError) {
+  ChainFixture f(0.5, 0.5);
+  std::vector<double> bad = f.uniform;
+  bad[3] = NAN;
+  EXPECT_FALSE(WeightedSamples::Create(f.batch, bad).has_value());
+  EXPECT_FALSE(WeightedSamples::Create(f.batch, std::vector<double>(3, 1.0)).has_value());
+  EXPECT_FALSE(
+      WeightedSamples::Create(f.batch, std::vector<double>(f.batch.size(), 0.0)).has_value());
+  const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
+  ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
+                        .model = &f.model, .omega = {1.5}, .spec = &f.env->spec()};
+  EXPECT_FALSE(ProjectDisjoint(input).has_value());  // ω outside [0, 1]
+  input.omega = {0.5};
+  input.num_threads = 0;
+  EXPECT_FALSE(ProjectDisjoint(input).has_value());
+  CartPoleFixture c;
+  input.spec = &c.env->spec();
+  EXPECT_FALSE(ProjectStationary(input).has_value());  // cart-pole states are not finite
+}
+
+}  // namespace
+}  // namespace remps

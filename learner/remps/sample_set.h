@@ -1,0 +1,46 @@
+// A sample set prepared for the projections: the transitions of a TransitionBatch as
+// double-precision rows (converted once, not at every objective evaluation), with the
+// weights of the REMPS reweighting.
+
+#ifndef REMPS_LEARNER_REMPS_SAMPLE_SET_H_
+#define REMPS_LEARNER_REMPS_SAMPLE_SET_H_
+
+#include <span>
+#include <vector>
+
+#include "common/base/status.h"
+#include "common/rollout/transition_batch.h"
+
+namespace remps {
+
+class WeightedSamples {
+ public:
+  // Fails unless weights has one finite, non-negative entry per transition and they
+  // sum to a positive number (they are normalised here).
+  static Result<WeightedSamples> Create(const TransitionBatch& batch,
+                                        std::span<const double> weights);
+
+  size_t size() const { return weights_.size(); }
+  int state_dim() const { return state_dim_; }
+  int action_dim() const { return action_dim_; }
+  std::span<const double> state(size_t i) const {
+    return {states_.data() + i * state_dim_, static_cast<size_t>(state_dim_)};
+  }
+  std::span<const double> action(size_t i) const {
+    return {actions_.data() + i * action_dim_, static_cast<size_t>(action_dim_)};
+  }
+  std::span<const double> next_state(size_t i) const {
+    return {next_states_.data() + i * state_dim_, static_cast<size_t>(state_dim_)};
+  }
+  double weight(size_t i) const { return weights_[i]; }
+
+ private:
+  WeightedSamples() = default;
+
+  int state_dim_ = 0, action_dim_ = 0;
+  std::vector<double> states_, actions_, next_states_, weights_;
+};
+
+}  // namespace remps
+
+#endif  // REMPS_LEARNER_REMPS_SAMPLE_SET_H_
