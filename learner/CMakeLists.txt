@@ -1,1 +1,2 @@
 add_subdirectory(remps)
+add_subdirectory(baselines)

@@ -1,7 +1,7 @@
 remps_library(NAME remps_learner_core
-  SRCS dual.cc sample_set.cc projection.cc stationary_projection.cc
-  HDRS dual.h sample_set.h projection.h
-  DEPS remps_math remps_cmdp remps_policy remps_model remps_rollout)
+  SRCS dual.cc sample_set.cc projection.cc stationary_projection.cc remps_algorithm.cc
+  HDRS dual.h sample_set.h projection.h algorithm.h remps_algorithm.h
+  DEPS remps_math remps_cmdp remps_policy remps_model remps_rollout remps_idl_proto)
 
 remps_test(NAME remps_core_test
   SRCS dual_test.cc projection_test.cc

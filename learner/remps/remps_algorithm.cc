@@ -1,0 +1,93 @@
+#include "learner/remps/remps_algorithm.h"
+
+#include <chrono>
+
+#include "learner/remps/projection.h"
+#include "learner/remps/sample_set.h"
+
+namespace remps {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+RempsAlgorithm::RempsAlgorithm(const RempsOptions& options, std::unique_ptr<Policy> policy,
+                               std::shared_ptr<const TransitionModel> model, EnvSpec spec)
+    : options_(options), policy_(std::move(policy)), model_(std::move(model)),
+      spec_(std::move(spec)) {}
+
+std::string RempsAlgorithm::name() const {
+  return options_.projection == Projection::kPolicyOnly ? "reps" : "remps";
+}
+
+Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
+  if (context.samples == nullptr || context.samples->size() == 0) {
+    return InvalidArgumentError(name() + ": the iteration has no samples");
+  }
+  const TransitionBatch& batch = *context.samples;
+  REMPS_RETURN_IF_ERROR(policy_->SetParams(context.theta));
+  std::vector<double> rewards(batch.size());
+  for (size_t i = 0; i < batch.size(); ++i) rewards[i] = batch.reward(i);
+
+  const auto dual_start = std::chrono::steady_clock::now();
+  REMPS_ASSIGN_OR_RETURN(const DualSolution dual,
+                         SolveDual(rewards, {},
+                                   {.epsilon = options_.epsilon,
+                                    .regularisation = options_.dual_regularisation,
+                                    .initial_x = last_dual_x_}));
+  IterationResult result;
+  result.optimisation_s = SecondsSince(dual_start);
+  result.primal = dual.primal;
+  result.eta = dual.eta;
+  result.kl = dual.kl;
+  result.ess = dual.effective_sample_size;
+
+  const auto projection_start = std::chrono::steady_clock::now();
+  REMPS_ASSIGN_OR_RETURN(const WeightedSamples samples,
+                         WeightedSamples::Create(batch, dual.weights));
+  const ProjectionInput input{.samples = &samples,
+                              .policy = policy_.get(),
+                              .model = model_.get(),
+                              .omega = {context.omega.begin(), context.omega.end()},
+                              .spec = &spec_,
+                              .policy_l2 = options_.policy_l2,
+                              .num_threads = options_.num_threads,
+                              .max_evaluations = options_.max_projection_evaluations};
+  Result<ProjectionResult> projected = [&]() {
+    switch (options_.projection) {
+      case Projection::kStationary:
+        return ProjectStationary(input);
+      case Projection::kStateKernel:
+        return ProjectStateKernel(input);
+      case Projection::kDisjoint:
+        return ProjectDisjoint(input);
+      case Projection::kPolicyOnly:
+        return ProjectPolicyOnly(input);
+    }
+    return ProjectStateKernel(input);
+  }();
+  if (!projected) return std::unexpected(projected.error().WithContext(name() + " projection"));
+  result.projection_s = SecondsSince(projection_start);
+  result.theta = std::move(projected->theta);
+  result.omega = std::move(projected->omega);
+  result.status = "dual: " + dual.status + "; projection: " + projected->status;
+  if (std::isfinite(dual.x) && dual.x > 0) last_dual_x_ = dual.x;
+  return result;
+}
+
+void RempsAlgorithm::SaveState(state::Checkpoint& checkpoint) const {
+  checkpoint.set_last_dual_x(last_dual_x_);
+}
+
+Status RempsAlgorithm::RestoreState(const state::Checkpoint& checkpoint) {
+  if (!(std::isfinite(checkpoint.last_dual_x()) && checkpoint.last_dual_x() >= 0)) {
+    return InvalidArgumentError("checkpoint: last_dual_x must be finite and >= 0");
+  }
+  last_dual_x_ = checkpoint.last_dual_x();
+  return OkStatus();
+}
+
+}  // namespace remps
