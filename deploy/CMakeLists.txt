@@ -3,6 +3,11 @@ remps_library(NAME remps_demo
   HDRS demo.h
   DEPS remps_config remps_registry remps_rollout)
 
+remps_library(NAME remps_run_command
+  SRCS run_command.cc
+  HDRS run_command.h
+  DEPS remps_config remps_runner)
+
 remps_binary(NAME remps
   SRCS remps_main.cc
-  DEPS remps_demo)
+  DEPS remps_demo remps_run_command)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "deploy/demo.h"
+#include "deploy/run_command.h"
 
 namespace {
 
@@ -45,6 +46,15 @@ int Demo(const std::vector<std::string>& args) {
   return 0;
 }
 
+int Run(const std::vector<std::string>& args) {
+  const auto command = remps::ParseRunCommand(args);
+  if (!command) {
+    std::fprintf(stderr, "remps run: %s\n", command.error().message().c_str());
+    return 2;
+  }
+  return remps::ExecuteRunCommand(*command);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,6 +65,7 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (command == "demo") return Demo(args);
+  if (command == "run") return Run(args);
   if (command == "help" || command == "--help" || command == "-h") {
     std::fputs(kUsage, stdout);
     return 0;

@@ -1,2 +1,3 @@
 add_subdirectory(remps)
 add_subdirectory(baselines)
+add_subdirectory(runner)

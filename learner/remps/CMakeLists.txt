@@ -1,6 +1,6 @@
 remps_library(NAME remps_learner_core
-  SRCS dual.cc sample_set.cc projection.cc stationary_projection.cc remps_algorithm.cc
-  HDRS dual.h sample_set.h projection.h algorithm.h remps_algorithm.h
+  SRCS dual.cc sample_set.cc projection.cc stationary_projection.cc identifiability.cc remps_algorithm.cc
+  HDRS dual.h sample_set.h projection.h identifiability.h algorithm.h remps_algorithm.h
   DEPS remps_math remps_cmdp remps_policy remps_model remps_rollout remps_idl_proto)
 
 remps_test(NAME remps_core_test

@@ -12,6 +12,7 @@
 #include "common/cmdp/finite_cmdp.h"
 #include "common/math/bounded_minimizer.h"
 #include "common/math/log_sum_exp.h"
+#include "learner/remps/identifiability.h"
 
 namespace remps {
 namespace {
@@ -239,6 +240,16 @@ double KernelTerm(const WeightedSamples& s, const TransitionModel& model, int nu
   return lse;
 }
 
+std::unexpected<Error> NotIdentifiable(int kernel_rank, int joint_rank) {
+  return MakeError(
+      ErrorCode::kNotIdentifiable,
+      "the state-kernel projection cannot identify (theta, omega): the kernel determines " +
+          std::to_string(kernel_rank) + " directions of the parameters where policy and "
+          "model determine " + std::to_string(joint_rank) +
+          " (on the chain P^pi(s1|s) depends on theta and omega only through one number); "
+          "use the stationary or the disjoint projection");
+}
+
 int NumericalRank(const Eigen::MatrixXd& fisher) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(fisher);
   const Eigen::VectorXd values = eigen.eigenvalues().cwiseAbs();
@@ -248,38 +259,36 @@ int NumericalRank(const Eigen::MatrixXd& fisher) {
 }
 
 // Rank of the weighted Fisher information of the kernel likelihood against that of the
-// joint policy × model likelihood: a lower kernel rank means the state kernel loses
-// directions of (θ, ω) that the samples do determine.
-Status CheckKernelIdentifiable(const ProjectionInput& in, int num_actions) {
+// joint policy × model likelihood at (θ, ω): a lower kernel rank means the state kernel
+// loses directions of (θ, ω) that the samples do determine, so its maximiser is not
+// locally unique. Checked at the solution: a start point can be degenerate by accident
+// (on the chain's line θ + ω = 1 both states' kernels have parallel gradients).
+Status CheckKernelIdentifiable(const ProjectionInput& in, int num_actions,
+                               std::span<const double> theta,
+                               std::span<const double> omega_at) {
   const Layout layout{in.policy->num_params(), in.model->configuration_dim(), Part::kBoth};
   const int p = layout.size();
   if (p > kMaxParamsForIdentifiabilityCheck) return OkStatus();
   std::vector<Workspace> ws = MakeWorkspaces(in, num_actions, layout);
   Workspace& w = ws.front();
+  REMPS_RETURN_IF_ERROR(w.policy->SetParams(theta));
+  const std::vector<double> omega(omega_at.begin(), omega_at.end());
   Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(p, p), joint = kernel;
   Eigen::VectorXd g_kernel(p), g_joint(p);
   const WeightedSamples& s = *in.samples;
   for (size_t i = 0; i < s.size(); ++i) {
     if (s.weight(i) == 0) continue;
-    KernelTerm(s, *in.model, num_actions, w, i, in.omega,
+    KernelTerm(s, *in.model, num_actions, w, i, omega,
                std::span<double>(g_kernel.data(), p));
     PolicyTerm(s, w, i, std::span<double>(g_joint.data(), layout.num_theta));
-    ModelTerm(s, *in.model, i, in.omega,
+    ModelTerm(s, *in.model, i, omega,
               std::span<double>(g_joint.data() + layout.num_theta, layout.num_omega));
     if (!g_kernel.allFinite() || !g_joint.allFinite()) continue;
     kernel.noalias() += s.weight(i) * g_kernel * g_kernel.transpose();
     joint.noalias() += s.weight(i) * g_joint * g_joint.transpose();
   }
   const int kernel_rank = NumericalRank(kernel), joint_rank = NumericalRank(joint);
-  if (kernel_rank < joint_rank) {
-    return MakeError(
-        ErrorCode::kNotIdentifiable,
-        "the state-kernel projection cannot identify (theta, omega) here: its Fisher "
-        "information has rank " + std::to_string(kernel_rank) + " where the samples "
-        "determine " + std::to_string(joint_rank) + " directions (on the chain P^pi(s1|s) "
-        "depends on theta and omega only through one number); use the stationary or "
-        "the disjoint projection");
-  }
+  if (kernel_rank < joint_rank) return NotIdentifiable(kernel_rank, joint_rank);
   return OkStatus();
 }
 
@@ -325,15 +334,26 @@ Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& in) {
 Result<ProjectionResult> ProjectStateKernel(const ProjectionInput& in) {
   REMPS_RETURN_IF_ERROR(ValidateInput(in));
   REMPS_ASSIGN_OR_RETURN(const int num_actions, FiniteActionCount(*in.spec, "state-kernel"));
-  REMPS_RETURN_IF_ERROR(CheckKernelIdentifiable(in, num_actions));
+  if (in.spec->observation_space.is_finite()) {
+    REMPS_ASSIGN_OR_RETURN(const KernelRanks ranks,
+                           FiniteKernelRanks(*in.spec, *in.policy, *in.model, in.omega));
+    if (ranks.kernel < ranks.joint) return NotIdentifiable(ranks.kernel, ranks.joint);
+  }
   const Layout layout{in.policy->num_params(), in.model->configuration_dim(), Part::kBoth};
   const WeightedSamples& s = *in.samples;
   const TransitionModel& model = *in.model;
-  return Solve(in, layout, num_actions,
-               [&s, &model, num_actions](Workspace& w, size_t i, std::span<const double> omega,
-                                         std::span<double> g) {
-                 return KernelTerm(s, model, num_actions, w, i, omega, g);
-               });
+  REMPS_ASSIGN_OR_RETURN(
+      ProjectionResult result,
+      Solve(in, layout, num_actions,
+            [&s, &model, num_actions](Workspace& w, size_t i, std::span<const double> omega,
+                                      std::span<double> g) {
+              return KernelTerm(s, model, num_actions, w, i, omega, g);
+            }));
+  if (!in.spec->observation_space.is_finite()) {
+    REMPS_RETURN_IF_ERROR(
+        CheckKernelIdentifiable(in, num_actions, result.theta, result.omega));
+  }
+  return result;
 }
 
 }  // namespace remps

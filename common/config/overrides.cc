@@ -1,0 +1,101 @@
+#include "common/config/overrides.h"
+
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/stubs/strutil.h>
+#include <google/protobuf/text_format.h>
+
+#include <memory>
+
+#include <string>
+#include <vector>
+
+namespace remps {
+namespace {
+
+using google::protobuf::FieldDescriptor;
+using google::protobuf::Message;
+using google::protobuf::TextFormat;
+
+std::vector<std::string> Split(std::string_view text, char separator) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (true) {
+    const size_t end = text.find(separator, start);
+    parts.emplace_back(text.substr(start, end - start));
+    if (end == std::string_view::npos) return parts;
+    start = end + 1;
+  }
+}
+
+std::string Trim(std::string s) {
+  const size_t begin = s.find_first_not_of(" \t");
+  const size_t end = s.find_last_not_of(" \t");
+  return begin == std::string::npos ? "" : s.substr(begin, end - begin + 1);
+}
+
+class SilentErrors : public google::protobuf::io::ErrorCollector {
+ public:
+  void AddError(int, int column, const std::string& message) override {
+    if (first.empty()) first = "column " + std::to_string(column + 1) + ": " + message;
+  }
+  std::string first;
+};
+
+}  // namespace
+
+Status ApplyOverride(std::string_view assignment, Message& root) {
+  const size_t equals = assignment.find('=');
+  if (equals == std::string_view::npos || equals == 0) {
+    return InvalidArgumentError("override '" + std::string(assignment) +
+                                "' is not of the form field.path=value");
+  }
+  const std::string path = Trim(std::string(assignment.substr(0, equals)));
+  const std::string value = Trim(std::string(assignment.substr(equals + 1)));
+  const std::vector<std::string> names = Split(path, '.');
+  Message* message = &root;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const FieldDescriptor* field = message->GetDescriptor()->FindFieldByName(names[i]);
+    if (field == nullptr) {
+      return NotFoundError("override " + path + ": " + message->GetDescriptor()->name() +
+                           " has no field '" + names[i] + "'");
+    }
+    const bool last = i + 1 == names.size();
+    if (!last) {
+      if (field->cpp_type() != FieldDescriptor::CPPTYPE_MESSAGE || field->is_repeated()) {
+        return InvalidArgumentError("override " + path + ": '" + names[i] +
+                                    "' is not a message field, so it has no sub-fields");
+      }
+      message = message->GetReflection()->MutableMessage(message, field);
+      continue;
+    }
+    if (field->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
+      return InvalidArgumentError("override " + path + ": '" + names[i] +
+                                  "' is a message; set one of its fields");
+    }
+    // Parse "name: value" (or "name: [v1, v2]") into an empty message of the same type
+    // with a silent parser, then merge: a bad value changes nothing.
+    std::string text_value = value;
+    if (field->cpp_type() == FieldDescriptor::CPPTYPE_STRING && !value.empty() &&
+        value.front() != '"' && value.front() != '\'') {
+      text_value = "\"" + google::protobuf::CEscape(value) + "\"";
+    }
+    if (field->is_repeated()) text_value = "[" + text_value + "]";
+    std::unique_ptr<Message> scratch(message->New());
+    SilentErrors errors;
+    TextFormat::Parser parser;
+    parser.RecordErrorsTo(&errors);
+    if (!parser.ParseFromString(field->name() + ": " + text_value, scratch.get())) {
+      return InvalidArgumentError("override " + path + ": '" + value +
+                                  "' is not a valid " + field->type_name() +
+                                  (field->is_repeated() ? " list" : " value") +
+                                  (errors.first.empty() ? "" : " (" + errors.first + ")"));
+    }
+    if (field->is_repeated()) message->GetReflection()->ClearField(message, field);
+    message->MergeFrom(*scratch);
+    return OkStatus();
+  }
+  return OkStatus();
+}
+
+}  // namespace remps

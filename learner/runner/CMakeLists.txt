@@ -1,0 +1,8 @@
+remps_library(NAME remps_runner
+  SRCS in_process_sampler.cc metrics_writer.cc algorithm_factory.cc runner.cc
+  HDRS sampler.h in_process_sampler.h metrics_writer.h algorithm_factory.h runner.h
+  DEPS remps_baselines remps_learner_core remps_registry remps_config)
+
+remps_test(NAME runner_test
+  SRCS in_process_sampler_test.cc runner_test.cc
+  DEPS remps_runner)

@@ -1,0 +1,163 @@
+#include "learner/runner/in_process_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "common/base/parallel.h"
+
+namespace remps {
+namespace {
+
+// One simulated episode inside a worker's buffer.
+struct Segment {
+  size_t worker, offset, length;
+};
+
+// Shared by the workers of one Collect(): hands out episode indices and tracks the
+// completed prefix.
+class EpisodeLedger {
+ public:
+  explicit EpisodeLedger(size_t budget) : budget_(budget) {}
+
+  // The next episode to simulate, or false once the completed prefix covers the budget.
+  bool Next(uint64_t* episode) {
+    std::lock_guard lock(mutex_);
+    if (prefix_transitions_ >= budget_) return false;
+    *episode = next_++;
+    return true;
+  }
+
+  void Complete(uint64_t episode, Segment segment) {
+    std::lock_guard lock(mutex_);
+    done_[episode] = segment;
+    while (done_.count(prefix_end_)) prefix_transitions_ += done_[prefix_end_++].length;
+  }
+
+  const std::map<uint64_t, Segment>& done() const { return done_; }
+
+ private:
+  std::mutex mutex_;
+  size_t budget_;
+  uint64_t next_ = 0;
+  uint64_t prefix_end_ = 0;
+  size_t prefix_transitions_ = 0;
+  std::map<uint64_t, Segment> done_;
+};
+
+void CopyTransition(const TransitionBatch& from, size_t i, TransitionBatch& to,
+                    std::vector<double>& s, std::vector<double>& a,
+                    std::vector<double>& next) {
+  std::copy(from.state(i).begin(), from.state(i).end(), s.begin());
+  std::copy(from.action(i).begin(), from.action(i).end(), a.begin());
+  std::copy(from.next_state(i).begin(), from.next_state(i).end(), next.begin());
+  to.Append(s, a, next, from.reward(i), from.done(i), from.episode_id(i),
+            from.behaviour_log_prob(i));
+}
+
+}  // namespace
+
+SampleStats ComputeSampleStats(const TransitionBatch& batch) {
+  SampleStats stats;
+  stats.transitions = batch.size();
+  double return_sum = 0, episode_return = 0, reward_sum = 0;
+  size_t length_sum = 0, episode_length = 0;
+  for (size_t i = 0; i < batch.size(); ++i) {
+    reward_sum += batch.reward(i);
+    episode_return += batch.reward(i);
+    ++episode_length;
+    const DoneFlag done = batch.done(i);
+    const bool last = i + 1 == batch.size() || batch.episode_id(i + 1) != batch.episode_id(i);
+    if (done == DoneFlag::kTerminal || done == DoneFlag::kTimeLimit) {
+      ++stats.finished_episodes;
+      return_sum += episode_return;
+      length_sum += episode_length;
+    }
+    if (last) {
+      ++stats.episodes;
+      episode_return = 0;
+      episode_length = 0;
+    }
+  }
+  stats.reward_mean = batch.size() ? reward_sum / batch.size() : NAN;
+  stats.return_mean = stats.finished_episodes ? return_sum / stats.finished_episodes : NAN;
+  stats.length_mean =
+      stats.finished_episodes ? static_cast<double>(length_sum) / stats.finished_episodes : NAN;
+  return stats;
+}
+
+Result<std::unique_ptr<InProcessSampler>> InProcessSampler::Create(const ConfMdp& env,
+                                                                   const Policy& policy,
+                                                                   uint64_t run_seed,
+                                                                   int num_threads) {
+  if (num_threads < 1 || num_threads > 1024) {
+    return InvalidArgumentError("sampler threads must be in [1, 1024], got " +
+                                std::to_string(num_threads));
+  }
+  std::vector<RolloutWorker> workers;
+  for (int t = 0; t < num_threads; ++t) {
+    REMPS_ASSIGN_OR_RETURN(RolloutWorker worker,
+                           RolloutWorker::Create(env.Clone(), policy.Clone()));
+    workers.push_back(std::move(worker));
+  }
+  return std::unique_ptr<InProcessSampler>(
+      new InProcessSampler(std::move(workers), run_seed, env.spec().max_episode_steps));
+}
+
+InProcessSampler::InProcessSampler(std::vector<RolloutWorker> workers, uint64_t run_seed,
+                                   int max_steps)
+    : workers_(std::move(workers)), run_seed_(run_seed), max_episode_steps_(max_steps) {}
+
+Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
+                                              std::span<const double> omega,
+                                              uint64_t iteration, TransitionBatch& out) {
+  for (RolloutWorker& worker : workers_) {
+    REMPS_RETURN_IF_ERROR(worker.policy().SetParams(theta));
+    REMPS_RETURN_IF_ERROR(worker.env().Configure(omega));
+  }
+  const size_t budget = out.capacity();
+  // A worker may simulate every episode of the set plus one more.
+  const size_t needed = budget + static_cast<size_t>(std::max(max_episode_steps_, 1));
+  if (buffers_.size() != workers_.size() || buffers_.front().capacity() < needed ||
+      buffers_.front().state_dim() != out.state_dim()) {
+    buffers_.clear();
+    for (size_t w = 0; w < workers_.size(); ++w) {
+      buffers_.emplace_back(out.state_dim(), out.action_dim(), needed);
+    }
+  }
+  const uint64_t seed = IterationSeed(run_seed_, iteration);
+  EpisodeLedger ledger(budget);
+  ParallelFor(static_cast<int>(workers_.size()), workers_.size(),
+              [&](size_t chunk, size_t, size_t) {
+                TransitionBatch& buffer = buffers_[chunk];
+                buffer.Clear();
+                uint64_t episode = 0;
+                while (ledger.Next(&episode)) {
+                  const size_t offset = buffer.size();
+                  if (buffer.capacity() - offset < static_cast<size_t>(max_episode_steps_)) break;
+                  workers_[chunk].RunEpisode(EpisodeSeed(seed, episode), episode, buffer);
+                  ledger.Complete(episode, {chunk, offset, buffer.size() - offset});
+                }
+              });
+  out.Clear();
+  std::vector<double> s(out.state_dim()), a(out.action_dim()), next(out.state_dim());
+  for (const auto& [episode, segment] : ledger.done()) {
+    if (out.full()) break;
+    const TransitionBatch& from = buffers_[segment.worker];
+    for (size_t i = 0; i < segment.length && !out.full(); ++i) {
+      CopyTransition(from, segment.offset + i, out, s, a, next);
+    }
+    if (out.full() && out.done(out.size() - 1) == DoneFlag::kRunning) {
+      out.MarkLastAsBudgetCut();
+    }
+  }
+  if (!out.full()) {
+    return MakeError(ErrorCode::kInternal, "sampler assembled " +
+                                               std::to_string(out.size()) + " of " +
+                                               std::to_string(budget) + " transitions");
+  }
+  return ComputeSampleStats(out);
+}
+
+}  // namespace remps

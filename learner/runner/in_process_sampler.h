@@ -1,0 +1,42 @@
+// The in-process sampler: `num_threads` rollout workers take episode indices from a
+// shared counter, simulate each episode into their own buffer, and the sample set is
+// assembled in episode order — so the result is identical for any number of threads.
+// A thread stops taking episodes once the completed prefix of episodes covers the
+// budget; at most num_threads − 1 episodes are simulated and discarded.
+
+#ifndef REMPS_LEARNER_RUNNER_IN_PROCESS_SAMPLER_H_
+#define REMPS_LEARNER_RUNNER_IN_PROCESS_SAMPLER_H_
+
+#include <memory>
+#include <vector>
+
+#include "common/cmdp/conf_mdp.h"
+#include "common/policy/policy.h"
+#include "learner/runner/sampler.h"
+
+namespace remps {
+
+class InProcessSampler final : public Sampler {
+ public:
+  // Clones the prototypes once per thread. Fails if the policy does not fit the
+  // environment or num_threads is outside [1, 1024].
+  static Result<std::unique_ptr<InProcessSampler>> Create(const ConfMdp& env,
+                                                          const Policy& policy,
+                                                          uint64_t run_seed,
+                                                          int num_threads);
+
+  Result<SampleStats> Collect(std::span<const double> theta, std::span<const double> omega,
+                              uint64_t iteration, TransitionBatch& out) override;
+
+ private:
+  InProcessSampler(std::vector<RolloutWorker> workers, uint64_t run_seed, int max_steps);
+
+  std::vector<RolloutWorker> workers_;
+  std::vector<TransitionBatch> buffers_;  // one per worker, reused across iterations
+  uint64_t run_seed_;
+  int max_episode_steps_;
+};
+
+}  // namespace remps
+
+#endif  // REMPS_LEARNER_RUNNER_IN_PROCESS_SAMPLER_H_

@@ -1,0 +1,162 @@
+#include "learner/runner/runner.h"
+
+#include <google/protobuf/text_format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+#include "checkpoint.pb.h"
+#include "common/config/experiment_config.h"
+#include "common/registry/registry.h"
+#include "learner/runner/algorithm_factory.h"
+#include "learner/runner/in_process_sampler.h"
+#include "learner/runner/metrics_writer.h"
+
+namespace remps {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string Vector(const std::vector<double>& v) {
+  std::string out = "[";
+  char buffer[32];
+  for (size_t i = 0; i < v.size() && i < 4; ++i) {
+    std::snprintf(buffer, sizeof buffer, "%s%.4g", i ? ", " : "", v[i]);
+    out += buffer;
+  }
+  return out + (v.size() > 4 ? ", …]" : "]");
+}
+
+std::string ProgressLine(const MetricsRow& row, uint64_t total) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "iter %4llu/%llu  return %9.3f  reward %8.4f  J %s  eta %9.3g  kl %8.2g  "
+                "theta %s  omega %s  %.2fs",
+                static_cast<unsigned long long>(row.iteration + 1),
+                static_cast<unsigned long long>(total), row.return_mean, row.reward_mean,
+                row.j_exact ? std::to_string(*row.j_exact).c_str() : "-", row.eta, row.kl,
+                Vector(row.theta).c_str(), Vector(row.omega).c_str(), row.wall_s);
+  return line;
+}
+
+Status WriteText(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    if (!out) return IoError("cannot write '" + temporary.string() + "'");
+    out << text;
+    if (!out) return IoError("writing '" + temporary.string() + "' failed");
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) return IoError("cannot rename to '" + path.string() + "': " + error.message());
+  return OkStatus();
+}
+
+Status PrepareRunDir(const config::ExperimentConfig& config,
+                     const std::filesystem::path& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) return IoError("cannot create run directory '" + dir.string() + "': " +
+                            error.message());
+  if (std::filesystem::exists(dir / "metrics.csv")) {
+    return FailedPreconditionError("run directory '" + dir.string() +
+                                   "' already holds a run (metrics.csv); choose another "
+                                   "--out or remove it");
+  }
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(config, &text);
+  return WriteText(dir / "config.txt", text);
+}
+
+}  // namespace
+
+Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
+                                 const RunOptions& options) {
+  REMPS_RETURN_IF_ERROR(ValidateExperimentConfig(config));
+  REMPS_ASSIGN_OR_RETURN(std::unique_ptr<ConfMdp> env, MakeEnvironment(config.environment()));
+  const uint64_t seed = config.has_seed() ? config.seed() : 1;
+  REMPS_ASSIGN_OR_RETURN(std::unique_ptr<Policy> policy,
+                         MakePolicy(config.policy(), env->spec(), seed));
+  REMPS_ASSIGN_OR_RETURN(std::unique_ptr<Algorithm> algorithm,
+                         MakeAlgorithm(config, env->spec(), *policy));
+  const int threads = config.has_sampler_threads() ? config.sampler_threads() : 1;
+  REMPS_ASSIGN_OR_RETURN(std::unique_ptr<InProcessSampler> sampler,
+                         InProcessSampler::Create(*env, *policy, seed, threads));
+  REMPS_RETURN_IF_ERROR(PrepareRunDir(config, options.run_dir));
+
+  const uint64_t iterations = config.has_iterations() ? config.iterations() : 100;
+  const uint64_t budget =
+      config.has_transitions_per_iteration() ? config.transitions_per_iteration() : 10'000;
+  std::vector<double> theta(policy->params().begin(), policy->params().end());
+  std::vector<double> omega(env->configuration().begin(), env->configuration().end());
+  REMPS_ASSIGN_OR_RETURN(MetricsWriter metrics,
+                         MetricsWriter::Open(options.run_dir / "metrics.csv",
+                                             static_cast<int>(theta.size()),
+                                             static_cast<int>(omega.size()), false));
+  TransitionBatch batch(env->spec().observation_space.dim(), env->spec().action_space.dim(),
+                        algorithm->uses_samples() ? budget : 1);
+  state::RunSummary summary;
+  summary.set_run_id(config.name());
+  *summary.mutable_config() = config;
+  const auto run_start = Clock::now();
+  for (uint64_t k = 0; k < iterations; ++k) {
+    const auto iteration_start = Clock::now();
+    MetricsRow row{.iteration = k, .theta = theta, .omega = omega};
+    if (algorithm->uses_samples()) {
+      const Result<SampleStats> stats = sampler->Collect(theta, omega, k, batch);
+      if (!stats) {
+        return std::unexpected(stats.error().WithContext("iteration " + std::to_string(k)));
+      }
+      row.samples = stats->transitions;
+      row.episodes = stats->episodes;
+      row.return_mean = stats->return_mean;
+      row.length_mean = stats->length_mean;
+      row.reward_mean = stats->reward_mean;
+    }
+    row.collection_s = Since(iteration_start);
+    row.j_exact = ExactAverageReward(config.environment(), theta, omega);
+    const Result<IterationResult> step = algorithm->Step(
+        {.samples = algorithm->uses_samples() ? &batch : nullptr,
+         .theta = theta, .omega = omega, .iteration = k});
+    if (!step) {
+      return std::unexpected(step.error().WithContext("iteration " + std::to_string(k)));
+    }
+    row.primal = step->primal;
+    row.eta = step->eta;
+    row.kl = step->kl;
+    row.ess = step->ess;
+    row.optimisation_s = step->optimisation_s;
+    row.projection_s = step->projection_s;
+    row.wall_s = Since(iteration_start);
+    REMPS_RETURN_IF_ERROR(metrics.Write(row));
+    if (options.progress) options.progress(ProgressLine(row, iterations));
+    auto* summary_row = summary.add_iterations();
+    summary_row->set_iteration(k);
+    summary_row->set_samples(row.samples);
+    summary_row->set_return_mean(row.return_mean);
+    if (row.j_exact) summary_row->set_j_exact(*row.j_exact);
+    theta = step->theta;
+    omega = step->omega;
+  }
+  RunOutcome outcome{.theta = theta, .omega = omega, .iterations = iterations,
+                     .wall_s = Since(run_start)};
+  summary.set_status("completed");
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(summary, &text);
+  REMPS_RETURN_IF_ERROR(WriteText(options.run_dir / "summary.txt", text));
+  if (options.progress) {
+    options.progress("done: " + std::to_string(iterations) + " iterations in " +
+                     std::to_string(outcome.wall_s) + " s; final theta " + Vector(theta) +
+                     " omega " + Vector(omega) + "; run directory " +
+                     options.run_dir.string());
+  }
+  return outcome;
+}
+
+}  // namespace remps

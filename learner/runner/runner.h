@@ -1,0 +1,40 @@
+// The in-process experiment loop behind `remps run`: builds the environment, policy,
+// sampler and algorithm from a validated config, then for each iteration collects the
+// sample set at (θ_k, ω_k), steps the algorithm to (θ_{k+1}, ω_{k+1}), writes a row of
+// metrics.csv and a progress line. The run directory holds config.txt (the config as
+// run, overrides applied), metrics.csv and, at the end, summary.txt.
+
+#ifndef REMPS_LEARNER_RUNNER_RUNNER_H_
+#define REMPS_LEARNER_RUNNER_RUNNER_H_
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "common/base/status.h"
+#include "experiment.pb.h"
+
+namespace remps {
+
+struct RunOptions {
+  std::filesystem::path run_dir;
+  // Called with one progress line per iteration (and a last summary line).
+  std::function<void(const std::string&)> progress;
+};
+
+struct RunOutcome {
+  std::vector<double> theta, omega;  // after the last iteration
+  uint64_t iterations = 0;
+  double wall_s = 0;
+};
+
+// Fails on an invalid config, an existing metrics.csv in run_dir (a finished or
+// running run is never overwritten), or an error inside an iteration (the message
+// names the iteration; the rows written so far stay).
+Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
+                                 const RunOptions& options);
+
+}  // namespace remps
+
+#endif  // REMPS_LEARNER_RUNNER_RUNNER_H_

@@ -1,0 +1,90 @@
+#include "learner/runner/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/config/experiment_config.h"
+
+namespace remps {
+namespace {
+
+class RunnerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("remps_runner_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  static config::ExperimentConfig Config(const std::string& algorithm) {
+    return *ParseExperimentConfig(R"pb(
+      name: "test"
+      environment { chain {} initial_omega: 0.8 }
+      policy { chain { initial_theta: 0.2 } }
+      transitions_per_iteration: 2000
+      iterations: 4
+      seed: 3
+    )pb" + algorithm, "test");
+  }
+
+  static std::vector<std::string> Lines(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(RunnerTest, WritesConfigMetricsAndSummary) {
+  std::vector<std::string> progress;
+  const auto outcome = RunExperiment(
+      Config("algorithm { remps { epsilon: 2 projection: PROJECTION_STATIONARY } }"),
+      {.run_dir = dir_, .progress = [&](const std::string& l) { progress.push_back(l); }});
+  ASSERT_TRUE(outcome.has_value()) << outcome.error().message();
+  const auto lines = Lines(dir_ / "metrics.csv");
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0].rfind("iteration,samples,episodes,return_mean,length_mean,reward_mean,"
+                           "j_exact,primal,eta,kl,ess,theta_0,omega_0,", 0), 0u);
+  EXPECT_EQ(lines[1].rfind("0,2000,4,", 0), 0u) << lines[1];
+  EXPECT_EQ(progress.size(), 5u);  // one line per iteration and a closing line
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "config.txt"));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "summary.txt"));
+  // A large ε on the chain moves toward the global maximum θ = 1, ω = 0.
+  EXPECT_GT(outcome->theta[0], 0.2);
+  EXPECT_LT(outcome->omega[0], 0.8);
+}
+
+TEST_F(RunnerTest, SameConfigGivesTheSameTrajectory) {
+  const auto config = Config("algorithm { gpomdp { learning_rate: 0.05 } }");
+  const auto a = RunExperiment(config, {.run_dir = dir_ / "a"});
+  const auto b = RunExperiment(config, {.run_dir = dir_ / "b"});
+  ASSERT_TRUE(a.has_value() && b.has_value());
+  EXPECT_EQ(a->theta, b->theta);
+  EXPECT_EQ(a->omega, b->omega);
+}
+
+TEST_F(RunnerTest, RefusesToOverwriteARun) {
+  const auto config = Config("algorithm { gpomdp {} }");
+  ASSERT_TRUE(RunExperiment(config, {.run_dir = dir_}).has_value());
+  const auto again = RunExperiment(config, {.run_dir = dir_});
+  ASSERT_FALSE(again.has_value());
+  EXPECT_NE(again.error().message().find("already holds a run"), std::string::npos);
+}
+
+TEST_F(RunnerTest, StateKernelOnTheChainFailsWithTheReason) {
+  const auto outcome = RunExperiment(
+      Config("algorithm { remps { projection: PROJECTION_STATE_KERNEL } }"), {.run_dir = dir_});
+  ASSERT_FALSE(outcome.has_value());
+  EXPECT_EQ(outcome.error().code(), ErrorCode::kNotIdentifiable);
+  EXPECT_NE(outcome.error().message().find("iteration 0"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace remps
