@@ -10,6 +10,8 @@
 #define REMPS_COMMON_CMDP_FINITE_CMDP_H_
 
 #include <Eigen/Core>
+#include <functional>
+#include <span>
 #include <vector>
 
 #include "common/base/status.h"
@@ -28,6 +30,9 @@ struct FiniteCmdp {
   // Checks shapes, that rows and μ₀ are probability vectors, and finiteness.
   Status Validate() const;
 };
+
+// A parametric family of finite CMDPs: the table for each ω (the chain's ChainFiniteCmdp).
+using FiniteCmdpFamily = std::function<FiniteCmdp(std::span<const double> omega)>;
 
 // π(a|s) as an S × A row-stochastic matrix.
 using TabularPolicy = Eigen::MatrixXd;

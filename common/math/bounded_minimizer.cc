@@ -1,5 +1,6 @@
 #include "common/math/bounded_minimizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlopt.hpp>
 #include <stdexcept>
@@ -73,6 +74,61 @@ bool IsStationary(const Objective& objective, const std::vector<double>& x,
   return std::isfinite(value);
 }
 
+
+Result<MinimizerResult> MinimizeInBox(const Objective& objective, std::vector<double> x0,
+                                      const std::vector<double>& low,
+                                      const std::vector<double>& high,
+                                      const MinimizerOptions& options);
+
+// The sigmoid change of variables of MinimizerOptions::sigmoid_for_finite_bounds.
+constexpr double kMaxLogit = 30.0;
+
+double Sigmoid(double u) { return 1.0 / (1.0 + std::exp(-u)); }
+
+Result<MinimizerResult> MinimizeThroughSigmoid(const Objective& objective,
+                                               const std::vector<double>& x0,
+                                               const std::vector<double>& low,
+                                               const std::vector<double>& high,
+                                               const MinimizerOptions& options) {
+  const size_t n = x0.size();
+  std::vector<bool> mapped(n);
+  std::vector<double> u0(n), u_low(low), u_high(high);
+  for (size_t i = 0; i < n; ++i) {
+    mapped[i] = std::isfinite(low[i]) && std::isfinite(high[i]) && high[i] > low[i];
+    if (!mapped[i]) {
+      u0[i] = x0[i];
+      continue;
+    }
+    const double fraction = std::clamp((x0[i] - low[i]) / (high[i] - low[i]), 1e-13, 1 - 1e-13);
+    u0[i] = std::clamp(std::log(fraction / (1 - fraction)), -kMaxLogit, kMaxLogit);
+    u_low[i] = -kMaxLogit;
+    u_high[i] = kMaxLogit;
+  }
+  const auto to_x = [&](std::span<const double> u, std::vector<double>& x) {
+    for (size_t i = 0; i < n; ++i) {
+      x[i] = mapped[i] ? std::clamp(low[i] + (high[i] - low[i]) * Sigmoid(u[i]), low[i], high[i])
+                       : u[i];
+    }
+  };
+  std::vector<double> x(n);
+  const Objective in_u = [&](std::span<const double> u, std::span<double> grad) {
+    to_x(u, x);
+    const double value = objective(x, grad);
+    for (size_t i = 0; i < grad.size(); ++i) {
+      if (!mapped[i]) continue;
+      const double s = Sigmoid(u[i]);
+      grad[i] *= (high[i] - low[i]) * s * (1 - s);
+    }
+    return value;
+  };
+  MinimizerOptions plain = options;
+  plain.sigmoid_for_finite_bounds = false;
+  REMPS_ASSIGN_OR_RETURN(MinimizerResult result, MinimizeInBox(in_u, u0, u_low, u_high, plain));
+  to_x(result.x, x);
+  result.x = x;
+  return result;
+}
+
 }  // namespace
 
 Result<MinimizerResult> MinimizeBounded(const Objective& objective,
@@ -91,42 +147,76 @@ Result<MinimizerResult> MinimizeBounded(const Objective& objective,
                                   std::to_string(high[i]) + "]");
     }
   }
+  if (options.sigmoid_for_finite_bounds) {
+    return MinimizeThroughSigmoid(objective, x0, low, high, options);
+  }
+  return MinimizeInBox(objective, std::move(x0), low, high, options);
+}
+
+namespace {
+
+Result<MinimizerResult> MinimizeInBox(const Objective& objective, std::vector<double> x0,
+                                      const std::vector<double>& low,
+                                      const std::vector<double>& high,
+                                      const MinimizerOptions& options) {
+  if (x0.empty() || x0.size() != low.size() || x0.size() != high.size()) {
+    return InvalidArgumentError("minimiser needs a non-empty x0 and bounds of its size");
+  }
+  for (size_t i = 0; i < x0.size(); ++i) {
+    if (!std::isfinite(x0[i]) || x0[i] < low[i] || x0[i] > high[i]) {
+      return InvalidArgumentError("minimiser start x0[" + std::to_string(i) + "] = " +
+                                  std::to_string(x0[i]) + " is not finite or outside [" +
+                                  std::to_string(low[i]) + ", " +
+                                  std::to_string(high[i]) + "]");
+    }
+  }
   Context context{.objective = &objective};
   MinimizerResult result;
-  try {
-    nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(x0.size()));
-    context.opt = &opt;
-    opt.set_lower_bounds(low);
-    opt.set_upper_bounds(high);
-    opt.set_min_objective(Trampoline, &context);
-    opt.set_xtol_rel(options.relative_x_tolerance);
-    opt.set_ftol_rel(options.relative_f_tolerance);
-    opt.set_maxeval(options.max_evaluations);
-    result.status = Describe(opt.optimize(x0, result.value));
-  } catch (const nlopt::roundoff_limited&) {
-    result.status = "converged (round-off limited)";
-  } catch (const nlopt::forced_stop&) {
-    // Reported below from the context.
-    if (context.non_finite) {
-      return MakeError(ErrorCode::kNumerical, "objective is not finite at " +
-                                                  PointString(context.bad_point));
+  // L-BFGS's line search can fail where the curvature changes fast (a probability
+  // parameter next to its bound); restarting from the best point, with a fresh Hessian
+  // approximation, usually gets through.
+  constexpr int kMaxRestarts = 5;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(x0.size()));
+      context.opt = &opt;
+      opt.set_lower_bounds(low);
+      opt.set_upper_bounds(high);
+      opt.set_min_objective(Trampoline, &context);
+      opt.set_xtol_rel(options.relative_x_tolerance);
+      opt.set_ftol_rel(options.relative_f_tolerance);
+      opt.set_maxeval(std::max(1, options.max_evaluations - context.evaluations));
+      result.status = Describe(opt.optimize(x0, result.value));
+      break;
+    } catch (const nlopt::roundoff_limited&) {
+      result.status = "converged (round-off limited)";
+      break;
+    } catch (const nlopt::forced_stop&) {
+      if (context.non_finite) {
+        return MakeError(ErrorCode::kNumerical, "objective is not finite at " +
+                                                    PointString(context.bad_point));
+      }
+      return MakeError(ErrorCode::kInternal, "nlopt stopped the search");
+    } catch (const std::invalid_argument& e) {
+      return MakeError(ErrorCode::kInternal, std::string("nlopt rejected its input: ") +
+                                                 e.what());
+    } catch (const std::bad_alloc&) {
+      return MakeError(ErrorCode::kInternal, "nlopt ran out of memory");
+    } catch (const std::runtime_error& e) {
+      // A generic failure: its line search made no more progress. That happens at an
+      // optimum whose f tolerance is below round-off (accept it if stationary) and in
+      // badly conditioned regions (restart).
+      if (IsStationary(objective, x0, low, high)) {
+        result.status = "converged (line search stopped at round-off)";
+        break;
+      }
+      if (attempt == kMaxRestarts || context.evaluations >= options.max_evaluations) {
+        return MakeError(ErrorCode::kNumerical,
+                         std::string("nlopt failed: ") + e.what() + " after " +
+                             std::to_string(attempt) +
+                             " restarts, away from a stationary point " + PointString(x0));
+      }
     }
-    return MakeError(ErrorCode::kInternal, "nlopt stopped the search");
-  } catch (const std::invalid_argument& e) {
-    return MakeError(ErrorCode::kInternal, std::string("nlopt rejected its input: ") +
-                                               e.what());
-  } catch (const std::bad_alloc&) {
-    return MakeError(ErrorCode::kInternal, "nlopt ran out of memory");
-  } catch (const std::runtime_error& e) {
-    // L-BFGS reports a generic failure when its line search can make no more progress,
-    // which happens at an optimum whose f tolerance is below round-off. Accept the best
-    // point if it is stationary (projected gradient small), otherwise report.
-    if (!IsStationary(objective, x0, low, high)) {
-      return MakeError(ErrorCode::kNumerical, std::string("nlopt failed: ") + e.what() +
-                                                  " away from a stationary point " +
-                                                  PointString(x0));
-    }
-    result.status = "converged (line search stopped at round-off)";
   }
   // After round-off, x0 holds the best point found; recompute its value.
   if (result.status.find("round-off") != std::string::npos) {
@@ -137,4 +227,5 @@ Result<MinimizerResult> MinimizeBounded(const Objective& objective,
   return result;
 }
 
+}  // namespace
 }  // namespace remps

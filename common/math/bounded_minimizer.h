@@ -26,6 +26,10 @@ struct MinimizerOptions {
   double relative_x_tolerance = 1e-10;
   double relative_f_tolerance = 1e-12;
   int max_evaluations = 500;
+  // Optimise coordinates with two finite bounds through x = low + (high − low)·σ(u):
+  // the problem becomes unconstrained in u, which keeps L-BFGS well conditioned where
+  // the objective steepens toward a bound (a probability next to 0 or 1).
+  bool sigmoid_for_finite_bounds = false;
 };
 
 struct MinimizerResult {

@@ -82,6 +82,18 @@ Result<std::unique_ptr<TransitionModel>> MakeExactModel(
   return InvalidArgumentError("environment: no kind set");
 }
 
+Result<FiniteCmdpFamily> MakeFiniteFamily(const config::EnvironmentConfig& env) {
+  if (env.kind_case() != config::EnvironmentConfig::kChain) {
+    return InvalidArgumentError(
+        "this algorithm needs a finite CMDP with a known model (the chain)");
+  }
+  const ChainParams params = ToChainParams(env.chain());
+  REMPS_RETURN_IF_ERROR(params.Validate());
+  return FiniteCmdpFamily([params](std::span<const double> omega) {
+    return ChainFiniteCmdp(params, omega[0]);
+  });
+}
+
 Result<std::unique_ptr<Policy>> MakePolicy(const config::PolicyConfig& policy,
                                            const EnvSpec& spec, uint64_t seed) {
   const int state_dim = spec.observation_space.dim();

@@ -13,6 +13,7 @@
 #include "common/cmdp/cartpole.h"
 #include "common/cmdp/chain.h"
 #include "common/cmdp/conf_mdp.h"
+#include "common/cmdp/finite_cmdp.h"
 #include "common/model/transition_model.h"
 #include "common/policy/policy.h"
 #include "experiment.pb.h"
@@ -30,6 +31,10 @@ Result<std::unique_ptr<ConfMdp>> MakeEnvironment(
 // The environment's exact transition model (chain, cart-pole).
 Result<std::unique_ptr<TransitionModel>> MakeExactModel(
     const config::EnvironmentConfig& env);
+
+// The exact tables of a finite environment as a function of ω (the chain); fails for
+// environments without a finite known model.
+Result<FiniteCmdpFamily> MakeFiniteFamily(const config::EnvironmentConfig& env);
 
 // The policy for an environment with `spec`; `seed` initialises random weights.
 Result<std::unique_ptr<Policy>> MakePolicy(const config::PolicyConfig& policy,

@@ -186,7 +186,8 @@ Result<ProjectionResult> Solve(const ProjectionInput& in, const Layout& layout,
       const MinimizerResult minimum,
       MinimizeBounded(objective, start.z, start.low, start.high,
                       {.relative_x_tolerance = 1e-8, .relative_f_tolerance = 1e-12,
-                       .max_evaluations = in.max_evaluations}));
+                       .max_evaluations = in.max_evaluations,
+                       .sigmoid_for_finite_bounds = true}));
   result.final_objective = -(minimum.value - L2Term(in, layout, minimum.x));
   result.evaluations = minimum.evaluations;
   result.status = minimum.status;

@@ -55,6 +55,11 @@ Result<ProjectionResult> ProjectStateKernel(const ProjectionInput& input);
 Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& input);
 Result<ProjectionResult> ProjectStationary(const ProjectionInput& input);
 
+// The loss ProjectStationary minimises (−log-likelihood + L2) at z = (θ, ω), with its
+// gradient; exposed so that tests can check the gradient against finite differences.
+Result<double> StationaryLoss(const ProjectionInput& input, std::span<const double> z,
+                              std::span<double> grad);
+
 // Projection of the policy alone (REPS): the policy half of ProjectDisjoint; ω is
 // returned unchanged.
 Result<ProjectionResult> ProjectPolicyOnly(const ProjectionInput& input);

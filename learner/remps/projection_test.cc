@@ -153,6 +153,31 @@ TEST(ProjectionTest, PolicyOnlyLeavesOmegaAlone) {
   EXPECT_NEAR(result->theta[0], 0.7, 0.01);
 }
 
+TEST(ProjectionTest, StationaryLossGradientMatchesFiniteDifferences) {
+  ChainFixture f(0.3, 0.6);
+  Rng rng(2);
+  std::vector<double> weights(f.batch.size());
+  for (double& w : weights) w = rng.Uniform();
+  const auto samples = *WeightedSamples::Create(f.batch, weights);
+  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
+                              .model = &f.model, .omega = {0.5}, .spec = &f.env->spec()};
+  for (const auto& z : {std::vector<double>{0.3, 0.6}, std::vector<double>{0.023, 0.999},
+                        std::vector<double>{0.9, 0.05}}) {
+    std::vector<double> grad(2);
+    ASSERT_TRUE(StationaryLoss(input, z, grad).has_value());
+    for (int j = 0; j < 2; ++j) {
+      const double h = 1e-7;
+      auto plus = z, minus = z;
+      plus[j] += h;
+      minus[j] -= h;
+      const double fd = (*StationaryLoss(input, plus, {}) - *StationaryLoss(input, minus, {})) /
+                        (2 * h);
+      EXPECT_NEAR(grad[j], fd, 1e-5 * std::max(1.0, std::abs(fd)))
+          << "z = " << z[0] << ", " << z[1] << " coordinate " << j;
+    }
+  }
+}
+
 TEST(ProjectionTest, BadInputIsAnError) {
   ChainFixture f(0.5, 0.5);
   std::vector<double> bad = f.uniform;

@@ -138,6 +138,19 @@ class StationaryObjective {
 
 }  // namespace
 
+Result<double> StationaryLoss(const ProjectionInput& in, std::span<const double> z,
+                              std::span<double> grad) {
+  if (!in.samples || !in.policy || !in.model || !in.spec) {
+    return InvalidArgumentError("projection: samples, policy, model and spec are required");
+  }
+  REMPS_ASSIGN_OR_RETURN(const FiniteTables tables, Aggregate(in));
+  if (static_cast<int>(z.size()) != tables.num_theta + tables.num_omega) {
+    return InvalidArgumentError("stationary loss: z has the wrong size");
+  }
+  StationaryObjective objective(in, tables);
+  return objective(z, grad);
+}
+
 Result<ProjectionResult> ProjectStationary(const ProjectionInput& in) {
   if (!in.samples || !in.policy || !in.model || !in.spec) {
     return InvalidArgumentError("projection: samples, policy, model and spec are required");
@@ -171,7 +184,8 @@ Result<ProjectionResult> ProjectStationary(const ProjectionInput& in) {
       const MinimizerResult minimum,
       MinimizeBounded(std::ref(objective), z, low, high,
                       {.relative_x_tolerance = 1e-10, .relative_f_tolerance = 1e-14,
-                       .max_evaluations = in.max_evaluations}));
+                       .max_evaluations = in.max_evaluations,
+                       .sigmoid_for_finite_bounds = true}));
   double l2_end = 0;
   for (int j = 0; j < tables.num_theta; ++j) {
     l2_end += in.policy_l2 * minimum.x[j] * minimum.x[j];

@@ -3,6 +3,8 @@
 #include "common/model/chain_model.h"
 #include "common/registry/registry.h"
 #include "learner/baselines/gpomdp.h"
+#include "learner/baselines/spmi.h"
+#include "learner/remps/exact_remps.h"
 #include "learner/remps/remps_algorithm.h"
 
 namespace remps {
@@ -38,6 +40,23 @@ Result<Projection> ToProjection(config::ProjectionKind kind) {
   }
 }
 
+Result<SpmiVariant> ToSpmiVariant(config::SpmiVariant variant) {
+  switch (variant) {
+    case config::SPMI:
+      return SpmiVariant::kSpmi;
+    case config::SPMI_ALT:
+      return SpmiVariant::kSpmiAlt;
+    case config::SPMI_SUP:
+      return SpmiVariant::kSpmiSup;
+    case config::SPI_SMI:
+      return SpmiVariant::kSpiSmi;
+    case config::SMI_SPI:
+      return SpmiVariant::kSmiSpi;
+    default:
+      return InvalidArgumentError("algorithm.spmi.variant is not set");
+  }
+}
+
 int Threads(const config::ExperimentConfig& config) {
   return config.has_sampler_threads() ? static_cast<int>(config.sampler_threads()) : 1;
 }
@@ -52,6 +71,18 @@ Result<std::unique_ptr<Algorithm>> MakeAlgorithm(const config::ExperimentConfig&
       const auto& r = algorithm.remps();
       REMPS_ASSIGN_OR_RETURN(auto model, ProjectionModel(config, r.mis_specified_chain_model()));
       REMPS_ASSIGN_OR_RETURN(const Projection projection, ToProjection(r.projection()));
+      if (r.exact()) {
+        if (projection != Projection::kStationary || r.mis_specified_chain_model()) {
+          return InvalidArgumentError(
+              "algorithm.remps.exact needs projection PROJECTION_STATIONARY and the "
+              "consistent model");
+        }
+        REMPS_ASSIGN_OR_RETURN(FiniteCmdpFamily family,
+                               MakeFiniteFamily(config.environment()));
+        return std::unique_ptr<Algorithm>(new ExactRempsAlgorithm(
+            {.epsilon = r.has_epsilon() ? r.epsilon() : 1e-3, .policy_l2 = r.policy_l2()},
+            policy.Clone(), std::move(model), std::move(family), spec));
+      }
       RempsOptions options{.epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
                            .dual_regularisation = r.dual_regularisation(),
                            .projection = projection,
@@ -81,8 +112,17 @@ Result<std::unique_ptr<Algorithm>> MakeAlgorithm(const config::ExperimentConfig&
       return std::unique_ptr<Algorithm>(
           new GpomdpAlgorithm(options, policy.Clone(), std::move(model), spec));
     }
-    case config::AlgorithmConfig::kSpmi:
-      return InvalidArgumentError("algorithm.spmi is not available yet");
+    case config::AlgorithmConfig::kSpmi: {
+      const auto& sp = algorithm.spmi();
+      REMPS_ASSIGN_OR_RETURN(const SpmiVariant variant, ToSpmiVariant(sp.variant()));
+      REMPS_ASSIGN_OR_RETURN(FiniteCmdpFamily family, MakeFiniteFamily(config.environment()));
+      REMPS_ASSIGN_OR_RETURN(
+          auto made,
+          SpmiAlgorithm::Create({.variant = variant,
+                                 .discount = sp.has_discount() ? sp.discount() : 0.99},
+                                policy.Clone(), std::move(family), spec));
+      return std::unique_ptr<Algorithm>(std::move(made));
+    }
     case config::AlgorithmConfig::KIND_NOT_SET:
       break;
   }
