@@ -30,6 +30,8 @@ find_package(spdlog REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
+# OpenMP (libgomp, part of g++) runs ParallelFor on a persistent thread team.
+find_package(OpenMP REQUIRED)
 
 if(REMPS_BUILD_TESTS)
   find_package(GTest REQUIRED)

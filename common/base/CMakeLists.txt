@@ -3,7 +3,7 @@ find_package(Boost 1.74 REQUIRED)
 remps_library(NAME remps_base
   SRCS status.cc check.cc logging.cc
   HDRS status.h check.h logging.h random.h parallel.h
-  DEPS spdlog::spdlog Boost::headers)
+  DEPS spdlog::spdlog Boost::headers OpenMP::OpenMP_CXX)
 
 remps_test(NAME base_test
   SRCS status_test.cc random_test.cc check_test.cc

@@ -80,50 +80,66 @@ Result<MinimizerResult> MinimizeInBox(const Objective& objective, std::vector<do
                                       const std::vector<double>& high,
                                       const MinimizerOptions& options);
 
-// The sigmoid change of variables of MinimizerOptions::sigmoid_for_finite_bounds.
+// The changes of variables of MinimizerOptions (sigmoid_for_finite_bounds, scale).
 constexpr double kMaxLogit = 30.0;
 
 double Sigmoid(double u) { return 1.0 / (1.0 + std::exp(-u)); }
 
-Result<MinimizerResult> MinimizeThroughSigmoid(const Objective& objective,
-                                               const std::vector<double>& x0,
-                                               const std::vector<double>& low,
-                                               const std::vector<double>& high,
-                                               const MinimizerOptions& options) {
+// Minimises over y with x = T(y / c): T the sigmoid map on coordinates with two finite
+// bounds (when asked) and the identity elsewhere, c the per-coordinate scale.
+Result<MinimizerResult> MinimizeTransformed(const Objective& objective,
+                                            const std::vector<double>& x0,
+                                            const std::vector<double>& low,
+                                            const std::vector<double>& high,
+                                            const MinimizerOptions& options) {
   const size_t n = x0.size();
-  std::vector<bool> mapped(n);
-  std::vector<double> u0(n), u_low(low), u_high(high);
+  std::vector<bool> mapped(n, false);
+  std::vector<double> u0(x0), u_low(low), u_high(high), scale(n, 1.0);
   for (size_t i = 0; i < n; ++i) {
-    mapped[i] = std::isfinite(low[i]) && std::isfinite(high[i]) && high[i] > low[i];
-    if (!mapped[i]) {
-      u0[i] = x0[i];
-      continue;
+    mapped[i] = options.sigmoid_for_finite_bounds && std::isfinite(low[i]) &&
+                std::isfinite(high[i]) && high[i] > low[i];
+    double dx_du = 1.0;
+    if (mapped[i]) {
+      const double fraction =
+          std::clamp((x0[i] - low[i]) / (high[i] - low[i]), 1e-13, 1 - 1e-13);
+      u0[i] = std::clamp(std::log(fraction / (1 - fraction)), -kMaxLogit, kMaxLogit);
+      u_low[i] = -kMaxLogit;
+      u_high[i] = kMaxLogit;
+      const double s = Sigmoid(u0[i]);
+      dx_du = (high[i] - low[i]) * s * (1 - s);
     }
-    const double fraction = std::clamp((x0[i] - low[i]) / (high[i] - low[i]), 1e-13, 1 - 1e-13);
-    u0[i] = std::clamp(std::log(fraction / (1 - fraction)), -kMaxLogit, kMaxLogit);
-    u_low[i] = -kMaxLogit;
-    u_high[i] = kMaxLogit;
+    if (i < options.scale.size() && options.scale[i] > 0 && std::isfinite(options.scale[i])) {
+      scale[i] = std::max(options.scale[i] * dx_du, 1e-12);
+    }
+    u0[i] *= scale[i];
+    u_low[i] *= scale[i];
+    u_high[i] *= scale[i];
   }
-  const auto to_x = [&](std::span<const double> u, std::vector<double>& x) {
+  const auto to_x = [&](std::span<const double> y, std::vector<double>& x) {
     for (size_t i = 0; i < n; ++i) {
-      x[i] = mapped[i] ? std::clamp(low[i] + (high[i] - low[i]) * Sigmoid(u[i]), low[i], high[i])
-                       : u[i];
+      const double u = y[i] / scale[i];
+      x[i] = mapped[i] ? std::clamp(low[i] + (high[i] - low[i]) * Sigmoid(u), low[i], high[i])
+                       : std::clamp(u, low[i], high[i]);
     }
   };
   std::vector<double> x(n);
-  const Objective in_u = [&](std::span<const double> u, std::span<double> grad) {
-    to_x(u, x);
+  const Objective in_y = [&](std::span<const double> y, std::span<double> grad) {
+    to_x(y, x);
     const double value = objective(x, grad);
     for (size_t i = 0; i < grad.size(); ++i) {
-      if (!mapped[i]) continue;
-      const double s = Sigmoid(u[i]);
-      grad[i] *= (high[i] - low[i]) * s * (1 - s);
+      double dx_dy = 1.0 / scale[i];
+      if (mapped[i]) {
+        const double s = Sigmoid(y[i] / scale[i]);
+        dx_dy *= (high[i] - low[i]) * s * (1 - s);
+      }
+      grad[i] *= dx_dy;
     }
     return value;
   };
   MinimizerOptions plain = options;
   plain.sigmoid_for_finite_bounds = false;
-  REMPS_ASSIGN_OR_RETURN(MinimizerResult result, MinimizeInBox(in_u, u0, u_low, u_high, plain));
+  plain.scale.clear();
+  REMPS_ASSIGN_OR_RETURN(MinimizerResult result, MinimizeInBox(in_y, u0, u_low, u_high, plain));
   to_x(result.x, x);
   result.x = x;
   return result;
@@ -147,8 +163,8 @@ Result<MinimizerResult> MinimizeBounded(const Objective& objective,
                                   std::to_string(high[i]) + "]");
     }
   }
-  if (options.sigmoid_for_finite_bounds) {
-    return MinimizeThroughSigmoid(objective, x0, low, high, options);
+  if (options.sigmoid_for_finite_bounds || !options.scale.empty()) {
+    return MinimizeTransformed(objective, x0, low, high, options);
   }
   return MinimizeInBox(objective, std::move(x0), low, high, options);
 }

@@ -30,6 +30,10 @@ struct MinimizerOptions {
   // the problem becomes unconstrained in u, which keeps L-BFGS well conditioned where
   // the objective steepens toward a bound (a probability next to 0 or 1).
   bool sigmoid_for_finite_bounds = false;
+  // Optional per-coordinate curvature scale (e.g. √ of the Fisher information's
+  // diagonal at x0): the search runs in coordinates where the objective's curvature is
+  // about one, which L-BFGS converges in far fewer evaluations. Empty: unscaled.
+  std::vector<double> scale;
 };
 
 struct MinimizerResult {

@@ -1,5 +1,5 @@
 remps_library(NAME remps_model
-  SRCS chain_model.cc cartpole_model.cc
+  SRCS transition_model.cc chain_model.cc cartpole_model.cc
   HDRS transition_model.h chain_model.h cartpole_model.h
   DEPS remps_cmdp)
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace remps {
 namespace {
@@ -41,7 +42,67 @@ GaussianTerms Evaluate(const CartPoleParams& params, std::span<const double> s,
   return {log_density, residual_dot_v * (1.0 - c * v_sq) / var_s};
 }
 
+// log N(s'; base + f v, Σ) = constant − ½ (e0 − 2 f e1 + f² e2), with d = s' − base,
+// e0 = dᵀΣ⁻¹d, e1 = dᵀΣ⁻¹v, e2 = vᵀΣ⁻¹v.
+struct Quadratic {
+  double constant, e0, e1, e2;
+};
+
+Quadratic ForceQuadratic(const CartPoleParams& params, std::span<const double> s,
+                         std::span<const double> s_next) {
+  const CartPoleState state{s[0], s[1], s[2], s[3]};
+  const CartPoleForceResponse response = CartPoleStepResponse(state);
+  const double var_s = params.state_noise_std * params.state_noise_std;
+  const double var_a = params.action_noise_std * params.action_noise_std;
+  double d_sq = 0, d_dot_v = 0, v_sq = 0;
+  for (int i = 0; i < kCartPoleStateDim; ++i) {
+    const double v = response.sensitivity[i];
+    const double d = s_next[i] - response.base[i];
+    d_sq += d * d;
+    d_dot_v += d * v;
+    v_sq += v * v;
+  }
+  const double c = var_a / (var_s + var_a * v_sq);
+  const double shrink = 1.0 - c * v_sq;  // = σ_s² / (σ_s² + σ_a²|v|²)
+  const double log_det =
+      kCartPoleStateDim * std::log(var_s) + std::log1p(var_a * v_sq / var_s);
+  return {.constant = -0.5 * (log_det + kCartPoleStateDim * std::log(2 * std::numbers::pi)),
+          .e0 = (d_sq - c * d_dot_v * d_dot_v) / var_s,
+          .e1 = d_dot_v * shrink / var_s,
+          .e2 = v_sq * shrink / var_s};
+}
+
+class PreparedCartPole final : public PreparedTransitions {
+ public:
+  PreparedCartPole(const CartPoleParams& params, std::span<const double> states,
+                   std::span<const double> next_states, size_t n) {
+    quadratics_.reserve(n);
+    for (size_t i = 0; i < n; ++i) {
+      quadratics_.push_back(ForceQuadratic(params, states.subspan(i * kCartPoleStateDim, 4),
+                                           next_states.subspan(i * kCartPoleStateDim, 4)));
+    }
+  }
+
+  double LogDensityGradient(size_t i, std::span<const double> a,
+                            std::span<const double> omega,
+                            std::span<double> grad_omega) const override {
+    const Quadratic& q = quadratics_[i];
+    const double sign = CartPoleForceSign(static_cast<int>(a[0]));
+    const double force = sign * omega[0];
+    grad_omega[0] = sign * (q.e1 - force * q.e2);
+    return q.constant - 0.5 * (q.e0 - 2 * force * q.e1 + force * force * q.e2);
+  }
+
+ private:
+  std::vector<Quadratic> quadratics_;
+};
+
 }  // namespace
+
+std::unique_ptr<PreparedTransitions> CartPoleTransitionModel::Prepare(
+    std::span<const double> states, std::span<const double> next_states, size_t n) const {
+  return std::make_unique<PreparedCartPole>(params_, states, next_states, n);
+}
 
 Result<CartPoleTransitionModel> CartPoleTransitionModel::Create(
     const CartPoleParams& params) {

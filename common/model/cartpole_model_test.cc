@@ -146,6 +146,35 @@ TEST(CartPoleModelTest, OmegaGradientMatchesFiniteDifferences) {
   }
 }
 
+TEST(CartPoleModelTest, PreparedEvaluationEqualsTheDirectOne) {
+  const auto model = *CartPoleTransitionModel::Create({});
+  Rng rng(31);
+  const size_t n = 50;
+  std::vector<double> states(4 * n), next(4 * n);
+  for (size_t i = 0; i < n; ++i) {
+    CartPoleState s;
+    for (double& x : s) x = 0.1 * rng.Normal();
+    const CartPoleState s2 = CartPoleDeterministicStep(s, 7.0 * (rng.Uniform() < 0.5 ? 1 : -1));
+    for (int k = 0; k < 4; ++k) {
+      states[4 * i + k] = s[k];
+      next[4 * i + k] = s2[k] + 1e-3 * rng.Normal();
+    }
+  }
+  const auto prepared = model.Prepare(states, next, n);
+  for (size_t i = 0; i < n; ++i) {
+    for (double action : {0.0, 1.0}) {
+      const std::vector<double> a{action}, omega{6.5};
+      double g_direct = 0, g_prepared = 0;
+      const double direct = model.LogDensityGradient(
+          std::span<const double>(states).subspan(4 * i, 4), a,
+          std::span<const double>(next).subspan(4 * i, 4), omega, {&g_direct, 1});
+      const double fast = prepared->LogDensityGradient(i, a, omega, {&g_prepared, 1});
+      EXPECT_NEAR(fast, direct, 1e-7 * std::max(1.0, std::abs(direct)));
+      EXPECT_NEAR(g_prepared, g_direct, 1e-7 * std::max(1.0, std::abs(g_direct)));
+    }
+  }
+}
+
 TEST(CartPoleModelTest, RejectsAModelWithoutStateNoise) {
   const auto model = CartPoleTransitionModel::Create({.state_noise_std = 0});
   ASSERT_FALSE(model.has_value());

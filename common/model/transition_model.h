@@ -11,9 +11,25 @@
 #ifndef REMPS_COMMON_MODEL_TRANSITION_MODEL_H_
 #define REMPS_COMMON_MODEL_TRANSITION_MODEL_H_
 
+#include <cstddef>
+#include <memory>
 #include <span>
 
 namespace remps {
+
+// A sample set bound to a model, with the per-sample quantities that do not depend on
+// ω computed once, for callers that evaluate the same samples many times (a projection
+// runs tens of evaluations over 10⁵ samples). Sample i may be evaluated under any
+// action, which the state-kernel projection needs. Const and thread-compatible.
+class PreparedTransitions {
+ public:
+  virtual ~PreparedTransitions() = default;
+
+  // log P_ω(s'_i|s_i, a), with ∂/∂ω written into grad_omega.
+  virtual double LogDensityGradient(size_t i, std::span<const double> a,
+                                    std::span<const double> omega,
+                                    std::span<double> grad_omega) const = 0;
+};
 
 class TransitionModel {
  public:
@@ -39,6 +55,12 @@ class TransitionModel {
                                     std::span<const double> s_next,
                                     std::span<const double> omega,
                                     std::span<double> grad_omega) const = 0;
+
+  // Binds n samples, given as row-major n × state_dim arrays that must outlive the
+  // result. The default precomputes nothing and calls LogDensityGradient().
+  virtual std::unique_ptr<PreparedTransitions> Prepare(std::span<const double> states,
+                                                       std::span<const double> next_states,
+                                                       size_t n) const;
 };
 
 }  // namespace remps

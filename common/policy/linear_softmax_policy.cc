@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/base/check.h"
 #include "common/math/log_sum_exp.h"
 
 namespace remps {
@@ -106,6 +107,29 @@ double LinearSoftmaxPolicy::LogProbGradient(std::span<const double> state,
     g[state_dim_] = coefficient;
   }
   return logits_[chosen] - lse;
+}
+
+void LinearSoftmaxPolicy::AllActionLogProbs(std::span<const double> state,
+                                            std::span<double> log_probs) const {
+  REMPS_DCHECK(static_cast<int>(log_probs.size()) == num_actions_);
+  const double lse = Probabilities(state, probabilities_);
+  for (int a = 0; a < num_actions_; ++a) log_probs[a] = logits_[a] - lse;
+}
+
+void LinearSoftmaxPolicy::AccumulateScore(std::span<const double> state,
+                                          std::span<const double> log_probs,
+                                          std::span<const double> coefficients,
+                                          std::span<double> grad) const {
+  double total = 0;
+  for (int a = 0; a < num_actions_; ++a) total += coefficients[a];
+  const int stride = state_dim_ + 1;
+  for (int b = 0; b < num_actions_; ++b) {
+    const double c = coefficients[b] - total * std::exp(log_probs[b]);
+    if (c == 0) continue;
+    double* block = grad.data() + b * stride;
+    for (int i = 0; i < state_dim_; ++i) block[i] += c * state[i];
+    block[state_dim_] += c;
+  }
 }
 
 std::unique_ptr<Policy> LinearSoftmaxPolicy::Clone() const {

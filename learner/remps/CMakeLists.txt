@@ -6,3 +6,7 @@ remps_library(NAME remps_learner_core
 remps_test(NAME remps_core_test
   SRCS dual_test.cc projection_test.cc exact_remps_test.cc
   DEPS remps_learner_core)
+
+remps_benchmark(NAME remps_benchmark
+  SRCS remps_benchmark.cc
+  DEPS remps_learner_core)

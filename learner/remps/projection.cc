@@ -37,29 +37,29 @@ struct Layout {
 };
 
 // Per-thread state: a policy clone and gradient buffers, so threads share nothing
-// mutable.
+// mutable. Each thread makes its own (in its own allocation arena), so that the
+// per-sample writes of two threads never share a cache line.
 struct Workspace {
   std::unique_ptr<Policy> policy;
   std::vector<double> action;
-  std::vector<std::vector<double>> grad_theta;  // one per action (kernel mixture)
-  std::vector<std::vector<double>> grad_omega;
+  std::vector<double> all_log_probs;            // log π(a|s) for every action
+  std::vector<std::vector<double>> grad_omega;  // ∇ω log P(s'|s,a), one per action
   std::vector<double> log_terms;
-  std::vector<double> loss_grad;
-  double loss = 0;
+  std::vector<double> responsibilities;
+  std::vector<double> sample_grad;
 };
 
-std::vector<Workspace> MakeWorkspaces(const ProjectionInput& input, int num_actions,
-                                      const Layout& layout) {
-  std::vector<Workspace> workspaces(std::max(1, input.num_threads));
-  for (Workspace& w : workspaces) {
-    w.policy = input.policy->Clone();
-    w.action.resize(input.policy->action_dim());
-    w.grad_theta.assign(num_actions, std::vector<double>(layout.num_theta));
-    w.grad_omega.assign(num_actions, std::vector<double>(layout.num_omega));
-    w.log_terms.resize(num_actions);
-    w.loss_grad.resize(layout.size());
-  }
-  return workspaces;
+Workspace MakeWorkspace(const ProjectionInput& input, int num_actions,
+                        const Layout& layout) {
+  Workspace w;
+  w.policy = input.policy->Clone();
+  w.action.resize(input.policy->action_dim());
+  w.all_log_probs.resize(num_actions);
+  w.responsibilities.resize(num_actions);
+  w.grad_omega.assign(num_actions, std::vector<double>(layout.num_omega));
+  w.log_terms.resize(num_actions);
+  w.sample_grad.resize(layout.size());
+  return w;
 }
 
 Status ValidateInput(const ProjectionInput& in) {
@@ -125,9 +125,9 @@ using SampleTerm = std::function<double(Workspace& w, size_t i, std::span<const 
                                         std::span<double> grad)>;
 
 // The loss −Σ w_i ℓ_i + l2 |θ|² and its gradient, over all threads.
-double EvaluateLoss(const ProjectionInput& in, const Layout& layout,
-                    std::vector<Workspace>& workspaces, const SampleTerm& term,
-                    std::span<const double> z, std::span<double> grad) {
+double EvaluateLoss(const ProjectionInput& in, const Layout& layout, int num_actions,
+                    const SampleTerm& term, std::span<const double> z,
+                    std::span<double> grad) {
   const std::span<const double> theta =
       layout.part != Part::kModel ? z.first(layout.num_theta) : std::span<const double>();
   std::vector<double> omega = in.omega;
@@ -135,28 +135,35 @@ double EvaluateLoss(const ProjectionInput& in, const Layout& layout,
     const auto part = z.subspan(layout.omega_offset(), layout.num_omega);
     omega.assign(part.begin(), part.end());
   }
-  ParallelFor(static_cast<int>(workspaces.size()), in.samples->size(),
+  struct Partial {
+    double loss = 0;
+    std::vector<double> grad;
+  };
+  std::vector<Partial> partials(std::max(1, in.num_threads));
+  ParallelFor(static_cast<int>(partials.size()), in.samples->size(),
               [&](size_t chunk, size_t begin, size_t end) {
-                Workspace& w = workspaces[chunk];
+                Workspace w = MakeWorkspace(in, num_actions, layout);
                 if (!theta.empty()) REMPS_CHECK(w.policy->SetParams(theta).has_value());
-                std::fill(w.loss_grad.begin(), w.loss_grad.end(), 0.0);
-                std::vector<double> sample_grad(w.loss_grad.size());
-                w.loss = 0;
+                std::vector<double> grad_sum(layout.size(), 0.0);
+                double loss_sum = 0;
                 for (size_t i = begin; i < end; ++i) {
                   const double weight = in.samples->weight(i);
                   if (weight == 0) continue;
-                  const double l = term(w, i, omega, sample_grad);
-                  w.loss -= weight * l;
-                  for (size_t k = 0; k < sample_grad.size(); ++k) {
-                    w.loss_grad[k] -= weight * sample_grad[k];
+                  const double l = term(w, i, omega, w.sample_grad);
+                  loss_sum -= weight * l;
+                  for (size_t k = 0; k < grad_sum.size(); ++k) {
+                    grad_sum[k] -= weight * w.sample_grad[k];
                   }
                 }
+                partials[chunk] = {loss_sum, std::move(grad_sum)};
               });
   double loss = 0;
   if (!grad.empty()) std::fill(grad.begin(), grad.end(), 0.0);
-  for (const Workspace& w : workspaces) {  // chunk order: deterministic
-    loss += w.loss;
-    for (size_t k = 0; k < grad.size(); ++k) grad[k] += w.loss_grad[k];
+  for (const Partial& partial : partials) {  // chunk order: deterministic
+    loss += partial.loss;
+    for (size_t k = 0; k < grad.size() && k < partial.grad.size(); ++k) {
+      grad[k] += partial.grad[k];
+    }
   }
   for (size_t k = 0; k < theta.size(); ++k) {
     loss += in.policy_l2 * theta[k] * theta[k];
@@ -172,13 +179,47 @@ double L2Term(const ProjectionInput& in, const Layout& layout, std::span<const d
   return in.policy_l2 * sum;
 }
 
+// √ of the diagonal of the weighted Fisher information Σ w_i (∇ℓ_i)² at z: the
+// curvature scale of the log-likelihood, used to precondition the search.
+std::vector<double> FisherScale(const ProjectionInput& in, const Layout& layout,
+                                int num_actions, const SampleTerm& term,
+                                std::span<const double> z) {
+  const std::span<const double> theta =
+      layout.part != Part::kModel ? z.first(layout.num_theta) : std::span<const double>();
+  std::vector<double> omega = in.omega;
+  if (layout.part != Part::kPolicy) {
+    const auto part = z.subspan(layout.omega_offset(), layout.num_omega);
+    omega.assign(part.begin(), part.end());
+  }
+  std::vector<std::vector<double>> partials(std::max(1, in.num_threads));
+  ParallelFor(static_cast<int>(partials.size()), in.samples->size(),
+              [&](size_t chunk, size_t begin, size_t end) {
+                Workspace w = MakeWorkspace(in, num_actions, layout);
+                if (!theta.empty()) REMPS_CHECK(w.policy->SetParams(theta).has_value());
+                std::vector<double> sum(layout.size(), 0.0);
+                for (size_t i = begin; i < end; ++i) {
+                  const double weight = in.samples->weight(i);
+                  if (weight == 0 || !std::isfinite(term(w, i, omega, w.sample_grad))) continue;
+                  for (size_t k = 0; k < sum.size(); ++k) {
+                    sum[k] += weight * w.sample_grad[k] * w.sample_grad[k];
+                  }
+                }
+                partials[chunk] = std::move(sum);
+              });
+  std::vector<double> scale(layout.size(), 0.0);
+  for (const auto& partial : partials) {
+    for (size_t k = 0; k < partial.size(); ++k) scale[k] += partial[k];
+  }
+  for (double& c : scale) c = std::sqrt(c);
+  return scale;
+}
+
 // Minimises the loss of `term` over the coordinates of `layout`.
 Result<ProjectionResult> Solve(const ProjectionInput& in, const Layout& layout,
                                int num_actions, const SampleTerm& term) {
-  std::vector<Workspace> workspaces = MakeWorkspaces(in, num_actions, layout);
   StartPoint start = MakeStart(in, layout);
   const Objective objective = [&](std::span<const double> z, std::span<double> grad) {
-    return EvaluateLoss(in, layout, workspaces, term, z, grad);
+    return EvaluateLoss(in, layout, num_actions, term, z, grad);
   };
   ProjectionResult result;
   result.initial_objective = -(objective(start.z, {}) - L2Term(in, layout, start.z));
@@ -187,7 +228,8 @@ Result<ProjectionResult> Solve(const ProjectionInput& in, const Layout& layout,
       MinimizeBounded(objective, start.z, start.low, start.high,
                       {.relative_x_tolerance = 1e-8, .relative_f_tolerance = 1e-12,
                        .max_evaluations = in.max_evaluations,
-                       .sigmoid_for_finite_bounds = true}));
+                       .sigmoid_for_finite_bounds = true,
+                       .scale = FisherScale(in, layout, num_actions, term, start.z)}));
   result.final_objective = -(minimum.value - L2Term(in, layout, minimum.x));
   result.evaluations = minimum.evaluations;
   result.status = minimum.status;
@@ -211,29 +253,31 @@ double PolicyTerm(const WeightedSamples& s, Workspace& w, size_t i,
 }
 
 // ℓ = log P_ω(s'_i|s_i,a_i).
-double ModelTerm(const WeightedSamples& s, const TransitionModel& model, size_t i,
+double ModelTerm(const WeightedSamples& s, const PreparedTransitions& model, size_t i,
                  std::span<const double> omega, std::span<double> grad) {
-  return model.LogDensityGradient(s.state(i), s.action(i), s.next_state(i), omega, grad);
+  return model.LogDensityGradient(i, s.action(i), omega, grad);
 }
 
-// ℓ = log Σ_a' π_θ(a'|s_i) P_ω(s'_i|s_i,a'), gradient in (θ, ω).
-double KernelTerm(const WeightedSamples& s, const TransitionModel& model, int num_actions,
-                  Workspace& w, size_t i, std::span<const double> omega,
+// ℓ = log Σ_a' π_θ(a'|s_i) P_ω(s'_i|s_i,a'), gradient in (θ, ω): with responsibilities
+// ρ_a' ∝ π P, ∇ℓ = Σ_a' ρ_a' (∇θ log π(a'|s), ∇ω log P(s'|s,a')).
+double KernelTerm(const WeightedSamples& s, const PreparedTransitions& model,
+                  int num_actions, Workspace& w, size_t i, std::span<const double> omega,
                   std::span<double> grad) {
+  w.policy->AllActionLogProbs(s.state(i), w.all_log_probs);
   for (int a = 0; a < num_actions; ++a) {
     w.action[0] = a;
-    w.log_terms[a] = w.policy->LogProbGradient(s.state(i), w.action, w.grad_theta[a]) +
-                     model.LogDensityGradient(s.state(i), w.action, s.next_state(i), omega,
-                                              w.grad_omega[a]);
+    w.log_terms[a] =
+        w.all_log_probs[a] + model.LogDensityGradient(i, w.action, omega, w.grad_omega[a]);
   }
-  const double lse = LogSumExp(w.log_terms);
   std::fill(grad.begin(), grad.end(), 0.0);
+  const double lse = Softmax(w.log_terms, w.responsibilities);
   if (!std::isfinite(lse)) return lse;
-  const size_t nt = w.grad_theta[0].size();
+  const size_t nt = grad.size() - w.grad_omega[0].size();
+  w.policy->AccumulateScore(s.state(i), w.all_log_probs, w.responsibilities,
+                            grad.first(nt));
   for (int a = 0; a < num_actions; ++a) {
-    const double responsibility = std::exp(w.log_terms[a] - lse);
+    const double responsibility = w.responsibilities[a];
     if (responsibility == 0) continue;
-    for (size_t k = 0; k < nt; ++k) grad[k] += responsibility * w.grad_theta[a][k];
     for (size_t k = 0; k < w.grad_omega[a].size(); ++k) {
       grad[nt + k] += responsibility * w.grad_omega[a][k];
     }
@@ -261,33 +305,46 @@ int NumericalRank(const Eigen::MatrixXd& fisher) {
 
 // Rank of the weighted Fisher information of the kernel likelihood against that of the
 // joint policy × model likelihood at (θ, ω): a lower kernel rank means the state kernel
-// loses directions of (θ, ω) that the samples do determine, so its maximiser is not
-// locally unique. Checked at the solution: a start point can be degenerate by accident
-// (on the chain's line θ + ω = 1 both states' kernels have parallel gradients).
-Status CheckKernelIdentifiable(const ProjectionInput& in, int num_actions,
-                               std::span<const double> theta,
+// loses directions of (θ, ω) that the samples do determine. For continuous states,
+// where the structural test of identifiability.h does not apply.
+Status CheckKernelIdentifiable(const ProjectionInput& in, const PreparedTransitions& model,
+                               int num_actions, std::span<const double> theta,
                                std::span<const double> omega_at) {
   const Layout layout{in.policy->num_params(), in.model->configuration_dim(), Part::kBoth};
   const int p = layout.size();
   if (p > kMaxParamsForIdentifiabilityCheck) return OkStatus();
-  std::vector<Workspace> ws = MakeWorkspaces(in, num_actions, layout);
-  Workspace& w = ws.front();
-  REMPS_RETURN_IF_ERROR(w.policy->SetParams(theta));
+  REMPS_RETURN_IF_ERROR(ValidateParams(theta, in.policy->bounds()));
   const std::vector<double> omega(omega_at.begin(), omega_at.end());
-  Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(p, p), joint = kernel;
-  Eigen::VectorXd g_kernel(p), g_joint(p);
   const WeightedSamples& s = *in.samples;
-  for (size_t i = 0; i < s.size(); ++i) {
-    if (s.weight(i) == 0) continue;
-    KernelTerm(s, *in.model, num_actions, w, i, omega,
-               std::span<double>(g_kernel.data(), p));
-    PolicyTerm(s, w, i, std::span<double>(g_joint.data(), layout.num_theta));
-    ModelTerm(s, *in.model, i, omega,
-              std::span<double>(g_joint.data() + layout.num_theta, layout.num_omega));
-    if (!g_kernel.allFinite() || !g_joint.allFinite()) continue;
-    kernel.noalias() += s.weight(i) * g_kernel * g_kernel.transpose();
-    joint.noalias() += s.weight(i) * g_joint * g_joint.transpose();
+  struct Partial {
+    Eigen::MatrixXd kernel, joint;
+  };
+  std::vector<Partial> partials(std::max(1, in.num_threads));
+  ParallelFor(static_cast<int>(partials.size()), s.size(), [&](size_t chunk, size_t begin,
+                                                               size_t end) {
+    Workspace w = MakeWorkspace(in, num_actions, layout);
+    REMPS_CHECK(w.policy->SetParams(theta).has_value());
+    Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(p, p), joint = kernel;
+    Eigen::VectorXd g_kernel(p), g_joint(p);
+    for (size_t i = begin; i < end; ++i) {
+      if (s.weight(i) == 0) continue;
+      KernelTerm(s, model, num_actions, w, i, omega, std::span<double>(g_kernel.data(), p));
+      PolicyTerm(s, w, i, std::span<double>(g_joint.data(), layout.num_theta));
+      ModelTerm(s, model, i, omega,
+                std::span<double>(g_joint.data() + layout.num_theta, layout.num_omega));
+      if (!g_kernel.allFinite() || !g_joint.allFinite()) continue;
+      kernel.selfadjointView<Eigen::Lower>().rankUpdate(g_kernel, s.weight(i));
+      joint.selfadjointView<Eigen::Lower>().rankUpdate(g_joint, s.weight(i));
+    }
+    partials[chunk] = {std::move(kernel), std::move(joint)};
+  });
+  Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(p, p), joint = kernel;
+  for (const Partial& partial : partials) {
+    kernel += partial.kernel;
+    joint += partial.joint;
   }
+  kernel = kernel.selfadjointView<Eigen::Lower>();
+  joint = joint.selfadjointView<Eigen::Lower>();
   const int kernel_rank = NumericalRank(kernel), joint_rank = NumericalRank(joint);
   if (kernel_rank < joint_rank) return NotIdentifiable(kernel_rank, joint_rank);
   return OkStatus();
@@ -318,7 +375,9 @@ Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& in) {
   REMPS_ASSIGN_OR_RETURN(ProjectionResult policy, ProjectPolicyOnly(in));
   const Layout layout{in.policy->num_params(), in.model->configuration_dim(), Part::kModel};
   const WeightedSamples& s = *in.samples;
-  const TransitionModel& model = *in.model;
+  const std::unique_ptr<PreparedTransitions> prepared =
+      in.model->Prepare(s.states(), s.next_states(), s.size());
+  const PreparedTransitions& model = *prepared;
   REMPS_ASSIGN_OR_RETURN(
       ProjectionResult configuration,
       Solve(in, layout, 1,
@@ -342,7 +401,13 @@ Result<ProjectionResult> ProjectStateKernel(const ProjectionInput& in) {
   }
   const Layout layout{in.policy->num_params(), in.model->configuration_dim(), Part::kBoth};
   const WeightedSamples& s = *in.samples;
-  const TransitionModel& model = *in.model;
+  const std::unique_ptr<PreparedTransitions> prepared =
+      in.model->Prepare(s.states(), s.next_states(), s.size());
+  const PreparedTransitions& model = *prepared;
+  if (!in.spec->observation_space.is_finite()) {
+    REMPS_RETURN_IF_ERROR(
+        CheckKernelIdentifiable(in, model, num_actions, in.policy->params(), in.omega));
+  }
   REMPS_ASSIGN_OR_RETURN(
       ProjectionResult result,
       Solve(in, layout, num_actions,
@@ -350,10 +415,6 @@ Result<ProjectionResult> ProjectStateKernel(const ProjectionInput& in) {
                                       std::span<double> g) {
               return KernelTerm(s, model, num_actions, w, i, omega, g);
             }));
-  if (!in.spec->observation_space.is_finite()) {
-    REMPS_RETURN_IF_ERROR(
-        CheckKernelIdentifiable(in, num_actions, result.theta, result.omega));
-  }
   return result;
 }
 

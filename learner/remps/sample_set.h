@@ -33,6 +33,9 @@ class WeightedSamples {
     return {next_states_.data() + i * state_dim_, static_cast<size_t>(state_dim_)};
   }
   double weight(size_t i) const { return weights_[i]; }
+  // Row-major size() × state_dim() arrays.
+  std::span<const double> states() const { return states_; }
+  std::span<const double> next_states() const { return next_states_; }
 
  private:
   WeightedSamples() = default;

@@ -1,0 +1,33 @@
+#include "common/model/transition_model.h"
+
+namespace remps {
+namespace {
+
+// No precomputation: each evaluation calls the model with the sample's spans.
+class UnpreparedTransitions final : public PreparedTransitions {
+ public:
+  UnpreparedTransitions(const TransitionModel& model, std::span<const double> states,
+                        std::span<const double> next_states)
+      : model_(model), states_(states), next_states_(next_states) {}
+
+  double LogDensityGradient(size_t i, std::span<const double> a,
+                            std::span<const double> omega,
+                            std::span<double> grad_omega) const override {
+    const size_t d = static_cast<size_t>(model_.state_dim());
+    return model_.LogDensityGradient(states_.subspan(i * d, d), a,
+                                     next_states_.subspan(i * d, d), omega, grad_omega);
+  }
+
+ private:
+  const TransitionModel& model_;
+  std::span<const double> states_, next_states_;
+};
+
+}  // namespace
+
+std::unique_ptr<PreparedTransitions> TransitionModel::Prepare(
+    std::span<const double> states, std::span<const double> next_states, size_t) const {
+  return std::make_unique<UnpreparedTransitions>(*this, states, next_states);
+}
+
+}  // namespace remps
