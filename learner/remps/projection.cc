@@ -47,6 +47,7 @@ struct Workspace {
   std::vector<double> log_terms;
   std::vector<double> responsibilities;
   std::vector<double> sample_grad;
+  std::vector<double> score;  // ∇θ log π(a|s) of one action
 };
 
 Workspace MakeWorkspace(const ProjectionInput& input, int num_actions,
@@ -59,6 +60,7 @@ Workspace MakeWorkspace(const ProjectionInput& input, int num_actions,
   w.grad_omega.assign(num_actions, std::vector<double>(layout.num_omega));
   w.log_terms.resize(num_actions);
   w.sample_grad.resize(layout.size());
+  w.score.resize(layout.num_theta);
   return w;
 }
 
@@ -121,8 +123,10 @@ StartPoint MakeStart(const ProjectionInput& in, const Layout& layout) {
 }
 
 // ℓ_i and its gradient for one sample; writes into w.loss_grad-sized `grad`.
+// Returns ℓ_i and adds scale · ∇ℓ_i into `accumulator` (adding in place saves a
+// per-sample clear and copy on the hot path).
 using SampleTerm = std::function<double(Workspace& w, size_t i, std::span<const double> omega,
-                                        std::span<double> grad)>;
+                                        double scale, std::span<double> accumulator)>;
 
 // The loss −Σ w_i ℓ_i + l2 |θ|² and its gradient, over all threads.
 double EvaluateLoss(const ProjectionInput& in, const Layout& layout, int num_actions,
@@ -149,11 +153,7 @@ double EvaluateLoss(const ProjectionInput& in, const Layout& layout, int num_act
                 for (size_t i = begin; i < end; ++i) {
                   const double weight = in.samples->weight(i);
                   if (weight == 0) continue;
-                  const double l = term(w, i, omega, w.sample_grad);
-                  loss_sum -= weight * l;
-                  for (size_t k = 0; k < grad_sum.size(); ++k) {
-                    grad_sum[k] -= weight * w.sample_grad[k];
-                  }
+                  loss_sum -= weight * term(w, i, omega, -weight, grad_sum);
                 }
                 partials[chunk] = {loss_sum, std::move(grad_sum)};
               });
@@ -199,7 +199,9 @@ std::vector<double> FisherScale(const ProjectionInput& in, const Layout& layout,
                 std::vector<double> sum(layout.size(), 0.0);
                 for (size_t i = begin; i < end; ++i) {
                   const double weight = in.samples->weight(i);
-                  if (weight == 0 || !std::isfinite(term(w, i, omega, w.sample_grad))) continue;
+                  if (weight == 0) continue;
+                  std::fill(w.sample_grad.begin(), w.sample_grad.end(), 0.0);
+                  if (!std::isfinite(term(w, i, omega, 1.0, w.sample_grad))) continue;
                   for (size_t k = 0; k < sum.size(); ++k) {
                     sum[k] += weight * w.sample_grad[k] * w.sample_grad[k];
                   }
@@ -247,41 +249,48 @@ Result<ProjectionResult> Solve(const ProjectionInput& in, const Layout& layout,
 }
 
 // ℓ = log π_θ(a_i|s_i).
-double PolicyTerm(const WeightedSamples& s, Workspace& w, size_t i,
-                  std::span<double> grad) {
-  return w.policy->LogProbGradient(s.state(i), s.action(i), grad);
+double PolicyTerm(const WeightedSamples& s, Workspace& w, size_t i, double scale,
+                  std::span<double> accumulator) {
+  const double l = w.policy->LogProbGradient(s.state(i), s.action(i), w.score);
+  for (size_t k = 0; k < w.score.size(); ++k) accumulator[k] += scale * w.score[k];
+  return l;
 }
 
 // ℓ = log P_ω(s'_i|s_i,a_i).
 double ModelTerm(const WeightedSamples& s, const PreparedTransitions& model, size_t i,
-                 std::span<const double> omega, std::span<double> grad) {
-  return model.LogDensityGradient(i, s.action(i), omega, grad);
+                 std::span<const double> omega, double scale, std::span<double> accumulator,
+                 Workspace& w) {
+  const double l = model.LogDensityGradient(i, s.action(i), omega, w.grad_omega[0]);
+  for (size_t k = 0; k < w.grad_omega[0].size(); ++k) {
+    accumulator[k] += scale * w.grad_omega[0][k];
+  }
+  return l;
 }
 
 // ℓ = log Σ_a' π_θ(a'|s_i) P_ω(s'_i|s_i,a'), gradient in (θ, ω): with responsibilities
 // ρ_a' ∝ π P, ∇ℓ = Σ_a' ρ_a' (∇θ log π(a'|s), ∇ω log P(s'|s,a')).
 double KernelTerm(const WeightedSamples& s, const PreparedTransitions& model,
                   int num_actions, Workspace& w, size_t i, std::span<const double> omega,
-                  std::span<double> grad) {
+                  double scale, std::span<double> accumulator) {
   w.policy->AllActionLogProbs(s.state(i), w.all_log_probs);
   for (int a = 0; a < num_actions; ++a) {
     w.action[0] = a;
     w.log_terms[a] =
         w.all_log_probs[a] + model.LogDensityGradient(i, w.action, omega, w.grad_omega[a]);
   }
-  std::fill(grad.begin(), grad.end(), 0.0);
   const double lse = Softmax(w.log_terms, w.responsibilities);
   if (!std::isfinite(lse)) return lse;
-  const size_t nt = grad.size() - w.grad_omega[0].size();
-  w.policy->AccumulateScore(s.state(i), w.all_log_probs, w.responsibilities,
-                            grad.first(nt));
+  const size_t nt = accumulator.size() - w.grad_omega[0].size();
   for (int a = 0; a < num_actions; ++a) {
-    const double responsibility = w.responsibilities[a];
-    if (responsibility == 0) continue;
+    const double coefficient = scale * w.responsibilities[a];
+    w.responsibilities[a] = coefficient;
+    if (coefficient == 0) continue;
     for (size_t k = 0; k < w.grad_omega[a].size(); ++k) {
-      grad[nt + k] += responsibility * w.grad_omega[a][k];
+      accumulator[nt + k] += coefficient * w.grad_omega[a][k];
     }
   }
+  w.policy->AccumulateScore(s.state(i), w.all_log_probs, w.responsibilities,
+                            accumulator.first(nt));
   return lse;
 }
 
@@ -328,10 +337,13 @@ Status CheckKernelIdentifiable(const ProjectionInput& in, const PreparedTransiti
     Eigen::VectorXd g_kernel(p), g_joint(p);
     for (size_t i = begin; i < end; ++i) {
       if (s.weight(i) == 0) continue;
-      KernelTerm(s, model, num_actions, w, i, omega, std::span<double>(g_kernel.data(), p));
-      PolicyTerm(s, w, i, std::span<double>(g_joint.data(), layout.num_theta));
-      ModelTerm(s, model, i, omega,
-                std::span<double>(g_joint.data() + layout.num_theta, layout.num_omega));
+      g_kernel.setZero();
+      g_joint.setZero();
+      KernelTerm(s, model, num_actions, w, i, omega, 1.0,
+                 std::span<double>(g_kernel.data(), p));
+      PolicyTerm(s, w, i, 1.0, std::span<double>(g_joint.data(), layout.num_theta));
+      ModelTerm(s, model, i, omega, 1.0,
+                std::span<double>(g_joint.data() + layout.num_theta, layout.num_omega), w);
       if (!g_kernel.allFinite() || !g_joint.allFinite()) continue;
       kernel.selfadjointView<Eigen::Lower>().rankUpdate(g_kernel, s.weight(i));
       joint.selfadjointView<Eigen::Lower>().rankUpdate(g_joint, s.weight(i));
@@ -366,9 +378,8 @@ Result<ProjectionResult> ProjectPolicyOnly(const ProjectionInput& in) {
   const Layout layout{in.policy->num_params(), in.model->configuration_dim(), Part::kPolicy};
   const WeightedSamples& s = *in.samples;
   return Solve(in, layout, 1,
-               [&s](Workspace& w, size_t i, std::span<const double>, std::span<double> g) {
-                 return PolicyTerm(s, w, i, g);
-               });
+               [&s](Workspace& w, size_t i, std::span<const double>, double scale,
+                    std::span<double> g) { return PolicyTerm(s, w, i, scale, g); });
 }
 
 Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& in) {
@@ -381,8 +392,10 @@ Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& in) {
   REMPS_ASSIGN_OR_RETURN(
       ProjectionResult configuration,
       Solve(in, layout, 1,
-            [&s, &model](Workspace&, size_t i, std::span<const double> omega,
-                         std::span<double> g) { return ModelTerm(s, model, i, omega, g); }));
+            [&s, &model](Workspace& w, size_t i, std::span<const double> omega, double scale,
+                         std::span<double> g) {
+              return ModelTerm(s, model, i, omega, scale, g, w);
+            }));
   policy.omega = configuration.omega;
   policy.initial_objective += configuration.initial_objective;
   policy.final_objective += configuration.final_objective;
@@ -412,8 +425,8 @@ Result<ProjectionResult> ProjectStateKernel(const ProjectionInput& in) {
       ProjectionResult result,
       Solve(in, layout, num_actions,
             [&s, &model, num_actions](Workspace& w, size_t i, std::span<const double> omega,
-                                      std::span<double> g) {
-              return KernelTerm(s, model, num_actions, w, i, omega, g);
+                                      double scale, std::span<double> g) {
+              return KernelTerm(s, model, num_actions, w, i, omega, scale, g);
             }));
   return result;
 }
