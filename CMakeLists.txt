@@ -15,7 +15,8 @@ option(REMPS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(REMPS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
 # Designated initialisers rely on default member values, so omitted fields are intended.
-set(REMPS_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
+# g++ 12 reports false -Wrestrict errors inside std::string concatenation (GCC PR 105329).
+set(REMPS_WARNINGS -Wall -Wextra -Wno-missing-field-initializers -Wno-restrict)
 if(REMPS_WERROR)
   list(APPEND REMPS_WARNINGS -Werror)
 endif()

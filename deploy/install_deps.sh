@@ -13,6 +13,7 @@ packages=(
   libspdlog-dev                             # logging
   libboost-dev                              # ziggurat normal sampler (Boost.Random, header-only)
   libgtest-dev libgmock-dev libbenchmark-dev # tests and benchmarks
+  gnuplot-nox                               # figures of the results docs
 )
 
 missing=()

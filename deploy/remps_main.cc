@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "deploy/aggregate.h"
 #include "deploy/demo.h"
 #include "deploy/run_command.h"
 
@@ -66,6 +67,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (command == "demo") return Demo(args);
   if (command == "run") return Run(args);
+  if (command == "aggregate") return remps::AggregateCommand(args);
+  if (command == "chain-surface") return remps::ChainSurfaceCommand(args);
   if (command == "help" || command == "--help" || command == "-h") {
     std::fputs(kUsage, stdout);
     return 0;

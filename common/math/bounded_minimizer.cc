@@ -109,8 +109,16 @@ Result<MinimizerResult> MinimizeTransformed(const Objective& objective,
       dx_du = (high[i] - low[i]) * s * (1 - s);
     }
     if (i < options.scale.size() && options.scale[i] > 0 && std::isfinite(options.scale[i])) {
-      scale[i] = std::max(options.scale[i] * dx_du, 1e-12);
+      scale[i] = options.scale[i] * dx_du;
+    } else {
+      scale[i] = 0;  // no information: set below
     }
+  }
+  // Coordinates without curvature information (or with almost none: a parameter the
+  // data barely determine) get the largest scale's millionth, never a degenerate one.
+  const double largest = *std::max_element(scale.begin(), scale.end());
+  for (size_t i = 0; i < n; ++i) {
+    scale[i] = largest > 0 ? std::max(scale[i], 1e-6 * largest) : 1.0;
     u0[i] *= scale[i];
     u_low[i] *= scale[i];
     u_high[i] *= scale[i];
@@ -163,8 +171,20 @@ Result<MinimizerResult> MinimizeBounded(const Objective& objective,
                                   std::to_string(high[i]) + "]");
     }
   }
+  // A start that is already stationary (often: a parameter pinned at its bound by a
+  // gradient pointing outward) is the answer; the changes of variables below
+  // degenerate there.
+  if (IsStationary(objective, x0, low, high)) {
+    return MinimizerResult{.x = x0, .value = objective(x0, {}), .evaluations = 2,
+                           .status = "start is stationary"};
+  }
   if (options.sigmoid_for_finite_bounds || !options.scale.empty()) {
-    return MinimizeTransformed(objective, x0, low, high, options);
+    Result<MinimizerResult> transformed = MinimizeTransformed(objective, x0, low, high, options);
+    if (transformed || transformed.error().code() != ErrorCode::kNumerical) return transformed;
+    // Fall back to the plain box, where L-BFGS sees the original coordinates.
+    Result<MinimizerResult> plain = MinimizeInBox(objective, std::move(x0), low, high, options);
+    if (plain) plain->status += " (after the transformed search failed)";
+    return plain;
   }
   return MinimizeInBox(objective, std::move(x0), low, high, options);
 }

@@ -111,7 +111,8 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
     if (algorithm->uses_samples()) {
       const Result<SampleStats> stats = sampler->Collect(theta, omega, k, batch);
       if (!stats) {
-        return std::unexpected(stats.error().WithContext("iteration " + std::to_string(k)));
+        return std::unexpected(stats.error().WithContext(
+            "iteration " + std::to_string(k + 1) + "/" + std::to_string(iterations)));
       }
       row.samples = stats->transitions;
       row.episodes = stats->episodes;
@@ -125,7 +126,8 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
         {.samples = algorithm->uses_samples() ? &batch : nullptr,
          .theta = theta, .omega = omega, .iteration = k});
     if (!step) {
-      return std::unexpected(step.error().WithContext("iteration " + std::to_string(k)));
+      return std::unexpected(step.error().WithContext(
+          "iteration " + std::to_string(k + 1) + "/" + std::to_string(iterations)));
     }
     row.primal = step->primal;
     row.eta = step->eta;

@@ -83,7 +83,7 @@ TEST_F(RunnerTest, StateKernelOnTheChainFailsWithTheReason) {
       Config("algorithm { remps { projection: PROJECTION_STATE_KERNEL } }"), {.run_dir = dir_});
   ASSERT_FALSE(outcome.has_value());
   EXPECT_EQ(outcome.error().code(), ErrorCode::kNotIdentifiable);
-  EXPECT_NE(outcome.error().message().find("iteration 0"), std::string::npos);
+  EXPECT_NE(outcome.error().message().find("iteration 1/4"), std::string::npos);
 }
 
 }  // namespace
