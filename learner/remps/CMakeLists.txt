@@ -4,7 +4,7 @@ remps_library(NAME remps_learner_core
   DEPS remps_math remps_cmdp remps_policy remps_model remps_rollout remps_idl_proto)
 
 remps_test(NAME remps_core_test
-  SRCS dual_test.cc projection_test.cc exact_remps_test.cc
+  SRCS dual_test.cc projection_test.cc exact_remps_test.cc remps_algorithm_test.cc
   DEPS remps_learner_core)
 
 remps_benchmark(NAME remps_benchmark
