@@ -19,7 +19,7 @@ std::vector<std::string> SplitCsv(const std::string& line) {
 }
 
 Result<std::map<uint64_t, double>> ReadColumn(const std::filesystem::path& dir,
-                                             const std::string& column) {
+                                              const std::string& column) {
   const std::filesystem::path path = dir / "metrics.csv";
   std::ifstream in(path);
   if (!in) return IoError("cannot open '" + path.string() + "'");
@@ -32,7 +32,8 @@ Result<std::map<uint64_t, double>> ReadColumn(const std::filesystem::path& dir,
     if (names[i] == "iteration") iteration_index = i;
   }
   if (index == names.size() || iteration_index == names.size()) {
-    return NotFoundError("'" + path.string() + "' has no column '" + column + "'");
+    return NotFoundError("'" + path.string() + "' has no column '" + column +
+                         "'");
   }
   std::map<uint64_t, double> values;
   for (std::string line; std::getline(in, line);) {
@@ -41,7 +42,8 @@ Result<std::map<uint64_t, double>> ReadColumn(const std::filesystem::path& dir,
     try {
       values[std::stoull(cells[iteration_index])] = std::stod(cells[index]);
     } catch (const std::exception&) {
-      return InvalidArgumentError("'" + path.string() + "': malformed row '" + line + "'");
+      return InvalidArgumentError("'" + path.string() + "': malformed row '" +
+                                  line + "'");
     }
   }
   return values;
@@ -50,22 +52,25 @@ Result<std::map<uint64_t, double>> ReadColumn(const std::filesystem::path& dir,
 }  // namespace
 
 double StudentT95(size_t dof) {
-  static const double kTable[] = {0,     12.706, 4.303, 3.182, 2.776, 2.571, 2.447,
-                                  2.365, 2.306,  2.262, 2.228, 2.201, 2.179, 2.160,
-                                  2.145, 2.131,  2.120, 2.110, 2.101, 2.093, 2.086,
-                                  2.080, 2.074,  2.069, 2.064, 2.060, 2.056, 2.052,
-                                  2.048, 2.045,  2.042};
+  static const double kTable[] = {
+      0,     12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365,
+      2.306, 2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
+      2.120, 2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069,
+      2.064, 2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
   if (dof == 0) return NAN;
   return dof < std::size(kTable) ? kTable[dof] : 1.96;
 }
 
 Result<std::vector<AggregateRow>> AggregateColumn(
-    const std::vector<std::filesystem::path>& run_dirs, const std::string& column) {
-  if (run_dirs.empty()) return InvalidArgumentError("aggregate: no run directories");
+    const std::vector<std::filesystem::path>& run_dirs,
+    const std::string& column) {
+  if (run_dirs.empty())
+    return InvalidArgumentError("aggregate: no run directories");
   std::map<uint64_t, std::vector<double>> by_iteration;
   for (const auto& dir : run_dirs) {
     REMPS_ASSIGN_OR_RETURN(const auto values, ReadColumn(dir, column));
-    for (const auto& [iteration, value] : values) by_iteration[iteration].push_back(value);
+    for (const auto& [iteration, value] : values)
+      by_iteration[iteration].push_back(value);
   }
   std::vector<AggregateRow> rows;
   for (const auto& [iteration, values] : by_iteration) {
@@ -75,7 +80,8 @@ Result<std::vector<AggregateRow>> AggregateColumn(
     double var = 0;
     for (double v : values) var += (v - mean) * (v - mean);
     const size_t n = values.size();
-    const double half = n > 1 ? StudentT95(n - 1) * std::sqrt(var / (n - 1) / n) : 0.0;
+    const double half =
+        n > 1 ? StudentT95(n - 1) * std::sqrt(var / (n - 1) / n) : 0.0;
     rows.push_back({iteration, mean, mean - half, mean + half, n});
   }
   return rows;
@@ -88,7 +94,8 @@ int AggregateCommand(const std::vector<std::string>& args) {
     if (args[i] == "--column" && i + 1 < args.size()) {
       column = args[++i];
     } else if (args[i].rfind("--", 0) == 0) {
-      std::fprintf(stderr, "remps aggregate: unknown flag '%s'\n", args[i].c_str());
+      std::fprintf(stderr, "remps aggregate: unknown flag '%s'\n",
+                   args[i].c_str());
       return 2;
     } else {
       dirs.emplace_back(args[i]);
@@ -100,13 +107,15 @@ int AggregateCommand(const std::vector<std::string>& args) {
   }
   const auto rows = AggregateColumn(dirs, column);
   if (!rows) {
-    std::fprintf(stderr, "remps aggregate: %s\n", rows.error().message().c_str());
+    std::fprintf(stderr, "remps aggregate: %s\n",
+                 rows.error().message().c_str());
     return 2;
   }
   std::printf("iteration,mean,ci_low,ci_high,runs\n");
   for (const AggregateRow& r : *rows) {
-    std::printf("%llu,%.10g,%.10g,%.10g,%zu\n", static_cast<unsigned long long>(r.iteration),
-                r.mean, r.ci_low, r.ci_high, r.runs);
+    std::printf("%llu,%.10g,%.10g,%.10g,%zu\n",
+                static_cast<unsigned long long>(r.iteration), r.mean, r.ci_low,
+                r.ci_high, r.runs);
   }
   return 0;
 }
@@ -120,7 +129,8 @@ int ChainSurfaceCommand(const std::vector<std::string>& args) {
       grid = 0;
     }
   } else if (!args.empty()) {
-    std::fprintf(stderr, "remps chain-surface: usage: remps chain-surface [--grid N]\n");
+    std::fprintf(
+        stderr, "remps chain-surface: usage: remps chain-surface [--grid N]\n");
     return 2;
   }
   if (grid < 2 || grid > 1001) {
@@ -132,8 +142,9 @@ int ChainSurfaceCommand(const std::vector<std::string>& args) {
   for (int i = 0; i < grid; ++i) {
     for (int k = 0; k < grid; ++k) {
       const double theta = i / (grid - 1.0), omega = k / (grid - 1.0);
-      std::printf("%.6g,%.6g,%.10g\n", theta, omega,
-                  ChainAverageRewardClosedForm(theta, omega, params.slip_ratio_k));
+      std::printf(
+          "%.6g,%.6g,%.10g\n", theta, omega,
+          ChainAverageRewardClosedForm(theta, omega, params.slip_ratio_k));
     }
     std::printf("\n");  // gnuplot's blank line between scan lines
   }

@@ -44,7 +44,8 @@ TEST_F(AggregateTest, MissingColumnOrFileIsNamed) {
   const auto a = Run("a", "iteration,j_exact\n0,1\n");
   const auto missing = AggregateColumn({a}, "omega_0");
   ASSERT_FALSE(missing.has_value());
-  EXPECT_NE(missing.error().message().find("no column 'omega_0'"), std::string::npos);
+  EXPECT_NE(missing.error().message().find("no column 'omega_0'"),
+            std::string::npos);
   EXPECT_FALSE(AggregateColumn({root_ / "nope"}, "j_exact").has_value());
   const auto bad = Run("bad", "iteration,j_exact\nx,1\n");
   EXPECT_FALSE(AggregateColumn({bad}, "j_exact").has_value());

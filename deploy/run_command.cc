@@ -17,18 +17,21 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (arg == "--set" || arg == "--out") {
-      if (i + 1 == args.size()) return InvalidArgumentError(arg + " needs a value");
+      if (i + 1 == args.size())
+        return InvalidArgumentError(arg + " needs a value");
       (arg == "--set" ? overrides.emplace_back() : out) = args[++i];
     } else if (arg.rfind("--set=", 0) == 0) {
       overrides.push_back(arg.substr(6));
     } else if (arg.rfind("--out=", 0) == 0) {
       out = arg.substr(6);
     } else if (arg.rfind("--", 0) == 0) {
-      return InvalidArgumentError("unknown flag '" + arg + "' (use --set, --out)");
+      return InvalidArgumentError("unknown flag '" + arg +
+                                  "' (use --set, --out)");
     } else if (config_path.empty()) {
       config_path = arg;
     } else {
-      return InvalidArgumentError("unexpected argument '" + arg + "': one CONFIG only");
+      return InvalidArgumentError("unexpected argument '" + arg +
+                                  "': one CONFIG only");
     }
   }
   if (config_path.empty()) return InvalidArgumentError("missing CONFIG file");
@@ -43,9 +46,10 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
   }
   const Status valid = ValidateExperimentConfig(config);
   if (!valid) return std::unexpected(valid.error().WithContext(config_path));
-  RunCommand command{.config = config,
-                     .run_dir = out.empty() ? std::filesystem::path("runs") / config.name()
-                                            : std::filesystem::path(out)};
+  RunCommand command{
+      .config = config,
+      .run_dir = out.empty() ? std::filesystem::path("runs") / config.name()
+                             : std::filesystem::path(out)};
   return command;
 }
 
@@ -54,10 +58,11 @@ int ExecuteRunCommand(const RunCommand& command) {
               command.run_dir.c_str());
   std::fflush(stdout);
   const auto outcome = RunExperiment(
-      command.config, {.run_dir = command.run_dir, .progress = [](const std::string& line) {
-                         std::printf("%s\n", line.c_str());
-                         std::fflush(stdout);
-                       }});
+      command.config,
+      {.run_dir = command.run_dir, .progress = [](const std::string& line) {
+         std::printf("%s\n", line.c_str());
+         std::fflush(stdout);
+       }});
   if (!outcome) {
     std::fprintf(stderr, "remps run: %s\n", outcome.error().ToString().c_str());
     return 1;

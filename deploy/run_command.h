@@ -1,7 +1,8 @@
-// `remps run CONFIG [--set field.path=value]... [--out DIR]`: loads a text-format
-// experiment config, applies the overrides in order, validates the result and runs it
-// in-process (learner/runner/runner.h), printing one progress line per iteration.
-// The run directory defaults to runs/<config name>.
+// `remps run CONFIG [--set field.path=value]... [--out DIR]`: loads a
+// text-format experiment config, applies the overrides in order, validates the
+// result and runs it in-process (learner/runner/runner.h), printing one
+// progress line per iteration. The run directory defaults to runs/<config
+// name>.
 
 #ifndef REMPS_DEPLOY_RUN_COMMAND_H_
 #define REMPS_DEPLOY_RUN_COMMAND_H_
@@ -20,7 +21,8 @@ struct RunCommand {
   std::filesystem::path run_dir;
 };
 
-// Parses the arguments after `run`. Errors name the flag, the file or the field.
+// Parses the arguments after `run`. Errors name the flag, the file or the
+// field.
 Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args);
 
 // Runs it; returns the process exit status (0 ok, 1 failure while running).

@@ -15,7 +15,10 @@ class RunCommandTest : public ::testing::Test {
             ("remps_run_command_test_" + std::to_string(::getpid()) + ".txt");
     std::ofstream(path_) << R"pb(
       name: "cli"
-      environment { chain {} initial_omega: 0.8 }
+      environment {
+        chain {}
+        initial_omega: 0.8
+      }
       policy { chain { initial_theta: 0.2 } }
       algorithm { remps { projection: PROJECTION_STATIONARY } }
     )pb";
@@ -25,8 +28,9 @@ class RunCommandTest : public ::testing::Test {
 };
 
 TEST_F(RunCommandTest, OverridesApplyInOrderAndOutDefaultsToRunsName) {
-  const auto command = ParseRunCommand({path_.string(), "--set", "seed=4", "--set",
-                                        "algorithm.remps.epsilon=0.2", "--set=seed=5"});
+  const auto command =
+      ParseRunCommand({path_.string(), "--set", "seed=4", "--set",
+                       "algorithm.remps.epsilon=0.2", "--set=seed=5"});
   ASSERT_TRUE(command.has_value()) << command.error().message();
   EXPECT_EQ(command->config.seed(), 5u);
   EXPECT_EQ(command->config.algorithm().remps().epsilon(), 0.2);
@@ -41,9 +45,11 @@ TEST_F(RunCommandTest, BadInputIsRejectedWithTheReason) {
   EXPECT_FALSE(ParseRunCommand({"/nonexistent.txt"}).has_value());
   EXPECT_FALSE(ParseRunCommand({path_.string(), "--bogus"}).has_value());
   EXPECT_FALSE(ParseRunCommand({path_.string(), "--set"}).has_value());
-  const auto invalid = ParseRunCommand({path_.string(), "--set", "algorithm.remps.epsilon=-1"});
+  const auto invalid =
+      ParseRunCommand({path_.string(), "--set", "algorithm.remps.epsilon=-1"});
   ASSERT_FALSE(invalid.has_value());
-  EXPECT_NE(invalid.error().message().find("algorithm.remps.epsilon"), std::string::npos);
+  EXPECT_NE(invalid.error().message().find("algorithm.remps.epsilon"),
+            std::string::npos);
   EXPECT_FALSE(ParseRunCommand({path_.string(), "extra.txt"}).has_value());
 }
 

@@ -31,8 +31,10 @@ struct FiniteCmdp {
   Status Validate() const;
 };
 
-// A parametric family of finite CMDPs: the table for each ω (the chain's ChainFiniteCmdp).
-using FiniteCmdpFamily = std::function<FiniteCmdp(std::span<const double> omega)>;
+// A parametric family of finite CMDPs: the table for each ω (the chain's
+// ChainFiniteCmdp).
+using FiniteCmdpFamily =
+    std::function<FiniteCmdp(std::span<const double> omega)>;
 
 // π(a|s) as an S × A row-stochastic matrix.
 using TabularPolicy = Eigen::MatrixXd;

@@ -6,7 +6,6 @@
 #include <google/protobuf/text_format.h>
 
 #include <memory>
-
 #include <string>
 #include <vector>
 
@@ -37,7 +36,8 @@ std::string Trim(std::string s) {
 class SilentErrors : public google::protobuf::io::ErrorCollector {
  public:
   void AddError(int, int column, const std::string& message) override {
-    if (first.empty()) first = "column " + std::to_string(column + 1) + ": " + message;
+    if (first.empty())
+      first = "column " + std::to_string(column + 1) + ": " + message;
   }
   std::string first;
 };
@@ -55,16 +55,20 @@ Status ApplyOverride(std::string_view assignment, Message& root) {
   const std::vector<std::string> names = Split(path, '.');
   Message* message = &root;
   for (size_t i = 0; i < names.size(); ++i) {
-    const FieldDescriptor* field = message->GetDescriptor()->FindFieldByName(names[i]);
+    const FieldDescriptor* field =
+        message->GetDescriptor()->FindFieldByName(names[i]);
     if (field == nullptr) {
-      return NotFoundError("override " + path + ": " + message->GetDescriptor()->name() +
+      return NotFoundError("override " + path + ": " +
+                           message->GetDescriptor()->name() +
                            " has no field '" + names[i] + "'");
     }
     const bool last = i + 1 == names.size();
     if (!last) {
-      if (field->cpp_type() != FieldDescriptor::CPPTYPE_MESSAGE || field->is_repeated()) {
-        return InvalidArgumentError("override " + path + ": '" + names[i] +
-                                    "' is not a message field, so it has no sub-fields");
+      if (field->cpp_type() != FieldDescriptor::CPPTYPE_MESSAGE ||
+          field->is_repeated()) {
+        return InvalidArgumentError(
+            "override " + path + ": '" + names[i] +
+            "' is not a message field, so it has no sub-fields");
       }
       message = message->GetReflection()->MutableMessage(message, field);
       continue;
@@ -73,11 +77,11 @@ Status ApplyOverride(std::string_view assignment, Message& root) {
       return InvalidArgumentError("override " + path + ": '" + names[i] +
                                   "' is a message; set one of its fields");
     }
-    // Parse "name: value" (or "name: [v1, v2]") into an empty message of the same type
-    // with a silent parser, then merge: a bad value changes nothing.
+    // Parse "name: value" (or "name: [v1, v2]") into an empty message of the
+    // same type with a silent parser, then merge: a bad value changes nothing.
     std::string text_value = value;
-    if (field->cpp_type() == FieldDescriptor::CPPTYPE_STRING && !value.empty() &&
-        value.front() != '"' && value.front() != '\'') {
+    if (field->cpp_type() == FieldDescriptor::CPPTYPE_STRING &&
+        !value.empty() && value.front() != '"' && value.front() != '\'') {
       text_value = "\"" + google::protobuf::CEscape(value) + "\"";
     }
     if (field->is_repeated()) text_value = "[" + text_value + "]";
@@ -85,13 +89,15 @@ Status ApplyOverride(std::string_view assignment, Message& root) {
     SilentErrors errors;
     TextFormat::Parser parser;
     parser.RecordErrorsTo(&errors);
-    if (!parser.ParseFromString(field->name() + ": " + text_value, scratch.get())) {
-      return InvalidArgumentError("override " + path + ": '" + value +
-                                  "' is not a valid " + field->type_name() +
-                                  (field->is_repeated() ? " list" : " value") +
-                                  (errors.first.empty() ? "" : " (" + errors.first + ")"));
+    if (!parser.ParseFromString(field->name() + ": " + text_value,
+                                scratch.get())) {
+      return InvalidArgumentError(
+          "override " + path + ": '" + value + "' is not a valid " +
+          field->type_name() + (field->is_repeated() ? " list" : " value") +
+          (errors.first.empty() ? "" : " (" + errors.first + ")"));
     }
-    if (field->is_repeated()) message->GetReflection()->ClearField(message, field);
+    if (field->is_repeated())
+      message->GetReflection()->ClearField(message, field);
     message->MergeFrom(*scratch);
     return OkStatus();
   }

@@ -1,8 +1,9 @@
-// Command-line overrides of config fields: `--set field.path=value`, where the path is
-// the text-format field path from the root message (e.g. `algorithm.remps.epsilon=0.01`,
-// `seed=7`, `environment.initial_omega=0.5`). Intermediate messages are created (which
-// selects a oneof branch); a repeated field takes a comma-separated list that replaces
-// its contents; enum values are given by name. Errors name the path and the value.
+// Command-line overrides of config fields: `--set field.path=value`, where the
+// path is the text-format field path from the root message (e.g.
+// `algorithm.remps.epsilon=0.01`, `seed=7`, `environment.initial_omega=0.5`).
+// Intermediate messages are created (which selects a oneof branch); a repeated
+// field takes a comma-separated list that replaces its contents; enum values
+// are given by name. Errors name the path and the value.
 
 #ifndef REMPS_COMMON_CONFIG_OVERRIDES_H_
 #define REMPS_COMMON_CONFIG_OVERRIDES_H_
@@ -15,9 +16,10 @@
 
 namespace remps {
 
-// Applies one "path=value" override to `message`. On error the message may hold the
-// intermediate messages created along the path but no changed value.
-Status ApplyOverride(std::string_view assignment, google::protobuf::Message& message);
+// Applies one "path=value" override to `message`. On error the message may hold
+// the intermediate messages created along the path but no changed value.
+Status ApplyOverride(std::string_view assignment,
+                     google::protobuf::Message& message);
 
 }  // namespace remps
 

@@ -10,14 +10,18 @@ namespace {
 TEST(OverridesTest, SetsScalarsNestedFieldsEnumsAndLists) {
   config::ExperimentConfig config;
   ASSERT_TRUE(ApplyOverride("seed=7", config).has_value());
-  ASSERT_TRUE(ApplyOverride("algorithm.remps.epsilon=0.05", config).has_value());
   ASSERT_TRUE(
-      ApplyOverride("algorithm.remps.projection=PROJECTION_DISJOINT", config).has_value());
-  ASSERT_TRUE(ApplyOverride("environment.initial_omega=0.25, 0.5", config).has_value());
+      ApplyOverride("algorithm.remps.epsilon=0.05", config).has_value());
+  ASSERT_TRUE(
+      ApplyOverride("algorithm.remps.projection=PROJECTION_DISJOINT", config)
+          .has_value());
+  ASSERT_TRUE(
+      ApplyOverride("environment.initial_omega=0.25, 0.5", config).has_value());
   ASSERT_TRUE(ApplyOverride("name = tuned", config).has_value());
   EXPECT_EQ(config.seed(), 7u);
   EXPECT_EQ(config.algorithm().remps().epsilon(), 0.05);
-  EXPECT_EQ(config.algorithm().remps().projection(), config::PROJECTION_DISJOINT);
+  EXPECT_EQ(config.algorithm().remps().projection(),
+            config::PROJECTION_DISJOINT);
   ASSERT_EQ(config.environment().initial_omega_size(), 2);
   EXPECT_EQ(config.environment().initial_omega(1), 0.5);
   EXPECT_EQ(config.name(), "tuned");
@@ -25,8 +29,10 @@ TEST(OverridesTest, SetsScalarsNestedFieldsEnumsAndLists) {
 
 TEST(OverridesTest, SelectingAnotherOneofBranchReplacesTheFirst) {
   config::ExperimentConfig config;
-  ASSERT_TRUE(ApplyOverride("algorithm.remps.epsilon=0.05", config).has_value());
-  ASSERT_TRUE(ApplyOverride("algorithm.gpomdp.learning_rate=0.1", config).has_value());
+  ASSERT_TRUE(
+      ApplyOverride("algorithm.remps.epsilon=0.05", config).has_value());
+  ASSERT_TRUE(
+      ApplyOverride("algorithm.gpomdp.learning_rate=0.1", config).has_value());
   EXPECT_EQ(config.algorithm().kind_case(), config::AlgorithmConfig::kGpomdp);
 }
 
@@ -36,12 +42,15 @@ TEST(OverridesTest, ErrorsNameThePathAndChangeNothing) {
   config.mutable_environment()->add_initial_omega(0.8);
   const auto unknown = ApplyOverride("algorithm.remps.epsilom=0.1", config);
   ASSERT_FALSE(unknown.has_value());
-  EXPECT_NE(unknown.error().message().find("no field 'epsilom'"), std::string::npos);
+  EXPECT_NE(unknown.error().message().find("no field 'epsilom'"),
+            std::string::npos);
   const auto bad_value = ApplyOverride("seed=-4", config);
   ASSERT_FALSE(bad_value.has_value());
-  EXPECT_NE(bad_value.error().message().find("override seed"), std::string::npos);
+  EXPECT_NE(bad_value.error().message().find("override seed"),
+            std::string::npos);
   EXPECT_EQ(config.seed(), 3u);
-  EXPECT_FALSE(ApplyOverride("environment.initial_omega=0.1,abc", config).has_value());
+  EXPECT_FALSE(
+      ApplyOverride("environment.initial_omega=0.1,abc", config).has_value());
   EXPECT_EQ(config.environment().initial_omega(0), 0.8);
   EXPECT_FALSE(ApplyOverride("seed", config).has_value());
   EXPECT_FALSE(ApplyOverride("seed.x=1", config).has_value());

@@ -1,6 +1,6 @@
 // Adam (Kingma & Ba, 2015) for maximisation or minimisation of a flat parameter
-// vector, with its moments exposed so that a checkpoint can carry them and a resumed
-// run continues exactly.
+// vector, with its moments exposed so that a checkpoint can carry them and a
+// resumed run continues exactly.
 
 #ifndef REMPS_COMMON_MATH_ADAM_H_
 #define REMPS_COMMON_MATH_ADAM_H_
@@ -32,7 +32,8 @@ class Adam {
   const std::vector<double>& first_moment() const { return m_; }
   const std::vector<double>& second_moment() const { return v_; }
   // Fails unless both moments have num_params finite entries (v ≥ 0).
-  Status Restore(std::vector<double> first, std::vector<double> second, uint64_t steps);
+  Status Restore(std::vector<double> first, std::vector<double> second,
+                 uint64_t steps);
 
  private:
   AdamOptions options_;

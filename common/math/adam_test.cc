@@ -33,7 +33,8 @@ TEST(AdamTest, RestoredStateContinuesIdentically) {
   Adam a(1, {}), b(1, {});
   std::vector<double> xa = {0.0}, xb;
   for (int i = 0; i < 5; ++i) a.AscentStep(std::vector<double>{1.0 + i}, xa);
-  ASSERT_TRUE(b.Restore(a.first_moment(), a.second_moment(), a.steps()).has_value());
+  ASSERT_TRUE(
+      b.Restore(a.first_moment(), a.second_moment(), a.steps()).has_value());
   xb = xa;
   a.AscentStep(std::vector<double>{0.5}, xa);
   b.AscentStep(std::vector<double>{0.5}, xb);

@@ -1,11 +1,12 @@
-// Box-constrained minimisation of a smooth function with an analytic gradient, by NLopt's
-// L-BFGS (LD_LBFGS). This file is the one place where NLopt's results and exceptions
-// become remps Errors.
+// Box-constrained minimisation of a smooth function with an analytic gradient,
+// by NLopt's L-BFGS (LD_LBFGS). This file is the one place where NLopt's
+// results and exceptions become remps Errors.
 //
-// The objective writes f(x) and, when `grad` is non-empty, ∇f(x). A non-finite value
-// stops the search with a kNumerical error naming the point; L-BFGS stopping on
-// round-off is reported as a success (the best point found is returned), since it
-// usually means the optimum was reached to machine precision.
+// The objective writes f(x) and, when `grad` is non-empty, ∇f(x). A non-finite
+// value stops the search with a kNumerical error naming the point; L-BFGS
+// stopping on round-off is reported as a success (the best point found is
+// returned), since it usually means the optimum was reached to machine
+// precision.
 
 #ifndef REMPS_COMMON_MATH_BOUNDED_MINIMIZER_H_
 #define REMPS_COMMON_MATH_BOUNDED_MINIMIZER_H_
@@ -26,13 +27,15 @@ struct MinimizerOptions {
   double relative_x_tolerance = 1e-10;
   double relative_f_tolerance = 1e-12;
   int max_evaluations = 500;
-  // Optimise coordinates with two finite bounds through x = low + (high − low)·σ(u):
-  // the problem becomes unconstrained in u, which keeps L-BFGS well conditioned where
-  // the objective steepens toward a bound (a probability next to 0 or 1).
+  // Optimise coordinates with two finite bounds through x = low + (high −
+  // low)·σ(u): the problem becomes unconstrained in u, which keeps L-BFGS well
+  // conditioned where the objective steepens toward a bound (a probability next
+  // to 0 or 1).
   bool sigmoid_for_finite_bounds = false;
   // Optional per-coordinate curvature scale (e.g. √ of the Fisher information's
-  // diagonal at x0): the search runs in coordinates where the objective's curvature is
-  // about one, which L-BFGS converges in far fewer evaluations. Empty: unscaled.
+  // diagonal at x0): the search runs in coordinates where the objective's
+  // curvature is about one, which L-BFGS converges in far fewer evaluations.
+  // Empty: unscaled.
   std::vector<double> scale;
 };
 
@@ -43,8 +46,9 @@ struct MinimizerResult {
   std::string status;  // NLopt's reason for stopping, in words
 };
 
-// Minimises `objective` from x0 within [low, high] (±inf allowed). Fails if the sizes
-// differ, x0 is outside the box or not finite, or the objective becomes non-finite.
+// Minimises `objective` from x0 within [low, high] (±inf allowed). Fails if the
+// sizes differ, x0 is outside the box or not finite, or the objective becomes
+// non-finite.
 Result<MinimizerResult> MinimizeBounded(const Objective& objective,
                                         std::vector<double> x0,
                                         const std::vector<double>& low,

@@ -21,7 +21,8 @@ double Rosenbrock(std::span<const double> x, std::span<double> g) {
 }
 
 TEST(BoundedMinimizerTest, FindsTheUnconstrainedMinimum) {
-  const auto result = MinimizeBounded(Rosenbrock, {-1.2, 1.0}, {-kInf, -kInf}, {kInf, kInf});
+  const auto result =
+      MinimizeBounded(Rosenbrock, {-1.2, 1.0}, {-kInf, -kInf}, {kInf, kInf});
   ASSERT_TRUE(result.has_value()) << result.error().message();
   EXPECT_NEAR(result->x[0], 1.0, 1e-5);
   EXPECT_NEAR(result->x[1], 1.0, 1e-5);
@@ -29,15 +30,19 @@ TEST(BoundedMinimizerTest, FindsTheUnconstrainedMinimum) {
 }
 
 TEST(BoundedMinimizerTest, RespectsBounds) {
-  const auto result = MinimizeBounded(Rosenbrock, {0.0, 0.0}, {-2, -2}, {0.5, 2});
+  const auto result =
+      MinimizeBounded(Rosenbrock, {0.0, 0.0}, {-2, -2}, {0.5, 2});
   ASSERT_TRUE(result.has_value());
   EXPECT_LE(result->x[0], 0.5);
-  EXPECT_NEAR(result->x[0], 0.5, 1e-6);  // the constrained minimum lies on the bound
+  EXPECT_NEAR(result->x[0], 0.5,
+              1e-6);  // the constrained minimum lies on the bound
 }
 
 TEST(BoundedMinimizerTest, NonFiniteObjectiveIsAnError) {
-  // f(x) = x for x >= 0 and NaN below: the descent direction leads out of the domain.
-  const Objective half_line = [](std::span<const double> x, std::span<double> g) {
+  // f(x) = x for x >= 0 and NaN below: the descent direction leads out of the
+  // domain.
+  const Objective half_line = [](std::span<const double> x,
+                                 std::span<double> g) {
     if (!g.empty()) g[0] = 1;
     return x[0] >= 0 ? x[0] : NAN;
   };
@@ -47,8 +52,10 @@ TEST(BoundedMinimizerTest, NonFiniteObjectiveIsAnError) {
 }
 
 TEST(BoundedMinimizerTest, RejectsAStartOutsideTheBox) {
-  EXPECT_FALSE(MinimizeBounded(Rosenbrock, {3.0, 0.0}, {-2, -2}, {2, 2}).has_value());
-  EXPECT_FALSE(MinimizeBounded(Rosenbrock, {0.0}, {-2, -2}, {2, 2}).has_value());
+  EXPECT_FALSE(
+      MinimizeBounded(Rosenbrock, {3.0, 0.0}, {-2, -2}, {2, 2}).has_value());
+  EXPECT_FALSE(
+      MinimizeBounded(Rosenbrock, {0.0}, {-2, -2}, {2, 2}).has_value());
 }
 
 }  // namespace

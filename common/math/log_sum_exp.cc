@@ -10,8 +10,9 @@ namespace remps {
 
 namespace {
 
-// exp(d) for d ≤ 0, skipping the call where the result is 1 or underflows: libm's
-// underflow path (errno, flags) is slow, and projections hit it for every sample.
+// exp(d) for d ≤ 0, skipping the call where the result is 1 or underflows:
+// libm's underflow path (errno, flags) is slow, and projections hit it for
+// every sample.
 inline double ExpOfNonPositive(double d) {
   if (d == 0) return 1.0;
   return d < -745.0 ? 0.0 : std::exp(d);
@@ -39,7 +40,8 @@ double Softmax(std::span<const double> x, std::span<double> probabilities) {
     return max;
   }
   double sum = 0;
-  for (size_t i = 0; i < n; ++i) sum += probabilities[i] = ExpOfNonPositive(x[i] - max);
+  for (size_t i = 0; i < n; ++i)
+    sum += probabilities[i] = ExpOfNonPositive(x[i] - max);
   const double inverse = 1.0 / sum;
   for (size_t i = 0; i < n; ++i) probabilities[i] *= inverse;
   return max + std::log(sum);

@@ -42,13 +42,14 @@ GaussianTerms Evaluate(const CartPoleParams& params, std::span<const double> s,
   return {log_density, residual_dot_v * (1.0 - c * v_sq) / var_s};
 }
 
-// log N(s'; base + f v, Σ) = constant − ½ (e0 − 2 f e1 + f² e2), with d = s' − base,
-// e0 = dᵀΣ⁻¹d, e1 = dᵀΣ⁻¹v, e2 = vᵀΣ⁻¹v.
+// log N(s'; base + f v, Σ) = constant − ½ (e0 − 2 f e1 + f² e2), with d = s' −
+// base, e0 = dᵀΣ⁻¹d, e1 = dᵀΣ⁻¹v, e2 = vᵀΣ⁻¹v.
 struct Quadratic {
   double constant, e0, e1, e2;
 };
 
-Quadratic ForceQuadratic(const CartPoleParams& params, std::span<const double> s,
+Quadratic ForceQuadratic(const CartPoleParams& params,
+                         std::span<const double> s,
                          std::span<const double> s_next) {
   const CartPoleState state{s[0], s[1], s[2], s[3]};
   const CartPoleForceResponse response = CartPoleStepResponse(state);
@@ -66,7 +67,8 @@ Quadratic ForceQuadratic(const CartPoleParams& params, std::span<const double> s
   const double shrink = 1.0 - c * v_sq;  // = σ_s² / (σ_s² + σ_a²|v|²)
   const double log_det =
       kCartPoleStateDim * std::log(var_s) + std::log1p(var_a * v_sq / var_s);
-  return {.constant = -0.5 * (log_det + kCartPoleStateDim * std::log(2 * std::numbers::pi)),
+  return {.constant = -0.5 * (log_det + kCartPoleStateDim *
+                                            std::log(2 * std::numbers::pi)),
           .e0 = (d_sq - c * d_dot_v * d_dot_v) / var_s,
           .e1 = d_dot_v * shrink / var_s,
           .e2 = v_sq * shrink / var_s};
@@ -78,8 +80,9 @@ class PreparedCartPole final : public PreparedTransitions {
                    std::span<const double> next_states, size_t n) {
     quadratics_.reserve(n);
     for (size_t i = 0; i < n; ++i) {
-      quadratics_.push_back(ForceQuadratic(params, states.subspan(i * kCartPoleStateDim, 4),
-                                           next_states.subspan(i * kCartPoleStateDim, 4)));
+      quadratics_.push_back(
+          ForceQuadratic(params, states.subspan(i * kCartPoleStateDim, 4),
+                         next_states.subspan(i * kCartPoleStateDim, 4)));
     }
   }
 
@@ -100,7 +103,8 @@ class PreparedCartPole final : public PreparedTransitions {
 }  // namespace
 
 std::unique_ptr<PreparedTransitions> CartPoleTransitionModel::Prepare(
-    std::span<const double> states, std::span<const double> next_states, size_t n) const {
+    std::span<const double> states, std::span<const double> next_states,
+    size_t n) const {
   return std::make_unique<PreparedCartPole>(params_, states, next_states, n);
 }
 

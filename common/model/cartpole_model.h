@@ -33,11 +33,12 @@ class CartPoleTransitionModel final : public TransitionModel {
                             std::span<const double> omega,
                             std::span<double> grad_omega) const override;
 
-  // Precomputes, per sample, the three inner products that make log P_ω a quadratic in
-  // the force ±ω, so that an evaluation costs a few flops (no trigonometry).
-  std::unique_ptr<PreparedTransitions> Prepare(std::span<const double> states,
-                                               std::span<const double> next_states,
-                                               size_t n) const override;
+  // Precomputes, per sample, the three inner products that make log P_ω a
+  // quadratic in the force ±ω, so that an evaluation costs a few flops (no
+  // trigonometry).
+  std::unique_ptr<PreparedTransitions> Prepare(
+      std::span<const double> states, std::span<const double> next_states,
+      size_t n) const override;
 
  private:
   explicit CartPoleTransitionModel(const CartPoleParams& params)

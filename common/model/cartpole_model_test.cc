@@ -154,7 +154,8 @@ TEST(CartPoleModelTest, PreparedEvaluationEqualsTheDirectOne) {
   for (size_t i = 0; i < n; ++i) {
     CartPoleState s;
     for (double& x : s) x = 0.1 * rng.Normal();
-    const CartPoleState s2 = CartPoleDeterministicStep(s, 7.0 * (rng.Uniform() < 0.5 ? 1 : -1));
+    const CartPoleState s2 =
+        CartPoleDeterministicStep(s, 7.0 * (rng.Uniform() < 0.5 ? 1 : -1));
     for (int k = 0; k < 4; ++k) {
       states[4 * i + k] = s[k];
       next[4 * i + k] = s2[k] + 1e-3 * rng.Normal();
@@ -167,10 +168,13 @@ TEST(CartPoleModelTest, PreparedEvaluationEqualsTheDirectOne) {
       double g_direct = 0, g_prepared = 0;
       const double direct = model.LogDensityGradient(
           std::span<const double>(states).subspan(4 * i, 4), a,
-          std::span<const double>(next).subspan(4 * i, 4), omega, {&g_direct, 1});
-      const double fast = prepared->LogDensityGradient(i, a, omega, {&g_prepared, 1});
+          std::span<const double>(next).subspan(4 * i, 4), omega,
+          {&g_direct, 1});
+      const double fast =
+          prepared->LogDensityGradient(i, a, omega, {&g_prepared, 1});
       EXPECT_NEAR(fast, direct, 1e-7 * std::max(1.0, std::abs(direct)));
-      EXPECT_NEAR(g_prepared, g_direct, 1e-7 * std::max(1.0, std::abs(g_direct)));
+      EXPECT_NEAR(g_prepared, g_direct,
+                  1e-7 * std::max(1.0, std::abs(g_direct)));
     }
   }
 }

@@ -6,7 +6,8 @@ namespace {
 // No precomputation: each evaluation calls the model with the sample's spans.
 class UnpreparedTransitions final : public PreparedTransitions {
  public:
-  UnpreparedTransitions(const TransitionModel& model, std::span<const double> states,
+  UnpreparedTransitions(const TransitionModel& model,
+                        std::span<const double> states,
                         std::span<const double> next_states)
       : model_(model), states_(states), next_states_(next_states) {}
 
@@ -15,7 +16,8 @@ class UnpreparedTransitions final : public PreparedTransitions {
                             std::span<double> grad_omega) const override {
     const size_t d = static_cast<size_t>(model_.state_dim());
     return model_.LogDensityGradient(states_.subspan(i * d, d), a,
-                                     next_states_.subspan(i * d, d), omega, grad_omega);
+                                     next_states_.subspan(i * d, d), omega,
+                                     grad_omega);
   }
 
  private:
@@ -26,7 +28,8 @@ class UnpreparedTransitions final : public PreparedTransitions {
 }  // namespace
 
 std::unique_ptr<PreparedTransitions> TransitionModel::Prepare(
-    std::span<const double> states, std::span<const double> next_states, size_t) const {
+    std::span<const double> states, std::span<const double> next_states,
+    size_t) const {
   return std::make_unique<UnpreparedTransitions>(*this, states, next_states);
 }
 

@@ -17,10 +17,11 @@
 
 namespace remps {
 
-// A sample set bound to a model, with the per-sample quantities that do not depend on
-// ω computed once, for callers that evaluate the same samples many times (a projection
-// runs tens of evaluations over 10⁵ samples). Sample i may be evaluated under any
-// action, which the state-kernel projection needs. Const and thread-compatible.
+// A sample set bound to a model, with the per-sample quantities that do not
+// depend on ω computed once, for callers that evaluate the same samples many
+// times (a projection runs tens of evaluations over 10⁵ samples). Sample i may
+// be evaluated under any action, which the state-kernel projection needs. Const
+// and thread-compatible.
 class PreparedTransitions {
  public:
   virtual ~PreparedTransitions() = default;
@@ -56,11 +57,11 @@ class TransitionModel {
                                     std::span<const double> omega,
                                     std::span<double> grad_omega) const = 0;
 
-  // Binds n samples, given as row-major n × state_dim arrays that must outlive the
-  // result. The default precomputes nothing and calls LogDensityGradient().
-  virtual std::unique_ptr<PreparedTransitions> Prepare(std::span<const double> states,
-                                                       std::span<const double> next_states,
-                                                       size_t n) const;
+  // Binds n samples, given as row-major n × state_dim arrays that must outlive
+  // the result. The default precomputes nothing and calls LogDensityGradient().
+  virtual std::unique_ptr<PreparedTransitions> Prepare(
+      std::span<const double> states, std::span<const double> next_states,
+      size_t n) const;
 };
 
 }  // namespace remps

@@ -37,7 +37,8 @@ class LinearSoftmaxPolicy final : public Policy {
   void AllActionLogProbs(std::span<const double> state,
                          std::span<double> log_probs) const override;
   // Σ_a c_a ∇ log π(a|s) = (c − (Σ_a c_a) π) ⊗ (s, 1): O(actions × state_dim).
-  void AccumulateScore(std::span<const double> state, std::span<const double> log_probs,
+  void AccumulateScore(std::span<const double> state,
+                       std::span<const double> log_probs,
                        std::span<const double> coefficients,
                        std::span<double> grad) const override;
   std::unique_ptr<Policy> Clone() const override;

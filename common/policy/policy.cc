@@ -23,7 +23,8 @@ void Policy::AccumulateScore(std::span<const double> state,
     if (coefficients[a] == 0) continue;
     action = static_cast<double>(a);
     LogProbGradient(state, {&action, 1}, score);
-    for (size_t j = 0; j < grad.size(); ++j) grad[j] += coefficients[a] * score[j];
+    for (size_t j = 0; j < grad.size(); ++j)
+      grad[j] += coefficients[a] * score[j];
   }
 }
 

@@ -54,11 +54,11 @@ class Policy {
                                  std::span<const double> action,
                                  std::span<double> grad) const = 0;
 
-  // For discrete actions {0, …, num_actions − 1}, the two halves of a mixture over
-  // actions (the state-kernel projection): log π(a|s) for every a, and
-  // grad += Σ_a coefficients[a] ∇θ log π(a|s) given those log_probs. The defaults
-  // call LogProb() / LogProbGradient() per action; families that share work across
-  // actions (a softmax) override them.
+  // For discrete actions {0, …, num_actions − 1}, the two halves of a mixture
+  // over actions (the state-kernel projection): log π(a|s) for every a, and
+  // grad += Σ_a coefficients[a] ∇θ log π(a|s) given those log_probs. The
+  // defaults call LogProb() / LogProbGradient() per action; families that share
+  // work across actions (a softmax) override them.
   virtual void AllActionLogProbs(std::span<const double> state,
                                  std::span<double> log_probs) const;
   virtual void AccumulateScore(std::span<const double> state,

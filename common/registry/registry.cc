@@ -82,7 +82,8 @@ Result<std::unique_ptr<TransitionModel>> MakeExactModel(
   return InvalidArgumentError("environment: no kind set");
 }
 
-Result<FiniteCmdpFamily> MakeFiniteFamily(const config::EnvironmentConfig& env) {
+Result<FiniteCmdpFamily> MakeFiniteFamily(
+    const config::EnvironmentConfig& env) {
   if (env.kind_case() != config::EnvironmentConfig::kChain) {
     return InvalidArgumentError(
         "this algorithm needs a finite CMDP with a known model (the chain)");

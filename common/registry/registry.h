@@ -32,8 +32,8 @@ Result<std::unique_ptr<ConfMdp>> MakeEnvironment(
 Result<std::unique_ptr<TransitionModel>> MakeExactModel(
     const config::EnvironmentConfig& env);
 
-// The exact tables of a finite environment as a function of ω (the chain); fails for
-// environments without a finite known model.
+// The exact tables of a finite environment as a function of ω (the chain);
+// fails for environments without a finite known model.
 Result<FiniteCmdpFamily> MakeFiniteFamily(const config::EnvironmentConfig& env);
 
 // The policy for an environment with `spec`; `seed` initialises random weights.

@@ -1,13 +1,14 @@
 // G(PO)MDP and REINFORCE over (θ, ω) (thesis App. B, spec §4): likelihood-ratio
-// gradients of the expected return in the policy and the configuration, followed by an
-// Adam ascent step, with θ and ω clipped to their bounds.
+// gradients of the expected return in the policy and the configuration,
+// followed by an Adam ascent step, with θ and ω clipped to their bounds.
 //
-//   G(PO)MDP   ĝ = ⟨ Σ_t γ^t r_t Σ_{k≤t} ∇ log(π_θ(a_k|s_k) P_ω(s_{k+1}|s_k,a_k)) ⟩
-//   REINFORCE  ĝ = ⟨ (Σ_k ∇ log(π_θ P_ω)) (Σ_t γ^t r_t) ⟩
+//   G(PO)MDP   ĝ = ⟨ Σ_t γ^t r_t Σ_{k≤t} ∇ log(π_θ(a_k|s_k)
+//   P_ω(s_{k+1}|s_k,a_k)) ⟩ REINFORCE  ĝ = ⟨ (Σ_k ∇ log(π_θ P_ω)) (Σ_t γ^t r_t)
+//   ⟩
 //
-// averaged over the episodes of the sample set (an episode cut by the budget counts as
-// a shorter horizon). Rewards are standardised over the batch when asked (the thesis
-// setting); there is no baseline.
+// averaged over the episodes of the sample set (an episode cut by the budget
+// counts as a shorter horizon). Rewards are standardised over the batch when
+// asked (the thesis setting); there is no baseline.
 
 #ifndef REMPS_LEARNER_BASELINES_GPOMDP_H_
 #define REMPS_LEARNER_BASELINES_GPOMDP_H_
@@ -36,9 +37,10 @@ struct GradientEstimate {
   size_t episodes = 0;
 };
 
-// Estimates the gradient from `batch` at (θ, ω). Fails on empty input or mismatched
-// dimensions.
-Result<GradientEstimate> EstimateGradient(const TransitionBatch& batch, Policy& policy,
+// Estimates the gradient from `batch` at (θ, ω). Fails on empty input or
+// mismatched dimensions.
+Result<GradientEstimate> EstimateGradient(const TransitionBatch& batch,
+                                          Policy& policy,
                                           const TransitionModel& model,
                                           std::span<const double> omega,
                                           const GpomdpOptions& options);
@@ -48,7 +50,9 @@ class GpomdpAlgorithm final : public Algorithm {
   GpomdpAlgorithm(const GpomdpOptions& options, std::unique_ptr<Policy> policy,
                   std::shared_ptr<const TransitionModel> model, EnvSpec spec);
 
-  std::string name() const override { return options_.reinforce ? "reinforce" : "gpomdp"; }
+  std::string name() const override {
+    return options_.reinforce ? "reinforce" : "gpomdp";
+  }
   Result<IterationResult> Step(const IterationContext& context) override;
   void SaveState(state::Checkpoint& checkpoint) const override;
   Status RestoreState(const state::Checkpoint& checkpoint) override;

@@ -34,7 +34,8 @@ double ExactReturn(double theta, double omega) {
 TransitionBatch SampleChain(double theta, double omega, size_t episodes) {
   auto env = *ChainCmdp::Create({.episode_length = kHorizon});
   EXPECT_TRUE(env->Configure(std::vector<double>{omega}).has_value());
-  auto worker = *RolloutWorker::Create(std::move(env), *ChainPolicy::Create(2, theta));
+  auto worker =
+      *RolloutWorker::Create(std::move(env), *ChainPolicy::Create(2, theta));
   TransitionBatch batch(2, 1, episodes * kHorizon);
   worker.FillBatch(21, 0, batch);
   return batch;
@@ -42,14 +43,16 @@ TransitionBatch SampleChain(double theta, double omega, size_t episodes) {
 
 void ExpectMatchesExactGradient(bool reinforce) {
   const double theta = 0.4, omega = 0.3, h = 1e-5;
-  const double d_theta = (ExactReturn(theta + h, omega) - ExactReturn(theta - h, omega)) / (2 * h);
-  const double d_omega = (ExactReturn(theta, omega + h) - ExactReturn(theta, omega - h)) / (2 * h);
+  const double d_theta =
+      (ExactReturn(theta + h, omega) - ExactReturn(theta - h, omega)) / (2 * h);
+  const double d_omega =
+      (ExactReturn(theta, omega + h) - ExactReturn(theta, omega - h)) / (2 * h);
   const TransitionBatch batch = SampleChain(theta, omega, 40'000);
   auto policy = *ChainPolicy::Create(2, theta);
   const ChainTransitionModel model{ChainParams{}};
-  const auto estimate =
-      EstimateGradient(batch, *policy, model, std::vector<double>{omega},
-                       {.discount = 1.0, .standardise_rewards = false, .reinforce = reinforce});
+  const auto estimate = EstimateGradient(
+      batch, *policy, model, std::vector<double>{omega},
+      {.discount = 1.0, .standardise_rewards = false, .reinforce = reinforce});
   ASSERT_TRUE(estimate.has_value()) << estimate.error().message();
   EXPECT_EQ(estimate->episodes, 40'000u);
   EXPECT_NEAR(estimate->mean[0], d_theta, 4 * estimate->standard_error[0]);
@@ -70,13 +73,14 @@ TEST(GpomdpTest, StepFollowsTheGradientAndStaysInBounds) {
   const TransitionBatch batch = SampleChain(0.95, 0.05, 200);
   auto model = std::make_shared<ChainTransitionModel>(ChainParams{});
   auto env = *ChainCmdp::Create({});
-  GpomdpAlgorithm algorithm({.learning_rate = 0.2}, *ChainPolicy::Create(2, 0.95), model,
-                            env->spec());
+  GpomdpAlgorithm algorithm({.learning_rate = 0.2},
+                            *ChainPolicy::Create(2, 0.95), model, env->spec());
   const std::vector<double> theta{0.95}, omega{0.05};
-  const auto result = algorithm.Step({.samples = &batch, .theta = theta, .omega = omega});
+  const auto result =
+      algorithm.Step({.samples = &batch, .theta = theta, .omega = omega});
   ASSERT_TRUE(result.has_value()) << result.error().message();
-  // Near the global maximum (1, 0) the gradient points there; Adam's first step is
-  // the learning rate, clipped at the bounds.
+  // Near the global maximum (1, 0) the gradient points there; Adam's first step
+  // is the learning rate, clipped at the bounds.
   EXPECT_EQ(result->theta[0], 1.0);
   EXPECT_EQ(result->omega[0], 0.0);
 }
@@ -85,11 +89,13 @@ TEST(GpomdpTest, MismatchedInputIsAnError) {
   const TransitionBatch batch = SampleChain(0.5, 0.5, 10);
   auto policy = *ChainPolicy::Create(2, 0.5);
   const ChainTransitionModel model{ChainParams{}};
-  EXPECT_FALSE(EstimateGradient(batch, *policy, model, std::vector<double>{0.5, 0.1}, {})
-                   .has_value());
+  EXPECT_FALSE(
+      EstimateGradient(batch, *policy, model, std::vector<double>{0.5, 0.1}, {})
+          .has_value());
   const TransitionBatch empty(2, 1, 10);
-  EXPECT_FALSE(EstimateGradient(empty, *policy, model, std::vector<double>{0.5}, {})
-                   .has_value());
+  EXPECT_FALSE(
+      EstimateGradient(empty, *policy, model, std::vector<double>{0.5}, {})
+          .has_value());
 }
 
 }  // namespace

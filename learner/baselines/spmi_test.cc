@@ -17,28 +17,32 @@ std::unique_ptr<SpmiAlgorithm> MakeSpmi(SpmiVariant variant) {
   auto env = *ChainCmdp::Create(params);
   auto made = SpmiAlgorithm::Create(
       {.variant = variant, .discount = kGamma}, *ChainPolicy::Create(2, 0.5),
-      [params](std::span<const double> omega) { return ChainFiniteCmdp(params, omega[0]); },
+      [params](std::span<const double> omega) {
+        return ChainFiniteCmdp(params, omega[0]);
+      },
       env->spec());
   EXPECT_TRUE(made.has_value()) << made.error().message();
   return std::move(*made);
 }
 
 double Performance(double theta, double omega) {
-  return *DiscountedPerformance(ChainFiniteCmdp(ChainParams{}, omega), ChainPolicyTable(theta),
-                                kGamma);
+  return *DiscountedPerformance(ChainFiniteCmdp(ChainParams{}, omega),
+                                ChainPolicyTable(theta), kGamma);
 }
 
 class SpmiVariantTest : public ::testing::TestWithParam<SpmiVariant> {};
 
 TEST_P(SpmiVariantTest, BoundDrivenStepsNeverDecreasePerformance) {
   auto spmi = MakeSpmi(GetParam());
-  for (const auto& start : {std::vector<double>{0.2, 0.8}, std::vector<double>{0.5, 0.4},
-                            std::vector<double>{0.9, 0.7}}) {
+  for (const auto& start :
+       {std::vector<double>{0.2, 0.8}, std::vector<double>{0.5, 0.4},
+        std::vector<double>{0.9, 0.7}}) {
     std::vector<double> theta{start[0]}, omega{start[1]};
     double j = Performance(theta[0], omega[0]);
     double first_j = j;
     for (uint64_t k = 0; k < 300; ++k) {
-      const auto result = spmi->Step({.theta = theta, .omega = omega, .iteration = k});
+      const auto result =
+          spmi->Step({.theta = theta, .omega = omega, .iteration = k});
       ASSERT_TRUE(result.has_value()) << result.error().message();
       theta = result->theta;
       omega = result->omega;
@@ -46,7 +50,8 @@ TEST_P(SpmiVariantTest, BoundDrivenStepsNeverDecreasePerformance) {
       ASSERT_GE(next, j - 1e-9) << result->status << " at iteration " << k;
       j = next;
     }
-    EXPECT_GT(j, first_j) << "no progress from " << start[0] << ", " << start[1];
+    EXPECT_GT(j, first_j) << "no progress from " << start[0] << ", "
+                          << start[1];
   }
 }
 
@@ -56,7 +61,8 @@ TEST_P(SpmiVariantTest, TheBoundIsALowerBoundOnTheImprovement) {
     for (double omega = 0.05; omega < 1; omega += 0.15) {
       const auto step = spmi->BoundStep(theta, omega, true, true);
       ASSERT_TRUE(step.has_value());
-      const double gain = Performance(step->theta[0], step->omega[0]) - Performance(theta, omega);
+      const double gain = Performance(step->theta[0], step->omega[0]) -
+                          Performance(theta, omega);
       EXPECT_GE(gain, step->bound - 1e-9) << theta << ", " << omega;
       EXPECT_GE(step->bound, 0.0);
     }
@@ -64,14 +70,17 @@ TEST_P(SpmiVariantTest, TheBoundIsALowerBoundOnTheImprovement) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllVariants, SpmiVariantTest,
-                         ::testing::Values(SpmiVariant::kSpmi, SpmiVariant::kSpmiSup,
-                                           SpmiVariant::kSpmiAlt, SpmiVariant::kSpiSmi,
+                         ::testing::Values(SpmiVariant::kSpmi,
+                                           SpmiVariant::kSpmiSup,
+                                           SpmiVariant::kSpmiAlt,
+                                           SpmiVariant::kSpiSmi,
                                            SpmiVariant::kSmiSpi));
 
 TEST(SpmiTest, AlternatingVariantMovesOneComponentPerStep) {
   auto spmi = MakeSpmi(SpmiVariant::kSpmiAlt);
   const std::vector<double> theta{0.5}, omega{0.4};
-  const auto even = spmi->Step({.theta = theta, .omega = omega, .iteration = 0});
+  const auto even =
+      spmi->Step({.theta = theta, .omega = omega, .iteration = 0});
   const auto odd = spmi->Step({.theta = theta, .omega = omega, .iteration = 1});
   ASSERT_TRUE(even.has_value() && odd.has_value());
   EXPECT_EQ(even->omega[0], 0.4);
@@ -85,7 +94,9 @@ TEST(SpmiTest, RejectsABadDiscount) {
   auto env = *ChainCmdp::Create(params);
   EXPECT_FALSE(SpmiAlgorithm::Create(
                    {.discount = 1.0}, *ChainPolicy::Create(2, 0.5),
-                   [params](std::span<const double> w) { return ChainFiniteCmdp(params, w[0]); },
+                   [params](std::span<const double> w) {
+                     return ChainFiniteCmdp(params, w[0]);
+                   },
                    env->spec())
                    .has_value());
 }

@@ -1,9 +1,10 @@
-// The learner's algorithm seam: one iteration maps (samples, θ, ω) to the next (θ, ω)
-// with diagnostics. REMPS and every baseline implement it, and the iteration loop
-// (learner/runner.h) cannot tell them apart. Nothing here knows about transport.
+// The learner's algorithm seam: one iteration maps (samples, θ, ω) to the next
+// (θ, ω) with diagnostics. REMPS and every baseline implement it, and the
+// iteration loop (learner/runner.h) cannot tell them apart. Nothing here knows
+// about transport.
 //
-// Algorithms that need a known finite model instead of samples (exact REMPS, SPMI)
-// report uses_samples() == false and ignore `samples`.
+// Algorithms that need a known finite model instead of samples (exact REMPS,
+// SPMI) report uses_samples() == false and ignore `samples`.
 
 #ifndef REMPS_LEARNER_REMPS_ALGORITHM_H_
 #define REMPS_LEARNER_REMPS_ALGORITHM_H_

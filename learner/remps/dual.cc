@@ -10,13 +10,14 @@ namespace remps {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// In scaled units (rewards in [-1, 0]) x̃ beyond this puts all weight on the best
-// samples to double precision whenever the second-best reward is 1e-6 below the best.
+// In scaled units (rewards in [-1, 0]) x̃ beyond this puts all weight on the
+// best samples to double precision whenever the second-best reward is 1e-6
+// below the best.
 constexpr double kMaxScaledX = 1e9;
 
 struct Problem {
-  std::span<const double> scaled;     // (r − max) / range, in [−1, 0]
-  std::span<const double> log_base;   // log p_i
+  std::span<const double> scaled;    // (r − max) / range, in [−1, 0]
+  std::span<const double> log_base;  // log p_i
   double epsilon;
   double range;
   double regularisation;
@@ -39,9 +40,10 @@ double Reweight(const Problem& p, double scaled_x, std::vector<double>& q) {
   return max_log + std::log(total);
 }
 
-// The dual in scaled units as a function of u = log x̃, g̃(x̃) = (ε + h(x̃)) / x̃, with the
-// regularisation λ (η² + η⁻²)/range, η = range / x̃. dg̃/du = x̃ dg̃/dx̃.
-double ScaledDual(const Problem& p, double u, std::vector<double>& q, double* d_du) {
+// The dual in scaled units as a function of u = log x̃, g̃(x̃) = (ε + h(x̃)) / x̃,
+// with the regularisation λ (η² + η⁻²)/range, η = range / x̃. dg̃/du = x̃ dg̃/dx̃.
+double ScaledDual(const Problem& p, double u, std::vector<double>& q,
+                  double* d_du) {
   const double x = std::exp(u);
   const double h = Reweight(p, x, q);
   double mean_scaled = 0;  // h'(x̃) = E_q[r̃]
@@ -52,14 +54,15 @@ double ScaledDual(const Problem& p, double u, std::vector<double>& q, double* d_
     const double eta = p.range / x;
     value += p.regularisation * (eta * eta + 1 / (eta * eta)) / p.range;
     // d/dx̃ of η² + η⁻² with η = range/x̃: (−2η² + 2η⁻²)/x̃.
-    d_dx += p.regularisation * (-2 * eta * eta + 2 / (eta * eta)) / (x * p.range);
+    d_dx +=
+        p.regularisation * (-2 * eta * eta + 2 / (eta * eta)) / (x * p.range);
   }
   if (d_du) *d_du = x * d_dx;
   return value;
 }
 
-void FillDiagnostics(std::span<const double> rewards, std::span<const double> log_base,
-                     DualSolution& s) {
+void FillDiagnostics(std::span<const double> rewards,
+                     std::span<const double> log_base, DualSolution& s) {
   s.primal = s.baseline_mean = s.kl = 0;
   double sum_sq = 0;
   for (size_t i = 0; i < rewards.size(); ++i) {
@@ -73,9 +76,10 @@ void FillDiagnostics(std::span<const double> rewards, std::span<const double> lo
   s.effective_sample_size = 1 / sum_sq;
 }
 
-Status ValidateInput(std::span<const double> rewards, std::span<const double> base,
-                     const DualOptions& options) {
-  if (rewards.empty()) return InvalidArgumentError("dual: the sample set is empty");
+Status ValidateInput(std::span<const double> rewards,
+                     std::span<const double> base, const DualOptions& options) {
+  if (rewards.empty())
+    return InvalidArgumentError("dual: the sample set is empty");
   if (!(std::isfinite(options.epsilon) && options.epsilon > 0)) {
     return InvalidArgumentError("dual: epsilon must be finite and > 0, got " +
                                 std::to_string(options.epsilon));
@@ -98,7 +102,8 @@ Status ValidateInput(std::span<const double> rewards, std::span<const double> ba
   double total = 0;
   for (double p : base) {
     if (!(std::isfinite(p) && p >= 0)) {
-      return InvalidArgumentError("dual: base probabilities must be finite and >= 0");
+      return InvalidArgumentError(
+          "dual: base probabilities must be finite and >= 0");
     }
     total += p;
   }
@@ -135,7 +140,8 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
     for (size_t i = 0; i < n; ++i) solution.weights[i] = std::exp(log_base[i]);
     solution.eta = kInf;
     solution.x = 0;
-    solution.status = "constant rewards: weights left at the sampling distribution";
+    solution.status =
+        "constant rewards: weights left at the sampling distribution";
     FillDiagnostics(rewards, log_base, solution);
     solution.dual_value = r_max;
     return solution;
@@ -152,9 +158,11 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
   std::vector<double> q(n);
   const double max_reachable_kl = -std::log(best_mass);
   if (options.epsilon >= max_reachable_kl && options.regularisation == 0) {
-    // The constraint cannot bind: the optimum is η → 0, all weight on the best samples.
+    // The constraint cannot bind: the optimum is η → 0, all weight on the best
+    // samples.
     for (size_t i = 0; i < n; ++i) {
-      solution.weights[i] = rewards[i] == r_max ? std::exp(log_base[i]) / best_mass : 0;
+      solution.weights[i] =
+          rewards[i] == r_max ? std::exp(log_base[i]) / best_mass : 0;
     }
     solution.eta = 0;
     solution.x = kInf;
@@ -168,18 +176,22 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
 
   const double low_u = std::log(std::max(options.min_x * range, 1e-300));
   const double high_u = std::log(kMaxScaledX);
-  const double start_x = options.initial_x > 0 ? options.initial_x * range : 1.0;
+  const double start_x =
+      options.initial_x > 0 ? options.initial_x * range : 1.0;
   const double start_u = std::clamp(std::log(start_x), low_u, high_u);
-  const Objective objective = [&](std::span<const double> u, std::span<double> grad) {
+  const Objective objective = [&](std::span<const double> u,
+                                  std::span<double> grad) {
     double d_du = 0;
-    const double value = ScaledDual(problem, u[0], q, grad.empty() ? nullptr : &d_du);
+    const double value =
+        ScaledDual(problem, u[0], q, grad.empty() ? nullptr : &d_du);
     if (!grad.empty()) grad[0] = d_du;
     return value;
   };
   REMPS_ASSIGN_OR_RETURN(
       const MinimizerResult minimum,
       MinimizeBounded(objective, {start_u}, {low_u}, {high_u},
-                      {.relative_x_tolerance = 1e-12, .relative_f_tolerance = 1e-15,
+                      {.relative_x_tolerance = 1e-12,
+                       .relative_f_tolerance = 1e-15,
                        .max_evaluations = 200}));
   const double scaled_x = std::exp(minimum.x[0]);
   Reweight(problem, scaled_x, solution.weights);
@@ -187,8 +199,10 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
   solution.eta = range / scaled_x;
   solution.evaluations = minimum.evaluations;
   solution.status = minimum.status;
-  if (minimum.x[0] <= low_u) solution.status += " (at the lower bound of 1/eta)";
-  if (minimum.x[0] >= high_u) solution.status += " (at the upper bound of 1/eta)";
+  if (minimum.x[0] <= low_u)
+    solution.status += " (at the lower bound of 1/eta)";
+  if (minimum.x[0] >= high_u)
+    solution.status += " (at the upper bound of 1/eta)";
   FillDiagnostics(rewards, log_base, solution);
   solution.dual_value = minimum.value * range + r_max;
   return solution;

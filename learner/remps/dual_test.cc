@@ -19,7 +19,8 @@ std::vector<double> RandomRewards(int n, uint64_t seed, double scale = 1.0) {
 }
 
 TEST(DualTest, KlEqualsEpsilonAtTheOptimumOfAnExactFiniteProblem) {
-  // A finite distribution with non-uniform probabilities, as exact REMPS sees d^{P,π}.
+  // A finite distribution with non-uniform probabilities, as exact REMPS sees
+  // d^{P,π}.
   Rng rng(1);
   const int n = 50;
   std::vector<double> p(n), r = RandomRewards(n, 2);
@@ -30,7 +31,8 @@ TEST(DualTest, KlEqualsEpsilonAtTheOptimumOfAnExactFiniteProblem) {
     const auto s = SolveDual(r, p, {.epsilon = eps});
     ASSERT_TRUE(s.has_value()) << s.error().message();
     EXPECT_NEAR(s->kl, eps, 1e-6 * std::max(1.0, eps)) << s->status;
-    EXPECT_NEAR(std::accumulate(s->weights.begin(), s->weights.end(), 0.0), 1.0, 1e-12);
+    EXPECT_NEAR(std::accumulate(s->weights.begin(), s->weights.end(), 0.0), 1.0,
+                1e-12);
     EXPECT_GT(s->primal, s->baseline_mean);
   }
 }
@@ -60,13 +62,15 @@ TEST(DualTest, TinyEpsilonGivesUniformWeights) {
 TEST(DualTest, ResultDoesNotDependOnTheRewardScale) {
   const std::vector<double> r = RandomRewards(500, 5);
   std::vector<double> wide(r.size());
-  for (size_t i = 0; i < r.size(); ++i) wide[i] = 1e6 * r[i] + 3e6;  // spans ~1e6
+  for (size_t i = 0; i < r.size(); ++i)
+    wide[i] = 1e6 * r[i] + 3e6;  // spans ~1e6
   const auto a = SolveDual(r, {}, {.epsilon = 0.05});
   const auto b = SolveDual(wide, {}, {.epsilon = 0.05});
   ASSERT_TRUE(a.has_value() && b.has_value());
   EXPECT_NEAR(b->kl, 0.05, 1e-7);
   EXPECT_NEAR(b->eta, 1e6 * a->eta, 1e-5 * b->eta);
-  for (size_t i = 0; i < r.size(); ++i) EXPECT_NEAR(a->weights[i], b->weights[i], 1e-9);
+  for (size_t i = 0; i < r.size(); ++i)
+    EXPECT_NEAR(a->weights[i], b->weights[i], 1e-9);
 }
 
 TEST(DualTest, ConstantRewardsAndASingleSampleLeaveTheWeightsAlone) {
@@ -96,17 +100,19 @@ TEST(DualTest, WarmStartReachesTheSameOptimum) {
   const std::vector<double> r = RandomRewards(2000, 6);
   const auto cold = SolveDual(r, {}, {.epsilon = 0.01});
   ASSERT_TRUE(cold.has_value());
-  const auto warm = SolveDual(r, {}, {.epsilon = 0.01, .initial_x = 3 * cold->x});
+  const auto warm =
+      SolveDual(r, {}, {.epsilon = 0.01, .initial_x = 3 * cold->x});
   ASSERT_TRUE(warm.has_value());
   EXPECT_NEAR(warm->eta, cold->eta, 1e-6 * cold->eta);
 }
 
 TEST(DualTest, RegularisationMovesEtaTowardOne) {
-  // λ(η² + η⁻²) is smallest at η = 1; with rewards whose free optimum has η ≪ 1 the
-  // regularised η is larger and the KL smaller than ε.
+  // λ(η² + η⁻²) is smallest at η = 1; with rewards whose free optimum has η ≪ 1
+  // the regularised η is larger and the KL smaller than ε.
   std::vector<double> r = RandomRewards(1000, 7, 1e-3);
   const auto free = SolveDual(r, {}, {.epsilon = 0.01});
-  const auto regular = SolveDual(r, {}, {.epsilon = 0.01, .regularisation = 1e-4});
+  const auto regular =
+      SolveDual(r, {}, {.epsilon = 0.01, .regularisation = 1e-4});
   ASSERT_TRUE(free.has_value() && regular.has_value());
   EXPECT_GT(regular->eta, free->eta);
   EXPECT_LT(regular->kl, 0.01);
@@ -120,7 +126,8 @@ TEST(DualTest, BadInputIsAnError) {
   EXPECT_FALSE(SolveDual(std::vector<double>{1, NAN}, {}, {}).has_value());
   EXPECT_FALSE(SolveDual(std::vector<double>{1, INFINITY}, {}, {}).has_value());
   EXPECT_FALSE(SolveDual(r, std::vector<double>{0.5, 0.5}, {}).has_value());
-  const auto not_normalised = SolveDual(r, std::vector<double>{0.5, 0.5, 0.5}, {});
+  const auto not_normalised =
+      SolveDual(r, std::vector<double>{0.5, 0.5, 0.5}, {});
   ASSERT_FALSE(not_normalised.has_value());
   EXPECT_NE(not_normalised.error().message().find("sum to"), std::string::npos);
 }

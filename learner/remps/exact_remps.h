@@ -1,9 +1,9 @@
-// Exact (infinite-sample) REMPS for finite CMDPs with a known model (thesis Fig. 5.4):
-// the dual is solved on the exact d^{P,π}(s, a, s') = μ(s) π(a|s) P(s'|s,a) instead of
-// a sample set, and the reweighted distribution is projected exactly onto the
-// stationary distributions of the parametric family. The primal (the value of the
-// unprojected reweighted distribution) and the projected J can then be compared
-// without sampling noise.
+// Exact (infinite-sample) REMPS for finite CMDPs with a known model (thesis
+// Fig. 5.4): the dual is solved on the exact d^{P,π}(s, a, s') = μ(s) π(a|s)
+// P(s'|s,a) instead of a sample set, and the reweighted distribution is
+// projected exactly onto the stationary distributions of the parametric family.
+// The primal (the value of the unprojected reweighted distribution) and the
+// projected J can then be compared without sampling noise.
 
 #ifndef REMPS_LEARNER_REMPS_EXACT_REMPS_H_
 #define REMPS_LEARNER_REMPS_EXACT_REMPS_H_
@@ -25,9 +25,10 @@ struct ExactRempsOptions {
 
 class ExactRempsAlgorithm final : public Algorithm {
  public:
-  ExactRempsAlgorithm(const ExactRempsOptions& options, std::unique_ptr<Policy> policy,
-                      std::shared_ptr<const TransitionModel> model, FiniteCmdpFamily family,
-                      EnvSpec spec);
+  ExactRempsAlgorithm(const ExactRempsOptions& options,
+                      std::unique_ptr<Policy> policy,
+                      std::shared_ptr<const TransitionModel> model,
+                      FiniteCmdpFamily family, EnvSpec spec);
 
   std::string name() const override { return "exact-remps"; }
   bool uses_samples() const override { return false; }

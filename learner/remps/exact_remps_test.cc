@@ -20,7 +20,9 @@ struct Chain {
     return ExactRempsAlgorithm(
         {.epsilon = epsilon}, *ChainPolicy::Create(2, 0.5),
         std::make_shared<ChainTransitionModel>(params),
-        [p](std::span<const double> omega) { return ChainFiniteCmdp(p, omega[0]); },
+        [p](std::span<const double> omega) {
+          return ChainFiniteCmdp(p, omega[0]);
+        },
         env->spec());
   }
   double J(double theta, double omega) const {
@@ -41,7 +43,8 @@ TEST(ExactRempsTest, KlOfTheReweightedDistributionIsEpsilon) {
 TEST(ExactRempsTest, TinyEpsilonLeavesTheParametersInPlace) {
   const Chain chain;
   auto algorithm = chain.Algorithm(1e-12);
-  for (const auto& start : {std::vector<double>{0.2, 0.8}, std::vector<double>{0.6, 0.3}}) {
+  for (const auto& start :
+       {std::vector<double>{0.2, 0.8}, std::vector<double>{0.6, 0.3}}) {
     const std::vector<double> theta{start[0]}, omega{start[1]};
     const auto result = algorithm.Step({.theta = theta, .omega = omega});
     ASSERT_TRUE(result.has_value()) << result.error().message();
@@ -54,8 +57,9 @@ TEST(ExactRempsTest, NeverDecreasesJOnTheChainForSmallEpsilon) {
   const Chain chain;
   auto algorithm = chain.Algorithm(1e-3);
   // Starts on and off the symmetry line θ + ω = 1, on both sides of the saddle.
-  for (const auto& start : {std::vector<double>{0.2, 0.8}, std::vector<double>{0.5, 0.3},
-                            std::vector<double>{0.1, 0.6}, std::vector<double>{0.7, 0.9}}) {
+  for (const auto& start :
+       {std::vector<double>{0.2, 0.8}, std::vector<double>{0.5, 0.3},
+        std::vector<double>{0.1, 0.6}, std::vector<double>{0.7, 0.9}}) {
     std::vector<double> theta{start[0]}, omega{start[1]};
     double j = chain.J(theta[0], omega[0]);
     for (int k = 0; k < 40; ++k) {
@@ -64,7 +68,8 @@ TEST(ExactRempsTest, NeverDecreasesJOnTheChainForSmallEpsilon) {
       theta = result->theta;
       omega = result->omega;
       const double next = chain.J(theta[0], omega[0]);
-      EXPECT_GE(next, j - 1e-9) << "start " << start[0] << "," << start[1] << " iter " << k;
+      EXPECT_GE(next, j - 1e-9)
+          << "start " << start[0] << "," << start[1] << " iter " << k;
       j = next;
     }
   }

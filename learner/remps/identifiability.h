@@ -1,11 +1,12 @@
 // Whether the state-kernel projection can identify (θ, ω) on a finite CMDP.
 //
-// The kernel P^π_ω(s'|s) = Σ_a π_θ(a|s) P_ω(s'|s,a) may depend on (θ, ω) through fewer
-// functions than the policy and the model do (on the chain both states share the one
-// number θ(1 − ω) + (1 − θ)kω). The test compares the generic rank of the Jacobian of
-// the kernel with that of the pair (policy table, model table), each the largest rank
-// seen at a few parameter points drawn around the current one (so that an accidental
-// degeneracy at one point, such as the chain's line θ + ω = 1, does not decide).
+// The kernel P^π_ω(s'|s) = Σ_a π_θ(a|s) P_ω(s'|s,a) may depend on (θ, ω)
+// through fewer functions than the policy and the model do (on the chain both
+// states share the one number θ(1 − ω) + (1 − θ)kω). The test compares the
+// generic rank of the Jacobian of the kernel with that of the pair (policy
+// table, model table), each the largest rank seen at a few parameter points
+// drawn around the current one (so that an accidental degeneracy at one point,
+// such as the chain's line θ + ω = 1, does not decide).
 
 #ifndef REMPS_LEARNER_REMPS_IDENTIFIABILITY_H_
 #define REMPS_LEARNER_REMPS_IDENTIFIABILITY_H_

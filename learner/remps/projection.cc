@@ -17,8 +17,9 @@
 namespace remps {
 namespace {
 
-// Bounded parameters are kept this fraction of their range inside the box, where
-// log-likelihoods of probabilities stay finite (ω = 0 makes a slip impossible).
+// Bounded parameters are kept this fraction of their range inside the box,
+// where log-likelihoods of probabilities stay finite (ω = 0 makes a slip
+// impossible).
 constexpr double kBoundMargin = 1e-9;
 // The Fisher-rank identifiability test runs for at most this many parameters.
 constexpr int kMaxParamsForIdentifiabilityCheck = 64;
@@ -31,19 +32,21 @@ struct Layout {
   int num_omega = 0;
   Part part = Part::kBoth;
   int size() const {
-    return (part != Part::kModel ? num_theta : 0) + (part != Part::kPolicy ? num_omega : 0);
+    return (part != Part::kModel ? num_theta : 0) +
+           (part != Part::kPolicy ? num_omega : 0);
   }
   int omega_offset() const { return part == Part::kModel ? 0 : num_theta; }
 };
 
-// Per-thread state: a policy clone and gradient buffers, so threads share nothing
-// mutable. Each thread makes its own (in its own allocation arena), so that the
-// per-sample writes of two threads never share a cache line.
+// Per-thread state: a policy clone and gradient buffers, so threads share
+// nothing mutable. Each thread makes its own (in its own allocation arena), so
+// that the per-sample writes of two threads never share a cache line.
 struct Workspace {
   std::unique_ptr<Policy> policy;
   std::vector<double> action;
-  std::vector<double> all_log_probs;            // log π(a|s) for every action
-  std::vector<std::vector<double>> grad_omega;  // ∇ω log P(s'|s,a), one per action
+  std::vector<double> all_log_probs;  // log π(a|s) for every action
+  std::vector<std::vector<double>>
+      grad_omega;  // ∇ω log P(s'|s,a), one per action
   std::vector<double> log_terms;
   std::vector<double> responsibilities;
   std::vector<double> sample_grad;
@@ -66,25 +69,30 @@ Workspace MakeWorkspace(const ProjectionInput& input, int num_actions,
 
 Status ValidateInput(const ProjectionInput& in) {
   if (!in.samples || !in.policy || !in.model || !in.spec) {
-    return InvalidArgumentError("projection: samples, policy, model and spec are required");
+    return InvalidArgumentError(
+        "projection: samples, policy, model and spec are required");
   }
-  if (in.samples->size() == 0) return InvalidArgumentError("projection: no samples");
+  if (in.samples->size() == 0)
+    return InvalidArgumentError("projection: no samples");
   const int sd = in.samples->state_dim(), ad = in.samples->action_dim();
   if (in.policy->state_dim() != sd || in.model->state_dim() != sd ||
       in.policy->action_dim() != ad || in.model->action_dim() != ad) {
     return InvalidArgumentError(
-        "projection: samples, policy and model disagree on state or action dimension");
+        "projection: samples, policy and model disagree on state or action "
+        "dimension");
   }
   if (in.model->configuration_dim() != in.spec->configuration_space.dim()) {
-    return InvalidArgumentError("projection: the model's configuration dimension differs "
-                                "from the environment's");
+    return InvalidArgumentError(
+        "projection: the model's configuration dimension differs "
+        "from the environment's");
   }
   REMPS_RETURN_IF_ERROR(in.spec->configuration_space.Validate(in.omega));
   if (in.num_threads < 1 || in.num_threads > 256) {
     return InvalidArgumentError("projection: num_threads must be in [1, 256]");
   }
   if (!(std::isfinite(in.policy_l2) && in.policy_l2 >= 0)) {
-    return InvalidArgumentError("projection: policy_l2 must be finite and >= 0");
+    return InvalidArgumentError(
+        "projection: policy_l2 must be finite and >= 0");
   }
   return OkStatus();
 }
@@ -122,23 +130,34 @@ StartPoint MakeStart(const ProjectionInput& in, const Layout& layout) {
   return start;
 }
 
+// The θ and ω that z stands for: the coordinates a projection does not optimise
+// keep their current values.
+std::span<const double> ThetaPart(const Layout& layout,
+                                  std::span<const double> z) {
+  return layout.part != Part::kModel ? z.first(layout.num_theta)
+                                     : std::span<const double>();
+}
+
+std::vector<double> OmegaPart(const ProjectionInput& in, const Layout& layout,
+                              std::span<const double> z) {
+  if (layout.part == Part::kPolicy) return in.omega;
+  const auto part = z.subspan(layout.omega_offset(), layout.num_omega);
+  return {part.begin(), part.end()};
+}
+
 // ℓ_i and its gradient for one sample; writes into w.loss_grad-sized `grad`.
 // Returns ℓ_i and adds scale · ∇ℓ_i into `accumulator` (adding in place saves a
 // per-sample clear and copy on the hot path).
-using SampleTerm = std::function<double(Workspace& w, size_t i, std::span<const double> omega,
-                                        double scale, std::span<double> accumulator)>;
+using SampleTerm =
+    std::function<double(Workspace& w, size_t i, std::span<const double> omega,
+                         double scale, std::span<double> accumulator)>;
 
 // The loss −Σ w_i ℓ_i + l2 |θ|² and its gradient, over all threads.
-double EvaluateLoss(const ProjectionInput& in, const Layout& layout, int num_actions,
-                    const SampleTerm& term, std::span<const double> z,
-                    std::span<double> grad) {
-  const std::span<const double> theta =
-      layout.part != Part::kModel ? z.first(layout.num_theta) : std::span<const double>();
-  std::vector<double> omega = in.omega;
-  if (layout.part != Part::kPolicy) {
-    const auto part = z.subspan(layout.omega_offset(), layout.num_omega);
-    omega.assign(part.begin(), part.end());
-  }
+double EvaluateLoss(const ProjectionInput& in, const Layout& layout,
+                    int num_actions, const SampleTerm& term,
+                    std::span<const double> z, std::span<double> grad) {
+  const std::span<const double> theta = ThetaPart(layout, z);
+  const std::vector<double> omega = OmegaPart(in, layout, z);
   struct Partial {
     double loss = 0;
     std::vector<double> grad;
@@ -147,7 +166,8 @@ double EvaluateLoss(const ProjectionInput& in, const Layout& layout, int num_act
   ParallelFor(static_cast<int>(partials.size()), in.samples->size(),
               [&](size_t chunk, size_t begin, size_t end) {
                 Workspace w = MakeWorkspace(in, num_actions, layout);
-                if (!theta.empty()) REMPS_CHECK(w.policy->SetParams(theta).has_value());
+                if (!theta.empty())
+                  REMPS_CHECK(w.policy->SetParams(theta).has_value());
                 std::vector<double> grad_sum(layout.size(), 0.0);
                 double loss_sum = 0;
                 for (size_t i = begin; i < end; ++i) {
@@ -172,7 +192,8 @@ double EvaluateLoss(const ProjectionInput& in, const Layout& layout, int num_act
   return loss;
 }
 
-double L2Term(const ProjectionInput& in, const Layout& layout, std::span<const double> z) {
+double L2Term(const ProjectionInput& in, const Layout& layout,
+              std::span<const double> z) {
   if (layout.part == Part::kModel) return 0;
   double sum = 0;
   for (int k = 0; k < layout.num_theta; ++k) sum += z[k] * z[k];
@@ -184,24 +205,21 @@ double L2Term(const ProjectionInput& in, const Layout& layout, std::span<const d
 std::vector<double> FisherScale(const ProjectionInput& in, const Layout& layout,
                                 int num_actions, const SampleTerm& term,
                                 std::span<const double> z) {
-  const std::span<const double> theta =
-      layout.part != Part::kModel ? z.first(layout.num_theta) : std::span<const double>();
-  std::vector<double> omega = in.omega;
-  if (layout.part != Part::kPolicy) {
-    const auto part = z.subspan(layout.omega_offset(), layout.num_omega);
-    omega.assign(part.begin(), part.end());
-  }
+  const std::span<const double> theta = ThetaPart(layout, z);
+  const std::vector<double> omega = OmegaPart(in, layout, z);
   std::vector<std::vector<double>> partials(std::max(1, in.num_threads));
   ParallelFor(static_cast<int>(partials.size()), in.samples->size(),
               [&](size_t chunk, size_t begin, size_t end) {
                 Workspace w = MakeWorkspace(in, num_actions, layout);
-                if (!theta.empty()) REMPS_CHECK(w.policy->SetParams(theta).has_value());
+                if (!theta.empty())
+                  REMPS_CHECK(w.policy->SetParams(theta).has_value());
                 std::vector<double> sum(layout.size(), 0.0);
                 for (size_t i = begin; i < end; ++i) {
                   const double weight = in.samples->weight(i);
                   if (weight == 0) continue;
                   std::fill(w.sample_grad.begin(), w.sample_grad.end(), 0.0);
-                  if (!std::isfinite(term(w, i, omega, 1.0, w.sample_grad))) continue;
+                  if (!std::isfinite(term(w, i, omega, 1.0, w.sample_grad)))
+                    continue;
                   for (size_t k = 0; k < sum.size(); ++k) {
                     sum[k] += weight * w.sample_grad[k] * w.sample_grad[k];
                   }
@@ -220,18 +238,22 @@ std::vector<double> FisherScale(const ProjectionInput& in, const Layout& layout,
 Result<ProjectionResult> Solve(const ProjectionInput& in, const Layout& layout,
                                int num_actions, const SampleTerm& term) {
   StartPoint start = MakeStart(in, layout);
-  const Objective objective = [&](std::span<const double> z, std::span<double> grad) {
+  const Objective objective = [&](std::span<const double> z,
+                                  std::span<double> grad) {
     return EvaluateLoss(in, layout, num_actions, term, z, grad);
   };
   ProjectionResult result;
-  result.initial_objective = -(objective(start.z, {}) - L2Term(in, layout, start.z));
+  result.initial_objective =
+      -(objective(start.z, {}) - L2Term(in, layout, start.z));
   REMPS_ASSIGN_OR_RETURN(
       const MinimizerResult minimum,
-      MinimizeBounded(objective, start.z, start.low, start.high,
-                      {.relative_x_tolerance = 1e-8, .relative_f_tolerance = 1e-12,
-                       .max_evaluations = in.max_evaluations,
-                       .sigmoid_for_finite_bounds = true,
-                       .scale = FisherScale(in, layout, num_actions, term, start.z)}));
+      MinimizeBounded(
+          objective, start.z, start.low, start.high,
+          {.relative_x_tolerance = 1e-8,
+           .relative_f_tolerance = 1e-12,
+           .max_evaluations = in.max_evaluations,
+           .sigmoid_for_finite_bounds = true,
+           .scale = FisherScale(in, layout, num_actions, term, start.z)}));
   result.final_objective = -(minimum.value - L2Term(in, layout, minimum.x));
   result.evaluations = minimum.evaluations;
   result.status = minimum.status;
@@ -249,34 +271,39 @@ Result<ProjectionResult> Solve(const ProjectionInput& in, const Layout& layout,
 }
 
 // ℓ = log π_θ(a_i|s_i).
-double PolicyTerm(const WeightedSamples& s, Workspace& w, size_t i, double scale,
-                  std::span<double> accumulator) {
+double PolicyTerm(const WeightedSamples& s, Workspace& w, size_t i,
+                  double scale, std::span<double> accumulator) {
   const double l = w.policy->LogProbGradient(s.state(i), s.action(i), w.score);
-  for (size_t k = 0; k < w.score.size(); ++k) accumulator[k] += scale * w.score[k];
+  for (size_t k = 0; k < w.score.size(); ++k)
+    accumulator[k] += scale * w.score[k];
   return l;
 }
 
 // ℓ = log P_ω(s'_i|s_i,a_i).
-double ModelTerm(const WeightedSamples& s, const PreparedTransitions& model, size_t i,
-                 std::span<const double> omega, double scale, std::span<double> accumulator,
-                 Workspace& w) {
-  const double l = model.LogDensityGradient(i, s.action(i), omega, w.grad_omega[0]);
+double ModelTerm(const WeightedSamples& s, const PreparedTransitions& model,
+                 size_t i, std::span<const double> omega, double scale,
+                 std::span<double> accumulator, Workspace& w) {
+  const double l =
+      model.LogDensityGradient(i, s.action(i), omega, w.grad_omega[0]);
   for (size_t k = 0; k < w.grad_omega[0].size(); ++k) {
     accumulator[k] += scale * w.grad_omega[0][k];
   }
   return l;
 }
 
-// ℓ = log Σ_a' π_θ(a'|s_i) P_ω(s'_i|s_i,a'), gradient in (θ, ω): with responsibilities
-// ρ_a' ∝ π P, ∇ℓ = Σ_a' ρ_a' (∇θ log π(a'|s), ∇ω log P(s'|s,a')).
+// ℓ = log Σ_a' π_θ(a'|s_i) P_ω(s'_i|s_i,a'), gradient in (θ, ω): with
+// responsibilities ρ_a' ∝ π P, ∇ℓ = Σ_a' ρ_a' (∇θ log π(a'|s), ∇ω log
+// P(s'|s,a')).
 double KernelTerm(const WeightedSamples& s, const PreparedTransitions& model,
-                  int num_actions, Workspace& w, size_t i, std::span<const double> omega,
-                  double scale, std::span<double> accumulator) {
+                  int num_actions, Workspace& w, size_t i,
+                  std::span<const double> omega, double scale,
+                  std::span<double> accumulator) {
   w.policy->AllActionLogProbs(s.state(i), w.all_log_probs);
   for (int a = 0; a < num_actions; ++a) {
     w.action[0] = a;
     w.log_terms[a] =
-        w.all_log_probs[a] + model.LogDensityGradient(i, w.action, omega, w.grad_omega[a]);
+        w.all_log_probs[a] +
+        model.LogDensityGradient(i, w.action, omega, w.grad_omega[a]);
   }
   const double lse = Softmax(w.log_terms, w.responsibilities);
   if (!std::isfinite(lse)) return lse;
@@ -295,13 +322,16 @@ double KernelTerm(const WeightedSamples& s, const PreparedTransitions& model,
 }
 
 std::unexpected<Error> NotIdentifiable(int kernel_rank, int joint_rank) {
-  return MakeError(
-      ErrorCode::kNotIdentifiable,
-      "the state-kernel projection cannot identify (theta, omega): the kernel determines " +
-          std::to_string(kernel_rank) + " directions of the parameters where policy and "
-          "model determine " + std::to_string(joint_rank) +
-          " (on the chain P^pi(s1|s) depends on theta and omega only through one number); "
-          "use the stationary or the disjoint projection");
+  return MakeError(ErrorCode::kNotIdentifiable,
+                   "the state-kernel projection cannot identify (theta, "
+                   "omega): the kernel determines " +
+                       std::to_string(kernel_rank) +
+                       " directions of the parameters where policy and "
+                       "model determine " +
+                       std::to_string(joint_rank) +
+                       " (on the chain P^pi(s1|s) depends on theta and omega "
+                       "only through one number); "
+                       "use the stationary or the disjoint projection");
 }
 
 int NumericalRank(const Eigen::MatrixXd& fisher) {
@@ -312,14 +342,17 @@ int NumericalRank(const Eigen::MatrixXd& fisher) {
   return static_cast<int>((values.array() > 1e-9 * largest).count());
 }
 
-// Rank of the weighted Fisher information of the kernel likelihood against that of the
-// joint policy × model likelihood at (θ, ω): a lower kernel rank means the state kernel
-// loses directions of (θ, ω) that the samples do determine. For continuous states,
-// where the structural test of identifiability.h does not apply.
-Status CheckKernelIdentifiable(const ProjectionInput& in, const PreparedTransitions& model,
+// Rank of the weighted Fisher information of the kernel likelihood against that
+// of the joint policy × model likelihood at (θ, ω): a lower kernel rank means
+// the state kernel loses directions of (θ, ω) that the samples do determine.
+// For continuous states, where the structural test of identifiability.h does
+// not apply.
+Status CheckKernelIdentifiable(const ProjectionInput& in,
+                               const PreparedTransitions& model,
                                int num_actions, std::span<const double> theta,
                                std::span<const double> omega_at) {
-  const Layout layout{in.policy->num_params(), in.model->configuration_dim(), Part::kBoth};
+  const Layout layout{in.policy->num_params(), in.model->configuration_dim(),
+                      Part::kBoth};
   const int p = layout.size();
   if (p > kMaxParamsForIdentifiabilityCheck) return OkStatus();
   REMPS_RETURN_IF_ERROR(ValidateParams(theta, in.policy->bounds()));
@@ -329,27 +362,33 @@ Status CheckKernelIdentifiable(const ProjectionInput& in, const PreparedTransiti
     Eigen::MatrixXd kernel, joint;
   };
   std::vector<Partial> partials(std::max(1, in.num_threads));
-  ParallelFor(static_cast<int>(partials.size()), s.size(), [&](size_t chunk, size_t begin,
-                                                               size_t end) {
-    Workspace w = MakeWorkspace(in, num_actions, layout);
-    REMPS_CHECK(w.policy->SetParams(theta).has_value());
-    Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(p, p), joint = kernel;
-    Eigen::VectorXd g_kernel(p), g_joint(p);
-    for (size_t i = begin; i < end; ++i) {
-      if (s.weight(i) == 0) continue;
-      g_kernel.setZero();
-      g_joint.setZero();
-      KernelTerm(s, model, num_actions, w, i, omega, 1.0,
-                 std::span<double>(g_kernel.data(), p));
-      PolicyTerm(s, w, i, 1.0, std::span<double>(g_joint.data(), layout.num_theta));
-      ModelTerm(s, model, i, omega, 1.0,
-                std::span<double>(g_joint.data() + layout.num_theta, layout.num_omega), w);
-      if (!g_kernel.allFinite() || !g_joint.allFinite()) continue;
-      kernel.selfadjointView<Eigen::Lower>().rankUpdate(g_kernel, s.weight(i));
-      joint.selfadjointView<Eigen::Lower>().rankUpdate(g_joint, s.weight(i));
-    }
-    partials[chunk] = {std::move(kernel), std::move(joint)};
-  });
+  ParallelFor(
+      static_cast<int>(partials.size()), s.size(),
+      [&](size_t chunk, size_t begin, size_t end) {
+        Workspace w = MakeWorkspace(in, num_actions, layout);
+        REMPS_CHECK(w.policy->SetParams(theta).has_value());
+        Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(p, p), joint = kernel;
+        Eigen::VectorXd g_kernel(p), g_joint(p);
+        for (size_t i = begin; i < end; ++i) {
+          if (s.weight(i) == 0) continue;
+          g_kernel.setZero();
+          g_joint.setZero();
+          KernelTerm(s, model, num_actions, w, i, omega, 1.0,
+                     std::span<double>(g_kernel.data(), p));
+          PolicyTerm(s, w, i, 1.0,
+                     std::span<double>(g_joint.data(), layout.num_theta));
+          ModelTerm(s, model, i, omega, 1.0,
+                    std::span<double>(g_joint.data() + layout.num_theta,
+                                      layout.num_omega),
+                    w);
+          if (!g_kernel.allFinite() || !g_joint.allFinite()) continue;
+          kernel.selfadjointView<Eigen::Lower>().rankUpdate(g_kernel,
+                                                            s.weight(i));
+          joint.selfadjointView<Eigen::Lower>().rankUpdate(g_joint,
+                                                           s.weight(i));
+        }
+        partials[chunk] = {std::move(kernel), std::move(joint)};
+      });
   Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(p, p), joint = kernel;
   for (const Partial& partial : partials) {
     kernel += partial.kernel;
@@ -357,16 +396,17 @@ Status CheckKernelIdentifiable(const ProjectionInput& in, const PreparedTransiti
   }
   kernel = kernel.selfadjointView<Eigen::Lower>();
   joint = joint.selfadjointView<Eigen::Lower>();
-  const int kernel_rank = NumericalRank(kernel), joint_rank = NumericalRank(joint);
+  const int kernel_rank = NumericalRank(kernel),
+            joint_rank = NumericalRank(joint);
   if (kernel_rank < joint_rank) return NotIdentifiable(kernel_rank, joint_rank);
   return OkStatus();
 }
 
 Result<int> FiniteActionCount(const EnvSpec& spec, const char* projection) {
   if (spec.action_space.kind() != Space::Kind::kDiscrete) {
-    return InvalidArgumentError(std::string(projection) +
-                                " projection needs a finite action space; " + spec.name +
-                                " has " + spec.action_space.DebugString());
+    return InvalidArgumentError(
+        std::string(projection) + " projection needs a finite action space; " +
+        spec.name + " has " + spec.action_space.DebugString());
   }
   return spec.action_space.num_values();
 }
@@ -375,16 +415,19 @@ Result<int> FiniteActionCount(const EnvSpec& spec, const char* projection) {
 
 Result<ProjectionResult> ProjectPolicyOnly(const ProjectionInput& in) {
   REMPS_RETURN_IF_ERROR(ValidateInput(in));
-  const Layout layout{in.policy->num_params(), in.model->configuration_dim(), Part::kPolicy};
+  const Layout layout{in.policy->num_params(), in.model->configuration_dim(),
+                      Part::kPolicy};
   const WeightedSamples& s = *in.samples;
-  return Solve(in, layout, 1,
-               [&s](Workspace& w, size_t i, std::span<const double>, double scale,
-                    std::span<double> g) { return PolicyTerm(s, w, i, scale, g); });
+  return Solve(
+      in, layout, 1,
+      [&s](Workspace& w, size_t i, std::span<const double>, double scale,
+           std::span<double> g) { return PolicyTerm(s, w, i, scale, g); });
 }
 
 Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& in) {
   REMPS_ASSIGN_OR_RETURN(ProjectionResult policy, ProjectPolicyOnly(in));
-  const Layout layout{in.policy->num_params(), in.model->configuration_dim(), Part::kModel};
+  const Layout layout{in.policy->num_params(), in.model->configuration_dim(),
+                      Part::kModel};
   const WeightedSamples& s = *in.samples;
   const std::unique_ptr<PreparedTransitions> prepared =
       in.model->Prepare(s.states(), s.next_states(), s.size());
@@ -392,39 +435,45 @@ Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& in) {
   REMPS_ASSIGN_OR_RETURN(
       ProjectionResult configuration,
       Solve(in, layout, 1,
-            [&s, &model](Workspace& w, size_t i, std::span<const double> omega, double scale,
-                         std::span<double> g) {
+            [&s, &model](Workspace& w, size_t i, std::span<const double> omega,
+                         double scale, std::span<double> g) {
               return ModelTerm(s, model, i, omega, scale, g, w);
             }));
   policy.omega = configuration.omega;
   policy.initial_objective += configuration.initial_objective;
   policy.final_objective += configuration.final_objective;
   policy.evaluations += configuration.evaluations;
-  policy.status = "policy: " + policy.status + "; model: " + configuration.status;
+  policy.status =
+      "policy: " + policy.status + "; model: " + configuration.status;
   return policy;
 }
 
 Result<ProjectionResult> ProjectStateKernel(const ProjectionInput& in) {
   REMPS_RETURN_IF_ERROR(ValidateInput(in));
-  REMPS_ASSIGN_OR_RETURN(const int num_actions, FiniteActionCount(*in.spec, "state-kernel"));
+  REMPS_ASSIGN_OR_RETURN(const int num_actions,
+                         FiniteActionCount(*in.spec, "state-kernel"));
   if (in.spec->observation_space.is_finite()) {
-    REMPS_ASSIGN_OR_RETURN(const KernelRanks ranks,
-                           FiniteKernelRanks(*in.spec, *in.policy, *in.model, in.omega));
-    if (ranks.kernel < ranks.joint) return NotIdentifiable(ranks.kernel, ranks.joint);
+    REMPS_ASSIGN_OR_RETURN(
+        const KernelRanks ranks,
+        FiniteKernelRanks(*in.spec, *in.policy, *in.model, in.omega));
+    if (ranks.kernel < ranks.joint)
+      return NotIdentifiable(ranks.kernel, ranks.joint);
   }
-  const Layout layout{in.policy->num_params(), in.model->configuration_dim(), Part::kBoth};
+  const Layout layout{in.policy->num_params(), in.model->configuration_dim(),
+                      Part::kBoth};
   const WeightedSamples& s = *in.samples;
   const std::unique_ptr<PreparedTransitions> prepared =
       in.model->Prepare(s.states(), s.next_states(), s.size());
   const PreparedTransitions& model = *prepared;
   if (!in.spec->observation_space.is_finite()) {
-    REMPS_RETURN_IF_ERROR(
-        CheckKernelIdentifiable(in, model, num_actions, in.policy->params(), in.omega));
+    REMPS_RETURN_IF_ERROR(CheckKernelIdentifiable(
+        in, model, num_actions, in.policy->params(), in.omega));
   }
   REMPS_ASSIGN_OR_RETURN(
       ProjectionResult result,
       Solve(in, layout, num_actions,
-            [&s, &model, num_actions](Workspace& w, size_t i, std::span<const double> omega,
+            [&s, &model, num_actions](Workspace& w, size_t i,
+                                      std::span<const double> omega,
                                       double scale, std::span<double> g) {
               return KernelTerm(s, model, num_actions, w, i, omega, scale, g);
             }));

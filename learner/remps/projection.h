@@ -1,20 +1,23 @@
-// The REMPS projections (thesis §4.2.2, spec §3): weighted maximum likelihood that maps
-// the reweighted sample distribution back onto the parametric policy and model spaces.
-// Each is solved with L-BFGS (common/math/bounded_minimizer.h) on analytic gradients,
-// warm-started at the current (θ, ω), keeping θ and ω inside their bounds, with an
-// optional L2 penalty on θ. The model enters only through TransitionModel, so an exact
+// The REMPS projections (thesis §4.2.2, spec §3): weighted maximum likelihood
+// that maps the reweighted sample distribution back onto the parametric policy
+// and model spaces. Each is solved with L-BFGS
+// (common/math/bounded_minimizer.h) on analytic gradients, warm-started at the
+// current (θ, ω), keeping θ and ω inside their bounds, with an optional L2
+// penalty on θ. The model enters only through TransitionModel, so an exact
 // model and a learned one are interchangeable.
 //
-//   ProjectStateKernel  max Σ w_i log Σ_a' P_ω(s'_i|s_i,a') π_θ(a'|s_i)  (finite actions)
-//   ProjectDisjoint     max Σ w_i log π_θ(a_i|s_i)  and  max Σ w_i log P_ω(s'_i|s_i,a_i)
-//   ProjectStationary   max Σ w_i log μ_{θ,ω}(s_i) π_θ(a_i|s_i) P_ω(s'_i|s_i,a_i), with μ
-//                       the exact stationary distribution (finite states and actions)
+//   ProjectStateKernel  max Σ w_i log Σ_a' P_ω(s'_i|s_i,a') π_θ(a'|s_i) (finite
+//   actions) ProjectDisjoint     max Σ w_i log π_θ(a_i|s_i)  and  max Σ w_i log
+//   P_ω(s'_i|s_i,a_i) ProjectStationary   max Σ w_i log μ_{θ,ω}(s_i)
+//   π_θ(a_i|s_i) P_ω(s'_i|s_i,a_i), with μ
+//                       the exact stationary distribution (finite states and
+//                       actions)
 //
-// The state kernel is a mixture over actions: where it cannot tell (θ, ω) apart (the
-// chain, whose P^π(s1|s) depends on θ and ω only through one number), the projection
-// returns kNotIdentifiable instead of an arbitrary point. The test compares the rank of
-// the weighted Fisher information of the kernel likelihood with that of the joint
-// policy × model likelihood at the start point.
+// The state kernel is a mixture over actions: where it cannot tell (θ, ω) apart
+// (the chain, whose P^π(s1|s) depends on θ and ω only through one number), the
+// projection returns kNotIdentifiable instead of an arbitrary point. The test
+// compares the rank of the weighted Fisher information of the kernel likelihood
+// with that of the joint policy × model likelihood at the start point.
 
 #ifndef REMPS_LEARNER_REMPS_PROJECTION_H_
 #define REMPS_LEARNER_REMPS_PROJECTION_H_
@@ -33,11 +36,11 @@ namespace remps {
 
 struct ProjectionInput {
   const WeightedSamples* samples = nullptr;
-  const Policy* policy = nullptr;        // at the current θ (the warm start)
+  const Policy* policy = nullptr;  // at the current θ (the warm start)
   const TransitionModel* model = nullptr;
-  std::vector<double> omega;             // the current ω (the warm start)
-  const EnvSpec* spec = nullptr;         // spaces and configuration bounds
-  double policy_l2 = 0;                  // adds policy_l2 · |θ|² to the loss
+  std::vector<double> omega;      // the current ω (the warm start)
+  const EnvSpec* spec = nullptr;  // spaces and configuration bounds
+  double policy_l2 = 0;           // adds policy_l2 · |θ|² to the loss
   int num_threads = 1;
   int max_evaluations = 200;
 };
@@ -55,13 +58,15 @@ Result<ProjectionResult> ProjectStateKernel(const ProjectionInput& input);
 Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& input);
 Result<ProjectionResult> ProjectStationary(const ProjectionInput& input);
 
-// The loss ProjectStationary minimises (−log-likelihood + L2) at z = (θ, ω), with its
-// gradient; exposed so that tests can check the gradient against finite differences.
-Result<double> StationaryLoss(const ProjectionInput& input, std::span<const double> z,
+// The loss ProjectStationary minimises (−log-likelihood + L2) at z = (θ, ω),
+// with its gradient; exposed so that tests can check the gradient against
+// finite differences.
+Result<double> StationaryLoss(const ProjectionInput& input,
+                              std::span<const double> z,
                               std::span<double> grad);
 
-// Projection of the policy alone (REPS): the policy half of ProjectDisjoint; ω is
-// returned unchanged.
+// Projection of the policy alone (REPS): the policy half of ProjectDisjoint; ω
+// is returned unchanged.
 Result<ProjectionResult> ProjectPolicyOnly(const ProjectionInput& input);
 
 }  // namespace remps

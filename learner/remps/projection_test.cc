@@ -16,14 +16,15 @@
 namespace remps {
 namespace {
 
-const std::vector<double> kCartPoleTheta = {0.2, -0.5, 1.0, 0.3, 0.1,
-                                            -0.2, 0.5, -1.0, -0.3, -0.1};
+const std::vector<double> kCartPoleTheta = {0.2,  -0.5, 1.0,  0.3,  0.1,
+                                            -0.2, 0.5,  -1.0, -0.3, -0.1};
 
 struct CartPoleFixture {
   std::unique_ptr<CartPoleCmdp> env = *CartPoleCmdp::Create({});
   CartPoleTransitionModel model = *CartPoleTransitionModel::Create({});
   TransitionBatch batch{4, 1, 40'000};
-  std::unique_ptr<LinearSoftmaxPolicy> start_policy = *LinearSoftmaxPolicy::Create(4, 2);
+  std::unique_ptr<LinearSoftmaxPolicy> start_policy =
+      *LinearSoftmaxPolicy::Create(4, 2);
   std::vector<double> uniform;
 
   CartPoleFixture() {
@@ -36,10 +37,12 @@ struct CartPoleFixture {
   }
 };
 
-// θ itself is not identified (adding one vector to every action's weights leaves the
-// policy unchanged, and |x| stays small, so its weight is poorly determined), so
-// compare the policies: the mean |π̂(a0|s) − π(a0|s)| over the sample states.
-double MeanPolicyGap(const TransitionBatch& batch, std::span<const double> theta) {
+// θ itself is not identified (adding one vector to every action's weights
+// leaves the policy unchanged, and |x| stays small, so its weight is poorly
+// determined), so compare the policies: the mean |π̂(a0|s) − π(a0|s)| over the
+// sample states.
+double MeanPolicyGap(const TransitionBatch& batch,
+                     std::span<const double> theta) {
   auto truth = *LinearSoftmaxPolicy::Create(4, 2);
   auto fitted = *LinearSoftmaxPolicy::Create(4, 2);
   EXPECT_TRUE(truth->SetParams(kCartPoleTheta).has_value());
@@ -48,12 +51,14 @@ double MeanPolicyGap(const TransitionBatch& batch, std::span<const double> theta
   std::vector<double> s(4), a{0.0};
   for (size_t i = 0; i < batch.size(); ++i) {
     for (int k = 0; k < 4; ++k) s[k] = batch.state(i)[k];
-    gap += std::abs(std::exp(truth->LogProb(s, a)) - std::exp(fitted->LogProb(s, a)));
+    gap += std::abs(std::exp(truth->LogProb(s, a)) -
+                    std::exp(fitted->LogProb(s, a)));
   }
   return gap / batch.size();
 }
 
-void ExpectRecoversCartPole(const CartPoleFixture& f, const ProjectionResult& r) {
+void ExpectRecoversCartPole(const CartPoleFixture& f,
+                            const ProjectionResult& r) {
   EXPECT_NEAR(r.omega[0], 8.0, 0.02) << r.status;
   EXPECT_LT(MeanPolicyGap(f.batch, r.theta), 0.01) << r.status;
   EXPECT_GE(r.final_objective, r.initial_objective);
@@ -62,8 +67,11 @@ void ExpectRecoversCartPole(const CartPoleFixture& f, const ProjectionResult& r)
 TEST(ProjectionTest, StateKernelRecoversTheSamplingParametersOnCartPole) {
   CartPoleFixture f;
   const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
-  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
-                              .model = &f.model, .omega = {12.0}, .spec = &f.env->spec(),
+  const ProjectionInput input{.samples = &samples,
+                              .policy = f.start_policy.get(),
+                              .model = &f.model,
+                              .omega = {12.0},
+                              .spec = &f.env->spec(),
                               .num_threads = 2};
   const auto result = ProjectStateKernel(input);
   ASSERT_TRUE(result.has_value()) << result.error().message();
@@ -73,8 +81,11 @@ TEST(ProjectionTest, StateKernelRecoversTheSamplingParametersOnCartPole) {
 TEST(ProjectionTest, DisjointRecoversTheSamplingParametersOnCartPole) {
   CartPoleFixture f;
   const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
-  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
-                              .model = &f.model, .omega = {4.0}, .spec = &f.env->spec()};
+  const ProjectionInput input{.samples = &samples,
+                              .policy = f.start_policy.get(),
+                              .model = &f.model,
+                              .omega = {4.0},
+                              .spec = &f.env->spec()};
   const auto result = ProjectDisjoint(input);
   ASSERT_TRUE(result.has_value()) << result.error().message();
   ExpectRecoversCartPole(f, *result);
@@ -83,8 +94,11 @@ TEST(ProjectionTest, DisjointRecoversTheSamplingParametersOnCartPole) {
 TEST(ProjectionTest, ThreadCountDoesNotChangeTheResultBeyondRoundOff) {
   CartPoleFixture f;
   const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
-  ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
-                        .model = &f.model, .omega = {10.0}, .spec = &f.env->spec()};
+  ProjectionInput input{.samples = &samples,
+                        .policy = f.start_policy.get(),
+                        .model = &f.model,
+                        .omega = {10.0},
+                        .spec = &f.env->spec()};
   const auto one = ProjectStateKernel(input);
   input.num_threads = 2;
   const auto two = ProjectStateKernel(input);
@@ -102,7 +116,8 @@ struct ChainFixture {
 
   ChainFixture(double theta, double omega) {
     EXPECT_TRUE(env->Configure(std::vector<double>{omega}).has_value());
-    auto worker = *RolloutWorker::Create(env->Clone(), *ChainPolicy::Create(2, theta));
+    auto worker =
+        *RolloutWorker::Create(env->Clone(), *ChainPolicy::Create(2, theta));
     worker.FillBatch(9, 0, batch);
     uniform.assign(batch.size(), 1.0);
   }
@@ -111,8 +126,11 @@ struct ChainFixture {
 TEST(ProjectionTest, StationaryRecoversTheSamplingParametersOnTheChain) {
   ChainFixture f(0.3, 0.6);
   const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
-  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
-                              .model = &f.model, .omega = {0.5}, .spec = &f.env->spec()};
+  const ProjectionInput input{.samples = &samples,
+                              .policy = f.start_policy.get(),
+                              .model = &f.model,
+                              .omega = {0.5},
+                              .spec = &f.env->spec()};
   const auto result = ProjectStationary(input);
   ASSERT_TRUE(result.has_value()) << result.error().message();
   // Standard errors with 1e5 samples are about 0.002.
@@ -123,8 +141,11 @@ TEST(ProjectionTest, StationaryRecoversTheSamplingParametersOnTheChain) {
 TEST(ProjectionTest, DisjointRecoversTheSamplingParametersOnTheChain) {
   ChainFixture f(0.7, 0.2);
   const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
-  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
-                              .model = &f.model, .omega = {0.5}, .spec = &f.env->spec()};
+  const ProjectionInput input{.samples = &samples,
+                              .policy = f.start_policy.get(),
+                              .model = &f.model,
+                              .omega = {0.5},
+                              .spec = &f.env->spec()};
   const auto result = ProjectDisjoint(input);
   ASSERT_TRUE(result.has_value()) << result.error().message();
   EXPECT_NEAR(result->theta[0], 0.7, 0.01);
@@ -134,19 +155,26 @@ TEST(ProjectionTest, DisjointRecoversTheSamplingParametersOnTheChain) {
 TEST(ProjectionTest, StateKernelOnTheChainIsNotIdentifiable) {
   ChainFixture f(0.2, 0.8);
   const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
-  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
-                              .model = &f.model, .omega = {0.8}, .spec = &f.env->spec()};
+  const ProjectionInput input{.samples = &samples,
+                              .policy = f.start_policy.get(),
+                              .model = &f.model,
+                              .omega = {0.8},
+                              .spec = &f.env->spec()};
   const auto result = ProjectStateKernel(input);
   ASSERT_FALSE(result.has_value());
   EXPECT_EQ(result.error().code(), ErrorCode::kNotIdentifiable);
-  EXPECT_NE(result.error().message().find("stationary or the disjoint"), std::string::npos);
+  EXPECT_NE(result.error().message().find("stationary or the disjoint"),
+            std::string::npos);
 }
 
 TEST(ProjectionTest, PolicyOnlyLeavesOmegaAlone) {
   ChainFixture f(0.7, 0.2);
   const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
-  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
-                              .model = &f.model, .omega = {0.5}, .spec = &f.env->spec()};
+  const ProjectionInput input{.samples = &samples,
+                              .policy = f.start_policy.get(),
+                              .model = &f.model,
+                              .omega = {0.5},
+                              .spec = &f.env->spec()};
   const auto result = ProjectPolicyOnly(input);
   ASSERT_TRUE(result.has_value());
   EXPECT_EQ(result->omega[0], 0.5);
@@ -159,10 +187,14 @@ TEST(ProjectionTest, StationaryLossGradientMatchesFiniteDifferences) {
   std::vector<double> weights(f.batch.size());
   for (double& w : weights) w = rng.Uniform();
   const auto samples = *WeightedSamples::Create(f.batch, weights);
-  const ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
-                              .model = &f.model, .omega = {0.5}, .spec = &f.env->spec()};
-  for (const auto& z : {std::vector<double>{0.3, 0.6}, std::vector<double>{0.023, 0.999},
-                        std::vector<double>{0.9, 0.05}}) {
+  const ProjectionInput input{.samples = &samples,
+                              .policy = f.start_policy.get(),
+                              .model = &f.model,
+                              .omega = {0.5},
+                              .spec = &f.env->spec()};
+  for (const auto& z :
+       {std::vector<double>{0.3, 0.6}, std::vector<double>{0.023, 0.999},
+        std::vector<double>{0.9, 0.05}}) {
     std::vector<double> grad(2);
     ASSERT_TRUE(StationaryLoss(input, z, grad).has_value());
     for (int j = 0; j < 2; ++j) {
@@ -170,7 +202,8 @@ TEST(ProjectionTest, StationaryLossGradientMatchesFiniteDifferences) {
       auto plus = z, minus = z;
       plus[j] += h;
       minus[j] -= h;
-      const double fd = (*StationaryLoss(input, plus, {}) - *StationaryLoss(input, minus, {})) /
+      const double fd = (*StationaryLoss(input, plus, {}) -
+                         *StationaryLoss(input, minus, {})) /
                         (2 * h);
       EXPECT_NEAR(grad[j], fd, 1e-5 * std::max(1.0, std::abs(fd)))
           << "z = " << z[0] << ", " << z[1] << " coordinate " << j;
@@ -183,19 +216,25 @@ TEST(ProjectionTest, BadInputIsAnError) {
   std::vector<double> bad = f.uniform;
   bad[3] = NAN;
   EXPECT_FALSE(WeightedSamples::Create(f.batch, bad).has_value());
-  EXPECT_FALSE(WeightedSamples::Create(f.batch, std::vector<double>(3, 1.0)).has_value());
+  EXPECT_FALSE(WeightedSamples::Create(f.batch, std::vector<double>(3, 1.0))
+                   .has_value());
   EXPECT_FALSE(
-      WeightedSamples::Create(f.batch, std::vector<double>(f.batch.size(), 0.0)).has_value());
+      WeightedSamples::Create(f.batch, std::vector<double>(f.batch.size(), 0.0))
+          .has_value());
   const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
-  ProjectionInput input{.samples = &samples, .policy = f.start_policy.get(),
-                        .model = &f.model, .omega = {1.5}, .spec = &f.env->spec()};
+  ProjectionInput input{.samples = &samples,
+                        .policy = f.start_policy.get(),
+                        .model = &f.model,
+                        .omega = {1.5},
+                        .spec = &f.env->spec()};
   EXPECT_FALSE(ProjectDisjoint(input).has_value());  // ω outside [0, 1]
   input.omega = {0.5};
   input.num_threads = 0;
   EXPECT_FALSE(ProjectDisjoint(input).has_value());
   CartPoleFixture c;
   input.spec = &c.env->spec();
-  EXPECT_FALSE(ProjectStationary(input).has_value());  // cart-pole states are not finite
+  EXPECT_FALSE(
+      ProjectStationary(input).has_value());  // cart-pole states are not finite
 }
 
 }  // namespace

@@ -9,14 +9,26 @@ namespace remps {
 namespace {
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 }  // namespace
 
-RempsAlgorithm::RempsAlgorithm(const RempsOptions& options, std::unique_ptr<Policy> policy,
-                               std::shared_ptr<const TransitionModel> model, EnvSpec spec)
-    : options_(options), policy_(std::move(policy)), model_(std::move(model)),
+void RecordDual(const DualSolution& dual, IterationResult& result) {
+  result.primal = dual.primal;
+  result.eta = dual.eta;
+  result.kl = dual.kl;
+  result.ess = dual.effective_sample_size;
+}
+
+RempsAlgorithm::RempsAlgorithm(const RempsOptions& options,
+                               std::unique_ptr<Policy> policy,
+                               std::shared_ptr<const TransitionModel> model,
+                               EnvSpec spec)
+    : options_(options),
+      policy_(std::move(policy)),
+      model_(std::move(model)),
       spec_(std::move(spec)) {}
 
 std::string RempsAlgorithm::name() const {
@@ -33,29 +45,28 @@ Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
   for (size_t i = 0; i < batch.size(); ++i) rewards[i] = batch.reward(i);
 
   const auto dual_start = std::chrono::steady_clock::now();
-  REMPS_ASSIGN_OR_RETURN(const DualSolution dual,
-                         SolveDual(rewards, {},
-                                   {.epsilon = options_.epsilon,
-                                    .regularisation = options_.dual_regularisation,
-                                    .initial_x = last_dual_x_}));
+  REMPS_ASSIGN_OR_RETURN(
+      const DualSolution dual,
+      SolveDual(rewards, {},
+                {.epsilon = options_.epsilon,
+                 .regularisation = options_.dual_regularisation,
+                 .initial_x = last_dual_x_}));
   IterationResult result;
   result.optimisation_s = SecondsSince(dual_start);
-  result.primal = dual.primal;
-  result.eta = dual.eta;
-  result.kl = dual.kl;
-  result.ess = dual.effective_sample_size;
+  RecordDual(dual, result);
 
   const auto projection_start = std::chrono::steady_clock::now();
   REMPS_ASSIGN_OR_RETURN(const WeightedSamples samples,
                          WeightedSamples::Create(batch, dual.weights));
-  const ProjectionInput input{.samples = &samples,
-                              .policy = policy_.get(),
-                              .model = model_.get(),
-                              .omega = {context.omega.begin(), context.omega.end()},
-                              .spec = &spec_,
-                              .policy_l2 = options_.policy_l2,
-                              .num_threads = options_.num_threads,
-                              .max_evaluations = options_.max_projection_evaluations};
+  const ProjectionInput input{
+      .samples = &samples,
+      .policy = policy_.get(),
+      .model = model_.get(),
+      .omega = {context.omega.begin(), context.omega.end()},
+      .spec = &spec_,
+      .policy_l2 = options_.policy_l2,
+      .num_threads = options_.num_threads,
+      .max_evaluations = options_.max_projection_evaluations};
   Result<ProjectionResult> projected = [&]() {
     switch (options_.projection) {
       case Projection::kStationary:
@@ -69,7 +80,9 @@ Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
     }
     return ProjectStateKernel(input);
   }();
-  if (!projected) return std::unexpected(projected.error().WithContext(name() + " projection"));
+  if (!projected)
+    return std::unexpected(
+        projected.error().WithContext(name() + " projection"));
   result.projection_s = SecondsSince(projection_start);
   result.theta = std::move(projected->theta);
   result.omega = std::move(projected->omega);
@@ -83,8 +96,10 @@ void RempsAlgorithm::SaveState(state::Checkpoint& checkpoint) const {
 }
 
 Status RempsAlgorithm::RestoreState(const state::Checkpoint& checkpoint) {
-  if (!(std::isfinite(checkpoint.last_dual_x()) && checkpoint.last_dual_x() >= 0)) {
-    return InvalidArgumentError("checkpoint: last_dual_x must be finite and >= 0");
+  if (!(std::isfinite(checkpoint.last_dual_x()) &&
+        checkpoint.last_dual_x() >= 0)) {
+    return InvalidArgumentError(
+        "checkpoint: last_dual_x must be finite and >= 0");
   }
   last_dual_x_ = checkpoint.last_dual_x();
   return OkStatus();

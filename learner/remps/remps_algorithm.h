@@ -1,7 +1,8 @@
-// REMPS (thesis Algorithm 6) over a sample set: the dual reweights the transitions by
-// exp(r/η) within the KL bound ε, then one of the projections maps the reweighted
-// distribution back to (θ, ω). With `policy_only`, ω is kept and only the policy is
-// projected: that is REPS (thesis §3.2), the baseline with a fixed configuration.
+// REMPS (thesis Algorithm 6) over a sample set: the dual reweights the
+// transitions by exp(r/η) within the KL bound ε, then one of the projections
+// maps the reweighted distribution back to (θ, ω). With `policy_only`, ω is
+// kept and only the policy is projected: that is REPS (thesis §3.2), the
+// baseline with a fixed configuration.
 
 #ifndef REMPS_LEARNER_REMPS_REMPS_ALGORITHM_H_
 #define REMPS_LEARNER_REMPS_REMPS_ALGORITHM_H_
@@ -27,9 +28,14 @@ struct RempsOptions {
   int max_projection_evaluations = 200;
 };
 
+// Copies the dual's diagnostics (primal, η, KL, effective sample size) into a
+// result.
+void RecordDual(const DualSolution& dual, IterationResult& result);
+
 class RempsAlgorithm final : public Algorithm {
  public:
-  // The policy is a prototype (cloned); the model and spec must outlive the algorithm.
+  // The policy is a prototype (cloned); the model and spec must outlive the
+  // algorithm.
   RempsAlgorithm(const RempsOptions& options, std::unique_ptr<Policy> policy,
                  std::shared_ptr<const TransitionModel> model, EnvSpec spec);
 

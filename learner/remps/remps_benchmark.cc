@@ -1,6 +1,7 @@
 // One REMPS iteration (dual + projection) at the thesis's settings, in-process:
-//   chain:     10 000 transitions at (θ, ω) = (0.2, 0.8), ε = 0.01, stationary projection;
-//   cart-pole: 100 000 transitions, uniform linear softmax, ω = 8, ε = 1e-3, state-kernel
+//   chain:     10 000 transitions at (θ, ω) = (0.2, 0.8), ε = 0.01, stationary
+//   projection; cart-pole: 100 000 transitions, uniform linear softmax, ω = 8,
+//   ε = 1e-3, state-kernel
 //              projection with the exact model, on 1 and 2 threads.
 // Reported in docs/performance.md.
 
@@ -25,15 +26,18 @@ namespace {
 void BM_ChainRempsIteration(benchmark::State& state) {
   auto env = *ChainCmdp::Create({});
   (void)env->Configure(std::vector<double>{0.8});
-  auto worker = *RolloutWorker::Create(env->Clone(), *ChainPolicy::Create(2, 0.2));
+  auto worker =
+      *RolloutWorker::Create(env->Clone(), *ChainPolicy::Create(2, 0.2));
   TransitionBatch batch(2, 1, 10'000);
   worker.FillBatch(1, 0, batch);
   RempsAlgorithm remps({.epsilon = 0.01, .projection = Projection::kStationary},
                        *ChainPolicy::Create(2, 0.2),
-                       std::make_shared<ChainTransitionModel>(ChainParams{}), env->spec());
+                       std::make_shared<ChainTransitionModel>(ChainParams{}),
+                       env->spec());
   const std::vector<double> theta{0.2}, omega{0.8};
   for (auto _ : state) {
-    auto result = remps.Step({.samples = &batch, .theta = theta, .omega = omega});
+    auto result =
+        remps.Step({.samples = &batch, .theta = theta, .omega = omega});
     if (!result) state.SkipWithError(result.error().message().c_str());
     benchmark::DoNotOptimize(result);
   }
@@ -43,7 +47,8 @@ BENCHMARK(BM_ChainRempsIteration)->Unit(benchmark::kMillisecond);
 TransitionBatch CartPoleSamples() {
   auto env = *CartPoleCmdp::Create({});
   (void)env->Configure(std::vector<double>{8.0});
-  auto worker = *RolloutWorker::Create(env->Clone(), *LinearSoftmaxPolicy::Create(4, 2));
+  auto worker =
+      *RolloutWorker::Create(env->Clone(), *LinearSoftmaxPolicy::Create(4, 2));
   TransitionBatch batch(4, 1, 100'000);
   worker.FillBatch(1, 0, batch);
   return batch;
@@ -52,19 +57,26 @@ TransitionBatch CartPoleSamples() {
 void BM_CartPoleRempsIteration(benchmark::State& state) {
   const TransitionBatch batch = CartPoleSamples();
   auto env = *CartPoleCmdp::Create({});
-  auto model = std::make_shared<CartPoleTransitionModel>(*CartPoleTransitionModel::Create({}));
-  RempsAlgorithm remps({.epsilon = 1e-3, .projection = Projection::kStateKernel,
+  auto model = std::make_shared<CartPoleTransitionModel>(
+      *CartPoleTransitionModel::Create({}));
+  RempsAlgorithm remps({.epsilon = 1e-3,
+                        .projection = Projection::kStateKernel,
                         .num_threads = static_cast<int>(state.range(0))},
                        *LinearSoftmaxPolicy::Create(4, 2), model, env->spec());
   const std::vector<double> theta(10, 0.0), omega{8.0};
   for (auto _ : state) {
-    auto result = remps.Step({.samples = &batch, .theta = theta, .omega = omega});
+    auto result =
+        remps.Step({.samples = &batch, .theta = theta, .omega = omega});
     if (!result) state.SkipWithError(result.error().message().c_str());
     benchmark::DoNotOptimize(result);
   }
 }
-BENCHMARK(BM_CartPoleRempsIteration)->ArgName("threads")->Arg(1)->Arg(2)
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CartPoleRempsIteration)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_DualOnCartPoleRewards(benchmark::State& state) {
   const TransitionBatch batch = CartPoleSamples();

@@ -4,21 +4,23 @@
 
 namespace remps {
 
-Result<WeightedSamples> WeightedSamples::Create(const TransitionBatch& batch,
-                                                std::span<const double> weights) {
+Result<WeightedSamples> WeightedSamples::Create(
+    const TransitionBatch& batch, std::span<const double> weights) {
   if (weights.size() != batch.size()) {
-    return InvalidArgumentError("projection: " + std::to_string(weights.size()) +
-                                " weights for " + std::to_string(batch.size()) +
-                                " transitions");
+    return InvalidArgumentError(
+        "projection: " + std::to_string(weights.size()) + " weights for " +
+        std::to_string(batch.size()) + " transitions");
   }
   double total = 0;
   for (double w : weights) {
     if (!(std::isfinite(w) && w >= 0)) {
-      return InvalidArgumentError("projection: weights must be finite and >= 0");
+      return InvalidArgumentError(
+          "projection: weights must be finite and >= 0");
     }
     total += w;
   }
-  if (!(total > 0)) return InvalidArgumentError("projection: all weights are zero");
+  if (!(total > 0))
+    return InvalidArgumentError("projection: all weights are zero");
   WeightedSamples samples;
   samples.state_dim_ = batch.state_dim();
   samples.action_dim_ = batch.action_dim();

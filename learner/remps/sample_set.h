@@ -1,6 +1,6 @@
-// A sample set prepared for the projections: the transitions of a TransitionBatch as
-// double-precision rows (converted once, not at every objective evaluation), with the
-// weights of the REMPS reweighting.
+// A sample set prepared for the projections: the transitions of a
+// TransitionBatch as double-precision rows (converted once, not at every
+// objective evaluation), with the weights of the REMPS reweighting.
 
 #ifndef REMPS_LEARNER_REMPS_SAMPLE_SET_H_
 #define REMPS_LEARNER_REMPS_SAMPLE_SET_H_
@@ -15,8 +15,8 @@ namespace remps {
 
 class WeightedSamples {
  public:
-  // Fails unless weights has one finite, non-negative entry per transition and they
-  // sum to a positive number (they are normalised here).
+  // Fails unless weights has one finite, non-negative entry per transition and
+  // they sum to a positive number (they are normalised here).
   static Result<WeightedSamples> Create(const TransitionBatch& batch,
                                         std::span<const double> weights);
 
@@ -27,10 +27,12 @@ class WeightedSamples {
     return {states_.data() + i * state_dim_, static_cast<size_t>(state_dim_)};
   }
   std::span<const double> action(size_t i) const {
-    return {actions_.data() + i * action_dim_, static_cast<size_t>(action_dim_)};
+    return {actions_.data() + i * action_dim_,
+            static_cast<size_t>(action_dim_)};
   }
   std::span<const double> next_state(size_t i) const {
-    return {next_states_.data() + i * state_dim_, static_cast<size_t>(state_dim_)};
+    return {next_states_.data() + i * state_dim_,
+            static_cast<size_t>(state_dim_)};
   }
   double weight(size_t i) const { return weights_[i]; }
   // Row-major size() × state_dim() arrays.

@@ -1,7 +1,7 @@
-// ProjectStationary (declared in projection.h): the projection of the stationary
-// distribution for finite CMDPs with a known model. Samples enter only through their
-// total weight per (s, a, s') cell, so each objective evaluation costs O(S²A·(p + k))
-// whatever the number of samples.
+// ProjectStationary (declared in projection.h): the projection of the
+// stationary distribution for finite CMDPs with a known model. Samples enter
+// only through their total weight per (s, a, s') cell, so each objective
+// evaluation costs O(S²A·(p + k)) whatever the number of samples.
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -27,22 +27,29 @@ Result<FiniteTables> Aggregate(const ProjectionInput& in) {
   const EnvSpec& spec = *in.spec;
   if (!spec.observation_space.is_finite() ||
       spec.action_space.kind() != Space::Kind::kDiscrete) {
-    return InvalidArgumentError("stationary projection needs finite states and actions; " +
-                                spec.name + " has " + spec.observation_space.DebugString() +
-                                " states");
+    return InvalidArgumentError(
+        "stationary projection needs finite states and actions; " + spec.name +
+        " has " + spec.observation_space.DebugString() + " states");
   }
-  FiniteTables t{spec.observation_space.num_values(), spec.action_space.num_values(),
-                 in.policy->num_params(), in.model->configuration_dim(), {}};
+  FiniteTables t{spec.observation_space.num_values(),
+                 spec.action_space.num_values(),
+                 in.policy->num_params(),
+                 in.model->configuration_dim(),
+                 {}};
   t.weight.assign(t.num_states * t.num_actions * t.num_states, 0.0);
   const WeightedSamples& s = *in.samples;
   for (size_t i = 0; i < s.size(); ++i) {
-    REMPS_RETURN_IF_ERROR(spec.observation_space.Validate(s.state(i), "sample state"));
-    REMPS_RETURN_IF_ERROR(spec.observation_space.Validate(s.next_state(i), "sample next state"));
-    REMPS_RETURN_IF_ERROR(spec.action_space.Validate(s.action(i), "sample action"));
+    REMPS_RETURN_IF_ERROR(
+        spec.observation_space.Validate(s.state(i), "sample state"));
+    REMPS_RETURN_IF_ERROR(
+        spec.observation_space.Validate(s.next_state(i), "sample next state"));
+    REMPS_RETURN_IF_ERROR(
+        spec.action_space.Validate(s.action(i), "sample action"));
     const int state = spec.observation_space.IndexOf(s.state(i));
     const int next = spec.observation_space.IndexOf(s.next_state(i));
     const int action = spec.action_space.IndexOf(s.action(i));
-    t.weight[(state * t.num_actions + action) * t.num_states + next] += s.weight(i);
+    t.weight[(state * t.num_actions + action) * t.num_states + next] +=
+        s.weight(i);
   }
   return t;
 }
@@ -55,13 +62,15 @@ class StationaryObjective {
 
   // Returns the loss (negative log-likelihood + L2); sets `error` on a failure.
   double operator()(std::span<const double> z, std::span<double> grad) {
-    const int p = t_.num_theta, k = t_.num_omega, S = t_.num_states, A = t_.num_actions;
+    const int p = t_.num_theta, k = t_.num_omega, S = t_.num_states,
+              A = t_.num_actions;
     const int n = p + k;
     const auto theta = z.first(p);
     const auto omega = z.subspan(p, k);
     if (!policy_->SetParams(theta)) return NAN;
     std::vector<double> state(in_.spec->observation_space.dim()),
-        next(in_.spec->observation_space.dim()), action(1), g_theta(p), g_omega(k);
+        next(in_.spec->observation_space.dim()), action(1), g_theta(p),
+        g_omega(k);
     // π(a|s), ∂π/∂θ; P(s'|s,a), ∂P/∂ω; and the kernel K with ∂K/∂z.
     Eigen::MatrixXd pi(S, A);
     std::vector<Eigen::MatrixXd> d_log_pi(S, Eigen::MatrixXd(A, p));
@@ -83,13 +92,15 @@ class StationaryObjective {
         action[0] = a;
         for (int s2 = 0; s2 < S; ++s2) {
           in_.spec->observation_space.ElementAt(s2, next);
-          const double log_p = in_.model->LogDensityGradient(state, action, next, omega, g_omega);
+          const double log_p = in_.model->LogDensityGradient(
+              state, action, next, omega, g_omega);
           const double prob = std::exp(log_p);
           kernel(s, s2) += pi(s, a) * prob;
           for (int j = 0; j < p; ++j) {
             d_kernel[j](s, s2) += pi(s, a) * d_log_pi[s](a, j) * prob;
           }
-          for (int j = 0; j < k; ++j) d_kernel[p + j](s, s2) += pi(s, a) * prob * g_omega[j];
+          for (int j = 0; j < k; ++j)
+            d_kernel[p + j](s, s2) += pi(s, a) * prob * g_omega[j];
           const double w = t_.At(s, a, s2);
           if (w == 0) continue;
           loss -= w * (std::log(pi(s, a)) + log_p);
@@ -119,7 +130,8 @@ class StationaryObjective {
       rhs(S) = 0;
       const Eigen::VectorXd d_mu = qr.solve(rhs);
       for (int s = 0; s < S; ++s) {
-        if (state_weight(s) > 0) gradient[j] -= state_weight(s) * d_mu(s) / mu(s);
+        if (state_weight(s) > 0)
+          gradient[j] -= state_weight(s) * d_mu(s) / mu(s);
       }
     }
     for (int j = 0; j < p; ++j) {
@@ -138,10 +150,12 @@ class StationaryObjective {
 
 }  // namespace
 
-Result<double> StationaryLoss(const ProjectionInput& in, std::span<const double> z,
+Result<double> StationaryLoss(const ProjectionInput& in,
+                              std::span<const double> z,
                               std::span<double> grad) {
   if (!in.samples || !in.policy || !in.model || !in.spec) {
-    return InvalidArgumentError("projection: samples, policy, model and spec are required");
+    return InvalidArgumentError(
+        "projection: samples, policy, model and spec are required");
   }
   REMPS_ASSIGN_OR_RETURN(const FiniteTables tables, Aggregate(in));
   if (static_cast<int>(z.size()) != tables.num_theta + tables.num_omega) {
@@ -153,7 +167,8 @@ Result<double> StationaryLoss(const ProjectionInput& in, std::span<const double>
 
 Result<ProjectionResult> ProjectStationary(const ProjectionInput& in) {
   if (!in.samples || !in.policy || !in.model || !in.spec) {
-    return InvalidArgumentError("projection: samples, policy, model and spec are required");
+    return InvalidArgumentError(
+        "projection: samples, policy, model and spec are required");
   }
   REMPS_RETURN_IF_ERROR(in.spec->configuration_space.Validate(in.omega));
   REMPS_ASSIGN_OR_RETURN(const FiniteTables tables, Aggregate(in));
@@ -177,15 +192,16 @@ Result<ProjectionResult> ProjectStationary(const ProjectionInput& in) {
     z[i] = std::clamp(z[i], low[i], high[i]);
   }
   double l2_start = 0;
-  for (int j = 0; j < tables.num_theta; ++j) l2_start += in.policy_l2 * z[j] * z[j];
+  for (int j = 0; j < tables.num_theta; ++j)
+    l2_start += in.policy_l2 * z[j] * z[j];
   ProjectionResult result;
   result.initial_objective = -(objective(z, {}) - l2_start);
-  REMPS_ASSIGN_OR_RETURN(
-      const MinimizerResult minimum,
-      MinimizeBounded(std::ref(objective), z, low, high,
-                      {.relative_x_tolerance = 1e-10, .relative_f_tolerance = 1e-14,
-                       .max_evaluations = in.max_evaluations,
-                       .sigmoid_for_finite_bounds = true}));
+  REMPS_ASSIGN_OR_RETURN(const MinimizerResult minimum,
+                         MinimizeBounded(std::ref(objective), z, low, high,
+                                         {.relative_x_tolerance = 1e-10,
+                                          .relative_f_tolerance = 1e-14,
+                                          .max_evaluations = in.max_evaluations,
+                                          .sigmoid_for_finite_bounds = true}));
   double l2_end = 0;
   for (int j = 0; j < tables.num_theta; ++j) {
     l2_end += in.policy_l2 * minimum.x[j] * minimum.x[j];

@@ -14,14 +14,17 @@ Result<std::shared_ptr<const TransitionModel>> ProjectionModel(
     const config::ExperimentConfig& config, bool mis_specified) {
   const auto& env = config.environment();
   if (mis_specified) {
-    if (env.kind_case() != config::EnvironmentConfig::kChain || env.chain().k_only_in_s1()) {
+    if (env.kind_case() != config::EnvironmentConfig::kChain ||
+        env.chain().k_only_in_s1()) {
       return InvalidArgumentError(
-          "algorithm.remps.mis_specified_chain_model applies only to the default chain "
+          "algorithm.remps.mis_specified_chain_model applies only to the "
+          "default chain "
           "(it projects with the 'k only in s1' variant)");
     }
     ChainParams variant = ToChainParams(env.chain());
     variant.k_only_in_s1 = true;
-    return std::shared_ptr<const TransitionModel>(new ChainTransitionModel(variant));
+    return std::shared_ptr<const TransitionModel>(
+        new ChainTransitionModel(variant));
   }
   REMPS_ASSIGN_OR_RETURN(auto model, MakeExactModel(env));
   return std::shared_ptr<const TransitionModel>(std::move(model));
@@ -58,29 +61,37 @@ Result<SpmiVariant> ToSpmiVariant(config::SpmiVariant variant) {
 }
 
 int Threads(const config::ExperimentConfig& config) {
-  return config.has_sampler_threads() ? static_cast<int>(config.sampler_threads()) : 1;
+  return config.has_sampler_threads()
+             ? static_cast<int>(config.sampler_threads())
+             : 1;
 }
 
 }  // namespace
 
-Result<std::unique_ptr<Algorithm>> MakeAlgorithm(const config::ExperimentConfig& config,
-                                                 const EnvSpec& spec, const Policy& policy) {
+Result<std::unique_ptr<Algorithm>> MakeAlgorithm(
+    const config::ExperimentConfig& config, const EnvSpec& spec,
+    const Policy& policy) {
   const auto& algorithm = config.algorithm();
   switch (algorithm.kind_case()) {
     case config::AlgorithmConfig::kRemps: {
       const auto& r = algorithm.remps();
-      REMPS_ASSIGN_OR_RETURN(auto model, ProjectionModel(config, r.mis_specified_chain_model()));
-      REMPS_ASSIGN_OR_RETURN(const Projection projection, ToProjection(r.projection()));
+      REMPS_ASSIGN_OR_RETURN(
+          auto model, ProjectionModel(config, r.mis_specified_chain_model()));
+      REMPS_ASSIGN_OR_RETURN(const Projection projection,
+                             ToProjection(r.projection()));
       if (r.exact()) {
-        if (projection != Projection::kStationary || r.mis_specified_chain_model()) {
+        if (projection != Projection::kStationary ||
+            r.mis_specified_chain_model()) {
           return InvalidArgumentError(
-              "algorithm.remps.exact needs projection PROJECTION_STATIONARY and the "
+              "algorithm.remps.exact needs projection PROJECTION_STATIONARY "
+              "and the "
               "consistent model");
         }
         REMPS_ASSIGN_OR_RETURN(FiniteCmdpFamily family,
                                MakeFiniteFamily(config.environment()));
         return std::unique_ptr<Algorithm>(new ExactRempsAlgorithm(
-            {.epsilon = r.has_epsilon() ? r.epsilon() : 1e-3, .policy_l2 = r.policy_l2()},
+            {.epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
+             .policy_l2 = r.policy_l2()},
             policy.Clone(), std::move(model), std::move(family), spec));
       }
       RempsOptions options{.epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
@@ -104,23 +115,26 @@ Result<std::unique_ptr<Algorithm>> MakeAlgorithm(const config::ExperimentConfig&
     case config::AlgorithmConfig::kGpomdp: {
       const auto& g = algorithm.gpomdp();
       REMPS_ASSIGN_OR_RETURN(auto model, ProjectionModel(config, false));
-      GpomdpOptions options{.learning_rate = g.has_learning_rate() ? g.learning_rate() : 1e-2,
-                            .discount = g.has_discount() ? g.discount() : 1.0,
-                            .standardise_rewards =
-                                g.has_standardise_rewards() ? g.standardise_rewards() : true,
-                            .reinforce = g.reinforce()};
+      GpomdpOptions options{
+          .learning_rate = g.has_learning_rate() ? g.learning_rate() : 1e-2,
+          .discount = g.has_discount() ? g.discount() : 1.0,
+          .standardise_rewards =
+              g.has_standardise_rewards() ? g.standardise_rewards() : true,
+          .reinforce = g.reinforce()};
       return std::unique_ptr<Algorithm>(
           new GpomdpAlgorithm(options, policy.Clone(), std::move(model), spec));
     }
     case config::AlgorithmConfig::kSpmi: {
       const auto& sp = algorithm.spmi();
-      REMPS_ASSIGN_OR_RETURN(const SpmiVariant variant, ToSpmiVariant(sp.variant()));
-      REMPS_ASSIGN_OR_RETURN(FiniteCmdpFamily family, MakeFiniteFamily(config.environment()));
+      REMPS_ASSIGN_OR_RETURN(const SpmiVariant variant,
+                             ToSpmiVariant(sp.variant()));
+      REMPS_ASSIGN_OR_RETURN(FiniteCmdpFamily family,
+                             MakeFiniteFamily(config.environment()));
       REMPS_ASSIGN_OR_RETURN(
-          auto made,
-          SpmiAlgorithm::Create({.variant = variant,
-                                 .discount = sp.has_discount() ? sp.discount() : 0.99},
-                                policy.Clone(), std::move(family), spec));
+          auto made, SpmiAlgorithm::Create(
+                         {.variant = variant,
+                          .discount = sp.has_discount() ? sp.discount() : 0.99},
+                         policy.Clone(), std::move(family), spec));
       return std::unique_ptr<Algorithm>(std::move(made));
     }
     case config::AlgorithmConfig::KIND_NOT_SET:

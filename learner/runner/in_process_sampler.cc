@@ -15,13 +15,14 @@ struct Segment {
   size_t worker, offset, length;
 };
 
-// Shared by the workers of one Collect(): hands out episode indices and tracks the
-// completed prefix.
+// Shared by the workers of one Collect(): hands out episode indices and tracks
+// the completed prefix.
 class EpisodeLedger {
  public:
   explicit EpisodeLedger(size_t budget) : budget_(budget) {}
 
-  // The next episode to simulate, or false once the completed prefix covers the budget.
+  // The next episode to simulate, or false once the completed prefix covers the
+  // budget.
   bool Next(uint64_t* episode) {
     std::lock_guard lock(mutex_);
     if (prefix_transitions_ >= budget_) return false;
@@ -32,7 +33,8 @@ class EpisodeLedger {
   void Complete(uint64_t episode, Segment segment) {
     std::lock_guard lock(mutex_);
     done_[episode] = segment;
-    while (done_.count(prefix_end_)) prefix_transitions_ += done_[prefix_end_++].length;
+    while (done_.count(prefix_end_))
+      prefix_transitions_ += done_[prefix_end_++].length;
   }
 
   const std::map<uint64_t, Segment>& done() const { return done_; }
@@ -68,7 +70,8 @@ SampleStats ComputeSampleStats(const TransitionBatch& batch) {
     episode_return += batch.reward(i);
     ++episode_length;
     const DoneFlag done = batch.done(i);
-    const bool last = i + 1 == batch.size() || batch.episode_id(i + 1) != batch.episode_id(i);
+    const bool last =
+        i + 1 == batch.size() || batch.episode_id(i + 1) != batch.episode_id(i);
     if (done == DoneFlag::kTerminal || done == DoneFlag::kTimeLimit) {
       ++stats.finished_episodes;
       return_sum += episode_return;
@@ -81,16 +84,18 @@ SampleStats ComputeSampleStats(const TransitionBatch& batch) {
     }
   }
   stats.reward_mean = batch.size() ? reward_sum / batch.size() : NAN;
-  stats.return_mean = stats.finished_episodes ? return_sum / stats.finished_episodes : NAN;
+  stats.return_mean =
+      stats.finished_episodes ? return_sum / stats.finished_episodes : NAN;
   stats.length_mean =
-      stats.finished_episodes ? static_cast<double>(length_sum) / stats.finished_episodes : NAN;
+      stats.finished_episodes
+          ? static_cast<double>(length_sum) / stats.finished_episodes
+          : NAN;
   return stats;
 }
 
-Result<std::unique_ptr<InProcessSampler>> InProcessSampler::Create(const ConfMdp& env,
-                                                                   const Policy& policy,
-                                                                   uint64_t run_seed,
-                                                                   int num_threads) {
+Result<std::unique_ptr<InProcessSampler>> InProcessSampler::Create(
+    const ConfMdp& env, const Policy& policy, uint64_t run_seed,
+    int num_threads) {
   if (num_threads < 1 || num_threads > 1024) {
     return InvalidArgumentError("sampler threads must be in [1, 1024], got " +
                                 std::to_string(num_threads));
@@ -101,25 +106,30 @@ Result<std::unique_ptr<InProcessSampler>> InProcessSampler::Create(const ConfMdp
                            RolloutWorker::Create(env.Clone(), policy.Clone()));
     workers.push_back(std::move(worker));
   }
-  return std::unique_ptr<InProcessSampler>(
-      new InProcessSampler(std::move(workers), run_seed, env.spec().max_episode_steps));
+  return std::unique_ptr<InProcessSampler>(new InProcessSampler(
+      std::move(workers), run_seed, env.spec().max_episode_steps));
 }
 
-InProcessSampler::InProcessSampler(std::vector<RolloutWorker> workers, uint64_t run_seed,
-                                   int max_steps)
-    : workers_(std::move(workers)), run_seed_(run_seed), max_episode_steps_(max_steps) {}
+InProcessSampler::InProcessSampler(std::vector<RolloutWorker> workers,
+                                   uint64_t run_seed, int max_steps)
+    : workers_(std::move(workers)),
+      run_seed_(run_seed),
+      max_episode_steps_(max_steps) {}
 
 Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
                                               std::span<const double> omega,
-                                              uint64_t iteration, TransitionBatch& out) {
+                                              uint64_t iteration,
+                                              TransitionBatch& out) {
   for (RolloutWorker& worker : workers_) {
     REMPS_RETURN_IF_ERROR(worker.policy().SetParams(theta));
     REMPS_RETURN_IF_ERROR(worker.env().Configure(omega));
   }
   const size_t budget = out.capacity();
   // A worker may simulate every episode of the set plus one more.
-  const size_t needed = budget + static_cast<size_t>(std::max(max_episode_steps_, 1));
-  if (buffers_.size() != workers_.size() || buffers_.front().capacity() < needed ||
+  const size_t needed =
+      budget + static_cast<size_t>(std::max(max_episode_steps_, 1));
+  if (buffers_.size() != workers_.size() ||
+      buffers_.front().capacity() < needed ||
       buffers_.front().state_dim() != out.state_dim()) {
     buffers_.clear();
     for (size_t w = 0; w < workers_.size(); ++w) {
@@ -128,20 +138,25 @@ Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
   }
   const uint64_t seed = IterationSeed(run_seed_, iteration);
   EpisodeLedger ledger(budget);
-  ParallelFor(static_cast<int>(workers_.size()), workers_.size(),
-              [&](size_t chunk, size_t, size_t) {
-                TransitionBatch& buffer = buffers_[chunk];
-                buffer.Clear();
-                uint64_t episode = 0;
-                while (ledger.Next(&episode)) {
-                  const size_t offset = buffer.size();
-                  if (buffer.capacity() - offset < static_cast<size_t>(max_episode_steps_)) break;
-                  workers_[chunk].RunEpisode(EpisodeSeed(seed, episode), episode, buffer);
-                  ledger.Complete(episode, {chunk, offset, buffer.size() - offset});
-                }
-              });
+  ParallelFor(
+      static_cast<int>(workers_.size()), workers_.size(),
+      [&](size_t chunk, size_t, size_t) {
+        TransitionBatch& buffer = buffers_[chunk];
+        buffer.Clear();
+        uint64_t episode = 0;
+        while (ledger.Next(&episode)) {
+          const size_t offset = buffer.size();
+          if (buffer.capacity() - offset <
+              static_cast<size_t>(max_episode_steps_))
+            break;
+          workers_[chunk].RunEpisode(EpisodeSeed(seed, episode), episode,
+                                     buffer);
+          ledger.Complete(episode, {chunk, offset, buffer.size() - offset});
+        }
+      });
   out.Clear();
-  std::vector<double> s(out.state_dim()), a(out.action_dim()), next(out.state_dim());
+  std::vector<double> s(out.state_dim()), a(out.action_dim()),
+      next(out.state_dim());
   for (const auto& [episode, segment] : ledger.done()) {
     if (out.full()) break;
     const TransitionBatch& from = buffers_[segment.worker];
@@ -153,9 +168,9 @@ Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
     }
   }
   if (!out.full()) {
-    return MakeError(ErrorCode::kInternal, "sampler assembled " +
-                                               std::to_string(out.size()) + " of " +
-                                               std::to_string(budget) + " transitions");
+    return MakeError(ErrorCode::kInternal,
+                     "sampler assembled " + std::to_string(out.size()) +
+                         " of " + std::to_string(budget) + " transitions");
   }
   return ComputeSampleStats(out);
 }

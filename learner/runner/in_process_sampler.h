@@ -1,8 +1,9 @@
-// The in-process sampler: `num_threads` rollout workers take episode indices from a
-// shared counter, simulate each episode into their own buffer, and the sample set is
-// assembled in episode order — so the result is identical for any number of threads.
-// A thread stops taking episodes once the completed prefix of episodes covers the
-// budget; at most num_threads − 1 episodes are simulated and discarded.
+// The in-process sampler: `num_threads` rollout workers take episode indices
+// from a shared counter, simulate each episode into their own buffer, and the
+// sample set is assembled in episode order — so the result is identical for any
+// number of threads. A thread stops taking episodes once the completed prefix
+// of episodes covers the budget; at most num_threads − 1 episodes are simulated
+// and discarded.
 
 #ifndef REMPS_LEARNER_RUNNER_IN_PROCESS_SAMPLER_H_
 #define REMPS_LEARNER_RUNNER_IN_PROCESS_SAMPLER_H_
@@ -25,14 +26,17 @@ class InProcessSampler final : public Sampler {
                                                           uint64_t run_seed,
                                                           int num_threads);
 
-  Result<SampleStats> Collect(std::span<const double> theta, std::span<const double> omega,
-                              uint64_t iteration, TransitionBatch& out) override;
+  Result<SampleStats> Collect(std::span<const double> theta,
+                              std::span<const double> omega, uint64_t iteration,
+                              TransitionBatch& out) override;
 
  private:
-  InProcessSampler(std::vector<RolloutWorker> workers, uint64_t run_seed, int max_steps);
+  InProcessSampler(std::vector<RolloutWorker> workers, uint64_t run_seed,
+                   int max_steps);
 
   std::vector<RolloutWorker> workers_;
-  std::vector<TransitionBatch> buffers_;  // one per worker, reused across iterations
+  std::vector<TransitionBatch>
+      buffers_;  // one per worker, reused across iterations
   uint64_t run_seed_;
   int max_episode_steps_;
 };

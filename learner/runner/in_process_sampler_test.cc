@@ -15,7 +15,8 @@ bool Identical(const TransitionBatch& a, const TransitionBatch& b) {
   for (size_t i = 0; i < a.size(); ++i) {
     if (a.episode_id(i) != b.episode_id(i) || a.reward(i) != b.reward(i) ||
         a.done(i) != b.done(i) || a.state(i)[2] != b.state(i)[2] ||
-        a.next_state(i)[3] != b.next_state(i)[3] || a.action(i)[0] != b.action(i)[0]) {
+        a.next_state(i)[3] != b.next_state(i)[3] ||
+        a.action(i)[0] != b.action(i)[0]) {
       return false;
     }
   }
@@ -49,10 +50,11 @@ TEST(InProcessSamplerTest, StatsCountFinishedAndCutEpisodes) {
   auto policy = *LinearSoftmaxPolicy::Create(4, 2);
   auto sampler = *InProcessSampler::Create(*env, *policy, 1, 2);
   TransitionBatch batch(4, 1, 25);
-  const auto stats = sampler->Collect(policy->params(), std::vector<double>{1.0}, 0, batch);
+  const auto stats =
+      sampler->Collect(policy->params(), std::vector<double>{1.0}, 0, batch);
   ASSERT_TRUE(stats.has_value());
-  // With a weak force the pole never falls within 10 steps: 2 finished episodes and
-  // one cut after 5 transitions.
+  // With a weak force the pole never falls within 10 steps: 2 finished episodes
+  // and one cut after 5 transitions.
   EXPECT_EQ(stats->transitions, 25u);
   EXPECT_EQ(stats->episodes, 3u);
   EXPECT_EQ(stats->finished_episodes, 2u);
@@ -66,9 +68,12 @@ TEST(InProcessSamplerTest, InvalidParametersAreRejected) {
   EXPECT_FALSE(InProcessSampler::Create(*env, *policy, 1, 0).has_value());
   auto sampler = *InProcessSampler::Create(*env, *policy, 1, 1);
   TransitionBatch batch(4, 1, 10);
-  EXPECT_FALSE(sampler->Collect(policy->params(), std::vector<double>{40.0}, 0, batch)
-                   .has_value());
-  EXPECT_FALSE(sampler->Collect(std::vector<double>(3, 0.0), std::vector<double>{4.0}, 0, batch)
+  EXPECT_FALSE(
+      sampler->Collect(policy->params(), std::vector<double>{40.0}, 0, batch)
+          .has_value());
+  EXPECT_FALSE(sampler
+                   ->Collect(std::vector<double>(3, 0.0),
+                             std::vector<double>{4.0}, 0, batch)
                    .has_value());
 }
 

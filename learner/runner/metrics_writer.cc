@@ -7,7 +7,8 @@ namespace remps {
 namespace {
 
 std::string Cell(double value, const char* format = "%.12g") {
-  if (!std::isfinite(value)) return std::isinf(value) ? (value > 0 ? "inf" : "-inf") : "";
+  if (!std::isfinite(value))
+    return std::isinf(value) ? (value > 0 ? "inf" : "-inf") : "";
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, format, value);
   return buffer;
@@ -17,7 +18,8 @@ std::string Cell(double value, const char* format = "%.12g") {
 
 std::string MetricsWriter::Header(int theta_dim, int omega_dim) {
   std::string header =
-      "iteration,samples,episodes,return_mean,length_mean,reward_mean,j_exact,primal,eta,"
+      "iteration,samples,episodes,return_mean,length_mean,reward_mean,j_exact,"
+      "primal,eta,"
       "kl,ess";
   if (theta_dim > kMaxThetaColumns) {
     header += ",theta_norm";
@@ -28,8 +30,9 @@ std::string MetricsWriter::Header(int theta_dim, int omega_dim) {
   return header + ",collection_s,optimisation_s,projection_s,wall_s";
 }
 
-Result<MetricsWriter> MetricsWriter::Open(const std::filesystem::path& path, int theta_dim,
-                                          int omega_dim, bool append) {
+Result<MetricsWriter> MetricsWriter::Open(const std::filesystem::path& path,
+                                          int theta_dim, int omega_dim,
+                                          bool append) {
   std::ofstream out(path, append ? std::ios::app : std::ios::trunc);
   if (!out) return IoError("cannot open '" + path.string() + "' for writing");
   if (!append) out << Header(theta_dim, omega_dim) << "\n" << std::flush;
@@ -39,9 +42,11 @@ Result<MetricsWriter> MetricsWriter::Open(const std::filesystem::path& path, int
 Status MetricsWriter::Write(const MetricsRow& row) {
   if (static_cast<int>(row.theta.size()) != theta_dim_ ||
       static_cast<int>(row.omega.size()) != omega_dim_) {
-    return InvalidArgumentError("metrics row has the wrong number of parameters");
+    return InvalidArgumentError(
+        "metrics row has the wrong number of parameters");
   }
-  // Cells are appended one by one (g++ 12 warns falsely on long chains of operator+).
+  // Cells are appended one by one (g++ 12 warns falsely on long chains of
+  // operator+).
   std::string line = std::to_string(row.iteration);
   const auto add = [&line](const std::string& cell) {
     line.push_back(',');

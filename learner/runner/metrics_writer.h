@@ -1,9 +1,12 @@
-// metrics.csv of a run directory: one row per iteration, flushed as it is written so
-// that a crash loses at most the row being written. Columns, in this order:
-//   iteration, samples, episodes, return_mean, length_mean, reward_mean, j_exact,
-//   primal, eta, kl, ess, theta_0 … theta_{d-1} (or theta_norm when d > 16),
-//   omega_0 … omega_{k-1}, collection_s, optimisation_s, projection_s, wall_s
-// Unknown values (j_exact where no closed form exists, η for G(PO)MDP) are empty.
+// metrics.csv of a run directory: one row per iteration, flushed as it is
+// written so that a crash loses at most the row being written. Columns, in this
+// order:
+//   iteration, samples, episodes, return_mean, length_mean, reward_mean,
+//   j_exact, primal, eta, kl, ess, theta_0 … theta_{d-1} (or theta_norm when d
+//   > 16), omega_0 … omega_{k-1}, collection_s, optimisation_s, projection_s,
+//   wall_s
+// Unknown values (j_exact where no closed form exists, η for G(PO)MDP) are
+// empty.
 
 #ifndef REMPS_LEARNER_RUNNER_METRICS_WRITER_H_
 #define REMPS_LEARNER_RUNNER_METRICS_WRITER_H_
@@ -38,9 +41,10 @@ inline constexpr int kMaxThetaColumns = 16;
 
 class MetricsWriter {
  public:
-  // Creates (or, with `append`, continues) the file. Fails if it cannot be opened.
-  static Result<MetricsWriter> Open(const std::filesystem::path& path, int theta_dim,
-                                    int omega_dim, bool append);
+  // Creates (or, with `append`, continues) the file. Fails if it cannot be
+  // opened.
+  static Result<MetricsWriter> Open(const std::filesystem::path& path,
+                                    int theta_dim, int omega_dim, bool append);
 
   Status Write(const MetricsRow& row);
 

@@ -3,6 +3,7 @@
 #include <google/protobuf/text_format.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -32,15 +33,27 @@ std::string Vector(const std::vector<double>& v) {
   return out + (v.size() > 4 ? ", …]" : "]");
 }
 
+// "-" for quantities an algorithm does not have (NaN), the number otherwise.
+std::string Number(double value, const char* format) {
+  if (std::isnan(value)) return "-";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  return buffer;
+}
+
 std::string ProgressLine(const MetricsRow& row, uint64_t total) {
   char line[512];
-  std::snprintf(line, sizeof line,
-                "iter %4llu/%llu  return %9.3f  reward %8.4f  J %s  eta %9.3g  kl %8.2g  "
-                "theta %s  omega %s  %.2fs",
-                static_cast<unsigned long long>(row.iteration + 1),
-                static_cast<unsigned long long>(total), row.return_mean, row.reward_mean,
-                row.j_exact ? std::to_string(*row.j_exact).c_str() : "-", row.eta, row.kl,
-                Vector(row.theta).c_str(), Vector(row.omega).c_str(), row.wall_s);
+  std::snprintf(
+      line, sizeof line,
+      "iter %4llu/%llu  return %9s  reward %8s  J %s  eta %9s  kl %8s  "
+      "theta %s  omega %s  %.2fs",
+      static_cast<unsigned long long>(row.iteration + 1),
+      static_cast<unsigned long long>(total),
+      Number(row.return_mean, "%.3f").c_str(),
+      Number(row.reward_mean, "%.4f").c_str(),
+      row.j_exact ? Number(*row.j_exact, "%.6f").c_str() : "-",
+      Number(row.eta, "%.3g").c_str(), Number(row.kl, "%.2g").c_str(),
+      Vector(row.theta).c_str(), Vector(row.omega).c_str(), row.wall_s);
   return line;
 }
 
@@ -54,7 +67,9 @@ Status WriteText(const std::filesystem::path& path, const std::string& text) {
   }
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
-  if (error) return IoError("cannot rename to '" + path.string() + "': " + error.message());
+  if (error)
+    return IoError("cannot rename to '" + path.string() +
+                   "': " + error.message());
   return OkStatus();
 }
 
@@ -62,12 +77,14 @@ Status PrepareRunDir(const config::ExperimentConfig& config,
                      const std::filesystem::path& dir) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
-  if (error) return IoError("cannot create run directory '" + dir.string() + "': " +
-                            error.message());
+  if (error)
+    return IoError("cannot create run directory '" + dir.string() +
+                   "': " + error.message());
   if (std::filesystem::exists(dir / "metrics.csv")) {
-    return FailedPreconditionError("run directory '" + dir.string() +
-                                   "' already holds a run (metrics.csv); choose another "
-                                   "--out or remove it");
+    return FailedPreconditionError(
+        "run directory '" + dir.string() +
+        "' already holds a run (metrics.csv); choose another "
+        "--out or remove it");
   }
   std::string text;
   google::protobuf::TextFormat::PrintToString(config, &text);
@@ -79,41 +96,51 @@ Status PrepareRunDir(const config::ExperimentConfig& config,
 Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
                                  const RunOptions& options) {
   REMPS_RETURN_IF_ERROR(ValidateExperimentConfig(config));
-  REMPS_ASSIGN_OR_RETURN(std::unique_ptr<ConfMdp> env, MakeEnvironment(config.environment()));
+  REMPS_ASSIGN_OR_RETURN(std::unique_ptr<ConfMdp> env,
+                         MakeEnvironment(config.environment()));
   const uint64_t seed = config.has_seed() ? config.seed() : 1;
   REMPS_ASSIGN_OR_RETURN(std::unique_ptr<Policy> policy,
                          MakePolicy(config.policy(), env->spec(), seed));
   REMPS_ASSIGN_OR_RETURN(std::unique_ptr<Algorithm> algorithm,
                          MakeAlgorithm(config, env->spec(), *policy));
-  const int threads = config.has_sampler_threads() ? config.sampler_threads() : 1;
-  REMPS_ASSIGN_OR_RETURN(std::unique_ptr<InProcessSampler> sampler,
-                         InProcessSampler::Create(*env, *policy, seed, threads));
+  const int threads =
+      config.has_sampler_threads() ? config.sampler_threads() : 1;
+  REMPS_ASSIGN_OR_RETURN(
+      std::unique_ptr<InProcessSampler> sampler,
+      InProcessSampler::Create(*env, *policy, seed, threads));
   REMPS_RETURN_IF_ERROR(PrepareRunDir(config, options.run_dir));
 
-  const uint64_t iterations = config.has_iterations() ? config.iterations() : 100;
-  const uint64_t budget =
-      config.has_transitions_per_iteration() ? config.transitions_per_iteration() : 10'000;
+  const uint64_t iterations =
+      config.has_iterations() ? config.iterations() : 100;
+  const uint64_t budget = config.has_transitions_per_iteration()
+                              ? config.transitions_per_iteration()
+                              : 10'000;
   std::vector<double> theta(policy->params().begin(), policy->params().end());
-  std::vector<double> omega(env->configuration().begin(), env->configuration().end());
-  REMPS_ASSIGN_OR_RETURN(MetricsWriter metrics,
-                         MetricsWriter::Open(options.run_dir / "metrics.csv",
-                                             static_cast<int>(theta.size()),
-                                             static_cast<int>(omega.size()), false));
-  TransitionBatch batch(env->spec().observation_space.dim(), env->spec().action_space.dim(),
+  std::vector<double> omega(env->configuration().begin(),
+                            env->configuration().end());
+  REMPS_ASSIGN_OR_RETURN(
+      MetricsWriter metrics,
+      MetricsWriter::Open(options.run_dir / "metrics.csv",
+                          static_cast<int>(theta.size()),
+                          static_cast<int>(omega.size()), false));
+  TransitionBatch batch(env->spec().observation_space.dim(),
+                        env->spec().action_space.dim(),
                         algorithm->uses_samples() ? budget : 1);
   state::RunSummary summary;
   summary.set_run_id(config.name());
   *summary.mutable_config() = config;
+  const auto where = [iterations](uint64_t k) {
+    return "iteration " + std::to_string(k + 1) + "/" +
+           std::to_string(iterations);
+  };
   const auto run_start = Clock::now();
   for (uint64_t k = 0; k < iterations; ++k) {
     const auto iteration_start = Clock::now();
     MetricsRow row{.iteration = k, .theta = theta, .omega = omega};
     if (algorithm->uses_samples()) {
-      const Result<SampleStats> stats = sampler->Collect(theta, omega, k, batch);
-      if (!stats) {
-        return std::unexpected(stats.error().WithContext(
-            "iteration " + std::to_string(k + 1) + "/" + std::to_string(iterations)));
-      }
+      const Result<SampleStats> stats =
+          sampler->Collect(theta, omega, k, batch);
+      if (!stats) return std::unexpected(stats.error().WithContext(where(k)));
       row.samples = stats->transitions;
       row.episodes = stats->episodes;
       row.return_mean = stats->return_mean;
@@ -124,11 +151,10 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
     row.j_exact = ExactAverageReward(config.environment(), theta, omega);
     const Result<IterationResult> step = algorithm->Step(
         {.samples = algorithm->uses_samples() ? &batch : nullptr,
-         .theta = theta, .omega = omega, .iteration = k});
-    if (!step) {
-      return std::unexpected(step.error().WithContext(
-          "iteration " + std::to_string(k + 1) + "/" + std::to_string(iterations)));
-    }
+         .theta = theta,
+         .omega = omega,
+         .iteration = k});
+    if (!step) return std::unexpected(step.error().WithContext(where(k)));
     row.primal = step->primal;
     row.eta = step->eta;
     row.kl = step->kl;
@@ -146,7 +172,9 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
     theta = step->theta;
     omega = step->omega;
   }
-  RunOutcome outcome{.theta = theta, .omega = omega, .iterations = iterations,
+  RunOutcome outcome{.theta = theta,
+                     .omega = omega,
+                     .iterations = iterations,
                      .wall_s = Since(run_start)};
   summary.set_status("completed");
   std::string text;
@@ -154,9 +182,9 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
   REMPS_RETURN_IF_ERROR(WriteText(options.run_dir / "summary.txt", text));
   if (options.progress) {
     options.progress("done: " + std::to_string(iterations) + " iterations in " +
-                     std::to_string(outcome.wall_s) + " s; final theta " + Vector(theta) +
-                     " omega " + Vector(omega) + "; run directory " +
-                     options.run_dir.string());
+                     std::to_string(outcome.wall_s) + " s; final theta " +
+                     Vector(theta) + " omega " + Vector(omega) +
+                     "; run directory " + options.run_dir.string());
   }
   return outcome;
 }

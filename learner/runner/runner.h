@@ -1,8 +1,9 @@
-// The in-process experiment loop behind `remps run`: builds the environment, policy,
-// sampler and algorithm from a validated config, then for each iteration collects the
-// sample set at (θ_k, ω_k), steps the algorithm to (θ_{k+1}, ω_{k+1}), writes a row of
-// metrics.csv and a progress line. The run directory holds config.txt (the config as
-// run, overrides applied), metrics.csv and, at the end, summary.txt.
+// The in-process experiment loop behind `remps run`: builds the environment,
+// policy, sampler and algorithm from a validated config, then for each
+// iteration collects the sample set at (θ_k, ω_k), steps the algorithm to
+// (θ_{k+1}, ω_{k+1}), writes a row of metrics.csv and a progress line. The run
+// directory holds config.txt (the config as run, overrides applied),
+// metrics.csv and, at the end, summary.txt.
 
 #ifndef REMPS_LEARNER_RUNNER_RUNNER_H_
 #define REMPS_LEARNER_RUNNER_RUNNER_H_
@@ -30,8 +31,8 @@ struct RunOutcome {
 };
 
 // Fails on an invalid config, an existing metrics.csv in run_dir (a finished or
-// running run is never overwritten), or an error inside an iteration (the message
-// names the iteration; the rows written so far stay).
+// running run is never overwritten), or an error inside an iteration (the
+// message names the iteration; the rows written so far stay).
 Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
                                  const RunOptions& options);
 

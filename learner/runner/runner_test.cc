@@ -23,13 +23,18 @@ class RunnerTest : public ::testing::Test {
 
   static config::ExperimentConfig Config(const std::string& algorithm) {
     return *ParseExperimentConfig(R"pb(
-      name: "test"
-      environment { chain {} initial_omega: 0.8 }
-      policy { chain { initial_theta: 0.2 } }
-      transitions_per_iteration: 2000
-      iterations: 4
-      seed: 3
-    )pb" + algorithm, "test");
+                                        name: "test"
+                                        environment {
+                                          chain {}
+                                          initial_omega: 0.8
+                                        }
+                                        policy { chain { initial_theta: 0.2 } }
+                                        transitions_per_iteration: 2000
+                                        iterations: 4
+                                        seed: 3
+                                      )pb" +
+                                      algorithm,
+                                  "test");
   }
 
   static std::vector<std::string> Lines(const std::filesystem::path& path) {
@@ -45,13 +50,19 @@ class RunnerTest : public ::testing::Test {
 TEST_F(RunnerTest, WritesConfigMetricsAndSummary) {
   std::vector<std::string> progress;
   const auto outcome = RunExperiment(
-      Config("algorithm { remps { epsilon: 2 projection: PROJECTION_STATIONARY } }"),
-      {.run_dir = dir_, .progress = [&](const std::string& l) { progress.push_back(l); }});
+      Config("algorithm { remps { epsilon: 2 projection: PROJECTION_STATIONARY "
+             "} }"),
+      {.run_dir = dir_,
+       .progress = [&](const std::string& l) { progress.push_back(l); }});
   ASSERT_TRUE(outcome.has_value()) << outcome.error().message();
   const auto lines = Lines(dir_ / "metrics.csv");
   ASSERT_EQ(lines.size(), 5u);
-  EXPECT_EQ(lines[0].rfind("iteration,samples,episodes,return_mean,length_mean,reward_mean,"
-                           "j_exact,primal,eta,kl,ess,theta_0,omega_0,", 0), 0u);
+  EXPECT_EQ(
+      lines[0].rfind(
+          "iteration,samples,episodes,return_mean,length_mean,reward_mean,"
+          "j_exact,primal,eta,kl,ess,theta_0,omega_0,",
+          0),
+      0u);
   EXPECT_EQ(lines[1].rfind("0,2000,4,", 0), 0u) << lines[1];
   EXPECT_EQ(progress.size(), 5u);  // one line per iteration and a closing line
   EXPECT_TRUE(std::filesystem::exists(dir_ / "config.txt"));
@@ -75,12 +86,14 @@ TEST_F(RunnerTest, RefusesToOverwriteARun) {
   ASSERT_TRUE(RunExperiment(config, {.run_dir = dir_}).has_value());
   const auto again = RunExperiment(config, {.run_dir = dir_});
   ASSERT_FALSE(again.has_value());
-  EXPECT_NE(again.error().message().find("already holds a run"), std::string::npos);
+  EXPECT_NE(again.error().message().find("already holds a run"),
+            std::string::npos);
 }
 
 TEST_F(RunnerTest, StateKernelOnTheChainFailsWithTheReason) {
   const auto outcome = RunExperiment(
-      Config("algorithm { remps { projection: PROJECTION_STATE_KERNEL } }"), {.run_dir = dir_});
+      Config("algorithm { remps { projection: PROJECTION_STATE_KERNEL } }"),
+      {.run_dir = dir_});
   ASSERT_FALSE(outcome.has_value());
   EXPECT_EQ(outcome.error().code(), ErrorCode::kNotIdentifiable);
   EXPECT_NE(outcome.error().message().find("iteration 1/4"), std::string::npos);

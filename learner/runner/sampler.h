@@ -1,11 +1,12 @@
-// The sampler seam: how the learner obtains the sample set of one iteration. The
-// in-process sampler (in_process_sampler.h) runs the rollout on threads; the DDS
-// runtime implements the same interface with actor processes.
+// The sampler seam: how the learner obtains the sample set of one iteration.
+// The in-process sampler (in_process_sampler.h) runs the rollout on threads;
+// the DDS runtime implements the same interface with actor processes.
 //
 // Contract, for reproducibility whatever the implementation: the sample set of
 // iteration k under (θ, ω) is episodes 0, 1, 2, … seeded with
-// EpisodeSeed(IterationSeed(run_seed, k), e), concatenated in index order and cut at
-// `budget` transitions (the last transition marked kBudgetCut if its episode goes on).
+// EpisodeSeed(IterationSeed(run_seed, k), e), concatenated in index order and
+// cut at `budget` transitions (the last transition marked kBudgetCut if its
+// episode goes on).
 
 #ifndef REMPS_LEARNER_RUNNER_SAMPLER_H_
 #define REMPS_LEARNER_RUNNER_SAMPLER_H_
@@ -27,7 +28,7 @@ inline uint64_t IterationSeed(uint64_t run_seed, uint64_t iteration) {
 // Statistics of a collected sample set.
 struct SampleStats {
   size_t transitions = 0;
-  size_t episodes = 0;           // episodes with at least one transition in the set
+  size_t episodes = 0;  // episodes with at least one transition in the set
   size_t finished_episodes = 0;  // episodes that ended (terminal or time limit)
   double return_mean = 0;        // over finished episodes (NaN if none)
   double length_mean = 0;        // over finished episodes
@@ -41,9 +42,11 @@ class Sampler {
  public:
   virtual ~Sampler() = default;
 
-  // Fills `out` (cleared first; its capacity is the budget) with iteration's samples.
+  // Fills `out` (cleared first; its capacity is the budget) with iteration's
+  // samples.
   virtual Result<SampleStats> Collect(std::span<const double> theta,
-                                      std::span<const double> omega, uint64_t iteration,
+                                      std::span<const double> omega,
+                                      uint64_t iteration,
                                       TransitionBatch& out) = 0;
 };
 
