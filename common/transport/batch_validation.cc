@@ -1,0 +1,111 @@
+#include "common/transport/batch_validation.h"
+
+#include <cmath>
+
+namespace remps {
+namespace {
+
+BatchVerdict Reject(BatchRejection kind, std::string reason) {
+  return {.accepted = false, .rejection = kind, .reason = std::move(reason)};
+}
+
+bool AllFinite(std::span<const float> values) {
+  for (float v : values) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string_view BatchRejectionName(BatchRejection rejection) {
+  switch (rejection) {
+    case BatchRejection::kUnknownRun:
+      return "unknown run id";
+    case BatchRejection::kWrongDimensions:
+      return "wrong dimensions";
+    case BatchRejection::kNonFinite:
+      return "non-finite values";
+    case BatchRejection::kActionOutOfRange:
+      return "action out of range";
+    case BatchRejection::kStaleVersion:
+      return "stale version";
+    case BatchRejection::kFutureVersion:
+      return "future version";
+    case BatchRejection::kRepeatedSequence:
+      return "repeated sequence number";
+    case BatchRejection::kAbsurdSize:
+      return "absurd size";
+  }
+  return "unknown";
+}
+
+BatchVerdict ValidateBatch(const BatchMessage& m,
+                           const BatchExpectation& expected,
+                           std::map<uint32_t, uint64_t>& last_sequence) {
+  const std::string who = "batch " + std::to_string(m.sequence_number) +
+                          " of actor " + std::to_string(m.actor_id);
+  if (m.run_id != expected.run_id) {
+    return Reject(BatchRejection::kUnknownRun,
+                  who + " is for run '" + m.run_id + "'");
+  }
+  const uint64_t p = m.policy_version, c = m.configuration_version;
+  if (p < expected.policy_version || c < expected.configuration_version) {
+    return Reject(
+        BatchRejection::kStaleVersion,
+        who + " has versions " + std::to_string(p) + "/" + std::to_string(c));
+  }
+  if (p > expected.policy_version || c > expected.configuration_version) {
+    return Reject(
+        BatchRejection::kFutureVersion,
+        who + " has versions " + std::to_string(p) + "/" + std::to_string(c));
+  }
+  const auto last = last_sequence.find(m.actor_id);
+  if (last != last_sequence.end() && m.sequence_number <= last->second) {
+    return Reject(
+        BatchRejection::kRepeatedSequence,
+        who + " comes after sequence number " + std::to_string(last->second));
+  }
+  const TransitionBatch& b = m.batch;
+  if (b.size() == 0 || b.size() > expected.max_transitions) {
+    return Reject(BatchRejection::kAbsurdSize,
+                  who + " has " + std::to_string(b.size()) + " transitions");
+  }
+  const EnvSpec& spec = *expected.spec;
+  if (b.state_dim() != spec.observation_space.dim() ||
+      b.action_dim() != spec.action_space.dim()) {
+    return Reject(BatchRejection::kWrongDimensions,
+                  who + " has states of " + std::to_string(b.state_dim()) +
+                      " and actions of " + std::to_string(b.action_dim()) +
+                      " values");
+  }
+  std::vector<double> action(b.action_dim());
+  for (size_t i = 0; i < b.size(); ++i) {
+    if (!AllFinite(b.state(i)) || !AllFinite(b.next_state(i)) ||
+        !AllFinite(b.action(i)) || !std::isfinite(b.reward(i)) ||
+        !std::isfinite(b.behaviour_log_prob(i))) {
+      return Reject(
+          BatchRejection::kNonFinite,
+          who + " transition " + std::to_string(i) + " is not finite");
+    }
+    if (static_cast<uint8_t>(b.done(i)) >
+        static_cast<uint8_t>(DoneFlag::kBudgetCut)) {
+      return Reject(BatchRejection::kWrongDimensions,
+                    who + " transition " + std::to_string(i) +
+                        " has an unknown done flag");
+    }
+    if (spec.action_space.kind() != Space::Kind::kBox) {
+      std::copy(b.action(i).begin(), b.action(i).end(), action.begin());
+      const Status valid = spec.action_space.Validate(action, "action");
+      if (!valid) {
+        return Reject(BatchRejection::kActionOutOfRange,
+                      who + " transition " + std::to_string(i) + ": " +
+                          valid.error().message());
+      }
+    }
+  }
+  last_sequence[m.actor_id] = m.sequence_number;
+  return {.accepted = true};
+}
+
+}  // namespace remps

@@ -1,0 +1,96 @@
+#include "common/transport/batch_validation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "common/cmdp/cartpole.h"
+
+namespace remps {
+namespace {
+
+class BatchValidationTest : public ::testing::Test {
+ protected:
+  BatchMessage Good(uint64_t sequence = 0) const {
+    BatchMessage m{.run_id = "run",
+                   .actor_id = 2,
+                   .policy_version = 5,
+                   .configuration_version = 5,
+                   .sequence_number = sequence,
+                   .batch = TransitionBatch(4, 1, 2)};
+    const std::vector<double> s{0.1, 0, 0.02, 0}, a{1};
+    m.batch.Append(s, a, s, 9.5, DoneFlag::kRunning, 7, -0.69);
+    m.batch.Append(s, a, s, 9.4, DoneFlag::kTerminal, 7, -0.69);
+    return m;
+  }
+  BatchVerdict Check(const BatchMessage& m) {
+    return ValidateBatch(m, expected_, sequences_);
+  }
+
+  std::unique_ptr<CartPoleCmdp> env_ = *CartPoleCmdp::Create({});
+  BatchExpectation expected_{.run_id = "run",
+                             .policy_version = 5,
+                             .configuration_version = 5,
+                             .max_transitions = 100,
+                             .spec = &env_->spec()};
+  std::map<uint32_t, uint64_t> sequences_;
+};
+
+TEST_F(BatchValidationTest, AcceptsAGoodBatchAndRemembersItsSequenceNumber) {
+  EXPECT_TRUE(Check(Good(0)).accepted);
+  const BatchVerdict repeated = Check(Good(0));
+  ASSERT_FALSE(repeated.accepted);
+  EXPECT_EQ(repeated.rejection, BatchRejection::kRepeatedSequence);
+  EXPECT_TRUE(Check(Good(1)).accepted);
+}
+
+TEST_F(BatchValidationTest, RejectsEachKindOfBadBatch) {
+  BatchMessage m = Good();
+  m.run_id = "other";
+  EXPECT_EQ(Check(m).rejection, BatchRejection::kUnknownRun);
+  m = Good();
+  m.policy_version = 4;
+  EXPECT_EQ(Check(m).rejection, BatchRejection::kStaleVersion);
+  m = Good();
+  m.configuration_version = 6;
+  EXPECT_EQ(Check(m).rejection, BatchRejection::kFutureVersion);
+
+  BatchMessage wrong_dims{.run_id = "run",
+                          .policy_version = 5,
+                          .configuration_version = 5,
+                          .batch = TransitionBatch(3, 1, 1)};
+  const std::vector<double> s3{0, 0, 0}, a{0};
+  wrong_dims.batch.Append(s3, a, s3, 1, DoneFlag::kRunning, 0, -1);
+  EXPECT_EQ(Check(wrong_dims).rejection, BatchRejection::kWrongDimensions);
+
+  const std::vector<double> s{0, 0, 0, 0};
+  BatchMessage nan{.run_id = "run",
+                   .policy_version = 5,
+                   .configuration_version = 5,
+                   .batch = TransitionBatch(4, 1, 1)};
+  nan.batch.Append(s, a, s, NAN, DoneFlag::kRunning, 0, -1);
+  EXPECT_EQ(Check(nan).rejection, BatchRejection::kNonFinite);
+
+  BatchMessage bad_action{.run_id = "run",
+                          .policy_version = 5,
+                          .configuration_version = 5,
+                          .batch = TransitionBatch(4, 1, 1)};
+  bad_action.batch.Append(s, std::vector<double>{2}, s, 1, DoneFlag::kRunning,
+                          0, -1);
+  const BatchVerdict verdict = Check(bad_action);
+  EXPECT_EQ(verdict.rejection, BatchRejection::kActionOutOfRange);
+  EXPECT_NE(verdict.reason.find("action 2"), std::string::npos);
+
+  BatchMessage empty{.run_id = "run",
+                     .policy_version = 5,
+                     .configuration_version = 5,
+                     .batch = TransitionBatch(4, 1, 0)};
+  EXPECT_EQ(Check(empty).rejection, BatchRejection::kAbsurdSize);
+  expected_.max_transitions = 1;
+  EXPECT_EQ(Check(Good(9)).rejection, BatchRejection::kAbsurdSize);
+  EXPECT_TRUE(sequences_.empty());  // nothing rejected was remembered
+}
+
+}  // namespace
+}  // namespace remps

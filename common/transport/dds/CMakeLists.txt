@@ -1,0 +1,13 @@
+# The DDS adapter: the only library that links Fast DDS.
+remps_library(NAME remps_transport_dds
+  SRCS conversions.cc dds_participant.cc
+  HDRS conversions.h dds_participant.h
+  DEPS remps_transport remps_idl_dds fastrtps fastcdr)
+
+remps_test(NAME transport_dds_test
+  SRCS conversions_test.cc dds_loopback_test.cc
+  DEPS remps_transport_dds)
+if(TARGET transport_dds_test)
+  target_compile_definitions(transport_dds_test PRIVATE
+    REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
+endif()

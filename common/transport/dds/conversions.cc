@@ -1,0 +1,95 @@
+#include "common/transport/dds/conversions.h"
+
+#include <cmath>
+
+namespace remps {
+
+void ToWire(const BatchMessage& m, wire::TransitionBatch& out) {
+  const TransitionBatch& b = m.batch;
+  out.run_id(m.run_id);
+  out.actor_id(m.actor_id);
+  out.policy_version(m.policy_version);
+  out.configuration_version(m.configuration_version);
+  out.sequence_number(m.sequence_number);
+  out.num_transitions(static_cast<uint32_t>(b.size()));
+  out.state_dim(static_cast<uint32_t>(b.state_dim()));
+  out.action_dim(static_cast<uint32_t>(b.action_dim()));
+  auto& s = out.s();
+  auto& a = out.a();
+  auto& s_next = out.s_next();
+  s.clear();
+  a.clear();
+  s_next.clear();
+  out.reward().clear();
+  out.done().clear();
+  out.episode_id().clear();
+  out.behaviour_log_prob().clear();
+  for (size_t i = 0; i < b.size(); ++i) {
+    s.insert(s.end(), b.state(i).begin(), b.state(i).end());
+    a.insert(a.end(), b.action(i).begin(), b.action(i).end());
+    s_next.insert(s_next.end(), b.next_state(i).begin(), b.next_state(i).end());
+    out.reward().push_back(b.reward(i));
+    out.done().push_back(static_cast<uint8_t>(b.done(i)));
+    out.episode_id().push_back(b.episode_id(i));
+    out.behaviour_log_prob().push_back(b.behaviour_log_prob(i));
+  }
+}
+
+Result<BatchMessage> FromWire(const wire::TransitionBatch& in) {
+  const uint64_t n = in.num_transitions(), sd = in.state_dim(),
+                 ad = in.action_dim();
+  if (n == 0 || n > kMaxWireTransitions || sd == 0 || sd > kMaxWireDim ||
+      ad == 0 || ad > kMaxWireDim) {
+    return InvalidArgumentError("batch header is absurd: " + std::to_string(n) +
+                                " transitions of state dim " +
+                                std::to_string(sd) + " and action dim " +
+                                std::to_string(ad));
+  }
+  if (in.s().size() != n * sd || in.s_next().size() != n * sd ||
+      in.a().size() != n * ad || in.reward().size() != n ||
+      in.done().size() != n || in.episode_id().size() != n ||
+      in.behaviour_log_prob().size() != n) {
+    return InvalidArgumentError("batch arrays do not match its header (" +
+                                std::to_string(n) + " transitions)");
+  }
+  BatchMessage m{
+      .run_id = in.run_id(),
+      .actor_id = in.actor_id(),
+      .policy_version = in.policy_version(),
+      .configuration_version = in.configuration_version(),
+      .sequence_number = in.sequence_number(),
+      .batch = TransitionBatch(static_cast<int>(sd), static_cast<int>(ad), n)};
+  std::vector<double> s(sd), a(ad), next(sd);
+  for (uint64_t i = 0; i < n; ++i) {
+    for (uint64_t k = 0; k < sd; ++k) {
+      s[k] = in.s()[i * sd + k];
+      next[k] = in.s_next()[i * sd + k];
+    }
+    for (uint64_t k = 0; k < ad; ++k) a[k] = in.a()[i * ad + k];
+    m.batch.Append(s, a, next, in.reward()[i],
+                   static_cast<DoneFlag>(in.done()[i]), in.episode_id()[i],
+                   in.behaviour_log_prob()[i]);
+  }
+  return m;
+}
+
+void ToWire(const ParameterMessage& m, wire::ParameterUpdate& out) {
+  out.run_id(m.run_id);
+  out.version(m.version);
+  out.theta(m.theta);
+}
+
+Result<ParameterMessage> FromWire(const wire::ParameterUpdate& in) {
+  if (in.theta().empty() || in.theta().size() > (1u << 24)) {
+    return InvalidArgumentError("parameter update has " +
+                                std::to_string(in.theta().size()) + " values");
+  }
+  for (double t : in.theta()) {
+    if (!std::isfinite(t))
+      return InvalidArgumentError("parameter update is not finite");
+  }
+  return ParameterMessage{
+      .run_id = in.run_id(), .version = in.version(), .theta = in.theta()};
+}
+
+}  // namespace remps

@@ -1,0 +1,77 @@
+#include "common/transport/dds/conversions.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace remps {
+namespace {
+
+BatchMessage Sample() {
+  BatchMessage m{.run_id = "r1",
+                 .actor_id = 3,
+                 .policy_version = 9,
+                 .configuration_version = 8,
+                 .sequence_number = 41,
+                 .batch = TransitionBatch(2, 1, 3)};
+  const std::vector<double> s0{1, 0}, s1{0, 1};
+  m.batch.Append(s0, std::vector<double>{0}, s1, 0, DoneFlag::kRunning, 11,
+                 -0.2);
+  m.batch.Append(s1, std::vector<double>{1}, s1, 8, DoneFlag::kRunning, 11,
+                 -1.6);
+  m.batch.Append(s1, std::vector<double>{0}, s0, 2, DoneFlag::kBudgetCut, 11,
+                 -0.2);
+  return m;
+}
+
+TEST(ConversionsTest, BatchRoundTripsExactly) {
+  const BatchMessage original = Sample();
+  wire::TransitionBatch on_wire;
+  ToWire(original, on_wire);
+  EXPECT_EQ(on_wire.s().size(), 6u);
+  const auto back = FromWire(on_wire);
+  ASSERT_TRUE(back.has_value()) << back.error().message();
+  EXPECT_EQ(back->run_id, "r1");
+  EXPECT_EQ(back->sequence_number, 41u);
+  ASSERT_EQ(back->batch.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(back->batch.state(i)[1], original.batch.state(i)[1]);
+    EXPECT_EQ(back->batch.next_state(i)[0], original.batch.next_state(i)[0]);
+    EXPECT_EQ(back->batch.action(i)[0], original.batch.action(i)[0]);
+    EXPECT_EQ(back->batch.reward(i), original.batch.reward(i));
+    EXPECT_EQ(back->batch.done(i), original.batch.done(i));
+    EXPECT_EQ(back->batch.behaviour_log_prob(i),
+              original.batch.behaviour_log_prob(i));
+  }
+}
+
+TEST(ConversionsTest, InconsistentOrAbsurdBatchesAreRejectedUnread) {
+  wire::TransitionBatch on_wire;
+  ToWire(Sample(), on_wire);
+  wire::TransitionBatch short_states = on_wire;
+  short_states.s().pop_back();
+  EXPECT_FALSE(FromWire(short_states).has_value());
+  wire::TransitionBatch huge = on_wire;
+  huge.num_transitions(kMaxWireTransitions + 1);
+  const auto rejected = FromWire(huge);
+  ASSERT_FALSE(rejected.has_value());
+  EXPECT_NE(rejected.error().message().find("absurd"), std::string::npos);
+  wire::TransitionBatch zero_dim = on_wire;
+  zero_dim.state_dim(0);
+  EXPECT_FALSE(FromWire(zero_dim).has_value());
+}
+
+TEST(ConversionsTest, ParametersRoundTripAndNonFiniteIsRejected) {
+  wire::ParameterUpdate on_wire;
+  ToWire(ParameterMessage{.run_id = "r", .version = 4, .theta = {0.5, -1}},
+         on_wire);
+  const auto back = FromWire(on_wire);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->theta, (std::vector<double>{0.5, -1}));
+  on_wire.theta(std::vector<double>{0.5, NAN});
+  EXPECT_FALSE(FromWire(on_wire).has_value());
+}
+
+}  // namespace
+}  // namespace remps

@@ -1,0 +1,179 @@
+// A Fast DDS participant with typed writers and readers, configured from an XML
+// profile file (deploy/dds/profiles.xml). The only code of remps, with
+// conversions.h, that includes Fast DDS; every Fast DDS return code and null
+// entity becomes a remps Error here.
+//
+// Ownership: the participant owns its topics, publisher, subscriber, writers
+// and readers; writers and readers must be destroyed before it (they hold a
+// back pointer). Every blocking call takes a timeout. Thread safety: a writer
+// or reader is used by one thread.
+
+#ifndef REMPS_COMMON_TRANSPORT_DDS_DDS_PARTICIPANT_H_
+#define REMPS_COMMON_TRANSPORT_DDS_DDS_PARTICIPANT_H_
+
+#include <chrono>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "common/base/status.h"
+
+namespace remps {
+
+namespace dds = eprosima::fastdds::dds;
+
+template <typename T>
+class DdsWriter {
+ public:
+  DdsWriter(dds::Publisher* publisher, dds::DataWriter* writer)
+      : publisher_(publisher), writer_(writer) {}
+  ~DdsWriter() { publisher_->delete_datawriter(writer_); }
+  DdsWriter(const DdsWriter&) = delete;
+  DdsWriter& operator=(const DdsWriter&) = delete;
+
+  // Fails (kUnavailable) if the sample could not be queued within the profile's
+  // max_blocking_time, e.g. because the readers' history is full.
+  Status Write(const T& sample) {
+    if (!writer_->write(const_cast<T*>(&sample))) {
+      return MakeError(ErrorCode::kUnavailable,
+                       "dds write on '" + writer_->get_topic()->get_name() +
+                           "' timed out or failed");
+    }
+    return OkStatus();
+  }
+
+  int matched_readers() const {
+    dds::PublicationMatchedStatus status;
+    return writer_->get_publication_matched_status(status) ==
+                   ReturnCode::RETCODE_OK
+               ? status.current_count
+               : 0;
+  }
+
+  // Waits until every matched reader acknowledged what was written.
+  Status WaitForAcknowledgments(std::chrono::milliseconds timeout) {
+    const eprosima::fastrtps::Duration_t t(
+        static_cast<int32_t>(timeout.count() / 1000),
+        static_cast<uint32_t>(timeout.count() % 1000) * 1'000'000u);
+    if (writer_->wait_for_acknowledgments(t) != ReturnCode::RETCODE_OK) {
+      return MakeError(ErrorCode::kDeadlineExceeded,
+                       "dds acknowledgments timed out");
+    }
+    return OkStatus();
+  }
+
+ private:
+  using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
+  dds::Publisher* publisher_;
+  dds::DataWriter* writer_;
+};
+
+template <typename T>
+class DdsReader {
+ public:
+  DdsReader(dds::Subscriber* subscriber, dds::DataReader* reader)
+      : subscriber_(subscriber), reader_(reader) {}
+  ~DdsReader() { subscriber_->delete_datareader(reader_); }
+  DdsReader(const DdsReader&) = delete;
+  DdsReader& operator=(const DdsReader&) = delete;
+
+  // Waits for an unread sample; false on timeout.
+  bool WaitForData(std::chrono::milliseconds timeout) {
+    const eprosima::fastrtps::Duration_t t(
+        static_cast<int32_t>(timeout.count() / 1000),
+        static_cast<uint32_t>(timeout.count() % 1000) * 1'000'000u);
+    return reader_->wait_for_unread_message(t);
+  }
+
+  // Takes the next valid sample into `out`; false if there is none.
+  bool Take(T& out) {
+    dds::SampleInfo info;
+    while (reader_->take_next_sample(&out, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) return true;
+    }
+    return false;
+  }
+
+  int matched_writers() const {
+    dds::SubscriptionMatchedStatus status;
+    return reader_->get_subscription_matched_status(status) ==
+                   eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK
+               ? status.current_count
+               : 0;
+  }
+
+ private:
+  dds::Subscriber* subscriber_;
+  dds::DataReader* reader_;
+};
+
+class DdsParticipant {
+ public:
+  // Loads `profiles` (once per process) and creates a participant of `profile`
+  // on `domain_id`. Fails naming the file, profile or domain.
+  static Result<std::unique_ptr<DdsParticipant>> Create(
+      uint32_t domain_id, const std::filesystem::path& profiles,
+      const std::string& profile);
+  ~DdsParticipant();
+  DdsParticipant(const DdsParticipant&) = delete;
+  DdsParticipant& operator=(const DdsParticipant&) = delete;
+
+  // A writer / reader of topic `topic` with type support `PubSub` (a fastddsgen
+  // PubSubType) and the data_writer / data_reader profile `qos_profile`.
+  template <typename PubSub>
+  Result<std::unique_ptr<DdsWriter<typename PubSub::type>>> CreateWriter(
+      const std::string& topic, const std::string& qos_profile) {
+    REMPS_ASSIGN_OR_RETURN(dds::Topic * t, GetTopic(topic, new PubSub()));
+    dds::DataWriter* writer =
+        publisher_->create_datawriter_with_profile(t, qos_profile);
+    if (writer == nullptr) {
+      return MakeError(ErrorCode::kInternal, "cannot create a dds writer on '" +
+                                                 topic + "' with profile '" +
+                                                 qos_profile + "'");
+    }
+    return std::make_unique<DdsWriter<typename PubSub::type>>(publisher_,
+                                                              writer);
+  }
+
+  template <typename PubSub>
+  Result<std::unique_ptr<DdsReader<typename PubSub::type>>> CreateReader(
+      const std::string& topic, const std::string& qos_profile) {
+    REMPS_ASSIGN_OR_RETURN(dds::Topic * t, GetTopic(topic, new PubSub()));
+    dds::DataReader* reader =
+        subscriber_->create_datareader_with_profile(t, qos_profile);
+    if (reader == nullptr) {
+      return MakeError(ErrorCode::kInternal, "cannot create a dds reader on '" +
+                                                 topic + "' with profile '" +
+                                                 qos_profile + "'");
+    }
+    return std::make_unique<DdsReader<typename PubSub::type>>(subscriber_,
+                                                              reader);
+  }
+
+ private:
+  explicit DdsParticipant(dds::DomainParticipant* participant);
+
+  // The topic of that name, created (and its type registered) on first use.
+  // Takes ownership of `type`.
+  Result<dds::Topic*> GetTopic(const std::string& name,
+                               dds::TopicDataType* type);
+
+  dds::DomainParticipant* participant_;
+  dds::Publisher* publisher_ = nullptr;
+  dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, dds::Topic*> topics_;
+};
+
+}  // namespace remps
+
+#endif  // REMPS_COMMON_TRANSPORT_DDS_DDS_PARTICIPANT_H_

@@ -1,0 +1,85 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Fast DDS 2.9 profiles of remps (see docs and shared/spec/fastdds-notes.md).
+     remps_shm: one machine, shared memory only (no network traffic at all): a 64 MiB
+     segment and 16 MiB messages so that transition batches are never fragmented,
+     participant lease 3 s (dead peers are unmatched within ~3 s), intraprocess
+     delivery off so that every sample takes the real transport. -->
+<profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <library_settings>
+    <intraprocess_delivery>OFF</intraprocess_delivery>
+  </library_settings>
+  <transport_descriptors>
+    <transport_descriptor>
+      <transport_id>remps_big_shm</transport_id>
+      <type>SHM</type>
+      <segment_size>67108864</segment_size>
+      <maxMessageSize>16777216</maxMessageSize>
+    </transport_descriptor>
+  </transport_descriptors>
+  <participant profile_name="remps_shm">
+    <rtps>
+      <useBuiltinTransports>false</useBuiltinTransports>
+      <userTransports>
+        <transport_id>remps_big_shm</transport_id>
+      </userTransports>
+      <builtin>
+        <discovery_config>
+          <leaseDuration><sec>3</sec></leaseDuration>
+          <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+        </discovery_config>
+      </builtin>
+    </rtps>
+  </participant>
+  <!-- Parameters and applied configurations: reliable, durable for late joiners,
+       only the latest matters. -->
+  <data_writer profile_name="remps_latest">
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+    </qos>
+    <times><heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod></times>
+  </data_writer>
+  <data_reader profile_name="remps_latest">
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+    </qos>
+  </data_reader>
+  <!-- Transition batches: reliable with backpressure (KEEP_ALL, small limits), kept
+       TRANSIENT_LOCAL to avoid the VOLATILE + KEEP_ALL spurious write timeout of 2.9. -->
+  <data_writer profile_name="remps_stream">
+    <topic>
+      <historyQos><kind>KEEP_ALL</kind></historyQos>
+      <resourceLimitsQos>
+        <max_samples>64</max_samples>
+        <max_instances>1</max_instances>
+        <max_samples_per_instance>64</max_samples_per_instance>
+        <allocated_samples>64</allocated_samples>
+      </resourceLimitsQos>
+    </topic>
+    <qos>
+      <reliability>
+        <kind>RELIABLE</kind>
+        <max_blocking_time><sec>1</sec></max_blocking_time>
+      </reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+    </qos>
+    <times><heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod></times>
+  </data_writer>
+  <data_reader profile_name="remps_stream">
+    <topic>
+      <historyQos><kind>KEEP_ALL</kind></historyQos>
+      <resourceLimitsQos>
+        <max_samples>4096</max_samples>
+        <max_instances>1</max_instances>
+        <max_samples_per_instance>4096</max_samples_per_instance>
+      </resourceLimitsQos>
+    </topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+    </qos>
+  </data_reader>
+</profiles>
