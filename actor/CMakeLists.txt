@@ -1,1 +1,8 @@
-# The actor process and its transport-free core arrive with the DDS runtime (docs/architecture.md).
+remps_library(NAME remps_actor_core
+  SRCS actor_core.cc
+  HDRS actor_core.h
+  DEPS remps_rollout remps_registry remps_transport)
+
+remps_binary(NAME remps-actor
+  SRCS actor_main.cc
+  DEPS remps_actor_core remps_config remps_transport_dds)

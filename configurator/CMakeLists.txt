@@ -1,1 +1,12 @@
-# The configurator process and its transport-free core arrive with the DDS runtime (docs/architecture.md).
+remps_library(NAME remps_configurator_core
+  SRCS configuration_policy.cc
+  HDRS configuration_policy.h
+  DEPS remps_cmdp remps_transport)
+
+remps_test(NAME configurator_test
+  SRCS configuration_policy_test.cc
+  DEPS remps_configurator_core)
+
+remps_binary(NAME remps-configurator
+  SRCS configurator_main.cc
+  DEPS remps_configurator_core remps_config remps_registry remps_transport_dds)

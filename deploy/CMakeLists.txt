@@ -4,9 +4,11 @@ remps_library(NAME remps_demo
   DEPS remps_config remps_registry remps_rollout)
 
 remps_library(NAME remps_run_command
-  SRCS run_command.cc
-  HDRS run_command.h
+  SRCS run_command.cc launcher.cc
+  HDRS run_command.h launcher.h
   DEPS remps_config remps_runner)
+target_compile_definitions(remps_run_command PRIVATE
+  REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 
 remps_library(NAME remps_aggregate
   SRCS aggregate.cc
@@ -16,6 +18,8 @@ remps_library(NAME remps_aggregate
 remps_binary(NAME remps
   SRCS remps_main.cc
   DEPS remps_demo remps_run_command remps_aggregate)
+# `remps run --actors N` starts these from its own directory.
+add_dependencies(remps remps-learner remps-actor remps-configurator)
 
 remps_test(NAME deploy_test
   SRCS aggregate_test.cc run_command_test.cc

@@ -1,32 +1,68 @@
 #include "deploy/run_command.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "common/config/experiment_config.h"
 #include "common/config/overrides.h"
+#include "deploy/launcher.h"
 #include "learner/runner/runner.h"
 
 namespace remps {
 
+namespace {
+
+Result<uint64_t> ParseCount(const std::string& flag, const std::string& text,
+                            uint64_t max) {
+  try {
+    size_t used = 0;
+    const unsigned long long value = std::stoull(text, &used);
+    if (used == text.size() && text.front() != '-' && value <= max)
+      return value;
+  } catch (const std::exception&) {
+  }
+  return InvalidArgumentError(flag + " expects an integer in [0, " +
+                              std::to_string(max) + "], got '" + text + "'");
+}
+
+}  // namespace
+
 Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
   std::string config_path;
   std::vector<std::string> overrides;
-  std::string out;
+  std::map<std::string, std::string>
+      values;  // --out, --actors, --domain, --profiles
+  const std::set<std::string> valued = {"--out", "--actors", "--domain",
+                                        "--profiles"};
   for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg == "--set" || arg == "--out") {
-      if (i + 1 == args.size())
-        return InvalidArgumentError(arg + " needs a value");
-      (arg == "--set" ? overrides.emplace_back() : out) = args[++i];
-    } else if (arg.rfind("--set=", 0) == 0) {
-      overrides.push_back(arg.substr(6));
-    } else if (arg.rfind("--out=", 0) == 0) {
-      out = arg.substr(6);
+    std::string arg = args[i], value;
+    const size_t equals = arg.find('=');
+    const bool inline_value =
+        arg.rfind("--", 0) == 0 && equals != std::string::npos;
+    if (inline_value) {
+      value = arg.substr(equals + 1);
+      arg = arg.substr(0, equals);
+    }
+    if (arg == "--set" || valued.count(arg)) {
+      if (!inline_value) {
+        if (i + 1 == args.size())
+          return InvalidArgumentError(arg + " needs a value");
+        value = args[++i];
+      }
+      if (arg == "--set") {
+        overrides.push_back(value);
+      } else {
+        values[arg] = value;
+      }
     } else if (arg.rfind("--", 0) == 0) {
-      return InvalidArgumentError("unknown flag '" + arg +
-                                  "' (use --set, --out)");
+      return InvalidArgumentError(
+          "unknown flag '" + arg +
+          "' (use --set, --out, --actors, --domain, --profiles)");
     } else if (config_path.empty()) {
       config_path = arg;
     } else {
@@ -48,12 +84,35 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
   if (!valid) return std::unexpected(valid.error().WithContext(config_path));
   RunCommand command{
       .config = config,
-      .run_dir = out.empty() ? std::filesystem::path("runs") / config.name()
-                             : std::filesystem::path(out)};
+      .run_dir = values.count("--out")
+                     ? std::filesystem::path(values["--out"])
+                     : std::filesystem::path("runs") / config.name(),
+      .domain_id = static_cast<uint32_t>(1 + ::getpid() % 200),
+      .profiles = values.count("--profiles")
+                      ? std::filesystem::path(values["--profiles"])
+                      : std::filesystem::path(REMPS_DDS_PROFILES)};
+  if (values.count("--actors")) {
+    REMPS_ASSIGN_OR_RETURN(const uint64_t n,
+                           ParseCount("--actors", values["--actors"], 256));
+    if (n == 0) return InvalidArgumentError("--actors must be at least 1");
+    command.actors = static_cast<int>(n);
+  }
+  if (values.count("--domain")) {
+    REMPS_ASSIGN_OR_RETURN(const uint64_t d,
+                           ParseCount("--domain", values["--domain"], 232));
+    command.domain_id = static_cast<uint32_t>(d);
+  }
   return command;
 }
 
 int ExecuteRunCommand(const RunCommand& command) {
+  if (command.actors > 0) {
+    return LaunchDistributedRun({.config = command.config,
+                                 .run_dir = command.run_dir,
+                                 .actors = command.actors,
+                                 .domain_id = command.domain_id,
+                                 .profiles = command.profiles});
+  }
   std::printf("remps run: %s -> %s\n", command.config.name().c_str(),
               command.run_dir.c_str());
   std::fflush(stdout);

@@ -19,6 +19,9 @@ namespace remps {
 struct RunCommand {
   config::ExperimentConfig config;  // overrides applied, validated
   std::filesystem::path run_dir;
+  int actors = 0;          // 0: in-process; N: learner, configurator, N actors
+  uint32_t domain_id = 0;  // DDS domain of a distributed run
+  std::filesystem::path profiles;  // DDS XML profiles of a distributed run
 };
 
 // Parses the arguments after `run`. Errors name the flag, the file or the

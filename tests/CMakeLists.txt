@@ -2,3 +2,11 @@
 remps_test(NAME demo_integration_test
   SRCS demo_integration_test.cc
   DEPS remps_demo)
+
+remps_test(NAME distributed_test
+  SRCS distributed_test.cc
+  DEPS)
+if(TARGET distributed_test)
+  target_compile_definitions(distributed_test PRIVATE REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
+  add_dependencies(distributed_test remps remps-learner remps-actor remps-configurator)
+endif()

@@ -1,8 +1,8 @@
 find_package(Boost 1.74 REQUIRED)
 
 remps_library(NAME remps_base
-  SRCS status.cc check.cc logging.cc
-  HDRS status.h check.h logging.h random.h parallel.h
+  SRCS status.cc check.cc logging.cc process.cc
+  HDRS status.h check.h logging.h random.h parallel.h process.h
   DEPS spdlog::spdlog Boost::headers OpenMP::OpenMP_CXX)
 
 remps_test(NAME base_test

@@ -23,6 +23,12 @@
 
 namespace remps {
 
+// The seed of the sample set of iteration `iteration` of the run seeded by
+// `run_seed`.
+inline uint64_t IterationSeed(uint64_t run_seed, uint64_t iteration) {
+  return DeriveSeed(run_seed, {0x17e5a11ULL, iteration});
+}
+
 // The seed of episode `episode` of the sample set seeded by `seed`.
 inline uint64_t EpisodeSeed(uint64_t seed, uint64_t episode) {
   return DeriveSeed(seed, {episode});

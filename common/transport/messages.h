@@ -29,6 +29,43 @@ struct ParameterMessage {
   std::vector<double> theta;
 };
 
+// A proposed or applied configuration ω of one version (iteration).
+struct ConfigurationMessage {
+  enum class Status { kProposed, kApplied, kAppliedClipped, kRejected };
+  std::string run_id;
+  uint64_t version = 0;
+  std::vector<double> omega;
+  Status status = Status::kProposed;
+  std::string reason;
+};
+
+// The episodes one actor simulates for one iteration.
+struct AssignmentMessage {
+  std::string run_id;
+  uint32_t actor_id = 0;
+  uint64_t iteration = 0;
+  uint64_t policy_version = 0;
+  uint64_t configuration_version = 0;
+  uint64_t sequence_number = 0;
+  std::vector<uint64_t> episode_ids;
+};
+
+// What a process says about itself (actors: "ready for work at this version").
+struct StatusMessage {
+  enum class Role { kActor, kLearner, kConfigurator };
+  std::string run_id;
+  Role role = Role::kActor;
+  uint32_t process_id = 0;
+  uint64_t iteration = 0;
+  uint64_t policy_version = 0;
+  uint64_t configuration_version = 0;
+  uint64_t transitions = 0;
+  uint64_t episodes = 0;
+  double transitions_per_second = 0;
+  double idle_share = 0;
+  std::string message;
+};
+
 }  // namespace remps
 
 #endif  // REMPS_COMMON_TRANSPORT_MESSAGES_H_

@@ -105,9 +105,13 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
                          MakeAlgorithm(config, env->spec(), *policy));
   const int threads =
       config.has_sampler_threads() ? config.sampler_threads() : 1;
-  REMPS_ASSIGN_OR_RETURN(
-      std::unique_ptr<InProcessSampler> sampler,
-      InProcessSampler::Create(*env, *policy, seed, threads));
+  std::unique_ptr<Sampler> sampler;
+  if (options.make_sampler) {
+    REMPS_ASSIGN_OR_RETURN(sampler, options.make_sampler(*env, *policy, seed));
+  } else {
+    REMPS_ASSIGN_OR_RETURN(
+        sampler, InProcessSampler::Create(*env, *policy, seed, threads));
+  }
   REMPS_RETURN_IF_ERROR(PrepareRunDir(config, options.run_dir));
 
   const uint64_t iterations =

@@ -14,12 +14,22 @@
 #include <vector>
 
 #include "common/base/status.h"
+#include "common/cmdp/conf_mdp.h"
+#include "common/policy/policy.h"
 #include "experiment.pb.h"
+#include "learner/runner/sampler.h"
 
 namespace remps {
 
+// Makes the sampler of a run from the environment and policy prototypes and the
+// run's seed; the default is the in-process sampler with config.sampler_threads
+// threads.
+using SamplerFactory = std::function<Result<std::unique_ptr<Sampler>>(
+    const ConfMdp& env, const Policy& policy, uint64_t seed)>;
+
 struct RunOptions {
   std::filesystem::path run_dir;
+  SamplerFactory make_sampler;  // empty: in-process
   // Called with one progress line per iteration (and a last summary line).
   std::function<void(const std::string&)> progress;
 };

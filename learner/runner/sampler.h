@@ -21,10 +21,6 @@
 
 namespace remps {
 
-inline uint64_t IterationSeed(uint64_t run_seed, uint64_t iteration) {
-  return DeriveSeed(run_seed, {0x17e5a11ULL, iteration});
-}
-
 // Statistics of a collected sample set.
 struct SampleStats {
   size_t transitions = 0;

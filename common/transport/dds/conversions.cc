@@ -92,4 +92,134 @@ Result<ParameterMessage> FromWire(const wire::ParameterUpdate& in) {
       .run_id = in.run_id(), .version = in.version(), .theta = in.theta()};
 }
 
+namespace {
+
+wire::ConfigurationStatus ToWireStatus(ConfigurationMessage::Status status) {
+  switch (status) {
+    case ConfigurationMessage::Status::kProposed:
+      return wire::CONFIGURATION_PROPOSED;
+    case ConfigurationMessage::Status::kApplied:
+      return wire::CONFIGURATION_APPLIED;
+    case ConfigurationMessage::Status::kAppliedClipped:
+      return wire::CONFIGURATION_APPLIED_CLIPPED;
+    case ConfigurationMessage::Status::kRejected:
+      return wire::CONFIGURATION_REJECTED;
+  }
+  return wire::CONFIGURATION_REJECTED;
+}
+
+Result<ConfigurationMessage::Status> FromWireStatus(
+    wire::ConfigurationStatus status) {
+  switch (status) {
+    case wire::CONFIGURATION_PROPOSED:
+      return ConfigurationMessage::Status::kProposed;
+    case wire::CONFIGURATION_APPLIED:
+      return ConfigurationMessage::Status::kApplied;
+    case wire::CONFIGURATION_APPLIED_CLIPPED:
+      return ConfigurationMessage::Status::kAppliedClipped;
+    case wire::CONFIGURATION_REJECTED:
+      return ConfigurationMessage::Status::kRejected;
+  }
+  return InvalidArgumentError("unknown configuration status on the wire");
+}
+
+template <typename Wire>
+void ConfigurationToWire(const ConfigurationMessage& m, Wire& out) {
+  out.run_id(m.run_id);
+  out.version(m.version);
+  out.omega(m.omega);
+  out.status(ToWireStatus(m.status));
+  out.reason(m.reason);
+}
+
+template <typename Wire>
+Result<ConfigurationMessage> ConfigurationFromWire(const Wire& in) {
+  if (in.omega().size() > kMaxWireDim) {
+    return InvalidArgumentError("configuration has " +
+                                std::to_string(in.omega().size()) + " values");
+  }
+  REMPS_ASSIGN_OR_RETURN(const ConfigurationMessage::Status status,
+                         FromWireStatus(in.status()));
+  return ConfigurationMessage{.run_id = in.run_id(),
+                              .version = in.version(),
+                              .omega = in.omega(),
+                              .status = status,
+                              .reason = in.reason()};
+}
+
+}  // namespace
+
+void ToWire(const ConfigurationMessage& m, wire::ConfigurationProposal& out) {
+  ConfigurationToWire(m, out);
+}
+void ToWire(const ConfigurationMessage& m, wire::AppliedConfiguration& out) {
+  ConfigurationToWire(m, out);
+}
+Result<ConfigurationMessage> FromWire(const wire::ConfigurationProposal& in) {
+  return ConfigurationFromWire(in);
+}
+Result<ConfigurationMessage> FromWire(const wire::AppliedConfiguration& in) {
+  return ConfigurationFromWire(in);
+}
+
+void ToWire(const AssignmentMessage& m, wire::WorkAssignment& out) {
+  out.run_id(m.run_id);
+  out.actor_id(m.actor_id);
+  out.iteration(m.iteration);
+  out.policy_version(m.policy_version);
+  out.configuration_version(m.configuration_version);
+  out.sequence_number(m.sequence_number);
+  out.episode_ids(m.episode_ids);
+}
+
+Result<AssignmentMessage> FromWire(const wire::WorkAssignment& in) {
+  if (in.episode_ids().empty() ||
+      in.episode_ids().size() > kMaxWireTransitions) {
+    return InvalidArgumentError("work assignment has " +
+                                std::to_string(in.episode_ids().size()) +
+                                " episodes");
+  }
+  return AssignmentMessage{.run_id = in.run_id(),
+                           .actor_id = in.actor_id(),
+                           .iteration = in.iteration(),
+                           .policy_version = in.policy_version(),
+                           .configuration_version = in.configuration_version(),
+                           .sequence_number = in.sequence_number(),
+                           .episode_ids = in.episode_ids()};
+}
+
+void ToWire(const StatusMessage& m, wire::ProcessStatus& out) {
+  out.run_id(m.run_id);
+  out.role(m.role == StatusMessage::Role::kActor     ? wire::ROLE_ACTOR
+           : m.role == StatusMessage::Role::kLearner ? wire::ROLE_LEARNER
+                                                     : wire::ROLE_CONFIGURATOR);
+  out.process_id(m.process_id);
+  out.iteration(m.iteration);
+  out.policy_version(m.policy_version);
+  out.configuration_version(m.configuration_version);
+  out.transitions(m.transitions);
+  out.episodes(m.episodes);
+  out.transitions_per_second(m.transitions_per_second);
+  out.idle_share(m.idle_share);
+  out.message(m.message);
+}
+
+StatusMessage FromWire(const wire::ProcessStatus& in) {
+  return StatusMessage{.run_id = in.run_id(),
+                       .role = in.role() == wire::ROLE_ACTOR
+                                   ? StatusMessage::Role::kActor
+                               : in.role() == wire::ROLE_LEARNER
+                                   ? StatusMessage::Role::kLearner
+                                   : StatusMessage::Role::kConfigurator,
+                       .process_id = in.process_id(),
+                       .iteration = in.iteration(),
+                       .policy_version = in.policy_version(),
+                       .configuration_version = in.configuration_version(),
+                       .transitions = in.transitions(),
+                       .episodes = in.episodes(),
+                       .transitions_per_second = in.transitions_per_second(),
+                       .idle_share = in.idle_share(),
+                       .message = in.message()};
+}
+
 }  // namespace remps

@@ -24,6 +24,19 @@ Result<BatchMessage> FromWire(const wire::TransitionBatch& in);
 void ToWire(const ParameterMessage& message, wire::ParameterUpdate& out);
 Result<ParameterMessage> FromWire(const wire::ParameterUpdate& in);
 
+void ToWire(const ConfigurationMessage& message,
+            wire::ConfigurationProposal& out);
+void ToWire(const ConfigurationMessage& message,
+            wire::AppliedConfiguration& out);
+Result<ConfigurationMessage> FromWire(const wire::ConfigurationProposal& in);
+Result<ConfigurationMessage> FromWire(const wire::AppliedConfiguration& in);
+
+void ToWire(const AssignmentMessage& message, wire::WorkAssignment& out);
+Result<AssignmentMessage> FromWire(const wire::WorkAssignment& in);
+
+void ToWire(const StatusMessage& message, wire::ProcessStatus& out);
+StatusMessage FromWire(const wire::ProcessStatus& in);
+
 }  // namespace remps
 
 #endif  // REMPS_COMMON_TRANSPORT_DDS_CONVERSIONS_H_

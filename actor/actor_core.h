@@ -1,0 +1,57 @@
+// The actor's transport-free core: it holds the latest policy parameters and
+// applied configuration with their versions, and turns a work assignment into
+// one batch of the assigned episodes. Episode e of iteration k is seeded with
+// EpisodeSeed(IterationSeed(run seed, k), e) — exactly as the in-process
+// sampler does — so a distributed run reproduces an in-process one whatever
+// actor simulates what.
+
+#ifndef REMPS_ACTOR_ACTOR_CORE_H_
+#define REMPS_ACTOR_ACTOR_CORE_H_
+
+#include <memory>
+#include <optional>
+
+#include "common/rollout/rollout.h"
+#include "common/transport/messages.h"
+#include "experiment.pb.h"
+
+namespace remps {
+
+class ActorCore {
+ public:
+  static Result<std::unique_ptr<ActorCore>> Create(
+      const config::ExperimentConfig& config, std::string run_id,
+      uint32_t actor_id);
+
+  // Apply messages of this run; they fail (leaving the state) on invalid
+  // values.
+  Status SetParameters(const ParameterMessage& parameters);
+  Status SetConfiguration(const ConfigurationMessage& configuration);
+
+  std::optional<uint64_t> policy_version() const { return policy_version_; }
+  std::optional<uint64_t> configuration_version() const {
+    return configuration_version_;
+  }
+
+  // True if the assignment's versions are the ones held now.
+  bool Ready(const AssignmentMessage& assignment) const;
+
+  // Simulates the assigned episodes. Precondition: Ready(assignment).
+  Result<BatchMessage> Run(const AssignmentMessage& assignment);
+
+ private:
+  ActorCore(RolloutWorker worker, std::string run_id, uint32_t actor_id,
+            uint64_t seed, int max_episode_steps);
+
+  RolloutWorker worker_;
+  std::string run_id_;
+  uint32_t actor_id_;
+  uint64_t seed_;
+  int max_episode_steps_;
+  uint64_t next_sequence_ = 0;
+  std::optional<uint64_t> policy_version_, configuration_version_;
+};
+
+}  // namespace remps
+
+#endif  // REMPS_ACTOR_ACTOR_CORE_H_

@@ -1,0 +1,166 @@
+// remps-actor: simulates the episodes the learner assigns it, under the latest
+// policy parameters and the latest configuration the configurator applied, and
+// streams one transition batch per assignment. Started by `remps run --actors
+// N`; runs until SIGINT or SIGTERM.
+//
+//   remps-actor --config FILE --run-id ID --actor-id N --domain D --profiles
+//   XML
+
+#include <chrono>
+#include <cstdio>
+#include <deque>
+
+#include "actor/actor_core.h"
+#include "common/base/logging.h"
+#include "common/base/process.h"
+#include "common/config/experiment_config.h"
+#include "common/transport/dds/conversions.h"
+#include "common/transport/dds/dds_participant.h"
+#include "common/transport/dds/remps_bus.h"
+#include "remps_topicsPubSubTypes.h"
+
+namespace remps {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+int RunActor(int argc, char** argv) {
+  // First of all: a SIGTERM during start-up must still end in a clean shutdown
+  // that deletes the participant and its shared-memory segments.
+  InstallShutdownHandlers();
+  const auto flags = ParseFlags(
+      argc, argv, {"config", "run-id", "actor-id", "domain", "profiles"},
+      {"config", "run-id", "actor-id", "domain", "profiles"});
+  if (!flags) {
+    std::fprintf(stderr, "remps-actor: %s\n", flags.error().message().c_str());
+    return 2;
+  }
+  const auto actor_id = FlagAsUnsigned(*flags, "actor-id");
+  const auto domain = FlagAsUnsigned(*flags, "domain");
+  const auto config = LoadExperimentConfig(flags->at("config"));
+  if (!actor_id || !domain || !config) {
+    std::fprintf(stderr, "remps-actor: %s\n",
+                 (!actor_id ? actor_id.error()
+                  : !domain ? domain.error()
+                            : config.error())
+                     .message()
+                     .c_str());
+    return 2;
+  }
+  const std::string run_id = flags->at("run-id");
+  (void)InitLogging("remps-actor-" + std::to_string(*actor_id), "info");
+  auto core =
+      ActorCore::Create(*config, run_id, static_cast<uint32_t>(*actor_id));
+  auto participant = DdsParticipant::Create(static_cast<uint32_t>(*domain),
+                                            flags->at("profiles"),
+                                            topics::kParticipantProfile);
+  if (!core || !participant) {
+    spdlog::error("{}",
+                  (!core ? core.error() : participant.error()).ToString());
+    return 1;
+  }
+  DdsParticipant& bus = **participant;
+  auto parameters = bus.CreateReader<wire::ParameterUpdatePubSubType>(
+      topics::kParameters, topics::kLatestProfile);
+  auto configurations = bus.CreateReader<wire::AppliedConfigurationPubSubType>(
+      topics::kConfigurations, topics::kLatestProfile);
+  auto assignments = bus.CreateReader<wire::WorkAssignmentPubSubType>(
+      topics::kAssignments, topics::kStreamProfile);
+  auto batches = bus.CreateWriter<wire::TransitionBatchPubSubType>(
+      topics::kTransitions, topics::kStreamProfile);
+  auto status = bus.CreateWriter<wire::ProcessStatusPubSubType>(
+      topics::kStatus, topics::kStreamProfile);
+  if (!parameters || !configurations || !assignments || !batches || !status) {
+    spdlog::error("cannot create the actor's dds endpoints");
+    return 1;
+  }
+  std::deque<AssignmentMessage> pending;
+  uint64_t transitions = 0, episodes = 0;
+  double busy_s = 0;
+  const auto start = Clock::now();
+  auto last_status = Clock::now() - 1s;
+  wire::ParameterUpdate parameter_sample;
+  wire::AppliedConfiguration configuration_sample;
+  wire::WorkAssignment assignment_sample;
+  wire::TransitionBatch batch_sample;
+  while (!ShutdownRequested()) {
+    while ((*parameters)->Take(parameter_sample)) {
+      const auto message = FromWire(parameter_sample);
+      if (message && message->run_id == run_id) {
+        const Status applied = (*core)->SetParameters(*message);
+        if (!applied)
+          spdlog::warn("parameters rejected: {}", applied.error().message());
+      }
+    }
+    while ((*configurations)->Take(configuration_sample)) {
+      const auto message = FromWire(configuration_sample);
+      if (message && message->run_id == run_id &&
+          message->status != ConfigurationMessage::Status::kRejected) {
+        const Status applied = (*core)->SetConfiguration(*message);
+        if (!applied)
+          spdlog::warn("configuration rejected: {}", applied.error().message());
+      }
+    }
+    while ((*assignments)->Take(assignment_sample)) {
+      const auto message = FromWire(assignment_sample);
+      if (message && message->run_id == run_id &&
+          message->actor_id == *actor_id) {
+        pending.push_back(*message);
+      }
+    }
+    // Drop assignments older than what this actor holds; wait for newer
+    // versions.
+    while (!pending.empty() && (*core)->policy_version() &&
+           pending.front().policy_version < *(*core)->policy_version()) {
+      pending.pop_front();
+    }
+    if (!pending.empty() && (*core)->Ready(pending.front())) {
+      const auto work_start = Clock::now();
+      auto batch = (*core)->Run(pending.front());
+      const size_t assigned_episodes = pending.front().episode_ids.size();
+      pending.pop_front();
+      if (batch) {
+        ToWire(*batch, batch_sample);
+        Status written = (*batches)->Write(batch_sample);
+        while (!written && !ShutdownRequested())
+          written = (*batches)->Write(batch_sample);
+        transitions += batch->batch.size();
+        episodes += assigned_episodes;
+      } else {
+        spdlog::warn("assignment failed: {}", batch.error().message());
+      }
+      busy_s +=
+          std::chrono::duration<double>(Clock::now() - work_start).count();
+      continue;
+    }
+    if (Clock::now() - last_status > 200ms) {
+      const double elapsed =
+          std::chrono::duration<double>(Clock::now() - start).count();
+      StatusMessage message{
+          .run_id = run_id,
+          .role = StatusMessage::Role::kActor,
+          .process_id = static_cast<uint32_t>(*actor_id),
+          .policy_version = (*core)->policy_version().value_or(0),
+          .configuration_version = (*core)->configuration_version().value_or(0),
+          .transitions = transitions,
+          .episodes = episodes,
+          .transitions_per_second = busy_s > 0 ? transitions / busy_s : 0,
+          .idle_share = elapsed > 0 ? 1 - busy_s / elapsed : 1,
+          .message = "ready"};
+      wire::ProcessStatus sample;
+      ToWire(message, sample);
+      (void)(*status)->Write(sample);
+      last_status = Clock::now();
+    }
+    // Block on the assignment stream rather than spin: an idle actor costs
+    // nothing.
+    (*assignments)->WaitForData(50ms);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace remps
+
+int main(int argc, char** argv) { return remps::RunActor(argc, argv); }

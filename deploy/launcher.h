@@ -1,0 +1,31 @@
+// `remps run CONFIG --actors N`: the distributed run on this machine. Starts
+// remps-configurator, N remps-actor processes and remps-learner (from the
+// directory of the running `remps` executable) on one DDS domain with the
+// shared-memory profile, relays the learner's progress, and when the learner
+// ends — or on SIGINT/SIGTERM — stops every process it started (SIGTERM, then
+// SIGKILL after a bounded wait) and reaps them.
+
+#ifndef REMPS_DEPLOY_LAUNCHER_H_
+#define REMPS_DEPLOY_LAUNCHER_H_
+
+#include <filesystem>
+#include <string>
+
+#include "experiment.pb.h"
+
+namespace remps {
+
+struct LaunchOptions {
+  config::ExperimentConfig config;  // overrides applied, validated
+  std::filesystem::path run_dir;
+  int actors = 1;
+  uint32_t domain_id = 0;
+  std::filesystem::path profiles;
+};
+
+// Returns the process exit status: the learner's, or 130 when interrupted.
+int LaunchDistributedRun(const LaunchOptions& options);
+
+}  // namespace remps
+
+#endif  // REMPS_DEPLOY_LAUNCHER_H_

@@ -1,0 +1,256 @@
+#include "learner/dds_sampler.h"
+
+#include <spdlog/spdlog.h>
+
+#include <deque>
+#include <set>
+#include <thread>
+
+#include "common/base/process.h"
+#include "common/transport/dds/conversions.h"
+#include "common/transport/dds/remps_bus.h"
+
+namespace remps {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+// Transitions per assignment the learner aims for: large enough to amortise a
+// message, small enough to spread an iteration over every actor.
+constexpr size_t kTransitionsPerAssignment = 2000;
+constexpr int kAssignmentsInFlightPerActor = 2;
+
+struct EpisodeSlice {
+  size_t message, begin, length;
+};
+
+struct Outstanding {
+  uint32_t actor;
+  std::vector<uint64_t> episodes;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<DdsSampler>> DdsSampler::Create(
+    const DdsSamplerOptions& options, const EnvSpec& spec) {
+  auto sampler = std::unique_ptr<DdsSampler>(new DdsSampler(options, spec));
+  REMPS_ASSIGN_OR_RETURN(
+      sampler->participant_,
+      DdsParticipant::Create(options.domain_id, options.profiles,
+                             topics::kParticipantProfile));
+  DdsParticipant& bus = *sampler->participant_;
+  REMPS_ASSIGN_OR_RETURN(sampler->parameters_,
+                         bus.CreateWriter<wire::ParameterUpdatePubSubType>(
+                             topics::kParameters, topics::kLatestProfile));
+  REMPS_ASSIGN_OR_RETURN(
+      sampler->proposals_,
+      bus.CreateWriter<wire::ConfigurationProposalPubSubType>(
+          topics::kProposals, topics::kLatestProfile));
+  REMPS_ASSIGN_OR_RETURN(sampler->configurations_,
+                         bus.CreateReader<wire::AppliedConfigurationPubSubType>(
+                             topics::kConfigurations, topics::kLatestProfile));
+  REMPS_ASSIGN_OR_RETURN(sampler->assignments_,
+                         bus.CreateWriter<wire::WorkAssignmentPubSubType>(
+                             topics::kAssignments, topics::kStreamProfile));
+  REMPS_ASSIGN_OR_RETURN(sampler->batches_,
+                         bus.CreateReader<wire::TransitionBatchPubSubType>(
+                             topics::kTransitions, topics::kStreamProfile));
+  REMPS_ASSIGN_OR_RETURN(sampler->status_,
+                         bus.CreateReader<wire::ProcessStatusPubSubType>(
+                             topics::kStatus, topics::kStreamProfile));
+  return sampler;
+}
+
+DdsSampler::DdsSampler(const DdsSamplerOptions& options, EnvSpec spec)
+    : options_(options), spec_(std::move(spec)) {}
+
+Status DdsSampler::ApplyConfiguration(std::span<const double> omega,
+                                      uint64_t version) {
+  wire::ConfigurationProposal proposal;
+  ToWire(ConfigurationMessage{.run_id = options_.run_id,
+                              .version = version,
+                              .omega = {omega.begin(), omega.end()},
+                              .reason = "learner"},
+         proposal);
+  REMPS_RETURN_IF_ERROR(proposals_->Write(proposal));
+  const auto deadline = Clock::now() + options_.progress_timeout;
+  wire::AppliedConfiguration sample;
+  while (Clock::now() < deadline) {
+    if (ShutdownRequested())
+      return MakeError(ErrorCode::kUnavailable, "shutting down");
+    configurations_->WaitForData(100ms);
+    while (configurations_->Take(sample)) {
+      const auto applied = FromWire(sample);
+      if (!applied || applied->run_id != options_.run_id ||
+          applied->version != version)
+        continue;
+      if (applied->status == ConfigurationMessage::Status::kRejected) {
+        return FailedPreconditionError(
+            "the configurator rejected omega of iteration " +
+            std::to_string(version) + ": " + applied->reason);
+      }
+      if (applied->omega != std::vector<double>(omega.begin(), omega.end())) {
+        return FailedPreconditionError(
+            "the configurator changed omega of iteration " +
+            std::to_string(version) + " (" + applied->reason +
+            "); the learner needs the omega it proposed");
+      }
+      return OkStatus();
+    }
+  }
+  return MakeError(ErrorCode::kDeadlineExceeded,
+                   "no applied configuration for iteration " +
+                       std::to_string(version) +
+                       " (is remps-configurator running?)");
+}
+
+Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
+                                        std::span<const double> omega,
+                                        uint64_t iteration,
+                                        TransitionBatch& out) {
+  REMPS_RETURN_IF_ERROR(ApplyConfiguration(omega, iteration));
+  wire::ParameterUpdate update;
+  ToWire(ParameterMessage{.run_id = options_.run_id,
+                          .version = iteration,
+                          .theta = {theta.begin(), theta.end()}},
+         update);
+  REMPS_RETURN_IF_ERROR(parameters_->Write(update));
+
+  const size_t budget = out.capacity();
+  const size_t max_steps =
+      static_cast<size_t>(std::max(spec_.max_episode_steps, 1));
+  const size_t block =
+      std::max<size_t>(1, kTransitionsPerAssignment / max_steps);
+  const BatchExpectation expected{.run_id = options_.run_id,
+                                  .policy_version = iteration,
+                                  .configuration_version = iteration,
+                                  .max_transitions = block * max_steps,
+                                  .spec = &spec_};
+  std::vector<BatchMessage> messages;
+  std::map<uint64_t, EpisodeSlice> done;
+  std::map<uint64_t, Outstanding> outstanding;  // by assignment sequence number
+  std::deque<uint64_t> redo;
+  uint64_t next_episode = 0, prefix_end = 0;
+  size_t prefix_transitions = 0;
+  auto last_progress = Clock::now();
+  wire::ProcessStatus status_sample;
+  wire::TransitionBatch batch_sample;
+
+  while (prefix_transitions < budget) {
+    if (ShutdownRequested())
+      return MakeError(ErrorCode::kUnavailable, "shutting down");
+    const auto now = Clock::now();
+    while (status_->Take(status_sample)) {
+      const StatusMessage status = FromWire(status_sample);
+      if (status.run_id == options_.run_id &&
+          status.role == StatusMessage::Role::kActor) {
+        last_seen_[status.process_id] = now;
+      }
+    }
+    while (batches_->Take(batch_sample)) {
+      auto message = FromWire(batch_sample);
+      if (!message) {
+        ++rejected_[BatchRejection::kWrongDimensions];
+        continue;
+      }
+      const BatchVerdict verdict =
+          ValidateBatch(*message, expected, last_sequence_);
+      if (!verdict.accepted) {
+        if (rejected_[verdict.rejection]++ == 0) {
+          spdlog::warn("rejected a batch ({}): {}",
+                       BatchRejectionName(verdict.rejection), verdict.reason);
+        }
+        continue;
+      }
+      last_seen_[message->actor_id] = now;
+      last_progress = now;
+      const TransitionBatch& b = message->batch;
+      for (size_t i = 0; i < b.size();) {
+        size_t j = i;
+        while (j < b.size() && b.episode_id(j) == b.episode_id(i)) ++j;
+        done.emplace(b.episode_id(i), EpisodeSlice{messages.size(), i, j - i});
+        i = j;
+      }
+      messages.push_back(std::move(*message));
+      while (done.count(prefix_end))
+        prefix_transitions += done[prefix_end++].length;
+    }
+    // Forget finished assignments; hand those of silent actors to the others.
+    for (auto it = outstanding.begin(); it != outstanding.end();) {
+      bool finished = true;
+      for (uint64_t e : it->second.episodes)
+        finished = finished && done.count(e);
+      const auto seen = last_seen_.find(it->second.actor);
+      const bool silent = seen == last_seen_.end() ||
+                          now - seen->second > options_.actor_timeout;
+      if (!finished && silent) {
+        for (uint64_t e : it->second.episodes) {
+          if (!done.count(e)) redo.push_back(e);
+        }
+        spdlog::warn("actor {} is silent; its episodes go to the others",
+                     it->second.actor);
+      }
+      it = finished || silent ? outstanding.erase(it) : std::next(it);
+    }
+    std::map<uint32_t, int> in_flight;
+    for (const auto& [seq, o] : outstanding) ++in_flight[o.actor];
+    for (const auto& [actor, seen] : last_seen_) {
+      if (now - seen > options_.actor_timeout) continue;
+      while (in_flight[actor] < kAssignmentsInFlightPerActor &&
+             prefix_transitions < budget) {
+        AssignmentMessage assignment{
+            .run_id = options_.run_id,
+            .actor_id = actor,
+            .iteration = iteration,
+            .policy_version = iteration,
+            .configuration_version = iteration,
+            .sequence_number = next_assignment_sequence_++};
+        while (assignment.episode_ids.size() < block) {
+          if (!redo.empty()) {
+            assignment.episode_ids.push_back(redo.front());
+            redo.pop_front();
+          } else {
+            assignment.episode_ids.push_back(next_episode++);
+          }
+        }
+        wire::WorkAssignment sample;
+        ToWire(assignment, sample);
+        REMPS_RETURN_IF_ERROR(assignments_->Write(sample));
+        outstanding[assignment.sequence_number] = {actor,
+                                                   assignment.episode_ids};
+        ++in_flight[actor];
+      }
+    }
+    if (Clock::now() - last_progress > options_.progress_timeout) {
+      return MakeError(ErrorCode::kDeadlineExceeded,
+                       "no batches for " +
+                           std::to_string(options_.progress_timeout.count()) +
+                           " ms in iteration " + std::to_string(iteration) +
+                           " (" + std::to_string(last_seen_.size()) +
+                           " actors seen)");
+    }
+    batches_->WaitForData(10ms);
+  }
+
+  out.Clear();
+  std::vector<double> s(out.state_dim()), a(out.action_dim()),
+      next(out.state_dim());
+  for (uint64_t e = 0; !out.full(); ++e) {
+    const EpisodeSlice& slice = done.at(e);
+    const TransitionBatch& from = messages[slice.message].batch;
+    for (size_t i = slice.begin; i < slice.begin + slice.length && !out.full();
+         ++i) {
+      std::copy(from.state(i).begin(), from.state(i).end(), s.begin());
+      std::copy(from.action(i).begin(), from.action(i).end(), a.begin());
+      std::copy(from.next_state(i).begin(), from.next_state(i).end(),
+                next.begin());
+      out.Append(s, a, next, from.reward(i), from.done(i), from.episode_id(i),
+                 from.behaviour_log_prob(i));
+    }
+  }
+  if (out.done(out.size() - 1) == DoneFlag::kRunning) out.MarkLastAsBudgetCut();
+  return ComputeSampleStats(out);
+}
+
+}  // namespace remps

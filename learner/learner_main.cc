@@ -1,0 +1,59 @@
+// remps-learner: runs the experiment loop (learner/runner) with the distributed
+// sampler: samples come from remps-actor processes, configurations are applied
+// by remps-configurator. Started by `remps run --actors N`.
+//
+//   remps-learner --config FILE --run-id ID --domain D --profiles XML --run-dir
+//   DIR
+
+#include <cstdio>
+
+#include "common/base/logging.h"
+#include "common/base/process.h"
+#include "common/config/experiment_config.h"
+#include "learner/dds_sampler.h"
+#include "learner/runner/runner.h"
+
+int main(int argc, char** argv) {
+  using namespace remps;
+  // First of all: a SIGTERM during start-up must still end in a clean shutdown.
+  InstallShutdownHandlers();
+  const auto flags = ParseFlags(
+      argc, argv, {"config", "run-id", "domain", "profiles", "run-dir"},
+      {"config", "run-id", "domain", "profiles", "run-dir"});
+  if (!flags) {
+    std::fprintf(stderr, "remps-learner: %s\n",
+                 flags.error().message().c_str());
+    return 2;
+  }
+  const auto domain = FlagAsUnsigned(*flags, "domain");
+  const auto config = LoadExperimentConfig(flags->at("config"));
+  if (!domain || !config) {
+    std::fprintf(stderr, "remps-learner: %s\n",
+                 (!domain ? domain.error() : config.error()).message().c_str());
+    return 2;
+  }
+  (void)InitLogging("remps-learner", "info");
+  const DdsSamplerOptions options{.run_id = flags->at("run-id"),
+                                  .domain_id = static_cast<uint32_t>(*domain),
+                                  .profiles = flags->at("profiles")};
+  const auto outcome = RunExperiment(
+      *config,
+      {.run_dir = flags->at("run-dir"),
+       .make_sampler = [&](const ConfMdp& env, const Policy&,
+                           uint64_t) -> Result<std::unique_ptr<Sampler>> {
+         REMPS_ASSIGN_OR_RETURN(auto sampler,
+                                DdsSampler::Create(options, env.spec()));
+         return std::unique_ptr<Sampler>(std::move(sampler));
+       },
+       .progress =
+           [](const std::string& line) {
+             std::printf("%s\n", line.c_str());
+             std::fflush(stdout);
+           }});
+  if (!outcome) {
+    std::fprintf(stderr, "remps-learner: %s\n",
+                 outcome.error().ToString().c_str());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,104 @@
+// The distributed runtime end to end: `remps run --actors N` starts a learner,
+// a configurator and N actor processes over shared memory on a DDS domain of
+// this test's own, and must reproduce the in-process run exactly, whatever N.
+// Every run is bounded by `timeout`; the launcher stops and reaps every process
+// it started.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace remps {
+namespace {
+
+std::vector<std::vector<std::string>> ReadCsv(
+    const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+class DistributedTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = std::filesystem::temp_directory_path() /
+            ("remps_distributed_test_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(root_);
+    std::filesystem::create_directories(root_);
+    std::ofstream(root_ / "config.txt") << R"pb(
+      name: "distributed"
+      environment {
+        chain {}
+        initial_omega: 0.8
+      }
+      policy { chain { initial_theta: 0.2 } }
+      algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY } }
+      transitions_per_iteration: 10000
+      iterations: 4
+      seed: 7
+    )pb";
+  }
+  void TearDown() override { std::filesystem::remove_all(root_); }
+
+  // Runs `remps run` (in-process when actors == 0) and returns its exit status.
+  int Run(const std::string& name, int actors) {
+    std::string command = "timeout 120 " + std::string(REMPS_BIN_DIR) +
+                          "/remps run " + (root_ / "config.txt").string() +
+                          " --out " + (root_ / name).string();
+    if (actors > 0) {
+      // A domain of this test process's own, different for each run.
+      const int domain =
+          160 + static_cast<int>(::getpid() % 30) * 2 + (actors % 2);
+      command += " --actors " + std::to_string(actors) + " --domain " +
+                 std::to_string(domain);
+    }
+    command += " > " + (root_ / (name + ".log")).string() + " 2>&1";
+    return std::system(command.c_str());
+  }
+
+  // metrics.csv without the timing columns, which legitimately differ.
+  std::vector<std::vector<std::string>> Metrics(const std::string& name) {
+    auto rows = ReadCsv(root_ / name / "metrics.csv");
+    std::vector<size_t> keep;
+    for (size_t c = 0; !rows.empty() && c < rows[0].size(); ++c) {
+      if (rows[0][c].find("_s") == std::string::npos) keep.push_back(c);
+    }
+    for (auto& row : rows) {
+      std::vector<std::string> kept;
+      for (size_t c : keep) kept.push_back(c < row.size() ? row[c] : "");
+      row = kept;
+    }
+    return rows;
+  }
+
+  std::filesystem::path root_;
+};
+
+TEST_F(DistributedTest, OneAndThreeActorsReproduceTheInProcessRunExactly) {
+  ASSERT_EQ(Run("in-process", 0), 0);
+  ASSERT_EQ(Run("one-actor", 1), 0);
+  ASSERT_EQ(Run("three-actors", 3), 0);
+  const auto reference = Metrics("in-process");
+  ASSERT_EQ(reference.size(), 5u);  // header + 4 iterations
+  EXPECT_EQ(Metrics("one-actor"), reference);
+  EXPECT_EQ(Metrics("three-actors"), reference);
+  // The configurator applied and recorded one configuration per iteration.
+  const auto history = ReadCsv(root_ / "three-actors" / "configurations.csv");
+  ASSERT_EQ(history.size(), 5u);
+  EXPECT_EQ(history[1][1], "applied");
+}
+
+}  // namespace
+}  // namespace remps
