@@ -66,11 +66,11 @@ int RunActor(int argc, char** argv) {
   auto configurations = bus.CreateReader<wire::AppliedConfigurationPubSubType>(
       topics::kConfigurations, topics::kLatestProfile);
   auto assignments = bus.CreateReader<wire::WorkAssignmentPubSubType>(
-      topics::kAssignments, topics::kStreamProfile);
+      topics::kAssignments, topics::kCommandProfile);
   auto batches = bus.CreateWriter<wire::TransitionBatchPubSubType>(
       topics::kTransitions, topics::kStreamProfile);
   auto status = bus.CreateWriter<wire::ProcessStatusPubSubType>(
-      topics::kStatus, topics::kStreamProfile);
+      topics::kStatus, topics::kCommandProfile);
   if (!parameters || !configurations || !assignments || !batches || !status) {
     spdlog::error("cannot create the actor's dds endpoints");
     return 1;

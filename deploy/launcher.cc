@@ -98,6 +98,16 @@ int LaunchDistributedRun(const LaunchOptions& options) {
   }
   const pid_t learner =
       Spawn(with("remps-learner", {"--run-dir", options.run_dir.string()}));
+  {
+    // Who is who, for operators (and fault tests) that need to signal one
+    // process.
+    std::ofstream processes(options.run_dir / "processes.txt");
+    processes << "configurator " << helpers[0] << "\n";
+    for (int a = 0; a < options.actors; ++a) {
+      processes << "actor " << a << " " << helpers[1 + a] << "\n";
+    }
+    processes << "learner " << learner << "\n";
+  }
   std::printf("remps run: %s on domain %u with %d actors (run id %s) -> %s\n",
               options.config.name().c_str(), options.domain_id, options.actors,
               run_id.c_str(), options.run_dir.c_str());

@@ -52,13 +52,13 @@ Result<std::unique_ptr<DdsSampler>> DdsSampler::Create(
                              topics::kConfigurations, topics::kLatestProfile));
   REMPS_ASSIGN_OR_RETURN(sampler->assignments_,
                          bus.CreateWriter<wire::WorkAssignmentPubSubType>(
-                             topics::kAssignments, topics::kStreamProfile));
+                             topics::kAssignments, topics::kCommandProfile));
   REMPS_ASSIGN_OR_RETURN(sampler->batches_,
                          bus.CreateReader<wire::TransitionBatchPubSubType>(
                              topics::kTransitions, topics::kStreamProfile));
   REMPS_ASSIGN_OR_RETURN(sampler->status_,
                          bus.CreateReader<wire::ProcessStatusPubSubType>(
-                             topics::kStatus, topics::kStreamProfile));
+                             topics::kStatus, topics::kCommandProfile));
   return sampler;
 }
 

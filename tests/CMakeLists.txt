@@ -10,3 +10,11 @@ if(TARGET distributed_test)
   target_compile_definitions(distributed_test PRIVATE REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   add_dependencies(distributed_test remps remps-learner remps-actor remps-configurator)
 endif()
+
+remps_test(NAME actor_fault_test
+  SRCS actor_fault_test.cc
+  DEPS)
+if(TARGET actor_fault_test)
+  target_compile_definitions(actor_fault_test PRIVATE REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
+  add_dependencies(actor_fault_test remps remps-learner remps-actor remps-configurator)
+endif()

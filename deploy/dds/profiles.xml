@@ -82,4 +82,22 @@
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
   </data_reader>
+  <!-- Work assignments and status: reliable but never blocking the writer. A dead
+       reader (a killed actor) stays matched until its lease expires; with KEEP_ALL its
+       missing acknowledgments would fill the writer's history and block the learner. -->
+  <data_writer profile_name="remps_commands">
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+    <times><heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod></times>
+  </data_writer>
+  <data_reader profile_name="remps_commands">
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+    </qos>
+  </data_reader>
 </profiles>

@@ -18,6 +18,7 @@ inline constexpr char kStatus[] = "remps_status";            // remps_stream
 
 inline constexpr char kLatestProfile[] = "remps_latest";
 inline constexpr char kStreamProfile[] = "remps_stream";
+inline constexpr char kCommandProfile[] = "remps_commands";
 inline constexpr char kParticipantProfile[] = "remps_shm";
 
 }  // namespace remps::topics
