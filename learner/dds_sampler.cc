@@ -131,6 +131,8 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
   std::map<uint64_t, EpisodeSlice> done;
   std::map<uint64_t, Outstanding> outstanding;  // by assignment sequence number
   std::deque<uint64_t> redo;
+  std::map<uint64_t, uint32_t>
+      assigned_to;  // episode -> the actor now asked for it
   uint64_t next_episode = 0, prefix_end = 0;
   size_t prefix_transitions = 0;
   auto last_progress = Clock::now();
@@ -148,21 +150,54 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
         last_seen_[status.process_id] = now;
       }
     }
-    while (batches_->Take(batch_sample)) {
+    std::array<uint8_t, 16> writer{};
+    while (batches_->Take(batch_sample, &writer)) {
       auto message = FromWire(batch_sample);
       if (!message) {
-        ++rejected_[BatchRejection::kWrongDimensions];
+        const bool absurd =
+            batch_sample.num_transitions() > kMaxWireTransitions ||
+            batch_sample.state_dim() > kMaxWireDim ||
+            batch_sample.action_dim() > kMaxWireDim;
+        const BatchRejection kind = absurd ? BatchRejection::kAbsurdSize
+                                           : BatchRejection::kWrongDimensions;
+        if ((*options_.rejections)[kind]++ == 0) {
+          spdlog::warn("rejected a batch ({}): {}", BatchRejectionName(kind),
+                       message.error().message());
+        }
         continue;
       }
-      const BatchVerdict verdict =
-          ValidateBatch(*message, expected, last_sequence_);
+      BatchVerdict verdict = ValidateBatch(*message, expected, last_sequence_);
+      // Only episodes assigned to this actor may enter: a well-formed batch
+      // from a participant that was not asked would otherwise be taken as data.
+      for (size_t i = 0; verdict.accepted && i < message->batch.size(); ++i) {
+        const auto owner = assigned_to.find(message->batch.episode_id(i));
+        if (owner == assigned_to.end() || owner->second != message->actor_id) {
+          verdict = {.accepted = false,
+                     .rejection = BatchRejection::kUnassigned,
+                     .reason = "actor " + std::to_string(message->actor_id) +
+                               " sent episode " +
+                               std::to_string(message->batch.episode_id(i)) +
+                               ", which it was not assigned"};
+          break;
+        }
+      }
+      const auto owner = writer_of_.find(message->actor_id);
+      if (verdict.accepted && owner != writer_of_.end() &&
+          owner->second != writer) {
+        verdict = {.accepted = false,
+                   .rejection = BatchRejection::kImpersonation,
+                   .reason = "actor id " + std::to_string(message->actor_id) +
+                             " is already used by another writer"};
+      }
       if (!verdict.accepted) {
-        if (rejected_[verdict.rejection]++ == 0) {
+        if ((*options_.rejections)[verdict.rejection]++ == 0) {
           spdlog::warn("rejected a batch ({}): {}",
                        BatchRejectionName(verdict.rejection), verdict.reason);
         }
         continue;
       }
+      last_sequence_[message->actor_id] = message->sequence_number;
+      writer_of_.emplace(message->actor_id, writer);
       last_seen_[message->actor_id] = now;
       last_progress = now;
       const TransitionBatch& b = message->batch;
@@ -217,6 +252,7 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
         wire::WorkAssignment sample;
         ToWire(assignment, sample);
         REMPS_RETURN_IF_ERROR(assignments_->Write(sample));
+        for (uint64_t e : assignment.episode_ids) assigned_to[e] = actor;
         outstanding[assignment.sequence_number] = {actor,
                                                    assignment.episode_ids};
         ++in_flight[actor];

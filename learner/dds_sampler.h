@@ -23,14 +23,20 @@
 
 namespace remps {
 
+using RejectionCounts = std::map<BatchRejection, uint64_t>;
+
 struct DdsSamplerOptions {
   std::string run_id;
   uint32_t domain_id = 0;
   std::string profiles;
-  std::chrono::milliseconds actor_timeout{
-      2000};  // silent longer: presumed dead
-  std::chrono::milliseconds progress_timeout{
-      60000};  // no progress longer: fail
+  // An actor silent for longer is presumed dead; its episodes go to the others.
+  std::chrono::milliseconds actor_timeout{2000};
+  // No batch for longer fails the iteration.
+  std::chrono::milliseconds progress_timeout{60000};
+  // Rejected batches per kind, over the run (shared so that the caller can
+  // report them after the run).
+  std::shared_ptr<RejectionCounts> rejections =
+      std::make_shared<RejectionCounts>();
 };
 
 class DdsSampler final : public Sampler {
@@ -41,11 +47,6 @@ class DdsSampler final : public Sampler {
   Result<SampleStats> Collect(std::span<const double> theta,
                               std::span<const double> omega, uint64_t iteration,
                               TransitionBatch& out) override;
-
-  // Rejected batches per kind, over the run.
-  const std::map<BatchRejection, uint64_t>& rejected() const {
-    return rejected_;
-  }
 
  private:
   DdsSampler(const DdsSamplerOptions& options, EnvSpec spec);
@@ -63,7 +64,9 @@ class DdsSampler final : public Sampler {
   std::unique_ptr<DdsReader<wire::ProcessStatus>> status_;
   std::map<uint32_t, std::chrono::steady_clock::time_point> last_seen_;
   std::map<uint32_t, uint64_t> last_sequence_;
-  std::map<BatchRejection, uint64_t> rejected_;
+  // The writer that first delivered an accepted batch for each actor id:
+  // batches under that id from any other writer are an impersonation.
+  std::map<uint32_t, std::array<uint8_t, 16>> writer_of_;
   uint64_t next_assignment_sequence_ = 0;
 };
 

@@ -6,6 +6,8 @@
 //   DIR
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include "common/base/logging.h"
 #include "common/base/process.h"
@@ -50,6 +52,16 @@ int main(int argc, char** argv) {
              std::printf("%s\n", line.c_str());
              std::fflush(stdout);
            }});
+  // Rejected batches per kind, for operators and the bad-input tests.
+  {
+    std::ofstream out(std::filesystem::path(flags->at("run-dir")) /
+                      "rejected_batches.txt");
+    for (const BatchRejection kind : kAllBatchRejections) {
+      const auto found = options.rejections->find(kind);
+      out << BatchRejectionName(kind) << ": "
+          << (found == options.rejections->end() ? 0 : found->second) << "\n";
+    }
+  }
   if (!outcome) {
     std::fprintf(stderr, "remps-learner: %s\n",
                  outcome.error().ToString().c_str());

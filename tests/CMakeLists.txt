@@ -18,3 +18,12 @@ if(TARGET actor_fault_test)
   target_compile_definitions(actor_fault_test PRIVATE REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   add_dependencies(actor_fault_test remps remps-learner remps-actor remps-configurator)
 endif()
+
+remps_test(NAME bad_input_test
+  SRCS bad_input_test.cc
+  DEPS remps_transport_dds)
+if(TARGET bad_input_test)
+  target_compile_definitions(bad_input_test PRIVATE REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+    REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
+  add_dependencies(bad_input_test remps remps-learner remps-actor remps-configurator)
+endif()

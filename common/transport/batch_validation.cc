@@ -1,5 +1,6 @@
 #include "common/transport/batch_validation.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace remps {
@@ -36,13 +37,19 @@ std::string_view BatchRejectionName(BatchRejection rejection) {
       return "repeated sequence number";
     case BatchRejection::kAbsurdSize:
       return "absurd size";
+    case BatchRejection::kMalformedEpisode:
+      return "malformed episode";
+    case BatchRejection::kUnassigned:
+      return "unassigned episodes";
+    case BatchRejection::kImpersonation:
+      return "impersonation";
   }
   return "unknown";
 }
 
 BatchVerdict ValidateBatch(const BatchMessage& m,
                            const BatchExpectation& expected,
-                           std::map<uint32_t, uint64_t>& last_sequence) {
+                           const std::map<uint32_t, uint64_t>& last_sequence) {
   const std::string who = "batch " + std::to_string(m.sequence_number) +
                           " of actor " + std::to_string(m.actor_id);
   if (m.run_id != expected.run_id) {
@@ -104,7 +111,26 @@ BatchVerdict ValidateBatch(const BatchMessage& m,
       }
     }
   }
-  last_sequence[m.actor_id] = m.sequence_number;
+  // Actors simulate whole episodes: each run of one episode id ends with a
+  // terminal or time-limit step, has no such step before, and is no longer than
+  // the step limit.
+  const size_t max_steps =
+      static_cast<size_t>(std::max(spec.max_episode_steps, 1));
+  for (size_t i = 0; i < b.size();) {
+    size_t j = i;
+    while (j < b.size() && b.episode_id(j) == b.episode_id(i)) ++j;
+    bool ends = b.done(j - 1) == DoneFlag::kTerminal ||
+                b.done(j - 1) == DoneFlag::kTimeLimit;
+    for (size_t k = i; ends && k + 1 < j; ++k)
+      ends = b.done(k) == DoneFlag::kRunning;
+    if (!ends || j - i > max_steps) {
+      return Reject(BatchRejection::kMalformedEpisode,
+                    who + " episode " + std::to_string(b.episode_id(i)) + " (" +
+                        std::to_string(j - i) +
+                        " transitions) is not one whole episode");
+    }
+    i = j;
+  }
   return {.accepted = true};
 }
 

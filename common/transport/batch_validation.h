@@ -25,7 +25,20 @@ enum class BatchRejection {
   kFutureVersion,
   kRepeatedSequence,
   kAbsurdSize,
+  kMalformedEpisode,  // an episode that does not end, ends twice or is too long
+  kUnassigned,  // episodes the learner did not assign to this actor (checked by
+                // the learner)
+  kImpersonation,  // an actor id already used by another writer (checked by the
+                   // learner)
 };
+
+inline constexpr BatchRejection kAllBatchRejections[] = {
+    BatchRejection::kUnknownRun,       BatchRejection::kWrongDimensions,
+    BatchRejection::kNonFinite,        BatchRejection::kActionOutOfRange,
+    BatchRejection::kStaleVersion,     BatchRejection::kFutureVersion,
+    BatchRejection::kRepeatedSequence, BatchRejection::kAbsurdSize,
+    BatchRejection::kMalformedEpisode, BatchRejection::kUnassigned,
+    BatchRejection::kImpersonation};
 
 std::string_view BatchRejectionName(BatchRejection rejection);
 
@@ -44,11 +57,12 @@ struct BatchVerdict {
   std::string reason;
 };
 
-// Checks a batch against the expectation and the sequence numbers seen so far
-// per actor (`last_sequence`, updated only when the batch is accepted).
+// Checks a batch against the expectation and the sequence numbers accepted so
+// far per actor. The caller records message.sequence_number in `last_sequence`
+// once it takes the batch (it may still refuse it for reasons of its own).
 BatchVerdict ValidateBatch(const BatchMessage& message,
                            const BatchExpectation& expected,
-                           std::map<uint32_t, uint64_t>& last_sequence);
+                           const std::map<uint32_t, uint64_t>& last_sequence);
 
 }  // namespace remps
 

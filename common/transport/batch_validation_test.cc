@@ -92,5 +92,23 @@ TEST_F(BatchValidationTest, RejectsEachKindOfBadBatch) {
   EXPECT_TRUE(sequences_.empty());  // nothing rejected was remembered
 }
 
+TEST_F(BatchValidationTest, RejectsEpisodesThatAreNotWhole) {
+  const std::vector<double> s{0, 0, 0, 0}, a{1};
+  BatchMessage unfinished{.run_id = "run",
+                          .policy_version = 5,
+                          .configuration_version = 5,
+                          .batch = TransitionBatch(4, 1, 2)};
+  unfinished.batch.Append(s, a, s, 1, DoneFlag::kRunning, 3, -1);
+  unfinished.batch.Append(s, a, s, 1, DoneFlag::kRunning, 3, -1);
+  EXPECT_EQ(Check(unfinished).rejection, BatchRejection::kMalformedEpisode);
+  BatchMessage ends_twice{.run_id = "run",
+                          .policy_version = 5,
+                          .configuration_version = 5,
+                          .batch = TransitionBatch(4, 1, 2)};
+  ends_twice.batch.Append(s, a, s, 1, DoneFlag::kTerminal, 3, -1);
+  ends_twice.batch.Append(s, a, s, 1, DoneFlag::kTerminal, 3, -1);
+  EXPECT_EQ(Check(ends_twice).rejection, BatchRejection::kMalformedEpisode);
+}
+
 }  // namespace
 }  // namespace remps

@@ -11,6 +11,7 @@
 #ifndef REMPS_COMMON_TRANSPORT_DDS_DDS_PARTICIPANT_H_
 #define REMPS_COMMON_TRANSPORT_DDS_DDS_PARTICIPANT_H_
 
+#include <array>
 #include <chrono>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -94,12 +95,19 @@ class DdsReader {
     return reader_->wait_for_unread_message(t);
   }
 
-  // Takes the next valid sample into `out`; false if there is none.
-  bool Take(T& out) {
+  // Takes the next valid sample into `out`; false if there is none. `writer`,
+  // if given, receives the identity (GUID) of the writer that published it.
+  bool Take(T& out, std::array<uint8_t, 16>* writer = nullptr) {
     dds::SampleInfo info;
     while (reader_->take_next_sample(&out, &info) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) return true;
+      if (!info.valid_data) continue;
+      if (writer != nullptr) {
+        for (size_t k = 0; k < writer->size(); ++k) {
+          (*writer)[k] = info.publication_handle.value[k];
+        }
+      }
+      return true;
     }
     return false;
   }
