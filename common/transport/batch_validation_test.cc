@@ -24,8 +24,12 @@ class BatchValidationTest : public ::testing::Test {
     m.batch.Append(s, a, s, 9.4, DoneFlag::kTerminal, 7, -0.69);
     return m;
   }
+  // Validates, and records the sequence number of an accepted batch as the
+  // learner does.
   BatchVerdict Check(const BatchMessage& m) {
-    return ValidateBatch(m, expected_, sequences_);
+    const BatchVerdict verdict = ValidateBatch(m, expected_, sequences_);
+    if (verdict.accepted) sequences_[m.actor_id] = m.sequence_number;
+    return verdict;
   }
 
   std::unique_ptr<CartPoleCmdp> env_ = *CartPoleCmdp::Create({});
