@@ -20,6 +20,7 @@
 #include "common/transport/dds/dds_participant.h"
 #include "common/transport/dds/remps_bus.h"
 #include "remps_topicsPubSubTypes.h"
+#include "tests/shm_cleanup.h"
 
 namespace remps {
 namespace {
@@ -111,6 +112,7 @@ TEST(BadInputTest, RogueBatchesAreRejectedCountedAndNeverUsed) {
     seed: 5
   )pb";
   const std::string remps = std::string(REMPS_BIN_DIR) + "/remps";
+  const auto shm_before = SegmentsNow();
   ASSERT_EQ(std::system(("timeout 120 " + remps + " run " + config.string() +
                          " --out " + (root / "reference").string() +
                          " > /dev/null 2>&1")
@@ -183,6 +185,7 @@ TEST(BadInputTest, RogueBatchesAreRejectedCountedAndNeverUsed) {
         << kind << "\n"
         << text;
   }
+  RemoveOrphanedSegments(shm_before);
   std::filesystem::remove_all(root);
 }
 
