@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
 
 namespace remps {
@@ -30,24 +31,6 @@ std::string Read(const std::filesystem::path& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-// metrics.csv without the timing columns.
-std::string MetricsWithoutTimes(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string out;
-  std::vector<bool> keep;
-  for (std::string line; std::getline(in, line);) {
-    std::stringstream row(line);
-    size_t c = 0;
-    for (std::string cell; std::getline(row, cell, ','); ++c) {
-      if (keep.size() <= c)
-        keep.push_back(cell.find("_s") == std::string::npos);
-      if (keep[c]) out += cell + ",";
-    }
-    out += "\n";
-  }
-  return out;
 }
 
 TEST(ActorFaultTest, KilledActorsEpisodesAreRedoneAndTheRunIsUnchanged) {

@@ -20,6 +20,7 @@
 #include "common/transport/dds/dds_participant.h"
 #include "common/transport/dds/remps_bus.h"
 #include "remps_topicsPubSubTypes.h"
+#include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
 
 namespace remps {
@@ -27,23 +28,6 @@ namespace {
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
-
-std::string MetricsWithoutTimes(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::string out;
-  std::vector<bool> keep;
-  for (std::string line; std::getline(in, line);) {
-    std::stringstream row(line);
-    size_t c = 0;
-    for (std::string cell; std::getline(row, cell, ','); ++c) {
-      if (keep.size() <= c)
-        keep.push_back(cell.find("_s") == std::string::npos);
-      if (keep[c]) out += cell + ",";
-    }
-    out += "\n";
-  }
-  return out;
-}
 
 // One malformed batch of the given kind, at the version the learner is at.
 wire::TransitionBatch Rogue(int kind, const std::string& run_id,
