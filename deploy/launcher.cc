@@ -61,7 +61,8 @@ void StopAll(std::vector<pid_t>& children) {
 int LaunchDistributedRun(const LaunchOptions& options) {
   std::error_code error;
   std::filesystem::create_directories(options.run_dir, error);
-  if (error || std::filesystem::exists(options.run_dir / "metrics.csv")) {
+  if (error || (!options.resume &&
+                std::filesystem::exists(options.run_dir / "metrics.csv"))) {
     std::fprintf(stderr, "remps run: run directory '%s' %s\n",
                  options.run_dir.c_str(),
                  error ? "cannot be created" : "already holds a run");
@@ -97,7 +98,8 @@ int LaunchDistributedRun(const LaunchOptions& options) {
         Spawn(with("remps-actor", {"--actor-id", std::to_string(a)})));
   }
   const pid_t learner =
-      Spawn(with("remps-learner", {"--run-dir", options.run_dir.string()}));
+      Spawn(with("remps-learner", {"--run-dir", options.run_dir.string(),
+                                   "--resume", options.resume ? "1" : "0"}));
   {
     // Who is who, for operators (and fault tests) that need to signal one
     // process.

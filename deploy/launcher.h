@@ -21,6 +21,7 @@ struct LaunchOptions {
   int actors = 1;
   uint32_t domain_id = 0;
   std::filesystem::path profiles;
+  bool resume = false;  // continue the run in run_dir from its checkpoint
 };
 
 // Returns the process exit status: the learner's, or 130 when interrupted.

@@ -38,7 +38,7 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
   std::map<std::string, std::string>
       values;  // --out, --actors, --domain, --profiles
   const std::set<std::string> valued = {"--out", "--actors", "--domain",
-                                        "--profiles"};
+                                        "--profiles", "--resume"};
   for (size_t i = 0; i < args.size(); ++i) {
     std::string arg = args[i], value;
     const size_t equals = arg.find('=');
@@ -62,7 +62,7 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
     } else if (arg.rfind("--", 0) == 0) {
       return InvalidArgumentError(
           "unknown flag '" + arg +
-          "' (use --set, --out, --actors, --domain, --profiles)");
+          "' (use --set, --out, --resume, --actors, --domain, --profiles)");
     } else if (config_path.empty()) {
       config_path = arg;
     } else {
@@ -91,6 +91,14 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
       .profiles = values.count("--profiles")
                       ? std::filesystem::path(values["--profiles"])
                       : std::filesystem::path(REMPS_DDS_PROFILES)};
+  if (values.count("--resume")) {
+    if (values.count("--out")) {
+      return InvalidArgumentError(
+          "--resume DIR continues DIR; do not give --out");
+    }
+    command.run_dir = values["--resume"];
+    command.resume = true;
+  }
   if (values.count("--actors")) {
     REMPS_ASSIGN_OR_RETURN(const uint64_t n,
                            ParseCount("--actors", values["--actors"], 256));
@@ -111,17 +119,19 @@ int ExecuteRunCommand(const RunCommand& command) {
                                  .run_dir = command.run_dir,
                                  .actors = command.actors,
                                  .domain_id = command.domain_id,
-                                 .profiles = command.profiles});
+                                 .profiles = command.profiles,
+                                 .resume = command.resume});
   }
   std::printf("remps run: %s -> %s\n", command.config.name().c_str(),
               command.run_dir.c_str());
   std::fflush(stdout);
-  const auto outcome = RunExperiment(
-      command.config,
-      {.run_dir = command.run_dir, .progress = [](const std::string& line) {
-         std::printf("%s\n", line.c_str());
-         std::fflush(stdout);
-       }});
+  const auto outcome =
+      RunExperiment(command.config, {.run_dir = command.run_dir,
+                                     .resume = command.resume,
+                                     .progress = [](const std::string& line) {
+                                       std::printf("%s\n", line.c_str());
+                                       std::fflush(stdout);
+                                     }});
   if (!outcome) {
     std::fprintf(stderr, "remps run: %s\n", outcome.error().ToString().c_str());
     return 1;

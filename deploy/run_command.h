@@ -22,6 +22,7 @@ struct RunCommand {
   int actors = 0;          // 0: in-process; N: learner, configurator, N actors
   uint32_t domain_id = 0;  // DDS domain of a distributed run
   std::filesystem::path profiles;  // DDS XML profiles of a distributed run
+  bool resume = false;             // --resume DIR: continue the run in DIR
 };
 
 // Parses the arguments after `run`. Errors name the flag, the file or the

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   // First of all: a SIGTERM during start-up must still end in a clean shutdown.
   InstallShutdownHandlers();
   const auto flags = ParseFlags(
-      argc, argv, {"config", "run-id", "domain", "profiles", "run-dir"},
+      argc, argv,
+      {"config", "run-id", "domain", "profiles", "run-dir", "resume"},
       {"config", "run-id", "domain", "profiles", "run-dir"});
   if (!flags) {
     std::fprintf(stderr, "remps-learner: %s\n",
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
                                 DdsSampler::Create(options, env.spec()));
          return std::unique_ptr<Sampler>(std::move(sampler));
        },
+       .resume = flags->count("resume") && flags->at("resume") == "1",
        .progress =
            [](const std::string& line) {
              std::printf("%s\n", line.c_str());

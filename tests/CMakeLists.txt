@@ -27,3 +27,11 @@ if(TARGET bad_input_test)
     REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
   add_dependencies(bad_input_test remps remps-learner remps-actor remps-configurator)
 endif()
+
+remps_test(NAME learner_fault_test
+  SRCS learner_fault_test.cc
+  DEPS)
+if(TARGET learner_fault_test)
+  target_compile_definitions(learner_fault_test PRIVATE REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
+  add_dependencies(learner_fault_test remps remps-learner remps-actor remps-configurator)
+endif()

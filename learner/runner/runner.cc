@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 #include "checkpoint.pb.h"
 #include "common/config/experiment_config.h"
 #include "common/registry/registry.h"
 #include "learner/runner/algorithm_factory.h"
+#include "learner/runner/checkpoint_io.h"
 #include "learner/runner/in_process_sampler.h"
 #include "learner/runner/metrics_writer.h"
 
@@ -73,6 +75,25 @@ Status WriteText(const std::filesystem::path& path, const std::string& text) {
   return OkStatus();
 }
 
+// Rewrites metrics.csv without the rows of iterations >= first: a crash between
+// a row and its checkpoint leaves a row the resumed run will write again.
+Status KeepMetricsBefore(const std::filesystem::path& path, uint64_t first) {
+  std::ifstream in(path);
+  if (!in) return NotFoundError("no '" + path.string() + "' to resume");
+  std::string kept, line;
+  std::getline(in, line);
+  kept = line + "\n";
+  while (std::getline(in, line)) {
+    try {
+      if (std::stoull(line.substr(0, line.find(','))) < first)
+        kept += line + "\n";
+    } catch (const std::exception&) {
+      // A torn last row: dropped.
+    }
+  }
+  return WriteText(path, kept);
+}
+
 Status PrepareRunDir(const config::ExperimentConfig& config,
                      const std::filesystem::path& dir) {
   std::error_code error;
@@ -112,7 +133,23 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
     REMPS_ASSIGN_OR_RETURN(
         sampler, InProcessSampler::Create(*env, *policy, seed, threads));
   }
-  REMPS_RETURN_IF_ERROR(PrepareRunDir(config, options.run_dir));
+  uint64_t first = 0;
+  std::optional<state::Checkpoint> resumed;
+  if (options.resume) {
+    REMPS_ASSIGN_OR_RETURN(resumed,
+                           ReadCheckpoint(options.run_dir / "checkpoint.pb"));
+    REMPS_RETURN_IF_ERROR(CheckResumable(resumed->config(), config));
+    REMPS_RETURN_IF_ERROR(policy->SetParams(
+        std::vector<double>(resumed->theta().begin(), resumed->theta().end())));
+    REMPS_RETURN_IF_ERROR(env->Configure(
+        std::vector<double>(resumed->omega().begin(), resumed->omega().end())));
+    REMPS_RETURN_IF_ERROR(algorithm->RestoreState(*resumed));
+    first = resumed->completed_iterations();
+    REMPS_RETURN_IF_ERROR(
+        KeepMetricsBefore(options.run_dir / "metrics.csv", first));
+  } else {
+    REMPS_RETURN_IF_ERROR(PrepareRunDir(config, options.run_dir));
+  }
 
   const uint64_t iterations =
       config.has_iterations() ? config.iterations() : 100;
@@ -126,7 +163,7 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
       MetricsWriter metrics,
       MetricsWriter::Open(options.run_dir / "metrics.csv",
                           static_cast<int>(theta.size()),
-                          static_cast<int>(omega.size()), false));
+                          static_cast<int>(omega.size()), resumed.has_value()));
   TransitionBatch batch(env->spec().observation_space.dim(),
                         env->spec().action_space.dim(),
                         algorithm->uses_samples() ? budget : 1);
@@ -138,7 +175,8 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
            std::to_string(iterations);
   };
   const auto run_start = Clock::now();
-  for (uint64_t k = 0; k < iterations; ++k) {
+  uint64_t total_transitions = resumed ? resumed->total_transitions() : 0;
+  for (uint64_t k = first; k < iterations; ++k) {
     const auto iteration_start = Clock::now();
     MetricsRow row{.iteration = k, .theta = theta, .omega = omega};
     if (algorithm->uses_samples()) {
@@ -175,6 +213,20 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
     if (row.j_exact) summary_row->set_j_exact(*row.j_exact);
     theta = step->theta;
     omega = step->omega;
+    total_transitions += row.samples;
+    state::Checkpoint checkpoint;
+    checkpoint.set_run_id(config.name());
+    *checkpoint.mutable_config() = config;
+    checkpoint.set_completed_iterations(k + 1);
+    for (double t : theta) checkpoint.add_theta(t);
+    for (double w : omega) checkpoint.add_omega(w);
+    checkpoint.set_policy_version(k + 1);
+    checkpoint.set_configuration_version(k + 1);
+    checkpoint.set_total_transitions(total_transitions);
+    checkpoint.set_elapsed_s(Since(run_start));
+    algorithm->SaveState(checkpoint);
+    REMPS_RETURN_IF_ERROR(
+        WriteCheckpoint(options.run_dir / "checkpoint.pb", checkpoint));
   }
   RunOutcome outcome{.theta = theta,
                      .omega = omega,

@@ -30,6 +30,9 @@ using SamplerFactory = std::function<Result<std::unique_ptr<Sampler>>(
 struct RunOptions {
   std::filesystem::path run_dir;
   SamplerFactory make_sampler;  // empty: in-process
+  // Continue the run in run_dir from its checkpoint.pb instead of starting
+  // afresh.
+  bool resume = false;
   // Called with one progress line per iteration (and a last summary line).
   std::function<void(const std::string&)> progress;
 };

@@ -81,6 +81,53 @@ TEST_F(RunnerTest, SameConfigGivesTheSameTrajectory) {
   EXPECT_EQ(a->omega, b->omega);
 }
 
+TEST_F(RunnerTest, AResumedRunEqualsAnUninterruptedOne) {
+  // REMPS carries the dual's warm start and G(PO)MDP its Adam moments in the
+  // checkpoint: both must continue exactly.
+  for (const std::string algorithm :
+       {"algorithm { remps { projection: PROJECTION_STATIONARY } }",
+        "algorithm { gpomdp { learning_rate: 0.05 } }"}) {
+    auto config = Config(algorithm);
+    config.set_iterations(6);
+    std::filesystem::remove_all(dir_);
+    const auto whole = RunExperiment(config, {.run_dir = dir_ / "whole"});
+    auto first_half = config;
+    first_half.set_iterations(3);
+    ASSERT_TRUE(
+        RunExperiment(first_half, {.run_dir = dir_ / "split"}).has_value());
+    const auto resumed =
+        RunExperiment(config, {.run_dir = dir_ / "split", .resume = true});
+    ASSERT_TRUE(whole.has_value() && resumed.has_value())
+        << resumed.error().message();
+    EXPECT_EQ(resumed->theta, whole->theta) << algorithm;
+    EXPECT_EQ(resumed->omega, whole->omega) << algorithm;
+    const auto a = Lines(dir_ / "whole" / "metrics.csv");
+    const auto b = Lines(dir_ / "split" / "metrics.csv");
+    ASSERT_EQ(a.size(), b.size());
+    // The last four columns are timings, which legitimately differ.
+    const auto without_times = [](std::string line) {
+      for (int k = 0; k < 4; ++k) line.erase(line.rfind(','));
+      return line;
+    };
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(without_times(a[i]), without_times(b[i]))
+          << algorithm << " row " << i;
+    }
+  }
+}
+
+TEST_F(RunnerTest, ResumeRefusesAnotherConfigOrAMissingCheckpoint) {
+  auto config = Config("algorithm { gpomdp {} }");
+  EXPECT_EQ(
+      RunExperiment(config, {.run_dir = dir_, .resume = true}).error().code(),
+      ErrorCode::kNotFound);
+  ASSERT_TRUE(RunExperiment(config, {.run_dir = dir_}).has_value());
+  config.set_seed(99);
+  const auto refused = RunExperiment(config, {.run_dir = dir_, .resume = true});
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_NE(refused.error().message().find("seed"), std::string::npos);
+}
+
 TEST_F(RunnerTest, RefusesToOverwriteARun) {
   const auto config = Config("algorithm { gpomdp {} }");
   ASSERT_TRUE(RunExperiment(config, {.run_dir = dir_}).has_value());

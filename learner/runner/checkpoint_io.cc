@@ -1,0 +1,65 @@
+#include "learner/runner/checkpoint_io.h"
+
+#include <google/protobuf/util/message_differencer.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace remps {
+
+Status WriteCheckpoint(const std::filesystem::path& path,
+                       const state::Checkpoint& checkpoint) {
+  std::string bytes;
+  if (!checkpoint.SerializeToString(&bytes)) {
+    return MakeError(ErrorCode::kInternal, "cannot serialise the checkpoint");
+  }
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  std::FILE* file = std::fopen(temporary.c_str(), "wb");
+  if (file == nullptr)
+    return IoError("cannot write '" + temporary.string() + "'");
+  const bool written =
+      std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size() &&
+      std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
+  std::fclose(file);
+  if (!written)
+    return IoError("writing '" + temporary.string() + "' failed (disk full?)");
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error)
+    return IoError("cannot rename to '" + path.string() +
+                   "': " + error.message());
+  return OkStatus();
+}
+
+Result<state::Checkpoint> ReadCheckpoint(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return NotFoundError("no checkpoint '" + path.string() +
+                         "' to resume from");
+  state::Checkpoint checkpoint;
+  if (!checkpoint.ParseFromIstream(&in)) {
+    return InvalidArgumentError("checkpoint '" + path.string() +
+                                "' is corrupt");
+  }
+  return checkpoint;
+}
+
+Status CheckResumable(const config::ExperimentConfig& checkpointed,
+                      const config::ExperimentConfig& requested) {
+  config::ExperimentConfig a = checkpointed, b = requested;
+  a.clear_iterations();
+  b.clear_iterations();
+  google::protobuf::util::MessageDifferencer differencer;
+  std::string report;
+  differencer.ReportDifferencesToString(&report);
+  if (!differencer.Compare(a, b)) {
+    return FailedPreconditionError(
+        "the config differs from the checkpointed run's in more than "
+        "`iterations`: " +
+        report);
+  }
+  return OkStatus();
+}
+
+}  // namespace remps

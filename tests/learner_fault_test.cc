@@ -1,0 +1,109 @@
+// SIGKILL of the learner in the middle of a distributed run, then `remps run
+// --resume`: the resumed run continues from the last checkpoint and ends with
+// exactly the results of an uninterrupted in-process run. Every wait is
+// bounded; shared-memory files the killed learner leaves are removed.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "tests/run_files.h"
+#include "tests/shm_cleanup.h"
+
+namespace remps {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+std::string Read(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(LearnerFaultTest, AKilledLearnerResumesFromItsCheckpoint) {
+  const auto root = std::filesystem::temp_directory_path() /
+                    ("remps_learner_fault_test_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root);
+  const auto config = root / "config.txt";
+  std::ofstream(config) << R"pb(
+    name: "learner-fault"
+    environment {
+      cartpole {}
+      initial_omega: 8
+    }
+    policy { linear_softmax {} }
+    algorithm { remps { epsilon: 0.001 projection: PROJECTION_STATE_KERNEL } }
+    transitions_per_iteration: 40000
+    iterations: 8
+    seed: 13
+  )pb";
+  const std::string remps = std::string(REMPS_BIN_DIR) + "/remps";
+  const auto before = SegmentsNow();
+  ASSERT_EQ(std::system(("timeout 120 " + remps + " run " + config.string() +
+                         " --out " + (root / "reference").string() +
+                         " > /dev/null 2>&1")
+                            .c_str()),
+            0);
+  const auto run = root / "killed";
+  const std::string domain = std::to_string(110 + ::getpid() % 15);
+  const pid_t launcher = fork();
+  if (launcher == 0) {
+    execl(remps.c_str(), remps.c_str(), "run", config.c_str(), "--out",
+          run.c_str(), "--actors", "2", "--domain", domain.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = Clock::now() + 120s;
+  pid_t learner = 0;
+  while (learner == 0 && Clock::now() < deadline) {
+    const std::string metrics = Read(run / "metrics.csv");
+    const std::string processes = Read(run / "processes.txt");
+    const size_t at = processes.find("learner ");
+    if (std::count(metrics.begin(), metrics.end(), '\n') >= 3 &&
+        at != std::string::npos) {
+      learner = std::stoi(processes.substr(at + 8));
+    } else {
+      std::this_thread::sleep_for(
+          20ms);  // polling a file, bounded by the deadline
+    }
+  }
+  ASSERT_NE(learner, 0) << "the run did not reach its second iteration";
+  ASSERT_EQ(kill(learner, SIGKILL), 0);
+  int status = -1;
+  while (Clock::now() < deadline && waitpid(launcher, &status, WNOHANG) == 0) {
+    std::this_thread::sleep_for(20ms);
+  }
+  if (waitpid(launcher, &status, WNOHANG) == 0 && !WIFEXITED(status)) {
+    kill(launcher, SIGTERM);
+    waitpid(launcher, &status, 0);
+  }
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 0)
+      << "the killed run looked fine";
+  const std::string domain2 = std::to_string(125 + ::getpid() % 15);
+  EXPECT_EQ(
+      std::system(("timeout 120 " + remps + " run " + config.string() +
+                   " --resume " + run.string() + " --actors 2 --domain " +
+                   domain2 + " > " + (root / "resume.log").string() + " 2>&1")
+                      .c_str()),
+      0)
+      << Read(root / "resume.log");
+  EXPECT_EQ(MetricsWithoutTimes(run / "metrics.csv"),
+            MetricsWithoutTimes(root / "reference" / "metrics.csv"));
+  RemoveOrphanedSegments(before);
+  std::filesystem::remove_all(root);
+}
+
+}  // namespace
+}  // namespace remps
