@@ -35,3 +35,13 @@ if(TARGET learner_fault_test)
   target_compile_definitions(learner_fault_test PRIVATE REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   add_dependencies(learner_fault_test remps remps-learner remps-actor remps-configurator)
 endif()
+
+remps_test(NAME configurator_fault_test
+  SRCS configurator_fault_test.cc
+  DEPS)
+if(TARGET configurator_fault_test)
+  target_compile_definitions(configurator_fault_test PRIVATE
+    REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+    REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
+  add_dependencies(configurator_fault_test remps remps-learner remps-actor remps-configurator)
+endif()
