@@ -20,10 +20,12 @@ function(remps_library)
   endif()
 endfunction()
 
-# remps_test(NAME name SRCS ... [DEPS ...])
-# A GoogleTest executable whose cases are registered with ctest one by one.
+# remps_test(NAME name SRCS ... [DEPS ...] [SERIAL])
+# A GoogleTest executable whose cases are registered with ctest one by one. SERIAL:
+# the cases start processes of their own and run alone, so that the 2-core machine's
+# other tests do not starve them.
 function(remps_test)
-  cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "NAME" "SRCS;DEPS" ${ARGN})
   if(NOT REMPS_BUILD_TESTS)
     return()
   endif()
@@ -33,8 +35,13 @@ function(remps_test)
   target_compile_options(${ARG_NAME} PRIVATE ${REMPS_WARNINGS})
   set_target_properties(${ARG_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                ${PROJECT_BINARY_DIR}/tests)
-  gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 240)
+  if(ARG_SERIAL)
+    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 240)
+  endif()
 endfunction()
 
 # remps_binary(NAME name SRCS ... [DEPS ...])

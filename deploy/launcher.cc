@@ -36,10 +36,11 @@ pid_t Spawn(const std::vector<std::string>& argv) {
   _exit(127);
 }
 
-// SIGTERM, a bounded wait, then SIGKILL for what is left; reaps everything.
+// SIGTERM, a bounded wait (10 s), then SIGKILL for what is left; reaps
+// everything.
 void StopAll(std::vector<pid_t>& children) {
   for (pid_t pid : children) kill(pid, SIGTERM);
-  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
   for (pid_t& pid : children) {
     while (pid > 0) {
       if (waitpid(pid, nullptr, WNOHANG) == pid) {

@@ -3,7 +3,7 @@
 // directory of the running `remps` executable) on one DDS domain with the
 // shared-memory profile, relays the learner's progress, and when the learner
 // ends — or on SIGINT/SIGTERM — stops every process it started (SIGTERM, then
-// SIGKILL after a bounded wait) and reaps them.
+// SIGKILL after 10 s) and reaps them.
 
 #ifndef REMPS_DEPLOY_LAUNCHER_H_
 #define REMPS_DEPLOY_LAUNCHER_H_

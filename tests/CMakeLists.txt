@@ -3,7 +3,7 @@ remps_test(NAME demo_integration_test
   SRCS demo_integration_test.cc
   DEPS remps_demo)
 
-remps_test(NAME distributed_test
+remps_test(NAME distributed_test SERIAL
   SRCS distributed_test.cc
   DEPS)
 if(TARGET distributed_test)
@@ -11,7 +11,7 @@ if(TARGET distributed_test)
   add_dependencies(distributed_test remps remps-learner remps-actor remps-configurator)
 endif()
 
-remps_test(NAME actor_fault_test
+remps_test(NAME actor_fault_test SERIAL
   SRCS actor_fault_test.cc
   DEPS)
 if(TARGET actor_fault_test)
@@ -19,7 +19,7 @@ if(TARGET actor_fault_test)
   add_dependencies(actor_fault_test remps remps-learner remps-actor remps-configurator)
 endif()
 
-remps_test(NAME bad_input_test
+remps_test(NAME bad_input_test SERIAL
   SRCS bad_input_test.cc
   DEPS remps_transport_dds)
 if(TARGET bad_input_test)
@@ -28,7 +28,7 @@ if(TARGET bad_input_test)
   add_dependencies(bad_input_test remps remps-learner remps-actor remps-configurator)
 endif()
 
-remps_test(NAME learner_fault_test
+remps_test(NAME learner_fault_test SERIAL
   SRCS learner_fault_test.cc
   DEPS)
 if(TARGET learner_fault_test)
@@ -36,7 +36,7 @@ if(TARGET learner_fault_test)
   add_dependencies(learner_fault_test remps remps-learner remps-actor remps-configurator)
 endif()
 
-remps_test(NAME configurator_fault_test
+remps_test(NAME configurator_fault_test SERIAL
   SRCS configurator_fault_test.cc
   DEPS)
 if(TARGET configurator_fault_test)

@@ -149,6 +149,17 @@ TEST_F(ConfiguratorFaultTest, SigintStopsEveryProcessAndLeavesNoSharedMemory) {
   ASSERT_TRUE(WaitFor([&] { return Rows(run / "metrics.csv") >= 2; }, 120s));
   const auto pids = Processes(run);
   ASSERT_EQ(pids.size(), 4u);
+  // The shared-memory files this run's processes use (other tests may run
+  // alongside and have files of their own).
+  std::set<std::string> ours;
+  for (const auto& [role, pid] : pids) {
+    std::ifstream maps("/proc/" + std::to_string(pid) + "/maps");
+    for (std::string line; std::getline(maps, line);) {
+      const size_t at = line.find("/dev/shm/");
+      if (at != std::string::npos) ours.insert(line.substr(at + 9));
+    }
+  }
+  ASSERT_FALSE(ours.empty());
   ASSERT_EQ(kill(launcher, SIGINT), 0);
   int status = -1;
   ASSERT_TRUE(WaitFor(
@@ -158,21 +169,12 @@ TEST_F(ConfiguratorFaultTest, SigintStopsEveryProcessAndLeavesNoSharedMemory) {
   for (const auto& [role, pid] : pids) {
     EXPECT_NE(kill(pid, 0), 0) << role << " is still running";
   }
-  // Every process ended through SIGTERM and deleted its participant: nothing is
-  // left that was not there before (other tests' live files are in `before_` or
-  // mapped).
-  std::set<std::string> left;
-  for (const auto& name : SegmentsNow()) {
-    if (!before_.count(name) && name.find("fastrtps") != std::string::npos)
-      left.insert(name);
+  // Every process ended through SIGTERM and deleted its participant: none of
+  // its segments is left.
+  for (const auto& name : ours) {
+    EXPECT_FALSE(std::filesystem::exists("/dev/shm/" + name))
+        << name << " was left behind";
   }
-  RemoveOrphanedSegments(before_);
-  std::set<std::string> orphaned;
-  for (const auto& name : left) {
-    if (!std::filesystem::exists("/dev/shm/" + name)) orphaned.insert(name);
-  }
-  EXPECT_TRUE(orphaned.empty())
-      << orphaned.size() << " orphaned files, e.g. " << *orphaned.begin();
 }
 
 }  // namespace
