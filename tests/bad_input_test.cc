@@ -166,14 +166,13 @@ TEST(BadInputTest, RogueBatchesAreRejectedCountedAndNeverUsed) {
                : std::stoi(text.substr(at + kind.size() + 2));
   };
   // Kinds whose defect does not depend on the version the rogue read.
-  for (const char* kind :
-       {"unknown run id", "wrong dimensions", "future version", "absurd size",
-        "malformed episode"}) {
+  for (const char* kind : {"unknown run id", "wrong dimensions",
+                           "future version", "absurd size"}) {
     EXPECT_GT(count(kind), 0) << kind << "\n" << text;
   }
-  // NaN and out-of-range batches carry the version the rogue last saw; when the
-  // learner has moved on by the time it reads them they are rejected as stale
-  // instead (the value checks themselves are unit-tested in
+  // NaN, out-of-range and broken-episode batches carry the version the rogue
+  // last saw; when the learner has moved on by the time it reads them they are
+  // rejected as stale instead (those checks themselves are unit-tested in
   // batch_validation_test).
   EXPECT_GT(count("non-finite values") + count("action out of range") +
                 count("malformed episode") + count("stale version"),
