@@ -26,13 +26,6 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-std::string Read(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 size_t Rows(const std::filesystem::path& metrics) {
   const std::string text = Read(metrics);
   return std::count(text.begin(), text.end(), '\n');

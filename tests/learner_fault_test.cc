@@ -24,13 +24,6 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-std::string Read(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(LearnerFaultTest, AKilledLearnerResumesFromItsCheckpoint) {
   const auto root = std::filesystem::temp_directory_path() /
                     ("remps_learner_fault_test_" + std::to_string(::getpid()));

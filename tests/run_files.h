@@ -11,6 +11,14 @@
 
 namespace remps {
 
+// The whole of a file; empty if it does not exist (yet).
+inline std::string Read(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 // metrics.csv without its timing columns (names containing "_s"), which
 // legitimately differ between runs; one line per row.
 inline std::string MetricsWithoutTimes(const std::filesystem::path& path) {
