@@ -7,43 +7,11 @@
 namespace remps {
 namespace {
 
-struct GaussianTerms {
-  double log_density;
-  double d_log_density_d_mean_along_v;  // (s' − μ)ᵀ Σ⁻¹ v
-};
-
-// log N(s'; μ, σ_a² v vᵀ + σ_s² I) with μ = base + force·v, via
-// Sherman–Morrison: Σ⁻¹ = (I − c v vᵀ)/σ_s² with c = σ_a² / (σ_s² + σ_a² |v|²),
-// and log det Σ = d log σ_s² + log(1 + σ_a² |v|² / σ_s²).
-GaussianTerms Evaluate(const CartPoleParams& params, std::span<const double> s,
-                       double force, std::span<const double> s_next) {
-  const CartPoleState state{s[0], s[1], s[2], s[3]};
-  const CartPoleForceResponse response = CartPoleStepResponse(state);
-  const double var_s = params.state_noise_std * params.state_noise_std;
-  const double var_a = params.action_noise_std * params.action_noise_std;
-  double residual_sq = 0, residual_dot_v = 0, v_sq = 0;
-  for (int i = 0; i < kCartPoleStateDim; ++i) {
-    const double v = response.sensitivity[i];
-    const double residual = s_next[i] - (response.base[i] + force * v);
-    residual_sq += residual * residual;
-    residual_dot_v += residual * v;
-    v_sq += v * v;
-  }
-  const double c = var_a / (var_s + var_a * v_sq);
-  const double mahalanobis =
-      (residual_sq - c * residual_dot_v * residual_dot_v) / var_s;
-  const double log_det =
-      kCartPoleStateDim * std::log(var_s) + std::log1p(var_a * v_sq / var_s);
-  const double log_density =
-      -0.5 * (mahalanobis + log_det +
-              kCartPoleStateDim * std::log(2 * std::numbers::pi));
-  // Σ⁻¹ v = v (1 − c|v|²)/σ_s², so (s' − μ)ᵀ Σ⁻¹ v = residual·v (1 −
-  // c|v|²)/σ_s².
-  return {log_density, residual_dot_v * (1.0 - c * v_sq) / var_s};
-}
-
 // log N(s'; base + f v, Σ) = constant − ½ (e0 − 2 f e1 + f² e2), with d = s' −
 // base, e0 = dᵀΣ⁻¹d, e1 = dᵀΣ⁻¹v, e2 = vᵀΣ⁻¹v.
+// Σ = σ_a² v vᵀ + σ_s² I is inverted by Sherman–Morrison: Σ⁻¹ = (I − c v
+// vᵀ)/σ_s² with c = σ_a² / (σ_s² + σ_a² |v|²), and log det Σ = d log σ_s² +
+// log(1 + σ_a²|v|²/σ_s²).
 struct Quadratic {
   double constant, e0, e1, e2;
 };
@@ -74,6 +42,15 @@ Quadratic ForceQuadratic(const CartPoleParams& params,
           .e2 = v_sq * shrink / var_s};
 }
 
+// The log-density at force sign·ω and, into grad_omega[0], its derivative in ω:
+// ∂μ/∂ω = sign · v and ∂ log N/∂μ = Σ⁻¹ (s' − μ) give sign · (e1 − f e2).
+double QuadraticLogDensity(const Quadratic& q, double sign, double omega,
+                           std::span<double> grad_omega) {
+  const double force = sign * omega;
+  grad_omega[0] = sign * (q.e1 - force * q.e2);
+  return q.constant - 0.5 * (q.e0 - 2 * force * q.e1 + force * force * q.e2);
+}
+
 class PreparedCartPole final : public PreparedTransitions {
  public:
   PreparedCartPole(const CartPoleParams& params, std::span<const double> states,
@@ -89,11 +66,8 @@ class PreparedCartPole final : public PreparedTransitions {
   double LogDensityGradient(size_t i, std::span<const double> a,
                             std::span<const double> omega,
                             std::span<double> grad_omega) const override {
-    const Quadratic& q = quadratics_[i];
     const double sign = CartPoleForceSign(static_cast<int>(a[0]));
-    const double force = sign * omega[0];
-    grad_omega[0] = sign * (q.e1 - force * q.e2);
-    return q.constant - 0.5 * (q.e0 - 2 * force * q.e1 + force * force * q.e2);
+    return QuadraticLogDensity(quadratics_[i], sign, omega[0], grad_omega);
   }
 
  private:
@@ -122,19 +96,17 @@ Result<CartPoleTransitionModel> CartPoleTransitionModel::Create(
 double CartPoleTransitionModel::LogDensity(
     std::span<const double> s, std::span<const double> a,
     std::span<const double> s_next, std::span<const double> omega) const {
-  const double force = CartPoleForceSign(static_cast<int>(a[0])) * omega[0];
-  return Evaluate(params_, s, force, s_next).log_density;
+  double unused = 0;
+  return LogDensityGradient(s, a, s_next, omega, {&unused, 1});
 }
 
 double CartPoleTransitionModel::LogDensityGradient(
     std::span<const double> s, std::span<const double> a,
     std::span<const double> s_next, std::span<const double> omega,
     std::span<double> grad_omega) const {
-  const double sign = CartPoleForceSign(static_cast<int>(a[0]));
-  const GaussianTerms terms = Evaluate(params_, s, sign * omega[0], s_next);
-  // ∂μ/∂ω = sign · v, and ∂ log N/∂μ = Σ⁻¹ (s' − μ).
-  grad_omega[0] = sign * terms.d_log_density_d_mean_along_v;
-  return terms.log_density;
+  return QuadraticLogDensity(ForceQuadratic(params_, s, s_next),
+                             CartPoleForceSign(static_cast<int>(a[0])),
+                             omega[0], grad_omega);
 }
 
 }  // namespace remps
