@@ -24,7 +24,6 @@ namespace remps {
 namespace {
 
 using namespace std::chrono_literals;
-using Clock = std::chrono::steady_clock;
 
 TEST(ActorFaultTest, KilledActorsEpisodesAreRedoneAndTheRunIsUnchanged) {
   const auto root = std::filesystem::temp_directory_path() /
@@ -53,39 +52,17 @@ TEST(ActorFaultTest, KilledActorsEpisodesAreRedoneAndTheRunIsUnchanged) {
             0);
 
   const std::string domain = std::to_string(200 + ::getpid() % 30);
-  const pid_t launcher = fork();
-  if (launcher == 0) {
-    const std::string out = (root / "faulty").string();
-    execl(remps.c_str(), remps.c_str(), "run", config.c_str(), "--out",
-          out.c_str(), "--actors", "3", "--domain", domain.c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t launcher = LaunchRun(remps, config, root / "faulty", 3, domain);
   // Once the first iteration is in metrics.csv, kill actor 1 without warning.
-  const auto deadline = Clock::now() + 120s;
-  pid_t victim = 0;
-  while (victim == 0 && Clock::now() < deadline) {
-    const std::string metrics = Read(root / "faulty" / "metrics.csv");
-    const std::string processes = Read(root / "faulty" / "processes.txt");
-    const size_t at = processes.find("actor 1 ");
-    if (std::count(metrics.begin(), metrics.end(), '\n') >= 2 &&
-        at != std::string::npos) {
-      victim = std::stoi(processes.substr(at + 8));
-    } else {
-      std::this_thread::sleep_for(
-          20ms);  // polling a file, bounded by the deadline
-    }
-  }
-  ASSERT_NE(victim, 0) << "the run did not reach its first iteration";
-  ASSERT_EQ(kill(victim, SIGKILL), 0);
-  int status = -1;
-  while (Clock::now() < deadline && waitpid(launcher, &status, WNOHANG) == 0) {
-    std::this_thread::sleep_for(20ms);
-  }
-  if (waitpid(launcher, &status, WNOHANG) == 0 && !WIFEXITED(status)) {
-    kill(launcher, SIGTERM);
-    waitpid(launcher, &status, 0);
-  }
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        return Rows(root / "faulty" / "metrics.csv") >= 2 &&
+               Processes(root / "faulty").count("actor 1");
+      },
+      120s))
+      << "the run did not reach its first iteration";
+  ASSERT_EQ(kill(Processes(root / "faulty")["actor 1"], SIGKILL), 0);
+  const int status = WaitForExit(launcher, 120s);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
   EXPECT_EQ(MetricsWithoutTimes(root / "faulty" / "metrics.csv"),

@@ -24,47 +24,6 @@ namespace remps {
 namespace {
 
 using namespace std::chrono_literals;
-using Clock = std::chrono::steady_clock;
-
-size_t Rows(const std::filesystem::path& metrics) {
-  const std::string text = Read(metrics);
-  return std::count(text.begin(), text.end(), '\n');
-}
-
-// role (with actor index) -> pid, from processes.txt.
-std::map<std::string, pid_t> Processes(const std::filesystem::path& run) {
-  std::map<std::string, pid_t> pids;
-  std::stringstream in(Read(run / "processes.txt"));
-  for (std::string line; std::getline(in, line);) {
-    const size_t last = line.rfind(' ');
-    if (last != std::string::npos)
-      pids[line.substr(0, last)] = std::stoi(line.substr(last + 1));
-  }
-  return pids;
-}
-
-template <typename Predicate>
-bool WaitFor(Predicate done, std::chrono::seconds timeout) {
-  const auto deadline = Clock::now() + timeout;
-  while (!done()) {
-    if (Clock::now() > deadline) return false;
-    std::this_thread::sleep_for(
-        20ms);  // polling files, bounded by the deadline
-  }
-  return true;
-}
-
-pid_t Launch(const std::string& remps, const std::filesystem::path& config,
-             const std::filesystem::path& run, const std::string& domain) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    execl(remps.c_str(), remps.c_str(), "run", config.c_str(), "--out",
-          run.c_str(), "--actors", "2", "--domain", domain.c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  return pid;
-}
 
 class ConfiguratorFaultTest : public ::testing::Test {
  protected:
@@ -106,7 +65,8 @@ TEST_F(ConfiguratorFaultTest,
             0);
   const auto run = root_ / "run";
   const std::string domain = std::to_string(60 + ::getpid() % 20);
-  const pid_t launcher = Launch(remps_, root_ / "config.txt", run, domain);
+  const pid_t launcher =
+      LaunchRun(remps_, root_ / "config.txt", run, 2, domain);
   ASSERT_TRUE(WaitFor([&] { return Rows(run / "metrics.csv") >= 3; }, 120s));
   const pid_t configurator = Processes(run)["configurator"];
   ASSERT_GT(configurator, 0);
@@ -138,7 +98,8 @@ TEST_F(ConfiguratorFaultTest,
 TEST_F(ConfiguratorFaultTest, SigintStopsEveryProcessAndLeavesNoSharedMemory) {
   const auto run = root_ / "interrupted";
   const std::string domain = std::to_string(80 + ::getpid() % 20);
-  const pid_t launcher = Launch(remps_, root_ / "config.txt", run, domain);
+  const pid_t launcher =
+      LaunchRun(remps_, root_ / "config.txt", run, 2, domain);
   ASSERT_TRUE(WaitFor([&] { return Rows(run / "metrics.csv") >= 2; }, 120s));
   const auto pids = Processes(run);
   ASSERT_EQ(pids.size(), 4u);

@@ -22,7 +22,6 @@ namespace remps {
 namespace {
 
 using namespace std::chrono_literals;
-using Clock = std::chrono::steady_clock;
 
 TEST(LearnerFaultTest, AKilledLearnerResumesFromItsCheckpoint) {
   const auto root = std::filesystem::temp_directory_path() /
@@ -51,37 +50,16 @@ TEST(LearnerFaultTest, AKilledLearnerResumesFromItsCheckpoint) {
             0);
   const auto run = root / "killed";
   const std::string domain = std::to_string(110 + ::getpid() % 15);
-  const pid_t launcher = fork();
-  if (launcher == 0) {
-    execl(remps.c_str(), remps.c_str(), "run", config.c_str(), "--out",
-          run.c_str(), "--actors", "2", "--domain", domain.c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  const auto deadline = Clock::now() + 120s;
-  pid_t learner = 0;
-  while (learner == 0 && Clock::now() < deadline) {
-    const std::string metrics = Read(run / "metrics.csv");
-    const std::string processes = Read(run / "processes.txt");
-    const size_t at = processes.find("learner ");
-    if (std::count(metrics.begin(), metrics.end(), '\n') >= 3 &&
-        at != std::string::npos) {
-      learner = std::stoi(processes.substr(at + 8));
-    } else {
-      std::this_thread::sleep_for(
-          20ms);  // polling a file, bounded by the deadline
-    }
-  }
-  ASSERT_NE(learner, 0) << "the run did not reach its second iteration";
-  ASSERT_EQ(kill(learner, SIGKILL), 0);
-  int status = -1;
-  while (Clock::now() < deadline && waitpid(launcher, &status, WNOHANG) == 0) {
-    std::this_thread::sleep_for(20ms);
-  }
-  if (waitpid(launcher, &status, WNOHANG) == 0 && !WIFEXITED(status)) {
-    kill(launcher, SIGTERM);
-    waitpid(launcher, &status, 0);
-  }
+  const pid_t launcher = LaunchRun(remps, config, run, 2, domain);
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        return Rows(run / "metrics.csv") >= 3 &&
+               Processes(run).count("learner");
+      },
+      120s))
+      << "the run did not reach its second iteration";
+  ASSERT_EQ(kill(Processes(run)["learner"], SIGKILL), 0);
+  const int status = WaitForExit(launcher, 120s);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 0)
       << "the killed run looked fine";
   const std::string domain2 = std::to_string(125 + ::getpid() % 15);

@@ -1,12 +1,22 @@
-// Test helpers that read a run directory.
+// Test helpers for the multi-process tests: reading a run directory, starting
+// `remps run` in the background, and bounded waits (polling files and processes
+// is the only way to follow another process; every wait has a deadline).
 
 #ifndef REMPS_TESTS_RUN_FILES_H_
 #define REMPS_TESTS_RUN_FILES_H_
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace remps {
@@ -36,6 +46,65 @@ inline std::string MetricsWithoutTimes(const std::filesystem::path& path) {
     out += "\n";
   }
   return out;
+}
+
+// The number of lines of a file (header included, for metrics.csv).
+inline size_t Rows(const std::filesystem::path& file) {
+  const std::string text = Read(file);
+  return std::count(text.begin(), text.end(), '\n');
+}
+
+// role (with actor index, e.g. "actor 1") -> pid, from a run's processes.txt.
+inline std::map<std::string, pid_t> Processes(
+    const std::filesystem::path& run) {
+  std::map<std::string, pid_t> pids;
+  std::stringstream in(Read(run / "processes.txt"));
+  for (std::string line; std::getline(in, line);) {
+    const size_t last = line.rfind(' ');
+    if (last != std::string::npos) {
+      pids[line.substr(0, last)] = std::stoi(line.substr(last + 1));
+    }
+  }
+  return pids;
+}
+
+// Polls `done` every 20 ms until it holds (true) or `timeout` passes (false).
+template <typename Predicate>
+bool WaitFor(Predicate done, std::chrono::seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+// Starts `remps run CONFIG --out RUN --actors N --domain D` in the background.
+inline pid_t LaunchRun(const std::string& remps,
+                       const std::filesystem::path& config,
+                       const std::filesystem::path& run, int actors,
+                       const std::string& domain) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string n = std::to_string(actors);
+    execl(remps.c_str(), remps.c_str(), "run", config.c_str(), "--out",
+          run.c_str(), "--actors", n.c_str(), "--domain", domain.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits up to `timeout` for `pid` to end and returns its wait status; after the
+// timeout it is stopped with SIGTERM first.
+inline int WaitForExit(pid_t pid, std::chrono::seconds timeout) {
+  int status = -1;
+  if (!WaitFor([&] { return waitpid(pid, &status, WNOHANG) == pid; },
+               timeout)) {
+    kill(pid, SIGTERM);
+    waitpid(pid, &status, 0);
+  }
+  return status;
 }
 
 }  // namespace remps
