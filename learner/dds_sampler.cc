@@ -9,6 +9,7 @@
 #include "common/base/process.h"
 #include "common/transport/dds/conversions.h"
 #include "common/transport/dds/remps_bus.h"
+#include "learner/assignment_sizing.h"
 
 namespace remps {
 namespace {
@@ -20,6 +21,7 @@ using namespace std::chrono_literals;
 // message, small enough to spread an iteration over every actor.
 constexpr size_t kTransitionsPerAssignment = 2000;
 constexpr int kAssignmentsInFlightPerActor = 2;
+constexpr size_t kMaxEpisodesPerAssignment = 4096;
 
 struct EpisodeSlice {
   size_t message, begin, length;
@@ -120,13 +122,19 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
   const size_t budget = out.capacity();
   const size_t max_steps =
       static_cast<size_t>(std::max(spec_.max_episode_steps, 1));
-  const size_t block =
-      std::max<size_t>(1, kTransitionsPerAssignment / max_steps);
-  const BatchExpectation expected{.run_id = options_.run_id,
-                                  .policy_version = iteration,
-                                  .configuration_version = iteration,
-                                  .max_transitions = block * max_steps,
-                                  .spec = &spec_};
+  const AssignmentSizing sizing{.target_transitions = kTransitionsPerAssignment,
+                                .max_episodes = kMaxEpisodesPerAssignment};
+  CollectionProgress progress{
+      .budget = budget,
+      .prior_episode_length = episode_length_estimate_ > 0
+                                  ? episode_length_estimate_
+                                  : static_cast<double>(max_steps)};
+  const BatchExpectation expected{
+      .run_id = options_.run_id,
+      .policy_version = iteration,
+      .configuration_version = iteration,
+      .max_transitions = sizing.max_episodes * max_steps,
+      .spec = &spec_};
   std::vector<BatchMessage> messages;
   std::map<uint64_t, EpisodeSlice> done;
   std::map<uint64_t, Outstanding> outstanding;  // by assignment sequence number
@@ -204,7 +212,12 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
       for (size_t i = 0; i < b.size();) {
         size_t j = i;
         while (j < b.size() && b.episode_id(j) == b.episode_id(i)) ++j;
-        done.emplace(b.episode_id(i), EpisodeSlice{messages.size(), i, j - i});
+        if (done.emplace(b.episode_id(i),
+                         EpisodeSlice{messages.size(), i, j - i})
+                .second) {
+          progress.received_transitions += j - i;
+          ++progress.received_episodes;
+        }
         i = j;
       }
       messages.push_back(std::move(*message));
@@ -229,11 +242,23 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
       it = finished || silent ? outstanding.erase(it) : std::next(it);
     }
     std::map<uint32_t, int> in_flight;
-    for (const auto& [seq, o] : outstanding) ++in_flight[o.actor];
+    progress.pending_episodes = 0;
+    for (const auto& [seq, o] : outstanding) {
+      ++in_flight[o.actor];
+      for (uint64_t e : o.episodes) progress.pending_episodes += !done.count(e);
+    }
+    progress.live_actors = 0;
+    for (const auto& [actor, seen] : last_seen_)
+      progress.live_actors += now - seen <= options_.actor_timeout;
     for (const auto& [actor, seen] : last_seen_) {
       if (now - seen > options_.actor_timeout) continue;
       while (in_flight[actor] < kAssignmentsInFlightPerActor &&
              prefix_transitions < budget) {
+        // Episodes of silent actors first, in full; then new ones as needed.
+        const size_t episodes =
+            redo.empty() ? NextAssignmentEpisodes(progress, sizing)
+                         : std::min(redo.size(), sizing.max_episodes);
+        if (episodes == 0) break;
         AssignmentMessage assignment{
             .run_id = options_.run_id,
             .actor_id = actor,
@@ -241,7 +266,7 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
             .policy_version = iteration,
             .configuration_version = iteration,
             .sequence_number = next_assignment_sequence_++};
-        while (assignment.episode_ids.size() < block) {
+        while (assignment.episode_ids.size() < episodes) {
           if (!redo.empty()) {
             assignment.episode_ids.push_back(redo.front());
             redo.pop_front();
@@ -255,6 +280,7 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
         for (uint64_t e : assignment.episode_ids) assigned_to[e] = actor;
         outstanding[assignment.sequence_number] = {actor,
                                                    assignment.episode_ids};
+        progress.pending_episodes += episodes;
         ++in_flight[actor];
       }
     }
@@ -266,26 +292,17 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
                            " (" + std::to_string(last_seen_.size()) +
                            " actors seen)");
     }
-    batches_->WaitForData(10ms);
+    if (prefix_transitions < budget) batches_->WaitForData(10ms);
   }
 
   out.Clear();
-  std::vector<double> s(out.state_dim()), a(out.action_dim()),
-      next(out.state_dim());
   for (uint64_t e = 0; !out.full(); ++e) {
     const EpisodeSlice& slice = done.at(e);
-    const TransitionBatch& from = messages[slice.message].batch;
-    for (size_t i = slice.begin; i < slice.begin + slice.length && !out.full();
-         ++i) {
-      std::copy(from.state(i).begin(), from.state(i).end(), s.begin());
-      std::copy(from.action(i).begin(), from.action(i).end(), a.begin());
-      std::copy(from.next_state(i).begin(), from.next_state(i).end(),
-                next.begin());
-      out.Append(s, a, next, from.reward(i), from.done(i), from.episode_id(i),
-                 from.behaviour_log_prob(i));
-    }
+    out.AppendRange(messages[slice.message].batch, slice.begin,
+                    std::min(slice.length, out.capacity() - out.size()));
   }
   if (out.done(out.size() - 1) == DoneFlag::kRunning) out.MarkLastAsBudgetCut();
+  episode_length_estimate_ = EstimatedEpisodeLength(progress);
   return ComputeSampleStats(out);
 }
 

@@ -68,6 +68,9 @@ class DdsSampler final : public Sampler {
   // batches under that id from any other writer are an impersonation.
   std::map<uint32_t, std::array<uint8_t, 16>> writer_of_;
   uint64_t next_assignment_sequence_ = 0;
+  // Mean episode length of the last iteration (0 before the first): sizes the
+  // next iteration's first assignments.
+  double episode_length_estimate_ = 0;
 };
 
 }  // namespace remps

@@ -111,5 +111,45 @@ TEST(RolloutTest, MismatchedPolicyIsRejected) {
             std::string::npos);
 }
 
+TEST(TransitionBatchTest, AppendRangeCopiesEveryColumnOfTheRange) {
+  TransitionBatch from(2, 1, 4);
+  for (int i = 0; i < 4; ++i) {
+    const double s[] = {1.0 * i, 10.0 * i}, a[] = {0.5 * i},
+                 next[] = {2.0 * i, 20.0 * i};
+    from.Append(s, a, next, 3.0 * i,
+                i == 3 ? DoneFlag::kTerminal : DoneFlag::kRunning, 7 + i / 2,
+                -0.1 * i);
+  }
+  TransitionBatch to(2, 1, 3);
+  to.AppendRange(from, 1, 2);
+  to.AppendRange(from, 3, 1);
+  ASSERT_EQ(to.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    const size_t i = k + 1;
+    EXPECT_EQ(to.state(k)[0], from.state(i)[0]);
+    EXPECT_EQ(to.state(k)[1], from.state(i)[1]);
+    EXPECT_EQ(to.next_state(k)[1], from.next_state(i)[1]);
+    EXPECT_EQ(to.action(k)[0], from.action(i)[0]);
+    EXPECT_EQ(to.reward(k), from.reward(i));
+    EXPECT_EQ(to.done(k), from.done(i));
+    EXPECT_EQ(to.episode_id(k), from.episode_id(i));
+    EXPECT_EQ(to.behaviour_log_prob(k), from.behaviour_log_prob(i));
+  }
+  EXPECT_TRUE(to.full());
+}
+
+TEST(TransitionBatchTest, ColumnsViewOnlyTheStoredTransitions) {
+  TransitionBatch batch(3, 2, 10);
+  const double s[] = {1, 2, 3}, a[] = {4, 5}, next[] = {6, 7, 8};
+  batch.Append(s, a, next, 9, DoneFlag::kTimeLimit, 11, -1);
+  const TransitionColumns columns = batch.columns();
+  EXPECT_EQ(columns.size, 1u);
+  EXPECT_EQ(columns.states.size(), 3u);
+  EXPECT_EQ(columns.actions.size(), 2u);
+  EXPECT_EQ(columns.next_states[2], 8.0f);
+  EXPECT_EQ(columns.episode_ids[0], 11u);
+  EXPECT_EQ(columns.done[0], static_cast<uint8_t>(DoneFlag::kTimeLimit));
+}
+
 }  // namespace
 }  // namespace remps

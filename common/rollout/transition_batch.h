@@ -27,6 +27,15 @@ enum class DoneFlag : uint8_t {
   kBudgetCut = 3,  // the episode was cut because the sample budget was reached
 };
 
+// Read-only views of `size` transitions, column by column; states and actions
+// are row-major (transition i's state is states[i * state_dim, ...)).
+struct TransitionColumns {
+  size_t size = 0;
+  std::span<const float> states, actions, next_states, rewards, log_probs;
+  std::span<const uint8_t> done;
+  std::span<const uint64_t> episode_ids;
+};
+
 class TransitionBatch {
  public:
   TransitionBatch(int state_dim, int action_dim, size_t capacity);
@@ -56,6 +65,17 @@ class TransitionBatch {
     episode_ids_[i] = episode_id;
     log_probs_[i] = static_cast<float>(behaviour_log_prob);
   }
+
+  // Appends `columns.size` transitions at once (one copy per column).
+  // Preconditions: they fit; every span has the length the dims imply.
+  void AppendColumns(const TransitionColumns& columns);
+
+  // Appends transitions [begin, begin + count) of `from`, which has the same
+  // dims. Precondition: they fit.
+  void AppendRange(const TransitionBatch& from, size_t begin, size_t count);
+
+  // The stored transitions, column by column.
+  TransitionColumns columns() const;
 
   // Marks the last transition as cut by the budget (its episode did not
   // finish).

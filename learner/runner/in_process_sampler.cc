@@ -48,16 +48,6 @@ class EpisodeLedger {
   std::map<uint64_t, Segment> done_;
 };
 
-void CopyTransition(const TransitionBatch& from, size_t i, TransitionBatch& to,
-                    std::vector<double>& s, std::vector<double>& a,
-                    std::vector<double>& next) {
-  std::copy(from.state(i).begin(), from.state(i).end(), s.begin());
-  std::copy(from.action(i).begin(), from.action(i).end(), a.begin());
-  std::copy(from.next_state(i).begin(), from.next_state(i).end(), next.begin());
-  to.Append(s, a, next, from.reward(i), from.done(i), from.episode_id(i),
-            from.behaviour_log_prob(i));
-}
-
 }  // namespace
 
 SampleStats ComputeSampleStats(const TransitionBatch& batch) {
@@ -155,14 +145,10 @@ Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
         }
       });
   out.Clear();
-  std::vector<double> s(out.state_dim()), a(out.action_dim()),
-      next(out.state_dim());
   for (const auto& [episode, segment] : ledger.done()) {
     if (out.full()) break;
-    const TransitionBatch& from = buffers_[segment.worker];
-    for (size_t i = 0; i < segment.length && !out.full(); ++i) {
-      CopyTransition(from, segment.offset + i, out, s, a, next);
-    }
+    out.AppendRange(buffers_[segment.worker], segment.offset,
+                    std::min(segment.length, out.capacity() - out.size()));
     if (out.full() && out.done(out.size() - 1) == DoneFlag::kRunning) {
       out.MarkLastAsBudgetCut();
     }

@@ -5,34 +5,22 @@
 namespace remps {
 
 void ToWire(const BatchMessage& m, wire::TransitionBatch& out) {
-  const TransitionBatch& b = m.batch;
+  const TransitionColumns c = m.batch.columns();
   out.run_id(m.run_id);
   out.actor_id(m.actor_id);
   out.policy_version(m.policy_version);
   out.configuration_version(m.configuration_version);
   out.sequence_number(m.sequence_number);
-  out.num_transitions(static_cast<uint32_t>(b.size()));
-  out.state_dim(static_cast<uint32_t>(b.state_dim()));
-  out.action_dim(static_cast<uint32_t>(b.action_dim()));
-  auto& s = out.s();
-  auto& a = out.a();
-  auto& s_next = out.s_next();
-  s.clear();
-  a.clear();
-  s_next.clear();
-  out.reward().clear();
-  out.done().clear();
-  out.episode_id().clear();
-  out.behaviour_log_prob().clear();
-  for (size_t i = 0; i < b.size(); ++i) {
-    s.insert(s.end(), b.state(i).begin(), b.state(i).end());
-    a.insert(a.end(), b.action(i).begin(), b.action(i).end());
-    s_next.insert(s_next.end(), b.next_state(i).begin(), b.next_state(i).end());
-    out.reward().push_back(b.reward(i));
-    out.done().push_back(static_cast<uint8_t>(b.done(i)));
-    out.episode_id().push_back(b.episode_id(i));
-    out.behaviour_log_prob().push_back(b.behaviour_log_prob(i));
-  }
+  out.num_transitions(static_cast<uint32_t>(c.size));
+  out.state_dim(static_cast<uint32_t>(m.batch.state_dim()));
+  out.action_dim(static_cast<uint32_t>(m.batch.action_dim()));
+  out.s().assign(c.states.begin(), c.states.end());
+  out.a().assign(c.actions.begin(), c.actions.end());
+  out.s_next().assign(c.next_states.begin(), c.next_states.end());
+  out.reward().assign(c.rewards.begin(), c.rewards.end());
+  out.done().assign(c.done.begin(), c.done.end());
+  out.episode_id().assign(c.episode_ids.begin(), c.episode_ids.end());
+  out.behaviour_log_prob().assign(c.log_probs.begin(), c.log_probs.end());
 }
 
 Result<BatchMessage> FromWire(const wire::TransitionBatch& in) {
@@ -59,17 +47,18 @@ Result<BatchMessage> FromWire(const wire::TransitionBatch& in) {
       .configuration_version = in.configuration_version(),
       .sequence_number = in.sequence_number(),
       .batch = TransitionBatch(static_cast<int>(sd), static_cast<int>(ad), n)};
-  std::vector<double> s(sd), a(ad), next(sd);
-  for (uint64_t i = 0; i < n; ++i) {
-    for (uint64_t k = 0; k < sd; ++k) {
-      s[k] = in.s()[i * sd + k];
-      next[k] = in.s_next()[i * sd + k];
-    }
-    for (uint64_t k = 0; k < ad; ++k) a[k] = in.a()[i * ad + k];
-    m.batch.Append(s, a, next, in.reward()[i],
-                   static_cast<DoneFlag>(in.done()[i]), in.episode_id()[i],
-                   in.behaviour_log_prob()[i]);
-  }
+  // The wire's ids are unsigned long long, the batch's uint64_t: same width,
+  // distinct types, so they are copied rather than viewed.
+  const std::vector<uint64_t> episode_ids(in.episode_id().begin(),
+                                          in.episode_id().end());
+  m.batch.AppendColumns({.size = n,
+                         .states = in.s(),
+                         .actions = in.a(),
+                         .next_states = in.s_next(),
+                         .rewards = in.reward(),
+                         .log_probs = in.behaviour_log_prob(),
+                         .done = in.done(),
+                         .episode_ids = episode_ids});
   return m;
 }
 

@@ -1,0 +1,58 @@
+#include "learner/assignment_sizing.h"
+
+#include <gtest/gtest.h>
+
+namespace remps {
+namespace {
+
+TEST(AssignmentSizingTest, FullAssignmentsWhileMuchIsMissing) {
+  const CollectionProgress start{
+      .budget = 100000, .prior_episode_length = 20, .live_actors = 2};
+  EXPECT_EQ(NextAssignmentEpisodes(start, {.target_transitions = 2000}), 100u);
+}
+
+TEST(AssignmentSizingTest, TheIterationsOwnEpisodesOverrideThePrior) {
+  const CollectionProgress p{.budget = 100000,
+                             .received_transitions = 500,
+                             .received_episodes = 10,
+                             .prior_episode_length = 200,
+                             .live_actors = 1};
+  EXPECT_DOUBLE_EQ(EstimatedEpisodeLength(p), 50.0);
+  EXPECT_EQ(NextAssignmentEpisodes(p, {.target_transitions = 2000}), 40u);
+}
+
+TEST(AssignmentSizingTest, TheLastEpisodesAreSpreadOverTheActors) {
+  // 1000 transitions missing, 10 per episode: 100 episodes over 4 actors.
+  const CollectionProgress p{.budget = 10000,
+                             .received_transitions = 9000,
+                             .received_episodes = 900,
+                             .live_actors = 4};
+  EXPECT_EQ(NextAssignmentEpisodes(p, {.target_transitions = 2000}), 25u);
+}
+
+TEST(AssignmentSizingTest, NothingWhenPendingWorkIsExpectedToFillTheBudget) {
+  const CollectionProgress p{.budget = 10000,
+                             .received_transitions = 9000,
+                             .received_episodes = 900,
+                             .pending_episodes = 100,
+                             .live_actors = 2};
+  EXPECT_EQ(NextAssignmentEpisodes(p, {}), 0u);
+  CollectionProgress short_by_one = p;
+  short_by_one.pending_episodes = 99;
+  EXPECT_EQ(NextAssignmentEpisodes(short_by_one, {}), 1u);
+}
+
+TEST(AssignmentSizingTest, BoundedAboveAndBelow) {
+  const CollectionProgress long_episodes{.budget = 100000,
+                                         .prior_episode_length = 5000};
+  EXPECT_EQ(NextAssignmentEpisodes(long_episodes, {.target_transitions = 2000}),
+            1u);
+  const CollectionProgress tiny{.budget = 1u << 30,
+                                .prior_episode_length = 0};  // clamped to 1
+  EXPECT_EQ(NextAssignmentEpisodes(
+                tiny, {.target_transitions = 1u << 20, .max_episodes = 4096}),
+            4096u);
+}
+
+}  // namespace
+}  // namespace remps
