@@ -11,3 +11,11 @@ if(TARGET transport_dds_test)
   target_compile_definitions(transport_dds_test PRIVATE
     REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 endif()
+
+remps_benchmark(NAME transport_benchmark
+  SRCS transport_benchmark.cc
+  DEPS remps_transport_dds remps_rollout remps_cmdp remps_policy)
+if(TARGET transport_benchmark)
+  target_compile_definitions(transport_benchmark PRIVATE
+    REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
+endif()
