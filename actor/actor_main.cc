@@ -4,7 +4,9 @@
 // N`; runs until SIGINT or SIGTERM.
 //
 //   remps-actor --config FILE --run-id ID --actor-id N --domain D --profiles
-//   XML
+//   XML [--profile NAME]
+// NAME is the participant profile of XML (default remps_shm; remps_udp for
+// several machines, see docs/operations.md).
 
 #include <chrono>
 #include <cstdio>
@@ -30,7 +32,8 @@ int RunActor(int argc, char** argv) {
   // that deletes the participant and its shared-memory segments.
   InstallShutdownHandlers();
   const auto flags = ParseFlags(
-      argc, argv, {"config", "run-id", "actor-id", "domain", "profiles"},
+      argc, argv,
+      {"config", "run-id", "actor-id", "domain", "profiles", "profile"},
       {"config", "run-id", "actor-id", "domain", "profiles"});
   if (!flags) {
     std::fprintf(stderr, "remps-actor: %s\n", flags.error().message().c_str());
@@ -52,9 +55,10 @@ int RunActor(int argc, char** argv) {
   (void)InitLogging("remps-actor-" + std::to_string(*actor_id), "info");
   auto core =
       ActorCore::Create(*config, run_id, static_cast<uint32_t>(*actor_id));
-  auto participant = DdsParticipant::Create(static_cast<uint32_t>(*domain),
-                                            flags->at("profiles"),
-                                            topics::kParticipantProfile);
+  auto participant = DdsParticipant::Create(
+      static_cast<uint32_t>(*domain), flags->at("profiles"),
+      flags->count("profile") ? flags->at("profile")
+                              : topics::kParticipantProfile);
   if (!core || !participant) {
     spdlog::error("{}",
                   (!core ? core.error() : participant.error()).ToString());

@@ -1,10 +1,10 @@
 remps_library(NAME remps_configurator_core
-  SRCS configuration_policy.cc
-  HDRS configuration_policy.h
-  DEPS remps_cmdp remps_transport)
+  SRCS configuration_policy.cc approval_box.cc
+  HDRS configuration_policy.h approval_box.h
+  DEPS remps_cmdp remps_transport remps_idl_proto)
 
 remps_test(NAME configurator_test
-  SRCS configuration_policy_test.cc
+  SRCS configuration_policy_test.cc approval_box_test.cc
   DEPS remps_configurator_core)
 
 remps_binary(NAME remps-configurator

@@ -59,4 +59,30 @@ ConfigurationMessage Decide(const ConfigurationPolicy& policy,
   return applied;
 }
 
+Result<ConfigurationPolicy> MakeConfigurationPolicy(
+    const config::ConfiguratorConfig& config, const ConfigurationSpace& space) {
+  const int dim = space.dim();
+  ConfigurationPolicy policy{.space = space};
+  if (config.max_change_size() > 0) {
+    if (config.max_change_size() != dim) {
+      return InvalidArgumentError("configurator.max_change has " +
+                                  std::to_string(config.max_change_size()) +
+                                  " values; the configuration has " +
+                                  std::to_string(dim));
+    }
+    policy.max_change.assign(config.max_change().begin(),
+                             config.max_change().end());
+  }
+  if (config.frozen_size() > 0) policy.frozen.assign(dim, false);
+  for (const uint32_t i : config.frozen()) {
+    if (i >= static_cast<uint32_t>(dim)) {
+      return OutOfRangeError("configurator.frozen names dimension " +
+                             std::to_string(i) + "; the configuration has " +
+                             std::to_string(dim));
+    }
+    policy.frozen[i] = true;
+  }
+  return policy;
+}
+
 }  // namespace remps

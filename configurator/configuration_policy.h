@@ -10,8 +10,10 @@
 
 #include <vector>
 
+#include "common/base/status.h"
 #include "common/cmdp/space.h"
 #include "common/transport/messages.h"
+#include "experiment.pb.h"
 
 namespace remps {
 
@@ -20,6 +22,11 @@ struct ConfigurationPolicy {
   std::vector<double> max_change;  // per dimension; empty or ≤ 0: unlimited
   std::vector<bool> frozen;        // per dimension; empty: none
 };
+
+// The policy of `config` over `space`; fails naming the field if max_change
+// has the wrong length or a frozen index is outside the space.
+Result<ConfigurationPolicy> MakeConfigurationPolicy(
+    const config::ConfiguratorConfig& config, const ConfigurationSpace& space);
 
 // The applied configuration for `proposal`, given the configuration now in
 // force.

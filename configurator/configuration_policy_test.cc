@@ -46,5 +46,26 @@ TEST(ConfigurationPolicyTest,
   EXPECT_NE(nan.reason.find("not finite"), std::string::npos);
 }
 
+TEST(ConfigurationPolicyTest, PolicyFromConfigChecksItsFields) {
+  config::ConfiguratorConfig config;
+  config.add_max_change(1.0);
+  config.add_max_change(0);
+  config.add_frozen(1);
+  const auto policy = MakeConfigurationPolicy(config, kSpace);
+  ASSERT_TRUE(policy.has_value()) << policy.error().message();
+  EXPECT_EQ(policy->max_change, (std::vector<double>{1.0, 0}));
+  EXPECT_EQ(policy->frozen, (std::vector<bool>{false, true}));
+
+  config::ConfiguratorConfig short_change;
+  short_change.add_max_change(1.0);
+  const auto wrong_length = MakeConfigurationPolicy(short_change, kSpace);
+  ASSERT_FALSE(wrong_length.has_value());
+  EXPECT_NE(wrong_length.error().message().find("max_change"),
+            std::string::npos);
+  config::ConfiguratorConfig outside;
+  outside.add_frozen(2);
+  EXPECT_FALSE(MakeConfigurationPolicy(outside, kSpace).has_value());
+}
+
 }  // namespace
 }  // namespace remps

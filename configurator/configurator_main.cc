@@ -5,7 +5,7 @@
 // so the configuration in force survives it.
 //
 //   remps-configurator --config FILE --run-id ID --domain D --profiles XML
-//   --run-dir DIR
+//   --run-dir DIR [--profile NAME]
 
 #include <chrono>
 #include <cstdio>
@@ -14,6 +14,7 @@
 #include <iomanip>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "common/base/logging.h"
 #include "common/base/process.h"
@@ -22,6 +23,7 @@
 #include "common/transport/dds/conversions.h"
 #include "common/transport/dds/dds_participant.h"
 #include "common/transport/dds/remps_bus.h"
+#include "configurator/approval_box.h"
 #include "configurator/configuration_policy.h"
 #include "remps_topicsPubSubTypes.h"
 
@@ -74,11 +76,35 @@ std::optional<ConfigurationMessage> LastApplied(
   return last;
 }
 
+// Writes `decision` for an operator and waits for the verdict, publishing the
+// wait as status; nothing if the process is shutting down.
+template <typename PublishStatus>
+std::optional<ApprovalVerdict> AwaitVerdict(
+    const ApprovalBox& approvals, const ConfigurationMessage& decision,
+    const PublishStatus& publish_status) {
+  const Status requested = approvals.Request(decision);
+  if (!requested) spdlog::error("{}", requested.error().message());
+  spdlog::info("configuration version {} waits for approval (remps approve)",
+               decision.version);
+  const std::string waiting =
+      "waiting for approval of version " + std::to_string(decision.version);
+  while (!ShutdownRequested()) {
+    if (auto verdict = approvals.Verdict(decision.version)) {
+      approvals.Clear();
+      return verdict;
+    }
+    publish_status(waiting);
+    std::this_thread::sleep_for(200ms);  // polling a file the operator writes
+  }
+  return std::nullopt;
+}
+
 int RunConfigurator(int argc, char** argv) {
   // First of all: a SIGTERM during start-up must still end in a clean shutdown.
   InstallShutdownHandlers();
   const auto flags = ParseFlags(
-      argc, argv, {"config", "run-id", "domain", "profiles", "run-dir"},
+      argc, argv,
+      {"config", "run-id", "domain", "profiles", "run-dir", "profile"},
       {"config", "run-id", "domain", "profiles", "run-dir"});
   if (!flags) {
     std::fprintf(stderr, "remps-configurator: %s\n",
@@ -99,15 +125,22 @@ int RunConfigurator(int argc, char** argv) {
     spdlog::error("{}", env.error().ToString());
     return 1;
   }
-  const ConfigurationPolicy policy{.space = (*env)->spec().configuration_space};
+  const auto policy = MakeConfigurationPolicy(
+      config->configurator(), (*env)->spec().configuration_space);
+  if (!policy) {
+    spdlog::error("{}", policy.error().ToString());
+    return 2;
+  }
+  const bool manual = config->configurator().manual_approval();
   std::vector<double> current((*env)->configuration().begin(),
                               (*env)->configuration().end());
   const std::filesystem::path history =
       std::filesystem::path(flags->at("run-dir")) / "configurations.csv";
   std::filesystem::create_directories(history.parent_path());
-  auto participant = DdsParticipant::Create(static_cast<uint32_t>(*domain),
-                                            flags->at("profiles"),
-                                            topics::kParticipantProfile);
+  auto participant = DdsParticipant::Create(
+      static_cast<uint32_t>(*domain), flags->at("profiles"),
+      flags->count("profile") ? flags->at("profile")
+                              : topics::kParticipantProfile);
   if (!participant) {
     spdlog::error("{}", participant.error().ToString());
     return 1;
@@ -119,7 +152,10 @@ int RunConfigurator(int argc, char** argv) {
       (*participant)
           ->CreateWriter<wire::AppliedConfigurationPubSubType>(
               topics::kConfigurations, topics::kLatestProfile);
-  if (!proposals || !applied_writer) {
+  auto status_writer = (*participant)
+                           ->CreateWriter<wire::ProcessStatusPubSubType>(
+                               topics::kStatus, topics::kCommandProfile);
+  if (!proposals || !applied_writer || !status_writer) {
     spdlog::error("cannot create the configurator's dds endpoints");
     return 1;
   }
@@ -136,13 +172,40 @@ int RunConfigurator(int argc, char** argv) {
   const bool new_history = !std::filesystem::exists(history);
   std::ofstream log(history, std::ios::app);
   if (new_history) log << "version,status,omega,reason\n" << std::flush;
+  const ApprovalBox approvals(flags->at("run-dir"));
+  std::string last_decision = "no proposal yet";
+  auto last_status = std::chrono::steady_clock::now() - 1s;
+  // Status is advisory: a failed write never stops the configurator.
+  const auto publish_status = [&](const std::string& message) {
+    wire::ProcessStatus out;
+    ToWire(StatusMessage{.run_id = run_id,
+                         .role = StatusMessage::Role::kConfigurator,
+                         .iteration = last_version.value_or(0),
+                         .configuration_version = last_version.value_or(0),
+                         .message = message},
+           out);
+    (void)(*status_writer)->Write(out);
+    last_status = std::chrono::steady_clock::now();
+  };
   wire::ConfigurationProposal sample;
   while (!ShutdownRequested()) {
+    if (std::chrono::steady_clock::now() - last_status > 500ms)
+      publish_status(last_decision);
     if (!(*proposals)->WaitForData(100ms)) continue;
     while ((*proposals)->Take(sample)) {
       const auto proposal = FromWire(sample);
       if (!proposal || proposal->run_id != run_id) continue;
-      const ConfigurationMessage decision = Decide(policy, *proposal, current);
+      ConfigurationMessage decision = Decide(*policy, *proposal, current);
+      if (manual &&
+          decision.status != ConfigurationMessage::Status::kRejected) {
+        const auto verdict = AwaitVerdict(approvals, decision, publish_status);
+        if (!verdict) break;  // shutting down
+        if (!verdict->approved) {
+          decision.status = ConfigurationMessage::Status::kRejected;
+          decision.omega = current;
+          decision.reason = "rejected by the operator: " + verdict->reason;
+        }
+      }
       if (decision.status != ConfigurationMessage::Status::kRejected)
         current = decision.omega;
       last_version = decision.version;
@@ -157,6 +220,9 @@ int RunConfigurator(int argc, char** argv) {
       ToWire(decision, out);
       Status written = (*applied_writer)->Write(out);
       if (!written) spdlog::warn("{}", written.error().message());
+      last_decision = StatusName(decision.status) + " version " +
+                      std::to_string(decision.version) + ": " + decision.reason;
+      publish_status(last_decision);
     }
   }
   return 0;

@@ -6,7 +6,7 @@ remps_library(NAME remps_demo
 remps_library(NAME remps_run_command
   SRCS run_command.cc launcher.cc
   HDRS run_command.h launcher.h
-  DEPS remps_config remps_runner)
+  DEPS remps_config remps_runner remps_monitor_view)
 target_compile_definitions(remps_run_command PRIVATE
   REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 
@@ -15,12 +15,23 @@ remps_library(NAME remps_aggregate
   HDRS aggregate.h
   DEPS remps_cmdp)
 
+remps_library(NAME remps_monitor_view
+  SRCS monitor_view.cc bus_file.cc
+  HDRS monitor_view.h bus_file.h
+  DEPS remps_transport spdlog::spdlog)
+
+# `remps monitor` and `remps approve` (the only launcher code that sees DDS).
+remps_library(NAME remps_monitor_command
+  SRCS monitor_command.cc
+  HDRS monitor_command.h
+  DEPS remps_monitor_view remps_transport_dds remps_configurator_core)
+
 remps_binary(NAME remps
   SRCS remps_main.cc
-  DEPS remps_demo remps_run_command remps_aggregate)
+  DEPS remps_demo remps_run_command remps_aggregate remps_monitor_command)
 # `remps run --actors N` starts these from its own directory.
 add_dependencies(remps remps-learner remps-actor remps-configurator)
 
 remps_test(NAME deploy_test
-  SRCS aggregate_test.cc run_command_test.cc
-  DEPS remps_aggregate remps_run_command)
+  SRCS aggregate_test.cc run_command_test.cc monitor_view_test.cc
+  DEPS remps_aggregate remps_run_command remps_monitor_view)

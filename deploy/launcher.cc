@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/base/process.h"
+#include "deploy/bus_file.h"
 
 namespace remps {
 namespace {
@@ -83,7 +84,18 @@ int LaunchDistributedRun(const LaunchOptions& options) {
       "--config",   config_path.string(),
       "--run-id",   run_id,
       "--domain",   std::to_string(options.domain_id),
-      "--profiles", options.profiles.string()};
+      "--profiles", options.profiles.string(),
+      "--profile",  options.participant_profile};
+  const Status bus_written = WriteBusFile(
+      options.run_dir, {.domain_id = options.domain_id,
+                        .profiles = options.profiles,
+                        .participant_profile = options.participant_profile,
+                        .run_id = run_id});
+  if (!bus_written) {
+    std::fprintf(stderr, "remps run: %s\n",
+                 bus_written.error().message().c_str());
+    return 1;
+  }
   InstallShutdownHandlers();
   std::vector<pid_t> helpers;
   auto with = [&](std::string exe, std::vector<std::string> extra) {

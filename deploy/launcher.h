@@ -21,6 +21,7 @@ struct LaunchOptions {
   int actors = 1;
   uint32_t domain_id = 0;
   std::filesystem::path profiles;
+  std::string participant_profile = "remps_shm";
   bool resume = false;  // continue the run in run_dir from its checkpoint
 };
 

@@ -1,7 +1,6 @@
 // `remps`: the command-line entry point of the system.
 //
-//   remps demo [--transitions N] [--seed S]   simulate chain and cart-pole,
-//   print stats
+// `remps help` lists the commands.
 //
 // Exit status: 0 on success, 2 for bad usage or input, 1 for a failure while
 // running.
@@ -12,19 +11,26 @@
 
 #include "deploy/aggregate.h"
 #include "deploy/demo.h"
+#include "deploy/monitor_command.h"
 #include "deploy/run_command.h"
 
 namespace {
 
-constexpr char kUsage[] =
-    "usage: remps <command> [flags]\n"
-    "commands:\n"
-    "  demo [--transitions N] [--seed S]  simulate the chain and the cart-pole "
-    "under\n"
-    "                                     their thesis start parameters and "
-    "print the\n"
-    "                                     sample statistics and the exact J "
-    "where known\n";
+constexpr char kUsage[] = R"(usage: remps <command> [flags]
+commands:
+  demo [--transitions N] [--seed S]
+      simulate the chain and the cart-pole at their thesis start parameters
+  run CONFIG [--set field=value]... [--out DIR] [--resume DIR]
+             [--actors N] [--domain D] [--profiles XML] [--profile NAME]
+      run an experiment: in-process with --actors 0, else a learner, a
+      configurator and N actor processes (N defaults to the number of cores)
+  monitor [RUN_DIR] [--domain D --profiles XML] [--once] [--interval S]
+      a live view of a running system: actors, learner, configurator
+  approve RUN_DIR [--reject REASON]
+      the verdict on the configuration waiting for manual approval
+  aggregate, chain-surface
+      result tables of the chain experiments (see docs/results-chain.md)
+)";
 
 int Demo(const std::vector<std::string>& args) {
   const auto options = remps::ParseDemoOptions(args);
@@ -67,6 +73,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (command == "demo") return Demo(args);
   if (command == "run") return Run(args);
+  if (command == "monitor") return remps::MonitorCommand(args);
+  if (command == "approve") return remps::ApproveCommand(args);
   if (command == "aggregate") return remps::AggregateCommand(args);
   if (command == "chain-surface") return remps::ChainSurfaceCommand(args);
   if (command == "help" || command == "--help" || command == "-h") {

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "common/config/experiment_config.h"
 #include "common/config/overrides.h"
@@ -32,13 +33,19 @@ Result<uint64_t> ParseCount(const std::string& flag, const std::string& text,
 
 }  // namespace
 
+// One actor per core: on this workload the learner sleeps while actors
+// simulate and the actors sleep while it optimises.
+int DefaultActors() {
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
   std::string config_path;
   std::vector<std::string> overrides;
   std::map<std::string, std::string>
       values;  // --out, --actors, --domain, --profiles
-  const std::set<std::string> valued = {"--out", "--actors", "--domain",
-                                        "--profiles", "--resume"};
+  const std::set<std::string> valued = {"--out",      "--actors",  "--domain",
+                                        "--profiles", "--profile", "--resume"};
   for (size_t i = 0; i < args.size(); ++i) {
     std::string arg = args[i], value;
     const size_t equals = arg.find('=');
@@ -62,7 +69,8 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
     } else if (arg.rfind("--", 0) == 0) {
       return InvalidArgumentError(
           "unknown flag '" + arg +
-          "' (use --set, --out, --resume, --actors, --domain, --profiles)");
+          "' (use --set, --out, --resume, --actors, --domain, --profiles, "
+          "--profile)");
     } else if (config_path.empty()) {
       config_path = arg;
     } else {
@@ -90,7 +98,8 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
       .domain_id = static_cast<uint32_t>(1 + ::getpid() % 200),
       .profiles = values.count("--profiles")
                       ? std::filesystem::path(values["--profiles"])
-                      : std::filesystem::path(REMPS_DDS_PROFILES)};
+                      : std::filesystem::path(REMPS_DDS_PROFILES),
+      .actors = DefaultActors()};
   if (values.count("--resume")) {
     if (values.count("--out")) {
       return InvalidArgumentError(
@@ -102,8 +111,12 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
   if (values.count("--actors")) {
     REMPS_ASSIGN_OR_RETURN(const uint64_t n,
                            ParseCount("--actors", values["--actors"], 256));
-    if (n == 0) return InvalidArgumentError("--actors must be at least 1");
     command.actors = static_cast<int>(n);
+  }
+  if (values.count("--profile")) {
+    if (values["--profile"].empty())
+      return InvalidArgumentError("--profile needs a participant profile name");
+    command.participant_profile = values["--profile"];
   }
   if (values.count("--domain")) {
     REMPS_ASSIGN_OR_RETURN(const uint64_t d,
@@ -115,12 +128,14 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
 
 int ExecuteRunCommand(const RunCommand& command) {
   if (command.actors > 0) {
-    return LaunchDistributedRun({.config = command.config,
-                                 .run_dir = command.run_dir,
-                                 .actors = command.actors,
-                                 .domain_id = command.domain_id,
-                                 .profiles = command.profiles,
-                                 .resume = command.resume});
+    return LaunchDistributedRun(
+        {.config = command.config,
+         .run_dir = command.run_dir,
+         .actors = command.actors,
+         .domain_id = command.domain_id,
+         .profiles = command.profiles,
+         .participant_profile = command.participant_profile,
+         .resume = command.resume});
   }
   std::printf("remps run: %s -> %s\n", command.config.name().c_str(),
               command.run_dir.c_str());

@@ -1,8 +1,10 @@
-// `remps run CONFIG [--set field.path=value]... [--out DIR]`: loads a
+// `remps run CONFIG [--set field.path=value]... [--out DIR | --resume DIR]
+//  [--actors N] [--domain D] [--profiles XML] [--profile NAME]`: loads a
 // text-format experiment config, applies the overrides in order, validates the
-// result and runs it in-process (learner/runner/runner.h), printing one
-// progress line per iteration. The run directory defaults to runs/<config
-// name>.
+// result and runs it — with N actor processes (deploy/launcher.h; N defaults
+// to the number of cores) or, with --actors 0, in-process
+// (learner/runner/runner.h) — printing one progress line per iteration. The
+// run directory defaults to runs/<config name>.
 
 #ifndef REMPS_DEPLOY_RUN_COMMAND_H_
 #define REMPS_DEPLOY_RUN_COMMAND_H_
@@ -19,10 +21,13 @@ namespace remps {
 struct RunCommand {
   config::ExperimentConfig config;  // overrides applied, validated
   std::filesystem::path run_dir;
-  int actors = 0;          // 0: in-process; N: learner, configurator, N actors
-  uint32_t domain_id = 0;  // DDS domain of a distributed run
+  uint32_t domain_id = 0;          // DDS domain of a distributed run
   std::filesystem::path profiles;  // DDS XML profiles of a distributed run
-  bool resume = false;             // --resume DIR: continue the run in DIR
+  // 0 (--actors 0): in-process; N: learner, configurator, N actors. Default:
+  // the number of cores.
+  int actors = 1;
+  std::string participant_profile = "remps_shm";  // --profile
+  bool resume = false;  // --resume DIR: continue the run in DIR
 };
 
 // Parses the arguments after `run`. Errors name the flag, the file or the

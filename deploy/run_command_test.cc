@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 namespace remps {
 namespace {
@@ -51,6 +52,21 @@ TEST_F(RunCommandTest, BadInputIsRejectedWithTheReason) {
   EXPECT_NE(invalid.error().message().find("algorithm.remps.epsilon"),
             std::string::npos);
   EXPECT_FALSE(ParseRunCommand({path_.string(), "extra.txt"}).has_value());
+}
+
+TEST_F(RunCommandTest, ActorsDefaultToTheCoresAndZeroMeansInProcess) {
+  const auto by_default = ParseRunCommand({path_.string()});
+  ASSERT_TRUE(by_default.has_value());
+  EXPECT_EQ(by_default->actors, static_cast<int>(std::max(
+                                    1u, std::thread::hardware_concurrency())));
+  EXPECT_EQ(by_default->participant_profile, "remps_shm");
+  const auto in_process =
+      ParseRunCommand({path_.string(), "--actors", "0", "--profile", "x"});
+  ASSERT_TRUE(in_process.has_value());
+  EXPECT_EQ(in_process->actors, 0);
+  EXPECT_EQ(in_process->participant_profile, "x");
+  EXPECT_FALSE(ParseRunCommand({path_.string(), "--actors", "-1"}).has_value());
+  EXPECT_FALSE(ParseRunCommand({path_.string(), "--profile="}).has_value());
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ Result<std::unique_ptr<DdsSampler>> DdsSampler::Create(
   REMPS_ASSIGN_OR_RETURN(
       sampler->participant_,
       DdsParticipant::Create(options.domain_id, options.profiles,
-                             topics::kParticipantProfile));
+                             options.participant_profile));
   DdsParticipant& bus = *sampler->participant_;
   REMPS_ASSIGN_OR_RETURN(sampler->parameters_,
                          bus.CreateWriter<wire::ParameterUpdatePubSubType>(
@@ -61,14 +61,17 @@ Result<std::unique_ptr<DdsSampler>> DdsSampler::Create(
   REMPS_ASSIGN_OR_RETURN(sampler->status_,
                          bus.CreateReader<wire::ProcessStatusPubSubType>(
                              topics::kStatus, topics::kCommandProfile));
+  REMPS_ASSIGN_OR_RETURN(sampler->own_status_,
+                         bus.CreateWriter<wire::ProcessStatusPubSubType>(
+                             topics::kStatus, topics::kCommandProfile));
   return sampler;
 }
 
 DdsSampler::DdsSampler(const DdsSamplerOptions& options, EnvSpec spec)
     : options_(options), spec_(std::move(spec)) {}
 
-Status DdsSampler::ApplyConfiguration(std::span<const double> omega,
-                                      uint64_t version) {
+Result<std::vector<double>> DdsSampler::ApplyConfiguration(
+    std::span<const double> omega, uint64_t version) {
   wire::ConfigurationProposal proposal;
   ToWire(ConfigurationMessage{.run_id = options_.run_id,
                               .version = version,
@@ -76,14 +79,33 @@ Status DdsSampler::ApplyConfiguration(std::span<const double> omega,
                               .reason = "learner"},
          proposal);
   REMPS_RETURN_IF_ERROR(proposals_->Write(proposal));
-  const auto deadline = Clock::now() + options_.progress_timeout;
   wire::AppliedConfiguration sample;
-  while (Clock::now() < deadline) {
+  const auto start = Clock::now();
+  auto last_status = start, last_warning = start;
+  // No deadline: a configurator that is down, or an operator deciding on a
+  // manual approval, holds the run, but never ends it.
+  while (true) {
     if (ShutdownRequested())
       return MakeError(ErrorCode::kUnavailable, "shutting down");
+    const auto now = Clock::now();
+    if (now - last_status > 1s) {
+      PublishStatus({.run_id = options_.run_id,
+                     .role = StatusMessage::Role::kLearner,
+                     .iteration = version,
+                     .transitions = ingested_,
+                     .message = "waiting for the configurator to apply omega"});
+      last_status = now;
+    }
+    if (now - last_warning > 10s) {
+      spdlog::warn(
+          "iteration {}: still no applied configuration after {:.0f} s (is "
+          "remps-configurator running? does it wait for `remps approve`?)",
+          version, std::chrono::duration<double>(now - start).count());
+      last_warning = now;
+    }
     configurations_->WaitForData(100ms);
     while (configurations_->Take(sample)) {
-      const auto applied = FromWire(sample);
+      auto applied = FromWire(sample);
       if (!applied || applied->run_id != options_.run_id ||
           applied->version != version)
         continue;
@@ -92,32 +114,35 @@ Status DdsSampler::ApplyConfiguration(std::span<const double> omega,
             "the configurator rejected omega of iteration " +
             std::to_string(version) + ": " + applied->reason);
       }
-      if (applied->omega != std::vector<double>(omega.begin(), omega.end())) {
+      if (applied->omega.size() != omega.size()) {
         return FailedPreconditionError(
-            "the configurator changed omega of iteration " +
-            std::to_string(version) + " (" + applied->reason +
-            "); the learner needs the omega it proposed");
+            "the configurator applied an omega of the wrong size in "
+            "iteration " +
+            std::to_string(version));
       }
-      return OkStatus();
+      if (applied->status == ConfigurationMessage::Status::kAppliedClipped) {
+        spdlog::info("iteration {}: the configurator clipped omega ({})",
+                     version, applied->reason);
+      }
+      return std::move(applied->omega);
     }
   }
-  return MakeError(ErrorCode::kDeadlineExceeded,
-                   "no applied configuration for iteration " +
-                       std::to_string(version) +
-                       " (is remps-configurator running?)");
 }
 
 Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
                                         std::span<const double> omega,
                                         uint64_t iteration,
                                         TransitionBatch& out) {
-  REMPS_RETURN_IF_ERROR(ApplyConfiguration(omega, iteration));
+  const auto publication_start = Clock::now();
+  REMPS_ASSIGN_OR_RETURN(std::vector<double> applied_omega,
+                         ApplyConfiguration(omega, iteration));
   wire::ParameterUpdate update;
   ToWire(ParameterMessage{.run_id = options_.run_id,
                           .version = iteration,
                           .theta = {theta.begin(), theta.end()}},
          update);
   REMPS_RETURN_IF_ERROR(parameters_->Write(update));
+  const auto collection_start = Clock::now();
 
   const size_t budget = out.capacity();
   const size_t max_steps =
@@ -144,20 +169,13 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
   uint64_t next_episode = 0, prefix_end = 0;
   size_t prefix_transitions = 0;
   auto last_progress = Clock::now();
-  wire::ProcessStatus status_sample;
   wire::TransitionBatch batch_sample;
 
   while (prefix_transitions < budget) {
     if (ShutdownRequested())
       return MakeError(ErrorCode::kUnavailable, "shutting down");
     const auto now = Clock::now();
-    while (status_->Take(status_sample)) {
-      const StatusMessage status = FromWire(status_sample);
-      if (status.run_id == options_.run_id &&
-          status.role == StatusMessage::Role::kActor) {
-        last_seen_[status.process_id] = now;
-      }
-    }
+    TakeStatus(now);
     std::array<uint8_t, 16> writer{};
     while (batches_->Take(batch_sample, &writer)) {
       auto message = FromWire(batch_sample);
@@ -303,7 +321,86 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
   }
   if (out.done(out.size() - 1) == DoneFlag::kRunning) out.MarkLastAsBudgetCut();
   episode_length_estimate_ = EstimatedEpisodeLength(progress);
-  return ComputeSampleStats(out);
+  const auto end = Clock::now();
+  SampleStats stats = ComputeSampleStats(out);
+  stats.transport = Figures(end);
+  stats.applied_omega = std::move(applied_omega);
+  stats.transport->publication_s =
+      std::chrono::duration<double>(collection_start - publication_start)
+          .count();
+  const double collection_s =
+      std::chrono::duration<double>(end - collection_start).count();
+  ingested_ += progress.received_transitions;
+  stats.transport->ingest_per_second =
+      collection_s > 0 ? progress.received_transitions / collection_s : 0;
+  return stats;
+}
+
+void DdsSampler::TakeStatus(Clock::time_point now) {
+  wire::ProcessStatus sample;
+  while (status_->Take(sample)) {
+    StatusMessage status = FromWire(sample);
+    if (status.run_id != options_.run_id ||
+        status.role != StatusMessage::Role::kActor)
+      continue;
+    last_seen_[status.process_id] = now;
+    actor_status_[status.process_id] = std::move(status);
+  }
+}
+
+TransportFigures DdsSampler::Figures(Clock::time_point now) const {
+  TransportFigures figures;
+  for (const auto& [kind, count] : *options_.rejections) {
+    (kind == BatchRejection::kStaleVersion ? figures.stale_batches
+                                           : figures.rejected_batches) += count;
+  }
+  for (const auto& [actor, seen] : last_seen_) {
+    ActorFigures a{
+        .actor_id = actor,
+        .last_seen_s = std::chrono::duration<double>(now - seen).count(),
+        .live = now - seen <= options_.actor_timeout};
+    const auto status = actor_status_.find(actor);
+    if (status != actor_status_.end()) {
+      a.transitions = status->second.transitions;
+      a.episodes = status->second.episodes;
+      a.transitions_per_second = status->second.transitions_per_second;
+      a.idle_share = status->second.idle_share;
+      a.policy_version = status->second.policy_version;
+      a.configuration_version = status->second.configuration_version;
+    }
+    figures.live_actors += a.live;
+    figures.actors.push_back(a);
+  }
+  return figures;
+}
+
+void DdsSampler::PublishStatus(const StatusMessage& status) {
+  wire::ProcessStatus sample;
+  ToWire(status, sample);
+  // Status is advisory: a full or unmatched status topic never stops a run.
+  (void)own_status_->Write(sample);
+}
+
+void DdsSampler::ReportIteration(const IterationTimes& times,
+                                 const SampleStats& stats) {
+  StatusMessage status{.run_id = options_.run_id,
+                       .role = StatusMessage::Role::kLearner,
+                       .iteration = times.iteration,
+                       .policy_version = times.iteration,
+                       .configuration_version = times.iteration,
+                       .transitions = ingested_,
+                       .collection_s = times.collection_s,
+                       .optimisation_s = times.optimisation_s,
+                       .projection_s = times.projection_s,
+                       .message = "iteration done"};
+  if (stats.transport) {
+    status.transitions_per_second = stats.transport->ingest_per_second;
+    status.publication_s = stats.transport->publication_s;
+    status.live_actors = stats.transport->live_actors;
+    status.stale_batches = stats.transport->stale_batches;
+    status.rejected_batches = stats.transport->rejected_batches;
+  }
+  PublishStatus(status);
 }
 
 }  // namespace remps

@@ -1,10 +1,11 @@
 // The distributed sampler: the Sampler interface (learner/runner/sampler.h)
 // over DDS. For iteration k it proposes ω_k to the configurator and waits for
-// it to be applied, publishes θ_k, hands episode indices in small blocks to the
-// live actors, validates every batch that comes back
-// (common/transport/batch_validation.h), and assembles the sample set in
-// episode order, cut at the budget — the same set the in-process sampler
-// builds, whatever the number of actors and however their timing falls.
+// its decision — the samples are drawn under the ω it applied, which it may
+// have clipped (reported in SampleStats::applied_omega) — publishes θ_k, hands
+// episode indices in small blocks to the live actors, validates every batch
+// that comes back (common/transport/batch_validation.h), and assembles the
+// sample set in episode order, cut at the budget — the same set the in-process
+// sampler builds, whatever the number of actors and however their timing falls.
 // Episodes of an actor that goes silent are handed to the others.
 
 #ifndef REMPS_LEARNER_DDS_SAMPLER_H_
@@ -29,6 +30,7 @@ struct DdsSamplerOptions {
   std::string run_id;
   uint32_t domain_id = 0;
   std::string profiles;
+  std::string participant_profile = "remps_shm";
   // An actor silent for longer is presumed dead; its episodes go to the others.
   std::chrono::milliseconds actor_timeout{2000};
   // No batch for longer fails the iteration.
@@ -48,10 +50,22 @@ class DdsSampler final : public Sampler {
                               std::span<const double> omega, uint64_t iteration,
                               TransitionBatch& out) override;
 
+  // Publishes the learner's status: the iteration's time split and transport
+  // figures.
+  void ReportIteration(const IterationTimes& times,
+                       const SampleStats& stats) override;
+
  private:
   DdsSampler(const DdsSamplerOptions& options, EnvSpec spec);
 
-  Status ApplyConfiguration(std::span<const double> omega, uint64_t version);
+  // Proposes ω for `version` and waits for the configurator's decision: the ω
+  // it applied (ω itself, or clipped), or an error if it rejected ω.
+  Result<std::vector<double>> ApplyConfiguration(std::span<const double> omega,
+                                                 uint64_t version);
+  // Takes the status messages that arrived: actors' liveness and figures.
+  void TakeStatus(std::chrono::steady_clock::time_point now);
+  TransportFigures Figures(std::chrono::steady_clock::time_point now) const;
+  void PublishStatus(const StatusMessage& status);
 
   DdsSamplerOptions options_;
   EnvSpec spec_;
@@ -62,6 +76,8 @@ class DdsSampler final : public Sampler {
   std::unique_ptr<DdsWriter<wire::WorkAssignment>> assignments_;
   std::unique_ptr<DdsReader<wire::TransitionBatch>> batches_;
   std::unique_ptr<DdsReader<wire::ProcessStatus>> status_;
+  std::unique_ptr<DdsWriter<wire::ProcessStatus>> own_status_;
+  std::map<uint32_t, StatusMessage> actor_status_;  // the latest of each
   std::map<uint32_t, std::chrono::steady_clock::time_point> last_seen_;
   std::map<uint32_t, uint64_t> last_sequence_;
   // The writer that first delivered an accepted batch for each actor id:
@@ -71,6 +87,7 @@ class DdsSampler final : public Sampler {
   // Mean episode length of the last iteration (0 before the first): sizes the
   // next iteration's first assignments.
   double episode_length_estimate_ = 0;
+  uint64_t ingested_ = 0;  // accepted transitions since the sampler started
 };
 
 }  // namespace remps

@@ -3,7 +3,7 @@
 // by remps-configurator. Started by `remps run --actors N`.
 //
 //   remps-learner --config FILE --run-id ID --domain D --profiles XML --run-dir
-//   DIR
+//   DIR [--resume 1] [--profile NAME]
 
 #include <cstdio>
 #include <filesystem>
@@ -19,10 +19,11 @@ int main(int argc, char** argv) {
   using namespace remps;
   // First of all: a SIGTERM during start-up must still end in a clean shutdown.
   InstallShutdownHandlers();
-  const auto flags = ParseFlags(
-      argc, argv,
-      {"config", "run-id", "domain", "profiles", "run-dir", "resume"},
-      {"config", "run-id", "domain", "profiles", "run-dir"});
+  const auto flags =
+      ParseFlags(argc, argv,
+                 {"config", "run-id", "domain", "profiles", "run-dir", "resume",
+                  "profile"},
+                 {"config", "run-id", "domain", "profiles", "run-dir"});
   if (!flags) {
     std::fprintf(stderr, "remps-learner: %s\n",
                  flags.error().message().c_str());
@@ -36,9 +37,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   (void)InitLogging("remps-learner", "info");
-  const DdsSamplerOptions options{.run_id = flags->at("run-id"),
-                                  .domain_id = static_cast<uint32_t>(*domain),
-                                  .profiles = flags->at("profiles")};
+  DdsSamplerOptions options{.run_id = flags->at("run-id"),
+                            .domain_id = static_cast<uint32_t>(*domain),
+                            .profiles = flags->at("profiles")};
+  if (flags->count("profile"))
+    options.participant_profile = flags->at("profile");
   const auto outcome = RunExperiment(
       *config,
       {.run_dir = flags->at("run-dir"),

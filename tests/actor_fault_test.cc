@@ -46,7 +46,7 @@ TEST(ActorFaultTest, KilledActorsEpisodesAreRedoneAndTheRunIsUnchanged) {
   const std::string remps = std::string(REMPS_BIN_DIR) + "/remps";
   const auto before = SegmentsNow();
   ASSERT_EQ(std::system(("timeout 120 " + remps + " run " + config.string() +
-                         " --out " + (root / "reference").string() +
+                         " --actors 0 --out " + (root / "reference").string() +
                          " > /dev/null 2>&1")
                             .c_str()),
             0);

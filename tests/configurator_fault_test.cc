@@ -58,11 +58,12 @@ class ConfiguratorFaultTest : public ::testing::Test {
 
 TEST_F(ConfiguratorFaultTest,
        TheRunWaitsForARestartedConfiguratorAndIsUnchanged) {
-  ASSERT_EQ(std::system(("timeout 120 " + remps_ + " run " +
-                         (root_ / "config.txt").string() + " --out " +
-                         (root_ / "reference").string() + " > /dev/null 2>&1")
-                            .c_str()),
-            0);
+  ASSERT_EQ(
+      std::system(("timeout 120 " + remps_ + " run " +
+                   (root_ / "config.txt").string() + " --actors 0 --out " +
+                   (root_ / "reference").string() + " > /dev/null 2>&1")
+                      .c_str()),
+      0);
   const auto run = root_ / "run";
   const std::string domain = std::to_string(60 + ::getpid() % 20);
   const pid_t launcher =

@@ -56,13 +56,13 @@ class DistributedTest : public ::testing::Test {
   int Run(const std::string& name, int actors) {
     std::string command = "timeout 120 " + std::string(REMPS_BIN_DIR) +
                           "/remps run " + (root_ / "config.txt").string() +
-                          " --out " + (root_ / name).string();
+                          " --out " + (root_ / name).string() + " --actors " +
+                          std::to_string(actors);
     if (actors > 0) {
       // A domain of this test process's own, different for each run.
       const int domain =
           160 + static_cast<int>(::getpid() % 30) * 2 + (actors % 2);
-      command += " --actors " + std::to_string(actors) + " --domain " +
-                 std::to_string(domain);
+      command += " --domain " + std::to_string(domain);
     }
     command += " > " + (root_ / (name + ".log")).string() + " 2>&1";
     return std::system(command.c_str());

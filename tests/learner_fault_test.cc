@@ -44,7 +44,7 @@ TEST(LearnerFaultTest, AKilledLearnerResumesFromItsCheckpoint) {
   const std::string remps = std::string(REMPS_BIN_DIR) + "/remps";
   const auto before = SegmentsNow();
   ASSERT_EQ(std::system(("timeout 120 " + remps + " run " + config.string() +
-                         " --out " + (root / "reference").string() +
+                         " --actors 0 --out " + (root / "reference").string() +
                          " > /dev/null 2>&1")
                             .c_str()),
             0);

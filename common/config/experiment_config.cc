@@ -253,6 +253,12 @@ Status ValidateExperimentConfig(const ExperimentConfig& config) {
   if (config.has_iterations() && config.iterations() == 0) {
     return OutOfRangeError("iterations must be positive");
   }
+  for (int i = 0; i < config.configurator().max_change_size(); ++i) {
+    if (std::isnan(config.configurator().max_change(i))) {
+      return InvalidArgumentError("configurator.max_change[" +
+                                  std::to_string(i) + "] is not a number");
+    }
+  }
   if (config.has_sampler_threads() &&
       (config.sampler_threads() == 0 || config.sampler_threads() > 1024)) {
     return OutOfRangeError("sampler_threads must be in [1, 1024], got " +

@@ -62,7 +62,13 @@ struct StatusMessage {
   uint64_t transitions = 0;
   uint64_t episodes = 0;
   double transitions_per_second = 0;
-  double idle_share = 0;
+  double idle_share = 0;  // fraction of wall time spent waiting
+  // Learner only: the time split of the last iteration and its transport
+  // figures.
+  double collection_s = 0, optimisation_s = 0, projection_s = 0,
+         publication_s = 0;
+  uint32_t live_actors = 0;
+  uint64_t stale_batches = 0, rejected_batches = 0;  // over the run
   std::string message;
 };
 

@@ -18,7 +18,7 @@ seeds=$(seq 1 10)
 run() {  # run NAME CONFIG [--set ...]
   local name=$1 config=$2
   shift 2
-  "$remps" run "$config" --out "$runs/$name" "$@" > "$runs/logs/$name.log"
+  "$remps" run "$config" --actors 0 --out "$runs/$name" "$@" > "$runs/logs/$name.log"
 }
 
 aggregate() {  # aggregate OUT COLUMN DIRS...

@@ -15,6 +15,7 @@
 #include "learner/runner/checkpoint_io.h"
 #include "learner/runner/in_process_sampler.h"
 #include "learner/runner/metrics_writer.h"
+#include "learner/runner/status_writer.h"
 
 namespace remps {
 namespace {
@@ -176,18 +177,25 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
   };
   const auto run_start = Clock::now();
   uint64_t total_transitions = resumed ? resumed->total_transitions() : 0;
+  std::optional<StatusWriter> status_writer;  // opened by the first figures
   for (uint64_t k = first; k < iterations; ++k) {
     const auto iteration_start = Clock::now();
     MetricsRow row{.iteration = k, .theta = theta, .omega = omega};
+    SampleStats stats;
     if (algorithm->uses_samples()) {
-      const Result<SampleStats> stats =
-          sampler->Collect(theta, omega, k, batch);
-      if (!stats) return std::unexpected(stats.error().WithContext(where(k)));
-      row.samples = stats->transitions;
-      row.episodes = stats->episodes;
-      row.return_mean = stats->return_mean;
-      row.length_mean = stats->length_mean;
-      row.reward_mean = stats->reward_mean;
+      Result<SampleStats> collected = sampler->Collect(theta, omega, k, batch);
+      if (!collected)
+        return std::unexpected(collected.error().WithContext(where(k)));
+      stats = std::move(*collected);
+      if (stats.applied_omega) {
+        omega = *stats.applied_omega;
+        row.omega = omega;
+      }
+      row.samples = stats.transitions;
+      row.episodes = stats.episodes;
+      row.return_mean = stats.return_mean;
+      row.length_mean = stats.length_mean;
+      row.reward_mean = stats.reward_mean;
     }
     row.collection_s = Since(iteration_start);
     row.j_exact = ExactAverageReward(config.environment(), theta, omega);
@@ -205,6 +213,20 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
     row.projection_s = step->projection_s;
     row.wall_s = Since(iteration_start);
     REMPS_RETURN_IF_ERROR(metrics.Write(row));
+    const IterationTimes times{.iteration = k,
+                               .collection_s = row.collection_s,
+                               .optimisation_s = row.optimisation_s,
+                               .projection_s = row.projection_s,
+                               .wall_s = row.wall_s};
+    if (stats.transport) {
+      if (!status_writer) {
+        REMPS_ASSIGN_OR_RETURN(
+            status_writer,
+            StatusWriter::Open(options.run_dir, resumed.has_value()));
+      }
+      REMPS_RETURN_IF_ERROR(status_writer->Write(times, *stats.transport));
+    }
+    if (sampler) sampler->ReportIteration(times, stats);
     if (options.progress) options.progress(ProgressLine(row, iterations));
     auto* summary_row = summary.add_iterations();
     summary_row->set_iteration(k);

@@ -12,7 +12,9 @@
 #define REMPS_LEARNER_RUNNER_SAMPLER_H_
 
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <vector>
 
 #include "common/base/random.h"
 #include "common/base/status.h"
@@ -20,6 +22,29 @@
 #include "common/rollout/transition_batch.h"
 
 namespace remps {
+
+// One actor as the learner last heard of it (from its status messages).
+struct ActorFigures {
+  uint32_t actor_id = 0;
+  uint64_t transitions = 0, episodes = 0;  // produced over the run
+  double transitions_per_second = 0;       // while simulating
+  double idle_share = 0;                   // of its wall time
+  uint64_t policy_version = 0, configuration_version = 0;
+  double last_seen_s = 0;  // before the end of the collection
+  bool live = false;       // heard of within the actor timeout
+};
+
+// What a distributed sampler measured of one collection.
+struct TransportFigures {
+  // Proposing ω, waiting for the configurator to apply it, publishing θ.
+  double publication_s = 0;
+  // Accepted transitions per second of the collection after publication.
+  double ingest_per_second = 0;
+  uint32_t live_actors = 0;
+  uint64_t stale_batches = 0;     // over the run: batches of an old version
+  uint64_t rejected_batches = 0;  // over the run: every other rejection
+  std::vector<ActorFigures> actors;
+};
 
 // Statistics of a collected sample set.
 struct SampleStats {
@@ -29,6 +54,17 @@ struct SampleStats {
   double return_mean = 0;        // over finished episodes (NaN if none)
   double length_mean = 0;        // over finished episodes
   double reward_mean = 0;        // over transitions
+  // Set by samplers that have a transport (the DDS one).
+  std::optional<TransportFigures> transport;
+  // The ω the samples were drawn under, if not the one asked for (a
+  // configurator may clip it); the iteration continues from it.
+  std::optional<std::vector<double>> applied_omega;
+};
+
+// The time split of a finished iteration, for samplers that report it.
+struct IterationTimes {
+  uint64_t iteration = 0;
+  double collection_s = 0, optimisation_s = 0, projection_s = 0, wall_s = 0;
 };
 
 // Computes SampleStats from a batch assembled per the contract above.
@@ -44,6 +80,10 @@ class Sampler {
                                       std::span<const double> omega,
                                       uint64_t iteration,
                                       TransitionBatch& out) = 0;
+
+  // Told after each iteration (the DDS sampler publishes the learner's status
+  // with it).
+  virtual void ReportIteration(const IterationTimes&, const SampleStats&) {}
 };
 
 }  // namespace remps

@@ -190,6 +190,13 @@ void ToWire(const StatusMessage& m, wire::ProcessStatus& out) {
   out.episodes(m.episodes);
   out.transitions_per_second(m.transitions_per_second);
   out.idle_share(m.idle_share);
+  out.collection_s(m.collection_s);
+  out.optimisation_s(m.optimisation_s);
+  out.projection_s(m.projection_s);
+  out.publication_s(m.publication_s);
+  out.live_actors(m.live_actors);
+  out.stale_batches(m.stale_batches);
+  out.rejected_batches(m.rejected_batches);
   out.message(m.message);
 }
 
@@ -208,6 +215,13 @@ StatusMessage FromWire(const wire::ProcessStatus& in) {
                        .episodes = in.episodes(),
                        .transitions_per_second = in.transitions_per_second(),
                        .idle_share = in.idle_share(),
+                       .collection_s = in.collection_s(),
+                       .optimisation_s = in.optimisation_s(),
+                       .projection_s = in.projection_s(),
+                       .publication_s = in.publication_s(),
+                       .live_actors = in.live_actors(),
+                       .stale_batches = in.stale_batches(),
+                       .rejected_batches = in.rejected_batches(),
                        .message = in.message()};
 }
 
