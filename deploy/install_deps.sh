@@ -15,6 +15,8 @@ packages=(
   libboost-dev                              # ziggurat normal sampler (Boost.Random, header-only)
   libgtest-dev libgmock-dev libbenchmark-dev # tests and benchmarks
   gnuplot-nox                               # figures of the results docs
+  fastdds-tools                             # fast-discovery-server, for several machines
+  iproute2                                  # ip netns: the several-machines test
 )
 
 missing=()

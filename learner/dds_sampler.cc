@@ -133,6 +133,7 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
                                         std::span<const double> omega,
                                         uint64_t iteration,
                                         TransitionBatch& out) {
+  REMPS_RETURN_IF_ERROR(AwaitActors());
   const auto publication_start = Clock::now();
   REMPS_ASSIGN_OR_RETURN(std::vector<double> applied_omega,
                          ApplyConfiguration(omega, iteration));
@@ -334,6 +335,29 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
   stats.transport->ingest_per_second =
       collection_s > 0 ? progress.received_transitions / collection_s : 0;
   return stats;
+}
+
+Status DdsSampler::AwaitActors() {
+  if (actors_joined_) return OkStatus();
+  const auto deadline = Clock::now() + options_.progress_timeout;
+  while (true) {
+    if (ShutdownRequested())
+      return MakeError(ErrorCode::kUnavailable, "shutting down");
+    const auto now = Clock::now();
+    TakeStatus(now);
+    const TransportFigures figures = Figures(now);
+    if (figures.live_actors >= options_.min_actors) break;
+    if (now > deadline) {
+      return MakeError(
+          ErrorCode::kDeadlineExceeded,
+          "only " + std::to_string(figures.live_actors) + " of " +
+              std::to_string(options_.min_actors) + " actors joined within " +
+              std::to_string(options_.progress_timeout.count()) + " ms");
+    }
+    status_->WaitForData(100ms);
+  }
+  actors_joined_ = true;
+  return OkStatus();
 }
 
 void DdsSampler::TakeStatus(Clock::time_point now) {

@@ -31,6 +31,9 @@ struct DdsSamplerOptions {
   uint32_t domain_id = 0;
   std::string profiles;
   std::string participant_profile = "remps_shm";
+  // The first collection starts once this many actors were heard of (so that
+  // every machine of a deployment takes part from the start); 0: at once.
+  uint32_t min_actors = 0;
   // An actor silent for longer is presumed dead; its episodes go to the others.
   std::chrono::milliseconds actor_timeout{2000};
   // No batch for longer fails the iteration.
@@ -64,6 +67,8 @@ class DdsSampler final : public Sampler {
                                                  uint64_t version);
   // Takes the status messages that arrived: actors' liveness and figures.
   void TakeStatus(std::chrono::steady_clock::time_point now);
+  // Waits (up to progress_timeout) for options_.min_actors live actors.
+  Status AwaitActors();
   TransportFigures Figures(std::chrono::steady_clock::time_point now) const;
   void PublishStatus(const StatusMessage& status);
 
@@ -87,7 +92,9 @@ class DdsSampler final : public Sampler {
   // Mean episode length of the last iteration (0 before the first): sizes the
   // next iteration's first assignments.
   double episode_length_estimate_ = 0;
-  uint64_t ingested_ = 0;  // accepted transitions since the sampler started
+  uint64_t ingested_ = 0;
+  bool actors_joined_ =
+      false;  // accepted transitions since the sampler started
 };
 
 }  // namespace remps

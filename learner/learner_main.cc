@@ -3,7 +3,9 @@
 // by remps-configurator. Started by `remps run --actors N`.
 //
 //   remps-learner --config FILE --run-id ID --domain D --profiles XML --run-dir
-//   DIR [--resume 1] [--profile NAME]
+//   DIR [--resume 1] [--profile NAME] [--min-actors N]
+// N: the first iteration waits for N actors (default 0: starts with whoever is
+// there).
 
 #include <cstdio>
 #include <filesystem>
@@ -22,7 +24,7 @@ int main(int argc, char** argv) {
   const auto flags =
       ParseFlags(argc, argv,
                  {"config", "run-id", "domain", "profiles", "run-dir", "resume",
-                  "profile"},
+                  "profile", "min-actors"},
                  {"config", "run-id", "domain", "profiles", "run-dir"});
   if (!flags) {
     std::fprintf(stderr, "remps-learner: %s\n",
@@ -40,6 +42,15 @@ int main(int argc, char** argv) {
   DdsSamplerOptions options{.run_id = flags->at("run-id"),
                             .domain_id = static_cast<uint32_t>(*domain),
                             .profiles = flags->at("profiles")};
+  if (flags->count("min-actors")) {
+    const auto min_actors = FlagAsUnsigned(*flags, "min-actors");
+    if (!min_actors || *min_actors > 4096) {
+      std::fprintf(stderr,
+                   "remps-learner: --min-actors must be in [0, 4096]\n");
+      return 2;
+    }
+    options.min_actors = static_cast<uint32_t>(*min_actors);
+  }
   if (flags->count("profile"))
     options.participant_profile = flags->at("profile");
   const auto outcome = RunExperiment(

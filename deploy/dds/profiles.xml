@@ -1,9 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Fast DDS 2.9 profiles of remps (see docs and shared/spec/fastdds-notes.md).
+<!-- Fast DDS 2.9 profiles of remps (docs/operations.md, docs/wire_format.md).
      remps_shm: one machine, shared memory only (no network traffic at all): a 64 MiB
      segment and 16 MiB messages so that transition batches are never fragmented,
      participant lease 3 s (dead peers are unmatched within ~3 s), intraprocess
-     delivery off so that every sample takes the real transport. -->
+     delivery off so that every sample takes the real transport.
+     remps_udp: several machines, UDPv4 only, 4 MiB socket buffers. Discovery is
+     simple (multicast) unless ROS_DISCOVERY_SERVER=IP:PORT is set, which makes every
+     participant a client of that discovery server (fast-discovery-server, package
+     fastdds-tools), as on networks without multicast. -->
 <profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <library_settings>
     <intraprocess_delivery>OFF</intraprocess_delivery>
@@ -15,12 +19,32 @@
       <segment_size>67108864</segment_size>
       <maxMessageSize>16777216</maxMessageSize>
     </transport_descriptor>
+    <transport_descriptor>
+      <transport_id>remps_udp4</transport_id>
+      <type>UDPv4</type>
+      <sendBufferSize>4194304</sendBufferSize>
+      <receiveBufferSize>4194304</receiveBufferSize>
+    </transport_descriptor>
   </transport_descriptors>
   <participant profile_name="remps_shm">
     <rtps>
       <useBuiltinTransports>false</useBuiltinTransports>
       <userTransports>
         <transport_id>remps_big_shm</transport_id>
+      </userTransports>
+      <builtin>
+        <discovery_config>
+          <leaseDuration><sec>3</sec></leaseDuration>
+          <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+        </discovery_config>
+      </builtin>
+    </rtps>
+  </participant>
+  <participant profile_name="remps_udp">
+    <rtps>
+      <useBuiltinTransports>false</useBuiltinTransports>
+      <userTransports>
+        <transport_id>remps_udp4</transport_id>
       </userTransports>
       <builtin>
         <discovery_config>
