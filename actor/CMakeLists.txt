@@ -6,3 +6,7 @@ remps_library(NAME remps_actor_core
 remps_binary(NAME remps-actor
   SRCS actor_main.cc
   DEPS remps_actor_core remps_config remps_transport_dds)
+
+remps_test(NAME actor_core_test
+  SRCS actor_core_test.cc
+  DEPS remps_actor_core remps_config)

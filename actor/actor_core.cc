@@ -53,24 +53,28 @@ bool ActorCore::Ready(const AssignmentMessage& a) const {
          configuration_version_ == a.configuration_version;
 }
 
-Result<BatchMessage> ActorCore::Run(const AssignmentMessage& a) {
+Status ActorCore::Run(const AssignmentMessage& a, BatchMessage& out) {
   if (!Ready(a))
     return FailedPreconditionError("assignment versions are not the ones held");
   const size_t capacity =
       a.episode_ids.size() * static_cast<size_t>(max_episode_steps_);
-  BatchMessage message{.run_id = run_id_,
-                       .actor_id = actor_id_,
-                       .policy_version = a.policy_version,
-                       .configuration_version = a.configuration_version,
-                       .sequence_number = next_sequence_++,
-                       .batch = TransitionBatch(
-                           worker_.env().spec().observation_space.dim(),
-                           worker_.env().spec().action_space.dim(), capacity)};
+  const int state_dim = worker_.env().spec().observation_space.dim(),
+            action_dim = worker_.env().spec().action_space.dim();
+  if (out.batch.capacity() < capacity || out.batch.state_dim() != state_dim ||
+      out.batch.action_dim() != action_dim) {
+    out.batch = TransitionBatch(state_dim, action_dim, capacity);
+  }
+  out.batch.Clear();
+  out.run_id = run_id_;
+  out.actor_id = actor_id_;
+  out.policy_version = a.policy_version;
+  out.configuration_version = a.configuration_version;
+  out.sequence_number = next_sequence_++;
   const uint64_t seed = IterationSeed(seed_, a.iteration);
   for (uint64_t episode : a.episode_ids) {
-    worker_.RunEpisode(EpisodeSeed(seed, episode), episode, message.batch);
+    worker_.RunEpisode(EpisodeSeed(seed, episode), episode, out.batch);
   }
-  return message;
+  return OkStatus();
 }
 
 }  // namespace remps

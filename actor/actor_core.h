@@ -36,8 +36,11 @@ class ActorCore {
   // True if the assignment's versions are the ones held now.
   bool Ready(const AssignmentMessage& assignment) const;
 
-  // Simulates the assigned episodes. Precondition: Ready(assignment).
-  Result<BatchMessage> Run(const AssignmentMessage& assignment);
+  // Simulates the assigned episodes into `out`, whose batch storage is reused
+  // when it is large enough (an actor runs thousands of assignments; fresh
+  // storage for each would cost more than the simulation). Fails, leaving
+  // `out` unspecified, unless Ready(assignment).
+  Status Run(const AssignmentMessage& assignment, BatchMessage& out);
 
  private:
   ActorCore(RolloutWorker worker, std::string run_id, uint32_t actor_id,

@@ -88,6 +88,7 @@ int RunActor(int argc, char** argv) {
   wire::AppliedConfiguration configuration_sample;
   wire::WorkAssignment assignment_sample;
   wire::TransitionBatch batch_sample;
+  BatchMessage batch;  // reused by every assignment
   while (!ShutdownRequested()) {
     while ((*parameters)->Take(parameter_sample)) {
       const auto message = FromWire(parameter_sample);
@@ -119,25 +120,8 @@ int RunActor(int argc, char** argv) {
            pending.front().policy_version < *(*core)->policy_version()) {
       pending.pop_front();
     }
-    if (!pending.empty() && (*core)->Ready(pending.front())) {
-      const auto work_start = Clock::now();
-      auto batch = (*core)->Run(pending.front());
-      const size_t assigned_episodes = pending.front().episode_ids.size();
-      pending.pop_front();
-      if (batch) {
-        ToWire(*batch, batch_sample);
-        Status written = (*batches)->Write(batch_sample);
-        while (!written && !ShutdownRequested())
-          written = (*batches)->Write(batch_sample);
-        transitions += batch->batch.size();
-        episodes += assigned_episodes;
-      } else {
-        spdlog::warn("assignment failed: {}", batch.error().message());
-      }
-      busy_s +=
-          std::chrono::duration<double>(Clock::now() - work_start).count();
-      continue;
-    }
+    // Status at most every 200 ms, busy or not: the learner presumes an actor
+    // silent for a second dead.
     if (Clock::now() - last_status > 200ms) {
       const double elapsed =
           std::chrono::duration<double>(Clock::now() - start).count();
@@ -151,11 +135,30 @@ int RunActor(int argc, char** argv) {
           .episodes = episodes,
           .transitions_per_second = busy_s > 0 ? transitions / busy_s : 0,
           .idle_share = elapsed > 0 ? 1 - busy_s / elapsed : 1,
-          .message = "ready"};
+          .message = pending.empty() ? "ready" : "simulating"};
       wire::ProcessStatus sample;
       ToWire(message, sample);
       (void)(*status)->Write(sample);
       last_status = Clock::now();
+    }
+    if (!pending.empty() && (*core)->Ready(pending.front())) {
+      const auto work_start = Clock::now();
+      const Status ran = (*core)->Run(pending.front(), batch);
+      const size_t assigned_episodes = pending.front().episode_ids.size();
+      pending.pop_front();
+      if (ran) {
+        ToWire(batch, batch_sample);
+        Status written = (*batches)->Write(batch_sample);
+        while (!written && !ShutdownRequested())
+          written = (*batches)->Write(batch_sample);
+        transitions += batch.batch.size();
+        episodes += assigned_episodes;
+      } else {
+        spdlog::warn("assignment failed: {}", ran.error().message());
+      }
+      busy_s +=
+          std::chrono::duration<double>(Clock::now() - work_start).count();
+      continue;
     }
     // Block on the assignment stream rather than spin: an idle actor costs
     // nothing.

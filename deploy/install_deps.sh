@@ -17,6 +17,7 @@ packages=(
   gnuplot-nox                               # figures of the results docs
   fastdds-tools                             # fast-discovery-server, for several machines
   iproute2                                  # ip netns: the several-machines test
+  bc                                        # arithmetic of deploy/bench/runtime.sh
 )
 
 missing=()

@@ -20,7 +20,7 @@ using namespace std::chrono_literals;
 // Transitions per assignment the learner aims for: large enough to amortise a
 // message, small enough to spread an iteration over every actor.
 constexpr size_t kTransitionsPerAssignment = 2000;
-constexpr int kAssignmentsInFlightPerActor = 2;
+constexpr int kAssignmentsInFlightPerActor = 4;
 constexpr size_t kMaxEpisodesPerAssignment = 4096;
 
 struct EpisodeSlice {
@@ -217,9 +217,14 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
                              " is already used by another writer"};
       }
       if (!verdict.accepted) {
+        // Batches of a finished iteration are routine (the last assignments
+        // still running when the budget was complete); the rest are not.
         if ((*options_.rejections)[verdict.rejection]++ == 0) {
-          spdlog::warn("rejected a batch ({}): {}",
-                       BatchRejectionName(verdict.rejection), verdict.reason);
+          spdlog::log(verdict.rejection == BatchRejection::kStaleVersion
+                          ? spdlog::level::debug
+                          : spdlog::level::warn,
+                      "rejected a batch ({}): {}",
+                      BatchRejectionName(verdict.rejection), verdict.reason);
         }
         continue;
       }
@@ -244,6 +249,7 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
         prefix_transitions += done[prefix_end++].length;
     }
     // Forget finished assignments; hand those of silent actors to the others.
+    std::map<uint32_t, size_t> reassigned;  // silent actor -> its episodes
     for (auto it = outstanding.begin(); it != outstanding.end();) {
       bool finished = true;
       for (uint64_t e : it->second.episodes)
@@ -255,10 +261,15 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
         for (uint64_t e : it->second.episodes) {
           if (!done.count(e)) redo.push_back(e);
         }
-        spdlog::warn("actor {} is silent; its episodes go to the others",
-                     it->second.actor);
+        reassigned[it->second.actor] += it->second.episodes.size();
       }
       it = finished || silent ? outstanding.erase(it) : std::next(it);
+    }
+    for (const auto& [actor, episodes] : reassigned) {
+      spdlog::warn(
+          "actor {} silent for {:.2f} s; its {} episodes go to the others",
+          actor, std::chrono::duration<double>(now - last_seen_[actor]).count(),
+          episodes);
     }
     std::map<uint32_t, int> in_flight;
     progress.pending_episodes = 0;

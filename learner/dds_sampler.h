@@ -35,7 +35,8 @@ struct DdsSamplerOptions {
   // every machine of a deployment takes part from the start); 0: at once.
   uint32_t min_actors = 0;
   // An actor silent for longer is presumed dead; its episodes go to the others.
-  std::chrono::milliseconds actor_timeout{2000};
+  // Actors report at least every 200 ms while alive.
+  std::chrono::milliseconds actor_timeout{1000};
   // No batch for longer fails the iteration.
   std::chrono::milliseconds progress_timeout{60000};
   // Rejected batches per kind, over the run (shared so that the caller can

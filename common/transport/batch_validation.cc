@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace remps {
 namespace {
@@ -15,6 +16,28 @@ bool AllFinite(std::span<const float> values) {
     if (!std::isfinite(v)) return false;
   }
   return true;
+}
+
+// The first transition whose action is not in `space` (box actions are not
+// range-checked: a Gaussian policy's actions are unbounded).
+std::optional<size_t> FirstActionOutOfRange(const TransitionBatch& b,
+                                            const Space& space) {
+  if (space.kind() == Space::Kind::kBox) return std::nullopt;
+  if (space.kind() == Space::Kind::kDiscrete) {
+    const float n = static_cast<float>(space.num_values());
+    const std::span<const float> actions = b.columns().actions;
+    for (size_t i = 0; i < actions.size(); ++i) {
+      const float a = actions[i];
+      if (!(a >= 0 && a < n && a == std::floor(a))) return i;
+    }
+    return std::nullopt;
+  }
+  std::vector<double> action(b.action_dim());
+  for (size_t i = 0; i < b.size(); ++i) {
+    std::copy(b.action(i).begin(), b.action(i).end(), action.begin());
+    if (!space.Validate(action, "action")) return i;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -86,30 +109,35 @@ BatchVerdict ValidateBatch(const BatchMessage& m,
                       " and actions of " + std::to_string(b.action_dim()) +
                       " values");
   }
-  std::vector<double> action(b.action_dim());
+  // Whole columns at a time (this runs on every batch of the learner's ingest
+  // path); the rare failure is then located for the message.
+  const TransitionColumns columns = b.columns();
+  if (!AllFinite(columns.states) || !AllFinite(columns.next_states) ||
+      !AllFinite(columns.actions) || !AllFinite(columns.rewards) ||
+      !AllFinite(columns.log_probs)) {
+    size_t i = 0;
+    while (i < b.size() && AllFinite(b.state(i)) &&
+           AllFinite(b.next_state(i)) && AllFinite(b.action(i)) &&
+           std::isfinite(b.reward(i)) && std::isfinite(b.behaviour_log_prob(i)))
+      ++i;
+    return Reject(BatchRejection::kNonFinite,
+                  who + " transition " + std::to_string(i) + " is not finite");
+  }
   for (size_t i = 0; i < b.size(); ++i) {
-    if (!AllFinite(b.state(i)) || !AllFinite(b.next_state(i)) ||
-        !AllFinite(b.action(i)) || !std::isfinite(b.reward(i)) ||
-        !std::isfinite(b.behaviour_log_prob(i))) {
-      return Reject(
-          BatchRejection::kNonFinite,
-          who + " transition " + std::to_string(i) + " is not finite");
-    }
-    if (static_cast<uint8_t>(b.done(i)) >
-        static_cast<uint8_t>(DoneFlag::kBudgetCut)) {
+    if (columns.done[i] > static_cast<uint8_t>(DoneFlag::kBudgetCut)) {
       return Reject(BatchRejection::kWrongDimensions,
                     who + " transition " + std::to_string(i) +
                         " has an unknown done flag");
     }
-    if (spec.action_space.kind() != Space::Kind::kBox) {
-      std::copy(b.action(i).begin(), b.action(i).end(), action.begin());
-      const Status valid = spec.action_space.Validate(action, "action");
-      if (!valid) {
-        return Reject(BatchRejection::kActionOutOfRange,
-                      who + " transition " + std::to_string(i) + ": " +
-                          valid.error().message());
-      }
-    }
+  }
+  if (const auto out_of_range = FirstActionOutOfRange(b, spec.action_space)) {
+    std::vector<double> action(b.action(*out_of_range).begin(),
+                               b.action(*out_of_range).end());
+    const Status valid = spec.action_space.Validate(action, "action");
+    return Reject(
+        BatchRejection::kActionOutOfRange,
+        who + " transition " + std::to_string(*out_of_range) + ": " +
+            (valid ? std::string("out of range") : valid.error().message()));
   }
   // Actors simulate whole episodes: each run of one episode id ends with a
   // terminal or time-limit step, has no such step before, and is no longer than

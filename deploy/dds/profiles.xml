@@ -16,8 +16,8 @@
     <transport_descriptor>
       <transport_id>remps_big_shm</transport_id>
       <type>SHM</type>
-      <segment_size>67108864</segment_size>
-      <maxMessageSize>16777216</maxMessageSize>
+      <segment_size>16777216</segment_size>
+      <maxMessageSize>1048576</maxMessageSize>
     </transport_descriptor>
     <transport_descriptor>
       <transport_id>remps_udp4</transport_id>

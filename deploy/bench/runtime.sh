@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# The distributed runtime's figures of docs/performance.md, measured on this machine
+# with the cart-pole workload (deploy/configs/cartpole_remps.txt, 100 000 transitions
+# per iteration): the wall time per iteration over DDS against in-process, side by
+# side; collection rate with 1 and 2 actors; CPU of an actor waiting for work; time
+# from SIGKILL of an actor to its work being reassigned; resident memory over a
+# 500-iteration run. Everything runs over shared memory on domains of its own.
+#
+#   deploy/bench/runtime.sh [OUT_DIR]     (default runs/bench-runtime; ~5 minutes)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+remps=build/bin/remps
+out=${1:-runs/bench-runtime}
+config=deploy/configs/cartpole_remps.txt
+domain=$((100 + $$ % 60))
+[ -x "$remps" ] || { echo "build first: $remps is missing" >&2; exit 2; }
+rm -rf "$out"
+mkdir -p "$out"
+
+# column FILE NAME FIRST_ROW: mean of column NAME over data rows FIRST_ROW.. (0-based).
+column_mean() {
+  awk -F, -v name="$2" -v first="$3" '
+    NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i; next }
+    NR - 2 >= first { s += $c; n++ }
+    END { if (n) printf "%.6f", s / n; else print "nan" }' "$1"
+}
+cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }
+kib() { awk -v key="$2:" '$1 == key { print $2 }' "/proc/$1/status"; }
+pid_of() { awk -v role="$2" '$0 ~ "^" role " " { print $NF }' "$1/processes.txt"; }
+rows() { if [ -f "$1" ]; then wc -l < "$1"; else echo 0; fi; }
+
+echo "== wall time per iteration, iterations 2-20, 3 repetitions, alternating"
+for r in 1 2 3; do
+  "$remps" run "$config" --set iterations=20 --actors 0 --out "$out/inproc-$r" > /dev/null
+  "$remps" run "$config" --set iterations=20 --actors 2 --domain $domain \
+    --out "$out/dds-$r" > /dev/null
+  for kind in inproc dds; do
+    m="$out/$kind-$r/metrics.csv"
+    printf '%-7s rep %d: wall %.1f ms  collection %.1f ms  projection %.1f ms\n' "$kind" $r \
+      "$(echo "$(column_mean "$m" wall_s 2) * 1000" | bc -l)" \
+      "$(echo "$(column_mean "$m" collection_s 2) * 1000" | bc -l)" \
+      "$(echo "$(column_mean "$m" projection_s 2) * 1000" | bc -l)"
+  done
+done
+
+echo "== collection rate, 1 000 000 transitions per iteration, iterations 2-4"
+for n in 1 2; do
+  "$remps" run "$config" --set iterations=4 --set transitions_per_iteration=1000000 \
+    --actors $n --domain $domain --out "$out/scaling-$n" > /dev/null
+  s="$out/scaling-$n/status.csv"
+  printf 'actors %d: collection %.1f ms (publication %.1f ms) -> %.2f M transitions/s\n' $n \
+    "$(echo "$(column_mean "$s" collection_s 1) * 1000" | bc -l)" \
+    "$(echo "$(column_mean "$s" publication_s 1) * 1000" | bc -l)" \
+    "$(echo "1 / $(column_mean "$s" collection_s 1)" | bc -l)"
+done
+
+echo "== an actor waiting for work, 10 s"
+build/bin/remps-actor --config "$config" --run-id idle --actor-id 0 --domain $domain \
+  --profiles deploy/dds/profiles.xml 2> /dev/null &
+idle=$!
+# Let it start (participant creation costs CPU once), then measure.
+for _ in $(seq 50); do [ -r "/proc/$idle/stat" ] && break; sleep 0.1; done
+sleep 2
+before=$(cpu_ticks $idle)
+sleep 10
+after=$(cpu_ticks $idle)
+kill -TERM $idle; wait $idle || true
+printf 'idle actor: %.2f%% of a core\n' "$(echo "($after - $before) * 100 / $(getconf CLK_TCK) / 10" | bc -l)"
+
+echo "== SIGKILL of an actor mid-run"
+"$remps" run "$config" --set iterations=60 --actors 2 --domain $domain \
+  --out "$out/kill" > "$out/kill.log" 2>&1 &
+launcher=$!
+until [ "$(rows "$out/kill/metrics.csv")" -ge 11 ]; do sleep 0.05; done
+killed_at=$(date +%s.%N)
+kill -KILL "$(pid_of "$out/kill" 'actor 1')"
+wait $launcher
+line=$(grep -m1 'silent for' "$out/kill.log" || true)
+stamp=$(echo "$line" | sed -n 's/^\[\([0-9:.]*\)\].*/\1/p')  # [HH:MM:SS.mmm] of today
+if [ -n "$stamp" ]; then
+  detected_at=$(date -d "$stamp" +%s.%N)
+  printf 'kill -> reassignment: %.2f s (%s)\n' "$(echo "$detected_at - $killed_at" | bc -l)" \
+    "$(echo "$line" | sed 's/.*\] //')"
+else
+  echo "no reassignment logged (the actor died between iterations?)"
+fi
+echo "run completed with $(($(rows "$out/kill/metrics.csv") - 1)) of 60 iterations"
+
+echo "== resident memory over 500 iterations (2 actors)"
+"$remps" run "$config" --set iterations=500 --actors 2 --domain $domain \
+  --out "$out/memory" > /dev/null &
+launcher=$!
+until [ "$(rows "$out/memory/metrics.csv")" -ge 51 ]; do sleep 0.2; done
+learner=$(pid_of "$out/memory" learner); actor=$(pid_of "$out/memory" 'actor 0')
+rss50_l=$(kib $learner VmRSS); rss50_a=$(kib $actor VmRSS)
+until [ "$(rows "$out/memory/metrics.csv")" -ge 496 ]; do sleep 0.2; done
+rss495_l=$(kib $learner VmRSS); rss495_a=$(kib $actor VmRSS)
+hwm_l=$(kib $learner VmHWM); hwm_a=$(kib $actor VmHWM)
+wait $launcher
+echo "learner: RSS ${rss50_l} KiB at iteration 50, ${rss495_l} KiB at 495, peak ${hwm_l} KiB"
+echo "actor 0: RSS ${rss50_a} KiB at iteration 50, ${rss495_a} KiB at 495, peak ${hwm_a} KiB"
