@@ -10,6 +10,7 @@
 #include "common/transport/dds/conversions.h"
 #include "common/transport/dds/remps_bus.h"
 #include "learner/assignment_sizing.h"
+#include "learner/episode_ledger.h"
 
 namespace remps {
 namespace {
@@ -22,15 +23,6 @@ using namespace std::chrono_literals;
 constexpr size_t kTransitionsPerAssignment = 2000;
 constexpr int kAssignmentsInFlightPerActor = 4;
 constexpr size_t kMaxEpisodesPerAssignment = 4096;
-
-struct EpisodeSlice {
-  size_t message, begin, length;
-};
-
-struct Outstanding {
-  uint32_t actor;
-  std::vector<uint64_t> episodes;
-};
 
 }  // namespace
 
@@ -129,6 +121,18 @@ Result<std::vector<double>> DdsSampler::ApplyConfiguration(
   }
 }
 
+// What one iteration's collection has seen and asked for so far.
+struct DdsSampler::Iteration {
+  uint64_t number = 0;
+  BatchExpectation expected;
+  AssignmentSizing sizing;
+  EpisodeLedger ledger;
+  std::vector<BatchMessage> messages;  // accepted batches, in arrival order
+  std::deque<uint64_t> redo;           // episodes of silent actors
+  uint64_t next_episode = 0;
+  Clock::time_point last_progress;
+};
+
 Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
                                         std::span<const double> omega,
                                         uint64_t iteration,
@@ -148,173 +152,25 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
   const size_t budget = out.capacity();
   const size_t max_steps =
       static_cast<size_t>(std::max(spec_.max_episode_steps, 1));
-  const AssignmentSizing sizing{.target_transitions = kTransitionsPerAssignment,
-                                .max_episodes = kMaxEpisodesPerAssignment};
-  CollectionProgress progress{
-      .budget = budget,
-      .prior_episode_length = episode_length_estimate_ > 0
-                                  ? episode_length_estimate_
-                                  : static_cast<double>(max_steps)};
-  const BatchExpectation expected{
-      .run_id = options_.run_id,
-      .policy_version = iteration,
-      .configuration_version = iteration,
-      .max_transitions = sizing.max_episodes * max_steps,
-      .spec = &spec_};
-  std::vector<BatchMessage> messages;
-  std::map<uint64_t, EpisodeSlice> done;
-  std::map<uint64_t, Outstanding> outstanding;  // by assignment sequence number
-  std::deque<uint64_t> redo;
-  std::map<uint64_t, uint32_t>
-      assigned_to;  // episode -> the actor now asked for it
-  uint64_t next_episode = 0, prefix_end = 0;
-  size_t prefix_transitions = 0;
-  auto last_progress = Clock::now();
-  wire::TransitionBatch batch_sample;
-
-  while (prefix_transitions < budget) {
+  Iteration it;
+  it.number = iteration;
+  it.sizing = {.target_transitions = kTransitionsPerAssignment,
+               .max_episodes = kMaxEpisodesPerAssignment};
+  it.last_progress = collection_start;
+  it.expected.run_id = options_.run_id;
+  it.expected.policy_version = iteration;
+  it.expected.configuration_version = iteration;
+  it.expected.max_transitions = it.sizing.max_episodes * max_steps;
+  it.expected.spec = &spec_;
+  while (it.ledger.prefix_transitions() < budget) {
     if (ShutdownRequested())
       return MakeError(ErrorCode::kUnavailable, "shutting down");
     const auto now = Clock::now();
     TakeStatus(now);
-    std::array<uint8_t, 16> writer{};
-    while (batches_->Take(batch_sample, &writer)) {
-      auto message = FromWire(batch_sample);
-      if (!message) {
-        const bool absurd =
-            batch_sample.num_transitions() > kMaxWireTransitions ||
-            batch_sample.state_dim() > kMaxWireDim ||
-            batch_sample.action_dim() > kMaxWireDim;
-        const BatchRejection kind = absurd ? BatchRejection::kAbsurdSize
-                                           : BatchRejection::kWrongDimensions;
-        if ((*options_.rejections)[kind]++ == 0) {
-          spdlog::warn("rejected a batch ({}): {}", BatchRejectionName(kind),
-                       message.error().message());
-        }
-        continue;
-      }
-      BatchVerdict verdict = ValidateBatch(*message, expected, last_sequence_);
-      // Only episodes assigned to this actor may enter: a well-formed batch
-      // from a participant that was not asked would otherwise be taken as data.
-      for (size_t i = 0; verdict.accepted && i < message->batch.size(); ++i) {
-        const auto owner = assigned_to.find(message->batch.episode_id(i));
-        if (owner == assigned_to.end() || owner->second != message->actor_id) {
-          verdict = {.accepted = false,
-                     .rejection = BatchRejection::kUnassigned,
-                     .reason = "actor " + std::to_string(message->actor_id) +
-                               " sent episode " +
-                               std::to_string(message->batch.episode_id(i)) +
-                               ", which it was not assigned"};
-          break;
-        }
-      }
-      const auto owner = writer_of_.find(message->actor_id);
-      if (verdict.accepted && owner != writer_of_.end() &&
-          owner->second != writer) {
-        verdict = {.accepted = false,
-                   .rejection = BatchRejection::kImpersonation,
-                   .reason = "actor id " + std::to_string(message->actor_id) +
-                             " is already used by another writer"};
-      }
-      if (!verdict.accepted) {
-        // Batches of a finished iteration are routine (the last assignments
-        // still running when the budget was complete); the rest are not.
-        if ((*options_.rejections)[verdict.rejection]++ == 0) {
-          spdlog::log(verdict.rejection == BatchRejection::kStaleVersion
-                          ? spdlog::level::debug
-                          : spdlog::level::warn,
-                      "rejected a batch ({}): {}",
-                      BatchRejectionName(verdict.rejection), verdict.reason);
-        }
-        continue;
-      }
-      last_sequence_[message->actor_id] = message->sequence_number;
-      writer_of_.emplace(message->actor_id, writer);
-      last_seen_[message->actor_id] = now;
-      last_progress = now;
-      const TransitionBatch& b = message->batch;
-      for (size_t i = 0; i < b.size();) {
-        size_t j = i;
-        while (j < b.size() && b.episode_id(j) == b.episode_id(i)) ++j;
-        if (done.emplace(b.episode_id(i),
-                         EpisodeSlice{messages.size(), i, j - i})
-                .second) {
-          progress.received_transitions += j - i;
-          ++progress.received_episodes;
-        }
-        i = j;
-      }
-      messages.push_back(std::move(*message));
-      while (done.count(prefix_end))
-        prefix_transitions += done[prefix_end++].length;
-    }
-    // Forget finished assignments; hand those of silent actors to the others.
-    std::map<uint32_t, size_t> reassigned;  // silent actor -> its episodes
-    for (auto it = outstanding.begin(); it != outstanding.end();) {
-      bool finished = true;
-      for (uint64_t e : it->second.episodes)
-        finished = finished && done.count(e);
-      const auto seen = last_seen_.find(it->second.actor);
-      const bool silent = seen == last_seen_.end() ||
-                          now - seen->second > options_.actor_timeout;
-      if (!finished && silent) {
-        for (uint64_t e : it->second.episodes) {
-          if (!done.count(e)) redo.push_back(e);
-        }
-        reassigned[it->second.actor] += it->second.episodes.size();
-      }
-      it = finished || silent ? outstanding.erase(it) : std::next(it);
-    }
-    for (const auto& [actor, episodes] : reassigned) {
-      spdlog::warn(
-          "actor {} silent for {:.2f} s; its {} episodes go to the others",
-          actor, std::chrono::duration<double>(now - last_seen_[actor]).count(),
-          episodes);
-    }
-    std::map<uint32_t, int> in_flight;
-    progress.pending_episodes = 0;
-    for (const auto& [seq, o] : outstanding) {
-      ++in_flight[o.actor];
-      for (uint64_t e : o.episodes) progress.pending_episodes += !done.count(e);
-    }
-    progress.live_actors = 0;
-    for (const auto& [actor, seen] : last_seen_)
-      progress.live_actors += now - seen <= options_.actor_timeout;
-    for (const auto& [actor, seen] : last_seen_) {
-      if (now - seen > options_.actor_timeout) continue;
-      while (in_flight[actor] < kAssignmentsInFlightPerActor &&
-             prefix_transitions < budget) {
-        // Episodes of silent actors first, in full; then new ones as needed.
-        const size_t episodes =
-            redo.empty() ? NextAssignmentEpisodes(progress, sizing)
-                         : std::min(redo.size(), sizing.max_episodes);
-        if (episodes == 0) break;
-        AssignmentMessage assignment{
-            .run_id = options_.run_id,
-            .actor_id = actor,
-            .iteration = iteration,
-            .policy_version = iteration,
-            .configuration_version = iteration,
-            .sequence_number = next_assignment_sequence_++};
-        while (assignment.episode_ids.size() < episodes) {
-          if (!redo.empty()) {
-            assignment.episode_ids.push_back(redo.front());
-            redo.pop_front();
-          } else {
-            assignment.episode_ids.push_back(next_episode++);
-          }
-        }
-        wire::WorkAssignment sample;
-        ToWire(assignment, sample);
-        REMPS_RETURN_IF_ERROR(assignments_->Write(sample));
-        for (uint64_t e : assignment.episode_ids) assigned_to[e] = actor;
-        outstanding[assignment.sequence_number] = {actor,
-                                                   assignment.episode_ids};
-        progress.pending_episodes += episodes;
-        ++in_flight[actor];
-      }
-    }
-    if (Clock::now() - last_progress > options_.progress_timeout) {
+    TakeBatches(it, now);
+    ReassignSilentActors(it, now);
+    REMPS_RETURN_IF_ERROR(AssignWork(it, budget, now));
+    if (Clock::now() - it.last_progress > options_.progress_timeout) {
       return MakeError(ErrorCode::kDeadlineExceeded,
                        "no batches for " +
                            std::to_string(options_.progress_timeout.count()) +
@@ -322,16 +178,17 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
                            " (" + std::to_string(last_seen_.size()) +
                            " actors seen)");
     }
-    if (prefix_transitions < budget) batches_->WaitForData(10ms);
+    if (it.ledger.prefix_transitions() < budget) batches_->WaitForData(10ms);
   }
 
   out.Clear();
   for (uint64_t e = 0; !out.full(); ++e) {
-    const EpisodeSlice& slice = done.at(e);
-    out.AppendRange(messages[slice.message].batch, slice.begin,
+    const EpisodeLedger::Slice& slice = it.ledger.slice(e);
+    out.AppendRange(it.messages[slice.message].batch, slice.begin,
                     std::min(slice.length, out.capacity() - out.size()));
   }
   if (out.done(out.size() - 1) == DoneFlag::kRunning) out.MarkLastAsBudgetCut();
+  const CollectionProgress progress = Progress(it, budget, Clock::now());
   episode_length_estimate_ = EstimatedEpisodeLength(progress);
   const auto end = Clock::now();
   SampleStats stats = ComputeSampleStats(out);
@@ -346,6 +203,151 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
   stats.transport->ingest_per_second =
       collection_s > 0 ? progress.received_transitions / collection_s : 0;
   return stats;
+}
+
+void DdsSampler::CountRejection(BatchRejection kind, const std::string& why) {
+  // Batches of a finished iteration are routine (the last assignments still
+  // running when the budget was complete); the rest are not.
+  if ((*options_.rejections)[kind]++ == 0) {
+    spdlog::log(kind == BatchRejection::kStaleVersion ? spdlog::level::debug
+                                                      : spdlog::level::warn,
+                "rejected a batch ({}): {}", BatchRejectionName(kind), why);
+  }
+}
+
+BatchVerdict DdsSampler::Judge(const Iteration& it, const BatchMessage& message,
+                               const std::array<uint8_t, 16>& writer) const {
+  BatchVerdict verdict = ValidateBatch(message, it.expected, last_sequence_);
+  // Only episodes assigned to this actor may enter: a well-formed batch from a
+  // participant that was not asked would otherwise be taken as data.
+  for (size_t i = 0; verdict.accepted && i < message.batch.size(); ++i) {
+    const uint64_t episode = message.batch.episode_id(i);
+    if (!it.ledger.IsAssignedTo(episode, message.actor_id)) {
+      verdict = {.accepted = false,
+                 .rejection = BatchRejection::kUnassigned,
+                 .reason = "actor " + std::to_string(message.actor_id) +
+                           " sent episode " + std::to_string(episode) +
+                           ", which it was not assigned"};
+    }
+  }
+  const auto owner = writer_of_.find(message.actor_id);
+  if (verdict.accepted && owner != writer_of_.end() &&
+      owner->second != writer) {
+    verdict = {.accepted = false,
+               .rejection = BatchRejection::kImpersonation,
+               .reason = "actor id " + std::to_string(message.actor_id) +
+                         " is already used by another writer"};
+  }
+  return verdict;
+}
+
+void DdsSampler::TakeBatches(Iteration& it, Clock::time_point now) {
+  std::array<uint8_t, 16> writer{};
+  while (batches_->Take(batch_sample_, &writer)) {
+    auto message = FromWire(batch_sample_);
+    if (!message) {
+      const bool absurd =
+          batch_sample_.num_transitions() > kMaxWireTransitions ||
+          batch_sample_.state_dim() > kMaxWireDim ||
+          batch_sample_.action_dim() > kMaxWireDim;
+      CountRejection(absurd ? BatchRejection::kAbsurdSize
+                            : BatchRejection::kWrongDimensions,
+                     message.error().message());
+      continue;
+    }
+    const BatchVerdict verdict = Judge(it, *message, writer);
+    if (!verdict.accepted) {
+      CountRejection(verdict.rejection, verdict.reason);
+      continue;
+    }
+    last_sequence_[message->actor_id] = message->sequence_number;
+    writer_of_.emplace(message->actor_id, writer);
+    last_seen_[message->actor_id] = now;
+    it.last_progress = now;
+    const TransitionBatch& b = message->batch;
+    for (size_t i = 0; i < b.size();) {
+      size_t j = i;
+      while (j < b.size() && b.episode_id(j) == b.episode_id(i)) ++j;
+      it.ledger.Receive(
+          b.episode_id(i),
+          {.message = it.messages.size(), .begin = i, .length = j - i});
+      i = j;
+    }
+    it.messages.push_back(std::move(*message));
+  }
+}
+
+void DdsSampler::ReassignSilentActors(Iteration& it, Clock::time_point now) {
+  for (const uint32_t actor : it.ledger.ActorsWithWork()) {
+    const auto seen = last_seen_.find(actor);
+    if (seen != last_seen_.end() &&
+        now - seen->second <= options_.actor_timeout)
+      continue;
+    const std::vector<uint64_t> missing = it.ledger.Withdraw(actor);
+    it.redo.insert(it.redo.end(), missing.begin(), missing.end());
+    spdlog::warn(
+        "actor {} silent for {:.2f} s; its {} episodes go to the others", actor,
+        seen == last_seen_.end()
+            ? 0.0
+            : std::chrono::duration<double>(now - seen->second).count(),
+        missing.size());
+  }
+}
+
+CollectionProgress DdsSampler::Progress(const Iteration& it, size_t budget,
+                                        Clock::time_point now) const {
+  CollectionProgress progress{
+      .budget = budget,
+      .received_transitions = it.ledger.received_transitions(),
+      .received_episodes = it.ledger.received_episodes(),
+      .pending_episodes = it.ledger.pending_episodes(),
+      .prior_episode_length =
+          episode_length_estimate_ > 0
+              ? episode_length_estimate_
+              : static_cast<double>(std::max(spec_.max_episode_steps, 1)),
+      .live_actors = 0};
+  for (const auto& [actor, seen] : last_seen_)
+    progress.live_actors += now - seen <= options_.actor_timeout;
+  return progress;
+}
+
+Status DdsSampler::AssignWork(Iteration& it, size_t budget,
+                              Clock::time_point now) {
+  for (const auto& [actor, seen] : last_seen_) {
+    if (now - seen > options_.actor_timeout) continue;
+    while (it.ledger.InFlight(actor) < kAssignmentsInFlightPerActor &&
+           it.ledger.prefix_transitions() < budget) {
+      while (!it.redo.empty() && it.ledger.received(it.redo.front()))
+        it.redo.pop_front();  // came back late from its first actor after all
+      // Episodes of silent actors first, in full; then new ones as needed.
+      const size_t episodes =
+          it.redo.empty()
+              ? NextAssignmentEpisodes(Progress(it, budget, now), it.sizing)
+              : std::min(it.redo.size(), it.sizing.max_episodes);
+      if (episodes == 0) break;
+      AssignmentMessage assignment{
+          .run_id = options_.run_id,
+          .actor_id = actor,
+          .iteration = it.number,
+          .policy_version = it.number,
+          .configuration_version = it.number,
+          .sequence_number = next_assignment_sequence_++};
+      while (assignment.episode_ids.size() < episodes) {
+        if (!it.redo.empty()) {
+          assignment.episode_ids.push_back(it.redo.front());
+          it.redo.pop_front();
+        } else {
+          assignment.episode_ids.push_back(it.next_episode++);
+        }
+      }
+      wire::WorkAssignment sample;
+      ToWire(assignment, sample);
+      REMPS_RETURN_IF_ERROR(assignments_->Write(sample));
+      it.ledger.Assign(assignment.sequence_number, actor,
+                       assignment.episode_ids);
+    }
+  }
+  return OkStatus();
 }
 
 Status DdsSampler::AwaitActors() {

@@ -19,6 +19,7 @@
 #include "common/cmdp/conf_mdp.h"
 #include "common/transport/batch_validation.h"
 #include "common/transport/dds/dds_participant.h"
+#include "learner/assignment_sizing.h"
 #include "learner/runner/sampler.h"
 #include "remps_topicsPubSubTypes.h"
 
@@ -71,6 +72,18 @@ class DdsSampler final : public Sampler {
   // Waits (up to progress_timeout) for options_.min_actors live actors.
   Status AwaitActors();
   TransportFigures Figures(std::chrono::steady_clock::time_point now) const;
+
+  // One iteration's collection, in steps (dds_sampler.cc).
+  struct Iteration;
+  using Clock = std::chrono::steady_clock;
+  void TakeBatches(Iteration& it, Clock::time_point now);
+  BatchVerdict Judge(const Iteration& it, const BatchMessage& message,
+                     const std::array<uint8_t, 16>& writer) const;
+  void CountRejection(BatchRejection kind, const std::string& why);
+  void ReassignSilentActors(Iteration& it, Clock::time_point now);
+  Status AssignWork(Iteration& it, size_t budget, Clock::time_point now);
+  CollectionProgress Progress(const Iteration& it, size_t budget,
+                              Clock::time_point now) const;
   void PublishStatus(const StatusMessage& status);
 
   DdsSamplerOptions options_;
@@ -84,6 +97,7 @@ class DdsSampler final : public Sampler {
   std::unique_ptr<DdsReader<wire::ProcessStatus>> status_;
   std::unique_ptr<DdsWriter<wire::ProcessStatus>> own_status_;
   std::map<uint32_t, StatusMessage> actor_status_;  // the latest of each
+  wire::TransitionBatch batch_sample_;              // reused by every take
   std::map<uint32_t, std::chrono::steady_clock::time_point> last_seen_;
   std::map<uint32_t, uint64_t> last_sequence_;
   // The writer that first delivered an accepted batch for each actor id:
