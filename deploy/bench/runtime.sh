@@ -90,12 +90,14 @@ echo "== resident memory over 500 iterations (2 actors)"
 "$remps" run "$config" --set iterations=500 --actors 2 --domain $domain \
   --out "$out/memory" > /dev/null &
 launcher=$!
-until [ "$(rows "$out/memory/metrics.csv")" -ge 51 ]; do sleep 0.2; done
-learner=$(pid_of "$out/memory" learner); actor=$(pid_of "$out/memory" 'actor 0')
-rss50_l=$(kib $learner VmRSS); rss50_a=$(kib $actor VmRSS)
-until [ "$(rows "$out/memory/metrics.csv")" -ge 496 ]; do sleep 0.2; done
-rss495_l=$(kib $learner VmRSS); rss495_a=$(kib $actor VmRSS)
+learner="" actor=""
+line_l="learner RSS (KiB) at iteration" line_a="actor 0 RSS (KiB) at iteration"
+for at in 50 200 350 495; do
+  until [ "$(rows "$out/memory/metrics.csv")" -ge $((at + 1)) ]; do sleep 0.2; done
+  [ -n "$learner" ] || { learner=$(pid_of "$out/memory" learner); actor=$(pid_of "$out/memory" 'actor 0'); }
+  line_l="$line_l $at: $(kib $learner VmRSS)"; line_a="$line_a $at: $(kib $actor VmRSS)"
+done
 hwm_l=$(kib $learner VmHWM); hwm_a=$(kib $actor VmHWM)
 wait $launcher
-echo "learner: RSS ${rss50_l} KiB at iteration 50, ${rss495_l} KiB at 495, peak ${hwm_l} KiB"
-echo "actor 0: RSS ${rss50_a} KiB at iteration 50, ${rss495_a} KiB at 495, peak ${hwm_a} KiB"
+echo "$line_l; peak $hwm_l"
+echo "$line_a; peak $hwm_a"

@@ -1,7 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Fast DDS 2.9 profiles of remps (docs/operations.md, docs/wire_format.md).
-     remps_shm: one machine, shared memory only (no network traffic at all): a 64 MiB
-     segment and 16 MiB messages so that transition batches are never fragmented,
+     remps_shm: one machine, shared memory only (no network traffic at all): an 8 MiB
+     segment and 1 MiB messages, so that transition batches of up to ~20 000
+     cart-pole transitions are never fragmented (Fast DDS allocates several buffers of
+     the message size in every process: 16 MiB messages cost ~150 MB of memory each),
      participant lease 3 s (dead peers are unmatched within ~3 s), intraprocess
      delivery off so that every sample takes the real transport.
      remps_udp: several machines, UDPv4 only, 4 MiB socket buffers. Discovery is
@@ -16,7 +18,7 @@
     <transport_descriptor>
       <transport_id>remps_big_shm</transport_id>
       <type>SHM</type>
-      <segment_size>16777216</segment_size>
+      <segment_size>8388608</segment_size>
       <maxMessageSize>1048576</maxMessageSize>
     </transport_descriptor>
     <transport_descriptor>
