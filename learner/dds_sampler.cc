@@ -244,7 +244,8 @@ BatchVerdict DdsSampler::Judge(const Iteration& it, const BatchMessage& message,
 void DdsSampler::TakeBatches(Iteration& it, Clock::time_point now) {
   std::array<uint8_t, 16> writer{};
   while (batches_->Take(batch_sample_, &writer)) {
-    auto message = FromWire(batch_sample_);
+    // Takes over the sample's arrays (its header stays for the checks below).
+    auto message = FromWire(std::move(batch_sample_));
     if (!message) {
       const bool absurd =
           batch_sample_.num_transitions() > kMaxWireTransitions ||

@@ -151,5 +151,33 @@ TEST(TransitionBatchTest, ColumnsViewOnlyTheStoredTransitions) {
   EXPECT_EQ(columns.done[0], static_cast<uint8_t>(DoneFlag::kTimeLimit));
 }
 
+TEST(TransitionBatchTest, FromColumnsTakesOverConsistentColumnsOnly) {
+  TransitionBatch::OwnedColumns columns{.states = {1, 2, 3, 4},
+                                        .actions = {0, 1},
+                                        .next_states = {5, 6, 7, 8},
+                                        .rewards = {0.5f, 1.5f},
+                                        .log_probs = {-0.1f, -0.2f},
+                                        .done = {0, 1},
+                                        .episode_ids = {3, 3}};
+  const float* states = columns.states.data();
+  const auto batch = TransitionBatch::FromColumns(2, 1, std::move(columns));
+  ASSERT_TRUE(batch.has_value());
+  EXPECT_EQ(batch->size(), 2u);
+  EXPECT_TRUE(batch->full());
+  EXPECT_EQ(batch->columns().states.data(), states);  // moved, not copied
+  EXPECT_EQ(batch->next_state(1)[1], 8.0f);
+  EXPECT_EQ(batch->done(1), DoneFlag::kTerminal);
+  EXPECT_FALSE(TransitionBatch::FromColumns(3, 1,
+                                            {.states = {1, 2},
+                                             .actions = {0},
+                                             .next_states = {1, 2},
+                                             .rewards = {1},
+                                             .log_probs = {0},
+                                             .done = {1},
+                                             .episode_ids = {0}})
+                   .has_value());
+  EXPECT_FALSE(TransitionBatch::FromColumns(1, 1, {}).has_value());
+}
+
 }  // namespace
 }  // namespace remps

@@ -18,6 +18,29 @@ TransitionBatch::TransitionBatch(int state_dim, int action_dim, size_t capacity)
   REMPS_CHECK(state_dim > 0 && action_dim > 0);
 }
 
+std::optional<TransitionBatch> TransitionBatch::FromColumns(int state_dim,
+                                                            int action_dim,
+                                                            OwnedColumns c) {
+  const size_t n = c.rewards.size();
+  if (state_dim <= 0 || action_dim <= 0 || n == 0 ||
+      c.states.size() != n * state_dim ||
+      c.next_states.size() != n * state_dim ||
+      c.actions.size() != n * action_dim || c.log_probs.size() != n ||
+      c.done.size() != n || c.episode_ids.size() != n) {
+    return std::nullopt;
+  }
+  TransitionBatch batch(state_dim, action_dim, 0);
+  batch.capacity_ = batch.size_ = n;
+  batch.states_ = std::move(c.states);
+  batch.actions_ = std::move(c.actions);
+  batch.next_states_ = std::move(c.next_states);
+  batch.rewards_ = std::move(c.rewards);
+  batch.log_probs_ = std::move(c.log_probs);
+  batch.done_ = std::move(c.done);
+  batch.episode_ids_ = std::move(c.episode_ids);
+  return batch;
+}
+
 void TransitionBatch::AppendColumns(const TransitionColumns& c) {
   const size_t n = c.size, sd = state_dim_, ad = action_dim_;
   REMPS_CHECK(size_ + n <= capacity_);

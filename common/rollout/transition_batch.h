@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -39,6 +40,19 @@ struct TransitionColumns {
 class TransitionBatch {
  public:
   TransitionBatch(int state_dim, int action_dim, size_t capacity);
+
+  // Owned column storage, moved in whole by FromColumns.
+  struct OwnedColumns {
+    std::vector<float> states, actions, next_states, rewards, log_probs;
+    std::vector<uint8_t> done;
+    std::vector<uint64_t> episode_ids;
+  };
+  // A full batch that takes over `columns` without copying them. Fails (an
+  // empty optional) unless every column has the length its first-dimension
+  // count implies (n = rewards.size(), n > 0).
+  static std::optional<TransitionBatch> FromColumns(int state_dim,
+                                                    int action_dim,
+                                                    OwnedColumns columns);
 
   int state_dim() const { return state_dim_; }
   int action_dim() const { return action_dim_; }

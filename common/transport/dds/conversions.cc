@@ -23,7 +23,9 @@ void ToWire(const BatchMessage& m, wire::TransitionBatch& out) {
   out.behaviour_log_prob().assign(c.log_probs.begin(), c.log_probs.end());
 }
 
-Result<BatchMessage> FromWire(const wire::TransitionBatch& in) {
+namespace {
+
+Status CheckBatchShape(const wire::TransitionBatch& in) {
   const uint64_t n = in.num_transitions(), sd = in.state_dim(),
                  ad = in.action_dim();
   if (n == 0 || n > kMaxWireTransitions || sd == 0 || sd > kMaxWireDim ||
@@ -40,26 +42,38 @@ Result<BatchMessage> FromWire(const wire::TransitionBatch& in) {
     return InvalidArgumentError("batch arrays do not match its header (" +
                                 std::to_string(n) + " transitions)");
   }
-  BatchMessage m{
-      .run_id = in.run_id(),
-      .actor_id = in.actor_id(),
-      .policy_version = in.policy_version(),
-      .configuration_version = in.configuration_version(),
-      .sequence_number = in.sequence_number(),
-      .batch = TransitionBatch(static_cast<int>(sd), static_cast<int>(ad), n)};
+  return OkStatus();
+}
+
+}  // namespace
+
+Result<BatchMessage> FromWire(const wire::TransitionBatch& in) {
+  wire::TransitionBatch copy = in;
+  return FromWire(std::move(copy));
+}
+
+Result<BatchMessage> FromWire(wire::TransitionBatch&& in) {
+  REMPS_RETURN_IF_ERROR(CheckBatchShape(in));
   // The wire's ids are unsigned long long, the batch's uint64_t: same width,
-  // distinct types, so they are copied rather than viewed.
-  const std::vector<uint64_t> episode_ids(in.episode_id().begin(),
-                                          in.episode_id().end());
-  m.batch.AppendColumns({.size = n,
-                         .states = in.s(),
-                         .actions = in.a(),
-                         .next_states = in.s_next(),
-                         .rewards = in.reward(),
-                         .log_probs = in.behaviour_log_prob(),
-                         .done = in.done(),
-                         .episode_ids = episode_ids});
-  return m;
+  // distinct types, so they are copied rather than moved.
+  std::vector<uint64_t> episode_ids(in.episode_id().begin(),
+                                    in.episode_id().end());
+  std::optional<TransitionBatch> batch = TransitionBatch::FromColumns(
+      static_cast<int>(in.state_dim()), static_cast<int>(in.action_dim()),
+      {.states = std::move(in.s()),
+       .actions = std::move(in.a()),
+       .next_states = std::move(in.s_next()),
+       .rewards = std::move(in.reward()),
+       .log_probs = std::move(in.behaviour_log_prob()),
+       .done = std::move(in.done()),
+       .episode_ids = std::move(episode_ids)});
+  REMPS_CHECK(batch.has_value());  // CheckBatchShape checked every length
+  return BatchMessage{.run_id = in.run_id(),
+                      .actor_id = in.actor_id(),
+                      .policy_version = in.policy_version(),
+                      .configuration_version = in.configuration_version(),
+                      .sequence_number = in.sequence_number(),
+                      .batch = std::move(*batch)};
 }
 
 void ToWire(const ParameterMessage& m, wire::ParameterUpdate& out) {

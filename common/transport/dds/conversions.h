@@ -20,6 +20,9 @@ inline constexpr uint32_t kMaxWireTransitions = 1u << 22;
 
 void ToWire(const BatchMessage& message, wire::TransitionBatch& out);
 Result<BatchMessage> FromWire(const wire::TransitionBatch& in);
+// The same, taking over `in`'s arrays instead of copying them (the learner's
+// ingest path); `in` is left valid but unspecified.
+Result<BatchMessage> FromWire(wire::TransitionBatch&& in);
 
 void ToWire(const ParameterMessage& message, wire::ParameterUpdate& out);
 Result<ParameterMessage> FromWire(const wire::ParameterUpdate& in);
