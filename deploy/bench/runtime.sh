@@ -6,7 +6,7 @@
 # from SIGKILL of an actor to its work being reassigned; resident memory over a
 # 500-iteration run. Everything runs over shared memory on domains of its own.
 #
-#   deploy/bench/runtime.sh [OUT_DIR]     (default runs/bench-runtime; ~5 minutes)
+#   deploy/bench/runtime.sh [OUT_DIR]     (default runs/bench-runtime; about 5 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 remps=build/bin/remps
@@ -43,15 +43,17 @@ for r in 1 2 3; do
   done
 done
 
-echo "== collection rate, 1 000 000 transitions per iteration, iterations 2-4"
-for n in 1 2; do
-  "$remps" run "$config" --set iterations=4 --set transitions_per_iteration=1000000 \
-    --actors $n --domain $domain --out "$out/scaling-$n" > /dev/null
-  s="$out/scaling-$n/status.csv"
-  printf 'actors %d: collection %.1f ms (publication %.1f ms) -> %.2f M transitions/s\n' $n \
-    "$(echo "$(column_mean "$s" collection_s 1) * 1000" | bc -l)" \
-    "$(echo "$(column_mean "$s" publication_s 1) * 1000" | bc -l)" \
-    "$(echo "1 / $(column_mean "$s" collection_s 1)" | bc -l)"
+echo "== collection rate, 1 000 000 transitions per iteration, iterations 2-5, 3 repetitions"
+for r in 1 2 3; do
+  for n in 1 2; do
+    "$remps" run "$config" --set iterations=5 --set transitions_per_iteration=1000000 \
+      --actors $n --domain $domain --out "$out/scaling-$n-$r" > /dev/null
+    s="$out/scaling-$n-$r/status.csv"
+    printf 'rep %d, actors %d: collection %.1f ms (publication %.1f ms) -> %.2f M transitions/s\n' \
+      $r $n "$(echo "$(column_mean "$s" collection_s 1) * 1000" | bc -l)" \
+      "$(echo "$(column_mean "$s" publication_s 1) * 1000" | bc -l)" \
+      "$(echo "1 / $(column_mean "$s" collection_s 1)" | bc -l)"
+  done
 done
 
 echo "== an actor waiting for work, 10 s"
