@@ -87,6 +87,9 @@ else
   echo "no reassignment logged (the actor died between iterations?)"
 fi
 echo "run completed with $(($(rows "$out/kill/metrics.csv") - 1)) of 60 iterations"
+# The killed actor could not delete its shared-memory files; remove those of dead
+# owners.
+fastdds shm clean > /dev/null 2>&1 || true
 
 echo "== resident memory over 500 iterations (2 actors)"
 "$remps" run "$config" --set iterations=500 --actors 2 --domain $domain \
