@@ -6,11 +6,15 @@
 # from SIGKILL of an actor to its work being reassigned; resident memory over a
 # 500-iteration run. Everything runs over shared memory on domains of its own.
 #
-#   deploy/bench/runtime.sh [OUT_DIR]     (default runs/bench-runtime; about 5 minutes)
+#   deploy/bench/runtime.sh [OUT_DIR [SECTION...]]   (about 5 minutes for all)
+# OUT_DIR defaults to runs/bench-runtime; SECTIONs are overhead, scaling, idle, kill
+# and memory (default: all).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 remps=build/bin/remps
 out=${1:-runs/bench-runtime}
+sections=("${@:2}")
+want() { [ ${#sections[@]} -eq 0 ] || [[ " ${sections[*]} " == *" $1 "* ]]; }
 config=deploy/configs/cartpole_remps.txt
 domain=$((100 + $$ % 60))
 [ -x "$remps" ] || { echo "build first: $remps is missing" >&2; exit 2; }
@@ -28,7 +32,17 @@ cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }
 kib() { awk -v key="$2:" '$1 == key { print $2 }' "/proc/$1/status"; }
 pid_of() { awk -v role="$2" '$0 ~ "^" role " " { print $NF }' "$1/processes.txt"; }
 rows() { if [ -f "$1" ]; then wc -l < "$1"; else echo 0; fi; }
+# remove_orphans MARKER: a SIGKILLed participant cannot delete its shared-memory
+# files (nor release the ports of its peers); remove the Fast DDS files newer than
+# MARKER that no running process maps.
+remove_orphans() {
+  local mapped
+  mapped=$(cat /proc/[0-9]*/maps 2> /dev/null | grep -o '/dev/shm/[^ ]*' | sort -u || true)
+  find /dev/shm -maxdepth 1 -newer "$1" \( -name 'fastrtps_*' -o -name 'sem.fastrtps_*' \) |
+    while read -r f; do grep -qxF "$f" <<< "$mapped" || rm -f "$f"; done
+}
 
+if want overhead; then
 echo "== wall time per iteration, iterations 2-20, 3 repetitions, alternating"
 for r in 1 2 3; do
   "$remps" run "$config" --set iterations=20 --actors 0 --out "$out/inproc-$r" > /dev/null
@@ -42,7 +56,9 @@ for r in 1 2 3; do
       "$(echo "$(column_mean "$m" projection_s 2) * 1000" | bc -l)"
   done
 done
+fi
 
+if want scaling; then
 echo "== collection rate, 1 000 000 transitions per iteration, iterations 2-5, 3 repetitions"
 for r in 1 2 3; do
   for n in 1 2; do
@@ -55,7 +71,9 @@ for r in 1 2 3; do
       "$(echo "1 / $(column_mean "$s" collection_s 1)" | bc -l)"
   done
 done
+fi
 
+if want idle; then
 echo "== an actor waiting for work, 10 s"
 build/bin/remps-actor --config "$config" --run-id idle --actor-id 0 --domain $domain \
   --profiles deploy/dds/profiles.xml 2> /dev/null &
@@ -68,8 +86,11 @@ sleep 10
 after=$(cpu_ticks $idle)
 kill -TERM $idle; wait $idle || true
 printf 'idle actor: %.2f%% of a core\n' "$(echo "($after - $before) * 100 / $(getconf CLK_TCK) / 10" | bc -l)"
+fi
 
+if want kill; then
 echo "== SIGKILL of an actor mid-run"
+touch "$out/kill.marker"
 "$remps" run "$config" --set iterations=60 --actors 2 --domain $domain \
   --out "$out/kill" > "$out/kill.log" 2>&1 &
 launcher=$!
@@ -87,10 +108,10 @@ else
   echo "no reassignment logged (the actor died between iterations?)"
 fi
 echo "run completed with $(($(rows "$out/kill/metrics.csv") - 1)) of 60 iterations"
-# The killed actor could not delete its shared-memory files; remove those of dead
-# owners.
-fastdds shm clean > /dev/null 2>&1 || true
+remove_orphans "$out/kill.marker"
+fi
 
+if want memory; then
 echo "== resident memory over 500 iterations (2 actors)"
 "$remps" run "$config" --set iterations=500 --actors 2 --domain $domain \
   --out "$out/memory" > /dev/null &
@@ -106,3 +127,4 @@ hwm_l=$(kib $learner VmHWM); hwm_a=$(kib $actor VmHWM)
 wait $launcher
 echo "$line_l; peak $hwm_l"
 echo "$line_a; peak $hwm_a"
+fi
