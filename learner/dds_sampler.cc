@@ -20,7 +20,7 @@ using namespace std::chrono_literals;
 
 // Transitions per assignment the learner aims for: large enough to amortise a
 // message, small enough to spread an iteration over every actor.
-constexpr size_t kTransitionsPerAssignment = 2000;
+constexpr size_t kTransitionsPerAssignment = 8000;
 constexpr int kAssignmentsInFlightPerActor = 4;
 constexpr size_t kMaxEpisodesPerAssignment = 4096;
 

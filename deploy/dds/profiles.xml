@@ -73,16 +73,18 @@
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
   </data_reader>
-  <!-- Transition batches: reliable with backpressure (KEEP_ALL, small limits), kept
-       TRANSIENT_LOCAL to avoid the VOLATILE + KEEP_ALL spurious write timeout of 2.9. -->
+  <!-- Transition batches: reliable with backpressure (KEEP_ALL, small limits: an actor
+       has at most 4 assignments in flight, and the writer's pool keeps max_samples
+       serialised batches allocated), kept TRANSIENT_LOCAL to avoid the VOLATILE +
+       KEEP_ALL spurious write timeout of 2.9. -->
   <data_writer profile_name="remps_stream">
     <topic>
       <historyQos><kind>KEEP_ALL</kind></historyQos>
       <resourceLimitsQos>
-        <max_samples>64</max_samples>
+        <max_samples>16</max_samples>
         <max_instances>1</max_instances>
-        <max_samples_per_instance>64</max_samples_per_instance>
-        <allocated_samples>64</allocated_samples>
+        <max_samples_per_instance>16</max_samples_per_instance>
+        <allocated_samples>16</allocated_samples>
       </resourceLimitsQos>
     </topic>
     <qos>
