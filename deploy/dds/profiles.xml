@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Fast DDS 2.9 profiles of remps (docs/operations.md, docs/wire_format.md).
      remps_shm: one machine, shared memory only (no network traffic at all): an 8 MiB
-     segment and 1 MiB messages, so that transition batches of up to ~20 000
+     segment and 1 MiB messages, so that transition batches of up to ~19 000
      cart-pole transitions are never fragmented (Fast DDS allocates several buffers of
      the message size in every process: 16 MiB messages cost ~150 MB of memory each),
      participant lease 3 s (dead peers are unmatched within ~3 s), intraprocess
