@@ -24,6 +24,14 @@ constexpr size_t kTransitionsPerAssignment = 8000;
 constexpr int kAssignmentsInFlightPerActor = 4;
 constexpr size_t kMaxEpisodesPerAssignment = 4096;
 
+// The participant part (GUID prefix) of a writer's GUID: an actor's status and
+// batch writers share it.
+std::array<uint8_t, 12> ParticipantOf(const std::array<uint8_t, 16>& guid) {
+  std::array<uint8_t, 12> prefix;
+  std::copy(guid.begin(), guid.begin() + 12, prefix.begin());
+  return prefix;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<DdsSampler>> DdsSampler::Create(
@@ -230,9 +238,9 @@ BatchVerdict DdsSampler::Judge(const Iteration& it, const BatchMessage& message,
                            ", which it was not assigned"};
     }
   }
-  const auto owner = writer_of_.find(message.actor_id);
-  if (verdict.accepted && owner != writer_of_.end() &&
-      owner->second != writer) {
+  const auto owner = participant_of_.find(message.actor_id);
+  if (verdict.accepted && owner != participant_of_.end() &&
+      owner->second != ParticipantOf(writer)) {
     verdict = {.accepted = false,
                .rejection = BatchRejection::kImpersonation,
                .reason = "actor id " + std::to_string(message.actor_id) +
@@ -262,7 +270,7 @@ void DdsSampler::TakeBatches(Iteration& it, Clock::time_point now) {
       continue;
     }
     last_sequence_[message->actor_id] = message->sequence_number;
-    writer_of_.emplace(message->actor_id, writer);
+    participant_of_.emplace(message->actor_id, ParticipantOf(writer));
     last_seen_[message->actor_id] = now;
     it.last_progress = now;
     const TransitionBatch& b = message->batch;
@@ -376,13 +384,28 @@ Status DdsSampler::AwaitActors() {
 
 void DdsSampler::TakeStatus(Clock::time_point now) {
   wire::ProcessStatus sample;
-  while (status_->Take(sample)) {
+  std::array<uint8_t, 16> writer{};
+  while (status_->Take(sample, &writer)) {
     StatusMessage status = FromWire(sample);
     if (status.run_id != options_.run_id ||
         status.role != StatusMessage::Role::kActor)
       continue;
-    last_seen_[status.process_id] = now;
-    actor_status_[status.process_id] = std::move(status);
+    const uint32_t actor = status.process_id;
+    const ParticipantId from = ParticipantOf(writer);
+    const auto known = participant_of_.find(actor);
+    if (known != participant_of_.end() && known->second != from) {
+      const auto seen = last_seen_.find(actor);
+      const bool silent = seen == last_seen_.end() ||
+                          now - seen->second > options_.actor_timeout;
+      if (!silent) continue;  // another participant using a live actor's id
+      // The actor's process was restarted: it starts its sequence anew.
+      spdlog::info("actor {} restarted; it rejoins", actor);
+      known->second = from;
+      last_sequence_.erase(actor);
+    }
+    participant_of_.emplace(actor, from);
+    last_seen_[actor] = now;
+    actor_status_[actor] = std::move(status);
   }
 }
 

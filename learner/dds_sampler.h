@@ -100,9 +100,12 @@ class DdsSampler final : public Sampler {
   wire::TransitionBatch batch_sample_;              // reused by every take
   std::map<uint32_t, std::chrono::steady_clock::time_point> last_seen_;
   std::map<uint32_t, uint64_t> last_sequence_;
-  // The writer that first delivered an accepted batch for each actor id:
-  // batches under that id from any other writer are an impersonation.
-  std::map<uint32_t, std::array<uint8_t, 16>> writer_of_;
+  // The participant (GUID prefix) behind each actor id, from its first status
+  // or accepted batch: batches under that id from any other participant are an
+  // impersonation — unless the first fell silent, then the newcomer is the
+  // actor restarted.
+  using ParticipantId = std::array<uint8_t, 12>;
+  std::map<uint32_t, ParticipantId> participant_of_;
   uint64_t next_assignment_sequence_ = 0;
   // Mean episode length of the last iteration (0 before the first): sizes the
   // next iteration's first assignments.

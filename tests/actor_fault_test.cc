@@ -1,21 +1,25 @@
 // SIGKILL of an actor in the middle of a distributed run: the learner notices
 // its silence, hands its episodes to the other actors, and the run completes
 // with exactly the results of an in-process run — no sample lost or counted
-// twice. Every wait is bounded; the shared-memory files the killed actor could
-// not remove are removed.
+// twice; an actor restarted with the same arguments rejoins. Every wait is
+// bounded; the shared-memory files the killed actor could not remove are
+// removed.
 
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
@@ -68,6 +72,84 @@ TEST(ActorFaultTest, KilledActorsEpisodesAreRedoneAndTheRunIsUnchanged) {
   EXPECT_EQ(MetricsWithoutTimes(root / "faulty" / "metrics.csv"),
             MetricsWithoutTimes(root / "reference" / "metrics.csv"));
   RemoveOrphanedSegments(before);
+  std::filesystem::remove_all(root);
+}
+
+// The rows of actors.csv for `actor`: (iteration, live, transitions).
+std::vector<std::array<uint64_t, 3>> ActorRows(const std::filesystem::path& run,
+                                               uint32_t actor) {
+  std::vector<std::array<uint64_t, 3>> rows;
+  std::stringstream in(Read(run / "actors.csv"));
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::string iteration, id, live, transitions;
+    if (std::getline(cells, iteration, ',') && std::getline(cells, id, ',') &&
+        std::getline(cells, live, ',') &&
+        std::getline(cells, transitions, ',') && std::stoul(id) == actor) {
+      rows.push_back({std::stoull(iteration), std::stoull(live),
+                      std::stoull(transitions)});
+    }
+  }
+  return rows;
+}
+
+TEST(ActorFaultTest, ARestartedActorRejoinsTheRun) {
+  const auto root = std::filesystem::temp_directory_path() /
+                    ("remps_actor_rejoin_test_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root);
+  const auto config =
+      WriteChainConfig(root / "config.txt", "rejoin", 100000, 13);
+  const std::string remps = std::string(REMPS_BIN_DIR) + "/remps";
+  const auto before = SegmentsNow();
+  const auto run = root / "run";
+  const std::string domain = std::to_string(90 + ::getpid() % 20);
+  const pid_t launcher = LaunchRun(remps, config, run, 2, domain);
+  ASSERT_TRUE(WaitFor([&] { return Rows(run / "actors.csv") >= 6; }, 120s));
+  ASSERT_EQ(kill(Processes(run)["actor 1"], SIGKILL), 0);
+  // The replacement, started as an operator would: the run's own arguments
+  // (bus.txt, launch_config.txt) and the dead actor's id.
+  std::map<std::string, std::string> bus;
+  {
+    std::stringstream in(Read(run / "bus.txt"));
+    for (std::string key, value; in >> key >> value;) bus[key] = value;
+  }
+  const std::string bin = std::string(REMPS_BIN_DIR) + "/remps-actor";
+  const std::string launch_config = (run / "launch_config.txt").string();
+  const pid_t restarted = fork();
+  if (restarted == 0) {
+    execl(bin.c_str(), bin.c_str(), "--config", launch_config.c_str(),
+          "--run-id", bus["run_id"].c_str(), "--actor-id", "1", "--domain",
+          bus["domain"].c_str(), "--profiles", bus["profiles"].c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Rejoined: after rows where the learner counted actor 1 dead, a row where it
+  // is live again and has produced transitions (the new process's own count).
+  const bool rejoined = WaitFor(
+      [&] {
+        bool dead = false;
+        for (const auto& row : ActorRows(run, 1)) {
+          dead = dead || row[1] == 0;
+          if (dead && row[1] == 1 && row[2] > 0) return true;
+        }
+        return false;
+      },
+      60s);
+  ASSERT_EQ(kill(launcher, SIGINT), 0);
+  WaitForExit(launcher, 60s);
+  kill(restarted, SIGTERM);
+  WaitForExit(restarted, 30s);
+  RemoveOrphanedSegments(before);
+  EXPECT_TRUE(rejoined) << Read(run / "actors.csv").substr(0, 4000);
+  // Its batches were taken: nothing was rejected (as an impersonation or a
+  // repeated sequence number).
+  const std::string status = Read(run / "status.csv");
+  const std::string last =
+      status.substr(status.rfind('\n', status.size() - 2) + 1);
+  EXPECT_EQ(last.substr(last.rfind(',') + 1), "0\n") << last;
   std::filesystem::remove_all(root);
 }
 

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/run_files.h"
+
 namespace remps {
 namespace {
 
@@ -37,18 +39,7 @@ class DistributedTest : public ::testing::Test {
             ("remps_distributed_test_" + std::to_string(::getpid()));
     std::filesystem::remove_all(root_);
     std::filesystem::create_directories(root_);
-    std::ofstream(root_ / "config.txt") << R"pb(
-      name: "distributed"
-      environment {
-        chain {}
-        initial_omega: 0.8
-      }
-      policy { chain { initial_theta: 0.2 } }
-      algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY } }
-      transitions_per_iteration: 10000
-      iterations: 4
-      seed: 7
-    )pb";
+    WriteChainConfig(root_ / "config.txt", "distributed", 4, 7);
   }
   void TearDown() override { std::filesystem::remove_all(root_); }
 

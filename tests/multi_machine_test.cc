@@ -122,19 +122,8 @@ TEST(MultiMachineTest, ARunAcrossFourNamespacesOverUdpWithADiscoveryServer) {
                     ("remps_multi_machine_" + std::to_string(::getpid()));
   std::filesystem::remove_all(root);
   std::filesystem::create_directories(root);
-  const auto config = root / "config.txt";
-  std::ofstream(config) << R"pb(
-    name: "multi-machine"
-    environment {
-      chain {}
-      initial_omega: 0.8
-    }
-    policy { chain { initial_theta: 0.2 } }
-    algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY } }
-    transitions_per_iteration: 10000
-    iterations: 4
-    seed: 9
-  )pb";
+  const auto config =
+      WriteChainConfig(root / "config.txt", "multi-machine", 4, 9);
   const std::string bin = REMPS_BIN_DIR;
   ASSERT_EQ(std::system(("timeout 120 " + bin + "/remps run " +
                          config.string() + " --actors 0 --out " +

@@ -53,23 +53,8 @@ class OperationsTest : public ::testing::Test {
   }
 
   std::filesystem::path Config(const std::string& extra, int iterations) {
-    const auto path = root_ / "config.txt";
-    std::ofstream(path) << R"pb(
-          name: "operations"
-          environment {
-            chain {}
-            initial_omega: 0.8
-          }
-          policy { chain { initial_theta: 0.2 } }
-          algorithm {
-            remps { epsilon: 0.01 projection: PROJECTION_STATIONARY }
-          }
-          transitions_per_iteration: 10000
-          seed: 3
-        )pb"
-                        << "iterations: " << iterations << "\n"
-                        << extra;
-    return path;
+    return WriteChainConfig(root_ / "config.txt", "operations", iterations, 3,
+                            extra);
   }
 
   std::string Domain(int offset) const {

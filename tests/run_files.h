@@ -68,6 +68,29 @@ inline std::map<std::string, pid_t> Processes(
   return pids;
 }
 
+// Writes a small REMPS experiment on the chain (10 000 transitions per
+// iteration, the thesis's start θ = 0.2, ω = 0.8), with `extra` config text
+// appended; returns `path`.
+inline std::filesystem::path WriteChainConfig(const std::filesystem::path& path,
+                                              const std::string& name,
+                                              int iterations, int seed,
+                                              const std::string& extra = "") {
+  std::ofstream(path) << "name: \"" << name << "\"\n"
+                      << R"pb(
+        environment {
+          chain {}
+          initial_omega: 0.8
+        }
+        policy { chain { initial_theta: 0.2 } }
+        algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY } }
+        transitions_per_iteration: 10000
+      )pb"
+                      << "iterations: " << iterations << "\nseed: " << seed
+                      << "\n"
+                      << extra;
+  return path;
+}
+
 // Polls `done` every 20 ms until it holds (true) or `timeout` passes (false).
 template <typename Predicate>
 bool WaitFor(Predicate done, std::chrono::seconds timeout) {
