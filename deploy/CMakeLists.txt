@@ -11,8 +11,8 @@ target_compile_definitions(remps_run_command PRIVATE
   REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 
 remps_library(NAME remps_aggregate
-  SRCS aggregate.cc
-  HDRS aggregate.h
+  SRCS aggregate.cc plot.cc
+  HDRS aggregate.h plot.h
   DEPS remps_cmdp)
 
 remps_library(NAME remps_monitor_view
@@ -33,5 +33,5 @@ remps_binary(NAME remps
 add_dependencies(remps remps-learner remps-actor remps-configurator)
 
 remps_test(NAME deploy_test
-  SRCS aggregate_test.cc run_command_test.cc monitor_view_test.cc
+  SRCS aggregate_test.cc run_command_test.cc monitor_view_test.cc plot_test.cc
   DEPS remps_aggregate remps_run_command remps_monitor_view)

@@ -12,6 +12,7 @@
 #include "deploy/aggregate.h"
 #include "deploy/demo.h"
 #include "deploy/monitor_command.h"
+#include "deploy/plot.h"
 #include "deploy/run_command.h"
 
 namespace {
@@ -28,6 +29,9 @@ commands:
       a live view of a running system: actors, learner, configurator
   approve RUN_DIR [--reject REASON]
       the verdict on the configuration waiting for manual approval
+  plot [--out DIR] [--columns a,b] [--group NAME] RUN_DIR... [--group ...]
+      return, episode length and omega per iteration, mean and 95% band over
+      the runs of each group, to PNG and SVG (gnuplot)
   aggregate, chain-surface
       result tables of the chain experiments (see docs/results-chain.md)
 )";
@@ -75,6 +79,7 @@ int main(int argc, char** argv) {
   if (command == "run") return Run(args);
   if (command == "monitor") return remps::MonitorCommand(args);
   if (command == "approve") return remps::ApproveCommand(args);
+  if (command == "plot") return remps::PlotCommand(args);
   if (command == "aggregate") return remps::AggregateCommand(args);
   if (command == "chain-surface") return remps::ChainSurfaceCommand(args);
   if (command == "help" || command == "--help" || command == "-h") {
