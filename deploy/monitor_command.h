@@ -4,8 +4,8 @@
 // A live view of a running system (deploy/monitor_view.h), refreshed every
 // --interval seconds (default 1) until SIGINT. RUN_DIR gives the bus of a run
 // started by `remps run` (its bus.txt); otherwise --domain and --profiles do.
-// --once prints one view as soon as the learner and every actor it counts live
-// were heard of and
+// --once prints one view as soon as the learner, the configurator and every
+// actor the learner counts live were heard of and
 // exits (0), or after --timeout seconds (default 10) with what was heard of —
 // 1 if nothing was.
 //

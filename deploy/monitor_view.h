@@ -28,9 +28,10 @@ class MonitorView {
   void Update(const StatusMessage& status, Clock::time_point now);
 
   bool has_learner() const { return learner_.has_value(); }
-  // True once the learner and as many actors as it counts live were heard of.
+  // True once the learner, the configurator and as many actors as the learner
+  // counts live were heard of.
   bool complete() const {
-    return learner_ && !actors_.empty() &&
+    return learner_ && configurator_ && !actors_.empty() &&
            actors_.size() >= learner_->status.live_actors;
   }
   size_t actor_count() const { return actors_.size(); }

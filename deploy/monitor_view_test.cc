@@ -37,6 +37,7 @@ TEST(MonitorViewTest, ShowsEveryProcessWithItsFigures) {
                .rejected_batches = 1,
                .message = "iteration done"},
               t0);
+  EXPECT_FALSE(view.complete());  // the configurator is not heard of yet
   view.Update({.run_id = "r",
                .role = StatusMessage::Role::kConfigurator,
                .configuration_version = 4,
