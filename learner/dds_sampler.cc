@@ -214,10 +214,11 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
 }
 
 void DdsSampler::CountRejection(BatchRejection kind, const std::string& why) {
-  // Batches of a finished iteration are routine (the last assignments still
-  // running when the budget was complete); the rest are not.
+  // Logged once per kind. Batches of a finished iteration are routine (the
+  // last assignments still running when the budget was complete): information,
+  // not a warning.
   if ((*options_.rejections)[kind]++ == 0) {
-    spdlog::log(kind == BatchRejection::kStaleVersion ? spdlog::level::debug
+    spdlog::log(kind == BatchRejection::kStaleVersion ? spdlog::level::info
                                                       : spdlog::level::warn,
                 "rejected a batch ({}): {}", BatchRejectionName(kind), why);
   }
