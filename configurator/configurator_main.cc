@@ -191,7 +191,10 @@ int RunConfigurator(int argc, char** argv) {
   while (!ShutdownRequested()) {
     if (std::chrono::steady_clock::now() - last_status > 500ms)
       publish_status(last_decision);
-    if (!(*proposals)->WaitForData(100ms)) continue;
+    // Take whatever is there whether or not the wait saw it arrive: a proposal
+    // delivered while this process was starting (a restart) raises no new
+    // notification.
+    (*proposals)->WaitForData(100ms);
     while ((*proposals)->Take(sample)) {
       const auto proposal = FromWire(sample);
       if (!proposal || proposal->run_id != run_id) continue;

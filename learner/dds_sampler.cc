@@ -23,6 +23,10 @@ using namespace std::chrono_literals;
 constexpr size_t kTransitionsPerAssignment = 8000;
 constexpr int kAssignmentsInFlightPerActor = 4;
 constexpr size_t kMaxEpisodesPerAssignment = 4096;
+// An assignment of a live actor with no answer for this long is presumed lost
+// (an actor restarted before its reader matched, a stuck actor) and handed to
+// the others. Honest assignments take milliseconds.
+constexpr auto kAssignmentTimeout = std::chrono::seconds(5);
 
 // The participant part (GUID prefix) of a writer's GUID: an actor's status and
 // batch writers share it.
@@ -137,6 +141,7 @@ struct DdsSampler::Iteration {
   EpisodeLedger ledger;
   std::vector<BatchMessage> messages;  // accepted batches, in arrival order
   std::deque<uint64_t> redo;           // episodes of silent actors
+  std::map<uint64_t, Clock::time_point> sent_at;  // by assignment sequence
   uint64_t next_episode = 0;
   Clock::time_point last_progress;
 };
@@ -288,6 +293,19 @@ void DdsSampler::TakeBatches(Iteration& it, Clock::time_point now) {
 }
 
 void DdsSampler::ReassignSilentActors(Iteration& it, Clock::time_point now) {
+  for (const auto& [sequence, actor] : it.ledger.Outstanding()) {
+    if (now - it.sent_at[sequence] <= kAssignmentTimeout) continue;
+    const std::vector<uint64_t> missing =
+        it.ledger.WithdrawAssignment(sequence);
+    it.redo.insert(it.redo.end(), missing.begin(), missing.end());
+    spdlog::warn(
+        "assignment {} to actor {} had no answer for {} s; its {} episodes go "
+        "to the others",
+        sequence, actor,
+        std::chrono::duration_cast<std::chrono::seconds>(kAssignmentTimeout)
+            .count(),
+        missing.size());
+  }
   for (const uint32_t actor : it.ledger.ActorsWithWork()) {
     const auto seen = last_seen_.find(actor);
     if (seen != last_seen_.end() &&
@@ -355,6 +373,7 @@ Status DdsSampler::AssignWork(Iteration& it, size_t budget,
       REMPS_RETURN_IF_ERROR(assignments_->Write(sample));
       it.ledger.Assign(assignment.sequence_number, actor,
                        assignment.episode_ids);
+      it.sent_at[assignment.sequence_number] = now;
     }
   }
   return OkStatus();
@@ -368,14 +387,21 @@ Status DdsSampler::AwaitActors() {
       return MakeError(ErrorCode::kUnavailable, "shutting down");
     const auto now = Clock::now();
     TakeStatus(now);
-    const TransportFigures figures = Figures(now);
-    if (figures.live_actors >= options_.min_actors) break;
+    const uint32_t live = Figures(now).live_actors;
+    if (live >= options_.min_actors) break;
     if (now > deadline) {
-      return MakeError(
-          ErrorCode::kDeadlineExceeded,
-          "only " + std::to_string(figures.live_actors) + " of " +
-              std::to_string(options_.min_actors) + " actors joined within " +
-              std::to_string(options_.progress_timeout.count()) + " ms");
+      // Better a run with fewer actors than none: the results do not depend
+      // on how many there are.
+      if (live == 0) {
+        return MakeError(ErrorCode::kDeadlineExceeded,
+                         "no actor joined within " +
+                             std::to_string(options_.progress_timeout.count()) +
+                             " ms");
+      }
+      spdlog::warn(
+          "only {} of {} actors joined within {} ms; starting with them", live,
+          options_.min_actors, options_.progress_timeout.count());
+      break;
     }
     status_->WaitForData(100ms);
   }

@@ -33,7 +33,8 @@ struct DdsSamplerOptions {
   std::string profiles;
   std::string participant_profile = "remps_shm";
   // The first collection starts once this many actors were heard of (so that
-  // every machine of a deployment takes part from the start); 0: at once.
+  // every machine of a deployment takes part from the start), or after
+  // progress_timeout with those that were; 0: at once.
   uint32_t min_actors = 0;
   // An actor silent for longer is presumed dead; its episodes go to the others.
   // Actors report at least every 200 ms while alive.
@@ -69,7 +70,8 @@ class DdsSampler final : public Sampler {
                                                  uint64_t version);
   // Takes the status messages that arrived: actors' liveness and figures.
   void TakeStatus(std::chrono::steady_clock::time_point now);
-  // Waits (up to progress_timeout) for options_.min_actors live actors.
+  // Waits (up to progress_timeout) for options_.min_actors live actors; fails
+  // only if none came.
   Status AwaitActors();
   TransportFigures Figures(std::chrono::steady_clock::time_point now) const;
 

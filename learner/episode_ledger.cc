@@ -64,6 +64,25 @@ std::vector<uint64_t> EpisodeLedger::Withdraw(uint32_t actor) {
   return missing;
 }
 
+std::vector<uint64_t> EpisodeLedger::WithdrawAssignment(uint64_t sequence) {
+  std::vector<uint64_t> missing;
+  const auto it = outstanding_.find(sequence);
+  if (it == outstanding_.end()) return missing;
+  for (uint64_t e : it->second.episodes) {
+    if (!received_[e]) missing.push_back(e);
+  }
+  pending_episodes_ -= it->second.remaining;
+  outstanding_.erase(it);
+  return missing;
+}
+
+std::vector<std::pair<uint64_t, uint32_t>> EpisodeLedger::Outstanding() const {
+  std::vector<std::pair<uint64_t, uint32_t>> out;
+  for (const auto& [sequence, a] : outstanding_)
+    out.emplace_back(sequence, a.actor);
+  return out;
+}
+
 int EpisodeLedger::InFlight(uint32_t actor) const {
   int count = 0;
   for (const auto& [sequence, a] : outstanding_) count += a.actor == actor;

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <utility>
 #include <vector>
 
 namespace remps {
@@ -41,6 +42,13 @@ class EpisodeLedger {
   // episodes that did not come back (for others to redo). The actor keeps
   // them until they are assigned again.
   std::vector<uint64_t> Withdraw(uint32_t actor);
+
+  // Withdraws unfinished assignment `sequence` alone (a lost or stuck one) and
+  // returns its episodes that did not come back; nothing if it is finished.
+  std::vector<uint64_t> WithdrawAssignment(uint64_t sequence);
+
+  // The unfinished assignments: (sequence, actor), by sequence.
+  std::vector<std::pair<uint64_t, uint32_t>> Outstanding() const;
 
   // Unfinished assignments of `actor`.
   int InFlight(uint32_t actor) const;

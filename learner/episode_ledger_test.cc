@@ -67,5 +67,19 @@ TEST(EpisodeLedgerTest, WithdrawnEpisodesGoToTheNextOwner) {
   EXPECT_EQ(ledger.InFlight(2), 1);  // assignment 1 (episode 3) remains
 }
 
+TEST(EpisodeLedgerTest, OneAssignmentCanBeWithdrawnAlone) {
+  EpisodeLedger ledger;
+  ledger.Assign(0, 1, {0, 1});
+  ledger.Assign(1, 1, {2});
+  ledger.Receive(1, {.length = 3});
+  EXPECT_EQ(ledger.Outstanding(),
+            (std::vector<std::pair<uint64_t, uint32_t>>{{0, 1}, {1, 1}}));
+  EXPECT_EQ(ledger.WithdrawAssignment(0), (std::vector<uint64_t>{0}));
+  EXPECT_EQ(ledger.InFlight(1), 1);
+  EXPECT_EQ(ledger.pending_episodes(), 1u);           // episode 2
+  EXPECT_TRUE(ledger.WithdrawAssignment(0).empty());  // already gone
+  EXPECT_TRUE(ledger.WithdrawAssignment(7).empty());  // never existed
+}
+
 }  // namespace
 }  // namespace remps

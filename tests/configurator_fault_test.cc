@@ -85,9 +85,9 @@ TEST_F(ConfiguratorFaultTest,
           static_cast<char*>(nullptr));
     _exit(127);
   }
-  int status = -1;
-  ASSERT_TRUE(WaitFor(
-      [&] { return waitpid(launcher, &status, WNOHANG) == launcher; }, 120s));
+  // WaitForExit stops the run with SIGTERM if it has not ended in time, so
+  // that a failure leaves no process behind.
+  const int status = WaitForExit(launcher, 120s);
   kill(restarted, SIGTERM);
   waitpid(restarted, nullptr, 0);
   ASSERT_TRUE(WIFEXITED(status));

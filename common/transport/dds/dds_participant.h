@@ -87,7 +87,9 @@ class DdsReader {
   DdsReader(const DdsReader&) = delete;
   DdsReader& operator=(const DdsReader&) = delete;
 
-  // Waits for an unread sample; false on timeout.
+  // Waits for a sample to arrive; false on timeout. Samples that arrived
+  // before the call may not end the wait: always Take() afterwards, whatever
+  // this returns.
   bool WaitForData(std::chrono::milliseconds timeout) {
     const eprosima::fastrtps::Duration_t t(
         static_cast<int32_t>(timeout.count() / 1000),
