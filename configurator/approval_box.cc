@@ -4,6 +4,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "common/base/file_io.h"
+
 namespace remps {
 namespace {
 
@@ -13,19 +15,11 @@ constexpr char kApprovals[] = "approvals.txt";
 }  // namespace
 
 Status ApprovalBox::Request(const ConfigurationMessage& decision) const {
-  const std::filesystem::path path = run_dir_ / kPending;
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << "version " << decision.version << "\nomega";
-    for (double w : decision.omega) out << " " << std::setprecision(17) << w;
-    out << "\nreason " << decision.reason << "\n";
-    if (!out) return IoError("cannot write '" + temporary.string() + "'");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) return IoError("cannot write '" + path.string() + "'");
-  return OkStatus();
+  std::ostringstream text;
+  text << "version " << decision.version << "\nomega";
+  for (double w : decision.omega) text << " " << std::setprecision(17) << w;
+  text << "\nreason " << decision.reason << "\n";
+  return WriteFileAtomically(run_dir_ / kPending, text.str());
 }
 
 std::optional<uint64_t> ApprovalBox::Pending() const {

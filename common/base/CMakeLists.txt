@@ -1,10 +1,10 @@
 find_package(Boost 1.74 REQUIRED)
 
 remps_library(NAME remps_base
-  SRCS status.cc check.cc logging.cc process.cc
-  HDRS status.h check.h logging.h random.h parallel.h process.h
+  SRCS status.cc check.cc logging.cc process.cc file_io.cc
+  HDRS status.h check.h logging.h random.h parallel.h process.h file_io.h
   DEPS spdlog::spdlog Boost::headers OpenMP::OpenMP_CXX)
 
 remps_test(NAME base_test
-  SRCS status_test.cc random_test.cc check_test.cc
+  SRCS status_test.cc random_test.cc check_test.cc file_io_test.cc
   DEPS remps_base)

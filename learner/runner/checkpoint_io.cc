@@ -1,10 +1,10 @@
 #include "learner/runner/checkpoint_io.h"
 
 #include <google/protobuf/util/message_differencer.h>
-#include <unistd.h>
 
-#include <cstdio>
 #include <fstream>
+
+#include "common/base/file_io.h"
 
 namespace remps {
 
@@ -14,22 +14,7 @@ Status WriteCheckpoint(const std::filesystem::path& path,
   if (!checkpoint.SerializeToString(&bytes)) {
     return MakeError(ErrorCode::kInternal, "cannot serialise the checkpoint");
   }
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  std::FILE* file = std::fopen(temporary.c_str(), "wb");
-  if (file == nullptr)
-    return IoError("cannot write '" + temporary.string() + "'");
-  const bool written =
-      std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size() &&
-      std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
-  std::fclose(file);
-  if (!written)
-    return IoError("writing '" + temporary.string() + "' failed (disk full?)");
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error)
-    return IoError("cannot rename to '" + path.string() +
-                   "': " + error.message());
-  return OkStatus();
+  return WriteFileAtomically(path, bytes);
 }
 
 Result<state::Checkpoint> ReadCheckpoint(const std::filesystem::path& path) {

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "checkpoint.pb.h"
+#include "common/base/file_io.h"
 #include "common/config/experiment_config.h"
 #include "common/registry/registry.h"
 #include "learner/runner/algorithm_factory.h"
@@ -60,22 +61,6 @@ std::string ProgressLine(const MetricsRow& row, uint64_t total) {
   return line;
 }
 
-Status WriteText(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    if (!out) return IoError("cannot write '" + temporary.string() + "'");
-    out << text;
-    if (!out) return IoError("writing '" + temporary.string() + "' failed");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error)
-    return IoError("cannot rename to '" + path.string() +
-                   "': " + error.message());
-  return OkStatus();
-}
-
 // Rewrites metrics.csv without the rows of iterations >= first: a crash between
 // a row and its checkpoint leaves a row the resumed run will write again.
 Status KeepMetricsBefore(const std::filesystem::path& path, uint64_t first) {
@@ -92,7 +77,7 @@ Status KeepMetricsBefore(const std::filesystem::path& path, uint64_t first) {
       // A torn last row: dropped.
     }
   }
-  return WriteText(path, kept);
+  return WriteFileAtomically(path, kept);
 }
 
 Status PrepareRunDir(const config::ExperimentConfig& config,
@@ -110,7 +95,7 @@ Status PrepareRunDir(const config::ExperimentConfig& config,
   }
   std::string text;
   google::protobuf::TextFormat::PrintToString(config, &text);
-  return WriteText(dir / "config.txt", text);
+  return WriteFileAtomically(dir / "config.txt", text);
 }
 
 }  // namespace
@@ -257,7 +242,8 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
   summary.set_status("completed");
   std::string text;
   google::protobuf::TextFormat::PrintToString(summary, &text);
-  REMPS_RETURN_IF_ERROR(WriteText(options.run_dir / "summary.txt", text));
+  REMPS_RETURN_IF_ERROR(
+      WriteFileAtomically(options.run_dir / "summary.txt", text));
   if (options.progress) {
     options.progress("done: " + std::to_string(iterations) + " iterations in " +
                      std::to_string(outcome.wall_s) + " s; final theta " +
