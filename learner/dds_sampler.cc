@@ -175,7 +175,7 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
   it.expected.configuration_version = iteration;
   it.expected.max_transitions = it.sizing.max_episodes * max_steps;
   it.expected.spec = &spec_;
-  while (it.ledger.prefix_transitions() < budget) {
+  while (!Complete(it, budget)) {
     if (ShutdownRequested())
       return MakeError(ErrorCode::kUnavailable, "shutting down");
     const auto now = Clock::now();
@@ -191,16 +191,18 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
                            " (" + std::to_string(last_seen_.size()) +
                            " actors seen)");
     }
-    if (it.ledger.prefix_transitions() < budget) batches_->WaitForData(10ms);
+    if (!Complete(it, budget)) batches_->WaitForData(10ms);
   }
 
   out.Clear();
-  for (uint64_t e = 0; !out.full(); ++e) {
+  const size_t episodes = it.ledger.prefix_episodes();
+  for (uint64_t e = 0; e < episodes && !out.full(); ++e) {
     const EpisodeLedger::Slice& slice = it.ledger.slice(e);
     out.AppendRange(it.messages[slice.message].batch, slice.begin,
                     std::min(slice.length, out.capacity() - out.size()));
   }
-  if (out.done(out.size() - 1) == DoneFlag::kRunning) out.MarkLastAsBudgetCut();
+  if (out.full() && out.done(out.size() - 1) == DoneFlag::kRunning)
+    out.MarkLastAsBudgetCut();
   const CollectionProgress progress = Progress(it, budget, Clock::now());
   episode_length_estimate_ = EstimatedEpisodeLength(progress);
   const auto end = Clock::now();
@@ -339,19 +341,29 @@ CollectionProgress DdsSampler::Progress(const Iteration& it, size_t budget,
   return progress;
 }
 
+bool DdsSampler::Complete(const Iteration& it, size_t budget) const {
+  return it.ledger.prefix_transitions() >= budget ||
+         (options_.max_episodes != 0 &&
+          it.ledger.prefix_episodes() >= options_.max_episodes);
+}
+
 Status DdsSampler::AssignWork(Iteration& it, size_t budget,
                               Clock::time_point now) {
   for (const auto& [actor, seen] : last_seen_) {
     if (now - seen > options_.actor_timeout) continue;
     while (it.ledger.InFlight(actor) < kAssignmentsInFlightPerActor &&
-           it.ledger.prefix_transitions() < budget) {
+           !Complete(it, budget)) {
       while (!it.redo.empty() && it.ledger.received(it.redo.front()))
         it.redo.pop_front();  // came back late from its first actor after all
       // Episodes of silent actors first, in full; then new ones as needed.
-      const size_t episodes =
+      size_t episodes =
           it.redo.empty()
               ? NextAssignmentEpisodes(Progress(it, budget, now), it.sizing)
               : std::min(it.redo.size(), it.sizing.max_episodes);
+      if (it.redo.empty() && options_.max_episodes != 0) {
+        episodes =
+            std::min<size_t>(episodes, options_.max_episodes - it.next_episode);
+      }
       if (episodes == 0) break;
       AssignmentMessage assignment{
           .run_id = options_.run_id,

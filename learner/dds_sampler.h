@@ -36,6 +36,9 @@ struct DdsSamplerOptions {
   // every machine of a deployment takes part from the start), or after
   // progress_timeout with those that were; 0: at once.
   uint32_t min_actors = 0;
+  // Episodes per iteration (0: none): the sample set is episodes 0 … n−1 in
+  // full, and the budget must hold them.
+  uint64_t max_episodes = 0;
   // An actor silent for longer is presumed dead; its episodes go to the others.
   // Actors report at least every 200 ms while alive.
   std::chrono::milliseconds actor_timeout{1000};
@@ -83,6 +86,8 @@ class DdsSampler final : public Sampler {
                      const std::array<uint8_t, 16>& writer) const;
   void CountRejection(BatchRejection kind, const std::string& why);
   void ReassignSilentActors(Iteration& it, Clock::time_point now);
+  // Whether the sample set of `it` is final.
+  bool Complete(const Iteration& it, size_t budget) const;
   Status AssignWork(Iteration& it, size_t budget, Clock::time_point now);
   CollectionProgress Progress(const Iteration& it, size_t budget,
                               Clock::time_point now) const;

@@ -55,6 +55,9 @@ class EpisodeLedger {
   // Actors with unfinished assignments.
   std::vector<uint32_t> ActorsWithWork() const;
 
+  // Episodes 0 … prefix_episodes() − 1 all came back; they hold
+  // prefix_transitions() transitions.
+  size_t prefix_episodes() const { return prefix_end_; }
   size_t prefix_transitions() const { return prefix_transitions_; }
   size_t received_transitions() const { return received_transitions_; }
   size_t received_episodes() const { return received_episodes_; }

@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   (void)InitLogging("remps-learner", "info");
   DdsSamplerOptions options{.run_id = flags->at("run-id"),
                             .domain_id = static_cast<uint32_t>(*domain),
-                            .profiles = flags->at("profiles")};
+                            .profiles = flags->at("profiles"),
+                            .max_episodes = EpisodeLimit(*config)};
   if (flags->count("min-actors")) {
     const auto min_actors = FlagAsUnsigned(*flags, "min-actors");
     if (!min_actors || *min_actors > 4096) {

@@ -91,5 +91,28 @@ TEST_F(DistributedTest, OneAndThreeActorsReproduceTheInProcessRunExactly) {
   EXPECT_EQ(history[1][1], "applied");
 }
 
+TEST_F(DistributedTest, AnEpisodeBudgetIsReproducedByTwoActors) {
+  // G(PO)MDP on the cart-pole with the thesis's kind of budget: whole episodes,
+  // however long they are.
+  std::ofstream(root_ / "config.txt") << R"(
+    name: "episodes"
+    environment { cartpole {} initial_omega: 8 }
+    policy { linear_softmax {} }
+    algorithm { gpomdp { learning_rate: 0.01 } }
+    episodes_per_iteration: 40
+    iterations: 3
+    seed: 5
+  )";
+  ASSERT_EQ(Run("episodes-in-process", 0), 0);
+  ASSERT_EQ(Run("episodes-two-actors", 2), 0);
+  const auto reference = Metrics("episodes-in-process");
+  ASSERT_EQ(reference.size(), 4u);  // header + 3 iterations
+  size_t episodes_column = 0;
+  while (reference[0][episodes_column] != "episodes") ++episodes_column;
+  for (size_t k = 1; k < reference.size(); ++k)
+    EXPECT_EQ(reference[k][episodes_column], "40");
+  EXPECT_EQ(Metrics("episodes-two-actors"), reference);
+}
+
 }  // namespace
 }  // namespace remps

@@ -3,6 +3,7 @@
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -250,6 +251,19 @@ Status ValidateExperimentConfig(const ExperimentConfig& config) {
       config.transitions_per_iteration() == 0) {
     return OutOfRangeError("transitions_per_iteration must be positive");
   }
+  if (config.has_episodes_per_iteration()) {
+    if (config.has_transitions_per_iteration()) {
+      return InvalidArgumentError(
+          "set transitions_per_iteration or episodes_per_iteration, not both");
+    }
+    if (config.episodes_per_iteration() == 0 ||
+        config.episodes_per_iteration() > kMaxEpisodesPerIteration) {
+      return OutOfRangeError("episodes_per_iteration must be in [1, " +
+                             std::to_string(kMaxEpisodesPerIteration) +
+                             "], got " +
+                             std::to_string(config.episodes_per_iteration()));
+    }
+  }
   if (config.has_iterations() && config.iterations() == 0) {
     return OutOfRangeError("iterations must be positive");
   }
@@ -265,6 +279,22 @@ Status ValidateExperimentConfig(const ExperimentConfig& config) {
                            std::to_string(config.sampler_threads()));
   }
   return OkStatus();
+}
+
+uint64_t TransitionBudget(const config::ExperimentConfig& config,
+                          int max_episode_steps) {
+  if (config.has_episodes_per_iteration()) {
+    return config.episodes_per_iteration() *
+           static_cast<uint64_t>(std::max(max_episode_steps, 1));
+  }
+  return config.has_transitions_per_iteration()
+             ? config.transitions_per_iteration()
+             : 10'000;
+}
+
+uint64_t EpisodeLimit(const config::ExperimentConfig& config) {
+  return config.has_episodes_per_iteration() ? config.episodes_per_iteration()
+                                             : 0;
 }
 
 }  // namespace remps

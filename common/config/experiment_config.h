@@ -9,6 +9,7 @@
 #ifndef REMPS_COMMON_CONFIG_EXPERIMENT_CONFIG_H_
 #define REMPS_COMMON_CONFIG_EXPERIMENT_CONFIG_H_
 
+#include <cstdint>
 #include <filesystem>
 #include <string_view>
 
@@ -27,6 +28,18 @@ Result<config::ExperimentConfig> LoadExperimentConfig(
 
 // Checks that required parts are present and every value is in its domain.
 Status ValidateExperimentConfig(const config::ExperimentConfig& config);
+
+// The largest episodes_per_iteration accepted.
+inline constexpr uint64_t kMaxEpisodesPerIteration = 100'000;
+
+// The sample set's capacity in transitions: transitions_per_iteration (default
+// 10 000), or episodes_per_iteration × max_episode_steps when episodes are
+// counted (every episode then fits in full).
+uint64_t TransitionBudget(const config::ExperimentConfig& config,
+                          int max_episode_steps);
+
+// episodes_per_iteration, or 0 (no limit) when transitions are counted.
+uint64_t EpisodeLimit(const config::ExperimentConfig& config);
 
 }  // namespace remps
 

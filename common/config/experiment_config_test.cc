@@ -76,6 +76,27 @@ TEST(ExperimentConfigTest, ValidationNamesTheFieldPath) {
             std::string::npos);
 }
 
+TEST(ExperimentConfigTest, EpisodeBudgetIsExclusiveAndSizesTheCapacity) {
+  EXPECT_NE(ErrorOf(std::string(kValid) + "episodes_per_iteration: 20")
+                .find("not both"),
+            std::string::npos);
+  std::string episodes(kValid);
+  episodes.replace(episodes.find("transitions_per_iteration: 10000"), 32,
+                   "episodes_per_iteration: 0");
+  EXPECT_NE(ErrorOf(episodes).find("episodes_per_iteration must be in"),
+            std::string::npos);
+  episodes.replace(episodes.find("episodes_per_iteration: 0"), 25,
+                   "episodes_per_iteration: 20");
+  const auto config = ParseExperimentConfig(episodes, "test");
+  ASSERT_TRUE(config.has_value());
+  ASSERT_TRUE(ValidateExperimentConfig(*config).has_value());
+  EXPECT_EQ(TransitionBudget(*config, 500), 20u * 500u);
+  EXPECT_EQ(EpisodeLimit(*config), 20u);
+  const auto plain = ParseExperimentConfig(kValid, "test");
+  EXPECT_EQ(TransitionBudget(*plain, 500), 10000u);
+  EXPECT_EQ(EpisodeLimit(*plain), 0u);
+}
+
 TEST(ExperimentConfigTest,
      LoadReportsMissingFilesAndPrefixesErrorsWithThePath) {
   const auto missing = LoadExperimentConfig("/nonexistent/remps.txt");

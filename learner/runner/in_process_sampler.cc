@@ -19,13 +19,15 @@ struct Segment {
 // the completed prefix.
 class EpisodeLedger {
  public:
-  explicit EpisodeLedger(size_t budget) : budget_(budget) {}
+  EpisodeLedger(size_t budget, uint64_t max_episodes)
+      : budget_(budget), max_episodes_(max_episodes) {}
 
   // The next episode to simulate, or false once the completed prefix covers the
-  // budget.
+  // budget or every episode allowed was handed out.
   bool Next(uint64_t* episode) {
     std::lock_guard lock(mutex_);
     if (prefix_transitions_ >= budget_) return false;
+    if (max_episodes_ != 0 && next_ >= max_episodes_) return false;
     *episode = next_++;
     return true;
   }
@@ -42,6 +44,7 @@ class EpisodeLedger {
  private:
   std::mutex mutex_;
   size_t budget_;
+  uint64_t max_episodes_;  // 0: none
   uint64_t next_ = 0;
   uint64_t prefix_end_ = 0;
   size_t prefix_transitions_ = 0;
@@ -85,7 +88,7 @@ SampleStats ComputeSampleStats(const TransitionBatch& batch) {
 
 Result<std::unique_ptr<InProcessSampler>> InProcessSampler::Create(
     const ConfMdp& env, const Policy& policy, uint64_t run_seed,
-    int num_threads) {
+    int num_threads, uint64_t max_episodes) {
   if (num_threads < 1 || num_threads > 1024) {
     return InvalidArgumentError("sampler threads must be in [1, 1024], got " +
                                 std::to_string(num_threads));
@@ -96,15 +99,18 @@ Result<std::unique_ptr<InProcessSampler>> InProcessSampler::Create(
                            RolloutWorker::Create(env.Clone(), policy.Clone()));
     workers.push_back(std::move(worker));
   }
-  return std::unique_ptr<InProcessSampler>(new InProcessSampler(
-      std::move(workers), run_seed, env.spec().max_episode_steps));
+  return std::unique_ptr<InProcessSampler>(
+      new InProcessSampler(std::move(workers), run_seed,
+                           env.spec().max_episode_steps, max_episodes));
 }
 
 InProcessSampler::InProcessSampler(std::vector<RolloutWorker> workers,
-                                   uint64_t run_seed, int max_steps)
+                                   uint64_t run_seed, int max_steps,
+                                   uint64_t max_episodes)
     : workers_(std::move(workers)),
       run_seed_(run_seed),
-      max_episode_steps_(max_steps) {}
+      max_episode_steps_(max_steps),
+      max_episodes_(max_episodes) {}
 
 Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
                                               std::span<const double> omega,
@@ -127,7 +133,7 @@ Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
     }
   }
   const uint64_t seed = IterationSeed(run_seed_, iteration);
-  EpisodeLedger ledger(budget);
+  EpisodeLedger ledger(budget, max_episodes_);
   ParallelFor(
       static_cast<int>(workers_.size()), workers_.size(),
       [&](size_t chunk, size_t, size_t) {
@@ -153,7 +159,9 @@ Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
       out.MarkLastAsBudgetCut();
     }
   }
-  if (!out.full()) {
+  const bool all_episodes =
+      max_episodes_ != 0 && ledger.done().size() == max_episodes_;
+  if (!out.full() && !all_episodes) {
     return MakeError(ErrorCode::kInternal,
                      "sampler assembled " + std::to_string(out.size()) +
                          " of " + std::to_string(budget) + " transitions");

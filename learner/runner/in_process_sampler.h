@@ -3,7 +3,8 @@
 // sample set is assembled in episode order — so the result is identical for any
 // number of threads. A thread stops taking episodes once the completed prefix
 // of episodes covers the budget; at most num_threads − 1 episodes are simulated
-// and discarded.
+// and discarded. With an episode limit n, the set is episodes 0 … n−1 in full
+// (the caller sizes the budget so that they fit).
 
 #ifndef REMPS_LEARNER_RUNNER_IN_PROCESS_SAMPLER_H_
 #define REMPS_LEARNER_RUNNER_IN_PROCESS_SAMPLER_H_
@@ -20,11 +21,11 @@ namespace remps {
 class InProcessSampler final : public Sampler {
  public:
   // Clones the prototypes once per thread. Fails if the policy does not fit the
-  // environment or num_threads is outside [1, 1024].
-  static Result<std::unique_ptr<InProcessSampler>> Create(const ConfMdp& env,
-                                                          const Policy& policy,
-                                                          uint64_t run_seed,
-                                                          int num_threads);
+  // environment or num_threads is outside [1, 1024]. max_episodes = 0: no
+  // episode limit.
+  static Result<std::unique_ptr<InProcessSampler>> Create(
+      const ConfMdp& env, const Policy& policy, uint64_t run_seed,
+      int num_threads, uint64_t max_episodes = 0);
 
   Result<SampleStats> Collect(std::span<const double> theta,
                               std::span<const double> omega, uint64_t iteration,
@@ -32,13 +33,14 @@ class InProcessSampler final : public Sampler {
 
  private:
   InProcessSampler(std::vector<RolloutWorker> workers, uint64_t run_seed,
-                   int max_steps);
+                   int max_steps, uint64_t max_episodes);
 
   std::vector<RolloutWorker> workers_;
   std::vector<TransitionBatch>
       buffers_;  // one per worker, reused across iterations
   uint64_t run_seed_;
   int max_episode_steps_;
+  uint64_t max_episodes_;  // 0: none
 };
 
 }  // namespace remps

@@ -62,6 +62,30 @@ TEST(InProcessSamplerTest, StatsCountFinishedAndCutEpisodes) {
   EXPECT_EQ(batch.done(24), DoneFlag::kBudgetCut);
 }
 
+TEST(InProcessSamplerTest, AnEpisodeLimitGivesThatManyWholeEpisodes) {
+  auto env = *CartPoleCmdp::Create({.max_steps = 50});
+  auto policy = *LinearSoftmaxPolicy::Create(4, 2);
+  // Capacity for every episode in full, as the runner sizes it.
+  TransitionBatch limited(4, 1, 7 * 50);
+  for (int threads : {1, 2}) {
+    auto sampler = *InProcessSampler::Create(*env, *policy, 3, threads, 7);
+    const auto stats = sampler->Collect(policy->params(),
+                                        std::vector<double>{10.0}, 0, limited);
+    ASSERT_TRUE(stats.has_value());
+    EXPECT_EQ(stats->episodes, 7u);
+    EXPECT_EQ(stats->finished_episodes, 7u);
+    EXPECT_LT(stats->transitions, 7u * 50u);
+    EXPECT_EQ(limited.episode_id(limited.size() - 1), 6u);
+  }
+  // The same episodes as a transition budget that ends where they end.
+  auto unlimited = *InProcessSampler::Create(*env, *policy, 3, 1);
+  TransitionBatch same(4, 1, limited.size());
+  ASSERT_TRUE(
+      unlimited->Collect(policy->params(), std::vector<double>{10.0}, 0, same)
+          .has_value());
+  EXPECT_TRUE(Identical(limited, same));
+}
+
 TEST(InProcessSamplerTest, InvalidParametersAreRejected) {
   auto env = *CartPoleCmdp::Create({});
   auto policy = *LinearSoftmaxPolicy::Create(4, 2);

@@ -117,7 +117,8 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
     REMPS_ASSIGN_OR_RETURN(sampler, options.make_sampler(*env, *policy, seed));
   } else {
     REMPS_ASSIGN_OR_RETURN(
-        sampler, InProcessSampler::Create(*env, *policy, seed, threads));
+        sampler, InProcessSampler::Create(*env, *policy, seed, threads,
+                                          EpisodeLimit(config)));
   }
   uint64_t first = 0;
   std::optional<state::Checkpoint> resumed;
@@ -139,9 +140,8 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
 
   const uint64_t iterations =
       config.has_iterations() ? config.iterations() : 100;
-  const uint64_t budget = config.has_transitions_per_iteration()
-                              ? config.transitions_per_iteration()
-                              : 10'000;
+  const uint64_t budget =
+      TransitionBudget(config, env->spec().max_episode_steps);
   std::vector<double> theta(policy->params().begin(), policy->params().end());
   std::vector<double> omega(env->configuration().begin(),
                             env->configuration().end());
