@@ -1,7 +1,7 @@
 # Wire and file schemas, generated at build time (never committed).
 
-# --- Protobuf: experiment config, checkpoint, run summary.
-set(REMPS_PROTOS experiment.proto checkpoint.proto)
+# --- Protobuf: experiment config, checkpoint, run summary, recordings, fitted models.
+set(REMPS_PROTOS experiment.proto checkpoint.proto record.proto model.proto)
 set(proto_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set(proto_srcs)
 foreach(proto ${REMPS_PROTOS})
