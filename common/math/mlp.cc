@@ -36,11 +36,20 @@ Mlp::Mlp(std::vector<int> widths) : widths_(std::move(widths)) {
     offset += widths_[l + 1] * (widths_[l] + 1);
   }
   params_.assign(offset, 0.0);
-  activations_.resize(widths_.size() - 1);
-  deltas_.resize(widths_.size() - 1);
+  Reserve(ws_);
+}
+
+void Mlp::Reserve(MlpWorkspace& ws) const {
+  if (ws.activations.size() == widths_.size() - 1 &&
+      ws.activations[0].size() == widths_[0] &&
+      ws.deltas.back().size() == widths_.back()) {
+    return;
+  }
+  ws.activations.resize(widths_.size() - 1);
+  ws.deltas.resize(widths_.size() - 1);
   for (size_t l = 0; l + 1 < widths_.size(); ++l) {
-    activations_[l].setZero(widths_[l]);
-    deltas_[l].setZero(widths_[l + 1]);
+    ws.activations[l].setZero(widths_[l]);
+    ws.deltas[l].setZero(widths_[l + 1]);
   }
 }
 
@@ -60,40 +69,132 @@ void Mlp::InitRandom(Rng& rng, double scale) {
 }
 
 void Mlp::Forward(std::span<const double> x, std::span<double> y) const {
-  REMPS_DCHECK(static_cast<int>(x.size()) == input_dim());
-  REMPS_DCHECK(static_cast<int>(y.size()) == output_dim());
-  activations_[0] = Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
-  for (int l = 0; l < num_layers(); ++l) {
-    const int in = widths_[l], out = widths_[l + 1];
-    Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
-                                       in);
-    Eigen::Map<const Eigen::VectorXd> b(params_.data() + BiasOffset(l), out);
-    if (l + 1 == num_layers()) {
-      Eigen::Map<Eigen::VectorXd>(y.data(), out).noalias() =
-          w * activations_[l] + b;
-    } else {
-      activations_[l + 1].noalias() = w * activations_[l] + b;
-      activations_[l + 1] = activations_[l + 1].array().tanh();
-    }
-  }
+  Forward(x, y, ws_);
 }
 
 void Mlp::Backward(std::span<const double> dy, std::span<double> grad) const {
   REMPS_DCHECK(static_cast<int>(dy.size()) == output_dim());
   REMPS_DCHECK(grad.size() == params_.size());
   const int last = num_layers() - 1;
-  deltas_[last] = Eigen::Map<const Eigen::VectorXd>(dy.data(), dy.size());
+  ws_.deltas[last] = Eigen::Map<const Eigen::VectorXd>(dy.data(), dy.size());
   for (int l = last; l >= 0; --l) {
     const int in = widths_[l], out = widths_[l + 1];
     Eigen::Map<RowMajorMatrix> gw(grad.data() + WeightOffset(l), out, in);
     Eigen::Map<Eigen::VectorXd> gb(grad.data() + BiasOffset(l), out);
-    gw.noalias() += deltas_[l] * activations_[l].transpose();
-    gb += deltas_[l];
+    gw.noalias() += ws_.deltas[l] * ws_.activations[l].transpose();
+    gb += ws_.deltas[l];
     if (l > 0) {
       Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
                                          in);
-      deltas_[l - 1].noalias() = w.transpose() * deltas_[l];
-      deltas_[l - 1].array() *= 1.0 - activations_[l].array().square();
+      ws_.deltas[l - 1].noalias() = w.transpose() * ws_.deltas[l];
+      ws_.deltas[l - 1].array() *= 1.0 - ws_.activations[l].array().square();
+    }
+  }
+}
+
+void Mlp::Forward(std::span<const double> x, std::span<double> y,
+                  MlpWorkspace& ws) const {
+  REMPS_DCHECK(static_cast<int>(x.size()) == input_dim());
+  Reserve(ws);
+  ws.activations[0] = Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
+  ForwardLayers(0, y, ws);
+}
+
+void Mlp::ForwardFromFirstPreActivation(std::span<const double> z,
+                                        std::span<double> y,
+                                        MlpWorkspace& ws) const {
+  REMPS_DCHECK(static_cast<int>(z.size()) == first_width());
+  REMPS_DCHECK(static_cast<int>(y.size()) == output_dim());
+  Reserve(ws);
+  Eigen::Map<const Eigen::VectorXd> pre(z.data(), z.size());
+  if (num_layers() == 1) {
+    Eigen::Map<Eigen::VectorXd>(y.data(), y.size()) = pre;
+    return;
+  }
+  ws.activations[1] = pre.array().tanh();
+  ForwardLayers(1, y, ws);
+}
+
+void Mlp::ForwardLayers(int first, std::span<double> y,
+                        MlpWorkspace& ws) const {
+  REMPS_DCHECK(static_cast<int>(y.size()) == output_dim());
+  for (int l = first; l < num_layers(); ++l) {
+    const int in = widths_[l], out = widths_[l + 1];
+    Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
+                                       in);
+    Eigen::Map<const Eigen::VectorXd> b(params_.data() + BiasOffset(l), out);
+    if (l + 1 == num_layers()) {
+      Eigen::Map<Eigen::VectorXd>(y.data(), out).noalias() =
+          w * ws.activations[l] + b;
+    } else {
+      ws.activations[l + 1].noalias() = w * ws.activations[l] + b;
+      ws.activations[l + 1] = ws.activations[l + 1].array().tanh();
+    }
+  }
+}
+
+void Mlp::FirstPreActivationGradient(std::span<const double> dy,
+                                     MlpWorkspace& ws,
+                                     std::span<double> dz) const {
+  REMPS_DCHECK(static_cast<int>(dy.size()) == output_dim());
+  REMPS_DCHECK(static_cast<int>(dz.size()) == first_width());
+  const int last = num_layers() - 1;
+  ws.deltas[last] = Eigen::Map<const Eigen::VectorXd>(dy.data(), dy.size());
+  for (int l = last; l > 0; --l) {
+    const int in = widths_[l], out = widths_[l + 1];
+    Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
+                                       in);
+    ws.deltas[l - 1].noalias() = w.transpose() * ws.deltas[l];
+    ws.deltas[l - 1].array() *= 1.0 - ws.activations[l].array().square();
+  }
+  Eigen::Map<Eigen::VectorXd>(dz.data(), dz.size()) = ws.deltas[0];
+}
+
+void Mlp::InputGradient(std::span<const double> dy, MlpWorkspace& ws,
+                        std::span<double> dx) const {
+  REMPS_DCHECK(static_cast<int>(dx.size()) == input_dim());
+  FirstPreActivationGradient(
+      dy, ws, {ws.deltas[0].data(), static_cast<size_t>(ws.deltas[0].size())});
+  Eigen::Map<const RowMajorMatrix> w(params_.data(), widths_[1], widths_[0]);
+  Eigen::Map<Eigen::VectorXd>(dx.data(), dx.size()).noalias() =
+      w.transpose() * ws.deltas[0];
+}
+
+void Mlp::ForwardBatch(const Eigen::MatrixXd& x, Eigen::MatrixXd& y,
+                       MlpBatchWorkspace& ws) const {
+  REMPS_DCHECK(x.rows() == input_dim());
+  ws.activations.resize(num_layers());
+  ws.deltas.resize(num_layers());
+  ws.activations[0] = x;
+  for (int l = 0; l < num_layers(); ++l) {
+    const int in = widths_[l], out = widths_[l + 1];
+    Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
+                                       in);
+    Eigen::Map<const Eigen::VectorXd> b(params_.data() + BiasOffset(l), out);
+    Eigen::MatrixXd& target = l + 1 == num_layers() ? y : ws.activations[l + 1];
+    target.noalias() = w * ws.activations[l];
+    target.colwise() += b;
+    if (l + 1 < num_layers()) target = target.array().tanh();
+  }
+}
+
+void Mlp::BackwardBatch(const Eigen::MatrixXd& dy, MlpBatchWorkspace& ws,
+                        std::span<double> grad) const {
+  REMPS_DCHECK(dy.rows() == output_dim());
+  REMPS_DCHECK(grad.size() == params_.size());
+  const int last = num_layers() - 1;
+  ws.deltas[last] = dy;
+  for (int l = last; l >= 0; --l) {
+    const int in = widths_[l], out = widths_[l + 1];
+    Eigen::Map<RowMajorMatrix> gw(grad.data() + WeightOffset(l), out, in);
+    Eigen::Map<Eigen::VectorXd> gb(grad.data() + BiasOffset(l), out);
+    gw.noalias() += ws.deltas[l] * ws.activations[l].transpose();
+    gb += ws.deltas[l].rowwise().sum();
+    if (l > 0) {
+      Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
+                                         in);
+      ws.deltas[l - 1].noalias() = w.transpose() * ws.deltas[l];
+      ws.deltas[l - 1].array() *= 1.0 - ws.activations[l].array().square();
     }
   }
 }

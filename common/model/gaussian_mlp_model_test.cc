@@ -1,0 +1,235 @@
+#include "common/model/gaussian_mlp_model.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <vector>
+
+#include "common/model/model_fitting.h"
+
+namespace remps {
+namespace {
+
+// s' = s + A s + B a + C ω + N(0, diag σ²): a system the affine model can
+// represent exactly.
+struct LinearGaussian {
+  double a[2][2] = {{0.0, 0.1}, {-0.2, 0.05}};
+  double b[2] = {0.3, -0.5};
+  double c[2] = {0.2, 0.4};
+  double sigma[2] = {0.05, 0.2};
+
+  void Mean(const double* s, double act, double omega, double* out) const {
+    for (int d = 0; d < 2; ++d) {
+      out[d] =
+          s[d] + a[d][0] * s[0] + a[d][1] * s[1] + b[d] * act + c[d] * omega;
+    }
+  }
+  double LogDensity(const double* s, double act, double omega,
+                    const double* next) const {
+    double mean[2], ll = 0;
+    Mean(s, act, omega, mean);
+    for (int d = 0; d < 2; ++d) {
+      const double e = (next[d] - mean[d]) / sigma[d];
+      ll += -0.5 * std::log(2 * std::numbers::pi) - std::log(sigma[d]) -
+            0.5 * e * e;
+    }
+    return ll;
+  }
+  ModelDataset Sample(size_t n, uint64_t seed) const {
+    Rng rng(seed);
+    ModelDataset data{.state_dim = 2, .action_dim = 1, .configuration_dim = 1};
+    for (size_t i = 0; i < n; ++i) {
+      const double s[2] = {rng.Normal(), rng.Normal()};
+      const double act = 2 * rng.Uniform() - 1, omega = 2 * rng.Uniform();
+      double next[2];
+      Mean(s, act, omega, next);
+      for (int d = 0; d < 2; ++d) next[d] += sigma[d] * rng.Normal();
+      data.Append(s, std::vector<double>{act}, next,
+                  std::vector<double>{omega});
+    }
+    return data;
+  }
+};
+
+TEST(ModelFittingTest, RecoversAKnownLinearGaussianSystem) {
+  const LinearGaussian truth;
+  const ModelDataset data = truth.Sample(20000, 7);
+  const auto fitted = FitGaussianMlpModel(
+      data, {.hidden = {}, .epochs = 40, .learning_rate = 3e-3, .seed = 3});
+  ASSERT_TRUE(fitted.has_value()) << fitted.error().message();
+  const GaussianMlpModel& model = fitted->model;
+  Rng rng(99);
+  for (int k = 0; k < 20; ++k) {
+    const double s[2] = {rng.Normal(), rng.Normal()};
+    const double act = 2 * rng.Uniform() - 1, omega = 2 * rng.Uniform();
+    double expected[2], mean[2], std[2];
+    truth.Mean(s, act, omega, expected);
+    model.Predict(s, std::vector<double>{act}, std::vector<double>{omega}, mean,
+                  std);
+    for (int d = 0; d < 2; ++d) {
+      EXPECT_NEAR(mean[d], expected[d], 0.1 * truth.sigma[d]) << "dim " << d;
+      EXPECT_NEAR(std[d], truth.sigma[d], 0.05 * truth.sigma[d]) << "dim " << d;
+    }
+  }
+  // Held-out log-likelihood within a few hundredths of a nat of the truth's.
+  const ModelDataset fresh = truth.Sample(5000, 8);
+  double true_ll = 0;
+  for (size_t i = 0; i < fresh.size(); ++i) {
+    true_ll += truth.LogDensity(&fresh.states[2 * i], fresh.actions[i],
+                                fresh.omegas[i], &fresh.next_states[2 * i]);
+  }
+  true_ll /= fresh.size();
+  const auto model_ll = MeanLogLikelihood(model, fresh);
+  ASSERT_TRUE(model_ll.has_value());
+  EXPECT_NEAR(*model_ll, true_ll, 0.02);
+  EXPECT_NEAR(fitted->report.held_out_log_likelihood, true_ll, 0.05);
+  EXPECT_EQ(fitted->report.held_out_transitions, 2000u);
+}
+
+GaussianMlpModel RandomModel(model::ModelInput input, int action_dim,
+                             uint64_t seed) {
+  auto model = *GaussianMlpModel::Create({.state_dim = 3,
+                                          .action_dim = action_dim,
+                                          .configuration_dim = 1,
+                                          .input = input,
+                                          .hidden = {8, 6}});
+  Rng rng(seed);
+  model.InitRandom(rng);
+  std::vector<double> params = model.network_params();
+  for (double& p : params) p += 0.2 * rng.Normal();
+  model.SetNetworkParams(params);
+  std::vector<double> in_mean(model.input_dim()), in_std(model.input_dim());
+  for (int k = 0; k < model.input_dim(); ++k) {
+    in_mean[k] = 0.3 * rng.Normal();
+    in_std[k] = 0.5 + rng.Uniform();
+  }
+  EXPECT_TRUE(model
+                  .SetStandardisation(in_mean, in_std, {0.1, -0.2, 0.0},
+                                      {0.5, 1.5, 2.0})
+                  .has_value());
+  return model;
+}
+
+TEST(GaussianMlpModelTest, OmegaGradientMatchesFiniteDifferences) {
+  for (const auto input : {model::MODEL_INPUT_STATE_FORCE,
+                           model::MODEL_INPUT_STATE_ACTION_CONFIGURATION}) {
+    const GaussianMlpModel model = RandomModel(input, 1, 5);
+    const std::vector<double> s = {0.2, -0.4, 0.7}, next = {0.5, -0.1, 1.9};
+    const std::vector<double> prepared_states = s, prepared_next = next;
+    const auto prepared = model.Prepare(prepared_states, prepared_next, 1);
+    for (const double action : {0.0, 1.0}) {
+      const std::vector<double> a = {action};
+      const double omega = 1.3, h = 1e-6;
+      double grad = 0, prepared_grad = 0;
+      const double ll = model.LogDensityGradient(
+          s, a, next, std::vector<double>{omega}, {&grad, 1});
+      const double fd =
+          (model.LogDensity(s, a, next, std::vector<double>{omega + h}) -
+           model.LogDensity(s, a, next, std::vector<double>{omega - h})) /
+          (2 * h);
+      EXPECT_NEAR(grad, fd, 1e-6 * (1 + std::abs(fd)))
+          << "input " << input << ", action " << action;
+      EXPECT_TRUE(std::isfinite(ll));
+      EXPECT_NEAR(model.LogDensity(s, a, next, std::vector<double>{omega}), ll,
+                  1e-12);
+      const double prepared_ll = prepared->LogDensityGradient(
+          0, a, std::vector<double>{omega}, {&prepared_grad, 1});
+      EXPECT_NEAR(prepared_ll, ll, 1e-10);
+      EXPECT_NEAR(prepared_grad, grad, 1e-10);
+    }
+  }
+}
+
+TEST(ModelFittingTest, ObjectiveGradientMatchesFiniteDifferences) {
+  GaussianMlpModel model =
+      RandomModel(model::MODEL_INPUT_STATE_ACTION_CONFIGURATION, 1, 8);
+  Rng rng(4);
+  ModelDataset data{.state_dim = 3, .action_dim = 1, .configuration_dim = 1};
+  for (int i = 0; i < 7; ++i) {
+    const double s[3] = {rng.Normal(), rng.Normal(), rng.Normal()};
+    const double next[3] = {rng.Normal(), rng.Normal(), rng.Normal()};
+    data.Append(s, std::vector<double>{rng.Uniform()}, next,
+                std::vector<double>{2 * rng.Uniform()});
+  }
+  const std::vector<size_t> rows = {0, 2, 3, 6, 2};
+  std::vector<double> gradient;
+  BatchLogLikelihood(model, data, rows, &gradient);
+  const std::vector<double> params = model.network_params();
+  ASSERT_EQ(gradient.size(), params.size());
+  const double h = 1e-6;
+  for (size_t k = 0; k < params.size(); k += 3) {
+    auto plus = params, minus = params;
+    plus[k] += h;
+    minus[k] -= h;
+    model.SetNetworkParams(plus);
+    const double up = BatchLogLikelihood(model, data, rows, nullptr);
+    model.SetNetworkParams(minus);
+    const double down = BatchLogLikelihood(model, data, rows, nullptr);
+    model.SetNetworkParams(params);
+    EXPECT_NEAR(gradient[k], (up - down) / (2 * h), 1e-6) << "param " << k;
+  }
+}
+
+TEST(ModelFittingTest, BadDataAndOptionsAreRejectedWithTheirReason) {
+  const LinearGaussian truth;
+  ModelDataset data = truth.Sample(100, 1);
+  ModelDataset nan = data;
+  nan.next_states[17] = std::nan("");
+  const auto rejected = FitGaussianMlpModel(nan, {});
+  ASSERT_FALSE(rejected.has_value());
+  EXPECT_NE(rejected.error().message().find("transition 8 has a next state"),
+            std::string::npos);
+  ModelDataset ragged = data;
+  ragged.omegas.pop_back();
+  EXPECT_FALSE(FitGaussianMlpModel(ragged, {}).has_value());
+  EXPECT_FALSE(FitGaussianMlpModel(truth.Sample(10, 2), {}).has_value());
+  EXPECT_FALSE(
+      FitGaussianMlpModel(data, {.held_out_fraction = 1.0}).has_value());
+  EXPECT_FALSE(FitGaussianMlpModel(data, {.epochs = 0}).has_value());
+  // The force input needs one action and one configuration dimension.
+  EXPECT_FALSE(
+      GaussianMlpModel::Create({.state_dim = 2,
+                                .action_dim = 2,
+                                .configuration_dim = 1,
+                                .input = model::MODEL_INPUT_STATE_FORCE})
+          .has_value());
+  // A model evaluated on data of other dims.
+  const GaussianMlpModel model =
+      RandomModel(model::MODEL_INPUT_STATE_FORCE, 1, 2);
+  EXPECT_FALSE(MeanLogLikelihood(model, data).has_value());
+}
+
+TEST(GaussianMlpModelTest, SavedModelsLoadIdenticallyAndCorruptOnesFail) {
+  const GaussianMlpModel model =
+      RandomModel(model::MODEL_INPUT_STATE_FORCE, 1, 6);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("remps_model_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  ASSERT_TRUE(model.Save(dir / "model.pb").has_value());
+  const auto loaded = GaussianMlpModel::Load(dir / "model.pb");
+  ASSERT_TRUE(loaded.has_value()) << loaded.error().message();
+  const std::vector<double> s = {0.1, 0.2, 0.3}, next = {0.0, 0.4, 0.1};
+  for (const double action : {0.0, 1.0}) {
+    EXPECT_EQ(loaded->LogDensity(s, std::vector<double>{action}, next,
+                                 std::vector<double>{2.0}),
+              model.LogDensity(s, std::vector<double>{action}, next,
+                               std::vector<double>{2.0}));
+  }
+  auto proto = model.ToProto();
+  proto.mutable_mean()->mutable_params()->RemoveLast();
+  EXPECT_FALSE(GaussianMlpModel::FromProto(proto).has_value());
+  proto = model.ToProto();
+  proto.set_delta_std(1, 0.0);
+  EXPECT_FALSE(GaussianMlpModel::FromProto(proto).has_value());
+  std::ofstream(dir / "junk.pb") << "not a model";
+  EXPECT_FALSE(GaussianMlpModel::Load(dir / "junk.pb").has_value());
+  EXPECT_FALSE(GaussianMlpModel::Load(dir / "missing.pb").has_value());
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace remps

@@ -1,0 +1,287 @@
+#include "common/model/model_fitting.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <string>
+
+#include "common/math/adam.h"
+
+namespace remps {
+namespace {
+
+const double kLog2Pi = std::log(2 * std::numbers::pi);
+constexpr size_t kMinTransitions = 20;
+constexpr size_t kEvaluationChunk = 4096;
+
+void Shuffle(std::vector<size_t>& v, Rng& rng) {
+  for (size_t i = v.size(); i > 1; --i) {
+    const size_t j = std::min(static_cast<size_t>(rng.Uniform() * i), i - 1);
+    std::swap(v[i - 1], v[j]);
+  }
+}
+
+std::span<const double> Row(const std::vector<double>& a, size_t i, int dim) {
+  return {a.data() + i * dim, static_cast<size_t>(dim)};
+}
+
+// Mean and std of each column of the rows' values; a constant column gets
+// std 1 (standardising it would divide by zero and it carries no signal).
+void Moments(const std::vector<std::vector<double>>& rows, size_t dim,
+             std::vector<double>& mean, std::vector<double>& std) {
+  mean.assign(dim, 0.0);
+  std.assign(dim, 0.0);
+  for (const auto& r : rows)
+    for (size_t k = 0; k < dim; ++k) mean[k] += r[k];
+  for (double& m : mean) m /= static_cast<double>(rows.size());
+  for (const auto& r : rows)
+    for (size_t k = 0; k < dim; ++k)
+      std[k] += (r[k] - mean[k]) * (r[k] - mean[k]);
+  for (size_t k = 0; k < dim; ++k) {
+    std[k] = std::sqrt(std[k] / static_cast<double>(rows.size()));
+    if (!(std[k] > 1e-12 * (1 + std::abs(mean[k])))) std[k] = 1.0;
+  }
+}
+
+Status Standardise(GaussianMlpModel& model, const ModelDataset& data,
+                   std::span<const size_t> rows) {
+  const int in = model.input_dim(), sd = data.state_dim;
+  std::vector<std::vector<double>> inputs, deltas;
+  inputs.reserve(rows.size());
+  deltas.reserve(rows.size());
+  for (size_t i : rows) {
+    std::vector<double> x(in), delta(sd);
+    model.Features(Row(data.states, i, sd),
+                   Row(data.actions, i, data.action_dim),
+                   Row(data.omegas, i, data.configuration_dim), x);
+    for (int d = 0; d < sd; ++d)
+      delta[d] = data.next_states[i * sd + d] - data.states[i * sd + d];
+    inputs.push_back(std::move(x));
+    deltas.push_back(std::move(delta));
+  }
+  std::vector<double> input_mean, input_std, delta_mean, delta_std;
+  Moments(inputs, in, input_mean, input_std);
+  Moments(deltas, sd, delta_mean, delta_std);
+  return model.SetStandardisation(std::move(input_mean), std::move(input_std),
+                                  std::move(delta_mean), std::move(delta_std));
+}
+
+// Mean log-likelihood over `rows`, in chunks (no gradient).
+double ChunkedLogLikelihood(const GaussianMlpModel& model,
+                            const ModelDataset& data,
+                            std::span<const size_t> rows) {
+  double sum = 0;
+  for (size_t begin = 0; begin < rows.size(); begin += kEvaluationChunk) {
+    const auto chunk =
+        rows.subspan(begin, std::min(kEvaluationChunk, rows.size() - begin));
+    sum += BatchLogLikelihood(model, data, chunk, nullptr) * chunk.size();
+  }
+  return sum / static_cast<double>(rows.size());
+}
+
+}  // namespace
+
+void ModelDataset::Append(std::span<const double> s, std::span<const double> a,
+                          std::span<const double> s_next,
+                          std::span<const double> omega) {
+  states.insert(states.end(), s.begin(), s.end());
+  actions.insert(actions.end(), a.begin(), a.end());
+  next_states.insert(next_states.end(), s_next.begin(), s_next.end());
+  omegas.insert(omegas.end(), omega.begin(), omega.end());
+}
+
+Status ValidateDataset(const ModelDataset& data) {
+  if (data.state_dim <= 0 || data.action_dim <= 0 ||
+      data.configuration_dim <= 0) {
+    return InvalidArgumentError(
+        "data set: state, action and configuration dims must be positive");
+  }
+  const size_t n = data.size();
+  if (n == 0) return InvalidArgumentError("data set: no transitions");
+  if (data.states.size() != n * data.state_dim ||
+      data.next_states.size() != n * data.state_dim ||
+      data.actions.size() != n * data.action_dim ||
+      data.omegas.size() != n * data.configuration_dim) {
+    return InvalidArgumentError(
+        "data set: the state, next-state, action and configuration arrays do "
+        "not all hold " +
+        std::to_string(n) + " transitions");
+  }
+  const auto check = [&](const std::vector<double>& v, int dim,
+                         const char* name) -> Status {
+    for (size_t k = 0; k < v.size(); ++k) {
+      if (!std::isfinite(v[k])) {
+        return InvalidArgumentError("data set: transition " +
+                                    std::to_string(k / dim) + " has a " + name +
+                                    " that is not finite");
+      }
+    }
+    return OkStatus();
+  };
+  REMPS_RETURN_IF_ERROR(check(data.states, data.state_dim, "state"));
+  REMPS_RETURN_IF_ERROR(check(data.actions, data.action_dim, "action"));
+  REMPS_RETURN_IF_ERROR(check(data.next_states, data.state_dim, "next state"));
+  REMPS_RETURN_IF_ERROR(
+      check(data.omegas, data.configuration_dim, "configuration"));
+  return OkStatus();
+}
+
+double BatchLogLikelihood(const GaussianMlpModel& model,
+                          const ModelDataset& data,
+                          std::span<const size_t> rows,
+                          std::vector<double>* gradient) {
+  const int in = model.input_dim(), sd = data.state_dim;
+  const Eigen::Index b = static_cast<Eigen::Index>(rows.size());
+  Eigen::MatrixXd x(in, b), target(sd, b), mean, raw_log_variance;
+  std::vector<double> features(in);
+  for (Eigen::Index j = 0; j < b; ++j) {
+    const size_t i = rows[j];
+    model.Features(Row(data.states, i, sd),
+                   Row(data.actions, i, data.action_dim),
+                   Row(data.omegas, i, data.configuration_dim), features);
+    for (int k = 0; k < in; ++k)
+      x(k, j) = (features[k] - model.input_mean()[k]) / model.input_std()[k];
+    for (int d = 0; d < sd; ++d) {
+      target(d, j) = (data.next_states[i * sd + d] - data.states[i * sd + d] -
+                      model.delta_mean()[d]) /
+                     model.delta_std()[d];
+    }
+  }
+  MlpBatchWorkspace mean_ws, log_variance_ws;
+  model.mean_network().ForwardBatch(x, mean, mean_ws);
+  model.log_variance_network().ForwardBatch(x, raw_log_variance,
+                                            log_variance_ws);
+  Eigen::MatrixXd d_mean(sd, b), d_log_variance(sd, b);
+  double sum = 0;
+  for (Eigen::Index j = 0; j < b; ++j) {
+    for (int d = 0; d < sd; ++d) {
+      double clip_derivative = 0;
+      const double l =
+          model.ClipLogVariance(raw_log_variance(d, j), &clip_derivative);
+      const double precision = std::exp(-l);
+      const double e = target(d, j) - mean(d, j);
+      sum -= 0.5 * (kLog2Pi + l + e * e * precision);
+      d_mean(d, j) = e * precision / b;
+      d_log_variance(d, j) =
+          (-0.5 + 0.5 * e * e * precision) * clip_derivative / b;
+    }
+  }
+  if (gradient) {
+    const size_t m = model.mean_network().num_params();
+    gradient->assign(m + model.log_variance_network().num_params(), 0.0);
+    model.mean_network().BackwardBatch(d_mean, mean_ws,
+                                       std::span(*gradient).first(m));
+    model.log_variance_network().BackwardBatch(d_log_variance, log_variance_ws,
+                                               std::span(*gradient).subspan(m));
+  }
+  double log_std_sum = 0;
+  for (double s : model.delta_std()) log_std_sum += std::log(s);
+  return sum / b - log_std_sum;
+}
+
+Result<FittedModel> FitGaussianMlpModel(const ModelDataset& data,
+                                        const FitOptions& options) {
+  REMPS_RETURN_IF_ERROR(ValidateDataset(data));
+  const size_t n = data.size();
+  if (n < kMinTransitions) {
+    return InvalidArgumentError("data set: " + std::to_string(n) +
+                                " transitions; fitting needs at least " +
+                                std::to_string(kMinTransitions));
+  }
+  if (options.epochs < 1 || options.batch_size < 1 ||
+      !(options.learning_rate > 0) || !(options.held_out_fraction > 0) ||
+      !(options.held_out_fraction < 1)) {
+    return InvalidArgumentError(
+        "fit: epochs and batch size must be positive, the learning rate "
+        "positive and the held-out fraction in (0, 1)");
+  }
+  REMPS_ASSIGN_OR_RETURN(
+      GaussianMlpModel model,
+      GaussianMlpModel::Create({.state_dim = data.state_dim,
+                                .action_dim = data.action_dim,
+                                .configuration_dim = data.configuration_dim,
+                                .input = options.input,
+                                .hidden = options.hidden,
+                                .min_log_variance = options.min_log_variance,
+                                .max_log_variance = options.max_log_variance}));
+  Rng rng(options.seed);
+  std::vector<size_t> order(n);
+  std::iota(order.begin(), order.end(), size_t{0});
+  Shuffle(order, rng);
+  const size_t held = std::clamp<size_t>(
+      static_cast<size_t>(std::lround(options.held_out_fraction * n)), 1,
+      n - 1);
+  std::vector<size_t> train(order.begin(), order.end() - held);
+  const std::vector<size_t> held_out(order.end() - held, order.end());
+  REMPS_RETURN_IF_ERROR(Standardise(model, data, train));
+  model.InitRandom(rng);
+
+  std::vector<double> params = model.network_params(), best = params, gradient;
+  Adam adam(static_cast<int>(params.size()),
+            {.learning_rate = options.learning_rate});
+  FitReport report{.train_transitions = train.size(),
+                   .held_out_transitions = held_out.size()};
+  report.held_out_log_likelihood = ChunkedLogLikelihood(model, data, held_out);
+  const size_t batch = static_cast<size_t>(options.batch_size);
+  for (int epoch = 1; epoch <= options.epochs; ++epoch) {
+    Shuffle(train, rng);
+    double epoch_sum = 0;
+    for (size_t begin = 0; begin < train.size(); begin += batch) {
+      const auto rows = std::span<const size_t>(train).subspan(
+          begin, std::min(batch, train.size() - begin));
+      const double ll = BatchLogLikelihood(model, data, rows, &gradient);
+      if (!std::isfinite(ll) ||
+          !std::all_of(gradient.begin(), gradient.end(),
+                       [](double g) { return std::isfinite(g); })) {
+        return MakeError(ErrorCode::kNumerical,
+                         "fit: the log-likelihood diverged in epoch " +
+                             std::to_string(epoch) +
+                             " (lower the learning rate)");
+      }
+      epoch_sum += ll * rows.size();
+      adam.AscentStep(gradient, params);
+      model.SetNetworkParams(params);
+    }
+    const double held_ll = ChunkedLogLikelihood(model, data, held_out);
+    if (held_ll > report.held_out_log_likelihood || report.best_epoch == 0) {
+      report.held_out_log_likelihood = held_ll;
+      report.best_epoch = epoch;
+      best = params;
+    }
+    if (options.progress) {
+      options.progress({.epoch = epoch,
+                        .epochs = options.epochs,
+                        .train_log_likelihood = epoch_sum / train.size(),
+                        .held_out_log_likelihood = held_ll});
+    }
+  }
+  model.SetNetworkParams(best);
+  report.train_log_likelihood = ChunkedLogLikelihood(model, data, train);
+  model.set_fit_record(
+      {.train_log_likelihood = report.train_log_likelihood,
+       .held_out_log_likelihood = report.held_out_log_likelihood,
+       .train_transitions = report.train_transitions,
+       .held_out_transitions = report.held_out_transitions});
+  return FittedModel{std::move(model), report};
+}
+
+Result<double> MeanLogLikelihood(const TransitionModel& model,
+                                 const ModelDataset& data) {
+  REMPS_RETURN_IF_ERROR(ValidateDataset(data));
+  if (model.state_dim() != data.state_dim ||
+      model.action_dim() != data.action_dim ||
+      model.configuration_dim() != data.configuration_dim) {
+    return InvalidArgumentError("data set dims differ from the model's");
+  }
+  double sum = 0;
+  for (size_t i = 0; i < data.size(); ++i) {
+    sum += model.LogDensity(Row(data.states, i, data.state_dim),
+                            Row(data.actions, i, data.action_dim),
+                            Row(data.next_states, i, data.state_dim),
+                            Row(data.omegas, i, data.configuration_dim));
+  }
+  return sum / static_cast<double>(data.size());
+}
+
+}  // namespace remps

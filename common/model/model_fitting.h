@@ -1,0 +1,89 @@
+// Fitting a GaussianMlpModel by maximum likelihood (spec §2, thesis §4.2.3):
+// the data set is split into a training and a held-out part, inputs and
+// targets are standardised on the training part, and Adam
+// (common/math/adam.h) ascends the mean log-likelihood over minibatches. The
+// parameters with the best held-out log-likelihood are kept (early stopping).
+//
+// Log-likelihoods are per transition, in nats, in the units of the state (the
+// density of s', not of the standardised target), so they compare directly
+// with an exact model's (MeanLogLikelihood()).
+
+#ifndef REMPS_COMMON_MODEL_MODEL_FITTING_H_
+#define REMPS_COMMON_MODEL_MODEL_FITTING_H_
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "common/base/status.h"
+#include "common/model/gaussian_mlp_model.h"
+
+namespace remps {
+
+// n transitions (s, a, s') and the configuration ω each was drawn under, as
+// row-major arrays.
+struct ModelDataset {
+  int state_dim = 0, action_dim = 0, configuration_dim = 0;
+  std::vector<double> states, actions, next_states, omegas;
+
+  size_t size() const {
+    return state_dim > 0 ? states.size() / static_cast<size_t>(state_dim) : 0;
+  }
+  void Append(std::span<const double> s, std::span<const double> a,
+              std::span<const double> s_next, std::span<const double> omega);
+};
+
+// Fails, naming the first problem, unless the dims are positive, the arrays
+// have the lengths they imply and every value is finite.
+Status ValidateDataset(const ModelDataset& data);
+
+struct FitProgress {
+  int epoch = 0, epochs = 0;
+  double train_log_likelihood = 0, held_out_log_likelihood = 0;
+};
+
+struct FitOptions {
+  model::ModelInput input = model::MODEL_INPUT_STATE_ACTION_CONFIGURATION;
+  std::vector<int> hidden = {32};
+  int epochs = 40;
+  int batch_size = 256;
+  double learning_rate = 3e-3;
+  double held_out_fraction = 0.1;  // in (0, 1)
+  uint64_t seed = 1;
+  double min_log_variance = -15, max_log_variance = 2;
+  std::function<void(const FitProgress&)> progress;  // after each epoch
+};
+
+struct FitReport {
+  double train_log_likelihood = 0, held_out_log_likelihood = 0;
+  size_t train_transitions = 0, held_out_transitions = 0;
+  int best_epoch = 0;
+};
+
+struct FittedModel {
+  GaussianMlpModel model;
+  FitReport report;
+};
+
+// Fails on invalid data (ValidateDataset), fewer than 20 transitions, or
+// options out of range.
+Result<FittedModel> FitGaussianMlpModel(const ModelDataset& data,
+                                        const FitOptions& options);
+
+// The fitting objective on `rows` of `data`: the mean log-likelihood and,
+// when `gradient` is given, its gradient in model.network_params(). Exposed for
+// tests. Preconditions: the dims match; rows are in range.
+double BatchLogLikelihood(const GaussianMlpModel& model,
+                          const ModelDataset& data,
+                          std::span<const size_t> rows,
+                          std::vector<double>* gradient);
+
+// Mean log P_ω(s'|s, a) per transition of any model over `data`. Fails on
+// invalid or empty data or dims that differ from the model's.
+Result<double> MeanLogLikelihood(const TransitionModel& model,
+                                 const ModelDataset& data);
+
+}  // namespace remps
+
+#endif  // REMPS_COMMON_MODEL_MODEL_FITTING_H_
