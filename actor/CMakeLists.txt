@@ -1,12 +1,12 @@
 remps_library(NAME remps_actor_core
-  SRCS actor_core.cc
-  HDRS actor_core.h
-  DEPS remps_rollout remps_registry remps_transport)
+  SRCS actor_core.cc recording.cc
+  HDRS actor_core.h recording.h
+  DEPS remps_rollout remps_registry remps_transport remps_record)
 
 remps_binary(NAME remps-actor
   SRCS actor_main.cc
   DEPS remps_actor_core remps_config remps_transport_dds)
 
 remps_test(NAME actor_core_test
-  SRCS actor_core_test.cc
+  SRCS actor_core_test.cc recording_test.cc
   DEPS remps_actor_core remps_config)

@@ -7,12 +7,18 @@
 //   XML [--profile NAME]
 // NAME is the participant profile of XML (default remps_shm; remps_udp for
 // several machines, see docs/operations.md).
+//
+//   remps-actor --config FILE --record OUT --transitions N [--seed S]
+//   [--actor-id K] [--omega-range LO:HI]
+// records a data set for model fitting instead (actor/recording.h) and exits;
+// started by `remps collect`.
 
 #include <chrono>
 #include <cstdio>
 #include <deque>
 
 #include "actor/actor_core.h"
+#include "actor/recording.h"
 #include "common/base/logging.h"
 #include "common/base/process.h"
 #include "common/config/experiment_config.h"
@@ -27,7 +33,67 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
+int RunRecording(int argc, char** argv) {
+  InstallShutdownHandlers();
+  const auto flags = ParseFlags(
+      argc, argv,
+      {"config", "record", "transitions", "seed", "actor-id", "omega-range"},
+      {"config", "record", "transitions"});
+  if (!flags) {
+    std::fprintf(stderr, "remps-actor: %s\n", flags.error().message().c_str());
+    return 2;
+  }
+  const auto config = LoadExperimentConfig(flags->at("config"));
+  const auto transitions = FlagAsUnsigned(*flags, "transitions");
+  if (!config || !transitions) {
+    std::fprintf(
+        stderr, "remps-actor: %s\n",
+        (!config ? config.error() : transitions.error()).message().c_str());
+    return 2;
+  }
+  RecordingOptions options{.out = flags->at("record"),
+                           .transitions = *transitions};
+  for (const char* name : {"seed", "actor-id"}) {
+    if (!flags->count(name)) continue;
+    const auto value = FlagAsUnsigned(*flags, name);
+    if (!value) {
+      std::fprintf(stderr, "remps-actor: %s\n",
+                   value.error().message().c_str());
+      return 2;
+    }
+    if (std::string(name) == "seed") {
+      options.seed = *value;
+    } else {
+      options.actor_id = static_cast<uint32_t>(*value);
+    }
+  }
+  if (flags->count("omega-range")) {
+    const Status parsed = ParseOmegaRange(
+        flags->at("omega-range"), options.omega_low, options.omega_high);
+    if (!parsed) {
+      std::fprintf(stderr, "remps-actor: %s\n",
+                   parsed.error().message().c_str());
+      return 2;
+    }
+  }
+  (void)InitLogging("remps-actor-" + std::to_string(options.actor_id), "info");
+  options.progress = [&](uint64_t done, uint64_t episodes) {
+    spdlog::info("recorded {} transitions ({} episodes) to {}", done, episodes,
+                 options.out.string());
+  };
+  const auto summary = RecordTransitions(*config, options);
+  if (!summary) {
+    std::fprintf(stderr, "remps-actor: %s\n",
+                 summary.error().message().c_str());
+    return 1;
+  }
+  return 0;
+}
+
 int RunActor(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--record") return RunRecording(argc, argv);
+  }
   // First of all: a SIGTERM during start-up must still end in a clean shutdown
   // that deletes the participant and its shared-memory segments.
   InstallShutdownHandlers();

@@ -26,12 +26,20 @@ remps_library(NAME remps_monitor_command
   HDRS monitor_command.h
   DEPS remps_monitor_view remps_transport_dds remps_configurator_core)
 
+# `remps collect`, `remps fit`, `remps evaluate`.
+remps_library(NAME remps_model_commands
+  SRCS model_commands.cc command_flags.cc
+  HDRS model_commands.h command_flags.h
+  DEPS remps_run_command remps_model remps_record remps_registry)
+
 remps_binary(NAME remps
   SRCS remps_main.cc
-  DEPS remps_demo remps_run_command remps_aggregate remps_monitor_command)
+  DEPS remps_demo remps_run_command remps_aggregate remps_monitor_command
+       remps_model_commands)
 # `remps run --actors N` starts these from its own directory.
 add_dependencies(remps remps-learner remps-actor remps-configurator)
 
 remps_test(NAME deploy_test
   SRCS aggregate_test.cc run_command_test.cc monitor_view_test.cc plot_test.cc
-  DEPS remps_aggregate remps_run_command remps_monitor_view)
+       command_flags_test.cc
+  DEPS remps_aggregate remps_run_command remps_monitor_view remps_model_commands)

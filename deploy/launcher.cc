@@ -15,7 +15,6 @@
 #include "deploy/bus_file.h"
 
 namespace remps {
-namespace {
 
 using namespace std::chrono_literals;
 
@@ -33,12 +32,10 @@ pid_t Spawn(const std::vector<std::string>& argv) {
     args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   execv(args[0], args.data());
-  std::fprintf(stderr, "remps run: cannot start %s\n", args[0]);
+  std::fprintf(stderr, "remps: cannot start %s\n", args[0]);
   _exit(127);
 }
 
-// SIGTERM, a bounded wait (10 s), then SIGKILL for what is left; reaps
-// everything.
 void StopAll(std::vector<pid_t>& children) {
   for (pid_t pid : children) kill(pid, SIGTERM);
   const auto deadline = std::chrono::steady_clock::now() + 10s;
@@ -57,8 +54,6 @@ void StopAll(std::vector<pid_t>& children) {
   }
   children.clear();
 }
-
-}  // namespace
 
 int LaunchDistributedRun(const LaunchOptions& options) {
   std::error_code error;

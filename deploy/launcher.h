@@ -8,8 +8,11 @@
 #ifndef REMPS_DEPLOY_LAUNCHER_H_
 #define REMPS_DEPLOY_LAUNCHER_H_
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "experiment.pb.h"
 
@@ -27,6 +30,16 @@ struct LaunchOptions {
 
 // Returns the process exit status: the learner's, or 130 when interrupted.
 int LaunchDistributedRun(const LaunchOptions& options);
+
+// The directory of the running executable, where the remps-* binaries are.
+std::filesystem::path ExecutableDir();
+
+// Starts argv[0] (a path) with `argv`; returns its pid.
+pid_t Spawn(const std::vector<std::string>& argv);
+
+// SIGTERM, a bounded wait (10 s), then SIGKILL for what is left; reaps
+// everything and clears `children`.
+void StopAll(std::vector<pid_t>& children);
 
 }  // namespace remps
 

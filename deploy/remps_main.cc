@@ -11,6 +11,7 @@
 
 #include "deploy/aggregate.h"
 #include "deploy/demo.h"
+#include "deploy/model_commands.h"
 #include "deploy/monitor_command.h"
 #include "deploy/plot.h"
 #include "deploy/run_command.h"
@@ -32,6 +33,13 @@ commands:
   plot [--out DIR] [--columns a,b] [--group NAME] RUN_DIR... [--group ...]
       return, episode length and omega per iteration, mean and 95% band over
       the runs of each group, to PNG and SVG (gnuplot)
+  collect CONFIG --out DIR [--transitions N] [--actors K] [--omega-range LO:HI]
+      actors record transitions under the config's initial policy and random
+      configurations, for model fitting
+  fit DATA... --out MODEL [--hidden W,W] [--epochs N] [--held-out F] ...
+      fit a diagonal Gaussian MLP transition model to recordings
+  evaluate MODEL DATA... [--exact CONFIG]
+      a fitted model's log-likelihood on recordings (and the exact model's)
   aggregate, chain-surface
       result tables of the chain experiments (see docs/results-chain.md)
 )";
@@ -77,6 +85,9 @@ int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (command == "demo") return Demo(args);
   if (command == "run") return Run(args);
+  if (command == "collect") return remps::CollectCommand(args);
+  if (command == "fit") return remps::FitCommand(args);
+  if (command == "evaluate") return remps::EvaluateCommand(args);
   if (command == "monitor") return remps::MonitorCommand(args);
   if (command == "approve") return remps::ApproveCommand(args);
   if (command == "plot") return remps::PlotCommand(args);

@@ -33,6 +33,30 @@ Result<uint64_t> ParseCount(const std::string& flag, const std::string& text,
 
 }  // namespace
 
+Result<config::ExperimentConfig> LoadConfigWithOverrides(
+    const std::string& config_path, const std::vector<std::string>& overrides) {
+  if (config_path.empty()) return InvalidArgumentError("missing CONFIG file");
+  std::ifstream in(config_path);
+  if (!in) return IoError("cannot open config file '" + config_path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  REMPS_ASSIGN_OR_RETURN(config::ExperimentConfig config,
+                         ParseExperimentConfig(text.str(), config_path));
+  for (const std::string& assignment : overrides) {
+    REMPS_RETURN_IF_ERROR(ApplyOverride(assignment, config));
+  }
+  const Status valid = ValidateExperimentConfig(config);
+  if (!valid) return std::unexpected(valid.error().WithContext(config_path));
+  // The learner may run elsewhere (another directory, a run directory's
+  // copy of the config): a relative model path is fixed here.
+  if (!config.model().learned_model_path().empty()) {
+    config.mutable_model()->set_learned_model_path(
+        std::filesystem::absolute(config.model().learned_model_path())
+            .string());
+  }
+  return config;
+}
+
 // One actor per core: on this workload the learner sleeps while actors
 // simulate and the actors sleep while it optimises.
 int DefaultActors() {
@@ -78,18 +102,8 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
                                   "': one CONFIG only");
     }
   }
-  if (config_path.empty()) return InvalidArgumentError("missing CONFIG file");
-  std::ifstream in(config_path);
-  if (!in) return IoError("cannot open config file '" + config_path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
   REMPS_ASSIGN_OR_RETURN(config::ExperimentConfig config,
-                         ParseExperimentConfig(text.str(), config_path));
-  for (const std::string& assignment : overrides) {
-    REMPS_RETURN_IF_ERROR(ApplyOverride(assignment, config));
-  }
-  const Status valid = ValidateExperimentConfig(config);
-  if (!valid) return std::unexpected(valid.error().WithContext(config_path));
+                         LoadConfigWithOverrides(config_path, overrides));
   RunCommand command{
       .config = config,
       .run_dir = values.count("--out")

@@ -30,6 +30,15 @@ struct RunCommand {
   bool resume = false;  // --resume DIR: continue the run in DIR
 };
 
+// Reads a text-format config, applies `overrides` ("field.path=value") in
+// order and validates the result; a relative model.learned_model_path is made
+// absolute. Errors name the file, the override or the field.
+Result<config::ExperimentConfig> LoadConfigWithOverrides(
+    const std::string& config_path, const std::vector<std::string>& overrides);
+
+// The default number of actor processes: one per core.
+int DefaultActors();
+
 // Parses the arguments after `run`. Errors name the flag, the file or the
 // field.
 Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args);

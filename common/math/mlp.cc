@@ -11,6 +11,15 @@ namespace {
 using RowMajorMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+// tanh through Eigen's vectorised exp: tanh z = 1 − 2 / (e^{2z} + 1). Eigen
+// has no vectorised tanh for double, and the scalar one dominated the cost of
+// evaluating a learned model over a projection's samples. Exact to ~1e-16
+// absolute; saturates correctly (e^{2z} = inf gives 1, 0 gives −1).
+template <typename Derived>
+auto FastTanh(const Eigen::ArrayBase<Derived>& z) {
+  return 1.0 - 2.0 / ((2.0 * z).exp() + 1.0);
+}
+
 }  // namespace
 
 Result<Mlp> Mlp::Create(int input_dim, const std::vector<int>& hidden_widths,
@@ -111,7 +120,7 @@ void Mlp::ForwardFromFirstPreActivation(std::span<const double> z,
     Eigen::Map<Eigen::VectorXd>(y.data(), y.size()) = pre;
     return;
   }
-  ws.activations[1] = pre.array().tanh();
+  ws.activations[1] = FastTanh(pre.array());
   ForwardLayers(1, y, ws);
 }
 
@@ -128,7 +137,7 @@ void Mlp::ForwardLayers(int first, std::span<double> y,
           w * ws.activations[l] + b;
     } else {
       ws.activations[l + 1].noalias() = w * ws.activations[l] + b;
-      ws.activations[l + 1] = ws.activations[l + 1].array().tanh();
+      ws.activations[l + 1] = FastTanh(ws.activations[l + 1].array());
     }
   }
 }
@@ -174,7 +183,7 @@ void Mlp::ForwardBatch(const Eigen::MatrixXd& x, Eigen::MatrixXd& y,
     Eigen::MatrixXd& target = l + 1 == num_layers() ? y : ws.activations[l + 1];
     target.noalias() = w * ws.activations[l];
     target.colwise() += b;
-    if (l + 1 < num_layers()) target = target.array().tanh();
+    if (l + 1 < num_layers()) target = FastTanh(target.array());
   }
 }
 

@@ -15,11 +15,11 @@ namespace {
 const double kLog2Pi = std::log(2 * std::numbers::pi);
 constexpr uint32_t kFormatVersion = 1;
 
-double Softplus(double x) {
-  return std::log1p(std::exp(-std::abs(x))) + std::max(x, 0.0);
-}
-double Sigmoid(double x) {
-  return x >= 0 ? 1 / (1 + std::exp(-x)) : std::exp(x) / (1 + std::exp(x));
+// softplus(x) = log(1 + e^x) and its derivative σ(x), from one exp.
+double Softplus(double x, double* sigmoid) {
+  const double e = std::exp(-std::abs(x));
+  if (sigmoid) *sigmoid = x >= 0 ? 1 / (1 + e) : e / (1 + e);
+  return std::log1p(e) + std::max(x, 0.0);
 }
 
 int FeatureCount(const GaussianMlpModelShape& shape) {
@@ -173,9 +173,12 @@ void GaussianMlpModel::InitRandom(Rng& rng) {
 
 double GaussianMlpModel::ClipLogVariance(double raw, double* derivative) const {
   const double hi = shape_.max_log_variance, lo = shape_.min_log_variance;
-  const double upper = hi - Softplus(hi - raw);
-  const double value = lo + Softplus(upper - lo);
-  if (derivative) *derivative = Sigmoid(hi - raw) * Sigmoid(upper - lo);
+  double d_upper = 0, d_value = 0;
+  // Both derivatives are σ of the softplus arguments: d/draw softplus(hi −
+  // raw) = −σ(hi − raw), and the outer softplus's is σ(upper − lo).
+  const double upper = hi - Softplus(hi - raw, &d_upper);
+  const double value = lo + Softplus(upper - lo, &d_value);
+  if (derivative) *derivative = d_upper * d_value;
   return value;
 }
 

@@ -1,6 +1,7 @@
 #include "learner/runner/algorithm_factory.h"
 
 #include "common/model/chain_model.h"
+#include "common/model/gaussian_mlp_model.h"
 #include "common/registry/registry.h"
 #include "learner/baselines/gpomdp.h"
 #include "learner/baselines/spmi.h"
@@ -9,6 +10,29 @@
 
 namespace remps {
 namespace {
+
+// The model of model.learned_model_path, checked against the environment.
+Result<std::shared_ptr<const TransitionModel>> LoadLearnedModel(
+    const config::ExperimentConfig& config) {
+  const std::string& path = config.model().learned_model_path();
+  REMPS_ASSIGN_OR_RETURN(GaussianMlpModel model, GaussianMlpModel::Load(path));
+  REMPS_ASSIGN_OR_RETURN(auto exact, MakeExactModel(config.environment()));
+  if (model.state_dim() != exact->state_dim() ||
+      model.action_dim() != exact->action_dim() ||
+      model.configuration_dim() != exact->configuration_dim()) {
+    return InvalidArgumentError(
+        "model.learned_model_path: " + path + " models " +
+        std::to_string(model.state_dim()) + "/" +
+        std::to_string(model.action_dim()) + "/" +
+        std::to_string(model.configuration_dim()) +
+        " state/action/configuration dims, the environment has " +
+        std::to_string(exact->state_dim()) + "/" +
+        std::to_string(exact->action_dim()) + "/" +
+        std::to_string(exact->configuration_dim()));
+  }
+  return std::shared_ptr<const TransitionModel>(
+      std::make_shared<GaussianMlpModel>(std::move(model)));
+}
 
 Result<std::shared_ptr<const TransitionModel>> ProjectionModel(
     const config::ExperimentConfig& config, bool mis_specified) {
@@ -25,6 +49,14 @@ Result<std::shared_ptr<const TransitionModel>> ProjectionModel(
     variant.k_only_in_s1 = true;
     return std::shared_ptr<const TransitionModel>(
         new ChainTransitionModel(variant));
+  }
+  if (!config.model().learned_model_path().empty()) {
+    if (mis_specified) {
+      return InvalidArgumentError(
+          "algorithm.remps.mis_specified_chain_model and "
+          "model.learned_model_path exclude each other");
+    }
+    return LoadLearnedModel(config);
   }
   REMPS_ASSIGN_OR_RETURN(auto model, MakeExactModel(env));
   return std::shared_ptr<const TransitionModel>(std::move(model));

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/config/experiment_config.h"
+#include "common/model/gaussian_mlp_model.h"
 
 namespace remps {
 namespace {
@@ -144,6 +145,58 @@ TEST_F(RunnerTest, StateKernelOnTheChainFailsWithTheReason) {
   ASSERT_FALSE(outcome.has_value());
   EXPECT_EQ(outcome.error().code(), ErrorCode::kNotIdentifiable);
   EXPECT_NE(outcome.error().message().find("iteration 1/4"), std::string::npos);
+}
+
+TEST_F(RunnerTest, ALearnedModelReplacesTheExactOneInTheProjection) {
+  std::filesystem::create_directories(dir_);
+  // A learned model in which the action moves the cart and ω has no effect at
+  // all, so the projection must leave ω where it is — unlike with the exact
+  // model.
+  auto flat = *GaussianMlpModel::Create(
+      {.state_dim = 4,
+       .action_dim = 1,
+       .configuration_dim = 1,
+       .input = model::MODEL_INPUT_STATE_ACTION_CONFIGURATION,
+       .hidden = {}});
+  std::vector<double> params = flat.network_params();
+  params[1 * 6 + 4] = 1.0;  // mean of the velocity change: W(1, action)
+  flat.SetNetworkParams(params);
+  ASSERT_TRUE(flat.Save(dir_ / "flat.pb").has_value());
+  auto config = *ParseExperimentConfig(
+      R"pb(
+        name: "learned"
+        environment {
+          cartpole {}
+          initial_omega: 8
+        }
+        policy { linear_softmax {} }
+        algorithm {
+          remps { epsilon: 0.01 projection: PROJECTION_STATE_KERNEL }
+        }
+        transitions_per_iteration: 3000
+        iterations: 2
+      )pb",
+      "test");
+  const auto exact = RunExperiment(config, {.run_dir = dir_ / "exact"});
+  config.mutable_model()->set_learned_model_path((dir_ / "flat.pb").string());
+  const auto learned = RunExperiment(config, {.run_dir = dir_ / "learned"});
+  ASSERT_TRUE(exact.has_value()) << exact.error().message();
+  ASSERT_TRUE(learned.has_value()) << learned.error().message();
+  EXPECT_LT(exact->omega[0], 8.0 - 1e-4);
+  EXPECT_NEAR(learned->omega[0], 8.0, 1e-6);
+  EXPECT_NE(learned->theta, std::vector<double>(learned->theta.size(), 0.0));
+
+  // A model of other dims, and a missing one, are refused by name.
+  const auto other = *GaussianMlpModel::Create(
+      {.state_dim = 3, .action_dim = 1, .configuration_dim = 1});
+  ASSERT_TRUE(other.Save(dir_ / "other.pb").has_value());
+  config.mutable_model()->set_learned_model_path((dir_ / "other.pb").string());
+  const auto mismatched = RunExperiment(config, {.run_dir = dir_ / "other"});
+  ASSERT_FALSE(mismatched.has_value());
+  EXPECT_NE(mismatched.error().message().find("model.learned_model_path"),
+            std::string::npos);
+  config.mutable_model()->set_learned_model_path((dir_ / "none.pb").string());
+  EXPECT_FALSE(RunExperiment(config, {.run_dir = dir_ / "none"}).has_value());
 }
 
 }  // namespace

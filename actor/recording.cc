@@ -1,0 +1,136 @@
+#include "actor/recording.h"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "common/base/random.h"
+#include "common/record/transition_record.h"
+#include "common/registry/registry.h"
+#include "common/rollout/rollout.h"
+
+namespace remps {
+namespace {
+
+Result<std::vector<double>> ParseList(const std::string& text) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    size_t used = 0;
+    double value = 0;
+    try {
+      value = std::stod(item, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used != item.size() || item.empty() || !std::isfinite(value)) {
+      return InvalidArgumentError("'" + item + "' is not a number");
+    }
+    values.push_back(value);
+  }
+  if (values.empty()) return InvalidArgumentError("empty list");
+  return values;
+}
+
+// Completes and checks the configuration box against the space.
+Status ResolveBounds(const ConfigurationSpace& space, std::vector<double>& low,
+                     std::vector<double>& high) {
+  const size_t dim = static_cast<size_t>(space.dim());
+  if (low.empty() && high.empty()) {
+    low = space.low;
+    high = space.high;
+  }
+  if (low.size() == 1 && dim > 1) low.assign(dim, low[0]);
+  if (high.size() == 1 && dim > 1) high.assign(dim, high[0]);
+  if (low.size() != dim || high.size() != dim) {
+    return InvalidArgumentError("the configuration range needs " +
+                                std::to_string(dim) + " values per bound");
+  }
+  for (size_t k = 0; k < dim; ++k) {
+    if (!(low[k] <= high[k]) || low[k] < space.low[k] ||
+        high[k] > space.high[k]) {
+      return OutOfRangeError("configuration range [" + std::to_string(low[k]) +
+                             ", " + std::to_string(high[k]) + "] of " +
+                             space.names[k] + " is not inside [" +
+                             std::to_string(space.low[k]) + ", " +
+                             std::to_string(space.high[k]) + "]");
+    }
+  }
+  return OkStatus();
+}
+
+}  // namespace
+
+Status ParseOmegaRange(const std::string& text, std::vector<double>& low,
+                       std::vector<double>& high) {
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) {
+    return InvalidArgumentError("configuration range '" + text +
+                                "' is not LO:HI");
+  }
+  auto lo = ParseList(text.substr(0, colon));
+  auto hi = ParseList(text.substr(colon + 1));
+  if (!lo || !hi) {
+    return InvalidArgumentError("configuration range '" + text +
+                                "': " + (!lo ? lo : hi).error().message());
+  }
+  low = std::move(*lo);
+  high = std::move(*hi);
+  return OkStatus();
+}
+
+Result<RecordingSummary> RecordTransitions(
+    const config::ExperimentConfig& config, const RecordingOptions& options) {
+  if (options.transitions == 0) {
+    return InvalidArgumentError("recording: transitions must be positive");
+  }
+  REMPS_ASSIGN_OR_RETURN(auto env, MakeEnvironment(config.environment()));
+  const EnvSpec spec = env->spec();
+  std::vector<double> low = options.omega_low, high = options.omega_high;
+  REMPS_RETURN_IF_ERROR(ResolveBounds(spec.configuration_space, low, high));
+  const uint64_t config_seed = config.has_seed() ? config.seed() : 1;
+  REMPS_ASSIGN_OR_RETURN(auto policy,
+                         MakePolicy(config.policy(), spec, config_seed));
+  REMPS_ASSIGN_OR_RETURN(
+      RolloutWorker worker,
+      RolloutWorker::Create(std::move(env), std::move(policy)));
+
+  record::RecordHeader header;
+  header.set_environment(spec.name);
+  header.set_state_dim(spec.observation_space.dim());
+  header.set_action_dim(spec.action_space.dim());
+  header.set_configuration_dim(spec.configuration_space.dim());
+  header.set_description("actor " + std::to_string(options.actor_id) +
+                         ", seed " + std::to_string(options.seed) +
+                         ", policy at its initial parameters, omega uniform");
+  REMPS_ASSIGN_OR_RETURN(TransitionRecordWriter writer,
+                         TransitionRecordWriter::Create(options.out, header));
+
+  const uint64_t stream = DeriveSeed(options.seed, {options.actor_id});
+  Rng omega_rng(DeriveSeed(stream, {1}));
+  const int max_steps = std::max(spec.max_episode_steps, 1);
+  TransitionBatch episode(spec.observation_space.dim(), spec.action_space.dim(),
+                          static_cast<size_t>(max_steps));
+  std::vector<double> omega(low.size());
+  RecordingSummary summary;
+  uint64_t next_report = options.transitions / 10;
+  while (summary.transitions < options.transitions) {
+    for (size_t k = 0; k < omega.size(); ++k)
+      omega[k] = low[k] + (high[k] - low[k]) * omega_rng.Uniform();
+    REMPS_RETURN_IF_ERROR(worker.env().Configure(omega));
+    episode.Clear();
+    worker.RunEpisode(EpisodeSeed(stream, summary.episodes), summary.episodes,
+                      episode);
+    REMPS_RETURN_IF_ERROR(writer.Append(omega, episode));
+    summary.transitions += episode.size();
+    ++summary.episodes;
+    if (options.progress && summary.transitions >= next_report) {
+      options.progress(summary.transitions, summary.episodes);
+      next_report += std::max<uint64_t>(options.transitions / 10, 1);
+    }
+  }
+  REMPS_RETURN_IF_ERROR(writer.Close());
+  return summary;
+}
+
+}  // namespace remps

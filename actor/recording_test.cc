@@ -1,0 +1,99 @@
+#include "actor/recording.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "common/config/experiment_config.h"
+#include "common/record/transition_record.h"
+
+namespace remps {
+namespace {
+
+namespace fs = std::filesystem;
+
+config::ExperimentConfig CartPoleConfig() {
+  return *ParseExperimentConfig(R"(
+    name: "record"
+    environment { cartpole {} }
+    policy { linear_softmax {} }
+    algorithm { remps { projection: PROJECTION_STATE_KERNEL } }
+  )",
+                                "test");
+}
+
+class RecordingTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("remps_recording_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(RecordingTest, WholeEpisodesUnderConfigurationsInsideTheRange) {
+  const auto summary =
+      RecordTransitions(CartPoleConfig(), {.out = dir_ / "a.rec",
+                                           .transitions = 500,
+                                           .seed = 3,
+                                           .omega_low = {2.0},
+                                           .omega_high = {5.0}});
+  ASSERT_TRUE(summary.has_value()) << summary.error().message();
+  EXPECT_GE(summary->transitions, 500u);
+  auto reader = TransitionRecordReader::Open(dir_ / "a.rec");
+  ASSERT_TRUE(reader.has_value());
+  EXPECT_EQ(reader->header().environment(), "cartpole");
+  uint64_t transitions = 0, chunks = 0;
+  RecordedChunk chunk;
+  std::vector<double> omegas;
+  while (*reader->Next(chunk)) {
+    ++chunks;
+    transitions += chunk.batch->size();
+    ASSERT_EQ(chunk.omega.size(), 1u);
+    EXPECT_GE(chunk.omega[0], 2.0);
+    EXPECT_LE(chunk.omega[0], 5.0);
+    omegas.push_back(chunk.omega[0]);
+    // One episode per chunk, ending in a terminal or the time limit.
+    const DoneFlag last = chunk.batch->done(chunk.batch->size() - 1);
+    EXPECT_TRUE(last == DoneFlag::kTerminal || last == DoneFlag::kTimeLimit);
+  }
+  EXPECT_EQ(transitions, summary->transitions);
+  EXPECT_EQ(chunks, summary->episodes);
+  EXPECT_NE(omegas.front(), omegas.back());
+  // Another actor id draws another stream.
+  const auto other = RecordTransitions(CartPoleConfig(), {.out = dir_ / "b.rec",
+                                                          .transitions = 500,
+                                                          .seed = 3,
+                                                          .actor_id = 1,
+                                                          .omega_low = {2.0},
+                                                          .omega_high = {5.0}});
+  ASSERT_TRUE(other.has_value());
+  auto other_reader = TransitionRecordReader::Open(dir_ / "b.rec");
+  ASSERT_TRUE(other_reader.has_value());
+  ASSERT_TRUE(*other_reader->Next(chunk));
+  EXPECT_NE(chunk.omega[0], omegas.front());
+}
+
+TEST_F(RecordingTest, RangesOutsideTheConfigurationSpaceAreRejected) {
+  std::vector<double> low, high;
+  ASSERT_TRUE(ParseOmegaRange("0.5:15", low, high).has_value());
+  EXPECT_EQ(low, std::vector<double>{0.5});
+  EXPECT_EQ(high, std::vector<double>{15});
+  EXPECT_FALSE(ParseOmegaRange("0.5-15", low, high).has_value());
+  EXPECT_FALSE(ParseOmegaRange("a:1", low, high).has_value());
+  const auto outside = RecordTransitions(
+      CartPoleConfig(),
+      {.out = dir_ / "c.rec", .omega_low = {1}, .omega_high = {99}});
+  ASSERT_FALSE(outside.has_value());
+  EXPECT_NE(outside.error().message().find("not inside"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "c.rec"));
+  EXPECT_FALSE(RecordTransitions(CartPoleConfig(),
+                                 {.out = dir_ / "d.rec", .transitions = 0})
+                   .has_value());
+}
+
+}  // namespace
+}  // namespace remps

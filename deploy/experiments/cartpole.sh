@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# Reproduces docs/results-cartpole.md: the configurable cart-pole (thesis §5.2) through
+# `remps run` with actor processes — REMPS and G(PO)MDP with the exact model and with a
+# learned one — then the tables and figures.
+#   bash deploy/experiments/cartpole.sh [RUNS_DIR [SECTION...]]
+# RUNS_DIR defaults to runs/cartpole; SECTIONs (default all, in this order): model,
+# exact, gpomdp, learned, report. A run that already completed in RUNS_DIR is kept,
+# so an interrupted reproduction continues where it stopped. Set SEEDS (default
+# "1 2 3 4 5") and LEARNED_ITERATIONS (default 500) to change the scale. On the
+# 2-core machine of docs/performance.md: model 15 s, exact ~45 min, gpomdp ~15 min,
+# learned ~75 min.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+remps=${REMPS:-build/bin/remps}  # REMPS: another build of the binaries
+runs=${1:-runs/cartpole}
+shift || true
+sections=${*:-model exact gpomdp learned report}
+seeds=${SEEDS:-1 2 3 4 5}
+learned_iterations=${LEARNED_ITERATIONS:-500}
+model_dir=runs/cartpole-model
+data=docs/data/cartpole
+figures=docs/figures
+[ -x "$remps" ] || { echo "build first: bash deploy/main.sh" >&2; exit 1; }
+mkdir -p "$runs/logs" "$data" "$figures"
+
+run() {  # run NAME CONFIG [--set ...]: skipped if NAME already completed
+  local name=$1 config=$2
+  shift 2
+  if grep -qs 'status: "completed"' "$runs/$name/summary.txt"; then
+    echo "  $name: completed before, kept"
+    return
+  fi
+  rm -rf "${runs:?}/$name"
+  echo "  $name"
+  "$remps" run "$config" --actors 2 --out "$runs/$name" "$@" > "$runs/logs/$name.log" 2>&1
+}
+
+for section in $sections; do
+  case $section in
+  model)
+    echo "cartpole: learned model (collect 200 000 transitions, fit, evaluate)"
+    rm -rf "$model_dir"
+    "$remps" collect deploy/configs/cartpole_remps.txt --out "$model_dir/data" \
+      --transitions 200000 --actors 2 --omega-range 0.5:15 --seed 1 2>&1 | grep -v '\[info\]'
+    "$remps" collect deploy/configs/cartpole_remps.txt --out "$model_dir/test" \
+      --transitions 50000 --actors 2 --omega-range 0.5:15 --seed 2 2>&1 | grep -v '\[info\]'
+    "$remps" fit "$model_dir/data" --out "$model_dir/model.pb" --hidden 16 --epochs 30 \
+      --seed 1 | tee "$model_dir/fit.log" | tail -n 1
+    {
+      tail -n 1 "$model_dir/fit.log"
+      "$remps" evaluate "$model_dir/model.pb" "$model_dir/test" \
+        --exact deploy/configs/cartpole_remps.txt
+    } > "$data/model.txt"
+    grep -E '^epoch' "$model_dir/fit.log" |
+      awk 'BEGIN { print "epoch,train_ll,held_out_ll" } { print $2 "," $5 "," $7 }' |
+      sed 's|/[0-9]*,|,|' > "$data/model_fit.csv"
+    cat "$data/model.txt"
+    ;;
+  exact)
+    echo "cartpole: REMPS, exact model, 2000 iterations of 100 000 transitions"
+    for s in $seeds; do run "remps-exact-s$s" deploy/configs/cartpole_remps.txt --set seed=$s; done
+    ;;
+  gpomdp)
+    echo "cartpole: G(PO)MDP, exact and learned model, 2000 iterations of 250 episodes"
+    for s in $seeds; do
+      run "gpomdp-exact-s$s" deploy/configs/cartpole_gpomdp.txt --set seed=$s
+      run "gpomdp-learned-s$s" deploy/configs/cartpole_gpomdp_learned.txt --set seed=$s
+    done
+    ;;
+  learned)
+    echo "cartpole: REMPS, learned model, $learned_iterations iterations of 50 000 transitions"
+    for s in $seeds; do
+      run "remps-learned-s$s" deploy/configs/cartpole_remps_learned.txt --set seed=$s \
+        --set iterations="$learned_iterations"
+    done
+    ;;
+  report)
+    echo "cartpole: tables and figures"
+    echo "method,column,final_mean,ci_low,ci_high,runs" > "$data/final.csv"
+    for method in remps-exact gpomdp-exact remps-learned gpomdp-learned; do
+      ls -d "$runs/$method"-s* > /dev/null 2>&1 || continue
+      for column in omega_0 return_mean length_mean; do
+        "$remps" aggregate --column "$column" "$runs/$method"-s* |
+          tail -n 1 | awk -F, -v m="$method" -v c="$column" '{ print m "," c "," $2 "," $3 "," $4 "," $5 }' \
+          >> "$data/final.csv"
+        "$remps" aggregate --column "$column" "$runs/$method"-s* > "$data/${method}_${column}.csv"
+      done
+    done
+    "$remps" plot --out "$figures/cartpole_exact" --title "cart-pole, exact model" \
+      --group REMPS "$runs"/remps-exact-s* --group "G(PO)MDP" "$runs"/gpomdp-exact-s*
+    "$remps" plot --out "$figures/cartpole_learned" --title "cart-pole, learned model" \
+      --group REMPS "$runs"/remps-learned-s* --group "G(PO)MDP" "$runs"/gpomdp-learned-s*
+    column -s, -t "$data/final.csv"
+    ;;
+  *) echo "unknown section '$section' (model, exact, gpomdp, learned, report)" >&2; exit 2 ;;
+  esac
+done

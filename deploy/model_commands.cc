@@ -1,0 +1,337 @@
+#include "deploy/model_commands.h"
+
+#include <google/protobuf/text_format.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "common/base/process.h"
+#include "common/record/transition_record.h"
+#include "common/registry/registry.h"
+#include "deploy/command_flags.h"
+#include "deploy/launcher.h"
+#include "deploy/run_command.h"
+
+namespace remps {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+int Fail(const char* command, const Error& error, int status) {
+  std::fprintf(stderr, "remps %s: %s\n", command, error.message().c_str());
+  return status;
+}
+
+Result<std::vector<int>> ParseHidden(const std::string& text) {
+  std::vector<int> widths;
+  if (text == "none") return widths;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    size_t used = 0;
+    int width = 0;
+    try {
+      width = std::stoi(item, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used != item.size() || item.empty() || width < 1 || width > 4096) {
+      return InvalidArgumentError(
+          "--hidden expects widths like 32,32 or none, got '" + text + "'");
+    }
+    widths.push_back(width);
+  }
+  if (widths.empty()) return InvalidArgumentError("--hidden is empty");
+  return widths;
+}
+
+Result<model::ModelInput> ParseInput(const std::string& text,
+                                     const std::string& environment) {
+  if (text == "force") return model::MODEL_INPUT_STATE_FORCE;
+  if (text == "state-action-configuration")
+    return model::MODEL_INPUT_STATE_ACTION_CONFIGURATION;
+  if (text == "auto") {
+    return environment == "cartpole"
+               ? model::MODEL_INPUT_STATE_FORCE
+               : model::MODEL_INPUT_STATE_ACTION_CONFIGURATION;
+  }
+  return InvalidArgumentError(
+      "--input expects auto, force or state-action-configuration, got '" +
+      text + "'");
+}
+
+// Waits for every child; a failed one stops the others. Returns the exit
+// status of the command.
+int WaitForActors(std::vector<pid_t> children) {
+  int status = 0;
+  while (!children.empty()) {
+    if (ShutdownRequested()) {
+      StopAll(children);
+      return 130;
+    }
+    for (auto it = children.begin(); it != children.end();) {
+      int child_status = 0;
+      if (waitpid(*it, &child_status, WNOHANG) == *it) {
+        it = children.erase(it);
+        if (!WIFEXITED(child_status) || WEXITSTATUS(child_status) != 0) {
+          std::fprintf(stderr,
+                       "remps collect: an actor failed; stopping the others\n");
+          StopAll(children);
+          return 1;
+        }
+      } else {
+        ++it;
+      }
+    }
+    if (!children.empty()) std::this_thread::sleep_for(50ms);
+  }
+  return status;
+}
+
+}  // namespace
+
+Result<LoadedRecordings> LoadRecordings(
+    const std::vector<std::string>& inputs) {
+  LoadedRecordings loaded;
+  for (const std::string& input : inputs) {
+    std::error_code error;
+    if (fs::is_directory(input, error)) {
+      std::vector<fs::path> files;
+      for (const auto& entry : fs::directory_iterator(input, error)) {
+        if (entry.path().extension() == ".rec") files.push_back(entry.path());
+      }
+      std::sort(files.begin(), files.end());
+      if (files.empty()) {
+        return NotFoundError(input +
+                             ": a directory without recordings (*.rec)");
+      }
+      loaded.files.insert(loaded.files.end(), files.begin(), files.end());
+    } else {
+      loaded.files.push_back(input);
+    }
+  }
+  if (loaded.files.empty()) return InvalidArgumentError("no recordings given");
+  ModelDataset& data = loaded.data;
+  std::vector<double> s, a, s_next;
+  REMPS_RETURN_IF_ERROR(ForEachRecordedChunk(
+      loaded.files,
+      [&](const record::RecordHeader& header, const RecordedChunk& chunk) {
+        if (data.state_dim == 0) {
+          data.state_dim = static_cast<int>(header.state_dim());
+          data.action_dim = static_cast<int>(header.action_dim());
+          data.configuration_dim = static_cast<int>(header.configuration_dim());
+          loaded.environment = header.environment();
+        }
+        const TransitionBatch& batch = *chunk.batch;
+        for (size_t i = 0; i < batch.size(); ++i) {
+          s.assign(batch.state(i).begin(), batch.state(i).end());
+          a.assign(batch.action(i).begin(), batch.action(i).end());
+          s_next.assign(batch.next_state(i).begin(), batch.next_state(i).end());
+          data.Append(s, a, s_next, chunk.omega);
+        }
+        return OkStatus();
+      }));
+  REMPS_RETURN_IF_ERROR(ValidateDataset(data));
+  return loaded;
+}
+
+int CollectCommand(const std::vector<std::string>& args) {
+  const auto flags = ParseCommandFlags(
+      args, {"--out", "--transitions", "--actors", "--omega-range", "--seed"},
+      {"--set"});
+  if (!flags) return Fail("collect", flags.error(), 2);
+  if (flags->positional.size() != 1 || !flags->has("--out")) {
+    std::fprintf(stderr,
+                 "remps collect: usage: remps collect CONFIG --out DIR "
+                 "[--transitions N] [--actors K] [--omega-range LO:HI] "
+                 "[--seed S] [--set field=value]...\n");
+    return 2;
+  }
+  const auto config = LoadConfigWithOverrides(flags->positional[0],
+                                              flags->repeated.count("--set")
+                                                  ? flags->repeated.at("--set")
+                                                  : std::vector<std::string>{});
+  const auto transitions =
+      flags->Count("--transitions", 200'000, 1, 1'000'000'000);
+  const auto actors = flags->Count("--actors", DefaultActors(), 1, 256);
+  const auto seed = flags->Count("--seed", 1, 0, UINT64_MAX);
+  for (const auto* failed :
+       {config ? nullptr : &config.error(),
+        transitions ? nullptr : &transitions.error(),
+        actors ? nullptr : &actors.error(), seed ? nullptr : &seed.error()}) {
+    if (failed) return Fail("collect", *failed, 2);
+  }
+  if (flags->has("--omega-range")) {
+    // Checked here, before any process starts.
+    auto env = MakeEnvironment(config->environment());
+    if (!env) return Fail("collect", env.error(), 2);
+  }
+  const fs::path out = flags->values.at("--out");
+  std::error_code error;
+  fs::create_directories(out, error);
+  if (error) {
+    std::fprintf(stderr, "remps collect: cannot create '%s'\n", out.c_str());
+    return 1;
+  }
+  for (const auto& entry : fs::directory_iterator(out, error)) {
+    if (entry.path().extension() == ".rec") {
+      std::fprintf(stderr,
+                   "remps collect: '%s' already holds recordings; give another "
+                   "--out\n",
+                   out.c_str());
+      return 2;
+    }
+  }
+  const fs::path config_path = out / "collect_config.txt";
+  {
+    std::string text;
+    google::protobuf::TextFormat::PrintToString(*config, &text);
+    std::ofstream(config_path) << text;
+  }
+  const uint64_t per_actor = (*transitions + *actors - 1) / *actors;
+  std::printf("remps collect: %llu actors, %llu transitions each, into %s\n",
+              static_cast<unsigned long long>(*actors),
+              static_cast<unsigned long long>(per_actor), out.c_str());
+  std::fflush(stdout);
+  InstallShutdownHandlers();
+  std::vector<pid_t> children;
+  const fs::path actor_binary = ExecutableDir() / "remps-actor";
+  for (uint64_t k = 0; k < *actors; ++k) {
+    std::vector<std::string> argv = {
+        actor_binary.string(),
+        "--config",
+        config_path.string(),
+        "--record",
+        (out / ("actor-" + std::to_string(k) + ".rec")).string(),
+        "--transitions",
+        std::to_string(per_actor),
+        "--seed",
+        std::to_string(*seed),
+        "--actor-id",
+        std::to_string(k)};
+    if (flags->has("--omega-range")) {
+      argv.push_back("--omega-range");
+      argv.push_back(flags->values.at("--omega-range"));
+    }
+    children.push_back(Spawn(argv));
+  }
+  const int status = WaitForActors(std::move(children));
+  if (status != 0) return status;
+  const auto loaded = LoadRecordings({out.string()});
+  if (!loaded) return Fail("collect", loaded.error(), 1);
+  std::printf("remps collect: %zu transitions in %zu files, in %s\n",
+              loaded->data.size(), loaded->files.size(), out.c_str());
+  return 0;
+}
+
+int FitCommand(const std::vector<std::string>& args) {
+  const auto flags = ParseCommandFlags(
+      args, {"--out", "--hidden", "--epochs", "--batch-size", "--learning-rate",
+             "--held-out", "--seed", "--input"});
+  if (!flags) return Fail("fit", flags.error(), 2);
+  if (flags->positional.empty() || !flags->has("--out")) {
+    std::fprintf(stderr,
+                 "remps fit: usage: remps fit DATA... --out MODEL "
+                 "[--hidden W,W|none] [--epochs N] [--batch-size N] "
+                 "[--learning-rate X] [--held-out F] [--seed S] "
+                 "[--input auto|force|state-action-configuration]\n");
+    return 2;
+  }
+  FitOptions options;
+  const auto epochs = flags->Count("--epochs", options.epochs, 1, 100'000);
+  const auto batch =
+      flags->Count("--batch-size", options.batch_size, 1, 1 << 20);
+  const auto rate =
+      flags->Number("--learning-rate", options.learning_rate, 1e-9, 10);
+  const auto held =
+      flags->Number("--held-out", options.held_out_fraction, 1e-6, 0.999);
+  const auto seed = flags->Count("--seed", options.seed, 0, UINT64_MAX);
+  const auto hidden = flags->has("--hidden")
+                          ? ParseHidden(flags->values.at("--hidden"))
+                          : Result<std::vector<int>>(options.hidden);
+  for (const auto* failed :
+       {epochs ? nullptr : &epochs.error(), batch ? nullptr : &batch.error(),
+        rate ? nullptr : &rate.error(), held ? nullptr : &held.error(),
+        seed ? nullptr : &seed.error(), hidden ? nullptr : &hidden.error()}) {
+    if (failed) return Fail("fit", *failed, 2);
+  }
+  const auto loaded = LoadRecordings(flags->positional);
+  if (!loaded) return Fail("fit", loaded.error(), 2);
+  const auto input =
+      ParseInput(flags->has("--input") ? flags->values.at("--input") : "auto",
+                 loaded->environment);
+  if (!input) return Fail("fit", input.error(), 2);
+  std::printf("remps fit: %zu transitions of %s from %zu files\n",
+              loaded->data.size(), loaded->environment.c_str(),
+              loaded->files.size());
+  std::fflush(stdout);
+  options.input = *input;
+  options.hidden = *hidden;
+  options.epochs = static_cast<int>(*epochs);
+  options.batch_size = static_cast<int>(*batch);
+  options.learning_rate = *rate;
+  options.held_out_fraction = *held;
+  options.seed = *seed;
+  options.progress = [](const FitProgress& p) {
+    std::printf("epoch %4d/%d  train log-likelihood %10.4f  held-out %10.4f\n",
+                p.epoch, p.epochs, p.train_log_likelihood,
+                p.held_out_log_likelihood);
+    std::fflush(stdout);
+  };
+  const auto fitted = FitGaussianMlpModel(loaded->data, options);
+  if (!fitted) return Fail("fit", fitted.error(), 1);
+  const fs::path out = flags->values.at("--out");
+  const Status saved = fitted->model.Save(out);
+  if (!saved) return Fail("fit", saved.error(), 1);
+  std::printf(
+      "remps fit: held-out log-likelihood %.4f nats per transition (%zu "
+      "transitions; train %.4f on %zu; best epoch %d); model written to %s\n",
+      fitted->report.held_out_log_likelihood,
+      fitted->report.held_out_transitions, fitted->report.train_log_likelihood,
+      fitted->report.train_transitions, fitted->report.best_epoch, out.c_str());
+  return 0;
+}
+
+int EvaluateCommand(const std::vector<std::string>& args) {
+  const auto flags = ParseCommandFlags(args, {"--exact"});
+  if (!flags) return Fail("evaluate", flags.error(), 2);
+  if (flags->positional.size() < 2) {
+    std::fprintf(stderr,
+                 "remps evaluate: usage: remps evaluate MODEL DATA... [--exact "
+                 "CONFIG]\n");
+    return 2;
+  }
+  const auto model = GaussianMlpModel::Load(flags->positional[0]);
+  if (!model) return Fail("evaluate", model.error(), 2);
+  const auto loaded =
+      LoadRecordings({flags->positional.begin() + 1, flags->positional.end()});
+  if (!loaded) return Fail("evaluate", loaded.error(), 2);
+  const auto ll = MeanLogLikelihood(*model, loaded->data);
+  if (!ll) return Fail("evaluate", ll.error(), 2);
+  std::printf(
+      "model %s: mean log-likelihood %.4f nats per transition over %zu "
+      "transitions (held-out at fit time: %.4f)\n",
+      flags->positional[0].c_str(), *ll, loaded->data.size(),
+      model->fit_record().held_out_log_likelihood);
+  if (flags->has("--exact")) {
+    const auto config =
+        LoadConfigWithOverrides(flags->values.at("--exact"), {});
+    if (!config) return Fail("evaluate", config.error(), 2);
+    const auto exact = MakeExactModel(config->environment());
+    if (!exact) return Fail("evaluate", exact.error(), 2);
+    const auto exact_ll = MeanLogLikelihood(**exact, loaded->data);
+    if (!exact_ll) return Fail("evaluate", exact_ll.error(), 2);
+    std::printf("exact model: mean log-likelihood %.4f nats per transition\n",
+                *exact_ll);
+  }
+  return 0;
+}
+
+}  // namespace remps
