@@ -12,24 +12,9 @@ set contour base; set cntrparam levels discrete 2.5,3,4,5,6,8,9.5; unset clabel
 splot data."/surface.csv" using 1:2:3 with pm3d notitle
 unset contour; unset pm3d; unset view
 
-# Figs. 5.3/5.5: J, θ and ω per iteration, mean and 95% band over 10 seeds.
+# Figs. 5.3/5.5 (J, θ, ω per iteration) and 5.6 (SPMI) are drawn by `remps plot`
+# (chain.sh).
 set style fill transparent solid 0.25 noborder
-labels = "J(θ,ω) θ ω"
-columns = "j_exact theta_0 omega_0"
-do for [i=1:3] {
-  c = word(columns, i)
-  set output figures."/chain_".c.".png"
-  set title "Chain from (θ, ω) = (0.2, 0.8): ".word(labels, i)." per iteration, 10 seeds (mean, 95% CI)"
-  set xlabel "iteration"
-  set ylabel word(labels, i)
-  set key right center
-  plot data."/remps_".c.".csv" using 1:3:4 with filledcurves lc rgb "#1f77b4" notitle, \
-       "" using 1:2 with lines lw 2 lc rgb "#1f77b4" title "REMPS, consistent model (stationary)", \
-       data."/published_".c.".csv" using 1:3:4 with filledcurves lc rgb "#2ca02c" notitle, \
-       "" using 1:2 with lines lw 2 lc rgb "#2ca02c" title "REMPS, published combination (mis-specified)", \
-       data."/gpomdp_".c.".csv" using 1:3:4 with filledcurves lc rgb "#d62728" notitle, \
-       "" using 1:2 with lines lw 2 lc rgb "#d62728" title "G(PO)MDP"
-}
 
 # Fig. 5.4: one-step primal against projected J, and the final J, against ε.
 set output figures."/chain_epsilon.png"
@@ -39,9 +24,3 @@ plot data."/epsilon_exact.csv" using 1:2 with linespoints lw 2 title "primal (fi
      "" using 1:3 with linespoints lw 2 title "projected J (first iteration)", \
      "" using 1:4 with linespoints lw 2 title "J after 100 iterations"
 unset logscale x
-
-# Fig. 5.6: the SPMI family.
-set output figures."/chain_spmi.png"
-set title "SPMI variants on the chain from (0.2, 0.8)"
-set xlabel "iteration"; set ylabel "J(θ, ω)"; set logscale x
-plot for [v in "spmi spmi_alt spmi_sup spi_smi smi_spi"] data."/".v.".csv" using ($1+1):2 with lines lw 2 title v

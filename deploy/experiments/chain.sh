@@ -86,4 +86,15 @@ done
 
 echo "chain: figures"
 gnuplot -e "data='$data'; figures='$figures'" deploy/experiments/chain.gp
+"$remps" plot --out "$figures/chain" --columns j_exact,theta_0,omega_0 \
+  --title "chain from (0.2, 0.8), 10 seeds" \
+  --group "REMPS, consistent model" "$runs"/remps-s* \
+  --group "REMPS, published combination" "$runs"/published-s* \
+  --group "G(PO)MDP" "$runs"/gpomdp-s*
+spmi_groups=()
+for variant in spmi spmi_alt spmi_sup spi_smi smi_spi; do
+  spmi_groups+=(--group "$variant" "$runs/$variant")
+done
+"$remps" plot --out "$figures/chain_spmi" --columns j_exact \
+  --title "SPMI variants on the chain from (0.2, 0.8)" "${spmi_groups[@]}"
 echo "done: $data, $figures"
