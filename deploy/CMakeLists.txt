@@ -26,11 +26,11 @@ remps_library(NAME remps_monitor_command
   HDRS monitor_command.h
   DEPS remps_monitor_view remps_transport_dds remps_configurator_core)
 
-# `remps collect`, `remps fit`, `remps evaluate`.
+# `remps collect`, `remps fit`, `remps evaluate`, `remps sweep`.
 remps_library(NAME remps_model_commands
-  SRCS model_commands.cc command_flags.cc
-  HDRS model_commands.h command_flags.h
-  DEPS remps_run_command remps_model remps_record remps_registry)
+  SRCS model_commands.cc command_flags.cc sweep_command.cc
+  HDRS model_commands.h command_flags.h sweep_command.h
+  DEPS remps_run_command remps_model remps_record remps_registry remps_aggregate)
 
 remps_binary(NAME remps
   SRCS remps_main.cc
@@ -41,5 +41,5 @@ add_dependencies(remps remps-learner remps-actor remps-configurator)
 
 remps_test(NAME deploy_test
   SRCS aggregate_test.cc run_command_test.cc monitor_view_test.cc plot_test.cc
-       command_flags_test.cc
+       command_flags_test.cc sweep_command_test.cc
   DEPS remps_aggregate remps_run_command remps_monitor_view remps_model_commands)

@@ -12,6 +12,7 @@
 #include "deploy/aggregate.h"
 #include "deploy/demo.h"
 #include "deploy/model_commands.h"
+#include "deploy/sweep_command.h"
 #include "deploy/monitor_command.h"
 #include "deploy/plot.h"
 #include "deploy/run_command.h"
@@ -40,6 +41,8 @@ commands:
       fit a diagonal Gaussian MLP transition model to recordings
   evaluate MODEL DATA... [--exact CONFIG]
       a fitted model's log-likelihood on recordings (and the exact model's)
+  sweep RUN_DIR --omega W1,W2,... [--episodes N] [--seed S]
+      the return of a run's final policy under other configurations (CSV)
   aggregate, chain-surface
       result tables of the chain experiments (see docs/results-chain.md)
 )";
@@ -88,6 +91,7 @@ int main(int argc, char** argv) {
   if (command == "collect") return remps::CollectCommand(args);
   if (command == "fit") return remps::FitCommand(args);
   if (command == "evaluate") return remps::EvaluateCommand(args);
+  if (command == "sweep") return remps::SweepCommand(args);
   if (command == "monitor") return remps::MonitorCommand(args);
   if (command == "approve") return remps::ApproveCommand(args);
   if (command == "plot") return remps::PlotCommand(args);

@@ -1,0 +1,149 @@
+#include "deploy/sweep_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "common/registry/registry.h"
+#include "common/rollout/rollout.h"
+#include "deploy/aggregate.h"
+#include "deploy/command_flags.h"
+#include "learner/runner/checkpoint_io.h"
+
+namespace remps {
+namespace {
+
+// "1,2;3,4" → {{1, 2}, {3, 4}}: configurations separated by ';', coordinates
+// by ','. A one-dimensional sweep may list values with ',' alone.
+Result<std::vector<std::vector<double>>> ParseOmegas(const std::string& text,
+                                                     int dim) {
+  std::vector<double> values;
+  std::vector<std::vector<double>> omegas;
+  std::stringstream groups(text);
+  for (std::string group; std::getline(groups, group, ';');) {
+    std::stringstream items(group);
+    std::vector<double> omega;
+    for (std::string item; std::getline(items, item, ',');) {
+      size_t used = 0;
+      double value = 0;
+      try {
+        value = std::stod(item, &used);
+      } catch (...) {
+        used = 0;
+      }
+      if (item.empty() || used != item.size() || !std::isfinite(value)) {
+        return InvalidArgumentError("--omega: '" + item + "' is not a number");
+      }
+      omega.push_back(value);
+    }
+    if (dim == 1) {
+      for (double v : omega) omegas.push_back({v});
+    } else {
+      omegas.push_back(std::move(omega));
+    }
+  }
+  if (omegas.empty())
+    return InvalidArgumentError("--omega lists no configuration");
+  for (const auto& omega : omegas) {
+    if (static_cast<int>(omega.size()) != dim) {
+      return InvalidArgumentError("--omega: each configuration needs " +
+                                  std::to_string(dim) +
+                                  " values (separate configurations with ';')");
+    }
+  }
+  return omegas;
+}
+
+}  // namespace
+
+Result<std::vector<SweepRow>> SweepConfigurations(
+    const config::ExperimentConfig& config, std::span<const double> theta,
+    const std::vector<std::vector<double>>& omegas, size_t episodes,
+    uint64_t seed) {
+  REMPS_ASSIGN_OR_RETURN(auto env, MakeEnvironment(config.environment()));
+  const EnvSpec spec = env->spec();
+  REMPS_ASSIGN_OR_RETURN(auto policy, MakePolicy(config.policy(), spec, 1));
+  REMPS_RETURN_IF_ERROR(policy->SetParams(theta));
+  REMPS_ASSIGN_OR_RETURN(
+      RolloutWorker worker,
+      RolloutWorker::Create(std::move(env), std::move(policy)));
+  TransitionBatch episode(
+      spec.observation_space.dim(), spec.action_space.dim(),
+      static_cast<size_t>(std::max(spec.max_episode_steps, 1)));
+  std::vector<SweepRow> rows;
+  for (const auto& omega : omegas) {
+    REMPS_RETURN_IF_ERROR(worker.env().Configure(omega));
+    double sum = 0, square_sum = 0, length_sum = 0;
+    for (size_t e = 0; e < episodes; ++e) {
+      episode.Clear();
+      const EpisodeResult result =
+          worker.RunEpisode(EpisodeSeed(seed, e), e, episode);
+      sum += result.total_reward;
+      square_sum += result.total_reward * result.total_reward;
+      length_sum += static_cast<double>(result.steps);
+    }
+    const double n = static_cast<double>(episodes);
+    const double mean = sum / n;
+    const double variance =
+        episodes > 1 ? std::max(0.0, (square_sum - n * mean * mean) / (n - 1))
+                     : 0;
+    rows.push_back({.omega = omega,
+                    .episodes = episodes,
+                    .return_mean = mean,
+                    .return_ci95 = episodes > 1 ? StudentT95(episodes - 1) *
+                                                      std::sqrt(variance / n)
+                                                : 0,
+                    .length_mean = length_sum / n});
+  }
+  return rows;
+}
+
+int SweepCommand(const std::vector<std::string>& args) {
+  const auto flags =
+      ParseCommandFlags(args, {"--omega", "--episodes", "--seed"});
+  if (!flags || flags->positional.size() != 1 || !flags->has("--omega")) {
+    std::fprintf(stderr, "remps sweep: %s\n",
+                 flags ? "usage: remps sweep RUN_DIR --omega W1,W2,... "
+                         "[--episodes N] [--seed S]"
+                       : flags.error().message().c_str());
+    return 2;
+  }
+  const auto episodes = flags->Count("--episodes", 500, 1, 10'000'000);
+  const auto seed = flags->Count("--seed", 1, 0, UINT64_MAX);
+  const auto checkpoint = ReadCheckpoint(
+      std::filesystem::path(flags->positional[0]) / "checkpoint.pb");
+  for (const auto* failed :
+       {episodes ? nullptr : &episodes.error(), seed ? nullptr : &seed.error(),
+        checkpoint ? nullptr : &checkpoint.error()}) {
+    if (failed) {
+      std::fprintf(stderr, "remps sweep: %s\n", failed->message().c_str());
+      return 2;
+    }
+  }
+  const auto omegas =
+      ParseOmegas(flags->values.at("--omega"), checkpoint->omega_size());
+  if (!omegas) {
+    std::fprintf(stderr, "remps sweep: %s\n", omegas.error().message().c_str());
+    return 2;
+  }
+  const std::vector<double> theta(checkpoint->theta().begin(),
+                                  checkpoint->theta().end());
+  const auto rows = SweepConfigurations(checkpoint->config(), theta, *omegas,
+                                        *episodes, *seed);
+  if (!rows) {
+    std::fprintf(stderr, "remps sweep: %s\n", rows.error().message().c_str());
+    return 2;
+  }
+  for (int k = 0; k < checkpoint->omega_size(); ++k)
+    std::printf("omega_%d,", k);
+  std::printf("episodes,return_mean,return_ci95,length_mean\n");
+  for (const SweepRow& row : *rows) {
+    for (double w : row.omega) std::printf("%.6g,", w);
+    std::printf("%zu,%.4f,%.4f,%.3f\n", row.episodes, row.return_mean,
+                row.return_ci95, row.length_mean);
+  }
+  return 0;
+}
+
+}  // namespace remps
