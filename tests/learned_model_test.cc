@@ -1,0 +1,119 @@
+// The learned-model workflow end to end through the launcher: `remps collect`
+// starts recording actors, `remps fit` fits a model to their files, `remps
+// evaluate` scores it against the exact model, and a distributed `remps run`
+// projects with it. Every command is bounded by `timeout`; the actors of
+// `collect` are the launcher's to reap, and the run's shared-memory files are
+// gone at the end.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tests/run_files.h"
+#include "tests/shm_cleanup.h"
+
+namespace remps {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::pair<std::string, int> Capture(const std::string& command) {
+  std::string output;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return {"", -1};
+  std::array<char, 4096> buffer;
+  while (size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
+    output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  return {output, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+}
+
+class LearnedModelTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("remps_learned_model_test_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    segments_ = SegmentsNow();
+    std::ofstream(root_ / "config.txt") << R"(
+      name: "learned"
+      environment { cartpole {} initial_omega: 8 }
+      policy { linear_softmax {} }
+      algorithm { remps { epsilon: 0.01 dual_regularisation: 0.0001
+                          projection: PROJECTION_STATE_KERNEL } }
+      transitions_per_iteration: 4000
+      iterations: 2
+    )";
+  }
+  void TearDown() override {
+    RemoveOrphanedSegments(segments_);
+    fs::remove_all(root_);
+  }
+
+  std::string Remps(const std::string& args) const {
+    return "timeout 120 " + std::string(REMPS_BIN_DIR) + "/remps " + args;
+  }
+
+  fs::path root_;
+  std::set<std::string> segments_;
+};
+
+TEST_F(LearnedModelTest, CollectFitEvaluateAndRunWithTheModel) {
+  const std::string config = (root_ / "config.txt").string();
+  const auto [collected, collect_status] = Capture(
+      Remps("collect " + config + " --out " + (root_ / "data").string() +
+            " --transitions 6000 --actors 2 --omega-range 2:12"));
+  ASSERT_EQ(collect_status, 0) << collected;
+  EXPECT_TRUE(fs::exists(root_ / "data" / "actor-0.rec"));
+  EXPECT_TRUE(fs::exists(root_ / "data" / "actor-1.rec"));
+  EXPECT_NE(collected.find("in 2 files"), std::string::npos) << collected;
+  // A second collection into the same directory would mix data sets.
+  EXPECT_EQ(Capture(Remps("collect " + config + " --out " +
+                          (root_ / "data").string() + " --transitions 10"))
+                .second,
+            2);
+
+  const std::string model = (root_ / "model.pb").string();
+  const auto [fitted, fit_status] =
+      Capture(Remps("fit " + (root_ / "data").string() + " --out " + model +
+                    " --hidden 8 --epochs 3"));
+  ASSERT_EQ(fit_status, 0) << fitted;
+  EXPECT_NE(fitted.find("epoch    3/3"), std::string::npos) << fitted;
+  EXPECT_NE(fitted.find("held-out log-likelihood"), std::string::npos);
+
+  const auto [scored, evaluate_status] =
+      Capture(Remps("evaluate " + model + " " + (root_ / "data").string() +
+                    " --exact " + config));
+  ASSERT_EQ(evaluate_status, 0) << scored;
+  EXPECT_NE(scored.find("exact model: mean log-likelihood"), std::string::npos);
+
+  // A truncated recording is refused by name.
+  const fs::path cut = root_ / "cut.rec";
+  fs::copy_file(root_ / "data" / "actor-0.rec", cut);
+  fs::resize_file(cut, fs::file_size(cut) - 5);
+  const auto [refused, refused_status] = Capture(
+      Remps("fit " + cut.string() + " --out " + (root_ / "x.pb").string()));
+  EXPECT_EQ(refused_status, 2);
+  EXPECT_NE(refused.find("cut.rec"), std::string::npos) << refused;
+  EXPECT_FALSE(fs::exists(root_ / "x.pb"));
+
+  const std::string domain = std::to_string(120 + ::getpid() % 20);
+  const auto [ran, run_status] = Capture(Remps(
+      "run " + config + " --actors 1 --domain " + domain + " --out " +
+      (root_ / "run").string() + " --set model.learned_model_path=" + model));
+  ASSERT_EQ(run_status, 0) << ran;
+  EXPECT_NE(Read(root_ / "run" / "launch_config.txt").find(model),
+            std::string::npos);
+  EXPECT_NE(Read(root_ / "run" / "summary.txt").find("completed"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace remps
