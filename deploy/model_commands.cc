@@ -320,6 +320,11 @@ int EvaluateCommand(const std::vector<std::string>& args) {
       "transitions (held-out at fit time: %.4f)\n",
       flags->positional[0].c_str(), *ll, loaded->data.size(),
       model->fit_record().held_out_log_likelihood);
+  const auto score = MeanOmegaScore(*model, loaded->data);
+  if (!score) return Fail("evaluate", score.error(), 2);
+  std::printf("model: mean omega-score d/domega log P per transition");
+  for (double v : *score) std::printf(" %.4f", v);
+  std::printf(" (0 for an unbiased model)\n");
   if (flags->has("--exact")) {
     const auto config =
         LoadConfigWithOverrides(flags->values.at("--exact"), {});
@@ -330,6 +335,11 @@ int EvaluateCommand(const std::vector<std::string>& args) {
     if (!exact_ll) return Fail("evaluate", exact_ll.error(), 2);
     std::printf("exact model: mean log-likelihood %.4f nats per transition\n",
                 *exact_ll);
+    const auto exact_score = MeanOmegaScore(**exact, loaded->data);
+    if (!exact_score) return Fail("evaluate", exact_score.error(), 2);
+    std::printf("exact model: mean omega-score");
+    for (double v : *exact_score) std::printf(" %.4f", v);
+    std::printf("\n");
   }
   return 0;
 }

@@ -88,6 +88,17 @@ TEST(ModelFittingTest, RecoversAKnownLinearGaussianSystem) {
   EXPECT_NEAR(*model_ll, true_ll, 0.02);
   EXPECT_NEAR(fitted->report.held_out_log_likelihood, true_ll, 0.05);
   EXPECT_EQ(fitted->report.held_out_transitions, 2000u);
+  // A good model has no ω-score bias on the system's data; one whose mean is
+  // off has (here: the first state change predicted too large everywhere).
+  const auto score = MeanOmegaScore(model, fresh);
+  ASSERT_TRUE(score.has_value());
+  EXPECT_NEAR((*score)[0], 0.0, 0.2);
+  auto biased = model;
+  auto params = biased.network_params();
+  // The affine mean network: W (2 × 4), then the bias of each output.
+  params[2 * 4 + 0] += 0.5;
+  biased.SetNetworkParams(params);
+  EXPECT_GT(std::abs((*MeanOmegaScore(biased, fresh))[0]), 1.0);
 }
 
 GaussianMlpModel RandomModel(model::ModelInput input, int action_dim,

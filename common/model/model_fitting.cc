@@ -284,4 +284,20 @@ Result<double> MeanLogLikelihood(const TransitionModel& model,
   return sum / static_cast<double>(data.size());
 }
 
+Result<std::vector<double>> MeanOmegaScore(const TransitionModel& model,
+                                           const ModelDataset& data) {
+  REMPS_RETURN_IF_ERROR(MeanLogLikelihood(model, data));  // the same checks
+  std::vector<double> mean(data.configuration_dim, 0.0),
+      grad(data.configuration_dim);
+  for (size_t i = 0; i < data.size(); ++i) {
+    model.LogDensityGradient(Row(data.states, i, data.state_dim),
+                             Row(data.actions, i, data.action_dim),
+                             Row(data.next_states, i, data.state_dim),
+                             Row(data.omegas, i, data.configuration_dim), grad);
+    for (int k = 0; k < data.configuration_dim; ++k) mean[k] += grad[k];
+  }
+  for (double& m : mean) m /= static_cast<double>(data.size());
+  return mean;
+}
+
 }  // namespace remps

@@ -84,6 +84,14 @@ double BatchLogLikelihood(const GaussianMlpModel& model,
 Result<double> MeanLogLikelihood(const TransitionModel& model,
                                  const ModelDataset& data);
 
+// The mean ω-score ∂/∂ω log P_ω(s'|s, a) per transition, one value per
+// configuration dimension. For data drawn from the model itself its
+// expectation is zero, so a clearly non-zero mean on data of the environment
+// measures the bias a learned model puts into likelihood-ratio gradients.
+// Fails as MeanLogLikelihood() does.
+Result<std::vector<double>> MeanOmegaScore(const TransitionModel& model,
+                                           const ModelDataset& data);
+
 }  // namespace remps
 
 #endif  // REMPS_COMMON_MODEL_MODEL_FITTING_H_
