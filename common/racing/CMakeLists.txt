@@ -1,10 +1,14 @@
 remps_library(NAME remps_racing
-  SRCS track.cc vehicle.cc
-  HDRS track.h vehicle.h
-  DEPS remps_base)
+  SRCS track.cc vehicle.cc racing_cmdp.cc
+  HDRS track.h vehicle.h racing_cmdp.h
+  DEPS remps_cmdp)
 target_compile_definitions(remps_racing PRIVATE
   REMPS_TRACKS_DIR="${PROJECT_SOURCE_DIR}/deploy/tracks")
 
 remps_test(NAME racing_test
-  SRCS track_test.cc vehicle_test.cc
+  SRCS track_test.cc vehicle_test.cc racing_cmdp_test.cc
+  DEPS remps_racing)
+
+remps_benchmark(NAME racing_benchmark
+  SRCS racing_benchmark.cc
   DEPS remps_racing)

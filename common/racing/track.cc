@@ -1,6 +1,7 @@
 #include "common/racing/track.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -109,6 +110,22 @@ double RayEdge(const TrackSegment& s, double edge, double qx, double qy,
   return best;
 }
 
+// The centreline pose `t` metres into segment `s`.
+void PoseOnSegment(const TrackSegment& s, double t, double* x, double* y,
+                   double* heading) {
+  if (s.kind == TrackSegment::Kind::kStraight) {
+    *x = s.x0 + t * std::cos(s.heading0);
+    *y = s.y0 + t * std::sin(s.heading0);
+    *heading = s.heading0;
+    return;
+  }
+  const double cx = s.x0 - s.turn * s.radius * std::sin(s.heading0);
+  const double cy = s.y0 + s.turn * s.radius * std::cos(s.heading0);
+  *heading = s.heading0 + s.turn * t / s.radius;
+  *x = cx + s.turn * s.radius * std::sin(*heading);
+  *y = cy - s.turn * s.radius * std::cos(*heading);
+}
+
 std::unexpected<Error> LineError(std::string_view source, int line,
                                  const std::string& what) {
   return InvalidArgumentError(std::string(source) + ":" + std::to_string(line) +
@@ -210,6 +227,19 @@ Status Track::Close() {
     }
     distance += s.length;
   }
+  for (TrackSegment& s : segments_) {
+    // Centred on the middle of the centreline; the farthest centreline point
+    // is an end: half the length for a straight, the half-sweep chord for an
+    // arc.
+    double heading = 0;
+    PoseOnSegment(s, s.length / 2, &s.bound_x, &s.bound_y, &heading);
+    const double reach =
+        s.kind == TrackSegment::Kind::kStraight
+            ? s.length / 2
+            : 2 * s.radius *
+                  std::sin(std::min(s.length / s.radius / 4, kPi / 2));
+    s.bound_radius = reach + width_ / 2 + 1e-6;
+  }
   if (distance > kMaxLength) {
     return OutOfRangeError("a track is at most 100 km long");
   }
@@ -245,18 +275,7 @@ void Track::PoseAt(double distance, double* x, double* y,
   distance = std::fmod(distance, length_);
   if (distance < 0) distance += length_;
   const TrackSegment& s = segments_[SegmentAt(distance)];
-  const double t = distance - s.start;
-  if (s.kind == TrackSegment::Kind::kStraight) {
-    *x = s.x0 + t * std::cos(s.heading0);
-    *y = s.y0 + t * std::sin(s.heading0);
-    *heading = s.heading0;
-    return;
-  }
-  const double cx = s.x0 - s.turn * s.radius * std::sin(s.heading0);
-  const double cy = s.y0 + s.turn * s.radius * std::cos(s.heading0);
-  *heading = s.heading0 + s.turn * t / s.radius;
-  *x = cx + s.turn * s.radius * std::sin(*heading);
-  *y = cy - s.turn * s.radius * std::cos(*heading);
+  PoseOnSegment(s, distance - s.start, x, y, heading);
 }
 
 TrackPoint Track::Project(double x, double y, int hint) const {
@@ -293,30 +312,60 @@ TrackPoint Track::Project(double x, double y, int hint) const {
 
 double Track::RayToEdge(double x, double y, double angle, double max_range,
                         const TrackPoint& point) const {
-  const double dx = std::cos(angle), dy = std::sin(angle);
+  double out = 0;
+  RaysToEdge(x, y, {&angle, 1}, max_range, point, {&out, 1});
+  return out;
+}
+
+void Track::RaysToEdge(double x, double y, std::span<const double> angles,
+                       double max_range, const TrackPoint& point,
+                       std::span<double> out) const {
+  // The segments within reach along the track, nearest first: the one the
+  // point is on, then alternately ahead and behind.
   const int n = static_cast<int>(segments_.size());
   const double reach = max_range + width_;
-  double best = max_range;
-  const auto test = [&](int i) {
-    best = RayEdge(segments_[i], width_ / 2, x, y, dx, dy, best);
-    best = RayEdge(segments_[i], -width_ / 2, x, y, dx, dy, best);
-  };
-  test(point.segment);
-  // Forward and backward along the track while within reach.
+  std::array<int, 64> candidates;
+  int count = 0;
+  candidates[count++] = point.segment;
   const TrackSegment& here = segments_[point.segment];
   double ahead = here.start + here.length - point.distance;
-  for (int k = 1; k < n && ahead < reach; ++k) {
-    const int i = (point.segment + k) % n;
-    test(i);
-    ahead += segments_[i].length;
-  }
   double behind = point.distance - here.start;
-  for (int k = 1; k < n && behind < reach; ++k) {
-    const int i = (point.segment - k + n) % n;
-    test(i);
-    behind += segments_[i].length;
+  int forward = 1, backward = 1;
+  while (count < static_cast<int>(candidates.size()) &&
+         (ahead < reach || behind < reach) && forward + backward <= n) {
+    if (ahead < reach) {
+      const int i = (point.segment + forward++) % n;
+      candidates[count++] = i;
+      ahead += segments_[i].length;
+    }
+    if (behind < reach && count < static_cast<int>(candidates.size()) &&
+        forward + backward <= n) {
+      const int i = (point.segment - backward++ + n) % n;
+      candidates[count++] = i;
+      behind += segments_[i].length;
+    }
   }
-  return best;
+  const bool complete = ahead >= reach && behind >= reach;
+  for (size_t r = 0; r < angles.size(); ++r) {
+    const double dx = std::cos(angles[r]), dy = std::sin(angles[r]);
+    double best = max_range;
+    const auto test = [&](const TrackSegment& s) {
+      // Reject segments the ray cannot reach before `best`.
+      const double wx = s.bound_x - x, wy = s.bound_y - y;
+      const double along = wx * dx + wy * dy;
+      if (along < -s.bound_radius || along - s.bound_radius > best) return;
+      const double across = wx * dy - wy * dx;
+      if (std::abs(across) > s.bound_radius) return;
+      best = RayEdge(s, width_ / 2, x, y, dx, dy, best);
+      best = RayEdge(s, -width_ / 2, x, y, dx, dy, best);
+    };
+    for (int k = 0; k < count; ++k) test(segments_[candidates[k]]);
+    // A track of more segments in reach than the list holds: the rest too.
+    if (!complete) {
+      for (int i = 0; i < n; ++i) test(segments_[i]);
+    }
+    out[r] = best;
+  }
 }
 
 }  // namespace remps

@@ -20,6 +20,7 @@
 #define REMPS_COMMON_RACING_TRACK_H_
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,6 +37,9 @@ struct TrackSegment {
   int turn = 0;       // arcs: +1 left (counter-clockwise), −1 right
   // Start pose on the centreline and the distance from the start line.
   double x0 = 0, y0 = 0, heading0 = 0, start = 0;
+  // A circle that holds the segment's whole road (both edges), for cheap
+  // rejection of rays that cannot reach it.
+  double bound_x = 0, bound_y = 0, bound_radius = 0;
 };
 
 // A point relative to the track.
@@ -68,6 +72,13 @@ class Track {
   // the point must be on the track for the result to be the true distance.
   double RayToEdge(double x, double y, double angle, double max_range,
                    const TrackPoint& point) const;
+
+  // RayToEdge() for several rays from one point at once (angles in the world
+  // frame), sharing the search for nearby segments: what a car's range finders
+  // need every step. Precondition: out.size() == angles.size().
+  void RaysToEdge(double x, double y, std::span<const double> angles,
+                  double max_range, const TrackPoint& point,
+                  std::span<double> out) const;
 
   // The centreline pose at `distance` (wrapped into [0, length)).
   void PoseAt(double distance, double* x, double* y, double* heading) const;
