@@ -49,6 +49,13 @@ Result<config::ExperimentConfig> LoadConfigWithOverrides(
   if (!valid) return std::unexpected(valid.error().WithContext(config_path));
   // The learner may run elsewhere (another directory, a run directory's
   // copy of the config): a relative model path is fixed here.
+  auto& racing = *config.mutable_environment();
+  if (racing.has_racing() &&
+      (racing.racing().track().find('/') != std::string::npos ||
+       racing.racing().track().find('.') != std::string::npos)) {
+    racing.mutable_racing()->set_track(
+        std::filesystem::absolute(racing.racing().track()).string());
+  }
   if (!config.model().learned_model_path().empty()) {
     config.mutable_model()->set_learned_model_path(
         std::filesystem::absolute(config.model().learned_model_path())

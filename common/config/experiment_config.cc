@@ -112,9 +112,28 @@ Status ValidateEnvironment(const config::EnvironmentConfig& env) {
       }
       return OkStatus();
     }
+    case config::EnvironmentConfig::kRacing: {
+      const auto& racing = env.racing();
+      if (racing.has_max_steps() &&
+          (racing.max_steps() == 0 || racing.max_steps() > 1'000'000)) {
+        return OutOfRangeError(
+            "environment.racing.max_steps must be in [1, 1000000]");
+      }
+      if (racing.has_start_offset_std()) {
+        REMPS_RETURN_IF_ERROR(RequireNonNegative(
+            racing.start_offset_std(), "environment.racing.start_offset_std"));
+      }
+      if (racing.has_start_heading_std()) {
+        REMPS_RETURN_IF_ERROR(
+            RequireNonNegative(racing.start_heading_std(),
+                               "environment.racing.start_heading_std"));
+      }
+      return OkStatus();
+    }
     case config::EnvironmentConfig::KIND_NOT_SET:
       return InvalidArgumentError(
-          "environment: choose one of 'chain { ... }' or 'cartpole { ... }'");
+          "environment: choose one of 'chain { ... }', 'cartpole { ... }' or "
+          "'racing { ... }'");
   }
   return OkStatus();
 }

@@ -5,6 +5,7 @@
 #include "common/policy/chain_policy.h"
 #include "common/policy/gaussian_policy.h"
 #include "common/policy/linear_softmax_policy.h"
+#include "common/racing/racing_cmdp.h"
 
 namespace remps {
 
@@ -44,6 +45,30 @@ Result<std::unique_ptr<ConfMdp>> MakeEnvironment(
           made, CartPoleCmdp::Create(ToCartPoleParams(env.cartpole())));
       break;
     }
+    case config::EnvironmentConfig::kRacing: {
+      const auto& racing = env.racing();
+      const std::string name =
+          racing.track().empty() ? "technical" : racing.track();
+      Result<Track> track = name.find('/') == std::string::npos &&
+                                    name.find('.') == std::string::npos
+                                ? ShippedTrack(name)
+                                : Track::Load(name);
+      if (!track) {
+        return std::unexpected(
+            track.error().WithContext("environment.racing.track"));
+      }
+      RacingParams params;
+      if (racing.has_max_steps())
+        params.max_steps = static_cast<int>(racing.max_steps());
+      if (racing.has_start_offset_std())
+        params.start_offset_std = racing.start_offset_std();
+      if (racing.has_start_heading_std())
+        params.start_heading_std = racing.start_heading_std();
+      REMPS_ASSIGN_OR_RETURN(
+          made, RacingCmdp::Create(
+                    std::make_shared<const Track>(std::move(*track)), params));
+      break;
+    }
     case config::EnvironmentConfig::KIND_NOT_SET:
       return InvalidArgumentError("environment: no kind set");
   }
@@ -76,6 +101,10 @@ Result<std::unique_ptr<TransitionModel>> MakeExactModel(
       return std::unique_ptr<TransitionModel>(
           new CartPoleTransitionModel(std::move(model)));
     }
+    case config::EnvironmentConfig::kRacing:
+      return InvalidArgumentError(
+          "environment.racing has no exact model: fit one (remps collect, "
+          "remps fit) and set model.learned_model_path");
     case config::EnvironmentConfig::KIND_NOT_SET:
       break;
   }

@@ -67,21 +67,25 @@ Workspace MakeWorkspace(const ProjectionInput& input, int num_actions,
   return w;
 }
 
-Status ValidateInput(const ProjectionInput& in) {
-  if (!in.samples || !in.policy || !in.model || !in.spec) {
+// The policy-only projection needs no model (REPS on an environment without
+// one); every other projection does.
+Status ValidateInput(const ProjectionInput& in, bool needs_model = true) {
+  if (!in.samples || !in.policy || !in.spec || (needs_model && !in.model)) {
     return InvalidArgumentError(
         "projection: samples, policy, model and spec are required");
   }
   if (in.samples->size() == 0)
     return InvalidArgumentError("projection: no samples");
   const int sd = in.samples->state_dim(), ad = in.samples->action_dim();
-  if (in.policy->state_dim() != sd || in.model->state_dim() != sd ||
-      in.policy->action_dim() != ad || in.model->action_dim() != ad) {
+  if (in.policy->state_dim() != sd || in.policy->action_dim() != ad ||
+      (in.model &&
+       (in.model->state_dim() != sd || in.model->action_dim() != ad))) {
     return InvalidArgumentError(
         "projection: samples, policy and model disagree on state or action "
         "dimension");
   }
-  if (in.model->configuration_dim() != in.spec->configuration_space.dim()) {
+  if (in.model &&
+      in.model->configuration_dim() != in.spec->configuration_space.dim()) {
     return InvalidArgumentError(
         "projection: the model's configuration dimension differs "
         "from the environment's");
@@ -414,9 +418,9 @@ Result<int> FiniteActionCount(const EnvSpec& spec, const char* projection) {
 }  // namespace
 
 Result<ProjectionResult> ProjectPolicyOnly(const ProjectionInput& in) {
-  REMPS_RETURN_IF_ERROR(ValidateInput(in));
-  const Layout layout{in.policy->num_params(), in.model->configuration_dim(),
-                      Part::kPolicy};
+  REMPS_RETURN_IF_ERROR(ValidateInput(in, /*needs_model=*/false));
+  const Layout layout{in.policy->num_params(),
+                      in.spec->configuration_space.dim(), Part::kPolicy};
   const WeightedSamples& s = *in.samples;
   return Solve(
       in, layout, 1,
@@ -425,6 +429,7 @@ Result<ProjectionResult> ProjectPolicyOnly(const ProjectionInput& in) {
 }
 
 Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& in) {
+  REMPS_RETURN_IF_ERROR(ValidateInput(in));
   REMPS_ASSIGN_OR_RETURN(ProjectionResult policy, ProjectPolicyOnly(in));
   const Layout layout{in.policy->num_params(), in.model->configuration_dim(),
                       Part::kModel};

@@ -16,19 +16,21 @@ Result<std::shared_ptr<const TransitionModel>> LoadLearnedModel(
     const config::ExperimentConfig& config) {
   const std::string& path = config.model().learned_model_path();
   REMPS_ASSIGN_OR_RETURN(GaussianMlpModel model, GaussianMlpModel::Load(path));
-  REMPS_ASSIGN_OR_RETURN(auto exact, MakeExactModel(config.environment()));
-  if (model.state_dim() != exact->state_dim() ||
-      model.action_dim() != exact->action_dim() ||
-      model.configuration_dim() != exact->configuration_dim()) {
+  REMPS_ASSIGN_OR_RETURN(auto env, MakeEnvironment(config.environment()));
+  const EnvSpec& spec = env->spec();
+  const int state_dim = spec.observation_space.dim();
+  const int action_dim = spec.action_space.dim();
+  const int configuration_dim = spec.configuration_space.dim();
+  if (model.state_dim() != state_dim || model.action_dim() != action_dim ||
+      model.configuration_dim() != configuration_dim) {
     return InvalidArgumentError(
         "model.learned_model_path: " + path + " models " +
         std::to_string(model.state_dim()) + "/" +
         std::to_string(model.action_dim()) + "/" +
         std::to_string(model.configuration_dim()) +
         " state/action/configuration dims, the environment has " +
-        std::to_string(exact->state_dim()) + "/" +
-        std::to_string(exact->action_dim()) + "/" +
-        std::to_string(exact->configuration_dim()));
+        std::to_string(state_dim) + "/" + std::to_string(action_dim) + "/" +
+        std::to_string(configuration_dim));
   }
   return std::shared_ptr<const TransitionModel>(
       std::make_shared<GaussianMlpModel>(std::move(model)));
@@ -136,7 +138,14 @@ Result<std::unique_ptr<Algorithm>> MakeAlgorithm(
     }
     case config::AlgorithmConfig::kReps: {
       const auto& r = algorithm.reps();
-      REMPS_ASSIGN_OR_RETURN(auto model, ProjectionModel(config, false));
+      // REPS projects the policy alone and needs no model: an environment
+      // without an exact one (the racing task) runs it without.
+      std::shared_ptr<const TransitionModel> model;
+      if (auto made = ProjectionModel(config, false)) {
+        model = std::move(*made);
+      } else if (!config.model().learned_model_path().empty()) {
+        return std::unexpected(made.error());
+      }
       RempsOptions options{.epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
                            .projection = Projection::kPolicyOnly,
                            .policy_l2 = r.policy_l2(),
