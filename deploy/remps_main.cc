@@ -12,6 +12,7 @@
 #include "deploy/aggregate.h"
 #include "deploy/demo.h"
 #include "deploy/model_commands.h"
+#include "deploy/racing_sweep_command.h"
 #include "deploy/sweep_command.h"
 #include "deploy/monitor_command.h"
 #include "deploy/plot.h"
@@ -43,6 +44,8 @@ commands:
       a fitted model's log-likelihood on recordings (and the exact model's)
   sweep RUN_DIR --omega W1,W2,... [--episodes N] [--seed S]
       the return of a run's final policy under other configurations (CSV)
+  racing-sweep [--track NAME] [--parameter K|all] [--values V,...]
+      lap times of a reference driver as the car setup changes (CSV)
   aggregate, chain-surface
       result tables of the chain experiments (see docs/results-chain.md)
 )";
@@ -92,6 +95,7 @@ int main(int argc, char** argv) {
   if (command == "fit") return remps::FitCommand(args);
   if (command == "evaluate") return remps::EvaluateCommand(args);
   if (command == "sweep") return remps::SweepCommand(args);
+  if (command == "racing-sweep") return remps::RacingSweepCommand(args);
   if (command == "monitor") return remps::MonitorCommand(args);
   if (command == "approve") return remps::ApproveCommand(args);
   if (command == "plot") return remps::PlotCommand(args);
