@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 
+#include "common/base/number_list.h"
 #include "common/base/random.h"
 #include "common/record/transition_record.h"
 #include "common/registry/registry.h"
@@ -11,26 +12,6 @@
 
 namespace remps {
 namespace {
-
-Result<std::vector<double>> ParseList(const std::string& text) {
-  std::vector<double> values;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    size_t used = 0;
-    double value = 0;
-    try {
-      value = std::stod(item, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used != item.size() || item.empty() || !std::isfinite(value)) {
-      return InvalidArgumentError("'" + item + "' is not a number");
-    }
-    values.push_back(value);
-  }
-  if (values.empty()) return InvalidArgumentError("empty list");
-  return values;
-}
 
 // Completes and checks the configuration box against the space.
 Status ResolveBounds(const ConfigurationSpace& space, std::vector<double>& low,
@@ -68,8 +49,8 @@ Status ParseOmegaRange(const std::string& text, std::vector<double>& low,
     return InvalidArgumentError("configuration range '" + text +
                                 "' is not LO:HI");
   }
-  auto lo = ParseList(text.substr(0, colon));
-  auto hi = ParseList(text.substr(colon + 1));
+  auto lo = ParseNumberList(std::string_view(text).substr(0, colon));
+  auto hi = ParseNumberList(std::string_view(text).substr(colon + 1));
   if (!lo || !hi) {
     return InvalidArgumentError("configuration range '" + text +
                                 "': " + (!lo ? lo : hi).error().message());

@@ -7,11 +7,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
+#include "common/base/number_list.h"
 #include "common/base/process.h"
 #include "common/record/transition_record.h"
 #include "common/registry/registry.h"
@@ -31,24 +33,16 @@ int Fail(const char* command, const Error& error, int status) {
 }
 
 Result<std::vector<int>> ParseHidden(const std::string& text) {
+  if (text == "none") return std::vector<int>{};
+  const auto values = ParseNumberList(text);
   std::vector<int> widths;
-  if (text == "none") return widths;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    size_t used = 0;
-    int width = 0;
-    try {
-      width = std::stoi(item, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used != item.size() || item.empty() || width < 1 || width > 4096) {
+  for (const double v : values ? *values : std::vector<double>{0}) {
+    if (v != std::floor(v) || v < 1 || v > 4096) {
       return InvalidArgumentError(
           "--hidden expects widths like 32,32 or none, got '" + text + "'");
     }
-    widths.push_back(width);
+    widths.push_back(static_cast<int>(v));
   }
-  if (widths.empty()) return InvalidArgumentError("--hidden is empty");
   return widths;
 }
 

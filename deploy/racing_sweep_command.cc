@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/base/number_list.h"
 #include "common/racing/driver.h"
 #include "deploy/command_flags.h"
 
@@ -12,23 +13,16 @@ namespace {
 
 Result<std::vector<double>> ParseValues(const std::string& flag,
                                         const std::string& text) {
-  std::vector<double> values;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    size_t used = 0;
-    double value = -1;
-    try {
-      value = std::stod(item, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size() || !(value >= 0 && value <= 1)) {
-      return InvalidArgumentError(flag + ": '" + item +
-                                  "' is not a number in [0, 1]");
-    }
-    values.push_back(value);
+  auto values = ParseNumberList(text);
+  if (!values) {
+    return InvalidArgumentError(flag + ": " + values.error().message());
   }
-  if (values.empty()) return InvalidArgumentError(flag + " is empty");
+  for (const double value : *values) {
+    if (!(value >= 0 && value <= 1)) {
+      return InvalidArgumentError(flag + ": " + std::to_string(value) +
+                                  " is not in [0, 1]");
+    }
+  }
   return values;
 }
 

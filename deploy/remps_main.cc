@@ -12,11 +12,11 @@
 #include "deploy/aggregate.h"
 #include "deploy/demo.h"
 #include "deploy/model_commands.h"
-#include "deploy/racing_sweep_command.h"
-#include "deploy/sweep_command.h"
 #include "deploy/monitor_command.h"
 #include "deploy/plot.h"
+#include "deploy/racing_sweep_command.h"
 #include "deploy/run_command.h"
+#include "deploy/sweep_command.h"
 
 namespace {
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "common/base/number_list.h"
 #include "common/registry/registry.h"
 #include "common/rollout/rollout.h"
 #include "deploy/aggregate.h"
@@ -18,29 +19,17 @@ namespace {
 // by ','. A one-dimensional sweep may list values with ',' alone.
 Result<std::vector<std::vector<double>>> ParseOmegas(const std::string& text,
                                                      int dim) {
-  std::vector<double> values;
   std::vector<std::vector<double>> omegas;
   std::stringstream groups(text);
   for (std::string group; std::getline(groups, group, ';');) {
-    std::stringstream items(group);
-    std::vector<double> omega;
-    for (std::string item; std::getline(items, item, ',');) {
-      size_t used = 0;
-      double value = 0;
-      try {
-        value = std::stod(item, &used);
-      } catch (...) {
-        used = 0;
-      }
-      if (item.empty() || used != item.size() || !std::isfinite(value)) {
-        return InvalidArgumentError("--omega: '" + item + "' is not a number");
-      }
-      omega.push_back(value);
+    auto omega = ParseNumberList(group);
+    if (!omega) {
+      return InvalidArgumentError("--omega: " + omega.error().message());
     }
     if (dim == 1) {
-      for (double v : omega) omegas.push_back({v});
+      for (double v : *omega) omegas.push_back({v});
     } else {
-      omegas.push_back(std::move(omega));
+      omegas.push_back(std::move(*omega));
     }
   }
   if (omegas.empty())

@@ -23,17 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::pair<std::string, int> Capture(const std::string& command) {
-  std::string output;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return {"", -1};
-  std::array<char, 4096> buffer;
-  while (size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
-    output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  return {output, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
-}
-
 class LearnedModelTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -58,7 +47,8 @@ class LearnedModelTest : public ::testing::Test {
   }
 
   std::string Remps(const std::string& args) const {
-    return "timeout 120 " + std::string(REMPS_BIN_DIR) + "/remps " + args;
+    return "timeout 120 " + std::string(REMPS_BIN_DIR) + "/remps " + args +
+           " 2>&1";
   }
 
   fs::path root_;

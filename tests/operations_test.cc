@@ -25,19 +25,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// Runs `command` (bounded by `timeout` in the command itself) and returns its
-// standard output and exit status.
-std::pair<std::string, int> Capture(const std::string& command) {
-  std::string output;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return {"", -1};
-  std::array<char, 4096> buffer;
-  while (size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
-    output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  return {output, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
-}
-
 class OperationsTest : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -10,7 +10,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -20,6 +22,19 @@
 #include <vector>
 
 namespace remps {
+
+// Runs `command` (bounded by `timeout` in the command itself) and returns its
+// standard output and exit status; append " 2>&1" for standard error too.
+inline std::pair<std::string, int> Capture(const std::string& command) {
+  std::string output;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return {"", -1};
+  std::array<char, 4096> buffer;
+  while (size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
+    output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  return {output, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+}
 
 // The whole of a file; empty if it does not exist (yet).
 inline std::string Read(const std::filesystem::path& path) {

@@ -1,0 +1,22 @@
+#include "common/base/number_list.h"
+
+#include <gtest/gtest.h>
+
+namespace remps {
+namespace {
+
+TEST(NumberListTest, ParsesItemsAndQuotesTheBadOne) {
+  EXPECT_EQ(*ParseNumberList("0.5,1,2e1"), (std::vector<double>{0.5, 1, 20}));
+  EXPECT_EQ(*ParseNumberList("3;4", ';'), (std::vector<double>{3, 4}));
+  const auto bad = ParseNumberList("1,x,3");
+  ASSERT_FALSE(bad.has_value());
+  EXPECT_NE(bad.error().message().find("'x'"), std::string::npos);
+  EXPECT_FALSE(ParseNumberList("").has_value());
+  EXPECT_FALSE(ParseNumberList("1,,2").has_value());
+  EXPECT_FALSE(ParseNumberList("1,2,").has_value());
+  EXPECT_FALSE(ParseNumberList("nan").has_value());
+  EXPECT_FALSE(ParseNumberList("1.5abc").has_value());
+}
+
+}  // namespace
+}  // namespace remps
