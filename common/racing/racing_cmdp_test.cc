@@ -124,5 +124,64 @@ TEST(RacingCmdpTest, EpisodesArePureFunctionsOfTheSeedAndTheSetupMatters) {
   EXPECT_NE(run(mid, 4), run(winged, 4));
 }
 
+TEST(RacingCmdpTest, BadInputIsRejectedAndLeavesTheEpisodeIntact) {
+  auto env = Make("technical");
+  Rng rng(6);
+  std::vector<double> o(kRacingStateDim);
+  EXPECT_FALSE(CheckedStep(*env, std::vector<double>{0, 0}, rng, o).has_value())
+      << "a step before Reset()";
+  env->Reset(rng, o);
+  const std::vector<double> before = o;
+  EXPECT_FALSE(CheckedStep(*env, std::vector<double>{NAN, 0}, rng, o));
+  EXPECT_FALSE(CheckedStep(*env, std::vector<double>{2, 0}, rng, o));
+  EXPECT_FALSE(CheckedStep(*env, std::vector<double>{0}, rng, o));
+  std::vector<double> short_buffer(5);
+  EXPECT_FALSE(CheckedStep(*env, std::vector<double>{0, 0}, rng, short_buffer));
+  EXPECT_EQ(o, before);
+  EXPECT_EQ(env->steps(), 0);
+  std::vector<double> nan_omega(7, 0.5);
+  nan_omega[3] = NAN;
+  EXPECT_FALSE(env->Configure(nan_omega).has_value());
+  EXPECT_EQ(env->configuration()[3], 0.5);
+  EXPECT_FALSE(RacingCmdp::Create(nullptr, {}).has_value());
+  EXPECT_FALSE(
+      RacingCmdp::Create(std::make_shared<const Track>(*ShippedTrack("fast")),
+                         {.max_steps = 0})
+          .has_value());
+}
+
+// Golden steps, derived by hand from the model's equations.
+TEST(VehicleGoldenTest, StepsThatCanBeComputedByHand) {
+  // At rest with no input nothing moves: no force, no drift.
+  Vehicle still({}, {});
+  still.Reset(3, 4, 0.5, 0);
+  still.Advance(0, 0, 0.02);
+  EXPECT_EQ(still.state().x, 3);
+  EXPECT_EQ(still.state().y, 4);
+  EXPECT_EQ(still.speed(), 0);
+
+  // Coasting straight at 30 m/s with flat wings, wheels rolling (no slip):
+  // the only forces are drag ½ρA·Cd·v² and rolling resistance c·m·g, so one
+  // 10 ms substep slows the car by h·(drag + rolling)/m exactly.
+  VehicleSetup flat;
+  flat.rear_wing_deg = 0;
+  flat.front_wing_deg = 0;
+  Vehicle car({}, flat);
+  const VehicleConstants& c = car.constants();
+  car.Reset(0, 0, 0, 30);
+  car.Advance(0, 0, 0.01, 0.01);
+  const double drag = 0.5 * c.air_density * c.frontal_area * c.base_drag * 900;
+  const double rolling = c.rolling_resistance * c.mass * 9.81;
+  EXPECT_NEAR(car.state().vx, 30 - 0.01 * (drag + rolling) / c.mass, 1e-9);
+  EXPECT_NEAR(car.state().x, 0.01 * car.state().vx, 1e-12);
+  EXPECT_EQ(car.state().vy, 0);
+  EXPECT_EQ(car.state().yaw_rate, 0);
+  EXPECT_NEAR(car.forces().drag, drag, 1e-9);
+  // Static loads split by the CG position.
+  const double front_axle =
+      c.mass * 9.81 * c.cg_to_rear / (c.cg_to_front + c.cg_to_rear);
+  EXPECT_NEAR(car.forces().fz[0] + car.forces().fz[1], front_axle, 1e-9);
+}
+
 }  // namespace
 }  // namespace remps
