@@ -81,6 +81,7 @@ int RunRecording(int argc, char** argv) {
     spdlog::info("recorded {} transitions ({} episodes) to {}", done, episodes,
                  options.out.string());
   };
+  options.cancelled = [] { return ShutdownRequested(); };
   const auto summary = RecordTransitions(*config, options);
   if (!summary) {
     std::fprintf(stderr, "remps-actor: %s\n",

@@ -96,6 +96,12 @@ Result<RecordingSummary> RecordTransitions(
   RecordingSummary summary;
   uint64_t next_report = options.transitions / 10;
   while (summary.transitions < options.transitions) {
+    if (options.cancelled && options.cancelled()) {
+      return MakeError(ErrorCode::kUnavailable,
+                       "recording stopped after " +
+                           std::to_string(summary.episodes) + " episodes; " +
+                           options.out.string() + " is incomplete");
+    }
     for (size_t k = 0; k < omega.size(); ++k)
       omega[k] = low[k] + (high[k] - low[k]) * omega_rng.Uniform();
     REMPS_RETURN_IF_ERROR(worker.env().Configure(omega));

@@ -31,6 +31,9 @@ struct RecordingOptions {
   std::vector<double> omega_low, omega_high;
   // Called every ~10% of the way and at the end.
   std::function<void(uint64_t transitions, uint64_t episodes)> progress;
+  // Asked before each episode; true stops the recording with kUnavailable and
+  // a file without its footer (a shutdown request, in remps-actor).
+  std::function<bool()> cancelled;
 };
 
 struct RecordingSummary {

@@ -95,5 +95,28 @@ TEST_F(RecordingTest, RangesOutsideTheConfigurationSpaceAreRejected) {
                    .has_value());
 }
 
+TEST_F(RecordingTest, ACancelledRecordingLeavesAFileNoReaderTakes) {
+  int asked = 0;
+  const auto stopped = RecordTransitions(
+      CartPoleConfig(), {.out = dir_ / "stopped.rec",
+                         .transitions = 100000,
+                         .cancelled = [&] { return ++asked > 3; }});
+  ASSERT_FALSE(stopped.has_value());
+  EXPECT_EQ(stopped.error().code(), ErrorCode::kUnavailable);
+  auto reader = TransitionRecordReader::Open(dir_ / "stopped.rec");
+  ASSERT_TRUE(reader.has_value());
+  RecordedChunk chunk;
+  int chunks = 0;
+  Result<bool> more = true;
+  while (more.has_value() && *more) {
+    more = reader->Next(chunk);
+    if (more.has_value() && *more) ++chunks;
+  }
+  EXPECT_EQ(chunks, 3);
+  ASSERT_FALSE(more.has_value());
+  EXPECT_NE(more.error().message().find("footer is missing"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace remps
