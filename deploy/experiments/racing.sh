@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The car-setup driving task (thesis §5.3, Fig. 5.9) through `remps run` with actor
+# processes: REMPS (policy and setup, disjoint projection, learned model) against REPS
+# (policy only, setup fixed at ω = 0.5), from a random Gaussian MLP policy.
+#   bash deploy/experiments/racing.sh [RUNS_DIR [SECTION...]]
+# RUNS_DIR defaults to runs/racing; SECTIONs (default all, in order): model, runs,
+# report. Completed runs are kept. SEEDS (default "1 2 3 4 5") and ITERATIONS (default
+# 100) set the scale. Writes docs/data/racing/ and docs/figures/racing/.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+remps=${REMPS:-build/bin/remps}
+runs=${1:-runs/racing}
+shift || true
+sections=${*:-model runs report}
+seeds=${SEEDS:-1 2 3 4 5}
+iterations=${ITERATIONS:-100}
+model_dir=runs/racing-model
+data=docs/data/racing
+figures=docs/figures
+[ -x "$remps" ] || { echo "build first: bash deploy/main.sh" >&2; exit 1; }
+mkdir -p "$runs/logs" "$data" "$figures"
+
+run() {  # run NAME CONFIG [--set ...]: skipped if NAME already completed
+  local name=$1 config=$2
+  shift 2
+  if grep -qs 'status: "completed"' "$runs/$name/summary.txt"; then
+    echo "  $name: completed before, kept"
+    return
+  fi
+  rm -rf "${runs:?}/$name"
+  echo "  $name"
+  "$remps" run "$config" --actors 2 --out "$runs/$name" "$@" > "$runs/logs/$name.log" 2>&1
+}
+
+for section in $sections; do
+  case $section in
+  model)
+    echo "racing: learned model (random policy, random setups: 100 000 transitions)"
+    rm -rf "$model_dir"
+    "$remps" collect deploy/configs/racing_reps.txt --out "$model_dir/data" \
+      --transitions 100000 --actors 2 --seed 1 2>&1 | grep -v '\[info\]'
+    "$remps" collect deploy/configs/racing_reps.txt --out "$model_dir/test" \
+      --transitions 20000 --actors 2 --seed 2 2>&1 | grep -v '\[info\]'
+    "$remps" fit "$model_dir/data" --out "$model_dir/model.pb" --hidden 32 --epochs 20 \
+      --seed 1 | tee "$model_dir/fit.log" | tail -n 1
+    {
+      tail -n 1 "$model_dir/fit.log"
+      "$remps" evaluate "$model_dir/model.pb" "$model_dir/test"
+    } > "$data/model.txt"
+    cat "$data/model.txt"
+    ;;
+  runs)
+    echo "racing: REPS and REMPS, $iterations iterations of 20 000 transitions"
+    for s in $seeds; do
+      run "reps-s$s" deploy/configs/racing_reps.txt --set seed=$s --set iterations="$iterations"
+      run "remps-s$s" deploy/configs/racing_remps.txt --set seed=$s --set iterations="$iterations"
+    done
+    ;;
+  report)
+    echo "racing: tables and figures"
+    echo "method,column,final_mean,ci_low,ci_high,runs" > "$data/final.csv"
+    for method in reps remps; do
+      for column in reward_mean return_mean length_mean omega_0 omega_2; do
+        "$remps" aggregate --column "$column" "$runs/$method"-s* |
+          tail -n 1 | awk -F, -v m="$method" -v c="$column" '{ print m "," c "," $2 "," $3 "," $4 "," $5 }' \
+          >> "$data/final.csv"
+      done
+    done
+    "$remps" plot --out "$figures/racing" --columns reward_mean,return_mean,omega_0,omega_2 \
+      --title "car-setup task (technical track)" \
+      --group REPS "$runs"/reps-s* --group REMPS "$runs"/remps-s*
+    column -s, -t "$data/final.csv"
+    ;;
+  *) echo "unknown section '$section' (model, runs, report)" >&2; exit 2 ;;
+  esac
+done
