@@ -4,8 +4,9 @@
 # (policy only, setup fixed at ω = 0.5), from a random Gaussian MLP policy.
 #   bash deploy/experiments/racing.sh [RUNS_DIR [SECTION...]]
 # RUNS_DIR defaults to runs/racing; SECTIONs (default all, in order): model, runs,
-# report. Completed runs are kept. SEEDS (default "1 2 3 4 5") and ITERATIONS (default
-# 100) set the scale. Writes docs/data/racing/ and docs/figures/racing/.
+# report. Completed runs are kept. SEEDS (default "1 2 3 4 5"), ITERATIONS (default
+# 100) and TRANSITIONS per iteration (default 20000) set the scale. Writes
+# docs/data/racing/ and docs/figures/racing/.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 remps=${REMPS:-build/bin/remps}
@@ -14,6 +15,7 @@ shift || true
 sections=${*:-model runs report}
 seeds=${SEEDS:-1 2 3 4 5}
 iterations=${ITERATIONS:-100}
+transitions=${TRANSITIONS:-20000}
 model_dir=runs/racing-model
 data=docs/data/racing
 figures=docs/figures
@@ -50,10 +52,12 @@ for section in $sections; do
     cat "$data/model.txt"
     ;;
   runs)
-    echo "racing: REPS and REMPS, $iterations iterations of 20 000 transitions"
+    echo "racing: REPS and REMPS, $iterations iterations of $transitions transitions"
     for s in $seeds; do
-      run "reps-s$s" deploy/configs/racing_reps.txt --set seed=$s --set iterations="$iterations"
-      run "remps-s$s" deploy/configs/racing_remps.txt --set seed=$s --set iterations="$iterations"
+      for method in reps remps; do
+        run "$method-s$s" "deploy/configs/racing_$method.txt" --set seed=$s \
+          --set iterations="$iterations" --set transitions_per_iteration="$transitions"
+      done
     done
     ;;
   report)
@@ -69,7 +73,20 @@ for section in $sections; do
     "$remps" plot --out "$figures/racing" --columns reward_mean,return_mean,omega_0,omega_2 \
       --title "car-setup task (technical track)" \
       --group REPS "$runs"/reps-s* --group REMPS "$runs"/remps-s*
+    # The reference driver's lap at the start setup and at each REMPS run's last.
+    echo "run,omega,completed,lap_time_s" > "$data/lap_times.csv"
+    echo "start,0.5 0.5 0.5 0.5 0.5 0.5 0.5,1,$("$remps" racing-sweep --parameter 0 \
+      --values 0.5 | tail -n 1 | cut -d, -f5)" >> "$data/lap_times.csv"
+    for s in $seeds; do
+      omega=$(tail -n 1 "$runs/remps-s$s/metrics.csv" | cut -d, -f13-19 |
+        awk -F, '{ for (i = 1; i <= NF; i++) { v = $i < 0 ? 0 : ($i > 1 ? 1 : $i);
+                   printf "%s%.4f", (i > 1 ? "," : ""), v } }')
+      lap=$("$remps" racing-sweep --omega "$omega" --parameter 0 --values "${omega%%,*}" |
+        tail -n 1 | cut -d, -f4,5)
+      echo "remps-s$s,${omega//,/ },$lap" >> "$data/lap_times.csv"
+    done
     column -s, -t "$data/final.csv"
+    column -s, -t "$data/lap_times.csv"
     ;;
   *) echo "unknown section '$section' (model, runs, report)" >&2; exit 2 ;;
   esac
