@@ -20,20 +20,9 @@ learned_iterations=${LEARNED_ITERATIONS:-500}
 model_dir=runs/cartpole-model
 data=docs/data/cartpole
 figures=docs/figures
-[ -x "$remps" ] || { echo "build first: bash deploy/main.sh" >&2; exit 1; }
-mkdir -p "$runs/logs" "$data" "$figures"
-
-run() {  # run NAME CONFIG [--set ...]: skipped if NAME already completed
-  local name=$1 config=$2
-  shift 2
-  if grep -qs 'status: "completed"' "$runs/$name/summary.txt"; then
-    echo "  $name: completed before, kept"
-    return
-  fi
-  rm -rf "${runs:?}/$name"
-  echo "  $name"
-  "$remps" run "$config" --actors 2 --out "$runs/$name" "$@" > "$runs/logs/$name.log" 2>&1
-}
+mkdir -p "$data" "$figures"
+# shellcheck source=deploy/experiments/distributed_runs.sh
+source deploy/experiments/distributed_runs.sh
 
 for section in $sections; do
   case $section in
