@@ -42,10 +42,7 @@ int RacingSweepCommand(const std::vector<std::string>& args) {
   }
   const std::string name =
       flags->has("--track") ? flags->values.at("--track") : "technical";
-  const auto track =
-      name.find('/') == std::string::npos && name.find('.') == std::string::npos
-          ? ShippedTrack(name)
-          : Track::Load(name);
+  const auto track = LoadTrack(name);
   if (!track) return Fail(track.error().message());
   const auto values =
       ParseValues("--values", flags->has("--values")

@@ -11,6 +11,7 @@
 
 #include "common/config/experiment_config.h"
 #include "common/config/overrides.h"
+#include "common/racing/track.h"
 #include "deploy/launcher.h"
 #include "learner/runner/runner.h"
 
@@ -49,12 +50,10 @@ Result<config::ExperimentConfig> LoadConfigWithOverrides(
   if (!valid) return std::unexpected(valid.error().WithContext(config_path));
   // The learner may run elsewhere (another directory, a run directory's
   // copy of the config): a relative model path is fixed here.
-  auto& racing = *config.mutable_environment();
-  if (racing.has_racing() &&
-      (racing.racing().track().find('/') != std::string::npos ||
-       racing.racing().track().find('.') != std::string::npos)) {
-    racing.mutable_racing()->set_track(
-        std::filesystem::absolute(racing.racing().track()).string());
+  auto& env = *config.mutable_environment();
+  if (env.has_racing() && NamesTrackFile(env.racing().track())) {
+    env.mutable_racing()->set_track(
+        std::filesystem::absolute(env.racing().track()).string());
   }
   if (!config.model().learned_model_path().empty()) {
     config.mutable_model()->set_learned_model_path(

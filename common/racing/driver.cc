@@ -17,22 +17,13 @@ double CornerSpeed(const TrackSegment& s, double grip) {
   return std::sqrt(grip * kGravity * s.radius);
 }
 
-const TrackSegment& SegmentAt(const Track& track, double distance) {
-  distance = std::fmod(distance, track.length());
-  if (distance < 0) distance += track.length();
-  const auto& segments = track.segments();
-  size_t i = 0;
-  while (i + 1 < segments.size() && segments[i + 1].start <= distance) ++i;
-  return segments[i];
-}
-
 }  // namespace
 
 std::vector<double> DriverAction(const RacingCmdp& env,
                                  const DriverStyle& style) {
   const Track& track = env.track();
   const VehicleState& s = env.vehicle().state();
-  const TrackPoint here = track.Project(s.x, s.y);
+  const TrackPoint& here = env.track_point();
   const double speed = env.vehicle().speed();
 
   // Steering: pure pursuit of the centreline point `lookahead` ahead.
@@ -52,7 +43,7 @@ std::vector<double> DriverAction(const RacingCmdp& env,
   double target = 1e9;
   for (double ahead = 0; ahead <= kPlanHorizon; ahead += kPlanStep) {
     const double limit =
-        CornerSpeed(SegmentAt(track, here.distance + ahead), style.grip);
+        CornerSpeed(track.SegmentAt(here.distance + ahead), style.grip);
     target =
         std::min(target, std::sqrt(limit * limit + 2 * style.braking * ahead));
   }

@@ -70,6 +70,8 @@ class RacingCmdp final : public ConfMdp {
   // Diagnostics of the current episode.
   const Vehicle& vehicle() const { return vehicle_; }
   const Track& track() const { return *track_; }
+  // Where the car is relative to the track, as of the last Reset() or Step().
+  const TrackPoint& track_point() const { return point_; }
   // Distance driven along the track since the start, m (negative if backward).
   double progress() const { return progress_; }
   int steps() const { return steps_; }

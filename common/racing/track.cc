@@ -263,7 +263,7 @@ Result<Track> Track::Load(const std::filesystem::path& path) {
   return Parse(text.str(), path.string());
 }
 
-int Track::SegmentAt(double distance) const {
+int Track::SegmentIndexAt(double distance) const {
   const auto it = std::upper_bound(
       segments_.begin(), segments_.end(), distance,
       [](double d, const TrackSegment& s) { return d < s.start; });
@@ -274,8 +274,14 @@ void Track::PoseAt(double distance, double* x, double* y,
                    double* heading) const {
   distance = std::fmod(distance, length_);
   if (distance < 0) distance += length_;
-  const TrackSegment& s = segments_[SegmentAt(distance)];
+  const TrackSegment& s = segments_[SegmentIndexAt(distance)];
   PoseOnSegment(s, distance - s.start, x, y, heading);
+}
+
+const TrackSegment& Track::SegmentAt(double distance) const {
+  distance = std::fmod(distance, length_);
+  if (distance < 0) distance += length_;
+  return segments_[SegmentIndexAt(distance)];
 }
 
 TrackPoint Track::Project(double x, double y, int hint) const {
@@ -378,6 +384,16 @@ Result<Track> ShippedTrack(const std::string& name) {
                          "' (fast, technical; or give a track file)");
   }
   return Track::Load(std::filesystem::path(REMPS_TRACKS_DIR) / (name + ".txt"));
+}
+
+bool NamesTrackFile(const std::string& name_or_path) {
+  return name_or_path.find('/') != std::string::npos ||
+         name_or_path.find('.') != std::string::npos;
+}
+
+Result<Track> LoadTrack(const std::string& name_or_path) {
+  return NamesTrackFile(name_or_path) ? Track::Load(name_or_path)
+                                      : ShippedTrack(name_or_path);
 }
 
 }  // namespace remps

@@ -80,13 +80,16 @@ class Track {
                   double max_range, const TrackPoint& point,
                   std::span<double> out) const;
 
+  // The segment that holds `distance` (wrapped into [0, length)).
+  const TrackSegment& SegmentAt(double distance) const;
+
   // The centreline pose at `distance` (wrapped into [0, length)).
   void PoseAt(double distance, double* x, double* y, double* heading) const;
 
  private:
   Track() = default;
   Status Close();  // lays out the segments and checks the loop
-  int SegmentAt(double distance) const;
+  int SegmentIndexAt(double distance) const;  // distance in [0, length)
 
   std::string name_ = "track";
   double width_ = 0, length_ = 0;
@@ -95,6 +98,13 @@ class Track {
 
 // The tracks shipped in deploy/tracks/ ("fast", "technical"), by name.
 Result<Track> ShippedTrack(const std::string& name);
+
+// Whether `name_or_path` names a track file rather than a shipped track: it
+// has a directory or an extension.
+bool NamesTrackFile(const std::string& name_or_path);
+
+// A shipped track by name, or a track file (NamesTrackFile()).
+Result<Track> LoadTrack(const std::string& name_or_path);
 
 }  // namespace remps
 

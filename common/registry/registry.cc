@@ -49,10 +49,7 @@ Result<std::unique_ptr<ConfMdp>> MakeEnvironment(
       const auto& racing = env.racing();
       const std::string name =
           racing.track().empty() ? "technical" : racing.track();
-      Result<Track> track = name.find('/') == std::string::npos &&
-                                    name.find('.') == std::string::npos
-                                ? ShippedTrack(name)
-                                : Track::Load(name);
+      Result<Track> track = LoadTrack(name);
       if (!track) {
         return std::unexpected(
             track.error().WithContext("environment.racing.track"));
