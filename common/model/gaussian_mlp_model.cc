@@ -273,12 +273,17 @@ void GaussianMlpModel::Features(std::span<const double> s,
                                 std::span<const double> omega,
                                 std::span<double> x) const {
   std::copy(s.begin(), s.end(), x.begin());
-  auto rest = x.subspan(s.size());
+  ActionConfigurationFeatures(a, omega, x.subspan(s.size()));
+}
+
+void GaussianMlpModel::ActionConfigurationFeatures(
+    std::span<const double> a, std::span<const double> omega,
+    std::span<double> features) const {
   if (shape_.input == model::MODEL_INPUT_STATE_FORCE) {
-    rest[0] = (a[0] > 0.5 ? 1.0 : -1.0) * omega[0];
+    features[0] = (a[0] > 0.5 ? 1.0 : -1.0) * omega[0];
   } else {
-    std::copy(a.begin(), a.end(), rest.begin());
-    std::copy(omega.begin(), omega.end(), rest.begin() + a.size());
+    std::copy(a.begin(), a.end(), features.begin());
+    std::copy(omega.begin(), omega.end(), features.begin() + a.size());
   }
 }
 
@@ -355,12 +360,7 @@ double GaussianMlpModel::FromStatePart(
   const auto wm = mean_.weights(0), wr = log_variance_.weights(0);
   Scratch& sc = ThreadScratch();
   sc.features.resize(nf);
-  if (shape_.input == model::MODEL_INPUT_STATE_FORCE) {
-    sc.features[0] = (a[0] > 0.5 ? 1.0 : -1.0) * omega[0];
-  } else {
-    std::copy(a.begin(), a.end(), sc.features.begin());
-    std::copy(omega.begin(), omega.end(), sc.features.begin() + a.size());
-  }
+  ActionConfigurationFeatures(a, omega, sc.features);
   for (int k = 0; k < nf; ++k)
     sc.features[k] =
         (sc.features[k] - input_mean_[sd + k]) / input_std_[sd + k];

@@ -107,6 +107,10 @@ class GaussianMlpModel final : public TransitionModel {
  private:
   GaussianMlpModel(GaussianMlpModelShape shape, Mlp mean, Mlp log_variance);
 
+  // The unstandardised (a, ω) part of the network input (after the state).
+  void ActionConfigurationFeatures(std::span<const double> a,
+                                   std::span<const double> omega,
+                                   std::span<double> features) const;
   // The state part of both networks' first-layer pre-activation (W₀ on the
   // standardised state, plus b₀) and the standardised target of (s, s').
   void StatePart(std::span<const double> s, std::span<const double> s_next,

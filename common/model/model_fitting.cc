@@ -266,14 +266,25 @@ Result<FittedModel> FitGaussianMlpModel(const ModelDataset& data,
   return FittedModel{std::move(model), report};
 }
 
-Result<double> MeanLogLikelihood(const TransitionModel& model,
-                                 const ModelDataset& data) {
+namespace {
+
+// The checks MeanLogLikelihood() and MeanOmegaScore() share.
+Status CheckDataFitsModel(const TransitionModel& model,
+                          const ModelDataset& data) {
   REMPS_RETURN_IF_ERROR(ValidateDataset(data));
   if (model.state_dim() != data.state_dim ||
       model.action_dim() != data.action_dim ||
       model.configuration_dim() != data.configuration_dim) {
     return InvalidArgumentError("data set dims differ from the model's");
   }
+  return OkStatus();
+}
+
+}  // namespace
+
+Result<double> MeanLogLikelihood(const TransitionModel& model,
+                                 const ModelDataset& data) {
+  REMPS_RETURN_IF_ERROR(CheckDataFitsModel(model, data));
   double sum = 0;
   for (size_t i = 0; i < data.size(); ++i) {
     sum += model.LogDensity(Row(data.states, i, data.state_dim),
@@ -286,7 +297,7 @@ Result<double> MeanLogLikelihood(const TransitionModel& model,
 
 Result<std::vector<double>> MeanOmegaScore(const TransitionModel& model,
                                            const ModelDataset& data) {
-  REMPS_RETURN_IF_ERROR(MeanLogLikelihood(model, data));  // the same checks
+  REMPS_RETURN_IF_ERROR(CheckDataFitsModel(model, data));
   std::vector<double> mean(data.configuration_dim, 0.0),
       grad(data.configuration_dim);
   for (size_t i = 0; i < data.size(); ++i) {
