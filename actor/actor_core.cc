@@ -72,7 +72,8 @@ Status ActorCore::Run(const AssignmentMessage& a, BatchMessage& out) {
   out.sequence_number = next_sequence_++;
   const uint64_t seed = IterationSeed(seed_, a.iteration);
   for (uint64_t episode : a.episode_ids) {
-    worker_.RunEpisode(EpisodeSeed(seed, episode), episode, out.batch);
+    REMPS_RETURN_IF_ERROR(
+        worker_.RunEpisode(EpisodeSeed(seed, episode), episode, out.batch));
   }
   return OkStatus();
 }

@@ -59,7 +59,9 @@ TEST(ActorCoreTest, AnAssignmentGivesTheEpisodesTheInProcessSamplerWould) {
   TransitionBatch expected(out.batch.state_dim(), out.batch.action_dim(),
                            out.batch.capacity());
   for (uint64_t e : {4u, 5u})
-    worker.RunEpisode(EpisodeSeed(IterationSeed(5, 2), e), e, expected);
+    EXPECT_TRUE(
+        worker.RunEpisode(EpisodeSeed(IterationSeed(5, 2), e), e, expected)
+            .has_value());
   ASSERT_EQ(out.batch.size(), expected.size());
   for (size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(out.batch.reward(i), expected.reward(i));

@@ -106,8 +106,8 @@ Result<RecordingSummary> RecordTransitions(
       omega[k] = low[k] + (high[k] - low[k]) * omega_rng.Uniform();
     REMPS_RETURN_IF_ERROR(worker.env().Configure(omega));
     episode.Clear();
-    worker.RunEpisode(EpisodeSeed(stream, summary.episodes), summary.episodes,
-                      episode);
+    REMPS_RETURN_IF_ERROR(worker.RunEpisode(
+        EpisodeSeed(stream, summary.episodes), summary.episodes, episode));
     REMPS_RETURN_IF_ERROR(writer.Append(omega, episode));
     summary.transitions += episode.size();
     ++summary.episodes;

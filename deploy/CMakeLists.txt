@@ -27,13 +27,14 @@ remps_library(NAME remps_monitor_command
   DEPS remps_monitor_view remps_transport_dds remps_configurator_core)
 
 # `remps collect`, `remps fit`, `remps evaluate`, `remps sweep`,
-# `remps racing-sweep`.
+# `remps racing-sweep`, `remps scr-server`.
 remps_library(NAME remps_model_commands
   SRCS model_commands.cc command_flags.cc sweep_command.cc
-       racing_sweep_command.cc
+       racing_sweep_command.cc scr_server_command.cc
   HDRS model_commands.h command_flags.h sweep_command.h racing_sweep_command.h
+       scr_server_command.h
   DEPS remps_run_command remps_model remps_record remps_registry remps_aggregate
-       remps_racing)
+       remps_racing remps_scr)
 
 remps_binary(NAME remps
   SRCS remps_main.cc

@@ -69,7 +69,8 @@ Result<DemoReport> RunOne(const char* text, const DemoOptions& options) {
       RolloutWorker::Create(std::move(env), std::move(policy)));
   TransitionBatch batch(state_dim, action_dim, options.transitions);
   const auto start = std::chrono::steady_clock::now();
-  const RolloutStats stats = worker.FillBatch(options.seed, 0, batch);
+  REMPS_ASSIGN_OR_RETURN(const RolloutStats stats,
+                         worker.FillBatch(options.seed, 0, batch));
   report.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();

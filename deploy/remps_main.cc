@@ -16,6 +16,7 @@
 #include "deploy/plot.h"
 #include "deploy/racing_sweep_command.h"
 #include "deploy/run_command.h"
+#include "deploy/scr_server_command.h"
 #include "deploy/sweep_command.h"
 
 namespace {
@@ -46,6 +47,9 @@ commands:
       the return of a run's final policy under other configurations (CSV)
   racing-sweep [--track NAME] [--parameter K|all] [--values V,...]
       lap times of a reference driver as the car setup changes (CSV)
+  scr-server [--port P] [--track NAME] [--max-steps N]
+      the racing simulator behind TORCS's SCR protocol on loopback, for
+      configs with environment { scr { ... } }
   aggregate, chain-surface
       result tables of the chain experiments (see docs/results-chain.md)
 )";
@@ -96,6 +100,7 @@ int main(int argc, char** argv) {
   if (command == "evaluate") return remps::EvaluateCommand(args);
   if (command == "sweep") return remps::SweepCommand(args);
   if (command == "racing-sweep") return remps::RacingSweepCommand(args);
+  if (command == "scr-server") return remps::ScrServerCommand(args);
   if (command == "monitor") return remps::MonitorCommand(args);
   if (command == "approve") return remps::ApproveCommand(args);
   if (command == "plot") return remps::PlotCommand(args);

@@ -66,8 +66,9 @@ Result<std::vector<SweepRow>> SweepConfigurations(
     double sum = 0, square_sum = 0, length_sum = 0;
     for (size_t e = 0; e < episodes; ++e) {
       episode.Clear();
-      const EpisodeResult result =
-          worker.RunEpisode(EpisodeSeed(seed, e), e, episode);
+      REMPS_ASSIGN_OR_RETURN(
+          const EpisodeResult result,
+          worker.RunEpisode(EpisodeSeed(seed, e), e, episode));
       sum += result.total_reward;
       square_sum += result.total_reward * result.total_reward;
       length_sum += static_cast<double>(result.steps);

@@ -70,6 +70,13 @@ class ConfMdp {
   virtual bool episode_running() const = 0;
 
   virtual std::unique_ptr<ConfMdp> Clone() const = 0;
+
+  // Why the last Reset() or Step() failed. Only an environment simulated by
+  // another process (common/scr) fails: its failed Reset() or Step() ends the
+  // episode (episode_running() turns false) with a meaningless observation,
+  // and RolloutWorker drops the episode and returns this error. Environments
+  // simulated in this process never fail.
+  virtual Status status() const { return OkStatus(); }
 };
 
 // Step() for untrusted input: validates the action and the observation buffer

@@ -130,10 +130,27 @@ Status ValidateEnvironment(const config::EnvironmentConfig& env) {
       }
       return OkStatus();
     }
+    case config::EnvironmentConfig::kScr: {
+      const auto& scr = env.scr();
+      if (scr.has_port() && (scr.port() == 0 || scr.port() > 65535)) {
+        return OutOfRangeError("environment.scr.port must be in [1, 65535]");
+      }
+      if (scr.has_timeout_ms() &&
+          (scr.timeout_ms() == 0 || scr.timeout_ms() > 60'000)) {
+        return OutOfRangeError(
+            "environment.scr.timeout_ms must be in [1, 60000]");
+      }
+      if (scr.has_max_steps() &&
+          (scr.max_steps() == 0 || scr.max_steps() > 1'000'000)) {
+        return OutOfRangeError(
+            "environment.scr.max_steps must be in [1, 1000000]");
+      }
+      return OkStatus();
+    }
     case config::EnvironmentConfig::KIND_NOT_SET:
       return InvalidArgumentError(
-          "environment: choose one of 'chain { ... }', 'cartpole { ... }' or "
-          "'racing { ... }'");
+          "environment: choose one of 'chain { ... }', 'cartpole { ... }', "
+          "'racing { ... }' or 'scr { ... }'");
   }
   return OkStatus();
 }

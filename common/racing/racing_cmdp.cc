@@ -14,9 +14,6 @@ constexpr double kMaxRange = 200;
 constexpr double kPenalty = -1000;
 constexpr int kProgressGraceSteps = 200;
 constexpr double kMinProgressKmh = 5;
-constexpr std::array<double, kRangeFinders> kRangeAngles = {
-    -90, -75, -60, -45, -30, -20, -15, -10, -5, 0,
-    5,   10,  15,  20,  30,  45,  60,  75,  90};
 
 // (low, high) of each setup parameter, in the order of thesis Table 5.5.
 constexpr std::array<std::array<double, 2>, kRacingSetupDim> kSetupRanges = {{
@@ -59,6 +56,22 @@ VehicleSetup SetupFromConfiguration(std::span<const double> omega) {
           .rear_antiroll = Map(omega, 4),
           .front_disk_m = Map(omega, 5),
           .rear_disk_m = Map(omega, 6)};
+}
+
+StepOutcome RacingOutcome(std::span<const double> observation, int steps,
+                          int max_steps) {
+  const double angle = observation[0];
+  const double speed_x = observation[2];
+  const double track_pos = observation[kTrackPosIndex];
+  const bool off_track = std::abs(track_pos) > 1;
+  const bool backward = std::cos(angle) < 0;
+  const bool stalled = steps > kProgressGraceSteps && speed_x < kMinProgressKmh;
+  if (off_track || backward || stalled) {
+    return {.reward = kPenalty, .kind = StepKind::kTerminal};
+  }
+  return {
+      .reward = speed_x * std::cos(angle),
+      .kind = steps >= max_steps ? StepKind::kTimeLimit : StepKind::kRunning};
 }
 
 EnvSpec RacingSpec(int max_steps) {
@@ -132,22 +145,9 @@ StepOutcome RacingCmdp::Step(std::span<const double> action, Rng&,
   ++steps_;
   Observe(observation);
 
-  const double angle = observation[0];
-  const double speed_x = observation[2];
-  const double track_pos = observation[kTrackPosIndex];
-  StepOutcome outcome{.reward = speed_x * std::cos(angle)};
-  const bool off_track = std::abs(track_pos) > 1;
-  const bool backward = std::cos(angle) < 0;
-  const bool stalled =
-      steps_ > kProgressGraceSteps && speed_x < kMinProgressKmh;
-  if (off_track || backward || stalled) {
-    outcome.reward = kPenalty;
-    outcome.kind = StepKind::kTerminal;
-    running_ = false;
-  } else if (steps_ >= params_.max_steps) {
-    outcome.kind = StepKind::kTimeLimit;
-    running_ = false;
-  }
+  const StepOutcome outcome =
+      RacingOutcome(observation, steps_, params_.max_steps);
+  running_ = outcome.kind == StepKind::kRunning;
   return outcome;
 }
 
@@ -163,7 +163,7 @@ void RacingCmdp::Observe(std::span<double> o) {
   if (on_track) {
     std::array<double, kRangeFinders> angles;
     for (int k = 0; k < kRangeFinders; ++k)
-      angles[k] = s.yaw + kRangeAngles[k] * kDegree;
+      angles[k] = s.yaw + kRangeFinderAngles[k] * kDegree;
     track_->RaysToEdge(s.x, s.y, angles, kMaxRange, point_,
                        o.subspan(kTrackIndex, kRangeFinders));
   } else {

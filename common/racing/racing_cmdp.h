@@ -53,6 +53,21 @@ struct RacingParams {
 // ω (normalised) → physical setup. Precondition: 7 values in [0, 1].
 VehicleSetup SetupFromConfiguration(std::span<const double> omega);
 
+// The range finders' directions, degrees from the car's heading (> 0: left).
+inline constexpr std::array<double, kRangeFinders> kRangeFinderAngles = {
+    -90, -75, -60, -45, -30, -20, -15, -10, -5, 0,
+    5,   10,  15,  20,  30,  45,  60,  75,  90};
+
+// The reward and the end of an episode, from the observation after step
+// number `steps` (1 for the first step): what RacingCmdp::Step() returns, and
+// what an environment that only sees the sensors (common/scr) computes.
+StepOutcome RacingOutcome(std::span<const double> observation, int steps,
+                          int max_steps);
+
+// The task's spaces: 29-D observations, 2-D actions in [−1, 1]², the 7 setup
+// parameters in [0, 1] (default 0.5).
+EnvSpec RacingSpec(int max_steps);
+
 class RacingCmdp final : public ConfMdp {
  public:
   static Result<std::unique_ptr<RacingCmdp>> Create(

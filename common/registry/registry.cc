@@ -6,6 +6,7 @@
 #include "common/policy/gaussian_policy.h"
 #include "common/policy/linear_softmax_policy.h"
 #include "common/racing/racing_cmdp.h"
+#include "common/scr/scr_environment.h"
 
 namespace remps {
 
@@ -29,6 +30,18 @@ CartPoleParams ToCartPoleParams(const config::CartPoleConfig& cartpole) {
   if (cartpole.has_max_steps())
     params.max_steps = static_cast<int>(cartpole.max_steps());
   return params;
+}
+
+ScrOptions ToScrOptions(const config::ScrConfig& scr) {
+  ScrOptions options;
+  if (!scr.host().empty()) options.host = scr.host();
+  if (scr.has_port()) options.port = static_cast<uint16_t>(scr.port());
+  if (scr.has_timeout_ms())
+    options.timeout = std::chrono::milliseconds(scr.timeout_ms());
+  if (scr.has_max_steps())
+    options.max_steps = static_cast<int>(scr.max_steps());
+  if (!scr.client_id().empty()) options.client_id = scr.client_id();
+  return options;
 }
 
 Result<std::unique_ptr<ConfMdp>> MakeEnvironment(
@@ -66,6 +79,11 @@ Result<std::unique_ptr<ConfMdp>> MakeEnvironment(
                     std::make_shared<const Track>(std::move(*track)), params));
       break;
     }
+    case config::EnvironmentConfig::kScr: {
+      REMPS_ASSIGN_OR_RETURN(made,
+                             ScrEnvironment::Create(ToScrOptions(env.scr())));
+      break;
+    }
     case config::EnvironmentConfig::KIND_NOT_SET:
       return InvalidArgumentError("environment: no kind set");
   }
@@ -99,8 +117,9 @@ Result<std::unique_ptr<TransitionModel>> MakeExactModel(
           new CartPoleTransitionModel(std::move(model)));
     }
     case config::EnvironmentConfig::kRacing:
+    case config::EnvironmentConfig::kScr:
       return InvalidArgumentError(
-          "environment.racing has no exact model: fit one (remps collect, "
+          "the racing task has no exact model: fit one (remps collect, "
           "remps fit) and set model.learned_model_path");
     case config::EnvironmentConfig::KIND_NOT_SET:
       break;

@@ -16,12 +16,14 @@
 #include "common/cmdp/finite_cmdp.h"
 #include "common/model/transition_model.h"
 #include "common/policy/policy.h"
+#include "common/scr/scr_environment.h"
 #include "experiment.pb.h"
 
 namespace remps {
 
 ChainParams ToChainParams(const config::ChainConfig& chain);
 CartPoleParams ToCartPoleParams(const config::CartPoleConfig& cartpole);
+ScrOptions ToScrOptions(const config::ScrConfig& scr);
 
 // The environment, configured with environment.initial_omega (or its default
 // ω).

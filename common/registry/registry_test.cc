@@ -40,6 +40,36 @@ TEST(RegistryTest, TheRacingTaskIsBuiltFromAShippedTrackOrAFile) {
   EXPECT_FALSE(outside.has_value());
 }
 
+TEST(RegistryTest, TheScrBridgeIsBuiltForLoopbackServersOnly) {
+  const auto bridge = MakeEnvironment(
+      Environment("scr { port: 3101 max_steps: 400 } initial_omega: "
+                  "[0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2]"));
+  ASSERT_TRUE(bridge.has_value()) << bridge.error().message();
+  EXPECT_EQ((*bridge)->spec().observation_space.dim(), 29);
+  EXPECT_EQ((*bridge)->spec().action_space.dim(), 2);
+  EXPECT_EQ((*bridge)->spec().max_episode_steps, 400);
+  EXPECT_EQ((*bridge)->configuration()[0], 0.2);
+  EXPECT_NE((*bridge)->spec().name.find("127.0.0.1:3101"), std::string::npos);
+
+  const auto remote =
+      MakeEnvironment(Environment("scr { host: \"192.168.0.7\" }"));
+  ASSERT_FALSE(remote.has_value());
+  EXPECT_NE(remote.error().message().find("loopback"), std::string::npos);
+  for (const char* bad : {"scr { port: 0 }", "scr { port: 70000 }",
+                          "scr { timeout_ms: 0 }", "scr { max_steps: 0 }"}) {
+    const auto config = ParseExperimentConfig(
+        std::string("name: \"x\" environment { ") + bad +
+            " } policy { gaussian {} } algorithm { reps {} }",
+        "test");
+    ASSERT_TRUE(config.has_value());
+    const Status valid = ValidateExperimentConfig(*config);
+    ASSERT_FALSE(valid.has_value()) << bad;
+    EXPECT_NE(valid.error().message().find("environment.scr"),
+              std::string::npos)
+        << valid.error().message();
+  }
+}
+
 TEST(RegistryTest, TheRacingTaskHasNoExactModelAndSaysWhatToDo) {
   const auto model = MakeExactModel(Environment("racing {}"));
   ASSERT_FALSE(model.has_value());

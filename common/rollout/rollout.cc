@@ -36,16 +36,26 @@ RolloutWorker::RolloutWorker(std::unique_ptr<ConfMdp> env,
       next_observation_(env_->spec().observation_space.dim()),
       action_(env_->spec().action_space.dim()) {}
 
-EpisodeResult RolloutWorker::RunEpisode(uint64_t episode_seed,
-                                        uint64_t episode_id,
-                                        TransitionBatch& batch) {
+Result<EpisodeResult> RolloutWorker::RunEpisode(uint64_t episode_seed,
+                                                uint64_t episode_id,
+                                                TransitionBatch& batch) {
   REMPS_DCHECK(!batch.full());
+  const size_t start = batch.size();
+  // Only an environment in another process fails, and it then ends the
+  // episode: checking at the episode's ends keeps the step loop free of it.
+  const auto failed = [&]() -> std::unexpected<Error> {
+    batch.Truncate(start);
+    return std::unexpected(env_->status().error().WithContext(
+        "episode " + std::to_string(episode_id)));
+  };
   Rng rng(episode_seed);
   EpisodeResult result;
   env_->Reset(rng, observation_);
+  if (!env_->episode_running() && !env_->status()) return failed();
   while (!batch.full()) {
     const double log_prob = policy_->Sample(observation_, rng, action_);
     const StepOutcome outcome = env_->Step(action_, rng, next_observation_);
+    if (outcome.kind != StepKind::kRunning && !env_->status()) return failed();
     batch.Append(observation_, action_, next_observation_, outcome.reward,
                  static_cast<DoneFlag>(outcome.kind), episode_id, log_prob);
     ++result.steps;
@@ -60,13 +70,15 @@ EpisodeResult RolloutWorker::RunEpisode(uint64_t episode_seed,
   return result;
 }
 
-RolloutStats RolloutWorker::FillBatch(uint64_t seed, uint64_t first_episode,
-                                      TransitionBatch& batch) {
+Result<RolloutStats> RolloutWorker::FillBatch(uint64_t seed,
+                                              uint64_t first_episode,
+                                              TransitionBatch& batch) {
   RolloutStats stats;
   const size_t start = batch.size();
   for (uint64_t episode = first_episode; !batch.full(); ++episode) {
-    const EpisodeResult result =
-        RunEpisode(EpisodeSeed(seed, episode), episode, batch);
+    REMPS_ASSIGN_OR_RETURN(
+        const EpisodeResult result,
+        RunEpisode(EpisodeSeed(seed, episode), episode, batch));
     ++stats.episodes_started;
     if (result.finished) {
       ++stats.episodes_finished;

@@ -63,12 +63,15 @@ class RolloutWorker {
   // Simulates one episode with Rng(episode_seed), appending to `batch` until
   // the episode ends or the batch is full (then the last transition is marked
   // kBudgetCut). Precondition: batch dims match and the batch is not full.
-  EpisodeResult RunEpisode(uint64_t episode_seed, uint64_t episode_id,
-                           TransitionBatch& batch);
+  // Fails only if the environment does (ConfMdp::status()); the batch then
+  // holds none of the episode's transitions.
+  Result<EpisodeResult> RunEpisode(uint64_t episode_seed, uint64_t episode_id,
+                                   TransitionBatch& batch);
 
   // Runs episodes first_episode, first_episode + 1, … until the batch is full.
-  RolloutStats FillBatch(uint64_t seed, uint64_t first_episode,
-                         TransitionBatch& batch);
+  // Fails as RunEpisode() does, keeping the episodes completed before.
+  Result<RolloutStats> FillBatch(uint64_t seed, uint64_t first_episode,
+                                 TransitionBatch& batch);
 
  private:
   RolloutWorker(std::unique_ptr<ConfMdp> env, std::unique_ptr<Policy> policy);

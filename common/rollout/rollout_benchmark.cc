@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "common/base/check.h"
 #include "common/cmdp/cartpole.h"
 #include "common/cmdp/chain.h"
 #include "common/policy/chain_policy.h"
@@ -29,7 +30,7 @@ void BM_ChainRollout(benchmark::State& state) {
   uint64_t seed = 1;
   for (auto _ : state) {
     batch.Clear();
-    worker.FillBatch(seed++, 0, batch);
+    REMPS_CHECK(worker.FillBatch(seed++, 0, batch).has_value());
     benchmark::DoNotOptimize(batch.reward(kBatch - 1));
   }
   ReportRate(state, kBatch);
@@ -56,7 +57,7 @@ void BM_CartPoleRollout(benchmark::State& state) {
   uint64_t seed = 1;
   for (auto _ : state) {
     batch.Clear();
-    worker.FillBatch(seed++, 0, batch);
+    REMPS_CHECK(worker.FillBatch(seed++, 0, batch).has_value());
     benchmark::DoNotOptimize(batch.reward(kBatch - 1));
   }
   ReportRate(state, kBatch);

@@ -37,12 +37,71 @@ bool SameBatch(const TransitionBatch& a, const TransitionBatch& b) {
   return true;
 }
 
+// The chain, simulated "elsewhere": the call that makes step `fail_at` of
+// episode `fail_episode` (counting Reset() calls) fails, as an environment in
+// another process does when its simulator stops answering.
+class FailingChain final : public ConfMdp {
+ public:
+  FailingChain(int fail_episode, int fail_at)
+      : inner_(*ChainCmdp::Create({.episode_length = 10})),
+        fail_episode_(fail_episode),
+        fail_at_(fail_at) {}
+  const EnvSpec& spec() const override { return inner_->spec(); }
+  Status Configure(std::span<const double> omega) override {
+    return inner_->Configure(omega);
+  }
+  std::span<const double> configuration() const override {
+    return inner_->configuration();
+  }
+  void Reset(Rng& rng, std::span<double> observation) override {
+    ++episode_;
+    steps_ = 0;
+    inner_->Reset(rng, observation);
+  }
+  StepOutcome Step(std::span<const double> action, Rng& rng,
+                   std::span<double> observation) override {
+    if (episode_ == fail_episode_ && ++steps_ == fail_at_) {
+      failed_ = true;
+      return {.reward = 0, .kind = StepKind::kTimeLimit};
+    }
+    return inner_->Step(action, rng, observation);
+  }
+  bool episode_running() const override {
+    return !failed_ && inner_->episode_running();
+  }
+  std::unique_ptr<ConfMdp> Clone() const override { return nullptr; }
+  Status status() const override {
+    if (failed_) return MakeError(ErrorCode::kDeadlineExceeded, "no reply");
+    return OkStatus();
+  }
+
+ private:
+  std::unique_ptr<ChainCmdp> inner_;
+  int fail_episode_, fail_at_, episode_ = -1, steps_ = 0;
+  bool failed_ = false;
+};
+
+TEST(RolloutTest, AFailedEpisodeLeavesNoTransitionsAndNamesItself) {
+  RolloutWorker worker = *RolloutWorker::Create(
+      std::make_unique<FailingChain>(2, 4), *ChainPolicy::Create(2, 0.5));
+  TransitionBatch batch(2, 1, 100);
+  const Result<RolloutStats> stats = worker.FillBatch(1, 0, batch);
+  ASSERT_FALSE(stats.has_value());
+  EXPECT_EQ(stats.error().code(), ErrorCode::kDeadlineExceeded);
+  EXPECT_NE(stats.error().message().find("episode 2"), std::string::npos)
+      << stats.error().message();
+  // Episodes 0 and 1 (10 steps each) stay; episode 2's 3 good steps do not.
+  ASSERT_EQ(batch.size(), 20u);
+  EXPECT_EQ(batch.episode_id(19), 1u);
+  EXPECT_EQ(batch.done(19), DoneFlag::kTimeLimit);
+}
+
 TEST(RolloutTest, SameSeedSameTrajectoryDifferentSeedDifferent) {
   RolloutWorker worker = CartPoleWorker();
   TransitionBatch a(4, 1, 5000), b(4, 1, 5000), c(4, 1, 5000);
-  worker.FillBatch(7, 0, a);
-  worker.FillBatch(7, 0, b);
-  worker.FillBatch(8, 0, c);
+  EXPECT_TRUE(worker.FillBatch(7, 0, a).has_value());
+  EXPECT_TRUE(worker.FillBatch(7, 0, b).has_value());
+  EXPECT_TRUE(worker.FillBatch(8, 0, c).has_value());
   EXPECT_TRUE(SameBatch(a, b));
   EXPECT_FALSE(SameBatch(a, c));
 }
@@ -52,10 +111,10 @@ TEST(RolloutTest, AnEpisodeDoesNotDependOnWhatRanBefore) {
   // property that lets several actors share one sample set reproducibly.
   RolloutWorker worker = CartPoleWorker();
   TransitionBatch all(4, 1, 20'000);
-  worker.FillBatch(11, 0, all);
+  EXPECT_TRUE(worker.FillBatch(11, 0, all).has_value());
   TransitionBatch alone(4, 1, 20'000);
   RolloutWorker other = CartPoleWorker();
-  other.RunEpisode(EpisodeSeed(11, 3), 3, alone);
+  EXPECT_TRUE(other.RunEpisode(EpisodeSeed(11, 3), 3, alone).has_value());
   size_t first = 0;
   while (all.episode_id(first) != 3) ++first;
   ASSERT_GT(alone.size(), 0u);
@@ -71,7 +130,7 @@ TEST(RolloutTest, EpisodeBoundariesAndBudgetCutAreRecorded) {
   RolloutWorker worker =
       *RolloutWorker::Create(std::move(env), *ChainPolicy::Create(2, 0.5));
   TransitionBatch batch(2, 1, 25);
-  const RolloutStats stats = worker.FillBatch(1, 0, batch);
+  const RolloutStats stats = *worker.FillBatch(1, 0, batch);
   EXPECT_EQ(stats.transitions, 25u);
   EXPECT_EQ(stats.episodes_started, 3u);
   EXPECT_EQ(stats.episodes_finished, 2u);
@@ -93,7 +152,7 @@ TEST(RolloutTest, RecordedLogProbIsThePolicysLogProb) {
   std::vector<double> theta{0.5, -1, 2, 0.3, 0.1, 0, 1, -2, 0.4, 0};
   ASSERT_TRUE(worker.policy().SetParams(theta).has_value());
   TransitionBatch batch(4, 1, 1000);
-  worker.FillBatch(3, 0, batch);
+  EXPECT_TRUE(worker.FillBatch(3, 0, batch).has_value());
   for (size_t i = 0; i < batch.size(); i += 37) {
     const std::vector<double> s(batch.state(i).begin(), batch.state(i).end());
     const std::vector<double> a{batch.action(i)[0]};

@@ -60,6 +60,11 @@ class TransitionBatch {
   size_t size() const { return size_; }
   bool full() const { return size_ == capacity_; }
   void Clear() { size_ = 0; }
+  // Drops the transitions from index `size` on. Precondition: size <= size().
+  void Truncate(size_t size) {
+    REMPS_DCHECK(size <= size_);
+    size_ = size;
+  }
 
   // Appends one transition. Preconditions: !full(); span sizes match the dims.
   void Append(std::span<const double> s, std::span<const double> a,

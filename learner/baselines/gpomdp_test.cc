@@ -37,7 +37,7 @@ TransitionBatch SampleChain(double theta, double omega, size_t episodes) {
   auto worker =
       *RolloutWorker::Create(std::move(env), *ChainPolicy::Create(2, theta));
   TransitionBatch batch(2, 1, episodes * kHorizon);
-  worker.FillBatch(21, 0, batch);
+  EXPECT_TRUE(worker.FillBatch(21, 0, batch).has_value());
   return batch;
 }
 

@@ -32,7 +32,7 @@ struct CartPoleFixture {
     auto policy = *LinearSoftmaxPolicy::Create(4, 2);
     EXPECT_TRUE(policy->SetParams(kCartPoleTheta).has_value());
     auto worker = *RolloutWorker::Create(env->Clone(), std::move(policy));
-    worker.FillBatch(5, 0, batch);
+    EXPECT_TRUE(worker.FillBatch(5, 0, batch).has_value());
     uniform.assign(batch.size(), 1.0);
   }
 };
@@ -118,7 +118,7 @@ struct ChainFixture {
     EXPECT_TRUE(env->Configure(std::vector<double>{omega}).has_value());
     auto worker =
         *RolloutWorker::Create(env->Clone(), *ChainPolicy::Create(2, theta));
-    worker.FillBatch(9, 0, batch);
+    EXPECT_TRUE(worker.FillBatch(9, 0, batch).has_value());
     uniform.assign(batch.size(), 1.0);
   }
 };

@@ -19,7 +19,7 @@ TransitionBatch ChainBatch(size_t n) {
   auto worker =
       *RolloutWorker::Create(std::move(env), *ChainPolicy::Create(2, 0.2));
   TransitionBatch batch(2, 1, n);
-  worker.FillBatch(3, 0, batch);
+  EXPECT_TRUE(worker.FillBatch(3, 0, batch).has_value());
   return batch;
 }
 

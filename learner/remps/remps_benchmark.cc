@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "common/base/check.h"
 #include "common/cmdp/cartpole.h"
 #include "common/cmdp/chain.h"
 #include "common/model/cartpole_model.h"
@@ -29,7 +30,7 @@ void BM_ChainRempsIteration(benchmark::State& state) {
   auto worker =
       *RolloutWorker::Create(env->Clone(), *ChainPolicy::Create(2, 0.2));
   TransitionBatch batch(2, 1, 10'000);
-  worker.FillBatch(1, 0, batch);
+  REMPS_CHECK(worker.FillBatch(1, 0, batch).has_value());
   RempsAlgorithm remps({.epsilon = 0.01, .projection = Projection::kStationary},
                        *ChainPolicy::Create(2, 0.2),
                        std::make_shared<ChainTransitionModel>(ChainParams{}),
@@ -50,7 +51,7 @@ TransitionBatch CartPoleSamples() {
   auto worker =
       *RolloutWorker::Create(env->Clone(), *LinearSoftmaxPolicy::Create(4, 2));
   TransitionBatch batch(4, 1, 100'000);
-  worker.FillBatch(1, 0, batch);
+  REMPS_CHECK(worker.FillBatch(1, 0, batch).has_value());
   return batch;
 }
 

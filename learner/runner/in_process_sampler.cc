@@ -134,6 +134,7 @@ Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
   }
   const uint64_t seed = IterationSeed(run_seed_, iteration);
   EpisodeLedger ledger(budget, max_episodes_);
+  std::vector<Status> failures(workers_.size());
   ParallelFor(
       static_cast<int>(workers_.size()), workers_.size(),
       [&](size_t chunk, size_t, size_t) {
@@ -145,11 +146,16 @@ Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
           if (buffer.capacity() - offset <
               static_cast<size_t>(max_episode_steps_))
             break;
-          workers_[chunk].RunEpisode(EpisodeSeed(seed, episode), episode,
-                                     buffer);
+          const auto ran = workers_[chunk].RunEpisode(
+              EpisodeSeed(seed, episode), episode, buffer);
+          if (!ran) {
+            failures[chunk] = std::unexpected(ran.error());
+            break;
+          }
           ledger.Complete(episode, {chunk, offset, buffer.size() - offset});
         }
       });
+  for (const Status& failure : failures) REMPS_RETURN_IF_ERROR(failure);
   out.Clear();
   for (const auto& [episode, segment] : ledger.done()) {
     if (out.full()) break;

@@ -38,7 +38,7 @@ TEST(InProcessSamplerTest, SampleSetDoesNotDependOnTheThreadCount) {
   auto worker = *RolloutWorker::Create(env->Clone(), policy->Clone());
   ASSERT_TRUE(worker.policy().SetParams(theta).has_value());
   ASSERT_TRUE(worker.env().Configure(omega).has_value());
-  worker.FillBatch(IterationSeed(42, 5), 0, single);
+  EXPECT_TRUE(worker.FillBatch(IterationSeed(42, 5), 0, single).has_value());
   EXPECT_TRUE(Identical(one, single));
   // Another iteration gives other samples.
   ASSERT_TRUE(s3->Collect(theta, omega, 6, three).has_value());

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/base/check.h"
 #include "common/cmdp/cartpole.h"
 #include "common/policy/linear_softmax_policy.h"
 #include "common/rollout/rollout.h"
@@ -44,7 +45,8 @@ BatchMessage CartPoleBatch(uint32_t actor_id, size_t transitions) {
                        .actor_id = actor_id,
                        .batch = TransitionBatch(4, 1, transitions + longest)};
   for (uint64_t e = 0; message.batch.size() < transitions; ++e)
-    worker.RunEpisode(EpisodeSeed(7, e), e, message.batch);
+    REMPS_CHECK(
+        worker.RunEpisode(EpisodeSeed(7, e), e, message.batch).has_value());
   return message;
 }
 
