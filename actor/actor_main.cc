@@ -16,6 +16,8 @@
 #include <chrono>
 #include <cstdio>
 #include <deque>
+#include <mutex>
+#include <thread>
 
 #include "actor/actor_core.h"
 #include "actor/recording.h"
@@ -150,7 +152,41 @@ int RunActor(int argc, char** argv) {
   uint64_t transitions = 0, episodes = 0;
   double busy_s = 0;
   const auto start = Clock::now();
-  auto last_status = Clock::now() - 1s;
+  // The status, published every 200 ms by a thread of its own, busy or not:
+  // the learner presumes an actor silent for a second dead, and an assignment
+  // may take longer than that (an environment in another process, such as the
+  // SCR bridge's, steps at a few thousand steps per second).
+  std::mutex status_mutex;
+  StatusMessage latest_status{.run_id = run_id,
+                              .role = StatusMessage::Role::kActor,
+                              .process_id = static_cast<uint32_t>(*actor_id),
+                              .idle_share = 1,
+                              .message = "ready"};
+  const auto update_status = [&](const char* state) {
+    const double elapsed =
+        std::chrono::duration<double>(Clock::now() - start).count();
+    const std::lock_guard lock(status_mutex);
+    latest_status.policy_version = (*core)->policy_version().value_or(0);
+    latest_status.configuration_version =
+        (*core)->configuration_version().value_or(0);
+    latest_status.transitions = transitions;
+    latest_status.episodes = episodes;
+    latest_status.transitions_per_second =
+        busy_s > 0 ? transitions / busy_s : 0;
+    latest_status.idle_share = elapsed > 0 ? 1 - busy_s / elapsed : 1;
+    latest_status.message = state;
+  };
+  std::jthread heartbeat([&](std::stop_token stop) {
+    wire::ProcessStatus sample;
+    while (!stop.stop_requested() && !ShutdownRequested()) {
+      {
+        const std::lock_guard lock(status_mutex);
+        ToWire(latest_status, sample);
+      }
+      (void)(*status)->Write(sample);
+      std::this_thread::sleep_for(200ms);  // the heartbeat's period
+    }
+  });
   wire::ParameterUpdate parameter_sample;
   wire::AppliedConfiguration configuration_sample;
   wire::WorkAssignment assignment_sample;
@@ -187,27 +223,7 @@ int RunActor(int argc, char** argv) {
            pending.front().policy_version < *(*core)->policy_version()) {
       pending.pop_front();
     }
-    // Status at most every 200 ms, busy or not: the learner presumes an actor
-    // silent for a second dead.
-    if (Clock::now() - last_status > 200ms) {
-      const double elapsed =
-          std::chrono::duration<double>(Clock::now() - start).count();
-      StatusMessage message{
-          .run_id = run_id,
-          .role = StatusMessage::Role::kActor,
-          .process_id = static_cast<uint32_t>(*actor_id),
-          .policy_version = (*core)->policy_version().value_or(0),
-          .configuration_version = (*core)->configuration_version().value_or(0),
-          .transitions = transitions,
-          .episodes = episodes,
-          .transitions_per_second = busy_s > 0 ? transitions / busy_s : 0,
-          .idle_share = elapsed > 0 ? 1 - busy_s / elapsed : 1,
-          .message = pending.empty() ? "ready" : "simulating"};
-      wire::ProcessStatus sample;
-      ToWire(message, sample);
-      (void)(*status)->Write(sample);
-      last_status = Clock::now();
-    }
+    update_status(pending.empty() ? "ready" : "simulating");
     if (!pending.empty() && (*core)->Ready(pending.front())) {
       const auto work_start = Clock::now();
       const Status ran = (*core)->Run(pending.front(), batch);

@@ -29,4 +29,17 @@ size_t NextAssignmentEpisodes(const CollectionProgress& p,
   return static_cast<size_t>(episodes);
 }
 
+std::chrono::milliseconds AssignmentDeadline(size_t in_flight,
+                                             size_t transitions_each,
+                                             double transitions_per_second,
+                                             std::chrono::milliseconds floor) {
+  if (!(transitions_per_second > 0)) return floor;
+  const double needed_ms = 4e3 * static_cast<double>(in_flight) *
+                           static_cast<double>(transitions_each) /
+                           transitions_per_second;
+  // Capped at a day, so that a nonsensical rate cannot overflow the count.
+  return std::max(floor, std::chrono::milliseconds(static_cast<int64_t>(
+                             std::min(needed_ms, 86'400'000.0))));
+}
+
 }  // namespace remps

@@ -9,6 +9,7 @@
 #ifndef REMPS_LEARNER_ASSIGNMENT_SIZING_H_
 #define REMPS_LEARNER_ASSIGNMENT_SIZING_H_
 
+#include <chrono>
 #include <cstddef>
 
 namespace remps {
@@ -37,6 +38,18 @@ double EstimatedEpisodeLength(const CollectionProgress& progress);
 // expected to fill the budget; otherwise in [1, sizing.max_episodes].
 size_t NextAssignmentEpisodes(const CollectionProgress& progress,
                               const AssignmentSizing& sizing);
+
+// How long an assignment may go unanswered before it is presumed lost (an
+// actor restarted before its reader matched, a stuck actor): `floor`, or 4×
+// the time the actor needs for the work it holds — `in_flight` assignments of
+// about `transitions_each` — at the rate it reports, whichever is longer. An
+// actor that has not reported a rate yet (≤ 0) gets the floor. The slack
+// keeps slow simulators (an environment in another process steps at a few
+// thousand steps per second) from being taken for stuck ones.
+std::chrono::milliseconds AssignmentDeadline(size_t in_flight,
+                                             size_t transitions_each,
+                                             double transitions_per_second,
+                                             std::chrono::milliseconds floor);
 
 }  // namespace remps
 

@@ -2,8 +2,26 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace remps {
 namespace {
+
+TEST(AssignmentSizingTest, SlowActorsGetLongerDeadlinesThanTheFloor) {
+  using std::chrono::milliseconds;
+  const milliseconds floor(5000);
+  // Fast in-process actor: 4 × 8000 at 5 M/s is milliseconds; the floor holds.
+  EXPECT_EQ(AssignmentDeadline(4, 8000, 5e6, floor), floor);
+  // 3 assignments of 8000 at 2000 steps/s: 12 s of work, 4× slack.
+  EXPECT_EQ(AssignmentDeadline(3, 8000, 2000, floor), milliseconds(48000));
+  // No rate reported yet, or nonsense: the floor.
+  EXPECT_EQ(AssignmentDeadline(3, 8000, 0, floor), floor);
+  EXPECT_EQ(AssignmentDeadline(3, 8000, -1, floor), floor);
+  EXPECT_EQ(AssignmentDeadline(3, 8000, std::nan(""), floor), floor);
+  // A vanishing rate is capped (a day), not an overflow.
+  EXPECT_EQ(AssignmentDeadline(4, 8000, 1e-300, floor),
+            milliseconds(86'400'000));
+}
 
 TEST(AssignmentSizingTest, FullAssignmentsWhileMuchIsMissing) {
   const CollectionProgress start{

@@ -23,10 +23,10 @@ using namespace std::chrono_literals;
 constexpr size_t kTransitionsPerAssignment = 8000;
 constexpr int kAssignmentsInFlightPerActor = 4;
 constexpr size_t kMaxEpisodesPerAssignment = 4096;
-// An assignment of a live actor with no answer for this long is presumed lost
-// (an actor restarted before its reader matched, a stuck actor) and handed to
-// the others. Honest assignments take milliseconds.
-constexpr auto kAssignmentTimeout = std::chrono::seconds(5);
+// An assignment of a live actor with no answer for this long (or longer, for
+// a slow actor: AssignmentDeadline()) is presumed lost and handed to the
+// others. Honest assignments of in-process simulators take milliseconds.
+constexpr auto kAssignmentTimeout = std::chrono::milliseconds(5000);
 
 // The participant part (GUID prefix) of a writer's GUID: an actor's status and
 // batch writers share it.
@@ -296,16 +296,21 @@ void DdsSampler::TakeBatches(Iteration& it, Clock::time_point now) {
 
 void DdsSampler::ReassignSilentActors(Iteration& it, Clock::time_point now) {
   for (const auto& [sequence, actor] : it.ledger.Outstanding()) {
-    if (now - it.sent_at[sequence] <= kAssignmentTimeout) continue;
+    const auto status = actor_status_.find(actor);
+    const auto deadline = AssignmentDeadline(
+        static_cast<size_t>(it.ledger.InFlight(actor)),
+        it.sizing.target_transitions,
+        status == actor_status_.end() ? 0
+                                      : status->second.transitions_per_second,
+        kAssignmentTimeout);
+    if (now - it.sent_at[sequence] <= deadline) continue;
     const std::vector<uint64_t> missing =
         it.ledger.WithdrawAssignment(sequence);
     it.redo.insert(it.redo.end(), missing.begin(), missing.end());
     spdlog::warn(
-        "assignment {} to actor {} had no answer for {} s; its {} episodes go "
-        "to the others",
-        sequence, actor,
-        std::chrono::duration_cast<std::chrono::seconds>(kAssignmentTimeout)
-            .count(),
+        "assignment {} to actor {} had no answer for {:.1f} s; its {} "
+        "episodes go to the others",
+        sequence, actor, std::chrono::duration<double>(deadline).count(),
         missing.size());
   }
   for (const uint32_t actor : it.ledger.ActorsWithWork()) {
