@@ -30,6 +30,11 @@ ActorCore::ActorCore(RolloutWorker worker, std::string run_id,
 Status ActorCore::SetParameters(const ParameterMessage& parameters) {
   if (parameters.run_id != run_id_)
     return InvalidArgumentError("parameters of another run");
+  if (policy_version_ && parameters.version < *policy_version_) {
+    return FailedPreconditionError(
+        "parameters version " + std::to_string(parameters.version) +
+        " is older than the version held, " + std::to_string(*policy_version_));
+  }
   REMPS_RETURN_IF_ERROR(worker_.policy().SetParams(parameters.theta));
   policy_version_ = parameters.version;
   return OkStatus();
@@ -42,6 +47,13 @@ Status ActorCore::SetConfiguration(const ConfigurationMessage& configuration) {
   if (configuration.status == ConfigurationMessage::Status::kProposed) {
     return InvalidArgumentError(
         "actors apply only configurations the configurator applied");
+  }
+  if (configuration_version_ &&
+      configuration.version < *configuration_version_) {
+    return FailedPreconditionError("configuration version " +
+                                   std::to_string(configuration.version) +
+                                   " is older than the version held, " +
+                                   std::to_string(*configuration_version_));
   }
   REMPS_RETURN_IF_ERROR(worker_.env().Configure(configuration.omega));
   configuration_version_ = configuration.version;

@@ -24,7 +24,8 @@ class ActorCore {
       uint32_t actor_id);
 
   // Apply messages of this run; they fail (leaving the state) on invalid
-  // values.
+  // values and on versions older than the one held: a delayed sample of a
+  // dead writer (a configurator restarted) must not take the actor back.
   Status SetParameters(const ParameterMessage& parameters);
   Status SetConfiguration(const ConfigurationMessage& configuration);
 

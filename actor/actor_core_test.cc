@@ -97,5 +97,21 @@ TEST(ActorCoreTest, AssignmentsOfOtherVersionsAreRefused) {
        .status = ConfigurationMessage::Status::kProposed}));
 }
 
+TEST(ActorCoreTest, OlderVersionsNeverTakeTheActorBack) {
+  auto core = ReadyCore(4);
+  EXPECT_FALSE(
+      core->SetParameters({.run_id = "run", .version = 3, .theta = {0.9}}));
+  EXPECT_FALSE(core->SetConfiguration(
+      {.run_id = "run",
+       .version = 3,
+       .omega = {0.1},
+       .status = ConfigurationMessage::Status::kApplied}));
+  EXPECT_EQ(core->policy_version(), 4u);
+  EXPECT_EQ(core->configuration_version(), 4u);
+  // The same version again (a learner resumed from its checkpoint) is fine.
+  EXPECT_TRUE(
+      core->SetParameters({.run_id = "run", .version = 4, .theta = {0.2}}));
+}
+
 }  // namespace
 }  // namespace remps
