@@ -437,13 +437,30 @@ Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& in) {
   const std::unique_ptr<PreparedTransitions> prepared =
       in.model->Prepare(s.states(), s.next_states(), s.size());
   const PreparedTransitions& model = *prepared;
-  REMPS_ASSIGN_OR_RETURN(
-      ProjectionResult configuration,
-      Solve(in, layout, 1,
-            [&s, &model](Workspace& w, size_t i, std::span<const double> omega,
-                         double scale, std::span<double> g) {
-              return ModelTerm(s, model, i, omega, scale, g, w);
-            }));
+  const auto model_term = [&model](const WeightedSamples& samples) {
+    return [&samples, &model](Workspace& w, size_t i,
+                              std::span<const double> omega, double scale,
+                              std::span<double> g) {
+      return ModelTerm(samples, model, i, omega, scale, g, w);
+    };
+  };
+  REMPS_ASSIGN_OR_RETURN(ProjectionResult configuration,
+                         Solve(in, layout, 1, model_term(s)));
+  if (in.configuration_bias_correction) {
+    const WeightedSamples uniform = s.WithUniformWeights();
+    ProjectionInput unweighted = in;
+    unweighted.samples = &uniform;
+    REMPS_ASSIGN_OR_RETURN(const ProjectionResult reference,
+                           Solve(unweighted, layout, 1, model_term(uniform)));
+    const ConfigurationSpace& space = in.spec->configuration_space;
+    for (size_t k = 0; k < configuration.omega.size(); ++k) {
+      configuration.omega[k] =
+          std::clamp(in.omega[k] + configuration.omega[k] - reference.omega[k],
+                     space.low[k], space.high[k]);
+    }
+    configuration.evaluations += reference.evaluations;
+    configuration.status += " (bias-corrected)";
+  }
   policy.omega = configuration.omega;
   policy.initial_objective += configuration.initial_objective;
   policy.final_objective += configuration.final_objective;

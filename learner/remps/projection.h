@@ -41,6 +41,12 @@ struct ProjectionInput {
   std::vector<double> omega;      // the current ω (the warm start)
   const EnvSpec* spec = nullptr;  // spaces and configuration bounds
   double policy_l2 = 0;           // adds policy_l2 · |θ|² to the loss
+  // ProjectDisjoint only: ω moves by the difference between the weighted and
+  // the unweighted maximum-likelihood configurations, not to the weighted
+  // one. The samples were drawn under `omega`, so the unweighted estimate's
+  // distance from it is the model's bias, which the difference cancels to
+  // first order; with an exact model both give nearly the same ω.
+  bool configuration_bias_correction = false;
   int num_threads = 1;
   int max_evaluations = 200;
 };

@@ -152,6 +152,45 @@ TEST(ProjectionTest, DisjointRecoversTheSamplingParametersOnTheChain) {
   EXPECT_NEAR(result->omega[0], 0.2, 0.01);
 }
 
+TEST(ProjectionTest, BiasCorrectionCancelsAMisSpecifiedModelsOffset) {
+  // Samples drawn under slip factor k = 0.5, ω = 0.2; the model believes
+  // k = 0.8, so its maximum-likelihood ω is off (the sampling error is about
+  // 0.002).
+  ChainFixture f(0.7, 0.2);
+  const ChainTransitionModel biased({.slip_ratio_k = 0.8});
+  const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
+  ProjectionInput input{.samples = &samples,
+                        .policy = f.start_policy.get(),
+                        .model = &biased,
+                        .omega = {0.2},
+                        .spec = &f.env->spec()};
+  const auto plain = ProjectDisjoint(input);
+  ASSERT_TRUE(plain.has_value()) << plain.error().message();
+  EXPECT_GT(std::abs(plain->omega[0] - 0.2), 0.01);
+  // Unweighted samples carry no preference: the corrected ω stays where the
+  // samples were drawn.
+  input.configuration_bias_correction = true;
+  const auto corrected = ProjectDisjoint(input);
+  ASSERT_TRUE(corrected.has_value()) << corrected.error().message();
+  EXPECT_NEAR(corrected->omega[0], 0.2, 1e-9);
+  EXPECT_EQ(corrected->theta, plain->theta);  // the policy half is the same
+
+  // Weights that favour the transitions of state 0 move ω by the weighted
+  // estimate's distance from the unweighted one.
+  std::vector<double> tilted(f.batch.size());
+  for (size_t i = 0; i < tilted.size(); ++i)
+    tilted[i] = f.batch.state(i)[0] > 0.5 ? 2.0 : 1.0;
+  const auto weighted = *WeightedSamples::Create(f.batch, tilted);
+  input.samples = &weighted;
+  input.configuration_bias_correction = false;
+  const auto weighted_plain = ProjectDisjoint(input);
+  input.configuration_bias_correction = true;
+  const auto weighted_corrected = ProjectDisjoint(input);
+  ASSERT_TRUE(weighted_plain.has_value() && weighted_corrected.has_value());
+  EXPECT_NEAR(weighted_corrected->omega[0],
+              0.2 + weighted_plain->omega[0] - plain->omega[0], 1e-6);
+}
+
 TEST(ProjectionTest, StateKernelOnTheChainIsNotIdentifiable) {
   ChainFixture f(0.2, 0.8);
   const auto samples = *WeightedSamples::Create(f.batch, f.uniform);

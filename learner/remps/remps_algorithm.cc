@@ -65,6 +65,7 @@ Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
       .omega = {context.omega.begin(), context.omega.end()},
       .spec = &spec_,
       .policy_l2 = options_.policy_l2,
+      .configuration_bias_correction = options_.configuration_bias_correction,
       .num_threads = options_.num_threads,
       .max_evaluations = options_.max_projection_evaluations};
   Result<ProjectionResult> projected = [&]() {

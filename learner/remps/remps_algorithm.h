@@ -24,6 +24,7 @@ struct RempsOptions {
   double dual_regularisation = 0;
   Projection projection = Projection::kStateKernel;
   double policy_l2 = 0;
+  bool configuration_bias_correction = false;  // disjoint projection only
   int num_threads = 1;
   int max_projection_evaluations = 200;
 };

@@ -1,5 +1,6 @@
 #include "learner/remps/sample_set.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace remps {
@@ -40,6 +41,13 @@ Result<WeightedSamples> WeightedSamples::Create(
     samples.weights_[i] = weights[i] / total;
   }
   return samples;
+}
+
+WeightedSamples WeightedSamples::WithUniformWeights() const {
+  WeightedSamples uniform = *this;
+  std::fill(uniform.weights_.begin(), uniform.weights_.end(),
+            1.0 / static_cast<double>(size()));
+  return uniform;
 }
 
 }  // namespace remps

@@ -35,6 +35,8 @@ class WeightedSamples {
             static_cast<size_t>(state_dim_)};
   }
   double weight(size_t i) const { return weights_[i]; }
+  // The same transitions, each weighted 1/size().
+  WeightedSamples WithUniformWeights() const;
   // Row-major size() × state_dim() arrays.
   std::span<const double> states() const { return states_; }
   std::span<const double> next_states() const { return next_states_; }

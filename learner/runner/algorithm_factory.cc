@@ -128,11 +128,19 @@ Result<std::unique_ptr<Algorithm>> MakeAlgorithm(
              .policy_l2 = r.policy_l2()},
             policy.Clone(), std::move(model), std::move(family), spec));
       }
-      RempsOptions options{.epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
-                           .dual_regularisation = r.dual_regularisation(),
-                           .projection = projection,
-                           .policy_l2 = r.policy_l2(),
-                           .num_threads = Threads(config)};
+      if (r.configuration_bias_correction() &&
+          projection != Projection::kDisjoint) {
+        return InvalidArgumentError(
+            "algorithm.remps.configuration_bias_correction needs projection "
+            "PROJECTION_DISJOINT");
+      }
+      RempsOptions options{
+          .epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
+          .dual_regularisation = r.dual_regularisation(),
+          .projection = projection,
+          .policy_l2 = r.policy_l2(),
+          .configuration_bias_correction = r.configuration_bias_correction(),
+          .num_threads = Threads(config)};
       return std::unique_ptr<Algorithm>(
           new RempsAlgorithm(options, policy.Clone(), std::move(model), spec));
     }

@@ -8,6 +8,8 @@
 
 #include "common/config/experiment_config.h"
 #include "common/model/gaussian_mlp_model.h"
+#include "common/registry/registry.h"
+#include "learner/runner/algorithm_factory.h"
 
 namespace remps {
 namespace {
@@ -197,6 +199,33 @@ TEST_F(RunnerTest, ALearnedModelReplacesTheExactOneInTheProjection) {
             std::string::npos);
   config.mutable_model()->set_learned_model_path((dir_ / "none.pb").string());
   EXPECT_FALSE(RunExperiment(config, {.run_dir = dir_ / "none"}).has_value());
+}
+
+}  // namespace
+}  // namespace remps
+
+namespace remps {
+namespace {
+
+TEST(AlgorithmFactoryTest, BiasCorrectionNeedsTheDisjointProjection) {
+  const auto config = ParseExperimentConfig(
+      R"pb(name: "x"
+           environment { chain {} }
+           policy { chain {} }
+           algorithm {
+             remps {
+               projection: PROJECTION_STATIONARY
+               configuration_bias_correction: true
+             }
+           })pb",
+      "test");
+  ASSERT_TRUE(config.has_value());
+  auto env = *MakeEnvironment(config->environment());
+  auto policy = *MakePolicy(config->policy(), env->spec(), 1);
+  const auto made = MakeAlgorithm(*config, env->spec(), *policy);
+  ASSERT_FALSE(made.has_value());
+  EXPECT_NE(made.error().message().find("PROJECTION_DISJOINT"),
+            std::string::npos);
 }
 
 }  // namespace
