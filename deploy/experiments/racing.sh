@@ -4,7 +4,10 @@
 # (policy only, setup fixed at ω = 0.5), from a random Gaussian MLP policy.
 #   bash deploy/experiments/racing.sh [RUNS_DIR [SECTION...]]
 # RUNS_DIR defaults to runs/racing; SECTIONs (default all, in order): model, runs,
-# report. Completed runs are kept. SEEDS (default "1 2 3 4 5"), ITERATIONS (default
+# report, remedies (REMPS with a trust region on ω and with the bias-corrected
+# disjoint projection; REPS with the setup fixed at ω = 0, the setup the sensitivity
+# section finds best for early policies), sensitivity (the REPS policies' returns
+# under other setups). Completed runs are kept. SEEDS (default "1 2 3 4 5"), ITERATIONS (default
 # 100) and TRANSITIONS per iteration (default 20000) set the scale. Writes
 # docs/data/racing/ and docs/figures/racing/.
 set -euo pipefail
@@ -12,7 +15,7 @@ cd "$(dirname "$0")/../.."
 remps=${REMPS:-build/bin/remps}
 runs=${1:-runs/racing}
 shift || true
-sections=${*:-model runs report}
+sections=${*:-model runs report remedies sensitivity}
 seeds=${SEEDS:-1 2 3 4 5}
 iterations=${ITERATIONS:-100}
 transitions=${TRANSITIONS:-20000}
@@ -77,6 +80,55 @@ for section in $sections; do
     column -s, -t "$data/final.csv"
     column -s, -t "$data/lap_times.csv"
     ;;
-  *) echo "unknown section '$section' (model, runs, report)" >&2; exit 2 ;;
+  remedies)
+    echo "racing: REMPS with a trust region on omega (0.05 per iteration, by the"
+    echo "configurator) and with the bias-corrected disjoint projection"
+    for s in $seeds; do
+      run "remps-tr-s$s" deploy/configs/racing_remps.txt --set seed=$s \
+        --set iterations="$iterations" --set transitions_per_iteration="$transitions" \
+        --set configurator.max_change=0.05,0.05,0.05,0.05,0.05,0.05,0.05
+      run "remps-bc-s$s" deploy/configs/racing_remps.txt --set seed=$s \
+        --set iterations="$iterations" --set transitions_per_iteration="$transitions" \
+        --set algorithm.remps.configuration_bias_correction=true
+      run "reps-zero-s$s" deploy/configs/racing_reps.txt --set seed=$s \
+        --set iterations="$iterations" --set transitions_per_iteration="$transitions" \
+        --set environment.initial_omega=0,0,0,0,0,0,0
+    done
+    echo "seed,method,reward_all,reward_last10,final_omega" > "$data/remedies.csv"
+    for s in $seeds; do
+      for method in reps remps remps-tr remps-bc reps-zero; do
+        awk -F, -v s="$s" -v m="$method" 'NR > 1 { all += $6; n++; last[n] = $6
+            o = sprintf("%.2f %.2f %.2f %.2f %.2f %.2f %.2f", $13, $14, $15, $16, $17, $18, $19) }
+          END { for (i = n - 9; i <= n; i++) l += last[i]
+                printf "%s,%s,%.3f,%.3f,%s\n", s, m, all / n, l / 10, o }' \
+          "$runs/$method-s$s/metrics.csv" >> "$data/remedies.csv"
+      done
+    done
+    column -s, -t "$data/remedies.csv"
+    "$remps" plot --out "$figures/racing_remedies" --columns reward_mean \
+      --title "car-setup task: remedies (technical track)" \
+      --group "REPS, omega 0.5" "$runs"/reps-s* --group "REPS, omega 0" "$runs"/reps-zero-s* \
+      --group REMPS "$runs"/remps-s* --group "REMPS, trust region" "$runs"/remps-tr-s* \
+      --group "REMPS, bias-corrected" "$runs"/remps-bc-s*
+    ;;
+  sensitivity)
+    echo "racing: the final REPS policies under other setups (200 episodes each)"
+    setups="0.5,0.5,0.5,0.5,0.5,0.5,0.5;0.8,0.5,0.8,0.5,0.5,0.5,0.5"
+    setups="$setups;0,0,0,0,0,0,0;1,1,1,1,1,1,1;0,1,0.2,1,1,0,0;1,1,0.6,1,1,0,0"
+    # One parameter at 0, the others at the start's 0.5.
+    for k in 0 1 2 3 4 5 6; do
+      setup=""
+      for j in 0 1 2 3 4 5 6; do setup="$setup${setup:+,}$([ $j = $k ] && echo 0 || echo 0.5)"; done
+      setups="$setups;$setup"
+    done
+    echo "seed,$("$remps" sweep "$runs/reps-s1" --omega 0.5,0.5,0.5,0.5,0.5,0.5,0.5 \
+      --episodes 1 | head -n 1)" > "$data/sensitivity.csv"
+    for s in $seeds; do
+      "$remps" sweep "$runs/reps-s$s" --omega "$setups" --episodes 200 |
+        tail -n +2 | sed "s/^/$s,/" >> "$data/sensitivity.csv"
+    done
+    column -s, -t "$data/sensitivity.csv"
+    ;;
+  *) echo "unknown section '$section' (model, runs, report, remedies, sensitivity)" >&2; exit 2 ;;
   esac
 done
