@@ -7,7 +7,8 @@
 # report, remedies (REMPS with a trust region on ω and with the bias-corrected
 # disjoint projection; REPS with the setup fixed at ω = 0, the setup the sensitivity
 # section finds best for early policies), sensitivity (the REPS policies' returns
-# under other setups). Completed runs are kept. SEEDS (default "1 2 3 4 5"), ITERATIONS (default
+# under other setups), long (for longer runs in their own RUNS_DIR, after `runs`: REPS
+# at ω = 0 and bias-corrected REMPS, and a table of every method there). Completed runs are kept. SEEDS (default "1 2 3 4 5"), ITERATIONS (default
 # 100) and TRANSITIONS per iteration (default 20000) set the scale. Writes
 # docs/data/racing/ and docs/figures/racing/.
 set -euo pipefail
@@ -129,6 +130,29 @@ for section in $sections; do
     done
     column -s, -t "$data/sensitivity.csv"
     ;;
-  *) echo "unknown section '$section' (model, runs, report, remedies, sensitivity)" >&2; exit 2 ;;
+  long)
+    echo "racing: REPS at omega 0 and bias-corrected REMPS, $iterations iterations"
+    for s in $seeds; do
+      run "reps-zero-s$s" deploy/configs/racing_reps.txt --set seed=$s \
+        --set iterations="$iterations" --set transitions_per_iteration="$transitions" \
+        --set environment.initial_omega=0,0,0,0,0,0,0
+      run "remps-bc-s$s" deploy/configs/racing_remps.txt --set seed=$s \
+        --set iterations="$iterations" --set transitions_per_iteration="$transitions" \
+        --set algorithm.remps.configuration_bias_correction=true
+    done
+    echo "method,seed,reward_last10,reward_all,final_omega" > "$data/long_runs.csv"
+    for method in reps remps reps-zero remps-bc; do
+      for s in $seeds; do
+        [ -f "$runs/$method-s$s/metrics.csv" ] || continue
+        awk -F, -v s="$s" -v m="$method" 'NR > 1 { all += $6; n++; last[n] = $6
+            o = sprintf("%.2f %.2f %.2f %.2f %.2f %.2f %.2f", $13, $14, $15, $16, $17, $18, $19) }
+          END { for (i = n - 9; i <= n; i++) l += last[i]
+                printf "%s,%s,%.3f,%.3f,%s\n", m, s, l / 10, all / n, o }' \
+          "$runs/$method-s$s/metrics.csv" >> "$data/long_runs.csv"
+      done
+    done
+    column -s, -t "$data/long_runs.csv"
+    ;;
+  *) echo "unknown section '$section' (model, runs, report, remedies, sensitivity, long)" >&2; exit 2 ;;
   esac
 done
