@@ -196,9 +196,13 @@ int RunActor(int argc, char** argv) {
     while ((*parameters)->Take(parameter_sample)) {
       const auto message = FromWire(parameter_sample);
       if (message && message->run_id == run_id) {
+        const bool first = !(*core)->policy_version().has_value();
         const Status applied = (*core)->SetParameters(*message);
         if (!applied)
           spdlog::warn("parameters rejected: {}", applied.error().message());
+        else if (first)
+          spdlog::info("joined run {} at parameters version {}", run_id,
+                       message->version);
       }
     }
     while ((*configurations)->Take(configuration_sample)) {

@@ -203,6 +203,10 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
   }
   if (out.full() && out.done(out.size() - 1) == DoneFlag::kRunning)
     out.MarkLastAsBudgetCut();
+  // The batches' memory carries the next iteration's batches.
+  spare_storage_.clear();
+  for (BatchMessage& message : it.messages)
+    spare_storage_.push_back(std::move(message.batch).ReleaseColumns());
   const CollectionProgress progress = Progress(it, budget, Clock::now());
   episode_length_estimate_ = EstimatedEpisodeLength(progress);
   const auto end = Clock::now();
@@ -259,9 +263,17 @@ BatchVerdict DdsSampler::Judge(const Iteration& it, const BatchMessage& message,
 
 void DdsSampler::TakeBatches(Iteration& it, Clock::time_point now) {
   std::array<uint8_t, 16> writer{};
-  while (batches_->Take(batch_sample_, &writer)) {
+  while (true) {
+    // A sample whose arrays were taken over gets a spent batch's memory.
+    if (batch_sample_.s().capacity() == 0 && !spare_storage_.empty()) {
+      LendStorage(spare_storage_.back(), batch_sample_);
+      spare_ids_ = std::move(spare_storage_.back().episode_ids);
+      spare_storage_.pop_back();
+    }
+    if (!batches_->Take(batch_sample_, &writer)) break;
     // Takes over the sample's arrays (its header stays for the checks below).
-    auto message = FromWire(std::move(batch_sample_));
+    auto message = FromWire(std::move(batch_sample_), std::move(spare_ids_));
+    spare_ids_.clear();
     if (!message) {
       const bool absurd =
           batch_sample_.num_transitions() > kMaxWireTransitions ||

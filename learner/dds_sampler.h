@@ -105,6 +105,11 @@ class DdsSampler final : public Sampler {
   std::unique_ptr<DdsWriter<wire::ProcessStatus>> own_status_;
   std::map<uint32_t, StatusMessage> actor_status_;  // the latest of each
   wire::TransitionBatch batch_sample_;              // reused by every take
+  // The memory of the last iteration's batches, for the next iteration's:
+  // fresh arrays of a batch's size would be page-faulted and zeroed at every
+  // take.
+  std::vector<TransitionBatch::OwnedColumns> spare_storage_;
+  std::vector<uint64_t> spare_ids_;
   std::map<uint32_t, std::chrono::steady_clock::time_point> last_seen_;
   std::map<uint32_t, uint64_t> last_sequence_;
   // The participant (GUID prefix) behind each actor id, from its first status

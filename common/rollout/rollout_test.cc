@@ -238,5 +238,20 @@ TEST(TransitionBatchTest, FromColumnsTakesOverConsistentColumnsOnly) {
   EXPECT_FALSE(TransitionBatch::FromColumns(1, 1, {}).has_value());
 }
 
+TEST(TransitionBatchTest, ReleaseColumnsHandsTheStorageBackAndEmptiesTheBatch) {
+  TransitionBatch batch(2, 1, 3);
+  const std::vector<double> s{1, 2}, a{1}, s_next{3, 4};
+  batch.Append(s, a, s_next, 0.5, DoneFlag::kRunning, 7, -0.5);
+  const float* states = batch.columns().states.data();
+  TransitionBatch::OwnedColumns columns = std::move(batch).ReleaseColumns();
+  EXPECT_EQ(columns.states.data(), states);  // the same storage
+  EXPECT_EQ(columns.states.size(), 6u);      // capacity 3 × state dim 2
+  EXPECT_EQ(columns.states[1], 2.0f);
+  EXPECT_EQ(columns.episode_ids.size(), 3u);
+  EXPECT_EQ(batch.size(), 0u);
+  EXPECT_EQ(batch.capacity(), 0u);
+  EXPECT_TRUE(batch.columns().states.empty());
+}
+
 }  // namespace
 }  // namespace remps

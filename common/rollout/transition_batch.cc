@@ -41,6 +41,25 @@ std::optional<TransitionBatch> TransitionBatch::FromColumns(int state_dim,
   return batch;
 }
 
+TransitionBatch::OwnedColumns TransitionBatch::ReleaseColumns() && {
+  OwnedColumns c{.states = std::move(states_),
+                 .actions = std::move(actions_),
+                 .next_states = std::move(next_states_),
+                 .rewards = std::move(rewards_),
+                 .log_probs = std::move(log_probs_),
+                 .done = std::move(done_),
+                 .episode_ids = std::move(episode_ids_)};
+  states_.clear();
+  actions_.clear();
+  next_states_.clear();
+  rewards_.clear();
+  log_probs_.clear();
+  done_.clear();
+  episode_ids_.clear();
+  capacity_ = size_ = 0;
+  return c;
+}
+
 void TransitionBatch::AppendColumns(const TransitionColumns& c) {
   const size_t n = c.size, sd = state_dim_, ad = action_dim_;
   REMPS_CHECK(size_ + n <= capacity_);

@@ -53,6 +53,10 @@ class TransitionBatch {
   static std::optional<TransitionBatch> FromColumns(int state_dim,
                                                     int action_dim,
                                                     OwnedColumns columns);
+  // Gives up the column storage (each column keeps its length: capacity
+  // times the dims) so that it can be reused; the batch is left empty, with
+  // capacity 0.
+  OwnedColumns ReleaseColumns() &&;
 
   int state_dim() const { return state_dim_; }
   int action_dim() const { return action_dim_; }

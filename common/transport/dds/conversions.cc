@@ -53,11 +53,15 @@ Result<BatchMessage> FromWire(const wire::TransitionBatch& in) {
 }
 
 Result<BatchMessage> FromWire(wire::TransitionBatch&& in) {
+  return FromWire(std::move(in), {});
+}
+
+Result<BatchMessage> FromWire(wire::TransitionBatch&& in,
+                              std::vector<uint64_t> episode_ids) {
   REMPS_RETURN_IF_ERROR(CheckBatchShape(in));
   // The wire's ids are unsigned long long, the batch's uint64_t: same width,
   // distinct types, so they are copied rather than moved.
-  std::vector<uint64_t> episode_ids(in.episode_id().begin(),
-                                    in.episode_id().end());
+  episode_ids.assign(in.episode_id().begin(), in.episode_id().end());
   std::optional<TransitionBatch> batch = TransitionBatch::FromColumns(
       static_cast<int>(in.state_dim()), static_cast<int>(in.action_dim()),
       {.states = std::move(in.s()),
@@ -74,6 +78,16 @@ Result<BatchMessage> FromWire(wire::TransitionBatch&& in) {
                       .configuration_version = in.configuration_version(),
                       .sequence_number = in.sequence_number(),
                       .batch = std::move(*batch)};
+}
+
+void LendStorage(TransitionBatch::OwnedColumns& spare,
+                 wire::TransitionBatch& sample) {
+  sample.s() = std::move(spare.states);
+  sample.a() = std::move(spare.actions);
+  sample.s_next() = std::move(spare.next_states);
+  sample.reward() = std::move(spare.rewards);
+  sample.behaviour_log_prob() = std::move(spare.log_probs);
+  sample.done() = std::move(spare.done);
 }
 
 void ToWire(const ParameterMessage& m, wire::ParameterUpdate& out) {

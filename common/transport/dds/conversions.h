@@ -23,6 +23,17 @@ Result<BatchMessage> FromWire(const wire::TransitionBatch& in);
 // The same, taking over `in`'s arrays instead of copying them (the learner's
 // ingest path); `in` is left valid but unspecified.
 Result<BatchMessage> FromWire(wire::TransitionBatch&& in);
+// The same, writing the episode ids (whose wire type differs from the batch's)
+// into `episode_id_storage`, whose memory is reused.
+Result<BatchMessage> FromWire(wire::TransitionBatch&& in,
+                              std::vector<uint64_t> episode_id_storage);
+// Moves `spare`'s float and octet columns into `sample`'s arrays, so that the
+// next deserialisation into `sample` writes into memory this process already
+// maps: arrays of a batch's size are otherwise freshly mapped, page-faulted
+// and zeroed for every batch. Leaves spare.episode_ids in `spare`, for
+// FromWire above.
+void LendStorage(TransitionBatch::OwnedColumns& spare,
+                 wire::TransitionBatch& sample);
 
 void ToWire(const ParameterMessage& message, wire::ParameterUpdate& out);
 Result<ParameterMessage> FromWire(const wire::ParameterUpdate& in);

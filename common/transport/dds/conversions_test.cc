@@ -46,6 +46,27 @@ TEST(ConversionsTest, BatchRoundTripsExactly) {
   }
 }
 
+TEST(ConversionsTest, LentStorageCarriesTheNextBatchWithoutNewMemory) {
+  // The storage of a batch that is no longer needed goes back into the wire
+  // sample; the next batch taken over from it lives in that same memory.
+  BatchMessage spent = Sample();
+  const float* states = spent.batch.columns().states.data();
+  const uint64_t* ids = spent.batch.columns().episode_ids.data();
+  TransitionBatch::OwnedColumns spare = std::move(spent.batch).ReleaseColumns();
+  wire::TransitionBatch on_wire;
+  LendStorage(spare, on_wire);
+  EXPECT_EQ(on_wire.s().data(), states);
+
+  ToWire(Sample(), on_wire);  // as a take would: same sizes, in place
+  EXPECT_EQ(on_wire.s().data(), states);
+  const auto back = FromWire(std::move(on_wire), std::move(spare.episode_ids));
+  ASSERT_TRUE(back.has_value()) << back.error().message();
+  EXPECT_EQ(back->batch.columns().states.data(), states);
+  EXPECT_EQ(back->batch.columns().episode_ids.data(), ids);
+  EXPECT_EQ(back->batch.episode_id(2), 11u);
+  EXPECT_EQ(back->batch.reward(1), 8.0f);
+}
+
 TEST(ConversionsTest, InconsistentOrAbsurdBatchesAreRejectedUnread) {
   wire::TransitionBatch on_wire;
   ToWire(Sample(), on_wire);
