@@ -5,6 +5,7 @@
 // bounded; the shared-memory files the killed actor could not remove are
 // removed.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -118,8 +119,16 @@ TEST(ActorFaultTest, ARestartedActorRejoinsTheRun) {
   }
   const std::string bin = std::string(REMPS_BIN_DIR) + "/remps-actor";
   const std::string launch_config = (run / "launch_config.txt").string();
+  const std::string restarted_log = (root / "restarted_actor.log").string();
   const pid_t restarted = fork();
   if (restarted == 0) {
+    // Its output goes to a file of its own, shown if the test fails.
+    const int log =
+        ::open(restarted_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (log >= 0) {
+      ::dup2(log, STDOUT_FILENO);
+      ::dup2(log, STDERR_FILENO);
+    }
     execl(bin.c_str(), bin.c_str(), "--config", launch_config.c_str(),
           "--run-id", bus["run_id"].c_str(), "--actor-id", "1", "--domain",
           bus["domain"].c_str(), "--profiles", bus["profiles"].c_str(),
@@ -143,7 +152,11 @@ TEST(ActorFaultTest, ARestartedActorRejoinsTheRun) {
   kill(restarted, SIGTERM);
   WaitForExit(restarted, 30s);
   RemoveOrphanedSegments(before);
-  EXPECT_TRUE(rejoined) << Read(run / "actors.csv").substr(0, 4000);
+  const std::string actors = Read(run / "actors.csv");
+  EXPECT_TRUE(rejoined) << "restarted actor's output:\n"
+                        << Read(restarted_log) << "\nlast rows of actors.csv:\n"
+                        << actors.substr(
+                               actors.size() > 2000 ? actors.size() - 2000 : 0);
   // Its batches were taken: nothing was rejected (as an impersonation or a
   // repeated sequence number).
   const std::string status = Read(run / "status.csv");
