@@ -2,8 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace remps {
+
+size_t TransitionsPerAssignment(int state_dim, int action_dim,
+                                size_t max_batch_bytes, size_t cap) {
+  // s, s', a, reward and log-probability as floats, the done flag, the id.
+  const size_t bytes =
+      sizeof(float) * (2 * static_cast<size_t>(std::max(state_dim, 0)) +
+                       static_cast<size_t>(std::max(action_dim, 0)) + 2) +
+      sizeof(uint8_t) + sizeof(uint64_t);
+  return std::clamp<size_t>(max_batch_bytes / bytes, 1,
+                            std::max<size_t>(cap, 1));
+}
 
 double EstimatedEpisodeLength(const CollectionProgress& p) {
   const double length =

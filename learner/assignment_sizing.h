@@ -30,6 +30,14 @@ struct AssignmentSizing {
   size_t max_episodes = 4096;
 };
 
+// Transitions per assignment to aim for: `cap`, or fewer where transitions of
+// these dims would make a batch larger than `max_batch_bytes` on the wire (a
+// batch larger than the transport's message is cut into fragments, each
+// acknowledged on its own: a racing batch of 8000 transitions is 2.1 MB).
+// Always ≥ 1.
+size_t TransitionsPerAssignment(int state_dim, int action_dim,
+                                size_t max_batch_bytes, size_t cap);
+
 // The mean episode length: this iteration's if any episode came back, else
 // the prior. Always ≥ 1.
 double EstimatedEpisodeLength(const CollectionProgress& progress);

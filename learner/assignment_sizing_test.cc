@@ -23,6 +23,17 @@ TEST(AssignmentSizingTest, SlowActorsGetLongerDeadlinesThanTheFloor) {
             milliseconds(86'400'000));
 }
 
+TEST(AssignmentSizingTest, BatchesStayWithinOneMessage) {
+  // Cart-pole (4-D state, 1-D action): 53 bytes a transition; 512 KiB hold
+  // 9892, so the cap decides.
+  EXPECT_EQ(TransitionsPerAssignment(4, 1, 512 * 1024, 8000), 8000u);
+  // Racing (29-D state, 2-D action): 257 bytes; 512 KiB hold 2040.
+  EXPECT_EQ(TransitionsPerAssignment(29, 2, 512 * 1024, 8000), 2040u);
+  // Never 0, however large a transition.
+  EXPECT_EQ(TransitionsPerAssignment(4096, 4096, 1024, 8000), 1u);
+  EXPECT_EQ(TransitionsPerAssignment(4, 1, 512 * 1024, 0), 1u);
+}
+
 TEST(AssignmentSizingTest, FullAssignmentsWhileMuchIsMissing) {
   const CollectionProgress start{
       .budget = 100000, .prior_episode_length = 20, .live_actors = 2};

@@ -19,8 +19,11 @@ using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
 // Transitions per assignment the learner aims for: large enough to amortise a
-// message, small enough to spread an iteration over every actor.
+// message, small enough to spread an iteration over every actor — and a batch
+// within half of the shared-memory profile's 1 MiB message
+// (deploy/dds/profiles.xml), header and encapsulation included.
 constexpr size_t kTransitionsPerAssignment = 8000;
+constexpr size_t kMaxBatchBytes = 512 * 1024;
 constexpr int kAssignmentsInFlightPerActor = 4;
 constexpr size_t kMaxEpisodesPerAssignment = 4096;
 // An assignment of a live actor with no answer for this long (or longer, for
@@ -167,7 +170,9 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
       static_cast<size_t>(std::max(spec_.max_episode_steps, 1));
   Iteration it;
   it.number = iteration;
-  it.sizing = {.target_transitions = kTransitionsPerAssignment,
+  it.sizing = {.target_transitions = TransitionsPerAssignment(
+                   spec_.observation_space.dim(), spec_.action_space.dim(),
+                   kMaxBatchBytes, kTransitionsPerAssignment),
                .max_episodes = kMaxEpisodesPerAssignment};
   it.last_progress = collection_start;
   it.expected.run_id = options_.run_id;
@@ -366,46 +371,59 @@ bool DdsSampler::Complete(const Iteration& it, size_t budget) const {
 
 Status DdsSampler::AssignWork(Iteration& it, size_t budget,
                               Clock::time_point now) {
-  for (const auto& [actor, seen] : last_seen_) {
-    if (now - seen > options_.actor_timeout) continue;
-    while (it.ledger.InFlight(actor) < kAssignmentsInFlightPerActor &&
-           !Complete(it, budget)) {
-      while (!it.redo.empty() && it.ledger.received(it.redo.front()))
-        it.redo.pop_front();  // came back late from its first actor after all
-      // Episodes of silent actors first, in full; then new ones as needed.
-      size_t episodes =
-          it.redo.empty()
-              ? NextAssignmentEpisodes(Progress(it, budget, now), it.sizing)
-              : std::min(it.redo.size(), it.sizing.max_episodes);
-      if (it.redo.empty() && options_.max_episodes != 0) {
-        episodes =
-            std::min<size_t>(episodes, options_.max_episodes - it.next_episode);
-      }
-      if (episodes == 0) break;
-      AssignmentMessage assignment{
-          .run_id = options_.run_id,
-          .actor_id = actor,
-          .iteration = it.number,
-          .policy_version = it.number,
-          .configuration_version = it.number,
-          .sequence_number = next_assignment_sequence_++};
-      while (assignment.episode_ids.size() < episodes) {
-        if (!it.redo.empty()) {
-          assignment.episode_ids.push_back(it.redo.front());
-          it.redo.pop_front();
-        } else {
-          assignment.episode_ids.push_back(it.next_episode++);
-        }
-      }
-      wire::WorkAssignment sample;
-      ToWire(assignment, sample);
-      REMPS_RETURN_IF_ERROR(assignments_->Write(sample));
-      it.ledger.Assign(assignment.sequence_number, actor,
-                       assignment.episode_ids);
-      it.sent_at[assignment.sequence_number] = now;
+  // One assignment per live actor and pass, so that a small iteration (a few
+  // assignments in all) is spread over the actors instead of filling the
+  // first actor's pipeline.
+  bool assigned = true;
+  while (assigned && !Complete(it, budget)) {
+    assigned = false;
+    for (const auto& [actor, seen] : last_seen_) {
+      if (now - seen > options_.actor_timeout ||
+          it.ledger.InFlight(actor) >= kAssignmentsInFlightPerActor ||
+          Complete(it, budget))
+        continue;
+      REMPS_ASSIGN_OR_RETURN(const bool sent, AssignTo(it, actor, budget, now));
+      if (!sent) return OkStatus();  // nothing more is needed for now
+      assigned = true;
     }
   }
   return OkStatus();
+}
+
+Result<bool> DdsSampler::AssignTo(Iteration& it, uint32_t actor, size_t budget,
+                                  Clock::time_point now) {
+  while (!it.redo.empty() && it.ledger.received(it.redo.front()))
+    it.redo.pop_front();  // came back late from its first actor after all
+  // Episodes of silent actors first, in full; then new ones as needed.
+  size_t episodes =
+      it.redo.empty()
+          ? NextAssignmentEpisodes(Progress(it, budget, now), it.sizing)
+          : std::min(it.redo.size(), it.sizing.max_episodes);
+  if (it.redo.empty() && options_.max_episodes != 0) {
+    episodes =
+        std::min<size_t>(episodes, options_.max_episodes - it.next_episode);
+  }
+  if (episodes == 0) return false;
+  AssignmentMessage assignment{.run_id = options_.run_id,
+                               .actor_id = actor,
+                               .iteration = it.number,
+                               .policy_version = it.number,
+                               .configuration_version = it.number,
+                               .sequence_number = next_assignment_sequence_++};
+  while (assignment.episode_ids.size() < episodes) {
+    if (!it.redo.empty()) {
+      assignment.episode_ids.push_back(it.redo.front());
+      it.redo.pop_front();
+    } else {
+      assignment.episode_ids.push_back(it.next_episode++);
+    }
+  }
+  wire::WorkAssignment sample;
+  ToWire(assignment, sample);
+  REMPS_RETURN_IF_ERROR(assignments_->Write(sample));
+  it.ledger.Assign(assignment.sequence_number, actor, assignment.episode_ids);
+  it.sent_at[assignment.sequence_number] = now;
+  return true;
 }
 
 Status DdsSampler::AwaitActors() {

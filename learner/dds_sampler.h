@@ -89,6 +89,9 @@ class DdsSampler final : public Sampler {
   // Whether the sample set of `it` is final.
   bool Complete(const Iteration& it, size_t budget) const;
   Status AssignWork(Iteration& it, size_t budget, Clock::time_point now);
+  // Sends `actor` its next assignment; false if no more work is needed now.
+  Result<bool> AssignTo(Iteration& it, uint32_t actor, size_t budget,
+                        Clock::time_point now);
   CollectionProgress Progress(const Iteration& it, size_t budget,
                               Clock::time_point now) const;
   void PublishStatus(const StatusMessage& status);
