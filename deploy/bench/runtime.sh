@@ -6,9 +6,10 @@
 # from SIGKILL of an actor to its work being reassigned; resident memory over a
 # 500-iteration run. Everything runs over shared memory on domains of its own.
 #
-#   deploy/bench/runtime.sh [OUT_DIR [SECTION...]]   (about 5 minutes for all)
-# OUT_DIR defaults to runs/bench-runtime; SECTIONs are overhead, scaling, idle, kill
-# and memory (default: all).
+#   deploy/bench/runtime.sh [OUT_DIR [SECTION...]]   (about 13 minutes for all)
+# OUT_DIR defaults to runs/bench-runtime; SECTIONs are overhead, scaling,
+# scaling-racing (the same on the racing task, whose steps cost about 50 times more;
+# about 8 minutes), idle, kill and memory (default: all).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 remps=build/bin/remps
@@ -69,6 +70,21 @@ for r in 1 2 3; do
       $r $n "$(echo "$(column_mean "$s" collection_s 1) * 1000" | bc -l)" \
       "$(echo "$(column_mean "$s" publication_s 1) * 1000" | bc -l)" \
       "$(echo "1 / $(column_mean "$s" collection_s 1)" | bc -l)"
+  done
+done
+fi
+
+if want scaling-racing; then
+echo "== collection rate, racing (REPS, 120 000 transitions per iteration), iterations 2-3, 3 repetitions"
+for r in 1 2 3; do
+  for n in 1 2; do
+    "$remps" run deploy/configs/racing_reps.txt --set iterations=3 \
+      --set transitions_per_iteration=120000 --actors $n --domain $domain \
+      --out "$out/racing-$n-$r" > /dev/null
+    s="$out/racing-$n-$r/status.csv"
+    printf 'rep %d, actors %d: collection %.1f ms -> %.0f k transitions/s\n' $r $n \
+      "$(echo "$(column_mean "$s" collection_s 1) * 1000" | bc -l)" \
+      "$(echo "120 / $(column_mean "$s" collection_s 1)" | bc -l)"
   done
 done
 fi
