@@ -27,6 +27,24 @@ mkdir -p "$data" "$figures"
 # shellcheck source=deploy/experiments/distributed_runs.sh
 source deploy/experiments/distributed_runs.sh
 
+# variant METHOD SEED: one run of a remedy — remps-tr (a trust region on ω, applied by
+# the configurator), remps-bc (the bias-corrected disjoint projection) or reps-zero
+# (REPS with the setup fixed at 0).
+variant() {
+  local method=$1 s=$2 config=deploy/configs/racing_remps.txt extra
+  case $method in
+    remps-tr) extra=(--set configurator.max_change=0.05,0.05,0.05,0.05,0.05,0.05,0.05) ;;
+    remps-bc) extra=(--set algorithm.remps.configuration_bias_correction=true) ;;
+    reps-zero)
+      config=deploy/configs/racing_reps.txt
+      extra=(--set environment.initial_omega=0,0,0,0,0,0,0)
+      ;;
+    *) echo "unknown variant '$method'" >&2; exit 2 ;;
+  esac
+  run "$method-s$s" "$config" --set seed="$s" --set iterations="$iterations" \
+    --set transitions_per_iteration="$transitions" "${extra[@]}"
+}
+
 for section in $sections; do
   case $section in
   model)
@@ -85,15 +103,7 @@ for section in $sections; do
     echo "racing: REMPS with a trust region on omega (0.05 per iteration, by the"
     echo "configurator) and with the bias-corrected disjoint projection"
     for s in $seeds; do
-      run "remps-tr-s$s" deploy/configs/racing_remps.txt --set seed=$s \
-        --set iterations="$iterations" --set transitions_per_iteration="$transitions" \
-        --set configurator.max_change=0.05,0.05,0.05,0.05,0.05,0.05,0.05
-      run "remps-bc-s$s" deploy/configs/racing_remps.txt --set seed=$s \
-        --set iterations="$iterations" --set transitions_per_iteration="$transitions" \
-        --set algorithm.remps.configuration_bias_correction=true
-      run "reps-zero-s$s" deploy/configs/racing_reps.txt --set seed=$s \
-        --set iterations="$iterations" --set transitions_per_iteration="$transitions" \
-        --set environment.initial_omega=0,0,0,0,0,0,0
+      for method in remps-tr remps-bc reps-zero; do variant $method "$s"; done
     done
     echo "seed,method,reward_all,reward_last10,final_omega" > "$data/remedies.csv"
     for s in $seeds; do
@@ -133,12 +143,7 @@ for section in $sections; do
   long)
     echo "racing: REPS at omega 0 and bias-corrected REMPS, $iterations iterations"
     for s in $seeds; do
-      run "reps-zero-s$s" deploy/configs/racing_reps.txt --set seed=$s \
-        --set iterations="$iterations" --set transitions_per_iteration="$transitions" \
-        --set environment.initial_omega=0,0,0,0,0,0,0
-      run "remps-bc-s$s" deploy/configs/racing_remps.txt --set seed=$s \
-        --set iterations="$iterations" --set transitions_per_iteration="$transitions" \
-        --set algorithm.remps.configuration_bias_correction=true
+      for method in reps-zero remps-bc; do variant $method "$s"; done
     done
     echo "method,seed,reward_last10,reward_all,final_omega" > "$data/long_runs.csv"
     for method in reps remps reps-zero remps-bc; do
