@@ -278,7 +278,6 @@ void DdsSampler::TakeBatches(Iteration& it, Clock::time_point now) {
     if (!batches_->Take(batch_sample_, &writer)) break;
     // Takes over the sample's arrays (its header stays for the checks below).
     auto message = FromWire(std::move(batch_sample_), std::move(spare_ids_));
-    spare_ids_.clear();
     if (!message) {
       const bool absurd =
           batch_sample_.num_transitions() > kMaxWireTransitions ||

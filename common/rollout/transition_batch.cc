@@ -49,14 +49,7 @@ TransitionBatch::OwnedColumns TransitionBatch::ReleaseColumns() && {
                  .log_probs = std::move(log_probs_),
                  .done = std::move(done_),
                  .episode_ids = std::move(episode_ids_)};
-  states_.clear();
-  actions_.clear();
-  next_states_.clear();
-  rewards_.clear();
-  log_probs_.clear();
-  done_.clear();
-  episode_ids_.clear();
-  capacity_ = size_ = 0;
+  capacity_ = size_ = 0;  // the moved-from columns are empty
   return c;
 }
 

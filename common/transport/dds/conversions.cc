@@ -52,10 +52,6 @@ Result<BatchMessage> FromWire(const wire::TransitionBatch& in) {
   return FromWire(std::move(copy));
 }
 
-Result<BatchMessage> FromWire(wire::TransitionBatch&& in) {
-  return FromWire(std::move(in), {});
-}
-
 Result<BatchMessage> FromWire(wire::TransitionBatch&& in,
                               std::vector<uint64_t> episode_ids) {
   REMPS_RETURN_IF_ERROR(CheckBatchShape(in));

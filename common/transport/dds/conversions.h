@@ -21,12 +21,11 @@ inline constexpr uint32_t kMaxWireTransitions = 1u << 22;
 void ToWire(const BatchMessage& message, wire::TransitionBatch& out);
 Result<BatchMessage> FromWire(const wire::TransitionBatch& in);
 // The same, taking over `in`'s arrays instead of copying them (the learner's
-// ingest path); `in` is left valid but unspecified.
-Result<BatchMessage> FromWire(wire::TransitionBatch&& in);
-// The same, writing the episode ids (whose wire type differs from the batch's)
-// into `episode_id_storage`, whose memory is reused.
+// ingest path); `in` is left valid but unspecified. The episode ids, whose wire
+// type differs from the batch's, are copied into `episode_id_storage`, whose
+// memory is reused.
 Result<BatchMessage> FromWire(wire::TransitionBatch&& in,
-                              std::vector<uint64_t> episode_id_storage);
+                              std::vector<uint64_t> episode_id_storage = {});
 // Moves `spare`'s float and octet columns into `sample`'s arrays, so that the
 // next deserialisation into `sample` writes into memory this process already
 // maps: arrays of a batch's size are otherwise freshly mapped, page-faulted
