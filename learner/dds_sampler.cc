@@ -184,7 +184,9 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
     if (ShutdownRequested())
       return MakeError(ErrorCode::kUnavailable, "shutting down");
     const auto now = Clock::now();
-    TakeStatus(now);
+    // A restarted actor never got its old process's assignments.
+    for (const uint32_t actor : TakeStatus(now))
+      RedoWorkOf(it, actor, "restarted");
     TakeBatches(it, now);
     ReassignSilentActors(it, now);
     REMPS_RETURN_IF_ERROR(AssignWork(it, budget, now));
@@ -334,15 +336,23 @@ void DdsSampler::ReassignSilentActors(Iteration& it, Clock::time_point now) {
     if (seen != last_seen_.end() &&
         now - seen->second <= options_.actor_timeout)
       continue;
-    const std::vector<uint64_t> missing = it.ledger.Withdraw(actor);
-    it.redo.insert(it.redo.end(), missing.begin(), missing.end());
-    spdlog::warn(
-        "actor {} silent for {:.2f} s; its {} episodes go to the others", actor,
-        seen == last_seen_.end()
-            ? 0.0
-            : std::chrono::duration<double>(now - seen->second).count(),
-        missing.size());
+    RedoWorkOf(
+        it, actor,
+        fmt::format(
+            "silent for {:.2f} s",
+            seen == last_seen_.end()
+                ? 0.0
+                : std::chrono::duration<double>(now - seen->second).count()));
   }
+}
+
+void DdsSampler::RedoWorkOf(Iteration& it, uint32_t actor,
+                            const std::string& why) {
+  const std::vector<uint64_t> missing = it.ledger.Withdraw(actor);
+  if (missing.empty()) return;
+  it.redo.insert(it.redo.end(), missing.begin(), missing.end());
+  spdlog::warn("actor {} {}; its {} episodes go to the others", actor, why,
+               missing.size());
 }
 
 CollectionProgress DdsSampler::Progress(const Iteration& it, size_t budget,
@@ -377,7 +387,7 @@ Status DdsSampler::AssignWork(Iteration& it, size_t budget,
   while (assigned && !Complete(it, budget)) {
     assigned = false;
     for (const auto& [actor, seen] : last_seen_) {
-      if (now - seen > options_.actor_timeout ||
+      if (now - seen > options_.actor_timeout || !Reachable(actor) ||
           it.ledger.InFlight(actor) >= kAssignmentsInFlightPerActor ||
           Complete(it, budget))
         continue;
@@ -387,6 +397,12 @@ Status DdsSampler::AssignWork(Iteration& it, size_t budget,
     }
   }
   return OkStatus();
+}
+
+bool DdsSampler::Reachable(uint32_t actor) const {
+  const auto participant = participant_of_.find(actor);
+  return participant != participant_of_.end() &&
+         assignments_->Reaches(participant->second);
 }
 
 Result<bool> DdsSampler::AssignTo(Iteration& it, uint32_t actor, size_t budget,
@@ -455,7 +471,8 @@ Status DdsSampler::AwaitActors() {
   return OkStatus();
 }
 
-void DdsSampler::TakeStatus(Clock::time_point now) {
+std::vector<uint32_t> DdsSampler::TakeStatus(Clock::time_point now) {
+  std::vector<uint32_t> restarted;
   wire::ProcessStatus sample;
   std::array<uint8_t, 16> writer{};
   while (status_->Take(sample, &writer)) {
@@ -475,11 +492,13 @@ void DdsSampler::TakeStatus(Clock::time_point now) {
       spdlog::info("actor {} restarted; it rejoins", actor);
       known->second = from;
       last_sequence_.erase(actor);
+      restarted.push_back(actor);
     }
     participant_of_.emplace(actor, from);
     last_seen_[actor] = now;
     actor_status_[actor] = std::move(status);
   }
+  return restarted;
 }
 
 TransportFigures DdsSampler::Figures(Clock::time_point now) const {

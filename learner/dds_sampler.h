@@ -72,7 +72,9 @@ class DdsSampler final : public Sampler {
   Result<std::vector<double>> ApplyConfiguration(std::span<const double> omega,
                                                  uint64_t version);
   // Takes the status messages that arrived: actors' liveness and figures.
-  void TakeStatus(std::chrono::steady_clock::time_point now);
+  // Returns the actors whose id passed to a new process (a restart): the old
+  // process's assignments will never be answered.
+  std::vector<uint32_t> TakeStatus(std::chrono::steady_clock::time_point now);
   // Waits (up to progress_timeout) for options_.min_actors live actors; fails
   // only if none came.
   Status AwaitActors();
@@ -86,9 +88,16 @@ class DdsSampler final : public Sampler {
                      const std::array<uint8_t, 16>& writer) const;
   void CountRejection(BatchRejection kind, const std::string& why);
   void ReassignSilentActors(Iteration& it, Clock::time_point now);
+  // Withdraws the unfinished work of `actor` for others to redo; `why` goes
+  // to the log.
+  void RedoWorkOf(Iteration& it, uint32_t actor, const std::string& why);
   // Whether the sample set of `it` is final.
   bool Complete(const Iteration& it, size_t budget) const;
   Status AssignWork(Iteration& it, size_t budget, Clock::time_point now);
+  // Whether assignments written now reach `actor`: the assignment topic is
+  // volatile, and an actor is heard (its status) before the learner's
+  // assignment writer has matched its reader.
+  bool Reachable(uint32_t actor) const;
   // Sends `actor` its next assignment; false if no more work is needed now.
   Result<bool> AssignTo(Iteration& it, uint32_t actor, size_t budget,
                         Clock::time_point now);

@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdlib>
@@ -135,14 +136,18 @@ TEST(ActorFaultTest, ARestartedActorRejoinsTheRun) {
           static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Rejoined: after rows where the learner counted actor 1 dead, a row where it
-  // is live again and has produced transitions (the new process's own count).
+  // Rejoined: a row where actor 1 is live with transitions of the new process,
+  // whose count starts from 0: after a row where the learner counted it dead,
+  // or below the count of the killed process (the learner may hand the id
+  // over before an iteration ends with actor 1 dead).
   const bool rejoined = WaitFor(
       [&] {
         bool dead = false;
+        uint64_t most = 0;
         for (const auto& row : ActorRows(run, 1)) {
           dead = dead || row[1] == 0;
-          if (dead && row[1] == 1 && row[2] > 0) return true;
+          if (row[1] == 1 && row[2] > 0 && (dead || row[2] < most)) return true;
+          most = std::max(most, row[2]);
         }
         return false;
       },

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <thread>
 
@@ -115,6 +117,51 @@ TEST(DdsLoopbackTest, ALateReaderGetsOnlyTheLatestParameters) {
   EXPECT_EQ(versions, std::vector<uint64_t>{3});
   reader->reset();
   writer->reset();
+}
+
+// The learner assigns work to an actor only once its assignment writer
+// reaches the actor's participant: a volatile topic drops what was written
+// before.
+TEST(DdsLoopbackTest, AWriterKnowsWhichParticipantsItReaches) {
+  auto a =
+      DdsParticipant::Create(TestDomain(), REMPS_DDS_PROFILES, "remps_shm");
+  auto b =
+      DdsParticipant::Create(TestDomain(), REMPS_DDS_PROFILES, "remps_shm");
+  ASSERT_TRUE(a.has_value() && b.has_value());
+  auto commands = (*a)->CreateWriter<wire::ProcessStatusPubSubType>(
+      "test_commands", "remps_commands");
+  auto hello_writer = (*b)->CreateWriter<wire::ProcessStatusPubSubType>(
+      "test_hello", "remps_commands");
+  auto hello_reader = (*a)->CreateReader<wire::ProcessStatusPubSubType>(
+      "test_hello", "remps_commands");
+  ASSERT_TRUE(commands && hello_writer && hello_reader);
+  // b's identity, as the learner learns an actor's: from its status writer.
+  ASSERT_TRUE(
+      WaitUntil([&] { return (*hello_writer)->matched_readers() == 1; }, 10s));
+  ASSERT_TRUE((*hello_writer)->Write(wire::ProcessStatus()).has_value());
+  std::array<uint8_t, 16> guid{};
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        wire::ProcessStatus sample;
+        return (*hello_reader)->Take(sample, &guid);
+      },
+      10s));
+  ReaderMatches::ParticipantId participant;
+  std::copy(guid.begin(), guid.begin() + participant.size(),
+            participant.begin());
+  EXPECT_FALSE((*commands)->Reaches(participant));  // b has no reader yet
+
+  auto reader = (*b)->CreateReader<wire::ProcessStatusPubSubType>(
+      "test_commands", "remps_commands");
+  ASSERT_TRUE(reader.has_value());
+  EXPECT_TRUE(
+      WaitUntil([&] { return (*commands)->Reaches(participant); }, 10s));
+  reader->reset();
+  EXPECT_TRUE(
+      WaitUntil([&] { return !(*commands)->Reaches(participant); }, 10s));
+  hello_reader->reset();
+  hello_writer->reset();
+  commands->reset();
 }
 
 TEST(DdsParticipantTest, BadProfileFileOrDomainIsAnError) {

@@ -60,6 +60,25 @@ Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
   return made;
 }
 
+void ReaderMatches::on_publication_matched(
+    dds::DataWriter* /*writer*/, const dds::PublicationMatchedStatus& info) {
+  ParticipantId participant;
+  for (size_t k = 0; k < participant.size(); ++k)
+    participant[k] = info.last_subscription_handle.value[k];
+  std::lock_guard lock(mutex_);
+  if (info.current_count_change > 0) {
+    ++readers_[participant];
+  } else if (info.current_count_change < 0) {
+    const auto found = readers_.find(participant);
+    if (found != readers_.end() && --found->second <= 0) readers_.erase(found);
+  }
+}
+
+bool ReaderMatches::Contains(const ParticipantId& participant) const {
+  std::lock_guard lock(mutex_);
+  return readers_.count(participant) > 0;
+}
+
 DdsParticipant::DdsParticipant(dds::DomainParticipant* participant)
     : participant_(participant) {}
 

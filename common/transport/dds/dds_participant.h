@@ -15,6 +15,7 @@
 #include <chrono>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -24,6 +25,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "common/base/status.h"
@@ -32,11 +34,28 @@ namespace remps {
 
 namespace dds = eprosima::fastdds::dds;
 
+// The participants (GUID prefixes) whose readers a writer is matched with,
+// kept from the writer's publication-matched events (Fast DDS threads).
+class ReaderMatches : public dds::DataWriterListener {
+ public:
+  using ParticipantId = std::array<uint8_t, 12>;
+
+  void on_publication_matched(
+      dds::DataWriter* writer,
+      const dds::PublicationMatchedStatus& info) override;
+  bool Contains(const ParticipantId& participant) const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<ParticipantId, int> readers_;  // matched readers per participant
+};
+
 template <typename T>
 class DdsWriter {
  public:
-  DdsWriter(dds::Publisher* publisher, dds::DataWriter* writer)
-      : publisher_(publisher), writer_(writer) {}
+  DdsWriter(dds::Publisher* publisher, dds::DataWriter* writer,
+            std::unique_ptr<ReaderMatches> matches)
+      : publisher_(publisher), writer_(writer), matches_(std::move(matches)) {}
   ~DdsWriter() { publisher_->delete_datawriter(writer_); }
   DdsWriter(const DdsWriter&) = delete;
   DdsWriter& operator=(const DdsWriter&) = delete;
@@ -60,6 +79,12 @@ class DdsWriter {
                : 0;
   }
 
+  // Whether a reader of `participant` (a GUID prefix) is matched: on a
+  // volatile topic, only samples written from then on reach it.
+  bool Reaches(const ReaderMatches::ParticipantId& participant) const {
+    return matches_->Contains(participant);
+  }
+
   // Waits until every matched reader acknowledged what was written.
   Status WaitForAcknowledgments(std::chrono::milliseconds timeout) {
     const eprosima::fastrtps::Duration_t t(
@@ -76,6 +101,7 @@ class DdsWriter {
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
   dds::Publisher* publisher_;
   dds::DataWriter* writer_;
+  std::unique_ptr<ReaderMatches> matches_;  // the writer's listener
 };
 
 template <typename T>
@@ -144,15 +170,16 @@ class DdsParticipant {
   Result<std::unique_ptr<DdsWriter<typename PubSub::type>>> CreateWriter(
       const std::string& topic, const std::string& qos_profile) {
     REMPS_ASSIGN_OR_RETURN(dds::Topic * t, GetTopic(topic, new PubSub()));
-    dds::DataWriter* writer =
-        publisher_->create_datawriter_with_profile(t, qos_profile);
+    auto matches = std::make_unique<ReaderMatches>();
+    dds::DataWriter* writer = publisher_->create_datawriter_with_profile(
+        t, qos_profile, matches.get(), dds::StatusMask::publication_matched());
     if (writer == nullptr) {
       return MakeError(ErrorCode::kInternal, "cannot create a dds writer on '" +
                                                  topic + "' with profile '" +
                                                  qos_profile + "'");
     }
-    return std::make_unique<DdsWriter<typename PubSub::type>>(publisher_,
-                                                              writer);
+    return std::make_unique<DdsWriter<typename PubSub::type>>(
+        publisher_, writer, std::move(matches));
   }
 
   template <typename PubSub>
