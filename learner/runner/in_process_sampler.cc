@@ -93,73 +93,83 @@ Result<std::unique_ptr<InProcessSampler>> InProcessSampler::Create(
     return InvalidArgumentError("sampler threads must be in [1, 1024], got " +
                                 std::to_string(num_threads));
   }
-  std::vector<RolloutWorker> workers;
-  for (int t = 0; t < num_threads; ++t) {
-    REMPS_ASSIGN_OR_RETURN(RolloutWorker worker,
-                           RolloutWorker::Create(env.Clone(), policy.Clone()));
-    workers.push_back(std::move(worker));
-  }
-  return std::unique_ptr<InProcessSampler>(
-      new InProcessSampler(std::move(workers), run_seed,
-                           env.spec().max_episode_steps, max_episodes));
+  // Fails here, not in the first Collect(), if the policy does not fit.
+  REMPS_RETURN_IF_ERROR(RolloutWorker::Create(env.Clone(), policy.Clone()));
+  return std::unique_ptr<InProcessSampler>(new InProcessSampler(
+      env.Clone(), policy.Clone(), num_threads, run_seed, max_episodes));
 }
 
-InProcessSampler::InProcessSampler(std::vector<RolloutWorker> workers,
-                                   uint64_t run_seed, int max_steps,
+InProcessSampler::InProcessSampler(std::unique_ptr<ConfMdp> env,
+                                   std::unique_ptr<Policy> policy,
+                                   int num_threads, uint64_t run_seed,
                                    uint64_t max_episodes)
-    : workers_(std::move(workers)),
+    : env_(std::move(env)),
+      policy_(std::move(policy)),
+      lanes_(static_cast<size_t>(num_threads)),
       run_seed_(run_seed),
-      max_episode_steps_(max_steps),
+      max_episode_steps_(env_->spec().max_episode_steps),
       max_episodes_(max_episodes) {}
+
+Result<InProcessSampler::Lane*> InProcessSampler::ReadyLane(size_t index,
+                                                            int state_dim,
+                                                            int action_dim,
+                                                            size_t capacity) {
+  std::unique_ptr<Lane>& lane = lanes_[index];
+  if (lane == nullptr) {
+    REMPS_ASSIGN_OR_RETURN(
+        RolloutWorker worker,
+        RolloutWorker::Create(env_->Clone(), policy_->Clone()));
+    lane.reset(new Lane{std::move(worker),
+                        TransitionBatch(state_dim, action_dim, capacity)});
+  }
+  if (lane->buffer.capacity() < capacity ||
+      lane->buffer.state_dim() != state_dim ||
+      lane->buffer.action_dim() != action_dim) {
+    lane->buffer = TransitionBatch(state_dim, action_dim, capacity);
+  }
+  return lane.get();
+}
 
 Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
                                               std::span<const double> omega,
                                               uint64_t iteration,
                                               TransitionBatch& out) {
-  for (RolloutWorker& worker : workers_) {
-    REMPS_RETURN_IF_ERROR(worker.policy().SetParams(theta));
-    REMPS_RETURN_IF_ERROR(worker.env().Configure(omega));
-  }
   const size_t budget = out.capacity();
   // A worker may simulate every episode of the set plus one more.
   const size_t needed =
       budget + static_cast<size_t>(std::max(max_episode_steps_, 1));
-  if (buffers_.size() != workers_.size() ||
-      buffers_.front().capacity() < needed ||
-      buffers_.front().state_dim() != out.state_dim()) {
-    buffers_.clear();
-    for (size_t w = 0; w < workers_.size(); ++w) {
-      buffers_.emplace_back(out.state_dim(), out.action_dim(), needed);
-    }
-  }
   const uint64_t seed = IterationSeed(run_seed_, iteration);
   EpisodeLedger ledger(budget, max_episodes_);
-  std::vector<Status> failures(workers_.size());
+  std::vector<Status> failures(lanes_.size());
   ParallelFor(
-      static_cast<int>(workers_.size()), workers_.size(),
+      static_cast<int>(lanes_.size()), lanes_.size(),
       [&](size_t chunk, size_t, size_t) {
-        TransitionBatch& buffer = buffers_[chunk];
-        buffer.Clear();
-        uint64_t episode = 0;
-        while (ledger.Next(&episode)) {
-          const size_t offset = buffer.size();
-          if (buffer.capacity() - offset <
-              static_cast<size_t>(max_episode_steps_))
-            break;
-          const auto ran = workers_[chunk].RunEpisode(
-              EpisodeSeed(seed, episode), episode, buffer);
-          if (!ran) {
-            failures[chunk] = std::unexpected(ran.error());
-            break;
+        failures[chunk] = [&]() -> Status {
+          REMPS_ASSIGN_OR_RETURN(
+              Lane * lane,
+              ReadyLane(chunk, out.state_dim(), out.action_dim(), needed));
+          REMPS_RETURN_IF_ERROR(lane->worker.policy().SetParams(theta));
+          REMPS_RETURN_IF_ERROR(lane->worker.env().Configure(omega));
+          TransitionBatch& buffer = lane->buffer;
+          buffer.Clear();
+          uint64_t episode = 0;
+          while (ledger.Next(&episode)) {
+            const size_t offset = buffer.size();
+            if (buffer.capacity() - offset <
+                static_cast<size_t>(max_episode_steps_))
+              break;
+            REMPS_RETURN_IF_ERROR(lane->worker.RunEpisode(
+                EpisodeSeed(seed, episode), episode, buffer));
+            ledger.Complete(episode, {chunk, offset, buffer.size() - offset});
           }
-          ledger.Complete(episode, {chunk, offset, buffer.size() - offset});
-        }
+          return OkStatus();
+        }();
       });
   for (const Status& failure : failures) REMPS_RETURN_IF_ERROR(failure);
   out.Clear();
   for (const auto& [episode, segment] : ledger.done()) {
     if (out.full()) break;
-    out.AppendRange(buffers_[segment.worker], segment.offset,
+    out.AppendRange(lanes_[segment.worker]->buffer, segment.offset,
                     std::min(segment.length, out.capacity() - out.size()));
     if (out.full() && out.done(out.size() - 1) == DoneFlag::kRunning) {
       out.MarkLastAsBudgetCut();

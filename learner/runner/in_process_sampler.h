@@ -20,9 +20,9 @@ namespace remps {
 
 class InProcessSampler final : public Sampler {
  public:
-  // Clones the prototypes once per thread. Fails if the policy does not fit the
-  // environment or num_threads is outside [1, 1024]. max_episodes = 0: no
-  // episode limit.
+  // Clones the prototypes once per thread (in that thread). Fails if the policy
+  // does not fit the environment or num_threads is outside [1, 1024].
+  // max_episodes = 0: no episode limit.
   static Result<std::unique_ptr<InProcessSampler>> Create(
       const ConfMdp& env, const Policy& policy, uint64_t run_seed,
       int num_threads, uint64_t max_episodes = 0);
@@ -32,12 +32,26 @@ class InProcessSampler final : public Sampler {
                               TransitionBatch& out) override;
 
  private:
-  InProcessSampler(std::vector<RolloutWorker> workers, uint64_t run_seed,
-                   int max_steps, uint64_t max_episodes);
+  // One thread's worker and the buffer it simulates into. Built by the thread
+  // that runs it, so that its small per-step buffers (the worker's, the
+  // policy's, the environment's, the batch's counters) come from that thread's
+  // malloc arena: built by one thread, two lanes' hot fields shared cache
+  // lines, and two threads collected slower than one.
+  struct Lane {
+    RolloutWorker worker;
+    TransitionBatch buffer;
+  };
 
-  std::vector<RolloutWorker> workers_;
-  std::vector<TransitionBatch>
-      buffers_;  // one per worker, reused across iterations
+  InProcessSampler(std::unique_ptr<ConfMdp> env, std::unique_ptr<Policy> policy,
+                   int num_threads, uint64_t run_seed, uint64_t max_episodes);
+  // Lane `index` ready to simulate into a buffer of `capacity` transitions:
+  // built on first use, its buffer regrown if too small.
+  Result<Lane*> ReadyLane(size_t index, int state_dim, int action_dim,
+                          size_t capacity);
+
+  std::unique_ptr<ConfMdp> env_;  // prototypes of the lanes' clones
+  std::unique_ptr<Policy> policy_;
+  std::vector<std::unique_ptr<Lane>> lanes_;  // one per thread
   uint64_t run_seed_;
   int max_episode_steps_;
   uint64_t max_episodes_;  // 0: none
