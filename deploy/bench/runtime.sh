@@ -9,7 +9,7 @@
 #   deploy/bench/runtime.sh [OUT_DIR [SECTION...]]   (about 13 minutes for all)
 # OUT_DIR defaults to runs/bench-runtime; SECTIONs are overhead, scaling,
 # scaling-racing (the same on the racing task, whose steps cost about 50 times more;
-# about 8 minutes), idle, kill and memory (default: all).
+# about 12 minutes), idle, kill and memory (default: all).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 remps=build/bin/remps
@@ -59,17 +59,25 @@ for r in 1 2 3; do
 done
 fi
 
+# collection_run CONFIG TRANSITIONS ITERATIONS MODE DIR: one run of MODE (N actors,
+# or tN: the in-process sampler with N threads, no transport) and its mean collection
+# time over iterations 2.. in ms.
+collection_run() {
+  local mode=(--actors "$4") file=status.csv
+  if [[ $4 == t* ]]; then mode=(--actors 0 --set sampler_threads=${4#t}); file=metrics.csv; fi
+  "$remps" run "$1" --set iterations="$3" --set transitions_per_iteration="$2" \
+    "${mode[@]}" --domain $domain --out "$5" > /dev/null
+  echo "$(column_mean "$5/$file" collection_s 1) * 1000" | bc -l
+}
+
 if want scaling; then
 echo "== collection rate, 1 000 000 transitions per iteration, iterations 2-5, 3 repetitions"
+echo "   (N actors, and tN: the in-process sampler with N threads, no transport)"
 for r in 1 2 3; do
-  for n in 1 2; do
-    "$remps" run "$config" --set iterations=5 --set transitions_per_iteration=1000000 \
-      --actors $n --domain $domain --out "$out/scaling-$n-$r" > /dev/null
-    s="$out/scaling-$n-$r/status.csv"
-    printf 'rep %d, actors %d: collection %.1f ms (publication %.1f ms) -> %.2f M transitions/s\n' \
-      $r $n "$(echo "$(column_mean "$s" collection_s 1) * 1000" | bc -l)" \
-      "$(echo "$(column_mean "$s" publication_s 1) * 1000" | bc -l)" \
-      "$(echo "1 / $(column_mean "$s" collection_s 1)" | bc -l)"
+  for n in 1 2 t1 t2; do
+    ms=$(collection_run "$config" 1000000 5 $n "$out/scaling-$n-$r")
+    printf 'rep %d, %-2s: collection %.1f ms -> %.2f M transitions/s\n' $r $n "$ms" \
+      "$(echo "1000 / $ms" | bc -l)"
   done
 done
 fi
@@ -77,14 +85,10 @@ fi
 if want scaling-racing; then
 echo "== collection rate, racing (REPS, 120 000 transitions per iteration), iterations 2-3, 3 repetitions"
 for r in 1 2 3; do
-  for n in 1 2; do
-    "$remps" run deploy/configs/racing_reps.txt --set iterations=3 \
-      --set transitions_per_iteration=120000 --actors $n --domain $domain \
-      --out "$out/racing-$n-$r" > /dev/null
-    s="$out/racing-$n-$r/status.csv"
-    printf 'rep %d, actors %d: collection %.1f ms -> %.0f k transitions/s\n' $r $n \
-      "$(echo "$(column_mean "$s" collection_s 1) * 1000" | bc -l)" \
-      "$(echo "120 / $(column_mean "$s" collection_s 1)" | bc -l)"
+  for n in 1 2 t1 t2; do
+    ms=$(collection_run deploy/configs/racing_reps.txt 120000 3 $n "$out/racing-$n-$r")
+    printf 'rep %d, %-2s: collection %.1f ms -> %.0f k transitions/s\n' $r $n "$ms" \
+      "$(echo "120000 / $ms" | bc -l)"
   done
 done
 fi

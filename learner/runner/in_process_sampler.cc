@@ -2,53 +2,71 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <mutex>
+#include <span>
 
 #include "common/base/parallel.h"
 
 namespace remps {
 namespace {
 
-// One simulated episode inside a worker's buffer.
+// One simulated episode inside a lane's buffer.
 struct Segment {
-  size_t worker, offset, length;
+  size_t lane = 0, offset = 0, length = 0;
+  bool done = false;
 };
 
-// Shared by the workers of one Collect(): hands out episode indices and tracks
-// the completed prefix.
+// Episodes claimed at a time: about kTransitionsPerClaim transitions' worth at
+// the last iteration's mean episode length. Claims and completions take the
+// ledger's lock; one per short cart-pole episode (23 steps) made two threads
+// contend on it (futex calls, costly on a paravirtualised VM).
+constexpr double kTransitionsPerClaim = 512;
+constexpr uint64_t kMaxEpisodesPerClaim = 64;
+
+// Shared by the lanes of one Collect(): hands out blocks of consecutive
+// episode indices and tracks the completed prefix.
 class EpisodeLedger {
  public:
-  EpisodeLedger(size_t budget, uint64_t max_episodes)
-      : budget_(budget), max_episodes_(max_episodes) {}
+  EpisodeLedger(size_t budget, uint64_t max_episodes, uint64_t per_claim)
+      : budget_(budget), max_episodes_(max_episodes), per_claim_(per_claim) {}
 
-  // The next episode to simulate, or false once the completed prefix covers the
-  // budget or every episode allowed was handed out.
-  bool Next(uint64_t* episode) {
+  // The next block of episodes to simulate, [*first, *first + *count), or
+  // false once the completed prefix covers the budget or every episode allowed
+  // was handed out.
+  bool Claim(uint64_t* first, uint64_t* count) {
     std::lock_guard lock(mutex_);
     if (prefix_transitions_ >= budget_) return false;
     if (max_episodes_ != 0 && next_ >= max_episodes_) return false;
-    *episode = next_++;
+    *first = next_;
+    *count = max_episodes_ != 0 ? std::min(per_claim_, max_episodes_ - next_)
+                                : per_claim_;
+    next_ += *count;
+    segments_.resize(next_);
     return true;
   }
 
-  void Complete(uint64_t episode, Segment segment) {
+  // Records the simulated episodes first, first + 1, … of a claim.
+  void Complete(uint64_t first, std::span<const Segment> done) {
+    if (done.empty()) return;
     std::lock_guard lock(mutex_);
-    done_[episode] = segment;
-    while (done_.count(prefix_end_))
-      prefix_transitions_ += done_[prefix_end_++].length;
+    std::copy(done.begin(), done.end(), segments_.begin() + first);
+    while (prefix_end_ < segments_.size() && segments_[prefix_end_].done)
+      prefix_transitions_ += segments_[prefix_end_++].length;
   }
 
-  const std::map<uint64_t, Segment>& done() const { return done_; }
+  // Episodes 0 … prefix_end() − 1 were all simulated.
+  uint64_t prefix_end() const { return prefix_end_; }
+  const Segment& segment(uint64_t episode) const { return segments_[episode]; }
 
  private:
   std::mutex mutex_;
   size_t budget_;
   uint64_t max_episodes_;  // 0: none
+  uint64_t per_claim_;
   uint64_t next_ = 0;
   uint64_t prefix_end_ = 0;
   size_t prefix_transitions_ = 0;
-  std::map<uint64_t, Segment> done_;
+  std::vector<Segment> segments_;  // by episode, claimed so far
 };
 
 }  // namespace
@@ -108,7 +126,8 @@ InProcessSampler::InProcessSampler(std::unique_ptr<ConfMdp> env,
       lanes_(static_cast<size_t>(num_threads)),
       run_seed_(run_seed),
       max_episode_steps_(env_->spec().max_episode_steps),
-      max_episodes_(max_episodes) {}
+      max_episodes_(max_episodes),
+      mean_episode_length_(std::max(env_->spec().max_episode_steps, 1)) {}
 
 Result<InProcessSampler::Lane*> InProcessSampler::ReadyLane(size_t index,
                                                             int state_dim,
@@ -139,7 +158,10 @@ Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
   const size_t needed =
       budget + static_cast<size_t>(std::max(max_episode_steps_, 1));
   const uint64_t seed = IterationSeed(run_seed_, iteration);
-  EpisodeLedger ledger(budget, max_episodes_);
+  const uint64_t per_claim = static_cast<uint64_t>(
+      std::clamp(std::round(kTransitionsPerClaim / mean_episode_length_), 1.0,
+                 static_cast<double>(kMaxEpisodesPerClaim)));
+  EpisodeLedger ledger(budget, max_episodes_, per_claim);
   std::vector<Status> failures(lanes_.size());
   ParallelFor(
       static_cast<int>(lanes_.size()), lanes_.size(),
@@ -152,36 +174,55 @@ Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
           REMPS_RETURN_IF_ERROR(lane->worker.env().Configure(omega));
           TransitionBatch& buffer = lane->buffer;
           buffer.Clear();
-          uint64_t episode = 0;
-          while (ledger.Next(&episode)) {
-            const size_t offset = buffer.size();
-            if (buffer.capacity() - offset <
-                static_cast<size_t>(max_episode_steps_))
-              break;
-            REMPS_RETURN_IF_ERROR(lane->worker.RunEpisode(
-                EpisodeSeed(seed, episode), episode, buffer));
-            ledger.Complete(episode, {chunk, offset, buffer.size() - offset});
+          std::vector<Segment> done;  // of the current claim
+          done.reserve(per_claim);
+          uint64_t first = 0, count = 0;
+          while (ledger.Claim(&first, &count)) {
+            done.clear();
+            for (uint64_t episode = first; episode < first + count; ++episode) {
+              const size_t offset = buffer.size();
+              // Full: what this lane simulated already covers the budget
+              // once the episodes before it come in.
+              if (buffer.capacity() - offset <
+                  static_cast<size_t>(max_episode_steps_))
+                break;
+              const auto ran = lane->worker.RunEpisode(
+                  EpisodeSeed(seed, episode), episode, buffer);
+              if (!ran) {
+                ledger.Complete(first, done);
+                return std::unexpected(ran.error());
+              }
+              done.push_back({.lane = chunk,
+                              .offset = offset,
+                              .length = buffer.size() - offset,
+                              .done = true});
+            }
+            ledger.Complete(first, done);
+            if (done.size() < count) break;
           }
           return OkStatus();
         }();
       });
   for (const Status& failure : failures) REMPS_RETURN_IF_ERROR(failure);
   out.Clear();
-  for (const auto& [episode, segment] : ledger.done()) {
-    if (out.full()) break;
-    out.AppendRange(lanes_[segment.worker]->buffer, segment.offset,
+  for (uint64_t e = 0; e < ledger.prefix_end() && !out.full(); ++e) {
+    const Segment& segment = ledger.segment(e);
+    out.AppendRange(lanes_[segment.lane]->buffer, segment.offset,
                     std::min(segment.length, out.capacity() - out.size()));
     if (out.full() && out.done(out.size() - 1) == DoneFlag::kRunning) {
       out.MarkLastAsBudgetCut();
     }
   }
   const bool all_episodes =
-      max_episodes_ != 0 && ledger.done().size() == max_episodes_;
+      max_episodes_ != 0 && ledger.prefix_end() == max_episodes_;
   if (!out.full() && !all_episodes) {
     return MakeError(ErrorCode::kInternal,
                      "sampler assembled " + std::to_string(out.size()) +
                          " of " + std::to_string(budget) + " transitions");
   }
+  const uint64_t episodes = std::max<uint64_t>(1, ledger.prefix_end());
+  mean_episode_length_ = std::max(
+      1.0, static_cast<double>(out.size()) / static_cast<double>(episodes));
   return ComputeSampleStats(out);
 }
 

@@ -1,10 +1,12 @@
-// The in-process sampler: `num_threads` rollout workers take episode indices
-// from a shared counter, simulate each episode into their own buffer, and the
-// sample set is assembled in episode order — so the result is identical for any
-// number of threads. A thread stops taking episodes once the completed prefix
-// of episodes covers the budget; at most num_threads − 1 episodes are simulated
-// and discarded. With an episode limit n, the set is episodes 0 … n−1 in full
-// (the caller sizes the budget so that they fit).
+// The in-process sampler: `num_threads` rollout workers claim blocks of
+// consecutive episode indices (about 512 transitions' worth at the last mean
+// episode length, at most 64 episodes), simulate each episode into their own
+// buffer, and the sample set is assembled in episode order — so the result is
+// identical for any number of threads and any block size. A thread stops
+// claiming once the completed prefix of episodes covers the budget; at most
+// num_threads blocks of episodes are simulated and discarded. With an episode
+// limit n, the set is episodes 0 … n−1 in full (the caller sizes the budget so
+// that they fit).
 
 #ifndef REMPS_LEARNER_RUNNER_IN_PROCESS_SAMPLER_H_
 #define REMPS_LEARNER_RUNNER_IN_PROCESS_SAMPLER_H_
@@ -55,6 +57,8 @@ class InProcessSampler final : public Sampler {
   uint64_t run_seed_;
   int max_episode_steps_;
   uint64_t max_episodes_;  // 0: none
+  // Of the last sample set; sizes the episode claims. At first the longest.
+  double mean_episode_length_;
 };
 
 }  // namespace remps

@@ -43,6 +43,11 @@ TEST(InProcessSamplerTest, SampleSetDoesNotDependOnTheThreadCount) {
   // Another iteration gives other samples.
   ASSERT_TRUE(s3->Collect(theta, omega, 6, three).has_value());
   EXPECT_FALSE(Identical(one, three));
+  // Later collections claim episodes in blocks, sized by the last mean episode
+  // length: the same set again.
+  TransitionBatch again(4, 1, 7'777);
+  ASSERT_TRUE(s3->Collect(theta, omega, 5, again).has_value());
+  EXPECT_TRUE(Identical(one, again));
 }
 
 TEST(InProcessSamplerTest, StatsCountFinishedAndCutEpisodes) {
