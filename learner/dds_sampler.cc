@@ -180,6 +180,18 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
   it.expected.configuration_version = iteration;
   it.expected.max_transitions = it.sizing.max_episodes * max_steps;
   it.expected.spec = &spec_;
+  // The sample set grows as the prefix of received episodes does, so that
+  // little copying is left once the last batch is in.
+  out.Clear();
+  uint64_t assembled = 0;  // episodes copied into `out`
+  const auto assemble = [&] {
+    for (; assembled < it.ledger.prefix_episodes() && !out.full();
+         ++assembled) {
+      const EpisodeLedger::Slice& slice = it.ledger.slice(assembled);
+      out.AppendRange(it.messages[slice.message].batch, slice.begin,
+                      std::min(slice.length, out.capacity() - out.size()));
+    }
+  };
   while (!Complete(it, budget)) {
     if (ShutdownRequested())
       return MakeError(ErrorCode::kUnavailable, "shutting down");
@@ -188,6 +200,7 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
     for (const uint32_t actor : TakeStatus(now))
       RedoWorkOf(it, actor, "restarted");
     TakeBatches(it, now);
+    assemble();
     ReassignSilentActors(it, now);
     REMPS_RETURN_IF_ERROR(AssignWork(it, budget, now));
     if (Clock::now() - it.last_progress > options_.progress_timeout) {
@@ -201,13 +214,7 @@ Result<SampleStats> DdsSampler::Collect(std::span<const double> theta,
     if (!Complete(it, budget)) batches_->WaitForData(10ms);
   }
 
-  out.Clear();
-  const size_t episodes = it.ledger.prefix_episodes();
-  for (uint64_t e = 0; e < episodes && !out.full(); ++e) {
-    const EpisodeLedger::Slice& slice = it.ledger.slice(e);
-    out.AppendRange(it.messages[slice.message].batch, slice.begin,
-                    std::min(slice.length, out.capacity() - out.size()));
-  }
+  assemble();
   if (out.full() && out.done(out.size() - 1) == DoneFlag::kRunning)
     out.MarkLastAsBudgetCut();
   // The batches' memory carries the next iteration's batches.
