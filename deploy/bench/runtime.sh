@@ -6,7 +6,7 @@
 # from SIGKILL of an actor to its work being reassigned; resident memory over a
 # 500-iteration run. Everything runs over shared memory on domains of its own.
 #
-#   deploy/bench/runtime.sh [OUT_DIR [SECTION...]]   (about 13 minutes for all)
+#   deploy/bench/runtime.sh [OUT_DIR [SECTION...]]   (about 20 minutes for all)
 # OUT_DIR defaults to runs/bench-runtime; SECTIONs are overhead, scaling,
 # scaling-racing (the same on the racing task, whose steps cost about 50 times more;
 # about 12 minutes), idle, kill and memory (default: all).
