@@ -220,10 +220,13 @@ Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
                      "sampler assembled " + std::to_string(out.size()) +
                          " of " + std::to_string(budget) + " transitions");
   }
-  const uint64_t episodes = std::max<uint64_t>(1, ledger.prefix_end());
+  SampleStats stats = ComputeSampleStats(out);
+  // Of the episodes in the set (the prefix may hold more): sizes the next
+  // collection's claims.
   mean_episode_length_ = std::max(
-      1.0, static_cast<double>(out.size()) / static_cast<double>(episodes));
-  return ComputeSampleStats(out);
+      1.0, static_cast<double>(out.size()) /
+               static_cast<double>(std::max<size_t>(stats.episodes, 1)));
+  return stats;
 }
 
 }  // namespace remps
