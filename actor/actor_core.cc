@@ -44,7 +44,7 @@ Status ActorCore::SetConfiguration(const ConfigurationMessage& configuration) {
   if (configuration.run_id != run_id_) {
     return InvalidArgumentError("configuration of another run");
   }
-  if (configuration.status == ConfigurationMessage::Status::kProposed) {
+  if (configuration.outcome == ConfigurationMessage::Outcome::kProposed) {
     return InvalidArgumentError(
         "actors apply only configurations the configurator applied");
   }

@@ -32,7 +32,7 @@ std::unique_ptr<ActorCore> ReadyCore(uint64_t version) {
       {.run_id = "run",
        .version = version,
        .omega = {0.8},
-       .status = ConfigurationMessage::Status::kApplied}));
+       .outcome = ConfigurationMessage::Outcome::kApplied}));
   return core;
 }
 
@@ -94,7 +94,7 @@ TEST(ActorCoreTest, AssignmentsOfOtherVersionsAreRefused) {
       {.run_id = "run",
        .version = 2,
        .omega = {0.8},
-       .status = ConfigurationMessage::Status::kProposed}));
+       .outcome = ConfigurationMessage::Outcome::kProposed}));
 }
 
 TEST(ActorCoreTest, OlderVersionsNeverTakeTheActorBack) {
@@ -105,7 +105,7 @@ TEST(ActorCoreTest, OlderVersionsNeverTakeTheActorBack) {
       {.run_id = "run",
        .version = 3,
        .omega = {0.1},
-       .status = ConfigurationMessage::Status::kApplied}));
+       .outcome = ConfigurationMessage::Outcome::kApplied}));
   EXPECT_EQ(core->policy_version(), 4u);
   EXPECT_EQ(core->configuration_version(), 4u);
   // The same version again (a learner resumed from its checkpoint) is fine.

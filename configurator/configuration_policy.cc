@@ -13,7 +13,7 @@ ConfigurationMessage Decide(const ConfigurationPolicy& policy,
       .run_id = proposal.run_id,
       .version = proposal.version,
       .omega = current,
-      .status = ConfigurationMessage::Status::kRejected};
+      .outcome = ConfigurationMessage::Outcome::kRejected};
   const int dim = policy.space.dim();
   if (static_cast<int>(proposal.omega.size()) != dim) {
     applied.reason = "proposal has " + std::to_string(proposal.omega.size()) +
@@ -52,9 +52,9 @@ ConfigurationMessage Decide(const ConfigurationPolicy& policy,
     w = bounded;
   }
   applied.reason = why.str();
-  applied.status = applied.reason.empty()
-                       ? ConfigurationMessage::Status::kApplied
-                       : ConfigurationMessage::Status::kAppliedClipped;
+  applied.outcome = applied.reason.empty()
+                       ? ConfigurationMessage::Outcome::kApplied
+                       : ConfigurationMessage::Outcome::kClipped;
   if (applied.reason.empty()) applied.reason = "applied as proposed";
   return applied;
 }

@@ -19,7 +19,7 @@ ConfigurationMessage Proposal(std::vector<double> omega) {
 TEST(ConfigurationPolicyTest, AppliesAValidProposalAsIs) {
   const auto applied =
       Decide({.space = kSpace}, Proposal({7.5, 0.4}), {8, 0.5});
-  EXPECT_EQ(applied.status, ConfigurationMessage::Status::kApplied);
+  EXPECT_EQ(applied.outcome, ConfigurationMessage::Outcome::kApplied);
   EXPECT_EQ(applied.omega, (std::vector<double>{7.5, 0.4}));
   EXPECT_EQ(applied.version, 3u);
 }
@@ -28,7 +28,7 @@ TEST(ConfigurationPolicyTest, ClipsToBoundsRateLimitsAndFrozenDimensions) {
   const ConfigurationPolicy policy{
       .space = kSpace, .max_change = {1.0, 0}, .frozen = {false, true}};
   const auto applied = Decide(policy, Proposal({4.0, 0.9}), {8, 0.5});
-  EXPECT_EQ(applied.status, ConfigurationMessage::Status::kAppliedClipped);
+  EXPECT_EQ(applied.outcome, ConfigurationMessage::Outcome::kClipped);
   EXPECT_EQ(applied.omega, (std::vector<double>{7.0, 0.5}));
   EXPECT_NE(applied.reason.find("force limited"), std::string::npos);
   EXPECT_NE(applied.reason.find("wing is frozen"), std::string::npos);
@@ -39,10 +39,10 @@ TEST(ConfigurationPolicyTest, ClipsToBoundsRateLimitsAndFrozenDimensions) {
 TEST(ConfigurationPolicyTest,
      RejectsMalformedProposalsAndKeepsTheCurrentOmega) {
   const auto wrong_size = Decide({.space = kSpace}, Proposal({1.0}), {8, 0.5});
-  EXPECT_EQ(wrong_size.status, ConfigurationMessage::Status::kRejected);
+  EXPECT_EQ(wrong_size.outcome, ConfigurationMessage::Outcome::kRejected);
   EXPECT_EQ(wrong_size.omega, (std::vector<double>{8, 0.5}));
   const auto nan = Decide({.space = kSpace}, Proposal({NAN, 0.5}), {8, 0.5});
-  EXPECT_EQ(nan.status, ConfigurationMessage::Status::kRejected);
+  EXPECT_EQ(nan.outcome, ConfigurationMessage::Outcome::kRejected);
   EXPECT_NE(nan.reason.find("not finite"), std::string::npos);
 }
 

@@ -24,7 +24,7 @@ remps_library(NAME remps_monitor_view
 remps_library(NAME remps_monitor_command
   SRCS monitor_command.cc
   HDRS monitor_command.h
-  DEPS remps_monitor_view remps_transport_dds remps_configurator_core)
+  DEPS remps_monitor_view remps_transport_dds remps_configurator_core remps_cli)
 
 # `remps collect`, `remps fit`, `remps evaluate`, `remps sweep`,
 # `remps racing-sweep`, `remps scr-server`.

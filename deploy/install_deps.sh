@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev            # linear algebra, optimisation
   libprotobuf-dev protobuf-compiler         # config, checkpoint and summary schemas
   libspdlog-dev                             # logging
+  libcli11-dev                              # command-line parsing
   libfmt-dev                                # formatting (spdlog uses it too)
   libboost-dev                              # ziggurat normal sampler (Boost.Random, header-only)
   libgtest-dev libgmock-dev libbenchmark-dev # tests and benchmarks

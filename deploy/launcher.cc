@@ -105,10 +105,11 @@ int LaunchDistributedRun(const LaunchOptions& options) {
     helpers.push_back(
         Spawn(with("remps-actor", {"--actor-id", std::to_string(a)})));
   }
-  const pid_t learner = Spawn(
-      with("remps-learner", {"--run-dir", options.run_dir.string(), "--resume",
-                             options.resume ? "1" : "0", "--min-actors",
-                             std::to_string(options.actors)}));
+  std::vector<std::string> learner_flags = {
+      "--run-dir", options.run_dir.string(), "--min-actors",
+      std::to_string(options.actors)};
+  if (options.resume) learner_flags.push_back("--resume");
+  const pid_t learner = Spawn(with("remps-learner", learner_flags));
   {
     // Who is who, for operators (and fault tests) that need to signal one
     // process.

@@ -7,13 +7,10 @@
 #include <filesystem>
 
 #include "common/base/process.h"
-#include "common/transport/dds/conversions.h"
-#include "common/transport/dds/dds_participant.h"
-#include "common/transport/dds/remps_bus.h"
+#include "common/transport/dds/dds_bus.h"
 #include "configurator/approval_box.h"
 #include "deploy/bus_file.h"
 #include "deploy/monitor_view.h"
-#include "remps_topicsPubSubTypes.h"
 
 namespace remps {
 namespace {
@@ -78,7 +75,7 @@ Result<MonitorOptions> ParseMonitor(const std::vector<std::string>& args) {
       return InvalidArgumentError(
           "give a run directory, or --domain and --profiles");
     }
-    options.bus.participant_profile = topics::kParticipantProfile;
+    options.bus.participant_profile = kSharedMemoryProfile;
   }
   if (flags.count("domain")) {
     REMPS_ASSIGN_OR_RETURN(const uint64_t domain,
@@ -119,15 +116,15 @@ int MonitorCommand(const std::vector<std::string>& args) {
     return 2;
   }
   InstallShutdownHandlers();
-  auto bus =
-      DdsParticipant::Create(options->bus.domain_id, options->bus.profiles,
-                             options->bus.participant_profile);
+  auto bus = ConnectDdsBus({.domain_id = options->bus.domain_id,
+                            .profiles = options->bus.profiles,
+                            .participant_profile =
+                                options->bus.participant_profile});
   if (!bus) {
     std::fprintf(stderr, "remps monitor: %s\n", bus.error().message().c_str());
     return 1;
   }
-  auto reader = (*bus)->CreateReader<wire::ProcessStatusPubSubType>(
-      topics::kStatus, topics::kCommandProfile);
+  auto reader = (*bus)->SubscribeReports();
   if (!reader) {
     std::fprintf(stderr, "remps monitor: %s\n",
                  reader.error().message().c_str());
@@ -137,13 +134,13 @@ int MonitorCommand(const std::vector<std::string>& args) {
   const bool terminal = ::isatty(STDOUT_FILENO);
   const auto start = MonitorView::Clock::now();
   auto next_render = start + options->interval;
-  wire::ProcessStatus sample;
   bool heard = false;
   while (!ShutdownRequested()) {
     (*reader)->WaitForData(100ms);
     const auto now = MonitorView::Clock::now();
-    while ((*reader)->Take(sample)) {
-      view.Update(FromWire(sample), now);
+    while (auto delivery = (*reader)->Take()) {
+      if (!delivery->message) continue;
+      view.Update(*delivery->message, now);
       heard = true;
     }
     if (options->once) {

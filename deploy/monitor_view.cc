@@ -23,18 +23,18 @@ std::string Milliseconds(double seconds) {
 
 }  // namespace
 
-void MonitorView::Update(const StatusMessage& status, Clock::time_point now) {
+void MonitorView::Update(const ProcessReport& status, Clock::time_point now) {
   if (run_id_.empty()) run_id_ = status.run_id;
   if (status.run_id != run_id_) return;
   const Seen seen{status, now};
   switch (status.role) {
-    case StatusMessage::Role::kLearner:
+    case ProcessReport::Role::kLearner:
       learner_ = seen;
       break;
-    case StatusMessage::Role::kConfigurator:
+    case ProcessReport::Role::kConfigurator:
       configurator_ = seen;
       break;
-    case StatusMessage::Role::kActor:
+    case ProcessReport::Role::kActor:
       actors_[status.process_id] = seen;
       break;
   }
@@ -49,23 +49,23 @@ std::string MonitorView::Render(Clock::time_point now,
   };
   std::string out = fmt::format("run {}\n", run_id_.empty() ? "?" : run_id_);
   if (learner_) {
-    const StatusMessage& l = learner_->status;
+    const ProcessReport& l = learner_->status;
     out += fmt::format(
         "learner       iteration {}  {}  seen {}\n"
         "  last iteration: collection {} (publication {})  optimisation {}  "
         "projection {}\n"
-        "  ingest {}/s  ingested {}  live actors {}  stale batches {}  "
+        "  ingest {}/s  ingested {}  live actors {}  late batches {}  "
         "rejected batches {}\n",
         l.iteration, l.message, age(*learner_), Milliseconds(l.collection_s),
         Milliseconds(l.publication_s), Milliseconds(l.optimisation_s),
         Milliseconds(l.projection_s), Human(l.transitions_per_second),
         Human(static_cast<double>(l.transitions)), l.live_actors,
-        l.stale_batches, l.rejected_batches);
+        l.late_batches, l.rejected_batches);
   } else {
     out += "learner       not heard of\n";
   }
   if (configurator_) {
-    const StatusMessage& c = configurator_->status;
+    const ProcessReport& c = configurator_->status;
     out += fmt::format("configurator  version {}  {}  seen {}\n",
                        c.configuration_version, c.message, age(*configurator_));
   } else {
@@ -75,7 +75,7 @@ std::string MonitorView::Render(Clock::time_point now,
                      "transitions/s", "episodes", "policy v", "config v",
                      "idle", "last seen");
   for (const auto& [id, seen] : actors_) {
-    const StatusMessage& a = seen.status;
+    const ProcessReport& a = seen.status;
     out += fmt::format("{:>6} {:>14} {:>10} {:>9} {:>9} {:>5.0f}%  {}\n", id,
                        Human(a.transitions_per_second), a.episodes,
                        a.policy_version, a.configuration_version,

@@ -1,5 +1,5 @@
 // The text of `remps monitor`: the latest status of every process of a run
-// (common/transport/messages.h StatusMessage), rendered as a table — per actor
+// (common/transport/messages.h ProcessReport), rendered as a table — per actor
 // transitions/s, episodes, versions, idle share and last seen; for the learner
 // the iteration, its time split (collection / optimisation / projection /
 // publication), ingest rate, live actors, stale and rejected batches; for the
@@ -25,7 +25,7 @@ class MonitorView {
   // Only messages of `run_id` are kept; empty: the first run heard of.
   explicit MonitorView(std::string run_id = "") : run_id_(std::move(run_id)) {}
 
-  void Update(const StatusMessage& status, Clock::time_point now);
+  void Update(const ProcessReport& status, Clock::time_point now);
 
   bool has_learner() const { return learner_.has_value(); }
   // True once the learner, the configurator and as many actors as the learner
@@ -44,7 +44,7 @@ class MonitorView {
 
  private:
   struct Seen {
-    StatusMessage status;
+    ProcessReport status;
     Clock::time_point at;
   };
 

@@ -7,9 +7,9 @@ namespace {
 
 using namespace std::chrono_literals;
 
-StatusMessage Actor(uint32_t id, double rate) {
+ProcessReport Actor(uint32_t id, double rate) {
   return {.run_id = "r",
-          .role = StatusMessage::Role::kActor,
+          .role = ProcessReport::Role::kActor,
           .process_id = id,
           .policy_version = 4,
           .configuration_version = 4,
@@ -24,7 +24,7 @@ TEST(MonitorViewTest, ShowsEveryProcessWithItsFigures) {
   view.Update(Actor(0, 9.5e6), t0);
   view.Update(Actor(1, 8.0e6), t0);
   view.Update({.run_id = "r",
-               .role = StatusMessage::Role::kLearner,
+               .role = ProcessReport::Role::kLearner,
                .iteration = 4,
                .transitions = 400000,
                .transitions_per_second = 5.2e6,
@@ -33,13 +33,13 @@ TEST(MonitorViewTest, ShowsEveryProcessWithItsFigures) {
                .projection_s = 0.19,
                .publication_s = 0.001,
                .live_actors = 2,
-               .stale_batches = 3,
+               .late_batches = 3,
                .rejected_batches = 1,
                .message = "iteration done"},
               t0);
   EXPECT_FALSE(view.complete());  // the configurator is not heard of yet
   view.Update({.run_id = "r",
-               .role = StatusMessage::Role::kConfigurator,
+               .role = ProcessReport::Role::kConfigurator,
                .configuration_version = 4,
                .message = "applied version 4"},
               t0);
@@ -52,7 +52,7 @@ TEST(MonitorViewTest, ShowsEveryProcessWithItsFigures) {
   EXPECT_NE(text.find("projection 190.0 ms"), std::string::npos) << text;
   EXPECT_NE(text.find("ingest 5.20 M/s"), std::string::npos) << text;
   EXPECT_NE(text.find("live actors 2"), std::string::npos) << text;
-  EXPECT_NE(text.find("stale batches 3"), std::string::npos) << text;
+  EXPECT_NE(text.find("late batches 3"), std::string::npos) << text;
   EXPECT_NE(text.find("rejected batches 1"), std::string::npos) << text;
   EXPECT_NE(text.find("applied version 4"), std::string::npos) << text;
   EXPECT_NE(text.find("9.50 M"), std::string::npos) << text;
@@ -64,7 +64,7 @@ TEST(MonitorViewTest, MarksSilentProcessesAndIgnoresOtherRuns) {
   MonitorView view("r");
   const auto t0 = MonitorView::Clock::now();
   view.Update(Actor(0, 1e6), t0);
-  StatusMessage other = Actor(7, 1e6);
+  ProcessReport other = Actor(7, 1e6);
   other.run_id = "another";
   view.Update(other, t0);
   EXPECT_EQ(view.actor_count(), 1u);

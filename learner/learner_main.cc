@@ -1,11 +1,7 @@
-// remps-learner: runs the experiment loop (learner/runner) with the distributed
-// sampler: samples come from remps-actor processes, configurations are applied
-// by remps-configurator. Started by `remps run --actors N`.
-//
-//   remps-learner --config FILE --run-id ID --domain D --profiles XML --run-dir
-//   DIR [--resume 1] [--profile NAME] [--min-actors N]
-// N: the first iteration waits for N actors (default 0: starts with whoever is
-// there).
+// remps-learner: runs the experiment loop (learner/runner) with the
+// distributed sampler: samples come from remps-actor processes,
+// configurations are applied by remps-configurator. Started by `remps run
+// --actors N`; `remps-learner --help` lists the flags.
 
 #include <cstdio>
 #include <filesystem>
@@ -13,76 +9,105 @@
 
 #include "common/base/logging.h"
 #include "common/base/process.h"
+#include "common/cli/command_line.h"
 #include "common/config/experiment_config.h"
-#include "learner/dds_sampler.h"
+#include "common/transport/dds/dds_bus.h"
 #include "learner/runner/runner.h"
+#include "learner/sampling/distributed_sampler.h"
 
-int main(int argc, char** argv) {
-  using namespace remps;
-  // First of all: a SIGTERM during start-up must still end in a clean shutdown.
-  InstallShutdownHandlers();
-  const auto flags =
-      ParseFlags(argc, argv,
-                 {"config", "run-id", "domain", "profiles", "run-dir", "resume",
-                  "profile", "min-actors"},
-                 {"config", "run-id", "domain", "profiles", "run-dir"});
-  if (!flags) {
-    std::fprintf(stderr, "remps-learner: %s\n",
-                 flags.error().message().c_str());
-    return 2;
+namespace remps {
+namespace {
+
+struct LearnerFlags {
+  std::string config, run_id, run_dir;
+  BusFlags bus;
+  bool resume = false;
+  uint32_t min_actors = 0;
+};
+
+void AddFlags(CLI::App& app, LearnerFlags& flags) {
+  ConfigureApp(app);
+  app.add_option("--config", flags.config, "experiment config (text format)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--run-id", flags.run_id, "the run's id on the bus")
+      ->required();
+  app.add_option("--run-dir", flags.run_dir, "the run directory")->required();
+  AddBusFlags(app, flags.bus);
+  app.add_flag("--resume", flags.resume,
+               "continue the run in --run-dir from its checkpoint");
+  app.add_option("--min-actors", flags.min_actors,
+                 "the first iteration waits (bounded) for this many actors")
+      ->check(CLI::Range(0, 4096));
+}
+
+// Rejected batches per kind, for operators and the bad-input tests; the
+// same counts the learner's reports carry to the monitor.
+void WriteBatchAccounting(const std::filesystem::path& run_dir,
+                          const BatchAccounting& accounting) {
+  std::ofstream out(run_dir / "rejected_batches.txt");
+  out << "late (finished after its iteration closed, not an error): "
+      << accounting.late << "\n";
+  for (const BatchRejection kind : kAllBatchRejections) {
+    const auto found = accounting.rejected.find(kind);
+    out << BatchRejectionName(kind) << ": "
+        << (found == accounting.rejected.end() ? 0 : found->second) << "\n";
   }
-  const auto domain = FlagAsUnsigned(*flags, "domain");
-  const auto config = LoadExperimentConfig(flags->at("config"));
-  if (!domain || !config) {
+}
+
+int RunLearner(int argc, char** argv) {
+  // First of all: a SIGTERM during start-up must still end in a clean
+  // shutdown.
+  InstallShutdownHandlers();
+  CLI::App app("Runs a distributed run's learner.", "remps-learner");
+  LearnerFlags flags;
+  AddFlags(app, flags);
+  if (const auto exit = Parse(app, argc, argv)) return *exit;
+  const auto config = LoadExperimentConfig(flags.config);
+  if (!config) {
     std::fprintf(stderr, "remps-learner: %s\n",
-                 (!domain ? domain.error() : config.error()).message().c_str());
-    return 2;
+                 config.error().message().c_str());
+    return kExitUsage;
   }
   (void)InitLogging("remps-learner", "info");
-  DdsSamplerOptions options{.run_id = flags->at("run-id"),
-                            .domain_id = static_cast<uint32_t>(*domain),
-                            .profiles = flags->at("profiles"),
-                            .max_episodes = EpisodeLimit(*config)};
-  if (flags->count("min-actors")) {
-    const auto min_actors = FlagAsUnsigned(*flags, "min-actors");
-    if (!min_actors || *min_actors > 4096) {
-      std::fprintf(stderr,
-                   "remps-learner: --min-actors must be in [0, 4096]\n");
-      return 2;
-    }
-    options.min_actors = static_cast<uint32_t>(*min_actors);
+  auto bus = ConnectDdsBus({.domain_id = flags.bus.domain,
+                            .profiles = flags.bus.profiles,
+                            .participant_profile = flags.bus.profile});
+  if (!bus) {
+    std::fprintf(stderr, "remps-learner: %s\n", bus.error().message().c_str());
+    return kExitFailure;
   }
-  if (flags->count("profile"))
-    options.participant_profile = flags->at("profile");
+  const DistributedSamplerOptions options{
+      .run_id = flags.run_id,
+      .min_actors = flags.min_actors,
+      .max_episodes = EpisodeLimit(*config),
+      .cancelled = [] { return ShutdownRequested(); }};
   const auto outcome = RunExperiment(
       *config,
-      {.run_dir = flags->at("run-dir"),
+      {.run_dir = flags.run_dir,
        .make_sampler = [&](const ConfMdp& env, const Policy&,
                            uint64_t) -> Result<std::unique_ptr<Sampler>> {
-         REMPS_ASSIGN_OR_RETURN(auto sampler,
-                                DdsSampler::Create(options, env.spec()));
+         REMPS_ASSIGN_OR_RETURN(
+             auto sampler,
+             DistributedSampler::Create(**bus, options, env.spec()));
          return std::unique_ptr<Sampler>(std::move(sampler));
        },
-       .resume = flags->count("resume") && flags->at("resume") == "1",
+       .resume = flags.resume,
        .progress =
            [](const std::string& line) {
              std::printf("%s\n", line.c_str());
              std::fflush(stdout);
            }});
-  // Rejected batches per kind, for operators and the bad-input tests.
-  {
-    std::ofstream out(std::filesystem::path(flags->at("run-dir")) /
-                      "rejected_batches.txt");
-    for (const BatchRejection kind : kAllBatchRejections) {
-      const auto found = options.rejections->find(kind);
-      out << BatchRejectionName(kind) << ": "
-          << (found == options.rejections->end() ? 0 : found->second) << "\n";
-    }
-  }
+  WriteBatchAccounting(flags.run_dir, *options.accounting);
   if (!outcome) {
     std::fprintf(stderr, "remps-learner: %s\n",
                  outcome.error().ToString().c_str());
-    return 1;
+    return kExitFailure;
   }
-  return 0;
+  return kExitOk;
 }
+
+}  // namespace
+}  // namespace remps
+
+int main(int argc, char** argv) { return remps::RunLearner(argc, argv); }

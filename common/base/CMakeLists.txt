@@ -1,8 +1,8 @@
 find_package(Boost 1.74 REQUIRED)
 
 remps_library(NAME remps_base
-  SRCS status.cc check.cc logging.cc process.cc file_io.cc number_list.cc
-  HDRS status.h check.h logging.h random.h parallel.h process.h file_io.h
+  SRCS status.cc clock.cc check.cc logging.cc process.cc file_io.cc number_list.cc
+  HDRS status.h clock.h check.h logging.h random.h parallel.h process.h file_io.h
        number_list.h
   DEPS spdlog::spdlog Boost::headers OpenMP::OpenMP_CXX)
 

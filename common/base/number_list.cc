@@ -1,9 +1,31 @@
 #include "common/base/number_list.h"
 
+#include <charconv>
 #include <cmath>
 #include <string>
 
 namespace remps {
+
+std::optional<uint64_t> ParseUnsigned(std::string_view text) {
+  uint64_t value = 0;
+  const auto [end, error] =
+      std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size())
+    return std::nullopt;
+  return value;
+}
+
+std::optional<double> ParseFiniteNumber(std::string_view text) {
+  // from_chars takes no leading '+'; people write one.
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  double value = 0;
+  const auto [end, error] =
+      std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() ||
+      end != text.data() + text.size() || !std::isfinite(value))
+    return std::nullopt;
+  return value;
+}
 
 Result<std::vector<double>> ParseNumberList(std::string_view text,
                                             char separator) {
@@ -11,18 +33,13 @@ Result<std::vector<double>> ParseNumberList(std::string_view text,
   size_t begin = 0;
   while (begin <= text.size()) {
     const size_t end = std::min(text.find(separator, begin), text.size());
-    const std::string item(text.substr(begin, end - begin));
-    size_t used = 0;
-    double value = 0;
-    try {
-      value = std::stod(item, &used);
-    } catch (...) {
-      used = 0;
+    const std::string_view item = text.substr(begin, end - begin);
+    const std::optional<double> value = ParseFiniteNumber(item);
+    if (!value) {
+      return InvalidArgumentError("'" + std::string(item) +
+                                  "' is not a number");
     }
-    if (item.empty() || used != item.size() || !std::isfinite(value)) {
-      return InvalidArgumentError("'" + item + "' is not a number");
-    }
-    values.push_back(value);
+    values.push_back(*value);
     begin = end + 1;
   }
   return values;

@@ -1,10 +1,10 @@
 remps_library(NAME remps_transport
-  SRCS batch_validation.cc
-  HDRS messages.h batch_validation.h
+  SRCS messages.cc batch_validation.cc in_process_bus.cc
+  HDRS messages.h batch_validation.h bus.h in_process_bus.h
   DEPS remps_cmdp remps_rollout)
 
 remps_test(NAME transport_test
-  SRCS batch_validation_test.cc
+  SRCS batch_validation_test.cc in_process_bus_test.cc
   DEPS remps_transport)
 
 add_subdirectory(dds)

@@ -8,6 +8,8 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <string_view>
 #include <vector>
 
 #include "common/rollout/transition_batch.h"
@@ -29,15 +31,21 @@ struct ParameterMessage {
   std::vector<double> theta;
 };
 
-// A proposed or applied configuration ω of one version (iteration).
+// A proposed configuration ω of one version (iteration), or the
+// configurator's decision on it: applied as proposed, applied clipped, or
+// rejected (ω then is the configuration still in force).
 struct ConfigurationMessage {
-  enum class Status { kProposed, kApplied, kAppliedClipped, kRejected };
+  enum class Outcome { kProposed, kApplied, kClipped, kRejected };
   std::string run_id;
   uint64_t version = 0;
   std::vector<double> omega;
-  Status status = Status::kProposed;
+  Outcome outcome = Outcome::kProposed;
   std::string reason;
 };
+
+// "proposed", "applied", "clipped" or "rejected": the word in
+// configurations.csv and the logs.
+std::string_view OutcomeName(ConfigurationMessage::Outcome outcome);
 
 // The episodes one actor simulates for one iteration.
 struct AssignmentMessage {
@@ -50,8 +58,10 @@ struct AssignmentMessage {
   std::vector<uint64_t> episode_ids;
 };
 
-// What a process says about itself (actors: "ready for work at this version").
-struct StatusMessage {
+// What a process says about itself, periodically (its heartbeat): actors
+// "ready for work at this version" and their rates, the learner its iteration's
+// time split, the configurator its last decision.
+struct ProcessReport {
   enum class Role { kActor, kLearner, kConfigurator };
   std::string run_id;
   Role role = Role::kActor;
@@ -68,7 +78,9 @@ struct StatusMessage {
   double collection_s = 0, optimisation_s = 0, projection_s = 0,
          publication_s = 0;
   uint32_t live_actors = 0;
-  uint64_t stale_batches = 0, rejected_batches = 0;  // over the run
+  // Over the run: batches of work finished after its iteration closed
+  // (expected, unused), and batches rejected (docs/wire_format.md).
+  uint64_t late_batches = 0, rejected_batches = 0;
   std::string message;
 };
 

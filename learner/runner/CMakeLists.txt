@@ -1,8 +1,8 @@
 remps_library(NAME remps_runner
-  SRCS in_process_sampler.cc metrics_writer.cc status_writer.cc algorithm_factory.cc runner.cc checkpoint_io.cc
-  HDRS sampler.h in_process_sampler.h metrics_writer.h status_writer.h algorithm_factory.h runner.h checkpoint_io.h
-  DEPS remps_baselines remps_learner_core remps_registry remps_config)
+  SRCS metrics_writer.cc status_writer.cc algorithm_factory.cc runner.cc checkpoint_io.cc
+  HDRS metrics_writer.h status_writer.h algorithm_factory.h runner.h checkpoint_io.h
+  DEPS remps_sampling remps_baselines remps_learner_core remps_registry remps_config)
 
 remps_test(NAME runner_test
-  SRCS in_process_sampler_test.cc runner_test.cc
+  SRCS runner_test.cc
   DEPS remps_runner)

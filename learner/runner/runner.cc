@@ -14,7 +14,7 @@
 #include "common/registry/registry.h"
 #include "learner/runner/algorithm_factory.h"
 #include "learner/runner/checkpoint_io.h"
-#include "learner/runner/in_process_sampler.h"
+#include "learner/sampling/in_process_sampler.h"
 #include "learner/runner/metrics_writer.h"
 #include "learner/runner/status_writer.h"
 

@@ -7,7 +7,7 @@ namespace {
 
 constexpr char kStatusHeader[] =
     "iteration,collection_s,optimisation_s,projection_s,publication_s,wall_s,"
-    "ingest_per_second,live_actors,stale_batches,rejected_batches";
+    "ingest_per_second,live_actors,late_batches,rejected_batches";
 constexpr char kActorsHeader[] =
     "iteration,actor_id,live,transitions,episodes,transitions_per_second,"
     "idle_share,policy_version,configuration_version,last_seen_s";
@@ -37,7 +37,7 @@ Status StatusWriter::Write(const IterationTimes& t, const TransportFigures& f) {
                  "{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.0f},{},{},{}\n",
                  t.iteration, t.collection_s, t.optimisation_s, t.projection_s,
                  f.publication_s, t.wall_s, f.ingest_per_second, f.live_actors,
-                 f.stale_batches, f.rejected_batches)
+                 f.late_batches, f.rejected_batches)
           << std::flush;
   for (const ActorFigures& a : f.actors) {
     actors_ << fmt::format(

@@ -2,7 +2,7 @@
 // run directory next to metrics.csv (flushed row by row):
 //   status.csv  iteration, collection_s, optimisation_s, projection_s,
 //               publication_s, wall_s, ingest_per_second, live_actors,
-//               stale_batches, rejected_batches
+//               late_batches, rejected_batches
 //   actors.csv  iteration, actor_id, live, transitions, episodes,
 //               transitions_per_second, idle_share, policy_version,
 //               configuration_version, last_seen_s
@@ -16,7 +16,7 @@
 #include <fstream>
 
 #include "common/base/status.h"
-#include "learner/runner/sampler.h"
+#include "learner/sampling/sampler.h"
 
 namespace remps {
 

@@ -1,7 +1,7 @@
 # The DDS adapter: the only library that links Fast DDS.
 remps_library(NAME remps_transport_dds
-  SRCS conversions.cc dds_participant.cc
-  HDRS conversions.h dds_participant.h remps_bus.h
+  SRCS conversions.cc dds_participant.cc dds_bus.cc
+  HDRS conversions.h dds_participant.h remps_bus.h dds_bus.h
   DEPS remps_transport remps_idl_dds fastrtps fastcdr)
 
 remps_test(NAME transport_dds_test

@@ -30,7 +30,7 @@ Status CheckBatchShape(const wire::TransitionBatch& in) {
                  ad = in.action_dim();
   if (n == 0 || n > kMaxWireTransitions || sd == 0 || sd > kMaxWireDim ||
       ad == 0 || ad > kMaxWireDim) {
-    return InvalidArgumentError("batch header is absurd: " + std::to_string(n) +
+    return OutOfRangeError("batch header is absurd: " + std::to_string(n) +
                                 " transitions of state dim " +
                                 std::to_string(sd) + " and action dim " +
                                 std::to_string(ad));
@@ -107,31 +107,31 @@ Result<ParameterMessage> FromWire(const wire::ParameterUpdate& in) {
 
 namespace {
 
-wire::ConfigurationStatus ToWireStatus(ConfigurationMessage::Status status) {
+wire::ConfigurationOutcome ToWireOutcome(ConfigurationMessage::Outcome status) {
   switch (status) {
-    case ConfigurationMessage::Status::kProposed:
+    case ConfigurationMessage::Outcome::kProposed:
       return wire::CONFIGURATION_PROPOSED;
-    case ConfigurationMessage::Status::kApplied:
+    case ConfigurationMessage::Outcome::kApplied:
       return wire::CONFIGURATION_APPLIED;
-    case ConfigurationMessage::Status::kAppliedClipped:
+    case ConfigurationMessage::Outcome::kClipped:
       return wire::CONFIGURATION_APPLIED_CLIPPED;
-    case ConfigurationMessage::Status::kRejected:
+    case ConfigurationMessage::Outcome::kRejected:
       return wire::CONFIGURATION_REJECTED;
   }
   return wire::CONFIGURATION_REJECTED;
 }
 
-Result<ConfigurationMessage::Status> FromWireStatus(
-    wire::ConfigurationStatus status) {
+Result<ConfigurationMessage::Outcome> FromWireOutcome(
+    wire::ConfigurationOutcome status) {
   switch (status) {
     case wire::CONFIGURATION_PROPOSED:
-      return ConfigurationMessage::Status::kProposed;
+      return ConfigurationMessage::Outcome::kProposed;
     case wire::CONFIGURATION_APPLIED:
-      return ConfigurationMessage::Status::kApplied;
+      return ConfigurationMessage::Outcome::kApplied;
     case wire::CONFIGURATION_APPLIED_CLIPPED:
-      return ConfigurationMessage::Status::kAppliedClipped;
+      return ConfigurationMessage::Outcome::kClipped;
     case wire::CONFIGURATION_REJECTED:
-      return ConfigurationMessage::Status::kRejected;
+      return ConfigurationMessage::Outcome::kRejected;
   }
   return InvalidArgumentError("unknown configuration status on the wire");
 }
@@ -141,7 +141,7 @@ void ConfigurationToWire(const ConfigurationMessage& m, Wire& out) {
   out.run_id(m.run_id);
   out.version(m.version);
   out.omega(m.omega);
-  out.status(ToWireStatus(m.status));
+  out.outcome(ToWireOutcome(m.outcome));
   out.reason(m.reason);
 }
 
@@ -151,12 +151,12 @@ Result<ConfigurationMessage> ConfigurationFromWire(const Wire& in) {
     return InvalidArgumentError("configuration has " +
                                 std::to_string(in.omega().size()) + " values");
   }
-  REMPS_ASSIGN_OR_RETURN(const ConfigurationMessage::Status status,
-                         FromWireStatus(in.status()));
+  REMPS_ASSIGN_OR_RETURN(const ConfigurationMessage::Outcome status,
+                         FromWireOutcome(in.outcome()));
   return ConfigurationMessage{.run_id = in.run_id(),
                               .version = in.version(),
                               .omega = in.omega(),
-                              .status = status,
+                              .outcome = status,
                               .reason = in.reason()};
 }
 
@@ -201,10 +201,10 @@ Result<AssignmentMessage> FromWire(const wire::WorkAssignment& in) {
                            .episode_ids = in.episode_ids()};
 }
 
-void ToWire(const StatusMessage& m, wire::ProcessStatus& out) {
+void ToWire(const ProcessReport& m, wire::ProcessReport& out) {
   out.run_id(m.run_id);
-  out.role(m.role == StatusMessage::Role::kActor     ? wire::ROLE_ACTOR
-           : m.role == StatusMessage::Role::kLearner ? wire::ROLE_LEARNER
+  out.role(m.role == ProcessReport::Role::kActor     ? wire::ROLE_ACTOR
+           : m.role == ProcessReport::Role::kLearner ? wire::ROLE_LEARNER
                                                      : wire::ROLE_CONFIGURATOR);
   out.process_id(m.process_id);
   out.iteration(m.iteration);
@@ -219,18 +219,18 @@ void ToWire(const StatusMessage& m, wire::ProcessStatus& out) {
   out.projection_s(m.projection_s);
   out.publication_s(m.publication_s);
   out.live_actors(m.live_actors);
-  out.stale_batches(m.stale_batches);
+  out.late_batches(m.late_batches);
   out.rejected_batches(m.rejected_batches);
   out.message(m.message);
 }
 
-StatusMessage FromWire(const wire::ProcessStatus& in) {
-  return StatusMessage{.run_id = in.run_id(),
+ProcessReport FromWire(const wire::ProcessReport& in) {
+  return ProcessReport{.run_id = in.run_id(),
                        .role = in.role() == wire::ROLE_ACTOR
-                                   ? StatusMessage::Role::kActor
+                                   ? ProcessReport::Role::kActor
                                : in.role() == wire::ROLE_LEARNER
-                                   ? StatusMessage::Role::kLearner
-                                   : StatusMessage::Role::kConfigurator,
+                                   ? ProcessReport::Role::kLearner
+                                   : ProcessReport::Role::kConfigurator,
                        .process_id = in.process_id(),
                        .iteration = in.iteration(),
                        .policy_version = in.policy_version(),
@@ -244,7 +244,7 @@ StatusMessage FromWire(const wire::ProcessStatus& in) {
                        .projection_s = in.projection_s(),
                        .publication_s = in.publication_s(),
                        .live_actors = in.live_actors(),
-                       .stale_batches = in.stale_batches(),
+                       .late_batches = in.late_batches(),
                        .rejected_batches = in.rejected_batches(),
                        .message = in.message()};
 }

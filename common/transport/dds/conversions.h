@@ -3,7 +3,9 @@
 // FromWire checks only the shape of what arrived — that every array has the
 // length its header announces and that the header is not absurd — before
 // allocating anything; the meaning (versions, values, ranges) is checked by
-// ValidateBatch (common/transport/batch_validation.h).
+// ValidateBatch (common/transport/batch_validation.h). A batch header beyond
+// the limits below fails with kOutOfRange, any other malformation with
+// kInvalidArgument.
 
 #ifndef REMPS_COMMON_TRANSPORT_DDS_CONVERSIONS_H_
 #define REMPS_COMMON_TRANSPORT_DDS_CONVERSIONS_H_
@@ -47,8 +49,8 @@ Result<ConfigurationMessage> FromWire(const wire::AppliedConfiguration& in);
 void ToWire(const AssignmentMessage& message, wire::WorkAssignment& out);
 Result<AssignmentMessage> FromWire(const wire::WorkAssignment& in);
 
-void ToWire(const StatusMessage& message, wire::ProcessStatus& out);
-StatusMessage FromWire(const wire::ProcessStatus& in);
+void ToWire(const ProcessReport& message, wire::ProcessReport& out);
+ProcessReport FromWire(const wire::ProcessReport& in);
 
 }  // namespace remps
 

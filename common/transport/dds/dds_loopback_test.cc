@@ -128,21 +128,21 @@ TEST(DdsLoopbackTest, AWriterKnowsWhichParticipantsItReaches) {
   auto b =
       DdsParticipant::Create(TestDomain(), REMPS_DDS_PROFILES, "remps_shm");
   ASSERT_TRUE(a.has_value() && b.has_value());
-  auto commands = (*a)->CreateWriter<wire::ProcessStatusPubSubType>(
+  auto commands = (*a)->CreateWriter<wire::ProcessReportPubSubType>(
       "test_commands", "remps_commands");
-  auto hello_writer = (*b)->CreateWriter<wire::ProcessStatusPubSubType>(
+  auto hello_writer = (*b)->CreateWriter<wire::ProcessReportPubSubType>(
       "test_hello", "remps_commands");
-  auto hello_reader = (*a)->CreateReader<wire::ProcessStatusPubSubType>(
+  auto hello_reader = (*a)->CreateReader<wire::ProcessReportPubSubType>(
       "test_hello", "remps_commands");
   ASSERT_TRUE(commands && hello_writer && hello_reader);
   // b's identity, as the learner learns an actor's: from its status writer.
   ASSERT_TRUE(
       WaitUntil([&] { return (*hello_writer)->matched_readers() == 1; }, 10s));
-  ASSERT_TRUE((*hello_writer)->Write(wire::ProcessStatus()).has_value());
+  ASSERT_TRUE((*hello_writer)->Write(wire::ProcessReport()).has_value());
   std::array<uint8_t, 16> guid{};
   ASSERT_TRUE(WaitUntil(
       [&] {
-        wire::ProcessStatus sample;
+        wire::ProcessReport sample;
         return (*hello_reader)->Take(sample, &guid);
       },
       10s));
@@ -151,7 +151,7 @@ TEST(DdsLoopbackTest, AWriterKnowsWhichParticipantsItReaches) {
             participant.begin());
   EXPECT_FALSE((*commands)->Reaches(participant));  // b has no reader yet
 
-  auto reader = (*b)->CreateReader<wire::ProcessStatusPubSubType>(
+  auto reader = (*b)->CreateReader<wire::ProcessReportPubSubType>(
       "test_commands", "remps_commands");
   ASSERT_TRUE(reader.has_value());
   EXPECT_TRUE(

@@ -82,6 +82,13 @@ bool ReaderMatches::Contains(const ParticipantId& participant) const {
 DdsParticipant::DdsParticipant(dds::DomainParticipant* participant)
     : participant_(participant) {}
 
+std::array<uint8_t, 12> DdsParticipant::id() const {
+  std::array<uint8_t, 12> prefix;
+  const auto& guid = participant_->guid().guidPrefix;
+  for (size_t k = 0; k < prefix.size(); ++k) prefix[k] = guid.value[k];
+  return prefix;
+}
+
 DdsParticipant::~DdsParticipant() {
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(

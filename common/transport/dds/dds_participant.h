@@ -164,6 +164,9 @@ class DdsParticipant {
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;
 
+  // The participant's GUID prefix: how others tell its samples apart.
+  std::array<uint8_t, 12> id() const;
+
   // A writer / reader of topic `topic` with type support `PubSub` (a fastddsgen
   // PubSubType) and the data_writer / data_reader profile `qos_profile`.
   template <typename PubSub>

@@ -1,4 +1,4 @@
-#include "learner/assignment_sizing.h"
+#include "learner/sampling/assignment_sizing.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "learner/runner/in_process_sampler.h"
+#include "learner/sampling/in_process_sampler.h"
 
 #include <gtest/gtest.h>
 

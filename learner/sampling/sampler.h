@@ -41,7 +41,8 @@ struct TransportFigures {
   // Accepted transitions per second of the collection after publication.
   double ingest_per_second = 0;
   uint32_t live_actors = 0;
-  uint64_t stale_batches = 0;     // over the run: batches of an old version
+  uint64_t late_batches = 0;      // over the run: work finished after its
+                                  // iteration closed (expected, unused)
   uint64_t rejected_batches = 0;  // over the run: every other rejection
   std::vector<ActorFigures> actors;
 };

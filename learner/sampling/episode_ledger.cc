@@ -1,4 +1,4 @@
-#include "learner/episode_ledger.h"
+#include "learner/sampling/episode_ledger.h"
 
 #include <algorithm>
 

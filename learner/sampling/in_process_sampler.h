@@ -16,7 +16,7 @@
 
 #include "common/cmdp/conf_mdp.h"
 #include "common/policy/policy.h"
-#include "learner/runner/sampler.h"
+#include "learner/sampling/sampler.h"
 
 namespace remps {
 

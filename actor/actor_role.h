@@ -1,0 +1,92 @@
+// The actor's part in a run, over the bus: it applies the parameters the
+// learner publishes and the configurations the configurator applies (never
+// older versions than it holds), queues the assignments addressed to its id,
+// runs each once it holds the assignment's versions (ActorCore) and publishes
+// the batch. Its report — versions, transitions, rates, idle share — is its
+// heartbeat: the learner presumes an actor silent for a second dead.
+//
+// Step() is one round of that and never blocks longer than a simulation; Run()
+// loops over it, and publishes the report from a thread of its own so that a
+// long assignment (an environment in another process) does not silence it.
+// Tests drive Step() and PublishReport() from one thread with a ManualClock.
+//
+// Thread safety: Step() and Run() from one thread; PublishReport() and
+// Report() from any.
+
+#ifndef REMPS_ACTOR_ACTOR_ROLE_H_
+#define REMPS_ACTOR_ACTOR_ROLE_H_
+
+#include <chrono>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "actor/actor_core.h"
+#include "common/base/clock.h"
+#include "common/transport/bus.h"
+
+namespace remps {
+
+struct ActorRoleOptions {
+  std::string run_id;
+  uint32_t actor_id = 0;
+  // How often Run() publishes the report.
+  std::chrono::milliseconds report_period{200};
+};
+
+class ActorRole {
+ public:
+  // Subscribes and makes the publishers on `bus`, which must outlive the role.
+  static Result<std::unique_ptr<ActorRole>> Create(
+      Bus& bus, std::unique_ptr<ActorCore> core,
+      const ActorRoleOptions& options, const Clock& clock = SteadyClock());
+
+  // One round: takes what arrived, runs at most one ready assignment and
+  // publishes its batch. Returns whether it ran one; fails only if the batch
+  // could not be published (PublishWithRetry).
+  Result<bool> Step();
+
+  // Steps until `stop()`, waiting on the assignment stream while idle.
+  Status Run(const std::function<bool()>& stop);
+
+  ProcessReport Report() const;
+  // Publishes Report(); advisory (bus.h), so a failure is ignored.
+  void PublishReport();
+
+  // Assignments received and not run yet.
+  size_t pending() const { return pending_.size(); }
+
+ private:
+  ActorRole(std::unique_ptr<ActorCore> core, const ActorRoleOptions& options,
+            const Clock& clock);
+
+  void TakeParameters();
+  void TakeConfigurations();
+  void TakeAssignments();
+  // Drops assignments older than the parameters held: their iteration ended.
+  void DropStaleAssignments();
+  Status RunNextAssignment();
+  void UpdateReport(const char* state);
+
+  std::unique_ptr<ActorCore> core_;
+  ActorRoleOptions options_;
+  const Clock& clock_;
+  std::unique_ptr<Subscriber<ParameterMessage>> parameters_;
+  std::unique_ptr<Subscriber<ConfigurationMessage>> configurations_;
+  std::unique_ptr<Subscriber<AssignmentMessage>> assignments_;
+  std::unique_ptr<Publisher<BatchMessage>> batches_;
+  std::unique_ptr<Publisher<ProcessReport>> reports_;
+  std::deque<AssignmentMessage> pending_;
+  BatchMessage batch_;  // reused by every assignment
+  Clock::TimePoint start_;
+  uint64_t transitions_ = 0, episodes_ = 0;
+  double busy_s_ = 0;
+  mutable std::mutex report_mutex_;
+  ProcessReport report_;  // guarded by report_mutex_
+};
+
+}  // namespace remps
+
+#endif  // REMPS_ACTOR_ACTOR_ROLE_H_

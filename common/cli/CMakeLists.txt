@@ -1,0 +1,13 @@
+find_package(CLI11 REQUIRED)
+
+# Command-line parsing shared by every executable (CLI11).
+remps_library(NAME remps_cli
+  SRCS command_line.cc
+  HDRS command_line.h
+  DEPS CLI11::CLI11)
+target_compile_definitions(remps_cli PRIVATE
+  REMPS_VERSION="${PROJECT_VERSION}")
+
+remps_test(NAME cli_test
+  SRCS command_line_test.cc
+  DEPS remps_cli)

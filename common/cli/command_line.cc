@@ -1,0 +1,117 @@
+#include "common/cli/command_line.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace remps {
+namespace {
+
+size_t EditDistance(std::string_view a, std::string_view b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+      diagonal = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
+    }
+  }
+  return row[b.size()];
+}
+
+// Every long flag of `app`, with its dashes ("--config").
+std::vector<std::string> LongFlags(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::Option* option : app.get_options()) {
+    for (const std::string& name : option->get_lnames())
+      names.push_back("--" + name);
+  }
+  return names;
+}
+
+// The first argument that looks like a long flag `app` does not know.
+std::optional<std::string> UnknownFlag(const CLI::App& app,
+                                       const std::vector<std::string>& args) {
+  const std::vector<std::string> known = LongFlags(app);
+  for (const std::string& arg : args) {
+    if (arg == "--") break;
+    if (arg.size() < 3 || arg.rfind("--", 0) != 0) continue;
+    const std::string flag = arg.substr(0, arg.find('='));
+    if (std::find(known.begin(), known.end(), flag) == known.end()) return flag;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string_view RempsVersion() { return REMPS_VERSION; }
+
+void ConfigureApp(CLI::App& app) {
+  app.option_defaults()->always_capture_default();
+  app.set_version_flag("--version", std::string(RempsVersion()));
+  app.get_formatter()->column_width(34);
+}
+
+std::optional<int> Parse(CLI::App& app, const std::vector<std::string>& args) {
+  if (const auto unknown = UnknownFlag(app, args)) {
+    const auto closest = ClosestName(*unknown, LongFlags(app));
+    std::fprintf(stderr, "%s: unknown flag %s%s%s (see --help)\n",
+                 app.get_name().c_str(), unknown->c_str(),
+                 closest ? "; did you mean " : "",
+                 closest ? (*closest + "?").c_str() : "");
+    return kExitUsage;
+  }
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    std::printf("%s", app.help().c_str());
+    return kExitOk;
+  } catch (const CLI::CallForVersion&) {
+    std::printf("%s %s\n", app.get_name().c_str(), RempsVersion().data());
+    return kExitOk;
+  } catch (const CLI::ParseError& error) {
+    std::fprintf(stderr, "%s: %s (see --help)\n", app.get_name().c_str(),
+                 error.what());
+    return kExitUsage;
+  }
+  return std::nullopt;
+}
+
+std::optional<int> Parse(CLI::App& app, int argc, const char* const* argv) {
+  return Parse(app, std::vector<std::string>(argv + 1, argv + argc));
+}
+
+void AddBusFlags(CLI::App& app, BusFlags& flags, bool required) {
+  app.add_option("--domain", flags.domain, "DDS domain id of the run")
+      ->check(CLI::Range(0, 232))
+      ->required(required);
+  app.add_option("--profiles", flags.profiles,
+                 "DDS XML profile file (deploy/dds/profiles.xml)")
+      ->check(CLI::ExistingFile)
+      ->required(required);
+  app.add_option("--profile", flags.profile,
+                 "participant profile: remps_shm (one machine) or remps_udp "
+                 "(several, docs/operations.md)");
+}
+
+std::optional<std::string> ClosestName(
+    std::string_view given, const std::vector<std::string>& candidates) {
+  std::optional<std::string> best;
+  size_t best_distance = 0;
+  for (const std::string& candidate : candidates) {
+    const size_t d = EditDistance(given, candidate);
+    if (!best || d < best_distance) {
+      best = candidate;
+      best_distance = d;
+    }
+  }
+  // A typo changes a few characters, not most of the name.
+  if (!best || best_distance > std::max<size_t>(2, given.size() / 3))
+    return std::nullopt;
+  return best;
+}
+
+}  // namespace remps

@@ -1,0 +1,53 @@
+// Command-line parsing for every remps executable and `remps` subcommand, on
+// CLI11: one parser, `--help` that lists every flag with its default, and
+// usage errors that name the closest valid flag or command.
+//
+// Exit codes (every executable): 0 success or --help/--version, 2 bad usage
+// or input, 1 a failure while running.
+
+#ifndef REMPS_COMMON_CLI_COMMAND_LINE_H_
+#define REMPS_COMMON_CLI_COMMAND_LINE_H_
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace remps {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitUsage = 2;
+
+// The version `--version` prints.
+std::string_view RempsVersion();
+
+// An App whose --help shows defaults and which knows --version.
+void ConfigureApp(CLI::App& app);
+
+// Parses `args` (without the program name) with `app`. Returns nothing to go
+// on, or the exit code to return at once: kExitOk after --help or --version
+// (printed to stdout), kExitUsage after a usage error (printed to stderr with
+// the command's name, and "did you mean --x?" for an unknown flag).
+std::optional<int> Parse(CLI::App& app, const std::vector<std::string>& args);
+std::optional<int> Parse(CLI::App& app, int argc, const char* const* argv);
+
+// The flags that say where a run's processes meet: every role executable
+// and `remps monitor` take them.
+struct BusFlags {
+  uint32_t domain = 0;
+  std::string profiles;  // the DDS XML profile file
+  std::string profile = "remps_shm";  // its participant profile
+};
+// Adds --domain and --profiles (required when `required`) and --profile.
+void AddBusFlags(CLI::App& app, BusFlags& flags, bool required = true);
+
+// The name in `candidates` closest to `given` in edit distance, if it is close
+// enough to be a likely typo.
+std::optional<std::string> ClosestName(
+    std::string_view given, const std::vector<std::string>& candidates);
+
+}  // namespace remps
+
+#endif  // REMPS_COMMON_CLI_COMMAND_LINE_H_

@@ -1,0 +1,185 @@
+#include "common/transport/dds/dds_bus.h"
+
+#include <vector>
+
+#include "common/transport/dds/conversions.h"
+#include "common/transport/dds/dds_participant.h"
+#include "common/transport/dds/remps_bus.h"
+#include "remps_topicsPubSubTypes.h"
+
+namespace remps {
+namespace {
+
+ParticipantId ParticipantOf(const std::array<uint8_t, 16>& guid) {
+  ParticipantId prefix;
+  std::copy(guid.begin(), guid.begin() + prefix.size(), prefix.begin());
+  return prefix;
+}
+
+// FromWire of a report cannot fail; the others return a Result already.
+template <typename M, typename Wire>
+Result<M> Convert(const Wire& sample) {
+  return FromWire(sample);
+}
+
+template <typename M, typename PubSub>
+class DdsPublisher final : public Publisher<M> {
+ public:
+  using Wire = typename PubSub::type;
+  explicit DdsPublisher(std::unique_ptr<DdsWriter<Wire>> writer)
+      : writer_(std::move(writer)) {}
+  Status Publish(const M& message) override {
+    ToWire(message, sample_);
+    return writer_->Write(sample_);
+  }
+  bool Reaches(const ParticipantId& participant) const override {
+    return writer_->Reaches(participant);
+  }
+
+ private:
+  std::unique_ptr<DdsWriter<Wire>> writer_;
+  Wire sample_;  // reused: its arrays keep their memory between writes
+};
+
+template <typename M, typename PubSub>
+class DdsSubscriber final : public Subscriber<M> {
+ public:
+  using Wire = typename PubSub::type;
+  explicit DdsSubscriber(std::unique_ptr<DdsReader<Wire>> reader)
+      : reader_(std::move(reader)) {}
+  bool WaitForData(std::chrono::milliseconds timeout) override {
+    return reader_->WaitForData(timeout);
+  }
+  std::optional<Delivery<M>> Take() override {
+    std::array<uint8_t, 16> writer{};
+    if (!reader_->Take(sample_, &writer)) return std::nullopt;
+    return Delivery<M>{.message = Convert<M>(sample_),
+                       .sender = ParticipantOf(writer)};
+  }
+
+ private:
+  std::unique_ptr<DdsReader<Wire>> reader_;
+  Wire sample_;
+};
+
+// The learner's ingest path: each take moves the sample's arrays into the
+// message instead of copying them, and the arrays of recycled batches carry
+// the next samples.
+class DdsBatchSubscriber final : public Subscriber<BatchMessage> {
+ public:
+  explicit DdsBatchSubscriber(
+      std::unique_ptr<DdsReader<wire::TransitionBatch>> reader)
+      : reader_(std::move(reader)) {}
+  bool WaitForData(std::chrono::milliseconds timeout) override {
+    return reader_->WaitForData(timeout);
+  }
+  std::optional<Delivery<BatchMessage>> Take() override {
+    // A sample whose arrays were taken over gets a spent batch's memory.
+    if (sample_.s().capacity() == 0 && !spare_.empty()) {
+      LendStorage(spare_.back(), sample_);
+      spare_ids_ = std::move(spare_.back().episode_ids);
+      spare_.pop_back();
+    }
+    std::array<uint8_t, 16> writer{};
+    if (!reader_->Take(sample_, &writer)) return std::nullopt;
+    return Delivery<BatchMessage>{
+        .message = FromWire(std::move(sample_), std::move(spare_ids_)),
+        .sender = ParticipantOf(writer)};
+  }
+  void Recycle(BatchMessage&& spent) override {
+    spare_.push_back(std::move(spent.batch).ReleaseColumns());
+  }
+
+ private:
+  std::unique_ptr<DdsReader<wire::TransitionBatch>> reader_;
+  wire::TransitionBatch sample_;
+  std::vector<TransitionBatch::OwnedColumns> spare_;
+  std::vector<uint64_t> spare_ids_;
+};
+
+class DdsBus final : public Bus {
+ public:
+  explicit DdsBus(std::unique_ptr<DdsParticipant> participant)
+      : participant_(std::move(participant)) {}
+  ParticipantId id() const override { return participant_->id(); }
+
+  PublisherOf<ParameterMessage> PublishParameters() override {
+    return Pub<ParameterMessage, wire::ParameterUpdatePubSubType>(
+        topics::kParameters, topics::kLatestProfile);
+  }
+  SubscriberOf<ParameterMessage> SubscribeParameters() override {
+    return Sub<ParameterMessage, wire::ParameterUpdatePubSubType>(
+        topics::kParameters, topics::kLatestProfile);
+  }
+  PublisherOf<ConfigurationMessage> PublishProposals() override {
+    return Pub<ConfigurationMessage, wire::ConfigurationProposalPubSubType>(
+        topics::kProposals, topics::kLatestProfile);
+  }
+  SubscriberOf<ConfigurationMessage> SubscribeProposals() override {
+    return Sub<ConfigurationMessage, wire::ConfigurationProposalPubSubType>(
+        topics::kProposals, topics::kLatestProfile);
+  }
+  PublisherOf<ConfigurationMessage> PublishConfigurations() override {
+    return Pub<ConfigurationMessage, wire::AppliedConfigurationPubSubType>(
+        topics::kConfigurations, topics::kLatestProfile);
+  }
+  SubscriberOf<ConfigurationMessage> SubscribeConfigurations() override {
+    return Sub<ConfigurationMessage, wire::AppliedConfigurationPubSubType>(
+        topics::kConfigurations, topics::kLatestProfile);
+  }
+  PublisherOf<AssignmentMessage> PublishAssignments() override {
+    return Pub<AssignmentMessage, wire::WorkAssignmentPubSubType>(
+        topics::kAssignments, topics::kCommandProfile);
+  }
+  SubscriberOf<AssignmentMessage> SubscribeAssignments() override {
+    return Sub<AssignmentMessage, wire::WorkAssignmentPubSubType>(
+        topics::kAssignments, topics::kCommandProfile);
+  }
+  PublisherOf<BatchMessage> PublishBatches() override {
+    return Pub<BatchMessage, wire::TransitionBatchPubSubType>(
+        topics::kTransitions, topics::kStreamProfile);
+  }
+  SubscriberOf<BatchMessage> SubscribeBatches() override {
+    REMPS_ASSIGN_OR_RETURN(
+        auto reader,
+        participant_->CreateReader<wire::TransitionBatchPubSubType>(
+            topics::kTransitions, topics::kStreamProfile));
+    return std::make_unique<DdsBatchSubscriber>(std::move(reader));
+  }
+  PublisherOf<ProcessReport> PublishReports() override {
+    return Pub<ProcessReport, wire::ProcessReportPubSubType>(
+        topics::kStatus, topics::kCommandProfile);
+  }
+  SubscriberOf<ProcessReport> SubscribeReports() override {
+    return Sub<ProcessReport, wire::ProcessReportPubSubType>(
+        topics::kStatus, topics::kCommandProfile);
+  }
+
+ private:
+  template <typename M, typename PubSub>
+  PublisherOf<M> Pub(const char* topic, const char* qos) {
+    REMPS_ASSIGN_OR_RETURN(auto writer,
+                           participant_->CreateWriter<PubSub>(topic, qos));
+    return std::make_unique<DdsPublisher<M, PubSub>>(std::move(writer));
+  }
+  template <typename M, typename PubSub>
+  SubscriberOf<M> Sub(const char* topic, const char* qos) {
+    REMPS_ASSIGN_OR_RETURN(auto reader,
+                           participant_->CreateReader<PubSub>(topic, qos));
+    return std::make_unique<DdsSubscriber<M, PubSub>>(std::move(reader));
+  }
+
+  std::unique_ptr<DdsParticipant> participant_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<Bus>> ConnectDdsBus(const DdsBusOptions& options) {
+  REMPS_ASSIGN_OR_RETURN(
+      auto participant,
+      DdsParticipant::Create(options.domain_id, options.profiles,
+                             options.participant_profile));
+  return std::make_unique<DdsBus>(std::move(participant));
+}
+
+}  // namespace remps

@@ -1,0 +1,93 @@
+// The configurator's part in a run, over the bus: the only process that
+// changes the environment configuration. It decides on each proposal of the
+// learner (configuration_policy.h) — applied, clipped or rejected — optionally
+// waits for an operator's verdict (approval_box.h), records the decision
+// (configuration_history.h) and publishes it. On start it republishes the last
+// applied configuration of a previous life, so that a restarted configurator
+// keeps the configuration in force. Its report says what it did last, or that
+// it waits for approval.
+//
+// Step() is one round and never blocks; Run() loops over it. Thread safety:
+// one thread.
+
+#ifndef REMPS_CONFIGURATOR_CONFIGURATOR_ROLE_H_
+#define REMPS_CONFIGURATOR_CONFIGURATOR_ROLE_H_
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/base/clock.h"
+#include "common/transport/bus.h"
+#include "configurator/approval_box.h"
+#include "configurator/configuration_history.h"
+#include "configurator/configuration_policy.h"
+
+namespace remps {
+
+struct ConfiguratorRoleOptions {
+  std::string run_id;
+  // The configuration in force before any decision (the config's ω_0).
+  std::vector<double> initial_omega;
+  // Decisions wait for an operator's verdict (configurator.manual_approval).
+  bool manual_approval = false;
+  std::chrono::milliseconds report_period{500};
+};
+
+class ConfiguratorRole {
+ public:
+  // `approvals` is used only with manual approval. The bus must outlive the
+  // role.
+  static Result<std::unique_ptr<ConfiguratorRole>> Create(
+      Bus& bus, ConfigurationPolicy policy, ConfigurationHistory history,
+      ApprovalBox approvals, const ConfiguratorRoleOptions& options,
+      const Clock& clock = SteadyClock());
+
+  // One round: publishes the report when due, then either looks for the
+  // verdict on the decision waiting for approval or decides on the proposals
+  // that arrived. Fails only if a decision cannot be recorded or published.
+  Status Step();
+
+  // Steps until `stop()`.
+  Status Run(const std::function<bool()>& stop);
+
+  const std::vector<double>& current() const { return current_; }
+  // The decision waiting for an operator's verdict, if any.
+  const std::optional<ConfigurationMessage>& awaiting_approval() const {
+    return awaiting_approval_;
+  }
+
+ private:
+  ConfiguratorRole(ConfigurationPolicy policy, ConfigurationHistory history,
+                   ApprovalBox approvals,
+                   const ConfiguratorRoleOptions& options, const Clock& clock);
+
+  Status RestorePreviousLife();
+  Status DecideOn(const ConfigurationMessage& proposal);
+  Status CheckVerdict();
+  // Records, applies and publishes a final decision.
+  Status Conclude(ConfigurationMessage decision);
+  void PublishReportIfDue();
+  void PublishReport();
+
+  ConfigurationPolicy policy_;
+  ConfigurationHistory history_;
+  ApprovalBox approvals_;
+  ConfiguratorRoleOptions options_;
+  const Clock& clock_;
+  std::unique_ptr<Subscriber<ConfigurationMessage>> proposals_;
+  std::unique_ptr<Publisher<ConfigurationMessage>> decisions_;
+  std::unique_ptr<Publisher<ProcessReport>> reports_;
+  std::vector<double> current_;
+  std::optional<uint64_t> last_version_;
+  std::optional<ConfigurationMessage> awaiting_approval_;
+  std::string last_decision_ = "no proposal yet";
+  std::optional<Clock::TimePoint> last_report_;
+};
+
+}  // namespace remps
+
+#endif  // REMPS_CONFIGURATOR_CONFIGURATOR_ROLE_H_

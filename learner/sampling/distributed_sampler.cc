@@ -1,0 +1,586 @@
+#include "learner/sampling/distributed_sampler.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+
+namespace remps {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Transitions per assignment the learner aims for: large enough to amortise a
+// message, small enough to spread an iteration over every actor — and a batch
+// within half of the shared-memory profile's 1 MiB message
+// (deploy/dds/profiles.xml), header and encapsulation included.
+constexpr size_t kTransitionsPerAssignment = 8000;
+constexpr size_t kMaxBatchBytes = 512 * 1024;
+constexpr int kAssignmentsInFlightPerActor = 4;
+constexpr size_t kMaxEpisodesPerAssignment = 4096;
+
+}  // namespace
+
+uint64_t BatchAccounting::rejected_total() const {
+  uint64_t total = 0;
+  for (const auto& [kind, count] : rejected) total += count;
+  return total;
+}
+
+// What one iteration's collection has seen and asked for so far.
+struct DistributedSampler::Iteration {
+  uint64_t number = 0;
+  std::vector<double> theta, omega;
+  TransitionBatch* out = nullptr;
+  size_t budget = 0;
+  BatchExpectation expected;
+  AssignmentSizing sizing;
+  EpisodeLedger ledger;
+  std::vector<BatchMessage> messages;  // accepted batches, in arrival order
+  std::deque<uint64_t> redo;           // episodes of silent actors
+  std::map<uint64_t, Clock::TimePoint> sent_at;  // by assignment sequence
+  uint64_t next_episode = 0;
+  uint64_t assembled = 0;  // episodes copied into `out`
+  bool proposed = false;   // ω of this iteration went to the configurator
+  std::vector<double> applied_omega;
+  Clock::TimePoint publication_start, collection_start, last_progress;
+  Clock::TimePoint last_waiting_report, last_waiting_warning;
+};
+
+Result<std::unique_ptr<DistributedSampler>> DistributedSampler::Create(
+    Bus& bus, const DistributedSamplerOptions& options, const EnvSpec& spec,
+    const Clock& clock) {
+  auto sampler = std::unique_ptr<DistributedSampler>(
+      new DistributedSampler(options, spec, clock));
+  REMPS_ASSIGN_OR_RETURN(sampler->parameters_, bus.PublishParameters());
+  REMPS_ASSIGN_OR_RETURN(sampler->proposals_, bus.PublishProposals());
+  REMPS_ASSIGN_OR_RETURN(sampler->decisions_, bus.SubscribeConfigurations());
+  REMPS_ASSIGN_OR_RETURN(sampler->assignments_, bus.PublishAssignments());
+  REMPS_ASSIGN_OR_RETURN(sampler->batches_, bus.SubscribeBatches());
+  REMPS_ASSIGN_OR_RETURN(sampler->reports_, bus.SubscribeReports());
+  REMPS_ASSIGN_OR_RETURN(sampler->own_reports_, bus.PublishReports());
+  return sampler;
+}
+
+DistributedSampler::DistributedSampler(const DistributedSamplerOptions& options,
+                                       EnvSpec spec, const Clock& clock)
+    : options_(options),
+      spec_(std::move(spec)),
+      clock_(clock),
+      accounting_(*options_.accounting) {}
+
+DistributedSampler::~DistributedSampler() = default;
+
+Result<SampleStats> DistributedSampler::Collect(std::span<const double> theta,
+                                                std::span<const double> omega,
+                                                uint64_t iteration,
+                                                TransitionBatch& out) {
+  Begin(theta, omega, iteration, out);
+  while (true) {
+    REMPS_ASSIGN_OR_RETURN(const bool complete, Advance());
+    if (complete) break;
+    WaitForTraffic();
+  }
+  return Finish();
+}
+
+void DistributedSampler::Begin(std::span<const double> theta,
+                               std::span<const double> omega,
+                               uint64_t iteration, TransitionBatch& out) {
+  it_ = std::make_unique<Iteration>();
+  Iteration& it = *it_;
+  it.number = iteration;
+  it.theta.assign(theta.begin(), theta.end());
+  it.omega.assign(omega.begin(), omega.end());
+  it.out = &out;
+  it.budget = out.capacity();
+  it.sizing = {.target_transitions = TransitionsPerAssignment(
+                   spec_.observation_space.dim(), spec_.action_space.dim(),
+                   kMaxBatchBytes, kTransitionsPerAssignment),
+               .max_episodes = kMaxEpisodesPerAssignment};
+  const size_t max_steps =
+      static_cast<size_t>(std::max(spec_.max_episode_steps, 1));
+  it.expected = {.run_id = options_.run_id,
+                 .policy_version = iteration,
+                 .configuration_version = iteration,
+                 .max_transitions = it.sizing.max_episodes * max_steps,
+                 .spec = &spec_};
+  // The sample set grows as the prefix of received episodes does, so that
+  // little copying is left once the last batch is in.
+  out.Clear();
+  phase_ = actors_joined_ ? Phase::kAwaitingDecision : Phase::kAwaitingActors;
+}
+
+Result<bool> DistributedSampler::Advance() {
+  if (options_.cancelled())
+    return MakeError(ErrorCode::kUnavailable, "shutting down");
+  const auto now = clock_.Now();
+  switch (phase_) {
+    case Phase::kAwaitingActors:
+      REMPS_RETURN_IF_ERROR(AwaitActors(now));
+      if (phase_ == Phase::kAwaitingActors) return false;
+      [[fallthrough]];
+    case Phase::kAwaitingDecision:
+      TakeReports(now);
+      return AwaitDecision(now);
+    case Phase::kCollecting:
+      return CollectPass(now);
+  }
+  return false;
+}
+
+Status DistributedSampler::AwaitActors(Clock::TimePoint now) {
+  if (!actors_deadline_) actors_deadline_ = now + options_.progress_timeout;
+  TakeReports(now);
+  const uint32_t live = Figures(now).live_actors;
+  if (live < options_.min_actors) {
+    if (now <= *actors_deadline_) return OkStatus();
+    // Better a run with fewer actors than none: the results do not depend
+    // on how many there are.
+    if (live == 0) {
+      return MakeError(ErrorCode::kDeadlineExceeded,
+                       "no actor joined within " +
+                           std::to_string(options_.progress_timeout.count()) +
+                           " ms");
+    }
+    spdlog::warn("only {} of {} actors joined within {} ms; starting with them",
+                 live, options_.min_actors, options_.progress_timeout.count());
+  }
+  actors_joined_ = true;
+  phase_ = Phase::kAwaitingDecision;
+  return OkStatus();
+}
+
+Status DistributedSampler::Propose(Clock::TimePoint now) {
+  Iteration& it = *it_;
+  it.proposed = true;
+  it.publication_start = it.last_waiting_report = it.last_waiting_warning =
+      now;
+  return PublishWithRetry(*proposals_,
+                          ConfigurationMessage{.run_id = options_.run_id,
+                                               .version = it.number,
+                                               .omega = it.omega,
+                                               .reason = "learner"},
+                          "the proposal of omega", options_.cancelled);
+}
+
+Result<bool> DistributedSampler::AwaitDecision(Clock::TimePoint now) {
+  Iteration& it = *it_;
+  if (!it.proposed) REMPS_RETURN_IF_ERROR(Propose(now));
+  if (now - it.last_waiting_report > options_.waiting_report_period) {
+    PublishReport({.run_id = options_.run_id,
+                   .role = ProcessReport::Role::kLearner,
+                   .iteration = it.number,
+                   .transitions = ingested_,
+                   .message = "waiting for the configurator to apply omega"});
+    it.last_waiting_report = now;
+  }
+  if (now - it.last_waiting_warning > options_.waiting_warning_period) {
+    spdlog::warn(
+        "iteration {}: still no applied configuration after {:.0f} s (is "
+        "remps-configurator running? does it wait for `remps approve`?)",
+        it.number, Seconds(now - it.publication_start));
+    it.last_waiting_warning = now;
+  }
+  // No deadline: a configurator that is down, or an operator deciding on a
+  // manual approval, holds the run, but never ends it.
+  while (auto delivery = decisions_->Take()) {
+    auto& decision = delivery->message;
+    if (!decision || decision->run_id != options_.run_id ||
+        decision->version != it.number)
+      continue;
+    if (decision->outcome == ConfigurationMessage::Outcome::kRejected) {
+      return FailedPreconditionError(
+          "the configurator rejected omega of iteration " +
+          std::to_string(it.number) + ": " + decision->reason);
+    }
+    if (decision->omega.size() != it.omega.size()) {
+      return FailedPreconditionError(
+          "the configurator applied an omega of the wrong size in "
+          "iteration " +
+          std::to_string(it.number));
+    }
+    if (decision->outcome == ConfigurationMessage::Outcome::kClipped) {
+      spdlog::info("iteration {}: the configurator clipped omega ({})",
+                   it.number, decision->reason);
+    }
+    it.applied_omega = std::move(decision->omega);
+    REMPS_RETURN_IF_ERROR(StartCollection(now));
+    return CollectPass(clock_.Now());
+  }
+  return false;
+}
+
+Status DistributedSampler::StartCollection(Clock::TimePoint now) {
+  REMPS_RETURN_IF_ERROR(PublishWithRetry(
+      *parameters_,
+      ParameterMessage{
+          .run_id = options_.run_id, .version = it_->number, .theta = it_->theta},
+      "the parameters", options_.cancelled));
+  phase_ = Phase::kCollecting;
+  it_->collection_start = it_->last_progress = now;
+  return OkStatus();
+}
+
+Result<bool> DistributedSampler::CollectPass(Clock::TimePoint now) {
+  Iteration& it = *it_;
+  if (Complete()) return true;
+  // A restarted actor never got its old process's assignments.
+  for (const uint32_t actor : TakeReports(now)) RedoWorkOf(actor, "restarted");
+  TakeBatches(now);
+  AssembleReceivedPrefix();
+  ReassignLostAssignments(now);
+  ReassignSilentActors(now);
+  REMPS_RETURN_IF_ERROR(AssignWork(now));
+  if (Complete()) return true;
+  if (now - it.last_progress > options_.progress_timeout) {
+    return MakeError(ErrorCode::kDeadlineExceeded,
+                     "no batches for " +
+                         std::to_string(options_.progress_timeout.count()) +
+                         " ms in iteration " + std::to_string(it.number) +
+                         " (" + std::to_string(last_seen_.size()) +
+                         " actors seen)");
+  }
+  return false;
+}
+
+void DistributedSampler::WaitForTraffic() {
+  switch (phase_) {
+    case Phase::kAwaitingActors:
+      reports_->WaitForData(100ms);
+      return;
+    case Phase::kAwaitingDecision:
+      decisions_->WaitForData(100ms);
+      return;
+    case Phase::kCollecting:
+      batches_->WaitForData(10ms);
+      return;
+  }
+}
+
+Result<SampleStats> DistributedSampler::Finish() {
+  Iteration& it = *it_;
+  TransitionBatch& out = *it.out;
+  AssembleReceivedPrefix();
+  if (out.full() && out.done(out.size() - 1) == DoneFlag::kRunning)
+    out.MarkLastAsBudgetCut();
+  // The batches' memory carries the next iteration's batches.
+  for (BatchMessage& message : it.messages)
+    batches_->Recycle(std::move(message));
+  const auto end = clock_.Now();
+  const CollectionProgress progress = Progress(end);
+  episode_length_estimate_ = EstimatedEpisodeLength(progress);
+  SampleStats stats = ComputeSampleStats(out);
+  stats.transport = Figures(end);
+  stats.applied_omega = std::move(it.applied_omega);
+  stats.transport->publication_s =
+      Seconds(it.collection_start - it.publication_start);
+  const double collection_s = Seconds(end - it.collection_start);
+  ingested_ += progress.received_transitions;
+  stats.transport->ingest_per_second =
+      collection_s > 0 ? progress.received_transitions / collection_s : 0;
+  it_.reset();
+  return stats;
+}
+
+void DistributedSampler::AssembleReceivedPrefix() {
+  Iteration& it = *it_;
+  TransitionBatch& out = *it.out;
+  for (; it.assembled < it.ledger.prefix_episodes() && !out.full();
+       ++it.assembled) {
+    const EpisodeLedger::Slice& slice = it.ledger.slice(it.assembled);
+    out.AppendRange(it.messages[slice.message].batch, slice.begin,
+                    std::min(slice.length, out.capacity() - out.size()));
+  }
+}
+
+void DistributedSampler::CountUnused(BatchRejection kind,
+                                     const BatchMessage* message,
+                                     const ParticipantId& sender,
+                                     const std::string& why) {
+  // Work of a finished iteration from the actor it was assigned to is
+  // routine: the last assignments still running when the budget was complete.
+  if (kind == BatchRejection::kStaleVersion && message != nullptr) {
+    const auto owner = participant_of_.find(message->actor_id);
+    if (owner != participant_of_.end() && owner->second == sender) {
+      ++accounting_.late;
+      return;
+    }
+  }
+  // Logged once per kind.
+  if (accounting_.rejected[kind]++ == 0)
+    spdlog::warn("rejected a batch ({}): {}", BatchRejectionName(kind), why);
+}
+
+BatchVerdict DistributedSampler::Judge(const BatchMessage& message,
+                                       const ParticipantId& sender) const {
+  BatchVerdict verdict = ValidateBatch(message, it_->expected, last_sequence_);
+  // Only episodes assigned to this actor may enter: a well-formed batch from a
+  // participant that was not asked would otherwise be taken as data.
+  for (size_t i = 0; verdict.accepted && i < message.batch.size(); ++i) {
+    const uint64_t episode = message.batch.episode_id(i);
+    if (!it_->ledger.IsAssignedTo(episode, message.actor_id)) {
+      verdict = {.accepted = false,
+                 .rejection = BatchRejection::kUnassigned,
+                 .reason = "actor " + std::to_string(message.actor_id) +
+                           " sent episode " + std::to_string(episode) +
+                           ", which it was not assigned"};
+    }
+  }
+  const auto owner = participant_of_.find(message.actor_id);
+  if (verdict.accepted && owner != participant_of_.end() &&
+      owner->second != sender) {
+    verdict = {.accepted = false,
+               .rejection = BatchRejection::kImpersonation,
+               .reason = "actor id " + std::to_string(message.actor_id) +
+                         " is already used by another participant"};
+  }
+  return verdict;
+}
+
+void DistributedSampler::TakeBatches(Clock::TimePoint now) {
+  while (auto delivery = batches_->Take()) {
+    if (!delivery->message) {
+      const Error& error = delivery->message.error();
+      CountUnused(error.code() == ErrorCode::kOutOfRange
+                      ? BatchRejection::kAbsurdSize
+                      : BatchRejection::kWrongDimensions,
+                  nullptr, delivery->sender, error.message());
+      continue;
+    }
+    const BatchVerdict verdict = Judge(*delivery->message, delivery->sender);
+    if (!verdict.accepted) {
+      CountUnused(verdict.rejection, &*delivery->message, delivery->sender,
+                  verdict.reason);
+      continue;
+    }
+    Accept(std::move(*delivery->message), delivery->sender, now);
+  }
+}
+
+void DistributedSampler::Accept(BatchMessage message,
+                                const ParticipantId& sender,
+                                Clock::TimePoint now) {
+  Iteration& it = *it_;
+  last_sequence_[message.actor_id] = message.sequence_number;
+  participant_of_.emplace(message.actor_id, sender);
+  last_seen_[message.actor_id] = now;
+  it.last_progress = now;
+  const TransitionBatch& b = message.batch;
+  for (size_t i = 0; i < b.size();) {
+    size_t j = i;
+    while (j < b.size() && b.episode_id(j) == b.episode_id(i)) ++j;
+    it.ledger.Receive(b.episode_id(i), {.message = it.messages.size(),
+                                        .begin = i,
+                                        .length = j - i});
+    i = j;
+  }
+  it.messages.push_back(std::move(message));
+}
+
+void DistributedSampler::ReassignLostAssignments(Clock::TimePoint now) {
+  Iteration& it = *it_;
+  for (const auto& [sequence, actor] : it.ledger.Outstanding()) {
+    const auto report = actor_report_.find(actor);
+    const auto deadline = AssignmentDeadline(
+        static_cast<size_t>(it.ledger.InFlight(actor)),
+        it.sizing.target_transitions,
+        report == actor_report_.end() ? 0
+                                      : report->second.transitions_per_second,
+        options_.assignment_timeout);
+    if (now - it.sent_at[sequence] <= deadline) continue;
+    const std::vector<uint64_t> missing =
+        it.ledger.WithdrawAssignment(sequence);
+    it.redo.insert(it.redo.end(), missing.begin(), missing.end());
+    spdlog::warn(
+        "assignment {} to actor {} had no answer for {:.1f} s; its {} "
+        "episodes go to the others",
+        sequence, actor, std::chrono::duration<double>(deadline).count(),
+        missing.size());
+  }
+}
+
+void DistributedSampler::ReassignSilentActors(Clock::TimePoint now) {
+  for (const uint32_t actor : it_->ledger.ActorsWithWork()) {
+    if (Live(actor, now)) continue;
+    const auto seen = last_seen_.find(actor);
+    RedoWorkOf(actor, fmt::format("silent for {:.2f} s",
+                                  seen == last_seen_.end()
+                                      ? 0.0
+                                      : Seconds(now - seen->second)));
+  }
+}
+
+void DistributedSampler::RedoWorkOf(uint32_t actor, const std::string& why) {
+  const std::vector<uint64_t> missing = it_->ledger.Withdraw(actor);
+  if (missing.empty()) return;
+  it_->redo.insert(it_->redo.end(), missing.begin(), missing.end());
+  spdlog::warn("actor {} {}; its {} episodes go to the others", actor, why,
+               missing.size());
+}
+
+bool DistributedSampler::Live(uint32_t actor, Clock::TimePoint now) const {
+  const auto seen = last_seen_.find(actor);
+  return seen != last_seen_.end() &&
+         now - seen->second <= options_.actor_timeout;
+}
+
+CollectionProgress DistributedSampler::Progress(Clock::TimePoint now) const {
+  const Iteration& it = *it_;
+  CollectionProgress progress{
+      .budget = it.budget,
+      .received_transitions = it.ledger.received_transitions(),
+      .received_episodes = it.ledger.received_episodes(),
+      .pending_episodes = it.ledger.pending_episodes(),
+      .prior_episode_length =
+          episode_length_estimate_ > 0
+              ? episode_length_estimate_
+              : static_cast<double>(std::max(spec_.max_episode_steps, 1)),
+      .live_actors = 0};
+  for (const auto& [actor, seen] : last_seen_)
+    progress.live_actors += Live(actor, now);
+  return progress;
+}
+
+bool DistributedSampler::Complete() const {
+  return it_->ledger.prefix_transitions() >= it_->budget ||
+         (options_.max_episodes != 0 &&
+          it_->ledger.prefix_episodes() >= options_.max_episodes);
+}
+
+Status DistributedSampler::AssignWork(Clock::TimePoint now) {
+  // One assignment per live actor and pass, so that a small iteration (a few
+  // assignments in all) is spread over the actors instead of filling the
+  // first actor's pipeline.
+  bool assigned = true;
+  while (assigned && !Complete()) {
+    assigned = false;
+    for (const auto& [actor, seen] : last_seen_) {
+      if (!Live(actor, now) || !Reachable(actor) ||
+          it_->ledger.InFlight(actor) >= kAssignmentsInFlightPerActor ||
+          Complete())
+        continue;
+      REMPS_ASSIGN_OR_RETURN(const bool sent, AssignTo(actor, now));
+      if (!sent) return OkStatus();  // nothing more is needed for now
+      assigned = true;
+    }
+  }
+  return OkStatus();
+}
+
+bool DistributedSampler::Reachable(uint32_t actor) const {
+  const auto participant = participant_of_.find(actor);
+  return participant != participant_of_.end() &&
+         assignments_->Reaches(participant->second);
+}
+
+Result<bool> DistributedSampler::AssignTo(uint32_t actor,
+                                          Clock::TimePoint now) {
+  Iteration& it = *it_;
+  while (!it.redo.empty() && it.ledger.received(it.redo.front()))
+    it.redo.pop_front();  // came back late from its first actor after all
+  // Episodes of silent actors first, in full; then new ones as needed.
+  size_t episodes = it.redo.empty()
+                        ? NextAssignmentEpisodes(Progress(now), it.sizing)
+                        : std::min(it.redo.size(), it.sizing.max_episodes);
+  if (it.redo.empty() && options_.max_episodes != 0) {
+    episodes =
+        std::min<size_t>(episodes, options_.max_episodes - it.next_episode);
+  }
+  if (episodes == 0) return false;
+  AssignmentMessage assignment{.run_id = options_.run_id,
+                               .actor_id = actor,
+                               .iteration = it.number,
+                               .policy_version = it.number,
+                               .configuration_version = it.number,
+                               .sequence_number = next_assignment_sequence_++};
+  while (assignment.episode_ids.size() < episodes) {
+    if (!it.redo.empty()) {
+      assignment.episode_ids.push_back(it.redo.front());
+      it.redo.pop_front();
+    } else {
+      assignment.episode_ids.push_back(it.next_episode++);
+    }
+  }
+  REMPS_RETURN_IF_ERROR(PublishWithRetry(*assignments_, assignment,
+                                         "an assignment", options_.cancelled));
+  it.ledger.Assign(assignment.sequence_number, actor, assignment.episode_ids);
+  it.sent_at[assignment.sequence_number] = now;
+  return true;
+}
+
+std::vector<uint32_t> DistributedSampler::TakeReports(Clock::TimePoint now) {
+  std::vector<uint32_t> restarted;
+  while (auto delivery = reports_->Take()) {
+    if (!delivery->message) continue;
+    ProcessReport& report = *delivery->message;
+    if (report.run_id != options_.run_id ||
+        report.role != ProcessReport::Role::kActor)
+      continue;
+    const uint32_t actor = report.process_id;
+    const auto known = participant_of_.find(actor);
+    if (known != participant_of_.end() && known->second != delivery->sender) {
+      if (Live(actor, now)) continue;  // another participant using a live id
+      // The actor's process was restarted: it starts its sequence anew.
+      spdlog::info("actor {} restarted; it rejoins", actor);
+      known->second = delivery->sender;
+      last_sequence_.erase(actor);
+      restarted.push_back(actor);
+    }
+    participant_of_.emplace(actor, delivery->sender);
+    last_seen_[actor] = now;
+    actor_report_[actor] = std::move(report);
+  }
+  return restarted;
+}
+
+TransportFigures DistributedSampler::Figures(Clock::TimePoint now) const {
+  TransportFigures figures;
+  figures.late_batches = accounting_.late;
+  figures.rejected_batches = accounting_.rejected_total();
+  for (const auto& [actor, seen] : last_seen_) {
+    ActorFigures a{.actor_id = actor,
+                   .last_seen_s = Seconds(now - seen),
+                   .live = Live(actor, now)};
+    const auto report = actor_report_.find(actor);
+    if (report != actor_report_.end()) {
+      a.transitions = report->second.transitions;
+      a.episodes = report->second.episodes;
+      a.transitions_per_second = report->second.transitions_per_second;
+      a.idle_share = report->second.idle_share;
+      a.policy_version = report->second.policy_version;
+      a.configuration_version = report->second.configuration_version;
+    }
+    figures.live_actors += a.live;
+    figures.actors.push_back(a);
+  }
+  return figures;
+}
+
+void DistributedSampler::PublishReport(const ProcessReport& report) {
+  // Reports are advisory (bus.h).
+  (void)own_reports_->Publish(report);
+}
+
+void DistributedSampler::ReportIteration(const IterationTimes& times,
+                                         const SampleStats& stats) {
+  ProcessReport report{.run_id = options_.run_id,
+                       .role = ProcessReport::Role::kLearner,
+                       .iteration = times.iteration,
+                       .policy_version = times.iteration,
+                       .configuration_version = times.iteration,
+                       .transitions = ingested_,
+                       .collection_s = times.collection_s,
+                       .optimisation_s = times.optimisation_s,
+                       .projection_s = times.projection_s,
+                       .message = "iteration done"};
+  if (stats.transport) {
+    report.transitions_per_second = stats.transport->ingest_per_second;
+    report.publication_s = stats.transport->publication_s;
+    report.live_actors = stats.transport->live_actors;
+    report.late_batches = stats.transport->late_batches;
+    report.rejected_batches = stats.transport->rejected_batches;
+  }
+  PublishReport(report);
+}
+
+}  // namespace remps
