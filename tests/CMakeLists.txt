@@ -24,3 +24,9 @@ remps_process_test(operations_test)
 remps_process_test(multi_machine_test)
 remps_process_test(learned_model_test)
 remps_process_test(scr_process_test remps_scr)
+
+# The roles over an in-process bus, stepped from one thread: no processes.
+remps_test(NAME roles_test
+  SRCS roles_test.cc
+  DEPS remps_actor_core remps_configurator_core remps_sampling remps_registry
+       remps_config)

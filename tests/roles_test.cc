@@ -1,0 +1,427 @@
+// The roles of a distributed run — learner (its distributed sampler), actors
+// and configurator — connected by an in-process bus and stepped in turn from
+// this thread under a manual clock: every fault the runtime handles is played
+// out deterministically, without processes, and every collection is checked
+// against the in-process sampler's sample set for the same (θ, ω, k).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <set>
+
+#include "actor/actor_role.h"
+#include "common/config/experiment_config.h"
+#include "common/registry/registry.h"
+#include "common/transport/in_process_bus.h"
+#include "configurator/configurator_role.h"
+#include "learner/sampling/distributed_sampler.h"
+#include "learner/sampling/in_process_sampler.h"
+
+namespace remps {
+namespace {
+
+using namespace std::chrono_literals;
+
+constexpr char kRun[] = "role-test";
+constexpr size_t kBudget = 6000;
+
+config::ExperimentConfig CartPoleConfig() {
+  auto config = ParseExperimentConfig(R"pb(
+                                        name: "roles"
+                                        environment {
+                                          cartpole {}
+                                          initial_omega: 8
+                                        }
+                                        policy { linear_softmax {} }
+                                        algorithm { remps {} }
+                                        seed: 11
+                                      )pb",
+                                      "test");
+  EXPECT_TRUE(config.has_value()) << config.error().message();
+  return *config;
+}
+
+// The in-process sampler's set for iteration `k` under (θ, ω).
+TransitionBatch Reference(const config::ExperimentConfig& config,
+                          const std::vector<double>& theta,
+                          const std::vector<double>& omega, uint64_t k) {
+  auto env = *MakeEnvironment(config.environment());
+  auto policy = *MakePolicy(config.policy(), env->spec(), config.seed());
+  auto sampler = *InProcessSampler::Create(*env, *policy, config.seed(), 1);
+  TransitionBatch out(env->spec().observation_space.dim(),
+                      env->spec().action_space.dim(), kBudget);
+  EXPECT_TRUE(sampler->Collect(theta, omega, k, out).has_value());
+  return out;
+}
+
+void ExpectSameSamples(const TransitionBatch& a, const TransitionBatch& b) {
+  ASSERT_EQ(a.size(), b.size());
+  const TransitionColumns x = a.columns(), y = b.columns();
+  for (size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(x.episode_ids[i], y.episode_ids[i]) << "transition " << i;
+    ASSERT_EQ(x.rewards[i], y.rewards[i]) << "transition " << i;
+    ASSERT_EQ(x.done[i], y.done[i]) << "transition " << i;
+    ASSERT_EQ(x.log_probs[i], y.log_probs[i]) << "transition " << i;
+  }
+  for (size_t i = 0; i < x.states.size(); ++i)
+    ASSERT_EQ(x.states[i], y.states[i]) << "state value " << i;
+}
+
+// A learner, a configurator and actors on one in-process network.
+class Roles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    config_ = CartPoleConfig();
+    env_ = *MakeEnvironment(config_.environment());
+    dir_ = std::filesystem::temp_directory_path() /
+           ("remps_roles_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    learner_bus_ = network_.Connect();
+    sampler_ = *DistributedSampler::Create(*learner_bus_, SamplerOptions(),
+                                           env_->spec(), clock_);
+    theta_.assign(
+        (*MakePolicy(config_.policy(), env_->spec(), 1))->num_params(), 0.0);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  virtual DistributedSamplerOptions SamplerOptions() {
+    return {.run_id = kRun, .accounting = accounting_};
+  }
+
+  void StartConfigurator(config::ConfiguratorConfig rules = {}) {
+    configurator_bus_ = network_.Connect();
+    auto policy =
+        *MakeConfigurationPolicy(rules, env_->spec().configuration_space);
+    auto history = *ConfigurationHistory::Open(dir_ / "configurations.csv");
+    auto role = ConfiguratorRole::Create(
+        *configurator_bus_, std::move(policy), std::move(history),
+        ApprovalBox(dir_),
+        {.run_id = kRun,
+         .initial_omega = {8.0},
+         .manual_approval = rules.manual_approval()},
+        clock_);
+    ASSERT_TRUE(role.has_value()) << role.error().message();
+    configurator_ = std::move(*role);
+  }
+  void StopConfigurator() {
+    configurator_.reset();
+    configurator_bus_.reset();
+  }
+
+  // Adds an actor with `id` on a bus of its own; returns its index.
+  size_t AddActor(uint32_t id) {
+    actor_buses_.push_back(network_.Connect());
+    auto core = *ActorCore::Create(config_, kRun, id);
+    actors_.push_back(*ActorRole::Create(*actor_buses_.back(), std::move(core),
+                                         {.run_id = kRun, .actor_id = id},
+                                         clock_));
+    return actors_.size() - 1;
+  }
+  void RemoveActor(size_t index) {
+    silenced_.erase(actors_[index].get());
+    paused_.erase(actors_[index].get());
+    actors_[index].reset();
+    actor_buses_[index].reset();
+  }
+
+  // One round of every live role; the clock moves on by `tick`.
+  void Round(Clock::Duration tick = 10ms) {
+    for (auto& actor : actors_) {
+      if (!actor || silenced_.count(actor.get())) continue;
+      actor->PublishReport();
+      if (!paused_.count(actor.get())) {
+        ASSERT_TRUE(actor->Step().has_value());
+      }
+    }
+    if (configurator_) {
+      ASSERT_TRUE(configurator_->Step().has_value());
+    }
+    clock_.Advance(tick);
+  }
+
+  // Collects iteration `k` under (theta_, omega), stepping the roles in turn
+  // (bounded); `between` runs after each round.
+  Result<SampleStats> Collect(
+      uint64_t k, std::vector<double> omega = {8.0},
+      const std::function<void(int round)>& between = [](int) {},
+      Clock::Duration tick = 10ms) {
+    out_ = TransitionBatch(env_->spec().observation_space.dim(),
+                           env_->spec().action_space.dim(), kBudget);
+    sampler_->Begin(theta_, omega, k, out_);
+    for (int round = 0; round < 5000; ++round) {
+      auto complete = sampler_->Advance();
+      if (!complete) return std::unexpected(complete.error());
+      if (*complete) return sampler_->Finish();
+      Round(tick);
+      between(round);
+    }
+    return MakeError(ErrorCode::kDeadlineExceeded, "no sample set in 5000 rounds");
+  }
+
+  config::ExperimentConfig config_;
+  std::unique_ptr<ConfMdp> env_;
+  std::filesystem::path dir_;
+  ManualClock clock_;
+  InProcessNetwork network_;
+  std::shared_ptr<BatchAccounting> accounting_ =
+      std::make_shared<BatchAccounting>();
+  std::unique_ptr<Bus> learner_bus_, configurator_bus_;
+  std::unique_ptr<DistributedSampler> sampler_;
+  std::unique_ptr<ConfiguratorRole> configurator_;
+  std::vector<std::unique_ptr<Bus>> actor_buses_;
+  std::vector<std::unique_ptr<ActorRole>> actors_;
+  std::set<ActorRole*> silenced_;  // neither report nor step
+  std::set<ActorRole*> paused_;    // report, but do not step
+  std::vector<double> theta_;
+  TransitionBatch out_{1, 1, 0};
+};
+
+TEST_F(Roles, TwoActorsCollectTheInProcessSampleSet) {
+  StartConfigurator();
+  AddActor(0);
+  AddActor(1);
+  const auto stats = Collect(0);
+  ASSERT_TRUE(stats.has_value()) << stats.error().message();
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 0));
+  ASSERT_TRUE(stats->transport.has_value());
+  EXPECT_EQ(stats->transport->live_actors, 2u);
+  EXPECT_GT(actors_[0]->Report().episodes, 0u);
+  EXPECT_GT(actors_[1]->Report().episodes, 0u);
+  EXPECT_EQ(accounting_->rejected_total(), 0u);
+}
+
+TEST_F(Roles, ASilentActorsWorkIsRedoneByTheOthers) {
+  StartConfigurator();
+  AddActor(0);
+  const size_t quiet = AddActor(1);
+  // Actor 1 goes silent after its first round: it never answers, never
+  // reports again.
+  const auto stats = Collect(0, {8.0}, [&](int round) {
+    if (round == 0) silenced_.insert(actors_[quiet].get());
+  });
+  ASSERT_TRUE(stats.has_value()) << stats.error().message();
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 0));
+  EXPECT_EQ(actors_[quiet]->Report().episodes, 0u);
+  EXPECT_EQ(stats->transport->live_actors, 1u);
+}
+
+TEST_F(Roles, ARestartedActorIdRejoinsAndItsOldWorkIsRedone) {
+  StartConfigurator();
+  AddActor(0);
+  const size_t first_life = AddActor(1);
+  // Actor 1's process dies with work in flight; once it counts as silent, a
+  // new process takes its id.
+  size_t second_life = 0;
+  const auto stats = Collect(0, {8.0}, [&](int round) {
+    if (round != 1) return;
+    RemoveActor(first_life);
+    clock_.Advance(2s);  // the old process falls silent
+    second_life = AddActor(1);
+  });
+  ASSERT_TRUE(stats.has_value()) << stats.error().message();
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 0));
+  EXPECT_EQ(stats->transport->live_actors, 2u);
+  EXPECT_EQ(accounting_->rejected[BatchRejection::kImpersonation], 0u);
+  // The new process is actor 1 from now on.
+  ASSERT_TRUE(Collect(1).has_value());
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 1));
+  EXPECT_GT(actors_[second_life]->Report().episodes, 0u);
+}
+
+TEST_F(Roles, ALostAssignmentIsHandedToAnotherActor) {
+  StartConfigurator();
+  AddActor(0);
+  // A participant that reports as actor 1 and takes assignments, but never
+  // answers them (its assignments are lost).
+  auto bus = network_.Connect();
+  auto assignments = *bus->SubscribeAssignments();
+  auto reports = *bus->PublishReports();
+  size_t taken = 0;
+  const auto stats = Collect(
+      0, {8.0},
+      [&](int) {
+        ASSERT_TRUE(reports
+                        ->Publish({.run_id = kRun,
+                                   .role = ProcessReport::Role::kActor,
+                                   .process_id = 1})
+                        .has_value());
+        while (auto a = assignments->Take()) taken += a->message->actor_id == 1;
+      },
+      100ms);
+  ASSERT_TRUE(stats.has_value()) << stats.error().message();
+  EXPECT_GT(taken, 0u);
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 0));
+  EXPECT_EQ(stats->transport->live_actors, 2u);  // still heard of
+}
+
+TEST_F(Roles, AnActorThatJoinsLateGetsTheLatestParametersAndWork) {
+  StartConfigurator();
+  AddActor(0);
+  ASSERT_TRUE(Collect(0).has_value());
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 0));
+  const size_t late = AddActor(1);  // after parameters version 0 went out
+  theta_[0] = 0.25;
+  ASSERT_TRUE(Collect(1, {7.5}).has_value());
+  ExpectSameSamples(out_, Reference(config_, theta_, {7.5}, 1));
+  EXPECT_GT(actors_[late]->Report().episodes, 0u);
+  EXPECT_EQ(actors_[late]->Report().policy_version, 1u);
+}
+
+TEST_F(Roles, WorkFinishedAfterItsIterationClosedIsCountedLateNotRejected) {
+  StartConfigurator();
+  AddActor(0);
+  const size_t slow = AddActor(1);
+  // Actor 1 reports but does not simulate during iteration 0: its
+  // assignments time out and actor 0 redoes them.
+  paused_.insert(actors_[slow].get());
+  ASSERT_TRUE(Collect(0).has_value());
+  // It then finishes one of them while iteration 1 begins.
+  paused_.clear();
+  const auto stats = Collect(1);
+  ASSERT_TRUE(stats.has_value()) << stats.error().message();
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 1));
+  EXPECT_GT(accounting_->late, 0u);
+  EXPECT_EQ(accounting_->rejected_total(), 0u);
+  EXPECT_EQ(stats->transport->late_batches, accounting_->late);
+}
+
+TEST_F(Roles, BatchesOfAnotherVersionFromAStrangerAreRejected) {
+  StartConfigurator();
+  AddActor(0);
+  auto rogue_bus = network_.Connect();
+  auto rogue = *rogue_bus->PublishBatches();
+  const auto stats = Collect(0, {8.0}, [&](int round) {
+    if (round != 2) return;
+    for (const uint64_t version : {uint64_t{7}, uint64_t{0}}) {
+      BatchMessage m{.run_id = kRun,
+                     .actor_id = 0,
+                     .policy_version = version,
+                     .configuration_version = version,
+                     .sequence_number = 1000 + version,
+                     .batch = TransitionBatch(4, 1, 1)};
+      m.batch.Append(std::vector<double>(4, 0.0), std::vector<double>{0},
+                     std::vector<double>(4, 0.0), 1, DoneFlag::kTerminal, 0,
+                     -0.69);
+      ASSERT_TRUE(rogue->Publish(m).has_value());
+    }
+  });
+  ASSERT_TRUE(stats.has_value()) << stats.error().message();
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 0));
+  EXPECT_EQ(accounting_->rejected[BatchRejection::kFutureVersion], 1u);
+  EXPECT_EQ(accounting_->rejected[BatchRejection::kImpersonation], 1u);
+  EXPECT_EQ(accounting_->late, 0u);
+}
+
+TEST_F(Roles, TheLearnerWaitsForTheConfiguratorAndSamplesUnderWhatItApplied) {
+  AddActor(0);
+  config::ConfiguratorConfig rules;
+  rules.add_max_change(0.5);
+  const auto stats = Collect(0, {10.0}, [&](int round) {
+    // No configurator for 100 rounds (10 s): the learner waits, no batch is
+    // simulated.
+    if (round < 100) {
+      EXPECT_EQ(actors_[0]->Report().transitions, 0u);
+    } else if (round == 100) {
+      StartConfigurator(rules);
+    }
+  }, 100ms);
+  ASSERT_TRUE(stats.has_value()) << stats.error().message();
+  ASSERT_TRUE(stats->applied_omega.has_value());
+  EXPECT_DOUBLE_EQ((*stats->applied_omega)[0], 8.5);  // clipped: +0.5 at most
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.5}, 0));
+}
+
+TEST_F(Roles, ARejectedConfigurationFailsTheIterationWithTheReason) {
+  StartConfigurator();
+  AddActor(0);
+  const auto stats = Collect(0, {8.0, 1.0});  // the space has one dimension
+  ASSERT_FALSE(stats.has_value());
+  EXPECT_EQ(stats.error().code(), ErrorCode::kFailedPrecondition);
+  EXPECT_NE(stats.error().message().find("rejected"), std::string::npos);
+  EXPECT_NE(stats.error().message().find("2 values"), std::string::npos)
+      << stats.error().message();
+}
+
+TEST_F(Roles, ManualApprovalHoldsTheRunUntilTheOperatorsVerdict) {
+  config::ConfiguratorConfig rules;
+  rules.set_manual_approval(true);
+  StartConfigurator(rules);
+  AddActor(0);
+  const ApprovalBox operator_box(dir_);
+  bool approved = false;
+  const auto stats = Collect(0, {8.0}, [&](int round) {
+    if (round < 20) {
+      ASSERT_TRUE(configurator_->awaiting_approval().has_value());
+      EXPECT_EQ(operator_box.Pending(), 0u);
+      EXPECT_EQ(actors_[0]->Report().transitions, 0u);
+    } else if (!approved) {
+      ASSERT_TRUE(operator_box.Give(0, {.approved = true}).has_value());
+      approved = true;
+    }
+  });
+  ASSERT_TRUE(stats.has_value()) << stats.error().message();
+  EXPECT_FALSE(configurator_->awaiting_approval().has_value());
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 0));
+}
+
+TEST_F(Roles, ARestartedConfiguratorReloadsTheConfigurationInForce) {
+  config::ConfiguratorConfig rules;
+  rules.add_max_change(1.0);
+  StartConfigurator(rules);
+  AddActor(0);
+  ASSERT_TRUE(Collect(0, {9.0}).has_value());
+  StopConfigurator();
+  StartConfigurator(rules);  // reads configurations.csv
+  EXPECT_EQ(configurator_->current(), std::vector<double>{9.0});
+  // The rate limit applies from the reloaded ω, not from ω_0 = 8.
+  const auto stats = Collect(1, {11.0});
+  ASSERT_TRUE(stats.has_value()) << stats.error().message();
+  EXPECT_DOUBLE_EQ((*stats->applied_omega)[0], 10.0);
+}
+
+TEST_F(Roles, NoBatchForTheProgressTimeoutEndsTheIteration) {
+  StartConfigurator();
+  const auto stats = Collect(0, {8.0}, [](int) {}, 1s);
+  ASSERT_FALSE(stats.has_value());
+  EXPECT_EQ(stats.error().code(), ErrorCode::kDeadlineExceeded);
+  EXPECT_NE(stats.error().message().find("no batches for 60000 ms"),
+            std::string::npos)
+      << stats.error().message();
+}
+
+// A sampler that waits for two actors before its first iteration.
+class RolesAwaitingTwoActors : public Roles {
+ protected:
+  DistributedSamplerOptions SamplerOptions() override {
+    return {.run_id = kRun, .min_actors = 2, .accounting = accounting_};
+  }
+};
+
+TEST_F(RolesAwaitingTwoActors, TheFirstIterationWaitsForTheActorsItWasToldOf) {
+  StartConfigurator();
+  AddActor(0);
+  const auto stats = Collect(0, {8.0}, [&](int round) {
+    if (round < 30) {
+      EXPECT_EQ(actors_[0]->Report().transitions, 0u);
+    } else if (round == 30) {
+      AddActor(1);
+    }
+  });
+  ASSERT_TRUE(stats.has_value()) << stats.error().message();
+  EXPECT_EQ(stats->transport->live_actors, 2u);
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 0));
+}
+
+TEST_F(RolesAwaitingTwoActors, NoActorAtAllEndsTheRunAfterTheProgressTimeout) {
+  StartConfigurator();
+  const auto stats = Collect(0, {8.0}, [](int) {}, 1s);
+  ASSERT_FALSE(stats.has_value());
+  EXPECT_EQ(stats.error().code(), ErrorCode::kDeadlineExceeded);
+  EXPECT_NE(stats.error().message().find("no actor joined"), std::string::npos)
+      << stats.error().message();
+}
+
+}  // namespace
+}  // namespace remps
