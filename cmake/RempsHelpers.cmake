@@ -68,3 +68,17 @@ function(remps_benchmark)
   set_target_properties(${ARG_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                ${PROJECT_BINARY_DIR}/bench)
 endfunction()
+
+# remps_process_test(NAME name SRCS ... [DEPS ...])
+# A test that starts remps processes: it runs alone (SERIAL), finds the executables in
+# build/bin and the DDS profiles in deploy/dds, and is rebuilt with them.
+function(remps_process_test)
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS" ${ARGN})
+  remps_test(NAME ${ARG_NAME} SERIAL SRCS ${ARG_SRCS} DEPS ${ARG_DEPS})
+  if(TARGET ${ARG_NAME})
+    target_compile_definitions(${ARG_NAME} PRIVATE
+      REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+      REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
+    add_dependencies(${ARG_NAME} remps remps-learner remps-actor remps-configurator)
+  endif()
+endfunction()

@@ -47,3 +47,10 @@ remps_test(NAME deploy_test
   SRCS aggregate_test.cc run_command_test.cc monitor_view_test.cc plot_test.cc
        command_flags_test.cc sweep_command_test.cc
   DEPS remps_aggregate remps_run_command remps_monitor_view remps_model_commands)
+
+if(REMPS_BUILD_TESTS)
+  add_test(NAME TransportBoundary.TheTreeKeepsFastDdsInsideItsAdapter
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_transport_boundary.sh ${PROJECT_SOURCE_DIR})
+  add_test(NAME TransportBoundary.EachKindOfLeakIsCaught
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_transport_boundary_test.sh)
+endif()

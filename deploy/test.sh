@@ -6,13 +6,8 @@ cd "$(dirname "$0")/.."
 
 bash deploy/install_deps.sh
 
-# Fast DDS stays inside its adapter: cores see only the transport interfaces.
-leaks=$(grep -rlE '#include *[<"](fastdds|fastrtps|fastcdr)/' --include='*.h' --include='*.cc' \
-  common actor learner configurator deploy 2>/dev/null | grep -v '^common/transport/dds/' || true)
-if [ -n "$leaks" ]; then
-  echo "Fast DDS headers included outside common/transport/dds: $leaks" >&2
-  exit 1
-fi
+# Fast DDS stays inside its adapter: cores see only the bus.
+bash deploy/check_transport_boundary.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DREMPS_WERROR=ON
 cmake --build build -j"$(nproc)"
 cd build

@@ -3,27 +3,14 @@ remps_test(NAME demo_integration_test
   SRCS demo_integration_test.cc
   DEPS remps_demo)
 
-# A test that starts remps processes: it runs alone (SERIAL), finds the executables in
-# build/bin and the DDS profiles in deploy/dds, and is rebuilt with them.
-function(remps_process_test NAME)
-  remps_test(NAME ${NAME} SERIAL SRCS ${NAME}.cc DEPS ${ARGN})
-  if(TARGET ${NAME})
-    target_compile_definitions(${NAME} PRIVATE
-      REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
-      REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
-    add_dependencies(${NAME} remps remps-learner remps-actor remps-configurator)
-  endif()
-endfunction()
-
-remps_process_test(distributed_test)
-remps_process_test(actor_fault_test)
-remps_process_test(bad_input_test remps_transport_dds)
-remps_process_test(learner_fault_test)
-remps_process_test(configurator_fault_test)
-remps_process_test(operations_test)
-remps_process_test(multi_machine_test)
-remps_process_test(learned_model_test)
-remps_process_test(scr_process_test remps_scr)
+remps_process_test(NAME distributed_test SRCS distributed_test.cc)
+remps_process_test(NAME actor_fault_test SRCS actor_fault_test.cc)
+remps_process_test(NAME learner_fault_test SRCS learner_fault_test.cc)
+remps_process_test(NAME configurator_fault_test SRCS configurator_fault_test.cc)
+remps_process_test(NAME operations_test SRCS operations_test.cc)
+remps_process_test(NAME multi_machine_test SRCS multi_machine_test.cc)
+remps_process_test(NAME learned_model_test SRCS learned_model_test.cc)
+remps_process_test(NAME scr_process_test SRCS scr_process_test.cc DEPS remps_scr)
 
 # The roles over an in-process bus, stepped from one thread: no processes.
 remps_test(NAME roles_test

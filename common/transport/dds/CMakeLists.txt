@@ -12,6 +12,12 @@ if(TARGET transport_dds_test)
     REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 endif()
 
+# A rogue participant floods a real run with malformed batches (wire-level, so
+# it lives with the adapter).
+remps_process_test(NAME rogue_batch_test
+  SRCS rogue_batch_test.cc
+  DEPS remps_transport_dds)
+
 remps_benchmark(NAME transport_benchmark
   SRCS transport_benchmark.cc
   DEPS remps_transport_dds remps_rollout remps_cmdp remps_policy)

@@ -77,7 +77,7 @@ wire::TransitionBatch Rogue(int kind, const std::string& run_id,
   return sample;
 }
 
-TEST(BadInputTest, RogueBatchesAreRejectedCountedAndNeverUsed) {
+TEST(RogueBatchTest, RogueBatchesAreRejectedCountedAndNeverUsed) {
   const auto root = std::filesystem::temp_directory_path() /
                     ("remps_bad_input_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(root);
