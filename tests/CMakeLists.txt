@@ -1,7 +1,7 @@
 # Multi-process and multi-namespace integration tests. Unit tests sit beside the code.
 remps_test(NAME demo_integration_test
   SRCS demo_integration_test.cc
-  DEPS remps_demo)
+  DEPS remps_commands)
 
 remps_process_test(NAME distributed_test SRCS distributed_test.cc)
 remps_process_test(NAME actor_fault_test SRCS actor_fault_test.cc)

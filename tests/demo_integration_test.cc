@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "deploy/demo.h"
+#include "deploy/cli/demo.h"
 
 namespace remps {
 namespace {
@@ -33,13 +33,16 @@ TEST(DemoIntegrationTest, ChainMatchesExactJAndCartPoleRuns) {
 TEST(DemoIntegrationTest, BadFlagsAreRejectedWithAClearMessage) {
   const auto unknown = ParseDemoOptions({"--episodes", "3"});
   ASSERT_FALSE(unknown.has_value());
+  EXPECT_EQ(unknown.error().code(), ErrorCode::kInvalidArgument);
   EXPECT_NE(unknown.error().message().find("--episodes"), std::string::npos);
-  const auto negative = ParseDemoOptions({"--transitions", "-5"});
-  ASSERT_FALSE(negative.has_value());
-  EXPECT_NE(negative.error().message().find("non-negative integer"),
-            std::string::npos);
+  for (const char* value : {"-5", "12abc", "1", "100000001"}) {
+    const auto bad = ParseDemoOptions({"--transitions", value});
+    ASSERT_FALSE(bad.has_value()) << value;
+    EXPECT_EQ(bad.error().code(), ErrorCode::kInvalidArgument);
+    EXPECT_NE(bad.error().message().find("--transitions"), std::string::npos)
+        << bad.error().message();
+  }
   EXPECT_FALSE(ParseDemoOptions({"--seed"}).has_value());
-  EXPECT_FALSE(ParseDemoOptions({"--transitions", "12abc"}).has_value());
   EXPECT_TRUE(
       ParseDemoOptions({"--transitions", "1000", "--seed", "9"}).has_value());
 }

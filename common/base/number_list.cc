@@ -15,15 +15,20 @@ std::optional<uint64_t> ParseUnsigned(std::string_view text) {
   return value;
 }
 
-std::optional<double> ParseFiniteNumber(std::string_view text) {
+std::optional<double> ParseNumber(std::string_view text) {
   // from_chars takes no leading '+'; people write one.
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
   double value = 0;
   const auto [end, error] =
       std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() ||
-      end != text.data() + text.size() || !std::isfinite(value))
+  if (text.empty() || error != std::errc() || end != text.data() + text.size())
     return std::nullopt;
+  return value;
+}
+
+std::optional<double> ParseFiniteNumber(std::string_view text) {
+  const std::optional<double> value = ParseNumber(text);
+  if (!value || !std::isfinite(*value)) return std::nullopt;
   return value;
 }
 

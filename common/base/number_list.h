@@ -15,6 +15,9 @@ namespace remps {
 
 // A whole unsigned decimal integer, or nothing.
 std::optional<uint64_t> ParseUnsigned(std::string_view text);
+// A whole number, "nan" and "inf" included (what a CSV file of results may
+// hold), or nothing.
+std::optional<double> ParseNumber(std::string_view text);
 // A whole finite number ("1", "-0.5", "2e3"), or nothing.
 std::optional<double> ParseFiniteNumber(std::string_view text);
 

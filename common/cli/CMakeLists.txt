@@ -4,7 +4,7 @@ find_package(CLI11 REQUIRED)
 remps_library(NAME remps_cli
   SRCS command_line.cc
   HDRS command_line.h
-  DEPS CLI11::CLI11)
+  DEPS remps_base CLI11::CLI11)
 target_compile_definitions(remps_cli PRIVATE
   REMPS_VERSION="${PROJECT_VERSION}")
 

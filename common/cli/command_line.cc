@@ -54,29 +54,36 @@ void ConfigureApp(CLI::App& app) {
   app.get_formatter()->column_width(34);
 }
 
-std::optional<int> Parse(CLI::App& app, const std::vector<std::string>& args) {
+Result<bool> ParseArgs(CLI::App& app, const std::vector<std::string>& args) {
   if (const auto unknown = UnknownFlag(app, args)) {
     const auto closest = ClosestName(*unknown, LongFlags(app));
-    std::fprintf(stderr, "%s: unknown flag %s%s%s (see --help)\n",
-                 app.get_name().c_str(), unknown->c_str(),
-                 closest ? "; did you mean " : "",
-                 closest ? (*closest + "?").c_str() : "");
-    return kExitUsage;
+    return InvalidArgumentError(
+        "unknown flag " + *unknown +
+        (closest ? "; did you mean " + *closest + "?" : std::string()));
   }
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
     app.parse(reversed);
   } catch (const CLI::CallForHelp&) {
     std::printf("%s", app.help().c_str());
-    return kExitOk;
+    return false;
   } catch (const CLI::CallForVersion&) {
     std::printf("%s %s\n", app.get_name().c_str(), RempsVersion().data());
-    return kExitOk;
+    return false;
   } catch (const CLI::ParseError& error) {
+    return InvalidArgumentError(error.what());
+  }
+  return true;
+}
+
+std::optional<int> Parse(CLI::App& app, const std::vector<std::string>& args) {
+  const Result<bool> parsed = ParseArgs(app, args);
+  if (!parsed) {
     std::fprintf(stderr, "%s: %s (see --help)\n", app.get_name().c_str(),
-                 error.what());
+                 parsed.error().message().c_str());
     return kExitUsage;
   }
+  if (!*parsed) return kExitOk;
   return std::nullopt;
 }
 

@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "common/base/status.h"
+
 namespace remps {
 
 inline constexpr int kExitOk = 0;
@@ -31,6 +33,9 @@ void ConfigureApp(CLI::App& app);
 // (printed to stdout), kExitUsage after a usage error (printed to stderr with
 // the command's name, and "did you mean --x?" for an unknown flag).
 std::optional<int> Parse(CLI::App& app, const std::vector<std::string>& args);
+// The same without printing usage errors: true to go on, false after --help
+// or --version (printed), or the usage error (kInvalidArgument).
+Result<bool> ParseArgs(CLI::App& app, const std::vector<std::string>& args);
 std::optional<int> Parse(CLI::App& app, int argc, const char* const* argv);
 
 // The flags that say where a run's processes meet: every role executable

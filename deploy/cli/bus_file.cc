@@ -1,0 +1,52 @@
+#include "deploy/cli/bus_file.h"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace remps {
+
+Status WriteBusFile(const std::filesystem::path& run_dir, const BusAddress& a) {
+  std::ofstream out(run_dir / "bus.txt", std::ios::trunc);
+  out << "domain " << a.domain_id << "\nprofiles " << a.profiles.string()
+      << "\nparticipant_profile " << a.participant_profile << "\nrun_id "
+      << a.run_id << "\n";
+  if (!out)
+    return IoError("cannot write '" + (run_dir / "bus.txt").string() + "'");
+  return OkStatus();
+}
+
+Result<BusAddress> ReadBusFile(const std::filesystem::path& run_dir) {
+  const std::filesystem::path path = run_dir / "bus.txt";
+  std::ifstream in(path);
+  if (!in) {
+    return NotFoundError("'" + path.string() +
+                         "' does not exist (is this the directory of a "
+                         "distributed run?)");
+  }
+  std::map<std::string, std::string> values;
+  for (std::string line; std::getline(in, line);) {
+    const size_t space = line.find(' ');
+    if (space != std::string::npos)
+      values[line.substr(0, space)] = line.substr(space + 1);
+  }
+  for (const char* key :
+       {"domain", "profiles", "participant_profile", "run_id"}) {
+    if (!values.count(key) || values[key].empty())
+      return InvalidArgumentError("'" + path.string() + "' has no " + key);
+  }
+  BusAddress address{.profiles = values["profiles"],
+                     .participant_profile = values["participant_profile"],
+                     .run_id = values["run_id"]};
+  try {
+    const unsigned long domain = std::stoul(values["domain"]);
+    if (domain > 232) throw std::out_of_range("domain");
+    address.domain_id = static_cast<uint32_t>(domain);
+  } catch (const std::exception&) {
+    return InvalidArgumentError("'" + path.string() + "' has a bad domain '" +
+                                values["domain"] + "'");
+  }
+  return address;
+}
+
+}  // namespace remps

@@ -1,0 +1,32 @@
+// RUN_DIR/bus.txt: where a distributed run's processes meet — DDS domain,
+// profile file, participant profile and run id — written by `remps run` and
+// read by `remps monitor RUN_DIR`, so that operators need not repeat them.
+// One "key value" per line.
+
+#ifndef REMPS_DEPLOY_CLI_BUS_FILE_H_
+#define REMPS_DEPLOY_CLI_BUS_FILE_H_
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "common/base/status.h"
+
+namespace remps {
+
+struct BusAddress {
+  uint32_t domain_id = 0;
+  std::filesystem::path profiles;
+  std::string participant_profile;
+  std::string run_id;
+};
+
+Status WriteBusFile(const std::filesystem::path& run_dir,
+                    const BusAddress& address);
+
+// Fails naming the file and the line that is missing or malformed.
+Result<BusAddress> ReadBusFile(const std::filesystem::path& run_dir);
+
+}  // namespace remps
+
+#endif  // REMPS_DEPLOY_CLI_BUS_FILE_H_

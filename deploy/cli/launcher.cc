@@ -1,0 +1,145 @@
+#include "deploy/cli/launcher.h"
+
+#include <google/protobuf/text_format.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+#include <vector>
+
+#include "common/base/process.h"
+#include "deploy/cli/bus_file.h"
+
+namespace remps {
+
+using namespace std::chrono_literals;
+
+std::filesystem::path ExecutableDir() {
+  std::error_code error;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::filesystem::current_path() : self.parent_path();
+}
+
+pid_t Spawn(const std::vector<std::string>& argv) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  std::vector<char*> args;
+  for (const std::string& a : argv)
+    args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  execv(args[0], args.data());
+  std::fprintf(stderr, "remps: cannot start %s\n", args[0]);
+  _exit(127);
+}
+
+void StopAll(std::vector<pid_t>& children) {
+  for (pid_t pid : children) kill(pid, SIGTERM);
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  for (pid_t& pid : children) {
+    while (pid > 0) {
+      if (waitpid(pid, nullptr, WNOHANG) == pid) {
+        pid = 0;
+      } else if (std::chrono::steady_clock::now() > deadline) {
+        kill(pid, SIGKILL);
+        waitpid(pid, nullptr, 0);
+        pid = 0;
+      } else {
+        std::this_thread::sleep_for(10ms);
+      }
+    }
+  }
+  children.clear();
+}
+
+int LaunchDistributedRun(const LaunchOptions& options) {
+  std::error_code error;
+  std::filesystem::create_directories(options.run_dir, error);
+  if (error || (!options.resume &&
+                std::filesystem::exists(options.run_dir / "metrics.csv"))) {
+    std::fprintf(stderr, "remps run: run directory '%s' %s\n",
+                 options.run_dir.c_str(),
+                 error ? "cannot be created" : "already holds a run");
+    return 1;
+  }
+  const std::filesystem::path config_path =
+      options.run_dir / "launch_config.txt";
+  {
+    std::string text;
+    google::protobuf::TextFormat::PrintToString(options.config, &text);
+    std::ofstream(config_path) << text;
+  }
+  const std::string run_id =
+      options.config.name() + "-" + std::to_string(getpid());
+  const std::filesystem::path bin = ExecutableDir();
+  const std::vector<std::string> common = {
+      "--config",   config_path.string(),
+      "--run-id",   run_id,
+      "--domain",   std::to_string(options.domain_id),
+      "--profiles", options.profiles.string(),
+      "--profile",  options.participant_profile};
+  const Status bus_written = WriteBusFile(
+      options.run_dir, {.domain_id = options.domain_id,
+                        .profiles = options.profiles,
+                        .participant_profile = options.participant_profile,
+                        .run_id = run_id});
+  if (!bus_written) {
+    std::fprintf(stderr, "remps run: %s\n",
+                 bus_written.error().message().c_str());
+    return 1;
+  }
+  InstallShutdownHandlers();
+  std::vector<pid_t> helpers;
+  auto with = [&](std::string exe, std::vector<std::string> extra) {
+    std::vector<std::string> argv = {(bin / exe).string()};
+    argv.insert(argv.end(), common.begin(), common.end());
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return argv;
+  };
+  helpers.push_back(Spawn(
+      with("remps-configurator", {"--run-dir", options.run_dir.string()})));
+  for (int a = 0; a < options.actors; ++a) {
+    helpers.push_back(
+        Spawn(with("remps-actor", {"--actor-id", std::to_string(a)})));
+  }
+  std::vector<std::string> learner_flags = {
+      "--run-dir", options.run_dir.string(), "--min-actors",
+      std::to_string(options.actors)};
+  if (options.resume) learner_flags.push_back("--resume");
+  const pid_t learner = Spawn(with("remps-learner", learner_flags));
+  {
+    // Who is who, for operators (and fault tests) that need to signal one
+    // process.
+    std::ofstream processes(options.run_dir / "processes.txt");
+    processes << "configurator " << helpers[0] << "\n";
+    for (int a = 0; a < options.actors; ++a) {
+      processes << "actor " << a << " " << helpers[1 + a] << "\n";
+    }
+    processes << "learner " << learner << "\n";
+  }
+  std::printf("remps run: %s on domain %u with %d actors (run id %s) -> %s\n",
+              options.config.name().c_str(), options.domain_id, options.actors,
+              run_id.c_str(), options.run_dir.c_str());
+  std::fflush(stdout);
+  int status = 0;
+  while (true) {
+    const pid_t done = waitpid(learner, &status, WNOHANG);
+    if (done == learner) break;
+    if (ShutdownRequested()) {
+      std::vector<pid_t> all = helpers;
+      all.push_back(learner);
+      StopAll(all);
+      helpers.clear();
+      std::fprintf(stderr, "remps run: interrupted; every process stopped\n");
+      return 130;
+    }
+    std::this_thread::sleep_for(20ms);
+  }
+  StopAll(helpers);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+}  // namespace remps

@@ -1,0 +1,46 @@
+// `remps run CONFIG --actors N`: the distributed run on this machine. Starts
+// remps-configurator, N remps-actor processes and remps-learner (from the
+// directory of the running `remps` executable) on one DDS domain with the
+// shared-memory profile, relays the learner's progress, and when the learner
+// ends — or on SIGINT/SIGTERM — stops every process it started (SIGTERM, then
+// SIGKILL after 10 s) and reaps them.
+
+#ifndef REMPS_DEPLOY_CLI_LAUNCHER_H_
+#define REMPS_DEPLOY_CLI_LAUNCHER_H_
+
+#include <sys/types.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "experiment.pb.h"
+
+namespace remps {
+
+struct LaunchOptions {
+  config::ExperimentConfig config;  // overrides applied, validated
+  std::filesystem::path run_dir;
+  int actors = 1;
+  uint32_t domain_id = 0;
+  std::filesystem::path profiles;
+  std::string participant_profile = "remps_shm";
+  bool resume = false;  // continue the run in run_dir from its checkpoint
+};
+
+// Returns the process exit status: the learner's, or 130 when interrupted.
+int LaunchDistributedRun(const LaunchOptions& options);
+
+// The directory of the running executable, where the remps-* binaries are.
+std::filesystem::path ExecutableDir();
+
+// Starts argv[0] (a path) with `argv`; returns its pid.
+pid_t Spawn(const std::vector<std::string>& argv);
+
+// SIGTERM, a bounded wait (10 s), then SIGKILL for what is left; reaps
+// everything and clears `children`.
+void StopAll(std::vector<pid_t>& children);
+
+}  // namespace remps
+
+#endif  // REMPS_DEPLOY_CLI_LAUNCHER_H_

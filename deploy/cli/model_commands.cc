@@ -1,0 +1,337 @@
+#include "deploy/cli/model_commands.h"
+
+#include <google/protobuf/text_format.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "common/base/number_list.h"
+#include "common/base/process.h"
+#include "common/record/transition_record.h"
+#include "common/registry/registry.h"
+#include "common/cli/command_line.h"
+#include "deploy/cli/launcher.h"
+#include "deploy/cli/run_command.h"
+
+namespace remps {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+int Fail(const char* command, const Error& error, int status) {
+  std::fprintf(stderr, "remps %s: %s\n", command, error.message().c_str());
+  return status;
+}
+
+Result<std::vector<int>> ParseHidden(const std::string& text) {
+  if (text == "none") return std::vector<int>{};
+  const auto values = ParseNumberList(text);
+  std::vector<int> widths;
+  for (const double v : values ? *values : std::vector<double>{0}) {
+    if (v != std::floor(v) || v < 1 || v > 4096) {
+      return InvalidArgumentError(
+          "--hidden expects widths like 32,32 or none, got '" + text + "'");
+    }
+    widths.push_back(static_cast<int>(v));
+  }
+  return widths;
+}
+
+Result<model::ModelInput> ParseInput(const std::string& text,
+                                     const std::string& environment) {
+  if (text == "force") return model::MODEL_INPUT_STATE_FORCE;
+  if (text == "state-action-configuration")
+    return model::MODEL_INPUT_STATE_ACTION_CONFIGURATION;
+  if (text == "auto") {
+    return environment == "cartpole"
+               ? model::MODEL_INPUT_STATE_FORCE
+               : model::MODEL_INPUT_STATE_ACTION_CONFIGURATION;
+  }
+  return InvalidArgumentError(
+      "--input expects auto, force or state-action-configuration, got '" +
+      text + "'");
+}
+
+// Waits for every child; a failed one stops the others. Returns the exit
+// status of the command.
+int WaitForActors(std::vector<pid_t> children) {
+  int status = 0;
+  while (!children.empty()) {
+    if (ShutdownRequested()) {
+      StopAll(children);
+      return 130;
+    }
+    for (auto it = children.begin(); it != children.end();) {
+      int child_status = 0;
+      if (waitpid(*it, &child_status, WNOHANG) == *it) {
+        it = children.erase(it);
+        if (!WIFEXITED(child_status) || WEXITSTATUS(child_status) != 0) {
+          std::fprintf(stderr,
+                       "remps collect: an actor failed; stopping the others\n");
+          StopAll(children);
+          return 1;
+        }
+      } else {
+        ++it;
+      }
+    }
+    if (!children.empty()) std::this_thread::sleep_for(50ms);
+  }
+  return status;
+}
+
+}  // namespace
+
+Result<LoadedRecordings> LoadRecordings(
+    const std::vector<std::string>& inputs) {
+  LoadedRecordings loaded;
+  for (const std::string& input : inputs) {
+    std::error_code error;
+    if (fs::is_directory(input, error)) {
+      std::vector<fs::path> files;
+      for (const auto& entry : fs::directory_iterator(input, error)) {
+        if (entry.path().extension() == ".rec") files.push_back(entry.path());
+      }
+      std::sort(files.begin(), files.end());
+      if (files.empty()) {
+        return NotFoundError(input +
+                             ": a directory without recordings (*.rec)");
+      }
+      loaded.files.insert(loaded.files.end(), files.begin(), files.end());
+    } else {
+      loaded.files.push_back(input);
+    }
+  }
+  if (loaded.files.empty()) return InvalidArgumentError("no recordings given");
+  ModelDataset& data = loaded.data;
+  std::vector<double> s, a, s_next;
+  REMPS_RETURN_IF_ERROR(ForEachRecordedChunk(
+      loaded.files,
+      [&](const record::RecordHeader& header, const RecordedChunk& chunk) {
+        if (data.state_dim == 0) {
+          data.state_dim = static_cast<int>(header.state_dim());
+          data.action_dim = static_cast<int>(header.action_dim());
+          data.configuration_dim = static_cast<int>(header.configuration_dim());
+          loaded.environment = header.environment();
+        }
+        const TransitionBatch& batch = *chunk.batch;
+        for (size_t i = 0; i < batch.size(); ++i) {
+          s.assign(batch.state(i).begin(), batch.state(i).end());
+          a.assign(batch.action(i).begin(), batch.action(i).end());
+          s_next.assign(batch.next_state(i).begin(), batch.next_state(i).end());
+          data.Append(s, a, s_next, chunk.omega);
+        }
+        return OkStatus();
+      }));
+  REMPS_RETURN_IF_ERROR(ValidateDataset(data));
+  return loaded;
+}
+
+int CollectCommand(const std::vector<std::string>& args) {
+  CLI::App app("Actors record transitions under the config's initial policy "
+               "and random configurations, for model fitting.",
+               "remps collect");
+  ConfigureApp(app);
+  std::string config_file, out_dir, omega_range;
+  std::vector<std::string> overrides;
+  uint64_t transitions = 200'000, seed = 1;
+  uint64_t actors = static_cast<uint64_t>(DefaultActors());
+  app.add_option("CONFIG", config_file, "experiment config")->required();
+  app.add_option("--out", out_dir, "directory for actor-<k>.rec")->required();
+  app.add_option("--transitions", transitions, "transitions in all")
+      ->check(CLI::Range(uint64_t{1}, uint64_t{1'000'000'000}));
+  app.add_option("--actors", actors, "recording processes")
+      ->check(CLI::Range(uint64_t{1}, uint64_t{256}));
+  app.add_option("--omega-range", omega_range,
+                 "LO:HI (or LO1,LO2:HI1,HI2): the box configurations are drawn "
+                 "from (default: the configuration space)");
+  app.add_option("--seed", seed, "seed of the recordings");
+  app.add_option("--set", overrides, "override one config field (repeatable)")
+      ->expected(1)
+      ->take_all();
+  if (const auto exit = Parse(app, args)) return *exit;
+  const auto config = LoadConfigWithOverrides(config_file, overrides);
+  if (!config) return Fail("collect", config.error(), 2);
+  if (!omega_range.empty()) {
+    // Checked here, before any process starts.
+    auto env = MakeEnvironment(config->environment());
+    if (!env) return Fail("collect", env.error(), 2);
+  }
+  const fs::path out = out_dir;
+  std::error_code error;
+  fs::create_directories(out, error);
+  if (error) {
+    std::fprintf(stderr, "remps collect: cannot create '%s'\n", out.c_str());
+    return 1;
+  }
+  for (const auto& entry : fs::directory_iterator(out, error)) {
+    if (entry.path().extension() == ".rec") {
+      std::fprintf(stderr,
+                   "remps collect: '%s' already holds recordings; give another "
+                   "--out\n",
+                   out.c_str());
+      return 2;
+    }
+  }
+  const fs::path config_path = out / "collect_config.txt";
+  {
+    std::string text;
+    google::protobuf::TextFormat::PrintToString(*config, &text);
+    std::ofstream(config_path) << text;
+  }
+  const uint64_t per_actor = (transitions + actors - 1) / actors;
+  std::printf("remps collect: %llu actors, %llu transitions each, into %s\n",
+              static_cast<unsigned long long>(actors),
+              static_cast<unsigned long long>(per_actor), out.c_str());
+  std::fflush(stdout);
+  InstallShutdownHandlers();
+  std::vector<pid_t> children;
+  const fs::path actor_binary = ExecutableDir() / "remps-actor";
+  for (uint64_t k = 0; k < actors; ++k) {
+    std::vector<std::string> argv = {
+        actor_binary.string(),
+        "--config",
+        config_path.string(),
+        "--record",
+        (out / ("actor-" + std::to_string(k) + ".rec")).string(),
+        "--transitions",
+        std::to_string(per_actor),
+        "--seed",
+        std::to_string(seed),
+        "--actor-id",
+        std::to_string(k)};
+    if (!omega_range.empty()) {
+      argv.push_back("--omega-range");
+      argv.push_back(omega_range);
+    }
+    children.push_back(Spawn(argv));
+  }
+  const int status = WaitForActors(std::move(children));
+  if (status != 0) return status;
+  const auto loaded = LoadRecordings({out.string()});
+  if (!loaded) return Fail("collect", loaded.error(), 1);
+  std::printf("remps collect: %zu transitions in %zu files, in %s\n",
+              loaded->data.size(), loaded->files.size(), out.c_str());
+  return 0;
+}
+
+int FitCommand(const std::vector<std::string>& args) {
+  CLI::App app("Fits a diagonal Gaussian MLP transition model to recordings.",
+               "remps fit");
+  ConfigureApp(app);
+  FitOptions options;
+  std::vector<std::string> data;
+  std::string out_path, hidden_text = "32", input_text = "auto";
+  app.add_option("DATA", data, "recordings: files, or directories of *.rec")
+      ->required();
+  app.add_option("--out", out_path, "the model file to write")->required();
+  app.add_option("--hidden", hidden_text,
+                 "hidden layer widths (W,W,...) or none");
+  app.add_option("--epochs", options.epochs, "training epochs")
+      ->check(CLI::Range(1, 100'000));
+  app.add_option("--batch-size", options.batch_size, "minibatch size")
+      ->check(CLI::Range(1, 1 << 20));
+  app.add_option("--learning-rate", options.learning_rate, "Adam's step size")
+      ->check(CLI::Range(1e-9, 10.0));
+  app.add_option("--held-out", options.held_out_fraction,
+                 "fraction of episodes held out for early stopping")
+      ->check(CLI::Range(1e-6, 0.999));
+  app.add_option("--seed", options.seed, "seed of the split and the fit");
+  app.add_option("--input", input_text,
+                 "model input: auto, force or state-action-configuration");
+  if (const auto exit = Parse(app, args)) return *exit;
+  const auto hidden = ParseHidden(hidden_text);
+  if (!hidden) return Fail("fit", hidden.error(), 2);
+  // A model that cannot be written is found out before the training.
+  const fs::path out = out_path;
+  if (!out.parent_path().empty() && !fs::is_directory(out.parent_path())) {
+    std::fprintf(stderr, "remps fit: --out: directory '%s' does not exist\n",
+                 out.parent_path().c_str());
+    return 2;
+  }
+  const auto loaded = LoadRecordings(data);
+  if (!loaded) return Fail("fit", loaded.error(), 2);
+  const auto input = ParseInput(input_text, loaded->environment);
+  if (!input) return Fail("fit", input.error(), 2);
+  std::printf("remps fit: %zu transitions of %s from %zu files\n",
+              loaded->data.size(), loaded->environment.c_str(),
+              loaded->files.size());
+  std::fflush(stdout);
+  options.input = *input;
+  options.hidden = *hidden;
+  options.progress = [](const FitProgress& p) {
+    std::printf("epoch %4d/%d  train log-likelihood %10.4f  held-out %10.4f\n",
+                p.epoch, p.epochs, p.train_log_likelihood,
+                p.held_out_log_likelihood);
+    std::fflush(stdout);
+  };
+  const auto fitted = FitGaussianMlpModel(loaded->data, options);
+  if (!fitted) return Fail("fit", fitted.error(), 1);
+  const Status saved = fitted->model.Save(out);
+  if (!saved) return Fail("fit", saved.error(), 1);
+  std::printf(
+      "remps fit: held-out log-likelihood %.4f nats per transition (%zu "
+      "transitions; train %.4f on %zu; best epoch %d); model written to %s\n",
+      fitted->report.held_out_log_likelihood,
+      fitted->report.held_out_transitions, fitted->report.train_log_likelihood,
+      fitted->report.train_transitions, fitted->report.best_epoch, out.c_str());
+  return 0;
+}
+
+int EvaluateCommand(const std::vector<std::string>& args) {
+  CLI::App app("A fitted model's log-likelihood on recordings.",
+               "remps evaluate");
+  ConfigureApp(app);
+  std::string model_path, exact_config;
+  std::vector<std::string> data;
+  app.add_option("MODEL", model_path, "a model written by remps fit")
+      ->required();
+  app.add_option("DATA", data, "recordings: files, or directories of *.rec")
+      ->required();
+  app.add_option("--exact", exact_config,
+                 "also evaluate this config's exact model");
+  if (const auto exit = Parse(app, args)) return *exit;
+  const auto model = GaussianMlpModel::Load(model_path);
+  if (!model) return Fail("evaluate", model.error(), 2);
+  const auto loaded = LoadRecordings(data);
+  if (!loaded) return Fail("evaluate", loaded.error(), 2);
+  const auto ll = MeanLogLikelihood(*model, loaded->data);
+  if (!ll) return Fail("evaluate", ll.error(), 2);
+  std::printf(
+      "model %s: mean log-likelihood %.4f nats per transition over %zu "
+      "transitions (held-out at fit time: %.4f)\n",
+      model_path.c_str(), *ll, loaded->data.size(),
+      model->fit_record().held_out_log_likelihood);
+  const auto score = MeanOmegaScore(*model, loaded->data);
+  if (!score) return Fail("evaluate", score.error(), 2);
+  std::printf("model: mean omega-score d/domega log P per transition");
+  for (double v : *score) std::printf(" %.4f", v);
+  std::printf(" (0 for an unbiased model)\n");
+  if (!exact_config.empty()) {
+    const auto config = LoadConfigWithOverrides(exact_config, {});
+    if (!config) return Fail("evaluate", config.error(), 2);
+    const auto exact = MakeExactModel(config->environment());
+    if (!exact) return Fail("evaluate", exact.error(), 2);
+    const auto exact_ll = MeanLogLikelihood(**exact, loaded->data);
+    if (!exact_ll) return Fail("evaluate", exact_ll.error(), 2);
+    std::printf("exact model: mean log-likelihood %.4f nats per transition\n",
+                *exact_ll);
+    const auto exact_score = MeanOmegaScore(**exact, loaded->data);
+    if (!exact_score) return Fail("evaluate", exact_score.error(), 2);
+    std::printf("exact model: mean omega-score");
+    for (double v : *exact_score) std::printf(" %.4f", v);
+    std::printf("\n");
+  }
+  return 0;
+}
+
+}  // namespace remps

@@ -1,0 +1,52 @@
+// The launcher's learned-model commands (thesis §5.2;
+// docs/results-cartpole.md):
+//
+//   remps collect CONFIG --out DIR [--transitions N] [--actors K]
+//                 [--omega-range LO:HI] [--seed S] [--set field=value]...
+//       K remps-actor processes in recording mode (actor/recording.h) write
+//       DIR/actor-<k>.rec, N transitions in all (default 200 000), under the
+//       config's initial policy and configurations drawn uniformly from the
+//       range (default: the configuration space).
+//   remps fit DATA... --out MODEL [--hidden W,W|none] [--epochs N]
+//             [--batch-size N] [--learning-rate X] [--held-out F] [--seed S]
+//             [--input auto|force|state-action-configuration]
+//       fits a diagonal Gaussian MLP model (common/model/model_fitting.h) to
+//       the recordings (files, or directories of *.rec files) with a progress
+//       line per epoch, and writes it for model.learned_model_path.
+//   remps evaluate MODEL DATA... [--exact CONFIG]
+//       the model's mean log-likelihood per transition on the recordings, and
+//       with --exact that of CONFIG's exact model on the same data.
+//
+// Each returns the process exit status: 0, 2 for bad usage or input, 1 for a
+// failure while running, 130 when interrupted.
+
+#ifndef REMPS_DEPLOY_CLI_MODEL_COMMANDS_H_
+#define REMPS_DEPLOY_CLI_MODEL_COMMANDS_H_
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/base/status.h"
+#include "common/model/model_fitting.h"
+
+namespace remps {
+
+struct LoadedRecordings {
+  ModelDataset data;
+  std::string environment;
+  std::vector<std::filesystem::path> files;
+};
+
+// Reads the recordings named by `inputs`: files, or directories whose *.rec
+// files are read in name order. Fails if there are none, on any unreadable,
+// truncated or mismatched file, naming it.
+Result<LoadedRecordings> LoadRecordings(const std::vector<std::string>& inputs);
+
+int CollectCommand(const std::vector<std::string>& args);
+int FitCommand(const std::vector<std::string>& args);
+int EvaluateCommand(const std::vector<std::string>& args);
+
+}  // namespace remps
+
+#endif  // REMPS_DEPLOY_CLI_MODEL_COMMANDS_H_

@@ -1,0 +1,227 @@
+#include "deploy/cli/plot.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "common/cli/command_line.h"
+#include "deploy/cli/aggregate.h"
+
+namespace remps {
+namespace {
+
+constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c",
+                                    "#ff7f0e", "#9467bd", "#8c564b"};
+
+// The header of the first run's metrics.csv.
+Result<std::vector<std::string>> Header(const std::filesystem::path& run) {
+  std::ifstream in(run / "metrics.csv");
+  std::string line;
+  if (!in || !std::getline(in, line)) {
+    return NotFoundError("'" + (run / "metrics.csv").string() +
+                         "' does not exist or is empty");
+  }
+  std::vector<std::string> names;
+  std::stringstream cells(line);
+  for (std::string cell; std::getline(cells, cell, ',');) names.push_back(cell);
+  return names;
+}
+
+std::vector<std::string> DefaultColumns(
+    const std::vector<std::string>& header) {
+  std::vector<std::string> columns = {"return_mean", "length_mean"};
+  for (const std::string& name : header) {
+    if (name.rfind("omega_", 0) == 0) columns.push_back(name);
+  }
+  return columns;
+}
+
+// A file-name-safe version of a group name.
+std::string Slug(const std::string& name) {
+  std::string slug;
+  for (char c : name)
+    slug.push_back(std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+  return slug;
+}
+
+// Quotes text for a gnuplot string literal.
+std::string Quoted(const std::string& text) {
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') quoted.push_back('\\');
+    quoted.push_back(c);
+  }
+  return quoted + "\"";
+}
+
+std::string Script(const PlotRequest& r,
+                   const std::vector<std::string>& columns) {
+  std::ostringstream gp;
+  gp << "set datafile separator \",\"\nset style fill transparent solid 0.25 "
+        "noborder\nset xlabel \"iteration\"\nset key outside bottom center "
+        "horizontal\n";
+  for (const std::string& column : columns) {
+    std::ostringstream plot;
+    for (size_t g = 0; g < r.groups.size(); ++g) {
+      const std::string data =
+          Quoted(column + "_" + Slug(r.groups[g].name) + ".csv");
+      const std::string colour = Quoted(kColours[g % std::size(kColours)]);
+      plot << (g ? ", \\\n     " : "") << data
+           << " using 1:3:4 skip 1 with filledcurves lc rgb " << colour
+           << " notitle, \\\n     " << data
+           << " using 1:2 skip 1 with lines lw 2 lc rgb " << colour << " title "
+           << Quoted(r.groups[g].name + " (" +
+                     std::to_string(r.groups[g].runs.size()) +
+                     (r.groups[g].runs.size() == 1 ? " run)" : " runs)"));
+    }
+    gp << "set ylabel " << Quoted(column) << "\nset title "
+       << Quoted((r.title.empty() ? "" : r.title + ": ") + column +
+                 " per iteration (mean, 95% band)")
+       << "\n";
+    for (const char* kind : {"png", "svg"}) {
+      gp << (std::string(kind) == "png"
+                 ? "set terminal pngcairo size 900,600 noenhanced\n"
+                 : "set terminal svg size 900,600 noenhanced\n")
+         << "set output " << Quoted(column + "." + kind) << "\nplot "
+         << plot.str() << "\nunset output\n";
+    }
+  }
+  return gp.str();
+}
+
+// Runs gnuplot on `script` in `dir`.
+Status RunGnuplot(const std::filesystem::path& dir) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(126);
+    execlp("gnuplot", "gnuplot", "plot.gp", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) != pid)
+    return MakeError(ErrorCode::kInternal, "cannot start gnuplot");
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+    return NotFoundError(
+        "gnuplot is not installed (deploy/install_deps.sh installs "
+        "gnuplot-nox)");
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    return MakeError(ErrorCode::kInternal,
+                     "gnuplot failed on '" + (dir / "plot.gp").string() + "'");
+  }
+  return OkStatus();
+}
+
+}  // namespace
+
+namespace {
+
+// Which group each run directory belongs to: the one named by the last
+// --group before it (CLI11 checked the flags; this reads only their order).
+std::vector<PlotGroup> GroupRuns(const std::vector<std::string>& args) {
+  std::vector<PlotGroup> groups;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    const std::string flag = arg.substr(0, arg.find('='));
+    const bool inline_value = flag.size() < arg.size();
+    if (flag == "--group") {
+      groups.push_back({.name = inline_value ? arg.substr(flag.size() + 1)
+                                             : args[++i]});
+    } else if (flag == "--out" || flag == "--columns" || flag == "--title") {
+      if (!inline_value) ++i;
+    } else {
+      if (groups.empty())
+        groups.push_back(
+            {.name = std::filesystem::path(arg).filename().string()});
+      groups.back().runs.emplace_back(arg);
+    }
+  }
+  return groups;
+}
+
+}  // namespace
+
+Result<PlotRequest> ParsePlotRequest(const std::vector<std::string>& args) {
+  CLI::App app("Per-iteration mean and 95% band over runs, one colour per "
+               "group, to PNG and SVG (gnuplot).",
+               "remps plot");
+  ConfigureApp(app);
+  PlotRequest request;
+  std::vector<std::string> runs, group_names, columns;
+  std::string out = request.out.string();
+  app.add_option("RUN_DIR", runs, "run directories (after their --group)")
+      ->required();
+  app.add_option("--group", group_names,
+                 "start a group of runs with this name (repeatable)")
+      ->expected(1)
+      ->take_all();
+  app.add_option("--out", out, "directory of the figures, data and script");
+  app.add_option("--columns", columns,
+                 "metrics.csv columns (default return_mean, length_mean, "
+                 "omega_*)")
+      ->delimiter(',');
+  app.add_option("--title", request.title, "the figures' title");
+  REMPS_ASSIGN_OR_RETURN(const bool go_on, ParseArgs(app, args));
+  if (!go_on) {
+    request.help_shown = true;
+    return request;
+  }
+  request.out = out;
+  request.columns = columns;
+  request.groups = GroupRuns(args);
+  for (const PlotGroup& group : request.groups) {
+    if (group.runs.empty())
+      return InvalidArgumentError("group '" + group.name + "' has no run");
+  }
+  return request;
+}
+
+Status Plot(const PlotRequest& request) {
+  REMPS_ASSIGN_OR_RETURN(const std::vector<std::string> header,
+                         Header(request.groups[0].runs[0]));
+  const std::vector<std::string> columns =
+      request.columns.empty() ? DefaultColumns(header) : request.columns;
+  std::error_code error;
+  std::filesystem::create_directories(request.out, error);
+  if (error) {
+    return IoError("cannot create '" + request.out.string() + "'");
+  }
+  for (const std::string& column : columns) {
+    for (const PlotGroup& group : request.groups) {
+      REMPS_ASSIGN_OR_RETURN(const std::vector<AggregateRow> rows,
+                             AggregateColumn(group.runs, column));
+      std::ofstream out(request.out /
+                        (column + "_" + Slug(group.name) + ".csv"));
+      out << "iteration,mean,ci_low,ci_high,runs\n";
+      for (const AggregateRow& row : rows) {
+        out << row.iteration << "," << row.mean << "," << row.ci_low << ","
+            << row.ci_high << "," << row.runs << "\n";
+      }
+      if (!out) return IoError("cannot write the data of '" + column + "'");
+    }
+  }
+  std::ofstream(request.out / "plot.gp") << Script(request, columns);
+  return RunGnuplot(request.out);
+}
+
+int PlotCommand(const std::vector<std::string>& args) {
+  const auto request = ParsePlotRequest(args);
+  if (!request) {
+    std::fprintf(stderr, "remps plot: %s\n", request.error().message().c_str());
+    return 2;
+  }
+  if (request->help_shown) return 0;
+  const Status plotted = Plot(*request);
+  if (!plotted) {
+    std::fprintf(stderr, "remps plot: %s\n", plotted.error().message().c_str());
+    return 1;
+  }
+  std::printf("remps plot: figures in %s\n", request->out.c_str());
+  return 0;
+}
+
+}  // namespace remps

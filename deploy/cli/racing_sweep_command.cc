@@ -1,0 +1,95 @@
+#include "deploy/cli/racing_sweep_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "common/base/number_list.h"
+#include "common/racing/driver.h"
+#include "common/cli/command_line.h"
+
+namespace remps {
+namespace {
+
+Result<std::vector<double>> ParseValues(const std::string& flag,
+                                        const std::string& text) {
+  auto values = ParseNumberList(text);
+  if (!values) {
+    return InvalidArgumentError(flag + ": " + values.error().message());
+  }
+  for (const double value : *values) {
+    if (!(value >= 0 && value <= 1)) {
+      return InvalidArgumentError(flag + ": " + std::to_string(value) +
+                                  " is not in [0, 1]");
+    }
+  }
+  return values;
+}
+
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "remps racing-sweep: %s\n", message.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int RacingSweepCommand(const std::vector<std::string>& args) {
+  CLI::App app("Lap times of a reference driver as the car setup changes "
+               "(CSV).",
+               "remps racing-sweep");
+  ConfigureApp(app);
+  std::string track_name = "technical", values_text =
+      "0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1", omega_text, which = "all";
+  app.add_option("--track", track_name, "a shipped track or a track file");
+  app.add_option("--parameter", which, "the setup parameter swept: 0-6 or all");
+  app.add_option("--values", values_text, "the values it takes, in [0, 1]");
+  app.add_option("--omega", omega_text,
+                 "the other parameters' values: 7 numbers (default 0.5 each)");
+  if (const auto exit = Parse(app, args)) return *exit;
+  const auto track = LoadTrack(track_name);
+  if (!track) return Fail(track.error().message());
+  const auto values = ParseValues("--values", values_text);
+  if (!values) return Fail(values.error().message());
+  std::vector<double> base(kRacingSetupDim, 0.5);
+  if (!omega_text.empty()) {
+    const auto omega = ParseValues("--omega", omega_text);
+    if (!omega) return Fail(omega.error().message());
+    if (omega->size() != kRacingSetupDim) return Fail("--omega needs 7 values");
+    base = *omega;
+  }
+  std::vector<int> parameters;
+  if (which == "all") {
+    for (int k = 0; k < kRacingSetupDim; ++k) parameters.push_back(k);
+  } else if (which.size() == 1 && which[0] >= '0' && which[0] <= '6') {
+    parameters.push_back(which[0] - '0');
+  } else {
+    return Fail("--parameter expects 0–6 or all, got '" + which + "'");
+  }
+  auto probe = RacingCmdp::Create(std::make_shared<const Track>(*track), {});
+  if (!probe) return Fail(probe.error().message());
+  const auto& names = (*probe)->spec().configuration_space.names;
+  std::printf("parameter,name,value,completed,lap_time_s,grip\n");
+  for (const int k : parameters) {
+    for (const double value : *values) {
+      std::vector<double> omega = base;
+      omega[k] = value;
+      const auto lap = BestLap(*track, omega);
+      if (!lap) {
+        std::fprintf(stderr, "remps racing-sweep: %s\n",
+                     lap.error().message().c_str());
+        return 1;
+      }
+      std::printf("%d,%s,%.3g,%d,", k, names[k].c_str(), value,
+                  lap->completed ? 1 : 0);
+      if (lap->completed) {
+        std::printf("%.2f,%.1f\n", lap->lap_time_s, lap->grip);
+      } else {
+        std::printf(",\n");
+      }
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+}  // namespace remps

@@ -1,0 +1,160 @@
+#include "deploy/cli/run_command.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "common/cli/command_line.h"
+#include "common/config/experiment_config.h"
+#include "common/config/overrides.h"
+#include "common/racing/track.h"
+#include "deploy/cli/launcher.h"
+#include "learner/runner/runner.h"
+
+namespace remps {
+
+
+Result<config::ExperimentConfig> LoadConfigWithOverrides(
+    const std::string& config_path, const std::vector<std::string>& overrides) {
+  if (config_path.empty()) return InvalidArgumentError("missing CONFIG file");
+  std::ifstream in(config_path);
+  if (!in) return IoError("cannot open config file '" + config_path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  REMPS_ASSIGN_OR_RETURN(config::ExperimentConfig config,
+                         ParseExperimentConfig(text.str(), config_path));
+  for (const std::string& assignment : overrides) {
+    REMPS_RETURN_IF_ERROR(ApplyOverride(assignment, config));
+  }
+  const Status valid = ValidateExperimentConfig(config);
+  if (!valid) return std::unexpected(valid.error().WithContext(config_path));
+  // The learner may run elsewhere (another directory, a run directory's
+  // copy of the config): a relative model path is fixed here.
+  auto& env = *config.mutable_environment();
+  if (env.has_racing() && NamesTrackFile(env.racing().track())) {
+    env.mutable_racing()->set_track(
+        std::filesystem::absolute(env.racing().track()).string());
+  }
+  if (!config.model().learned_model_path().empty()) {
+    config.mutable_model()->set_learned_model_path(
+        std::filesystem::absolute(config.model().learned_model_path())
+            .string());
+  }
+  return config;
+}
+
+// One actor per core: on this workload the learner sleeps while actors
+// simulate and the actors sleep while it optimises.
+int DefaultActors() {
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+namespace {
+
+struct RunFlags {
+  std::string config, out, resume, profiles = REMPS_DDS_PROFILES,
+                                   profile = "remps_shm";
+  std::vector<std::string> overrides;
+  int actors = DefaultActors();
+  std::optional<uint32_t> domain;
+};
+
+void AddRunFlags(CLI::App& app, RunFlags& flags) {
+  ConfigureApp(app);
+  app.add_option("CONFIG", flags.config, "experiment config (text format)")
+      ->required();
+  app.add_option("--set", flags.overrides,
+                 "override one field: --set field.path=value (repeatable, "
+                 "applied in order)")
+      ->take_all()
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  auto* out = app.add_option("--out", flags.out,
+                             "run directory (default runs/<config name>)");
+  app.add_option("--resume", flags.resume,
+                 "continue the run in this directory from its checkpoint")
+      ->excludes(out);
+  app.add_option("--actors", flags.actors,
+                 "actor processes; 0 runs in-process (default: one per core)")
+      ->check(CLI::Range(0, 256));
+  app.add_option("--domain", flags.domain,
+                 "DDS domain id (default: derived from the process id)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--profiles", flags.profiles, "DDS XML profile file")
+      ->check(CLI::ExistingFile);
+  app.add_option("--profile", flags.profile,
+                 "participant profile: remps_shm or remps_udp")
+      ->check([](const std::string& name) {
+        return name.empty() ? std::string("must not be empty") : "";
+      });
+}
+
+}  // namespace
+
+Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
+  CLI::App app("Runs an experiment in-process or as a distributed run.",
+               "remps run");
+  RunFlags flags;
+  AddRunFlags(app, flags);
+  REMPS_ASSIGN_OR_RETURN(const bool go_on, ParseArgs(app, args));
+  if (!go_on) return RunCommand{.help_shown = true};
+  REMPS_ASSIGN_OR_RETURN(config::ExperimentConfig config,
+                         LoadConfigWithOverrides(flags.config, flags.overrides));
+  RunCommand command{
+      .config = config,
+      .run_dir = !flags.resume.empty() ? std::filesystem::path(flags.resume)
+                 : !flags.out.empty()  ? std::filesystem::path(flags.out)
+                                       : std::filesystem::path("runs") /
+                                            config.name(),
+      .domain_id =
+          flags.domain.value_or(static_cast<uint32_t>(1 + ::getpid() % 200)),
+      .profiles = flags.profiles,
+      .actors = flags.actors,
+      .participant_profile = flags.profile,
+      .resume = !flags.resume.empty()};
+  return command;
+}
+
+int RunCommandMain(const std::vector<std::string>& args) {
+  const auto command = ParseRunCommand(args);
+  if (!command) {
+    std::fprintf(stderr, "remps run: %s\n", command.error().message().c_str());
+    return kExitUsage;
+  }
+  if (command->help_shown) return kExitOk;
+  return ExecuteRunCommand(*command);
+}
+
+int ExecuteRunCommand(const RunCommand& command) {
+  if (command.actors > 0) {
+    return LaunchDistributedRun(
+        {.config = command.config,
+         .run_dir = command.run_dir,
+         .actors = command.actors,
+         .domain_id = command.domain_id,
+         .profiles = command.profiles,
+         .participant_profile = command.participant_profile,
+         .resume = command.resume});
+  }
+  std::printf("remps run: %s -> %s\n", command.config.name().c_str(),
+              command.run_dir.c_str());
+  std::fflush(stdout);
+  const auto outcome =
+      RunExperiment(command.config, {.run_dir = command.run_dir,
+                                     .resume = command.resume,
+                                     .progress = [](const std::string& line) {
+                                       std::printf("%s\n", line.c_str());
+                                       std::fflush(stdout);
+                                     }});
+  if (!outcome) {
+    std::fprintf(stderr, "remps run: %s\n", outcome.error().ToString().c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace remps

@@ -1,0 +1,73 @@
+#include "deploy/cli/run_command.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+namespace remps {
+namespace {
+
+class RunCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = std::filesystem::temp_directory_path() /
+            ("remps_run_command_test_" + std::to_string(::getpid()) + ".txt");
+    std::ofstream(path_) << R"pb(
+      name: "cli"
+      environment {
+        chain {}
+        initial_omega: 0.8
+      }
+      policy { chain { initial_theta: 0.2 } }
+      algorithm { remps { projection: PROJECTION_STATIONARY } }
+    )pb";
+  }
+  void TearDown() override { std::filesystem::remove(path_); }
+  std::filesystem::path path_;
+};
+
+TEST_F(RunCommandTest, OverridesApplyInOrderAndOutDefaultsToRunsName) {
+  const auto command =
+      ParseRunCommand({path_.string(), "--set", "seed=4", "--set",
+                       "algorithm.remps.epsilon=0.2", "--set=seed=5"});
+  ASSERT_TRUE(command.has_value()) << command.error().message();
+  EXPECT_EQ(command->config.seed(), 5u);
+  EXPECT_EQ(command->config.algorithm().remps().epsilon(), 0.2);
+  EXPECT_EQ(command->run_dir, std::filesystem::path("runs") / "cli");
+  const auto with_out = ParseRunCommand({path_.string(), "--out", "/tmp/x"});
+  ASSERT_TRUE(with_out.has_value());
+  EXPECT_EQ(with_out->run_dir, std::filesystem::path("/tmp/x"));
+}
+
+TEST_F(RunCommandTest, BadInputIsRejectedWithTheReason) {
+  EXPECT_FALSE(ParseRunCommand({}).has_value());
+  EXPECT_FALSE(ParseRunCommand({"/nonexistent.txt"}).has_value());
+  EXPECT_FALSE(ParseRunCommand({path_.string(), "--bogus"}).has_value());
+  EXPECT_FALSE(ParseRunCommand({path_.string(), "--set"}).has_value());
+  const auto invalid =
+      ParseRunCommand({path_.string(), "--set", "algorithm.remps.epsilon=-1"});
+  ASSERT_FALSE(invalid.has_value());
+  EXPECT_NE(invalid.error().message().find("algorithm.remps.epsilon"),
+            std::string::npos);
+  EXPECT_FALSE(ParseRunCommand({path_.string(), "extra.txt"}).has_value());
+}
+
+TEST_F(RunCommandTest, ActorsDefaultToTheCoresAndZeroMeansInProcess) {
+  const auto by_default = ParseRunCommand({path_.string()});
+  ASSERT_TRUE(by_default.has_value());
+  EXPECT_EQ(by_default->actors, static_cast<int>(std::max(
+                                    1u, std::thread::hardware_concurrency())));
+  EXPECT_EQ(by_default->participant_profile, "remps_shm");
+  const auto in_process =
+      ParseRunCommand({path_.string(), "--actors", "0", "--profile", "x"});
+  ASSERT_TRUE(in_process.has_value());
+  EXPECT_EQ(in_process->actors, 0);
+  EXPECT_EQ(in_process->participant_profile, "x");
+  EXPECT_FALSE(ParseRunCommand({path_.string(), "--actors", "-1"}).has_value());
+  EXPECT_FALSE(ParseRunCommand({path_.string(), "--profile="}).has_value());
+}
+
+}  // namespace
+}  // namespace remps
