@@ -43,6 +43,15 @@ if(REMPS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
+# The build tree has an installation's layout: executables in bin/, shipped data
+# in share/remps/ (linked to the sources, so edits need no rebuild).
+set(REMPS_DATA_DIRS tracks dds configs)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/remps)
+foreach(dir ${REMPS_DATA_DIRS})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/deploy/${dir}
+       ${PROJECT_BINARY_DIR}/share/remps/${dir} SYMBOLIC)
+endforeach()
+
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(actor)

@@ -1,12 +1,12 @@
-remps_library(NAME remps_actor_core
+remps_library(NAME remps_actor
   SRCS actor_core.cc actor_role.cc recording.cc
   HDRS actor_core.h actor_role.h recording.h
-  DEPS remps_rollout remps_registry remps_transport remps_record)
+  DEPS remps::rollout remps::registry remps::transport remps::record)
 
 remps_binary(NAME remps-actor
   SRCS actor_main.cc
-  DEPS remps_actor_core remps_config remps_cli remps_transport_dds)
+  DEPS remps::actor remps::config remps::cli remps::transport::dds)
 
 remps_test(NAME actor_core_test
   SRCS actor_core_test.cc recording_test.cc
-  DEPS remps_actor_core remps_config)
+  DEPS remps::actor remps::config)

@@ -1,23 +1,29 @@
 # One helper per kind of target, so that every folder's CMakeLists.txt reads like a
-# manifest: NAME, SRCS, HDRS, DEPS. Targets are named remps_<folder>_<name>; an alias
-# remps::<folder>::<name> is what other folders link against.
+# manifest: NAME, SRCS, HDRS, DEPS. A folder is one library (and at most the
+# executable it serves); its target is named after the folder's path below common/
+# (remps_transport_dds for common/transport/dds, remps_learner_remps for
+# learner/remps), and other folders link it by its alias, remps::transport::dds.
 
 include_guard(GLOBAL)
 
-# remps_library(NAME name [SRCS ...] [HDRS ...] [DEPS ...])
-# A header-only library is declared by giving no SRCS.
+# remps_library(NAME name [SRCS ...] [HDRS ...] [DEPS ...] [PRIVATE_DEPS ...])
+# DEPS are what the headers need (PUBLIC); PRIVATE_DEPS only what the sources
+# need. A header-only library is declared by giving no SRCS.
 function(remps_library)
-  cmake_parse_arguments(ARG "" "NAME" "SRCS;HDRS;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;HDRS;DEPS;PRIVATE_DEPS" ${ARGN})
   if(ARG_SRCS)
     add_library(${ARG_NAME} STATIC ${ARG_SRCS} ${ARG_HDRS})
     target_include_directories(${ARG_NAME} PUBLIC ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${ARG_NAME} PUBLIC ${ARG_DEPS})
+    target_link_libraries(${ARG_NAME} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
     target_compile_options(${ARG_NAME} PRIVATE ${REMPS_WARNINGS})
   else()
     add_library(${ARG_NAME} INTERFACE ${ARG_HDRS})
     target_include_directories(${ARG_NAME} INTERFACE ${PROJECT_SOURCE_DIR})
     target_link_libraries(${ARG_NAME} INTERFACE ${ARG_DEPS})
   endif()
+  string(REGEX REPLACE "^remps_" "" alias ${ARG_NAME})
+  string(REPLACE "_" "::" alias ${alias})
+  add_library(remps::${alias} ALIAS ${ARG_NAME})
 endfunction()
 
 # remps_test(NAME name SRCS ... [DEPS ...] [SERIAL])

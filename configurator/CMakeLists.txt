@@ -1,15 +1,15 @@
-remps_library(NAME remps_configurator_core
+remps_library(NAME remps_configurator
   SRCS configuration_policy.cc approval_box.cc configuration_history.cc
        configurator_role.cc
   HDRS configuration_policy.h approval_box.h configuration_history.h
        configurator_role.h
-  DEPS remps_cmdp remps_transport remps_idl_proto)
+  DEPS remps::cmdp remps::transport remps::idl::proto)
 
 remps_test(NAME configurator_test
   SRCS configuration_policy_test.cc approval_box_test.cc
-  DEPS remps_configurator_core)
+  DEPS remps::configurator)
 
 remps_binary(NAME remps-configurator
   SRCS configurator_main.cc
-  DEPS remps_configurator_core remps_config remps_registry remps_cli
-       remps_transport_dds)
+  DEPS remps::configurator remps::config remps::registry remps::cli
+       remps::transport::dds)

@@ -19,6 +19,7 @@ add_custom_command(
 add_library(remps_idl_proto STATIC ${proto_srcs})
 target_include_directories(remps_idl_proto PUBLIC ${proto_gen_dir})
 target_link_libraries(remps_idl_proto PUBLIC protobuf::libprotobuf)
+add_library(remps::idl::proto ALIAS remps_idl_proto)
 
 # --- DDS topic types (fastddsgen 2.3.0 for Fast DDS 2.9).
 set(dds_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/dds_gen)
@@ -35,3 +36,4 @@ add_custom_command(
 add_library(remps_idl_dds STATIC ${dds_srcs})
 target_include_directories(remps_idl_dds SYSTEM PUBLIC ${dds_gen_dir})
 target_link_libraries(remps_idl_dds PUBLIC fastrtps fastcdr)
+add_library(remps::idl::dds ALIAS remps_idl_dds)

@@ -1,3 +1,4 @@
+add_subdirectory(algorithm)
 add_subdirectory(remps)
 add_subdirectory(baselines)
 add_subdirectory(sampling)
@@ -5,4 +6,4 @@ add_subdirectory(runner)
 
 remps_binary(NAME remps-learner
   SRCS learner_main.cc
-  DEPS remps_runner remps_sampling remps_config remps_cli remps_transport_dds)
+  DEPS remps::learner::runner remps::learner::sampling remps::config remps::cli remps::transport::dds)

@@ -52,9 +52,17 @@ class Error {
   std::string message_;
 };
 
+// std::expected with [[nodiscard]]: dropping an error on the floor is a
+// compile error under -Werror (cast to void where a failure is advisory, and
+// say why).
 template <typename T>
-using Result = std::expected<T, Error>;
-using Status = std::expected<void, Error>;
+class [[nodiscard]] Result : public std::expected<T, Error> {
+ public:
+  using std::expected<T, Error>::expected;
+  Result(std::expected<T, Error> other)  // NOLINT: implicit by design
+      : std::expected<T, Error>(std::move(other)) {}
+};
+using Status = Result<void>;
 
 inline Status OkStatus() { return {}; }
 

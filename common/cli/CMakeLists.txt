@@ -4,10 +4,10 @@ find_package(CLI11 REQUIRED)
 remps_library(NAME remps_cli
   SRCS command_line.cc
   HDRS command_line.h
-  DEPS remps_base CLI11::CLI11)
+  DEPS remps::base CLI11::CLI11)
 target_compile_definitions(remps_cli PRIVATE
   REMPS_VERSION="${PROJECT_VERSION}")
 
 remps_test(NAME cli_test
   SRCS command_line_test.cc
-  DEPS remps_cli)
+  DEPS remps::cli)

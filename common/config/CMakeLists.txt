@@ -1,8 +1,8 @@
 remps_library(NAME remps_config
   SRCS experiment_config.cc overrides.cc
   HDRS experiment_config.h overrides.h
-  DEPS remps_base remps_idl_proto)
+  DEPS remps::base remps::idl::proto)
 
 remps_test(NAME config_test
   SRCS experiment_config_test.cc overrides_test.cc
-  DEPS remps_config)
+  DEPS remps::config)

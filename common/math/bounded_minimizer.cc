@@ -35,6 +35,19 @@ double Trampoline(unsigned n, const double* x, double* grad, void* data) {
   return value;
 }
 
+StopReason ReasonOf(nlopt::result result) {
+  switch (result) {
+    case nlopt::SUCCESS:
+    case nlopt::FTOL_REACHED:
+    case nlopt::XTOL_REACHED:
+      return StopReason::kConverged;
+    case nlopt::MAXEVAL_REACHED:
+      return StopReason::kEvaluationLimit;
+    default:
+      return StopReason::kOther;
+  }
+}
+
 std::string Describe(nlopt::result result) {
   switch (result) {
     case nlopt::SUCCESS:
@@ -191,7 +204,8 @@ Result<MinimizerResult> MinimizeBounded(const Objective& objective,
     return MinimizerResult{.x = x0,
                            .value = objective(x0, {}),
                            .evaluations = 2,
-                           .status = "start is stationary"};
+                           .stop = StopReason::kStartStationary,
+                           .description = "start is stationary"};
   }
   if (options.sigmoid_for_finite_bounds || !options.scale.empty()) {
     Result<MinimizerResult> transformed =
@@ -201,7 +215,7 @@ Result<MinimizerResult> MinimizeBounded(const Objective& objective,
     // Fall back to the plain box, where L-BFGS sees the original coordinates.
     Result<MinimizerResult> plain =
         MinimizeInBox(objective, std::move(x0), low, high, options);
-    if (plain) plain->status += " (after the transformed search failed)";
+    if (plain) plain->description += " (after the transformed search failed)";
     return plain;
   }
   return MinimizeInBox(objective, std::move(x0), low, high, options);
@@ -231,10 +245,13 @@ Result<MinimizerResult> MinimizeInBox(const Objective& objective,
       opt.set_ftol_rel(options.relative_f_tolerance);
       opt.set_maxeval(
           std::max(1, options.max_evaluations - context.evaluations));
-      result.status = Describe(opt.optimize(x0, result.value));
+      const nlopt::result stopped = opt.optimize(x0, result.value);
+      result.stop = ReasonOf(stopped);
+      result.description = Describe(stopped);
       break;
     } catch (const nlopt::roundoff_limited&) {
-      result.status = "converged (round-off limited)";
+      result.stop = StopReason::kRoundOff;
+      result.description = "converged (round-off limited)";
       break;
     } catch (const nlopt::forced_stop&) {
       if (context.non_finite) {
@@ -253,7 +270,8 @@ Result<MinimizerResult> MinimizeInBox(const Objective& objective,
       // at an optimum whose f tolerance is below round-off (accept it if
       // stationary) and in badly conditioned regions (restart).
       if (IsStationary(objective, x0, low, high)) {
-        result.status = "converged (line search stopped at round-off)";
+        result.stop = StopReason::kRoundOff;
+        result.description = "converged (line search stopped at round-off)";
         break;
       }
       if (attempt == kMaxRestarts ||
@@ -267,7 +285,7 @@ Result<MinimizerResult> MinimizeInBox(const Objective& objective,
     }
   }
   // After round-off, x0 holds the best point found; recompute its value.
-  if (result.status.find("round-off") != std::string::npos) {
+  if (result.stop == StopReason::kRoundOff) {
     result.value = objective(x0, {});
   }
   result.x = std::move(x0);

@@ -39,11 +39,21 @@ struct MinimizerOptions {
   std::vector<double> scale;
 };
 
+// Why the search stopped (every one a success: failures are errors).
+enum class StopReason {
+  kStartStationary,    // x0 was already stationary
+  kConverged,          // a tolerance was met (or NLopt said success)
+  kRoundOff,           // progress stopped at round-off; x is the best point
+  kEvaluationLimit,    // max_evaluations reached
+  kOther,              // another NLopt stop (stop value, time limit)
+};
+
 struct MinimizerResult {
   std::vector<double> x;
   double value = 0;
   int evaluations = 0;
-  std::string status;  // NLopt's reason for stopping, in words
+  StopReason stop = StopReason::kConverged;
+  std::string description;  // the reason for stopping, in words
 };
 
 // Minimises `objective` from x0 within [low, high] (±inf allowed). Fails if the

@@ -52,10 +52,32 @@ TEST(BoundedMinimizerTest, NonFiniteObjectiveIsAnError) {
 }
 
 TEST(BoundedMinimizerTest, RejectsAStartOutsideTheBox) {
-  EXPECT_FALSE(
-      MinimizeBounded(Rosenbrock, {3.0, 0.0}, {-2, -2}, {2, 2}).has_value());
-  EXPECT_FALSE(
-      MinimizeBounded(Rosenbrock, {0.0}, {-2, -2}, {2, 2}).has_value());
+  const auto outside = MinimizeBounded(Rosenbrock, {3.0, 0.0}, {-2, -2}, {2, 2});
+  ASSERT_FALSE(outside.has_value());
+  EXPECT_EQ(outside.error().code(), ErrorCode::kInvalidArgument);
+  EXPECT_NE(outside.error().message().find("x0[0]"), std::string::npos);
+  const auto short_start = MinimizeBounded(Rosenbrock, {0.0}, {-2, -2}, {2, 2});
+  ASSERT_FALSE(short_start.has_value());
+  EXPECT_EQ(short_start.error().code(), ErrorCode::kInvalidArgument);
+}
+
+TEST(BoundedMinimizerTest, SaysWhyItStopped) {
+  const auto converged =
+      MinimizeBounded(Rosenbrock, {-1.2, 1.0}, {-kInf, -kInf}, {kInf, kInf});
+  ASSERT_TRUE(converged.has_value());
+  EXPECT_TRUE(converged->stop == StopReason::kConverged ||
+              converged->stop == StopReason::kRoundOff)
+      << converged->description;
+  const auto at_minimum =
+      MinimizeBounded(Rosenbrock, {1.0, 1.0}, {-kInf, -kInf}, {kInf, kInf});
+  ASSERT_TRUE(at_minimum.has_value());
+  EXPECT_EQ(at_minimum->stop, StopReason::kStartStationary);
+  MinimizerOptions few;
+  few.max_evaluations = 3;
+  const auto limited =
+      MinimizeBounded(Rosenbrock, {-1.2, 1.0}, {-kInf, -kInf}, {kInf, kInf}, few);
+  ASSERT_TRUE(limited.has_value());
+  EXPECT_EQ(limited->stop, StopReason::kEvaluationLimit) << limited->description;
 }
 
 }  // namespace

@@ -3,8 +3,8 @@ remps_library(NAME remps_model
        gaussian_mlp_model.cc model_fitting.cc
   HDRS transition_model.h chain_model.h cartpole_model.h
        gaussian_mlp_model.h model_fitting.h
-  DEPS remps_cmdp remps_math remps_idl_proto)
+  DEPS remps::cmdp remps::math remps::idl::proto)
 
 remps_test(NAME model_test
   SRCS chain_model_test.cc cartpole_model_test.cc gaussian_mlp_model_test.cc
-  DEPS remps_model)
+  DEPS remps::model)

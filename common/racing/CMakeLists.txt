@@ -1,14 +1,12 @@
 remps_library(NAME remps_racing
   SRCS track.cc vehicle.cc racing_cmdp.cc driver.cc
   HDRS track.h vehicle.h racing_cmdp.h driver.h
-  DEPS remps_cmdp)
-target_compile_definitions(remps_racing PRIVATE
-  REMPS_TRACKS_DIR="${PROJECT_SOURCE_DIR}/deploy/tracks")
+  DEPS remps::cmdp)
 
 remps_test(NAME racing_test
   SRCS track_test.cc vehicle_test.cc racing_cmdp_test.cc driver_test.cc
-  DEPS remps_racing)
+  DEPS remps::racing)
 
 remps_benchmark(NAME racing_benchmark
   SRCS racing_benchmark.cc
-  DEPS remps_racing)
+  DEPS remps::racing)

@@ -1,5 +1,7 @@
 #include "common/racing/track.h"
 
+#include "common/base/data_dir.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -383,7 +385,7 @@ Result<Track> ShippedTrack(const std::string& name) {
     return NotFoundError("no shipped track '" + name +
                          "' (fast, technical; or give a track file)");
   }
-  return Track::Load(std::filesystem::path(REMPS_TRACKS_DIR) / (name + ".txt"));
+  return Track::Load(DataDir() / "tracks" / (name + ".txt"));
 }
 
 bool NamesTrackFile(const std::string& name_or_path) {

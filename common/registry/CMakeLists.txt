@@ -1,8 +1,8 @@
 remps_library(NAME remps_registry
   SRCS registry.cc
   HDRS registry.h
-  DEPS remps_cmdp remps_model remps_policy remps_racing remps_scr remps_idl_proto)
+  DEPS remps::cmdp remps::model remps::policy remps::racing remps::scr remps::idl::proto)
 
 remps_test(NAME registry_test
   SRCS registry_test.cc
-  DEPS remps_registry remps_config)
+  DEPS remps::registry remps::config)

@@ -1,10 +1,10 @@
 remps_library(NAME remps_transport
   SRCS messages.cc batch_validation.cc in_process_bus.cc
   HDRS messages.h batch_validation.h bus.h in_process_bus.h
-  DEPS remps_cmdp remps_rollout)
+  DEPS remps::cmdp remps::rollout)
 
 remps_test(NAME transport_test
   SRCS batch_validation_test.cc in_process_bus_test.cc
-  DEPS remps_transport)
+  DEPS remps::transport)
 
 add_subdirectory(dds)

@@ -11,18 +11,13 @@
 #include <thread>
 #include <vector>
 
+#include "common/base/data_dir.h"
 #include "common/base/process.h"
 #include "deploy/cli/bus_file.h"
 
 namespace remps {
 
 using namespace std::chrono_literals;
-
-std::filesystem::path ExecutableDir() {
-  std::error_code error;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
-  return error ? std::filesystem::current_path() : self.parent_path();
-}
 
 pid_t Spawn(const std::vector<std::string>& argv) {
   const pid_t pid = fork();

@@ -31,9 +31,6 @@ struct LaunchOptions {
 // Returns the process exit status: the learner's, or 130 when interrupted.
 int LaunchDistributedRun(const LaunchOptions& options);
 
-// The directory of the running executable, where the remps-* binaries are.
-std::filesystem::path ExecutableDir();
-
 // Starts argv[0] (a path) with `argv`; returns its pid.
 pid_t Spawn(const std::vector<std::string>& argv);
 

@@ -18,6 +18,7 @@
 #include "common/record/transition_record.h"
 #include "common/registry/registry.h"
 #include "common/cli/command_line.h"
+#include "common/base/data_dir.h"
 #include "deploy/cli/launcher.h"
 #include "deploy/cli/run_command.h"
 

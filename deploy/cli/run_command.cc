@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/base/data_dir.h"
 #include "common/cli/command_line.h"
 #include "common/config/experiment_config.h"
 #include "common/config/overrides.h"
@@ -56,7 +57,7 @@ int DefaultActors() {
 namespace {
 
 struct RunFlags {
-  std::string config, out, resume, profiles = REMPS_DDS_PROFILES,
+  std::string config, out, resume, profiles = (DataDir() / "dds" / "profiles.xml").string(),
                                    profile = "remps_shm";
   std::vector<std::string> overrides;
   int actors = DefaultActors();

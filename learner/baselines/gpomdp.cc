@@ -134,7 +134,7 @@ Result<IterationResult> GpomdpAlgorithm::Step(const IterationContext& context) {
   result.omega.assign(z.begin() + p, z.end());
   double norm = 0;
   for (double g : gradient.mean) norm += g * g;
-  result.status = name() + ": " + std::to_string(gradient.episodes) +
+  result.description = name() + ": " + std::to_string(gradient.episodes) +
                   " episodes, |gradient| = " + std::to_string(std::sqrt(norm));
   return result;
 }

@@ -19,7 +19,7 @@
 #include "common/math/adam.h"
 #include "common/model/transition_model.h"
 #include "common/policy/policy.h"
-#include "learner/remps/algorithm.h"
+#include "learner/algorithm/algorithm.h"
 
 namespace remps {
 

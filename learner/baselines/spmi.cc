@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "learner/remps/finite_tools.h"
+#include "learner/algorithm/finite_tools.h"
 
 namespace remps {
 namespace {
@@ -289,7 +289,7 @@ Result<IterationResult> SpmiAlgorithm::Step(const IterationContext& context) {
   result.optimisation_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
-  result.status = name() + ": alpha " + std::to_string(step.alpha) + ", beta " +
+  result.description = name() + ": alpha " + std::to_string(step.alpha) + ", beta " +
                   std::to_string(step.beta) + ", bound " +
                   std::to_string(step.bound);
   return result;

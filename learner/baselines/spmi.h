@@ -27,7 +27,7 @@
 #include "common/cmdp/conf_mdp.h"
 #include "common/cmdp/finite_cmdp.h"
 #include "common/policy/policy.h"
-#include "learner/remps/algorithm.h"
+#include "learner/algorithm/algorithm.h"
 
 namespace remps {
 

@@ -47,7 +47,7 @@ TEST_P(SpmiVariantTest, BoundDrivenStepsNeverDecreasePerformance) {
       theta = result->theta;
       omega = result->omega;
       const double next = Performance(theta[0], omega[0]);
-      ASSERT_GE(next, j - 1e-9) << result->status << " at iteration " << k;
+      ASSERT_GE(next, j - 1e-9) << result->description << " at iteration " << k;
       j = next;
     }
     EXPECT_GT(j, first_j) << "no progress from " << start[0] << ", "

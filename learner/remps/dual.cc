@@ -140,7 +140,7 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
     for (size_t i = 0; i < n; ++i) solution.weights[i] = std::exp(log_base[i]);
     solution.eta = kInf;
     solution.x = 0;
-    solution.status =
+    solution.description =
         "constant rewards: weights left at the sampling distribution";
     FillDiagnostics(rewards, log_base, solution);
     solution.dual_value = r_max;
@@ -166,7 +166,7 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
     }
     solution.eta = 0;
     solution.x = kInf;
-    solution.status = "epsilon exceeds the largest reachable KL (" +
+    solution.description = "epsilon exceeds the largest reachable KL (" +
                       std::to_string(max_reachable_kl) +
                       "): all weight on the best samples";
     FillDiagnostics(rewards, log_base, solution);
@@ -198,11 +198,11 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
   solution.x = scaled_x / range;
   solution.eta = range / scaled_x;
   solution.evaluations = minimum.evaluations;
-  solution.status = minimum.status;
+  solution.description = minimum.description;
   if (minimum.x[0] <= low_u)
-    solution.status += " (at the lower bound of 1/eta)";
+    solution.description += " (at the lower bound of 1/eta)";
   if (minimum.x[0] >= high_u)
-    solution.status += " (at the upper bound of 1/eta)";
+    solution.description += " (at the upper bound of 1/eta)";
   FillDiagnostics(rewards, log_base, solution);
   solution.dual_value = minimum.value * range + r_max;
   return solution;

@@ -45,7 +45,7 @@ struct DualSolution {
   double effective_sample_size = 0;  // 1 / Σ q_i²
   double dual_value = 0;
   int evaluations = 0;
-  std::string status;
+  std::string description;
 };
 
 // `base_probabilities` may be empty (uniform). Fails on empty or non-finite

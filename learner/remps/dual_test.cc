@@ -30,7 +30,7 @@ TEST(DualTest, KlEqualsEpsilonAtTheOptimumOfAnExactFiniteProblem) {
   for (double eps : {1e-4, 1e-2, 0.3}) {
     const auto s = SolveDual(r, p, {.epsilon = eps});
     ASSERT_TRUE(s.has_value()) << s.error().message();
-    EXPECT_NEAR(s->kl, eps, 1e-6 * std::max(1.0, eps)) << s->status;
+    EXPECT_NEAR(s->kl, eps, 1e-6 * std::max(1.0, eps)) << s->description;
     EXPECT_NEAR(std::accumulate(s->weights.begin(), s->weights.end(), 0.0), 1.0,
                 1e-12);
     EXPECT_GT(s->primal, s->baseline_mean);

@@ -14,7 +14,7 @@
 #include "common/cmdp/finite_cmdp.h"
 #include "common/model/transition_model.h"
 #include "common/policy/policy.h"
-#include "learner/remps/algorithm.h"
+#include "learner/algorithm/algorithm.h"
 
 namespace remps {
 

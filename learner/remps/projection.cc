@@ -260,7 +260,7 @@ Result<ProjectionResult> Solve(const ProjectionInput& in, const Layout& layout,
            .scale = FisherScale(in, layout, num_actions, term, start.z)}));
   result.final_objective = -(minimum.value - L2Term(in, layout, minimum.x));
   result.evaluations = minimum.evaluations;
-  result.status = minimum.status;
+  result.description = minimum.description;
   const auto theta = in.policy->params();
   result.theta.assign(theta.begin(), theta.end());
   result.omega = in.omega;
@@ -459,14 +459,14 @@ Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& in) {
                      space.low[k], space.high[k]);
     }
     configuration.evaluations += reference.evaluations;
-    configuration.status += " (bias-corrected)";
+    configuration.description += " (bias-corrected)";
   }
   policy.omega = configuration.omega;
   policy.initial_objective += configuration.initial_objective;
   policy.final_objective += configuration.final_objective;
   policy.evaluations += configuration.evaluations;
-  policy.status =
-      "policy: " + policy.status + "; model: " + configuration.status;
+  policy.description =
+      "policy: " + policy.description + "; model: " + configuration.description;
   return policy;
 }
 

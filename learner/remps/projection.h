@@ -57,7 +57,7 @@ struct ProjectionResult {
   double initial_objective = 0;  // weighted mean log-likelihood at the start
   double final_objective = 0;    // … at the result (without the L2 term)
   int evaluations = 0;
-  std::string status;
+  std::string description;
 };
 
 Result<ProjectionResult> ProjectStateKernel(const ProjectionInput& input);

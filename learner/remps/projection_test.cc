@@ -59,8 +59,8 @@ double MeanPolicyGap(const TransitionBatch& batch,
 
 void ExpectRecoversCartPole(const CartPoleFixture& f,
                             const ProjectionResult& r) {
-  EXPECT_NEAR(r.omega[0], 8.0, 0.02) << r.status;
-  EXPECT_LT(MeanPolicyGap(f.batch, r.theta), 0.01) << r.status;
+  EXPECT_NEAR(r.omega[0], 8.0, 0.02) << r.description;
+  EXPECT_LT(MeanPolicyGap(f.batch, r.theta), 0.01) << r.description;
   EXPECT_GE(r.final_objective, r.initial_objective);
 }
 

@@ -87,7 +87,7 @@ Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
   result.projection_s = SecondsSince(projection_start);
   result.theta = std::move(projected->theta);
   result.omega = std::move(projected->omega);
-  result.status = "dual: " + dual.status + "; projection: " + projected->status;
+  result.description = "dual: " + dual.description + "; projection: " + projected->description;
   if (std::isfinite(dual.x) && dual.x > 0) last_dual_x_ = dual.x;
   return result;
 }

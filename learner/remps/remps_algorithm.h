@@ -12,7 +12,7 @@
 #include "common/cmdp/conf_mdp.h"
 #include "common/model/transition_model.h"
 #include "common/policy/policy.h"
-#include "learner/remps/algorithm.h"
+#include "learner/algorithm/algorithm.h"
 #include "learner/remps/dual.h"
 
 namespace remps {

@@ -210,7 +210,7 @@ Result<ProjectionResult> ProjectStationary(const ProjectionInput& in) {
   result.theta.assign(minimum.x.begin(), minimum.x.begin() + tables.num_theta);
   result.omega.assign(minimum.x.begin() + tables.num_theta, minimum.x.end());
   result.evaluations = minimum.evaluations;
-  result.status = minimum.status;
+  result.description = minimum.description;
   return result;
 }
 

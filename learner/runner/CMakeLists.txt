@@ -1,8 +1,8 @@
-remps_library(NAME remps_runner
+remps_library(NAME remps_learner_runner
   SRCS metrics_writer.cc status_writer.cc algorithm_factory.cc runner.cc checkpoint_io.cc
   HDRS metrics_writer.h status_writer.h algorithm_factory.h runner.h checkpoint_io.h
-  DEPS remps_sampling remps_baselines remps_learner_core remps_registry remps_config)
+  DEPS remps::learner::sampling remps::learner::baselines remps::learner::remps remps::registry remps::config)
 
 remps_test(NAME runner_test
   SRCS runner_test.cc
-  DEPS remps_runner)
+  DEPS remps::learner::runner)

@@ -11,7 +11,7 @@
 #include "common/cmdp/conf_mdp.h"
 #include "common/policy/policy.h"
 #include "experiment.pb.h"
-#include "learner/remps/algorithm.h"
+#include "learner/algorithm/algorithm.h"
 
 namespace remps {
 

@@ -1,14 +1,14 @@
 # How the learner obtains an iteration's sample set: the Sampler interface, the
 # in-process sampler, and the distributed sampler over the bus with its
 # episode ledger and assignment sizing.
-remps_library(NAME remps_sampling
+remps_library(NAME remps_learner_sampling
   SRCS in_process_sampler.cc distributed_sampler.cc episode_ledger.cc
        assignment_sizing.cc
   HDRS sampler.h in_process_sampler.h distributed_sampler.h episode_ledger.h
        assignment_sizing.h
-  DEPS remps_rollout remps_cmdp remps_policy remps_transport remps_base)
+  DEPS remps::rollout remps::cmdp remps::policy remps::transport remps::base)
 
 remps_test(NAME sampling_test
   SRCS in_process_sampler_test.cc episode_ledger_test.cc
        assignment_sizing_test.cc
-  DEPS remps_sampling remps_registry remps_config)
+  DEPS remps::learner::sampling remps::registry remps::config)

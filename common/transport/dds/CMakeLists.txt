@@ -1,12 +1,15 @@
-# The DDS adapter: the only library that links Fast DDS.
+# The DDS adapter: the only library that links Fast DDS. Its contract is
+# dds_bus.h, which names no Fast DDS type, so Fast DDS and the generated wire
+# types stay private; the wire-level tests and benchmark here name them.
 remps_library(NAME remps_transport_dds
   SRCS conversions.cc dds_participant.cc dds_bus.cc
   HDRS conversions.h dds_participant.h remps_bus.h dds_bus.h
-  DEPS remps_transport remps_idl_dds fastrtps fastcdr)
+  DEPS remps::transport
+  PRIVATE_DEPS remps::idl::dds fastrtps fastcdr)
 
 remps_test(NAME transport_dds_test
   SRCS conversions_test.cc dds_loopback_test.cc
-  DEPS remps_transport_dds)
+  DEPS remps::transport::dds remps::idl::dds)
 if(TARGET transport_dds_test)
   target_compile_definitions(transport_dds_test PRIVATE
     REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
@@ -16,11 +19,12 @@ endif()
 # it lives with the adapter).
 remps_process_test(NAME rogue_batch_test
   SRCS rogue_batch_test.cc
-  DEPS remps_transport_dds)
+  DEPS remps::transport::dds remps::idl::dds)
 
 remps_benchmark(NAME transport_benchmark
   SRCS transport_benchmark.cc
-  DEPS remps_transport_dds remps_rollout remps_cmdp remps_policy)
+  DEPS remps::transport::dds remps::idl::dds remps::rollout remps::cmdp
+       remps::policy)
 if(TARGET transport_benchmark)
   target_compile_definitions(transport_benchmark PRIVATE
     REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")

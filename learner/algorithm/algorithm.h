@@ -6,8 +6,8 @@
 // Algorithms that need a known finite model instead of samples (exact REMPS,
 // SPMI) report uses_samples() == false and ignore `samples`.
 
-#ifndef REMPS_LEARNER_REMPS_ALGORITHM_H_
-#define REMPS_LEARNER_REMPS_ALGORITHM_H_
+#ifndef REMPS_LEARNER_ALGORITHM_ALGORITHM_H_
+#define REMPS_LEARNER_ALGORITHM_ALGORITHM_H_
 
 #include <cmath>
 #include <cstdint>
@@ -38,7 +38,7 @@ struct IterationResult {
   double ess = NAN;
   double optimisation_s = 0;  // dual (or gradient estimate)
   double projection_s = 0;    // projection (or parameter update)
-  std::string status;
+  std::string description;
 };
 
 class Algorithm {
@@ -59,4 +59,4 @@ class Algorithm {
 
 }  // namespace remps
 
-#endif  // REMPS_LEARNER_REMPS_ALGORITHM_H_
+#endif  // REMPS_LEARNER_ALGORITHM_ALGORITHM_H_

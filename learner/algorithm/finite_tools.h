@@ -2,8 +2,8 @@
 // exact finite-CMDP tables (common/cmdp/finite_cmdp.h), for the model-based
 // algorithms.
 
-#ifndef REMPS_LEARNER_REMPS_FINITE_TOOLS_H_
-#define REMPS_LEARNER_REMPS_FINITE_TOOLS_H_
+#ifndef REMPS_LEARNER_ALGORITHM_FINITE_TOOLS_H_
+#define REMPS_LEARNER_ALGORITHM_FINITE_TOOLS_H_
 
 #include <vector>
 
@@ -31,4 +31,4 @@ Result<EnumeratedTransitions> EnumerateTransitions(const FiniteCmdp& cmdp,
 
 }  // namespace remps
 
-#endif  // REMPS_LEARNER_REMPS_FINITE_TOOLS_H_
+#endif  // REMPS_LEARNER_ALGORITHM_FINITE_TOOLS_H_

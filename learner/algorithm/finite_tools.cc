@@ -1,4 +1,4 @@
-#include "learner/remps/finite_tools.h"
+#include "learner/algorithm/finite_tools.h"
 
 #include <cmath>
 
