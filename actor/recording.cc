@@ -60,7 +60,7 @@ Status ParseOmegaRange(const std::string& text, std::vector<double>& low,
   return OkStatus();
 }
 
-Result<RecordingSummary> RecordTransitions(
+Result<RecordingStats> RecordTransitions(
     const config::ExperimentConfig& config, const RecordingOptions& options) {
   if (options.transitions == 0) {
     return InvalidArgumentError("recording: transitions must be positive");
@@ -93,7 +93,7 @@ Result<RecordingSummary> RecordTransitions(
   TransitionBatch episode(spec.observation_space.dim(), spec.action_space.dim(),
                           static_cast<size_t>(max_steps));
   std::vector<double> omega(low.size());
-  RecordingSummary summary;
+  RecordingStats summary;
   uint64_t next_report = options.transitions / 10;
   while (summary.transitions < options.transitions) {
     if (options.cancelled && options.cancelled()) {

@@ -36,14 +36,14 @@ struct RecordingOptions {
   std::function<bool()> cancelled;
 };
 
-struct RecordingSummary {
+struct RecordingStats {
   uint64_t transitions = 0, episodes = 0;
 };
 
 // Fails on a config that does not build, bounds outside the configuration
 // space, zero transitions or a file that cannot be written (which is then
 // left without its footer, so no reader takes it for complete).
-Result<RecordingSummary> RecordTransitions(
+Result<RecordingStats> RecordTransitions(
     const config::ExperimentConfig& config, const RecordingOptions& options);
 
 // Parses "LO:HI" (one value each, for every dimension) or "LO1,LO2:HI1,HI2".

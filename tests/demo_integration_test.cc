@@ -12,7 +12,7 @@ TEST(DemoIntegrationTest, ChainMatchesExactJAndCartPoleRuns) {
   const auto reports = RunDemo({.transitions = 200'000, .seed = 3});
   ASSERT_TRUE(reports.has_value()) << reports.error().ToString();
   ASSERT_EQ(reports->size(), 2u);
-  const DemoReport& chain = (*reports)[0];
+  const DemoStats& chain = (*reports)[0];
   EXPECT_EQ(chain.environment, "chain");
   ASSERT_TRUE(chain.exact_average_reward.has_value());
   // J(0.2, 0.8) = 2.3456; episodes start in s0, which lowers the first step's
@@ -22,7 +22,7 @@ TEST(DemoIntegrationTest, ChainMatchesExactJAndCartPoleRuns) {
   EXPECT_EQ(chain.episodes_finished, 400u);
   EXPECT_DOUBLE_EQ(chain.mean_episode_length, 500.0);
 
-  const DemoReport& cartpole = (*reports)[1];
+  const DemoStats& cartpole = (*reports)[1];
   EXPECT_EQ(cartpole.environment, "cartpole");
   EXPECT_FALSE(cartpole.exact_average_reward.has_value());
   EXPECT_GT(cartpole.episodes_finished, 0u);

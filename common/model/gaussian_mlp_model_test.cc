@@ -86,8 +86,8 @@ TEST(ModelFittingTest, RecoversAKnownLinearGaussianSystem) {
   const auto model_ll = MeanLogLikelihood(model, fresh);
   ASSERT_TRUE(model_ll.has_value());
   EXPECT_NEAR(*model_ll, true_ll, 0.02);
-  EXPECT_NEAR(fitted->report.held_out_log_likelihood, true_ll, 0.05);
-  EXPECT_EQ(fitted->report.held_out_transitions, 2000u);
+  EXPECT_NEAR(fitted->stats.held_out_log_likelihood, true_ll, 0.05);
+  EXPECT_EQ(fitted->stats.held_out_transitions, 2000u);
   // A good model has no ω-score bias on the system's data; one whose mean is
   // off has (here: the first state change predicted too large everywhere).
   const auto score = MeanOmegaScore(model, fresh);

@@ -220,7 +220,7 @@ Result<FittedModel> FitGaussianMlpModel(const ModelDataset& data,
   std::vector<double> params = model.network_params(), best = params, gradient;
   Adam adam(static_cast<int>(params.size()),
             {.learning_rate = options.learning_rate});
-  FitReport report{.train_transitions = train.size(),
+  FitStats report{.train_transitions = train.size(),
                    .held_out_transitions = held_out.size()};
   report.held_out_log_likelihood = ChunkedLogLikelihood(model, data, held_out);
   const size_t batch = static_cast<size_t>(options.batch_size);

@@ -55,7 +55,7 @@ struct FitOptions {
   std::function<void(const FitProgress&)> progress;  // after each epoch
 };
 
-struct FitReport {
+struct FitStats {
   double train_log_likelihood = 0, held_out_log_likelihood = 0;
   size_t train_transitions = 0, held_out_transitions = 0;
   int best_epoch = 0;
@@ -63,7 +63,7 @@ struct FitReport {
 
 struct FittedModel {
   GaussianMlpModel model;
-  FitReport report;
+  FitStats stats;
 };
 
 // Fails on invalid data (ValidateDataset), fewer than 20 transitions, or

@@ -74,7 +74,7 @@ struct ProcessReport {
   double transitions_per_second = 0;
   double idle_share = 0;  // fraction of wall time spent waiting
   // Learner only: the time split of the last iteration and its transport
-  // figures.
+  // stats.
   double collection_s = 0, optimisation_s = 0, projection_s = 0,
          publication_s = 0;
   uint32_t live_actors = 0;

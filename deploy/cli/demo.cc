@@ -33,14 +33,14 @@ constexpr char kCartPoleDemo[] = R"pb(
   algorithm { remps { projection: PROJECTION_STATE_KERNEL } }
 )pb";
 
-Result<DemoReport> RunOne(const char* text, const DemoOptions& options) {
+Result<DemoStats> RunOne(const char* text, const DemoOptions& options) {
   REMPS_ASSIGN_OR_RETURN(const config::ExperimentConfig config,
                          ParseExperimentConfig(text, "built-in demo"));
   REMPS_RETURN_IF_ERROR(ValidateExperimentConfig(config));
   REMPS_ASSIGN_OR_RETURN(auto env, MakeEnvironment(config.environment()));
   REMPS_ASSIGN_OR_RETURN(
       auto policy, MakePolicy(config.policy(), env->spec(), options.seed));
-  DemoReport report;
+  DemoStats report;
   report.environment = env->spec().name;
   const auto theta = policy->params();
   report.theta_head.assign(theta.begin(),
@@ -111,16 +111,16 @@ Result<DemoOptions> ParseDemoOptions(const std::vector<std::string>& args) {
   return options;
 }
 
-Result<std::vector<DemoReport>> RunDemo(const DemoOptions& options) {
-  std::vector<DemoReport> reports;
+Result<std::vector<DemoStats>> RunDemo(const DemoOptions& options) {
+  std::vector<DemoStats> reports;
   for (const char* text : {kChainDemo, kCartPoleDemo}) {
-    REMPS_ASSIGN_OR_RETURN(DemoReport report, RunOne(text, options));
+    REMPS_ASSIGN_OR_RETURN(DemoStats report, RunOne(text, options));
     reports.push_back(std::move(report));
   }
   return reports;
 }
 
-std::string FormatDemoReport(const DemoReport& r) {
+std::string FormatDemoStats(const DemoStats& r) {
   char line[512];
   std::snprintf(
       line, sizeof line,
@@ -159,7 +159,7 @@ int DemoCommand(const std::vector<std::string>& args) {
     return kExitFailure;
   }
   for (const auto& report : *reports)
-    std::printf("%s\n", FormatDemoReport(report).c_str());
+    std::printf("%s\n", FormatDemoStats(report).c_str());
   return kExitOk;
 }
 

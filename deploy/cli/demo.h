@@ -21,7 +21,7 @@ struct DemoOptions {
   bool help_shown = false;  // --help or --version: nothing to run
 };
 
-struct DemoReport {
+struct DemoStats {
   std::string environment;
   std::vector<double> theta_head;  // the first policy parameters (at most 4)
   std::vector<double> omega;
@@ -39,10 +39,10 @@ struct DemoReport {
 Result<DemoOptions> ParseDemoOptions(const std::vector<std::string>& args);
 
 // Runs the demonstration on the chain and the cart-pole.
-Result<std::vector<DemoReport>> RunDemo(const DemoOptions& options);
+Result<std::vector<DemoStats>> RunDemo(const DemoOptions& options);
 
 // One human-readable line per report.
-std::string FormatDemoReport(const DemoReport& report);
+std::string FormatDemoStats(const DemoStats& report);
 
 // `remps demo ARGS`; the process exit status.
 int DemoCommand(const std::vector<std::string>& args);

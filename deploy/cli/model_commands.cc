@@ -282,9 +282,9 @@ int FitCommand(const std::vector<std::string>& args) {
   std::printf(
       "remps fit: held-out log-likelihood %.4f nats per transition (%zu "
       "transitions; train %.4f on %zu; best epoch %d); model written to %s\n",
-      fitted->report.held_out_log_likelihood,
-      fitted->report.held_out_transitions, fitted->report.train_log_likelihood,
-      fitted->report.train_transitions, fitted->report.best_epoch, out.c_str());
+      fitted->stats.held_out_log_likelihood,
+      fitted->stats.held_out_transitions, fitted->stats.train_log_likelihood,
+      fitted->stats.train_transitions, fitted->stats.best_epoch, out.c_str());
   return 0;
 }
 

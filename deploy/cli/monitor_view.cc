@@ -23,11 +23,11 @@ std::string Milliseconds(double seconds) {
 
 }  // namespace
 
-void MonitorView::Update(const ProcessReport& status, Clock::time_point now) {
-  if (run_id_.empty()) run_id_ = status.run_id;
-  if (status.run_id != run_id_) return;
-  const Seen seen{status, now};
-  switch (status.role) {
+void MonitorView::Update(const ProcessReport& report, Clock::time_point now) {
+  if (run_id_.empty()) run_id_ = report.run_id;
+  if (report.run_id != run_id_) return;
+  const Seen seen{report, now};
+  switch (report.role) {
     case ProcessReport::Role::kLearner:
       learner_ = seen;
       break;
@@ -35,7 +35,7 @@ void MonitorView::Update(const ProcessReport& status, Clock::time_point now) {
       configurator_ = seen;
       break;
     case ProcessReport::Role::kActor:
-      actors_[status.process_id] = seen;
+      actors_[report.process_id] = seen;
       break;
   }
 }
@@ -49,7 +49,7 @@ std::string MonitorView::Render(Clock::time_point now,
   };
   std::string out = fmt::format("run {}\n", run_id_.empty() ? "?" : run_id_);
   if (learner_) {
-    const ProcessReport& l = learner_->status;
+    const ProcessReport& l = learner_->report;
     out += fmt::format(
         "learner       iteration {}  {}  seen {}\n"
         "  last iteration: collection {} (publication {})  optimisation {}  "
@@ -65,7 +65,7 @@ std::string MonitorView::Render(Clock::time_point now,
     out += "learner       not heard of\n";
   }
   if (configurator_) {
-    const ProcessReport& c = configurator_->status;
+    const ProcessReport& c = configurator_->report;
     out += fmt::format("configurator  version {}  {}  seen {}\n",
                        c.configuration_version, c.message, age(*configurator_));
   } else {
@@ -75,7 +75,7 @@ std::string MonitorView::Render(Clock::time_point now,
                      "transitions/s", "episodes", "policy v", "config v",
                      "idle", "last seen");
   for (const auto& [id, seen] : actors_) {
-    const ProcessReport& a = seen.status;
+    const ProcessReport& a = seen.report;
     out += fmt::format("{:>6} {:>14} {:>10} {:>9} {:>9} {:>5.0f}%  {}\n", id,
                        Human(a.transitions_per_second), a.episodes,
                        a.policy_version, a.configuration_version,

@@ -1,10 +1,10 @@
-// The text of `remps monitor`: the latest status of every process of a run
+// The text of `remps monitor`: the latest report of every process of a run
 // (common/transport/messages.h ProcessReport), rendered as a table — per actor
 // transitions/s, episodes, versions, idle share and last seen; for the learner
 // the iteration, its time split (collection / optimisation / projection /
 // publication), ingest rate, live actors, stale and rejected batches; for the
 // configurator its last decision. Transport-free: the command feeds it what it
-// reads from the status topic.
+// reads from the report topic.
 
 #ifndef REMPS_DEPLOY_CLI_MONITOR_VIEW_H_
 #define REMPS_DEPLOY_CLI_MONITOR_VIEW_H_
@@ -25,14 +25,14 @@ class MonitorView {
   // Only messages of `run_id` are kept; empty: the first run heard of.
   explicit MonitorView(std::string run_id = "") : run_id_(std::move(run_id)) {}
 
-  void Update(const ProcessReport& status, Clock::time_point now);
+  void Update(const ProcessReport& report, Clock::time_point now);
 
   bool has_learner() const { return learner_.has_value(); }
   // True once the learner, the configurator and as many actors as the learner
   // counts live were heard of.
   bool complete() const {
     return learner_ && configurator_ && !actors_.empty() &&
-           actors_.size() >= learner_->status.live_actors;
+           actors_.size() >= learner_->report.live_actors;
   }
   size_t actor_count() const { return actors_.size(); }
   const std::string& run_id() const { return run_id_; }
@@ -44,7 +44,7 @@ class MonitorView {
 
  private:
   struct Seen {
-    ProcessReport status;
+    ProcessReport report;
     Clock::time_point at;
   };
 

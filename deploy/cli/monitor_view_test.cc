@@ -18,7 +18,7 @@ ProcessReport Actor(uint32_t id, double rate) {
           .idle_share = 0.25};
 }
 
-TEST(MonitorViewTest, ShowsEveryProcessWithItsFigures) {
+TEST(MonitorViewTest, ShowsEveryProcessWithItsStats) {
   MonitorView view;
   const auto t0 = MonitorView::Clock::now();
   view.Update(Actor(0, 9.5e6), t0);

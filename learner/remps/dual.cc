@@ -61,7 +61,7 @@ double ScaledDual(const Problem& p, double u, std::vector<double>& q,
   return value;
 }
 
-void FillDiagnostics(std::span<const double> rewards,
+void FillDualStats(std::span<const double> rewards,
                      std::span<const double> log_base, DualSolution& s) {
   s.primal = s.baseline_mean = s.kl = 0;
   double sum_sq = 0;
@@ -142,7 +142,7 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
     solution.x = 0;
     solution.description =
         "constant rewards: weights left at the sampling distribution";
-    FillDiagnostics(rewards, log_base, solution);
+    FillDualStats(rewards, log_base, solution);
     solution.dual_value = r_max;
     return solution;
   }
@@ -169,7 +169,7 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
     solution.description = "epsilon exceeds the largest reachable KL (" +
                       std::to_string(max_reachable_kl) +
                       "): all weight on the best samples";
-    FillDiagnostics(rewards, log_base, solution);
+    FillDualStats(rewards, log_base, solution);
     solution.dual_value = r_max;
     return solution;
   }
@@ -203,7 +203,7 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
     solution.description += " (at the lower bound of 1/eta)";
   if (minimum.x[0] >= high_u)
     solution.description += " (at the upper bound of 1/eta)";
-  FillDiagnostics(rewards, log_base, solution);
+  FillDualStats(rewards, log_base, solution);
   solution.dual_value = minimum.value * range + r_max;
   return solution;
 }

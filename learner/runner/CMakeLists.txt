@@ -1,6 +1,6 @@
 remps_library(NAME remps_learner_runner
-  SRCS metrics_writer.cc status_writer.cc algorithm_factory.cc runner.cc checkpoint_io.cc
-  HDRS metrics_writer.h status_writer.h algorithm_factory.h runner.h checkpoint_io.h
+  SRCS metrics_writer.cc transport_stats_writer.cc algorithm_factory.cc runner.cc checkpoint_io.cc
+  HDRS metrics_writer.h transport_stats_writer.h algorithm_factory.h runner.h checkpoint_io.h
   DEPS remps::learner::sampling remps::learner::baselines remps::learner::remps remps::registry remps::config)
 
 remps_test(NAME runner_test

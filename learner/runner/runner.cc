@@ -1,5 +1,7 @@
 #include "learner/runner/runner.h"
 
+#include "common/base/number_list.h"
+
 #include <google/protobuf/text_format.h>
 
 #include <chrono>
@@ -16,7 +18,7 @@
 #include "learner/runner/checkpoint_io.h"
 #include "learner/sampling/in_process_sampler.h"
 #include "learner/runner/metrics_writer.h"
-#include "learner/runner/status_writer.h"
+#include "learner/runner/transport_stats_writer.h"
 
 namespace remps {
 namespace {
@@ -25,6 +27,12 @@ using Clock = std::chrono::steady_clock;
 
 double Since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string Seconds(double s) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f", s);
+  return buffer;
 }
 
 std::string Vector(const std::vector<double>& v) {
@@ -49,8 +57,9 @@ std::string ProgressLine(const MetricsRow& row, uint64_t total) {
   char line[512];
   std::snprintf(
       line, sizeof line,
-      "iter %4llu/%llu  return %9s  reward %8s  J %s  eta %9s  kl %8s  "
-      "theta %s  omega %s  %.2fs",
+      "iteration %4llu (%llu/%llu)  return %9s  reward %8s  J %s  eta %9s  "
+      "kl %8s  theta %s  omega %s  %.2fs",
+      static_cast<unsigned long long>(row.iteration),
       static_cast<unsigned long long>(row.iteration + 1),
       static_cast<unsigned long long>(total),
       Number(row.return_mean, "%.3f").c_str(),
@@ -70,12 +79,9 @@ Status KeepMetricsBefore(const std::filesystem::path& path, uint64_t first) {
   std::getline(in, line);
   kept = line + "\n";
   while (std::getline(in, line)) {
-    try {
-      if (std::stoull(line.substr(0, line.find(','))) < first)
-        kept += line + "\n";
-    } catch (const std::exception&) {
-      // A torn last row: dropped.
-    }
+    // A torn last row (no number before its first comma) is dropped.
+    const auto iteration = ParseUnsigned(line.substr(0, line.find(',')));
+    if (iteration && *iteration < first) kept += line + "\n";
   }
   return WriteFileAtomically(path, kept);
 }
@@ -156,13 +162,16 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
   state::RunSummary summary;
   summary.set_run_id(config.name());
   *summary.mutable_config() = config;
+  // Iterations are numbered from 0 everywhere: the console, metrics.csv,
+  // status.csv, the monitor and the plots.
   const auto where = [iterations](uint64_t k) {
-    return "iteration " + std::to_string(k + 1) + "/" +
-           std::to_string(iterations);
+    return "iteration " + std::to_string(k) + " (of " +
+           std::to_string(iterations) + ")";
   };
   const auto run_start = Clock::now();
+  const double earlier_s = resumed ? resumed->elapsed_s() : 0;
   uint64_t total_transitions = resumed ? resumed->total_transitions() : 0;
-  std::optional<StatusWriter> status_writer;  // opened by the first figures
+  std::optional<TransportStatsWriter> transport_log;  // opened by the first stats
   for (uint64_t k = first; k < iterations; ++k) {
     const auto iteration_start = Clock::now();
     MetricsRow row{.iteration = k, .theta = theta, .omega = omega};
@@ -198,18 +207,18 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
     row.projection_s = step->projection_s;
     row.wall_s = Since(iteration_start);
     REMPS_RETURN_IF_ERROR(metrics.Write(row));
-    const IterationTimes times{.iteration = k,
+    const IterationStats times{.iteration = k,
                                .collection_s = row.collection_s,
                                .optimisation_s = row.optimisation_s,
                                .projection_s = row.projection_s,
                                .wall_s = row.wall_s};
     if (stats.transport) {
-      if (!status_writer) {
+      if (!transport_log) {
         REMPS_ASSIGN_OR_RETURN(
-            status_writer,
-            StatusWriter::Open(options.run_dir, resumed.has_value()));
+            transport_log,
+            TransportStatsWriter::Open(options.run_dir, resumed.has_value()));
       }
-      REMPS_RETURN_IF_ERROR(status_writer->Write(times, *stats.transport));
+      REMPS_RETURN_IF_ERROR(transport_log->Write(times, *stats.transport));
     }
     if (sampler) sampler->ReportIteration(times, stats);
     if (options.progress) options.progress(ProgressLine(row, iterations));
@@ -230,23 +239,30 @@ Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
     checkpoint.set_policy_version(k + 1);
     checkpoint.set_configuration_version(k + 1);
     checkpoint.set_total_transitions(total_transitions);
-    checkpoint.set_elapsed_s(Since(run_start));
+    checkpoint.set_elapsed_s(earlier_s + Since(run_start));
     algorithm->SaveState(checkpoint);
     REMPS_RETURN_IF_ERROR(
         WriteCheckpoint(options.run_dir / "checkpoint.pb", checkpoint));
   }
+  const double part_s = Since(run_start);
   RunOutcome outcome{.theta = theta,
                      .omega = omega,
                      .iterations = iterations,
-                     .wall_s = Since(run_start)};
+                     .wall_s = earlier_s + part_s};
   summary.set_status("completed");
   std::string text;
   google::protobuf::TextFormat::PrintToString(summary, &text);
   REMPS_RETURN_IF_ERROR(
       WriteFileAtomically(options.run_dir / "summary.txt", text));
   if (options.progress) {
+    // A resumed run reports the whole run, then the part this process ran.
+    const std::string part =
+        resumed ? " (resumed at iteration " + std::to_string(first) + ": " +
+                      std::to_string(iterations - first) + " iterations in " +
+                      Seconds(part_s) + " s)"
+                : "";
     options.progress("done: " + std::to_string(iterations) + " iterations in " +
-                     std::to_string(outcome.wall_s) + " s; final theta " +
+                     Seconds(outcome.wall_s) + " s" + part + "; final theta " +
                      Vector(theta) + " omega " + Vector(omega) +
                      "; run directory " + options.run_dir.string());
   }

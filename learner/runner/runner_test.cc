@@ -67,7 +67,11 @@ TEST_F(RunnerTest, WritesConfigMetricsAndSummary) {
           0),
       0u);
   EXPECT_EQ(lines[1].rfind("0,2000,4,", 0), 0u) << lines[1];
-  EXPECT_EQ(progress.size(), 5u);  // one line per iteration and a closing line
+  ASSERT_EQ(progress.size(), 5u);  // one line per iteration and a closing line
+  // The console numbers iterations as metrics.csv does, from 0.
+  EXPECT_EQ(progress[0].rfind("iteration    0 (1/4)", 0), 0u) << progress[0];
+  EXPECT_EQ(progress[3].rfind("iteration    3 (4/4)", 0), 0u) << progress[3];
+  EXPECT_EQ(progress[4].rfind("done: 4 iterations in ", 0), 0u) << progress[4];
   EXPECT_TRUE(std::filesystem::exists(dir_ / "config.txt"));
   EXPECT_TRUE(std::filesystem::exists(dir_ / "summary.txt"));
   // A large ε on the chain moves toward the global maximum θ = 1, ω = 0.
@@ -98,10 +102,21 @@ TEST_F(RunnerTest, AResumedRunEqualsAnUninterruptedOne) {
     first_half.set_iterations(3);
     ASSERT_TRUE(
         RunExperiment(first_half, {.run_dir = dir_ / "split"}).has_value());
-    const auto resumed =
-        RunExperiment(config, {.run_dir = dir_ / "split", .resume = true});
+    std::vector<std::string> progress;
+    const auto resumed = RunExperiment(
+        config,
+        {.run_dir = dir_ / "split",
+         .resume = true,
+         .progress = [&](const std::string& l) { progress.push_back(l); }});
     ASSERT_TRUE(whole.has_value() && resumed.has_value())
         << resumed.error().message();
+    // The closing line reports the whole run, then the resumed part.
+    ASSERT_FALSE(progress.empty());
+    EXPECT_EQ(progress.back().rfind("done: 6 iterations in ", 0), 0u)
+        << progress.back();
+    EXPECT_NE(progress.back().find("(resumed at iteration 3: 3 iterations in "),
+              std::string::npos)
+        << progress.back();
     EXPECT_EQ(resumed->theta, whole->theta) << algorithm;
     EXPECT_EQ(resumed->omega, whole->omega) << algorithm;
     const auto a = Lines(dir_ / "whole" / "metrics.csv");
@@ -146,7 +161,7 @@ TEST_F(RunnerTest, StateKernelOnTheChainFailsWithTheReason) {
       {.run_dir = dir_});
   ASSERT_FALSE(outcome.has_value());
   EXPECT_EQ(outcome.error().code(), ErrorCode::kNotIdentifiable);
-  EXPECT_NE(outcome.error().message().find("iteration 1/4"), std::string::npos);
+  EXPECT_NE(outcome.error().message().find("iteration 0 (of 4)"), std::string::npos);
 }
 
 TEST_F(RunnerTest, ALearnedModelReplacesTheExactOneInTheProjection) {

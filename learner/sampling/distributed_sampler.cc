@@ -131,7 +131,7 @@ Result<bool> DistributedSampler::Advance() {
 Status DistributedSampler::AwaitActors(Clock::TimePoint now) {
   if (!actors_deadline_) actors_deadline_ = now + options_.progress_timeout;
   TakeReports(now);
-  const uint32_t live = Figures(now).live_actors;
+  const uint32_t live = TransportStatsAt(now).live_actors;
   if (live < options_.min_actors) {
     if (now <= *actors_deadline_) return OkStatus();
     // Better a run with fewer actors than none: the results do not depend
@@ -270,7 +270,7 @@ Result<SampleStats> DistributedSampler::Finish() {
   const CollectionProgress progress = Progress(end);
   episode_length_estimate_ = EstimatedEpisodeLength(progress);
   SampleStats stats = ComputeSampleStats(out);
-  stats.transport = Figures(end);
+  stats.transport = TransportStatsAt(end);
   stats.applied_omega = std::move(it.applied_omega);
   stats.transport->publication_s =
       Seconds(it.collection_start - it.publication_start);
@@ -533,12 +533,12 @@ std::vector<uint32_t> DistributedSampler::TakeReports(Clock::TimePoint now) {
   return restarted;
 }
 
-TransportFigures DistributedSampler::Figures(Clock::TimePoint now) const {
-  TransportFigures figures;
-  figures.late_batches = accounting_.late;
-  figures.rejected_batches = accounting_.rejected_total();
+TransportStats DistributedSampler::TransportStatsAt(Clock::TimePoint now) const {
+  TransportStats stats;
+  stats.late_batches = accounting_.late;
+  stats.rejected_batches = accounting_.rejected_total();
   for (const auto& [actor, seen] : last_seen_) {
-    ActorFigures a{.actor_id = actor,
+    ActorStats a{.actor_id = actor,
                    .last_seen_s = Seconds(now - seen),
                    .live = Live(actor, now)};
     const auto report = actor_report_.find(actor);
@@ -550,10 +550,10 @@ TransportFigures DistributedSampler::Figures(Clock::TimePoint now) const {
       a.policy_version = report->second.policy_version;
       a.configuration_version = report->second.configuration_version;
     }
-    figures.live_actors += a.live;
-    figures.actors.push_back(a);
+    stats.live_actors += a.live;
+    stats.actors.push_back(a);
   }
-  return figures;
+  return stats;
 }
 
 void DistributedSampler::PublishReport(const ProcessReport& report) {
@@ -561,7 +561,7 @@ void DistributedSampler::PublishReport(const ProcessReport& report) {
   (void)own_reports_->Publish(report);
 }
 
-void DistributedSampler::ReportIteration(const IterationTimes& times,
+void DistributedSampler::ReportIteration(const IterationStats& times,
                                          const SampleStats& stats) {
   ProcessReport report{.run_id = options_.run_id,
                        .role = ProcessReport::Role::kLearner,

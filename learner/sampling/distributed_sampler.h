@@ -91,8 +91,8 @@ class DistributedSampler final : public Sampler {
                               TransitionBatch& out) override;
 
   // Publishes the learner's report: the iteration's time split and transport
-  // figures.
-  void ReportIteration(const IterationTimes& times,
+  // stats.
+  void ReportIteration(const IterationStats& times,
                        const SampleStats& stats) override;
 
   // The steps of Collect. Begin() keeps `out` until Finish().
@@ -119,7 +119,7 @@ class DistributedSampler final : public Sampler {
   Result<bool> CollectPass(Clock::TimePoint now);
   void WaitForTraffic();
 
-  // Takes the reports that arrived: actors' liveness and figures. Returns the
+  // Takes the reports that arrived: actors' liveness and stats. Returns the
   // actors whose id passed to a new process (a restart): the old process's
   // assignments will never be answered.
   std::vector<uint32_t> TakeReports(Clock::TimePoint now);
@@ -147,7 +147,7 @@ class DistributedSampler final : public Sampler {
   // Sends `actor` its next assignment; false if no more work is needed now.
   Result<bool> AssignTo(uint32_t actor, Clock::TimePoint now);
   CollectionProgress Progress(Clock::TimePoint now) const;
-  TransportFigures Figures(Clock::TimePoint now) const;
+  TransportStats TransportStatsAt(Clock::TimePoint now) const;
   void PublishReport(const ProcessReport& report);
 
   DistributedSamplerOptions options_;

@@ -24,7 +24,7 @@
 namespace remps {
 
 // One actor as the learner last heard of it (from its status messages).
-struct ActorFigures {
+struct ActorStats {
   uint32_t actor_id = 0;
   uint64_t transitions = 0, episodes = 0;  // produced over the run
   double transitions_per_second = 0;       // while simulating
@@ -35,7 +35,7 @@ struct ActorFigures {
 };
 
 // What a distributed sampler measured of one collection.
-struct TransportFigures {
+struct TransportStats {
   // Proposing ω, waiting for the configurator to apply it, publishing θ.
   double publication_s = 0;
   // Accepted transitions per second of the collection after publication.
@@ -44,7 +44,7 @@ struct TransportFigures {
   uint64_t late_batches = 0;      // over the run: work finished after its
                                   // iteration closed (expected, unused)
   uint64_t rejected_batches = 0;  // over the run: every other rejection
-  std::vector<ActorFigures> actors;
+  std::vector<ActorStats> actors;
 };
 
 // Statistics of a collected sample set.
@@ -56,14 +56,14 @@ struct SampleStats {
   double length_mean = 0;        // over finished episodes
   double reward_mean = 0;        // over transitions
   // Set by samplers that have a transport (the DDS one).
-  std::optional<TransportFigures> transport;
+  std::optional<TransportStats> transport;
   // The ω the samples were drawn under, if not the one asked for (a
   // configurator may clip it); the iteration continues from it.
   std::optional<std::vector<double>> applied_omega;
 };
 
 // The time split of a finished iteration, for samplers that report it.
-struct IterationTimes {
+struct IterationStats {
   uint64_t iteration = 0;
   double collection_s = 0, optimisation_s = 0, projection_s = 0, wall_s = 0;
 };
@@ -84,7 +84,7 @@ class Sampler {
 
   // Told after each iteration (the DDS sampler publishes the learner's status
   // with it).
-  virtual void ReportIteration(const IterationTimes&, const SampleStats&) {}
+  virtual void ReportIteration(const IterationStats&, const SampleStats&) {}
 };
 
 }  // namespace remps

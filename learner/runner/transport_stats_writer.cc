@@ -1,4 +1,4 @@
-#include "learner/runner/status_writer.h"
+#include "learner/runner/transport_stats_writer.h"
 
 #include <fmt/format.h>
 
@@ -23,23 +23,23 @@ Result<std::ofstream> OpenCsv(const std::filesystem::path& path,
 
 }  // namespace
 
-Result<StatusWriter> StatusWriter::Open(const std::filesystem::path& run_dir,
+Result<TransportStatsWriter> TransportStatsWriter::Open(const std::filesystem::path& run_dir,
                                         bool append) {
   REMPS_ASSIGN_OR_RETURN(std::ofstream status, OpenCsv(run_dir / "status.csv",
                                                        kStatusHeader, append));
   REMPS_ASSIGN_OR_RETURN(std::ofstream actors, OpenCsv(run_dir / "actors.csv",
                                                        kActorsHeader, append));
-  return StatusWriter(std::move(status), std::move(actors));
+  return TransportStatsWriter(std::move(status), std::move(actors));
 }
 
-Status StatusWriter::Write(const IterationTimes& t, const TransportFigures& f) {
+Status TransportStatsWriter::Write(const IterationStats& t, const TransportStats& f) {
   status_ << fmt::format(
                  "{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.0f},{},{},{}\n",
                  t.iteration, t.collection_s, t.optimisation_s, t.projection_s,
                  f.publication_s, t.wall_s, f.ingest_per_second, f.live_actors,
                  f.late_batches, f.rejected_batches)
           << std::flush;
-  for (const ActorFigures& a : f.actors) {
+  for (const ActorStats& a : f.actors) {
     actors_ << fmt::format(
         "{},{},{},{},{},{:.0f},{:.4f},{},{},{:.3f}\n", t.iteration, a.actor_id,
         a.live ? 1 : 0, a.transitions, a.episodes, a.transitions_per_second,
