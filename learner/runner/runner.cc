@@ -104,169 +104,237 @@ Status PrepareRunDir(const config::ExperimentConfig& config,
   return WriteFileAtomically(dir / "config.txt", text);
 }
 
+// One run of an experiment, in the steps RunExperiment takes: build the
+// parts, restore or prepare the run directory, then per iteration collect,
+// step the algorithm, record and checkpoint, and finally write the summary.
+class ExperimentRun {
+ public:
+  ExperimentRun(const config::ExperimentConfig& config,
+                const RunOptions& options)
+      : config_(config),
+        options_(options),
+        iterations_(config.has_iterations() ? config.iterations() : 100),
+        seed_(config.has_seed() ? config.seed() : 1) {
+    summary_.set_run_id(config.name());
+    *summary_.mutable_config() = config;
+  }
+
+  Status Build();
+  Status RestoreOrPrepare();
+  Status RunIterations();
+  Result<RunOutcome> Finish();
+
+ private:
+  // "iteration k (of N)": iterations are numbered from 0 everywhere — the
+  // console, metrics.csv, status.csv, the monitor and the plots.
+  std::string Where(uint64_t k) const {
+    return "iteration " + std::to_string(k) + " (of " +
+           std::to_string(iterations_) + ")";
+  }
+  Status RunIteration(uint64_t k);
+  Result<SampleStats> CollectSamples(uint64_t k, MetricsRow& row);
+  Status RecordIteration(const MetricsRow& row, const SampleStats& stats);
+  Status WriteCheckpoint(uint64_t completed);
+
+  const config::ExperimentConfig& config_;
+  const RunOptions& options_;
+  const uint64_t iterations_, seed_;
+  std::unique_ptr<ConfMdp> env_;
+  std::unique_ptr<Policy> policy_;
+  std::unique_ptr<Algorithm> algorithm_;
+  std::unique_ptr<Sampler> sampler_;
+  std::optional<state::Checkpoint> resumed_;
+  std::optional<MetricsWriter> metrics_;
+  std::optional<TransportStatsWriter> transport_log_;  // opened by the first stats
+  std::optional<TransitionBatch> batch_;
+  state::RunSummary summary_;
+  std::vector<double> theta_, omega_;
+  uint64_t first_ = 0, total_transitions_ = 0;
+  double earlier_s_ = 0;  // wall time of the parts before a resume
+  Clock::time_point start_ = Clock::now();
+};
+
+Status ExperimentRun::Build() {
+  REMPS_ASSIGN_OR_RETURN(env_, MakeEnvironment(config_.environment()));
+  REMPS_ASSIGN_OR_RETURN(policy_,
+                         MakePolicy(config_.policy(), env_->spec(), seed_));
+  REMPS_ASSIGN_OR_RETURN(algorithm_,
+                         MakeAlgorithm(config_, env_->spec(), *policy_));
+  if (options_.make_sampler) {
+    REMPS_ASSIGN_OR_RETURN(sampler_,
+                           options_.make_sampler(*env_, *policy_, seed_));
+  } else {
+    const int threads =
+        config_.has_sampler_threads() ? config_.sampler_threads() : 1;
+    REMPS_ASSIGN_OR_RETURN(
+        sampler_, InProcessSampler::Create(*env_, *policy_, seed_, threads,
+                                           EpisodeLimit(config_)));
+  }
+  return OkStatus();
+}
+
+Status ExperimentRun::RestoreOrPrepare() {
+  if (!options_.resume) return PrepareRunDir(config_, options_.run_dir);
+  REMPS_ASSIGN_OR_RETURN(resumed_,
+                         ReadCheckpoint(options_.run_dir / "checkpoint.pb"));
+  REMPS_RETURN_IF_ERROR(CheckResumable(resumed_->config(), config_));
+  REMPS_RETURN_IF_ERROR(policy_->SetParams(
+      std::vector<double>(resumed_->theta().begin(), resumed_->theta().end())));
+  REMPS_RETURN_IF_ERROR(env_->Configure(
+      std::vector<double>(resumed_->omega().begin(), resumed_->omega().end())));
+  REMPS_RETURN_IF_ERROR(algorithm_->RestoreState(*resumed_));
+  first_ = resumed_->completed_iterations();
+  total_transitions_ = resumed_->total_transitions();
+  earlier_s_ = resumed_->elapsed_s();
+  return KeepMetricsBefore(options_.run_dir / "metrics.csv", first_);
+}
+
+Status ExperimentRun::RunIterations() {
+  theta_.assign(policy_->params().begin(), policy_->params().end());
+  omega_.assign(env_->configuration().begin(), env_->configuration().end());
+  REMPS_ASSIGN_OR_RETURN(
+      metrics_, MetricsWriter::Open(options_.run_dir / "metrics.csv",
+                                    static_cast<int>(theta_.size()),
+                                    static_cast<int>(omega_.size()),
+                                    resumed_.has_value()));
+  const uint64_t budget =
+      TransitionBudget(config_, env_->spec().max_episode_steps);
+  batch_.emplace(env_->spec().observation_space.dim(),
+                 env_->spec().action_space.dim(),
+                 algorithm_->uses_samples() ? budget : 1);
+  start_ = Clock::now();
+  for (uint64_t k = first_; k < iterations_; ++k)
+    REMPS_RETURN_IF_ERROR(RunIteration(k));
+  return OkStatus();
+}
+
+Status ExperimentRun::RunIteration(uint64_t k) {
+  const auto iteration_start = Clock::now();
+  MetricsRow row{.iteration = k, .theta = theta_, .omega = omega_};
+  SampleStats stats;
+  if (algorithm_->uses_samples()) {
+    Result<SampleStats> collected = CollectSamples(k, row);
+    if (!collected) return std::unexpected(collected.error());
+    stats = std::move(*collected);
+  }
+  row.collection_s = Since(iteration_start);
+  row.j_exact = ExactAverageReward(config_.environment(), theta_, omega_);
+  const Result<IterationResult> step = algorithm_->Step(
+      {.samples = algorithm_->uses_samples() ? &*batch_ : nullptr,
+       .theta = theta_,
+       .omega = omega_,
+       .iteration = k});
+  if (!step) return std::unexpected(step.error().WithContext(Where(k)));
+  row.primal = step->primal;
+  row.eta = step->eta;
+  row.kl = step->kl;
+  row.ess = step->ess;
+  row.optimisation_s = step->optimisation_s;
+  row.projection_s = step->projection_s;
+  row.wall_s = Since(iteration_start);
+  REMPS_RETURN_IF_ERROR(RecordIteration(row, stats));
+  theta_ = step->theta;
+  omega_ = step->omega;
+  total_transitions_ += row.samples;
+  return WriteCheckpoint(k + 1);
+}
+
+Result<SampleStats> ExperimentRun::CollectSamples(uint64_t k, MetricsRow& row) {
+  Result<SampleStats> collected = sampler_->Collect(theta_, omega_, k, *batch_);
+  if (!collected)
+    return std::unexpected(collected.error().WithContext(Where(k)));
+  // The configurator may have clipped ω: the iteration continues from the ω
+  // the samples were drawn under.
+  if (collected->applied_omega) {
+    omega_ = *collected->applied_omega;
+    row.omega = omega_;
+  }
+  row.samples = collected->transitions;
+  row.episodes = collected->episodes;
+  row.return_mean = collected->return_mean;
+  row.length_mean = collected->length_mean;
+  row.reward_mean = collected->reward_mean;
+  return collected;
+}
+
+Status ExperimentRun::RecordIteration(const MetricsRow& row,
+                                      const SampleStats& stats) {
+  REMPS_RETURN_IF_ERROR(metrics_->Write(row));
+  const IterationStats times{.iteration = row.iteration,
+                             .collection_s = row.collection_s,
+                             .optimisation_s = row.optimisation_s,
+                             .projection_s = row.projection_s,
+                             .wall_s = row.wall_s};
+  if (stats.transport) {
+    if (!transport_log_) {
+      REMPS_ASSIGN_OR_RETURN(
+          transport_log_,
+          TransportStatsWriter::Open(options_.run_dir, resumed_.has_value()));
+    }
+    REMPS_RETURN_IF_ERROR(transport_log_->Write(times, *stats.transport));
+  }
+  sampler_->ReportIteration(times, stats);
+  if (options_.progress) options_.progress(ProgressLine(row, iterations_));
+  auto* summary_row = summary_.add_iterations();
+  summary_row->set_iteration(row.iteration);
+  summary_row->set_samples(row.samples);
+  summary_row->set_return_mean(row.return_mean);
+  if (row.j_exact) summary_row->set_j_exact(*row.j_exact);
+  return OkStatus();
+}
+
+Status ExperimentRun::WriteCheckpoint(uint64_t completed) {
+  state::Checkpoint checkpoint;
+  checkpoint.set_run_id(config_.name());
+  *checkpoint.mutable_config() = config_;
+  checkpoint.set_completed_iterations(completed);
+  for (double t : theta_) checkpoint.add_theta(t);
+  for (double w : omega_) checkpoint.add_omega(w);
+  checkpoint.set_policy_version(completed);
+  checkpoint.set_configuration_version(completed);
+  checkpoint.set_total_transitions(total_transitions_);
+  checkpoint.set_elapsed_s(earlier_s_ + Since(start_));
+  algorithm_->SaveState(checkpoint);
+  return remps::WriteCheckpoint(options_.run_dir / "checkpoint.pb", checkpoint);
+}
+
+Result<RunOutcome> ExperimentRun::Finish() {
+  const double part_s = Since(start_);
+  RunOutcome outcome{.theta = theta_,
+                     .omega = omega_,
+                     .iterations = iterations_,
+                     .wall_s = earlier_s_ + part_s};
+  summary_.set_status("completed");
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(summary_, &text);
+  REMPS_RETURN_IF_ERROR(
+      WriteFileAtomically(options_.run_dir / "summary.txt", text));
+  if (options_.progress) {
+    // A resumed run reports the whole run, then the part this process ran.
+    const std::string part =
+        resumed_ ? " (resumed at iteration " + std::to_string(first_) + ": " +
+                       std::to_string(iterations_ - first_) +
+                       " iterations in " + Seconds(part_s) + " s)"
+                 : "";
+    options_.progress("done: " + std::to_string(iterations_) +
+                      " iterations in " + Seconds(outcome.wall_s) + " s" +
+                      part + "; final theta " + Vector(theta_) + " omega " +
+                      Vector(omega_) + "; run directory " +
+                      options_.run_dir.string());
+  }
+  return outcome;
+}
+
 }  // namespace
 
 Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
                                  const RunOptions& options) {
   REMPS_RETURN_IF_ERROR(ValidateExperimentConfig(config));
-  REMPS_ASSIGN_OR_RETURN(std::unique_ptr<ConfMdp> env,
-                         MakeEnvironment(config.environment()));
-  const uint64_t seed = config.has_seed() ? config.seed() : 1;
-  REMPS_ASSIGN_OR_RETURN(std::unique_ptr<Policy> policy,
-                         MakePolicy(config.policy(), env->spec(), seed));
-  REMPS_ASSIGN_OR_RETURN(std::unique_ptr<Algorithm> algorithm,
-                         MakeAlgorithm(config, env->spec(), *policy));
-  const int threads =
-      config.has_sampler_threads() ? config.sampler_threads() : 1;
-  std::unique_ptr<Sampler> sampler;
-  if (options.make_sampler) {
-    REMPS_ASSIGN_OR_RETURN(sampler, options.make_sampler(*env, *policy, seed));
-  } else {
-    REMPS_ASSIGN_OR_RETURN(
-        sampler, InProcessSampler::Create(*env, *policy, seed, threads,
-                                          EpisodeLimit(config)));
-  }
-  uint64_t first = 0;
-  std::optional<state::Checkpoint> resumed;
-  if (options.resume) {
-    REMPS_ASSIGN_OR_RETURN(resumed,
-                           ReadCheckpoint(options.run_dir / "checkpoint.pb"));
-    REMPS_RETURN_IF_ERROR(CheckResumable(resumed->config(), config));
-    REMPS_RETURN_IF_ERROR(policy->SetParams(
-        std::vector<double>(resumed->theta().begin(), resumed->theta().end())));
-    REMPS_RETURN_IF_ERROR(env->Configure(
-        std::vector<double>(resumed->omega().begin(), resumed->omega().end())));
-    REMPS_RETURN_IF_ERROR(algorithm->RestoreState(*resumed));
-    first = resumed->completed_iterations();
-    REMPS_RETURN_IF_ERROR(
-        KeepMetricsBefore(options.run_dir / "metrics.csv", first));
-  } else {
-    REMPS_RETURN_IF_ERROR(PrepareRunDir(config, options.run_dir));
-  }
-
-  const uint64_t iterations =
-      config.has_iterations() ? config.iterations() : 100;
-  const uint64_t budget =
-      TransitionBudget(config, env->spec().max_episode_steps);
-  std::vector<double> theta(policy->params().begin(), policy->params().end());
-  std::vector<double> omega(env->configuration().begin(),
-                            env->configuration().end());
-  REMPS_ASSIGN_OR_RETURN(
-      MetricsWriter metrics,
-      MetricsWriter::Open(options.run_dir / "metrics.csv",
-                          static_cast<int>(theta.size()),
-                          static_cast<int>(omega.size()), resumed.has_value()));
-  TransitionBatch batch(env->spec().observation_space.dim(),
-                        env->spec().action_space.dim(),
-                        algorithm->uses_samples() ? budget : 1);
-  state::RunSummary summary;
-  summary.set_run_id(config.name());
-  *summary.mutable_config() = config;
-  // Iterations are numbered from 0 everywhere: the console, metrics.csv,
-  // status.csv, the monitor and the plots.
-  const auto where = [iterations](uint64_t k) {
-    return "iteration " + std::to_string(k) + " (of " +
-           std::to_string(iterations) + ")";
-  };
-  const auto run_start = Clock::now();
-  const double earlier_s = resumed ? resumed->elapsed_s() : 0;
-  uint64_t total_transitions = resumed ? resumed->total_transitions() : 0;
-  std::optional<TransportStatsWriter> transport_log;  // opened by the first stats
-  for (uint64_t k = first; k < iterations; ++k) {
-    const auto iteration_start = Clock::now();
-    MetricsRow row{.iteration = k, .theta = theta, .omega = omega};
-    SampleStats stats;
-    if (algorithm->uses_samples()) {
-      Result<SampleStats> collected = sampler->Collect(theta, omega, k, batch);
-      if (!collected)
-        return std::unexpected(collected.error().WithContext(where(k)));
-      stats = std::move(*collected);
-      if (stats.applied_omega) {
-        omega = *stats.applied_omega;
-        row.omega = omega;
-      }
-      row.samples = stats.transitions;
-      row.episodes = stats.episodes;
-      row.return_mean = stats.return_mean;
-      row.length_mean = stats.length_mean;
-      row.reward_mean = stats.reward_mean;
-    }
-    row.collection_s = Since(iteration_start);
-    row.j_exact = ExactAverageReward(config.environment(), theta, omega);
-    const Result<IterationResult> step = algorithm->Step(
-        {.samples = algorithm->uses_samples() ? &batch : nullptr,
-         .theta = theta,
-         .omega = omega,
-         .iteration = k});
-    if (!step) return std::unexpected(step.error().WithContext(where(k)));
-    row.primal = step->primal;
-    row.eta = step->eta;
-    row.kl = step->kl;
-    row.ess = step->ess;
-    row.optimisation_s = step->optimisation_s;
-    row.projection_s = step->projection_s;
-    row.wall_s = Since(iteration_start);
-    REMPS_RETURN_IF_ERROR(metrics.Write(row));
-    const IterationStats times{.iteration = k,
-                               .collection_s = row.collection_s,
-                               .optimisation_s = row.optimisation_s,
-                               .projection_s = row.projection_s,
-                               .wall_s = row.wall_s};
-    if (stats.transport) {
-      if (!transport_log) {
-        REMPS_ASSIGN_OR_RETURN(
-            transport_log,
-            TransportStatsWriter::Open(options.run_dir, resumed.has_value()));
-      }
-      REMPS_RETURN_IF_ERROR(transport_log->Write(times, *stats.transport));
-    }
-    if (sampler) sampler->ReportIteration(times, stats);
-    if (options.progress) options.progress(ProgressLine(row, iterations));
-    auto* summary_row = summary.add_iterations();
-    summary_row->set_iteration(k);
-    summary_row->set_samples(row.samples);
-    summary_row->set_return_mean(row.return_mean);
-    if (row.j_exact) summary_row->set_j_exact(*row.j_exact);
-    theta = step->theta;
-    omega = step->omega;
-    total_transitions += row.samples;
-    state::Checkpoint checkpoint;
-    checkpoint.set_run_id(config.name());
-    *checkpoint.mutable_config() = config;
-    checkpoint.set_completed_iterations(k + 1);
-    for (double t : theta) checkpoint.add_theta(t);
-    for (double w : omega) checkpoint.add_omega(w);
-    checkpoint.set_policy_version(k + 1);
-    checkpoint.set_configuration_version(k + 1);
-    checkpoint.set_total_transitions(total_transitions);
-    checkpoint.set_elapsed_s(earlier_s + Since(run_start));
-    algorithm->SaveState(checkpoint);
-    REMPS_RETURN_IF_ERROR(
-        WriteCheckpoint(options.run_dir / "checkpoint.pb", checkpoint));
-  }
-  const double part_s = Since(run_start);
-  RunOutcome outcome{.theta = theta,
-                     .omega = omega,
-                     .iterations = iterations,
-                     .wall_s = earlier_s + part_s};
-  summary.set_status("completed");
-  std::string text;
-  google::protobuf::TextFormat::PrintToString(summary, &text);
-  REMPS_RETURN_IF_ERROR(
-      WriteFileAtomically(options.run_dir / "summary.txt", text));
-  if (options.progress) {
-    // A resumed run reports the whole run, then the part this process ran.
-    const std::string part =
-        resumed ? " (resumed at iteration " + std::to_string(first) + ": " +
-                      std::to_string(iterations - first) + " iterations in " +
-                      Seconds(part_s) + " s)"
-                : "";
-    options.progress("done: " + std::to_string(iterations) + " iterations in " +
-                     Seconds(outcome.wall_s) + " s" + part + "; final theta " +
-                     Vector(theta) + " omega " + Vector(omega) +
-                     "; run directory " + options.run_dir.string());
-  }
-  return outcome;
+  ExperimentRun run(config, options);
+  REMPS_RETURN_IF_ERROR(run.Build());
+  REMPS_RETURN_IF_ERROR(run.RestoreOrPrepare());
+  REMPS_RETURN_IF_ERROR(run.RunIterations());
+  return run.Finish();
 }
 
 }  // namespace remps
