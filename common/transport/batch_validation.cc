@@ -70,33 +70,35 @@ std::string_view BatchRejectionName(BatchRejection rejection) {
   return "unknown";
 }
 
-BatchVerdict ValidateBatch(const BatchMessage& m,
-                           const BatchExpectation& expected,
-                           const std::map<uint32_t, uint64_t>& last_sequence) {
-  const std::string who = "batch " + std::to_string(m.sequence_number) +
-                          " of actor " + std::to_string(m.actor_id);
+namespace {
+
+using Check = std::optional<BatchVerdict>;  // a rejection, or nothing
+
+Check CheckHeader(const BatchMessage& m, const BatchExpectation& expected,
+                  const std::map<uint32_t, uint64_t>& last_sequence,
+                  const std::string& who) {
   if (m.run_id != expected.run_id) {
     return Reject(BatchRejection::kUnknownRun,
                   who + " is for run '" + m.run_id + "'");
   }
   const uint64_t p = m.policy_version, c = m.configuration_version;
-  if (p < expected.policy_version || c < expected.configuration_version) {
-    return Reject(
-        BatchRejection::kStaleVersion,
-        who + " has versions " + std::to_string(p) + "/" + std::to_string(c));
-  }
-  if (p > expected.policy_version || c > expected.configuration_version) {
-    return Reject(
-        BatchRejection::kFutureVersion,
-        who + " has versions " + std::to_string(p) + "/" + std::to_string(c));
-  }
+  const std::string versions =
+      who + " has versions " + std::to_string(p) + "/" + std::to_string(c);
+  if (p < expected.policy_version || c < expected.configuration_version)
+    return Reject(BatchRejection::kStaleVersion, versions);
+  if (p > expected.policy_version || c > expected.configuration_version)
+    return Reject(BatchRejection::kFutureVersion, versions);
   const auto last = last_sequence.find(m.actor_id);
   if (last != last_sequence.end() && m.sequence_number <= last->second) {
     return Reject(
         BatchRejection::kRepeatedSequence,
         who + " comes after sequence number " + std::to_string(last->second));
   }
-  const TransitionBatch& b = m.batch;
+  return std::nullopt;
+}
+
+Check CheckShape(const TransitionBatch& b, const BatchExpectation& expected,
+                 const std::string& who) {
   if (b.size() == 0 || b.size() > expected.max_transitions) {
     return Reject(BatchRejection::kAbsurdSize,
                   who + " has " + std::to_string(b.size()) + " transitions");
@@ -109,6 +111,11 @@ BatchVerdict ValidateBatch(const BatchMessage& m,
                       " and actions of " + std::to_string(b.action_dim()) +
                       " values");
   }
+  return std::nullopt;
+}
+
+Check CheckValues(const TransitionBatch& b, const Space& action_space,
+                  const std::string& who) {
   // Whole columns at a time (this runs on every batch of the learner's ingest
   // path); the rare failure is then located for the message.
   const TransitionColumns columns = b.columns();
@@ -130,20 +137,24 @@ BatchVerdict ValidateBatch(const BatchMessage& m,
                         " has an unknown done flag");
     }
   }
-  if (const auto out_of_range = FirstActionOutOfRange(b, spec.action_space)) {
+  if (const auto out_of_range = FirstActionOutOfRange(b, action_space)) {
     std::vector<double> action(b.action(*out_of_range).begin(),
                                b.action(*out_of_range).end());
-    const Status valid = spec.action_space.Validate(action, "action");
+    const Status valid = action_space.Validate(action, "action");
     return Reject(
         BatchRejection::kActionOutOfRange,
         who + " transition " + std::to_string(*out_of_range) + ": " +
             (valid ? std::string("out of range") : valid.error().message()));
   }
-  // Actors simulate whole episodes: each run of one episode id ends with a
-  // terminal or time-limit step, has no such step before, and is no longer than
-  // the step limit.
-  const size_t max_steps =
-      static_cast<size_t>(std::max(spec.max_episode_steps, 1));
+  return std::nullopt;
+}
+
+// Actors simulate whole episodes: each run of one episode id ends with a
+// terminal or time-limit step, has no such step before, and is no longer than
+// the step limit.
+Check CheckEpisodes(const TransitionBatch& b, int max_episode_steps,
+                    const std::string& who) {
+  const size_t max_steps = static_cast<size_t>(std::max(max_episode_steps, 1));
   for (size_t i = 0; i < b.size();) {
     size_t j = i;
     while (j < b.size() && b.episode_id(j) == b.episode_id(i)) ++j;
@@ -159,6 +170,24 @@ BatchVerdict ValidateBatch(const BatchMessage& m,
     }
     i = j;
   }
+  return std::nullopt;
+}
+
+}  // namespace
+
+BatchVerdict ValidateBatch(const BatchMessage& m,
+                           const BatchExpectation& expected,
+                           const std::map<uint32_t, uint64_t>& last_sequence) {
+  const std::string who = "batch " + std::to_string(m.sequence_number) +
+                          " of actor " + std::to_string(m.actor_id);
+  const EnvSpec& spec = *expected.spec;
+  if (Check rejected = CheckHeader(m, expected, last_sequence, who))
+    return *rejected;
+  if (Check rejected = CheckShape(m.batch, expected, who)) return *rejected;
+  if (Check rejected = CheckValues(m.batch, spec.action_space, who))
+    return *rejected;
+  if (Check rejected = CheckEpisodes(m.batch, spec.max_episode_steps, who))
+    return *rejected;
   return {.accepted = true};
 }
 

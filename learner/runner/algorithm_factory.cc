@@ -100,92 +100,116 @@ int Threads(const config::ExperimentConfig& config) {
              : 1;
 }
 
+using MadeAlgorithm = Result<std::unique_ptr<Algorithm>>;
+
+MadeAlgorithm MakeExactRemps(const config::ExperimentConfig& config,
+                             const EnvSpec& spec, const Policy& policy,
+                             std::shared_ptr<const TransitionModel> model) {
+  const auto& r = config.algorithm().remps();
+  REMPS_ASSIGN_OR_RETURN(FiniteCmdpFamily family,
+                         MakeFiniteFamily(config.environment()));
+  return std::unique_ptr<Algorithm>(new ExactRempsAlgorithm(
+      {.epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
+       .policy_l2 = r.policy_l2()},
+      policy.Clone(), std::move(model), std::move(family), spec));
+}
+
+MadeAlgorithm MakeRemps(const config::ExperimentConfig& config,
+                        const EnvSpec& spec, const Policy& policy) {
+  const auto& r = config.algorithm().remps();
+  REMPS_ASSIGN_OR_RETURN(
+      auto model, ProjectionModel(config, r.mis_specified_chain_model()));
+  REMPS_ASSIGN_OR_RETURN(const Projection projection,
+                         ToProjection(r.projection()));
+  if (r.exact()) {
+    if (projection != Projection::kStationary ||
+        r.mis_specified_chain_model()) {
+      return InvalidArgumentError(
+          "algorithm.remps.exact needs projection PROJECTION_STATIONARY and "
+          "the consistent model");
+    }
+    return MakeExactRemps(config, spec, policy, std::move(model));
+  }
+  if (r.configuration_bias_correction() &&
+      projection != Projection::kDisjoint) {
+    return InvalidArgumentError(
+        "algorithm.remps.configuration_bias_correction needs projection "
+        "PROJECTION_DISJOINT");
+  }
+  const RempsOptions options{
+      .epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
+      .dual_regularisation = r.dual_regularisation(),
+      .projection = projection,
+      .policy_l2 = r.policy_l2(),
+      .configuration_bias_correction = r.configuration_bias_correction(),
+      .num_threads = Threads(config)};
+  return std::unique_ptr<Algorithm>(
+      new RempsAlgorithm(options, policy.Clone(), std::move(model), spec));
+}
+
+MadeAlgorithm MakeReps(const config::ExperimentConfig& config,
+                       const EnvSpec& spec, const Policy& policy) {
+  const auto& r = config.algorithm().reps();
+  // REPS projects the policy alone and needs no model: an environment
+  // without an exact one (the racing task) runs it without.
+  std::shared_ptr<const TransitionModel> model;
+  if (auto made = ProjectionModel(config, false)) {
+    model = std::move(*made);
+  } else if (!config.model().learned_model_path().empty()) {
+    return std::unexpected(made.error());
+  }
+  const RempsOptions options{.epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
+                             .projection = Projection::kPolicyOnly,
+                             .policy_l2 = r.policy_l2(),
+                             .num_threads = Threads(config)};
+  return std::unique_ptr<Algorithm>(
+      new RempsAlgorithm(options, policy.Clone(), std::move(model), spec));
+}
+
+MadeAlgorithm MakeGpomdp(const config::ExperimentConfig& config,
+                         const EnvSpec& spec, const Policy& policy) {
+  const auto& g = config.algorithm().gpomdp();
+  REMPS_ASSIGN_OR_RETURN(auto model, ProjectionModel(config, false));
+  const GpomdpOptions options{
+      .learning_rate = g.has_learning_rate() ? g.learning_rate() : 1e-2,
+      .discount = g.has_discount() ? g.discount() : 1.0,
+      .standardise_rewards =
+          g.has_standardise_rewards() ? g.standardise_rewards() : true,
+      .reinforce = g.reinforce()};
+  return std::unique_ptr<Algorithm>(
+      new GpomdpAlgorithm(options, policy.Clone(), std::move(model), spec));
+}
+
+MadeAlgorithm MakeSpmi(const config::ExperimentConfig& config,
+                       const EnvSpec& spec, const Policy& policy) {
+  const auto& sp = config.algorithm().spmi();
+  REMPS_ASSIGN_OR_RETURN(const SpmiVariant variant,
+                         ToSpmiVariant(sp.variant()));
+  REMPS_ASSIGN_OR_RETURN(FiniteCmdpFamily family,
+                         MakeFiniteFamily(config.environment()));
+  REMPS_ASSIGN_OR_RETURN(
+      auto made,
+      SpmiAlgorithm::Create(
+          {.variant = variant,
+           .discount = sp.has_discount() ? sp.discount() : 0.99},
+          policy.Clone(), std::move(family), spec));
+  return std::unique_ptr<Algorithm>(std::move(made));
+}
+
 }  // namespace
 
 Result<std::unique_ptr<Algorithm>> MakeAlgorithm(
     const config::ExperimentConfig& config, const EnvSpec& spec,
     const Policy& policy) {
-  const auto& algorithm = config.algorithm();
-  switch (algorithm.kind_case()) {
-    case config::AlgorithmConfig::kRemps: {
-      const auto& r = algorithm.remps();
-      REMPS_ASSIGN_OR_RETURN(
-          auto model, ProjectionModel(config, r.mis_specified_chain_model()));
-      REMPS_ASSIGN_OR_RETURN(const Projection projection,
-                             ToProjection(r.projection()));
-      if (r.exact()) {
-        if (projection != Projection::kStationary ||
-            r.mis_specified_chain_model()) {
-          return InvalidArgumentError(
-              "algorithm.remps.exact needs projection PROJECTION_STATIONARY "
-              "and the "
-              "consistent model");
-        }
-        REMPS_ASSIGN_OR_RETURN(FiniteCmdpFamily family,
-                               MakeFiniteFamily(config.environment()));
-        return std::unique_ptr<Algorithm>(new ExactRempsAlgorithm(
-            {.epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
-             .policy_l2 = r.policy_l2()},
-            policy.Clone(), std::move(model), std::move(family), spec));
-      }
-      if (r.configuration_bias_correction() &&
-          projection != Projection::kDisjoint) {
-        return InvalidArgumentError(
-            "algorithm.remps.configuration_bias_correction needs projection "
-            "PROJECTION_DISJOINT");
-      }
-      RempsOptions options{
-          .epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
-          .dual_regularisation = r.dual_regularisation(),
-          .projection = projection,
-          .policy_l2 = r.policy_l2(),
-          .configuration_bias_correction = r.configuration_bias_correction(),
-          .num_threads = Threads(config)};
-      return std::unique_ptr<Algorithm>(
-          new RempsAlgorithm(options, policy.Clone(), std::move(model), spec));
-    }
-    case config::AlgorithmConfig::kReps: {
-      const auto& r = algorithm.reps();
-      // REPS projects the policy alone and needs no model: an environment
-      // without an exact one (the racing task) runs it without.
-      std::shared_ptr<const TransitionModel> model;
-      if (auto made = ProjectionModel(config, false)) {
-        model = std::move(*made);
-      } else if (!config.model().learned_model_path().empty()) {
-        return std::unexpected(made.error());
-      }
-      RempsOptions options{.epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
-                           .projection = Projection::kPolicyOnly,
-                           .policy_l2 = r.policy_l2(),
-                           .num_threads = Threads(config)};
-      return std::unique_ptr<Algorithm>(
-          new RempsAlgorithm(options, policy.Clone(), std::move(model), spec));
-    }
-    case config::AlgorithmConfig::kGpomdp: {
-      const auto& g = algorithm.gpomdp();
-      REMPS_ASSIGN_OR_RETURN(auto model, ProjectionModel(config, false));
-      GpomdpOptions options{
-          .learning_rate = g.has_learning_rate() ? g.learning_rate() : 1e-2,
-          .discount = g.has_discount() ? g.discount() : 1.0,
-          .standardise_rewards =
-              g.has_standardise_rewards() ? g.standardise_rewards() : true,
-          .reinforce = g.reinforce()};
-      return std::unique_ptr<Algorithm>(
-          new GpomdpAlgorithm(options, policy.Clone(), std::move(model), spec));
-    }
-    case config::AlgorithmConfig::kSpmi: {
-      const auto& sp = algorithm.spmi();
-      REMPS_ASSIGN_OR_RETURN(const SpmiVariant variant,
-                             ToSpmiVariant(sp.variant()));
-      REMPS_ASSIGN_OR_RETURN(FiniteCmdpFamily family,
-                             MakeFiniteFamily(config.environment()));
-      REMPS_ASSIGN_OR_RETURN(
-          auto made, SpmiAlgorithm::Create(
-                         {.variant = variant,
-                          .discount = sp.has_discount() ? sp.discount() : 0.99},
-                         policy.Clone(), std::move(family), spec));
-      return std::unique_ptr<Algorithm>(std::move(made));
-    }
+  switch (config.algorithm().kind_case()) {
+    case config::AlgorithmConfig::kRemps:
+      return MakeRemps(config, spec, policy);
+    case config::AlgorithmConfig::kReps:
+      return MakeReps(config, spec, policy);
+    case config::AlgorithmConfig::kGpomdp:
+      return MakeGpomdp(config, spec, policy);
+    case config::AlgorithmConfig::kSpmi:
+      return MakeSpmi(config, spec, policy);
     case config::AlgorithmConfig::KIND_NOT_SET:
       break;
   }
