@@ -114,66 +114,61 @@ Status ValidateInput(std::span<const double> rewards,
   return OkStatus();
 }
 
-}  // namespace
-
-Result<DualSolution> SolveDual(std::span<const double> rewards,
-                               std::span<const double> base_probabilities,
-                               const DualOptions& options) {
-  REMPS_RETURN_IF_ERROR(ValidateInput(rewards, base_probabilities, options));
-  const size_t n = rewards.size();
+// log p_i: the given base probabilities, or uniform.
+std::vector<double> LogBase(size_t n, std::span<const double> base) {
   std::vector<double> log_base(n);
   for (size_t i = 0; i < n; ++i) {
-    log_base[i] = base_probabilities.empty() ? -std::log(static_cast<double>(n))
-                                             : std::log(base_probabilities[i]);
+    log_base[i] = base.empty() ? -std::log(static_cast<double>(n))
+                               : std::log(base[i]);
   }
-  // Only samples with positive base probability take part in the range.
-  double r_max = -kInf, r_min = kInf;
-  for (size_t i = 0; i < n; ++i) {
-    if (log_base[i] == -kInf) continue;
-    r_max = std::max(r_max, rewards[i]);
-    r_min = std::min(r_min, rewards[i]);
-  }
+  return log_base;
+}
+
+// Constant rewards: nothing to prefer, the weights stay at the base.
+DualSolution ConstantRewardSolution(std::span<const double> rewards,
+                                    const std::vector<double>& log_base,
+                                    double r_max) {
   DualSolution solution;
-  solution.weights.resize(n);
-  const double range = r_max - r_min;
-  if (!(range > 0)) {
-    for (size_t i = 0; i < n; ++i) solution.weights[i] = std::exp(log_base[i]);
-    solution.eta = kInf;
-    solution.x = 0;
-    solution.description =
-        "constant rewards: weights left at the sampling distribution";
-    FillDualStats(rewards, log_base, solution);
-    solution.dual_value = r_max;
-    return solution;
-  }
+  solution.weights.resize(rewards.size());
+  for (size_t i = 0; i < rewards.size(); ++i)
+    solution.weights[i] = std::exp(log_base[i]);
+  solution.eta = kInf;
+  solution.x = 0;
+  solution.description =
+      "constant rewards: weights left at the sampling distribution";
+  FillDualStats(rewards, log_base, solution);
+  solution.dual_value = r_max;
+  return solution;
+}
 
-  std::vector<double> scaled(n);
-  double best_mass = 0;  // p-mass of the samples at the maximum reward
-  for (size_t i = 0; i < n; ++i) {
-    scaled[i] = (rewards[i] - r_max) / range;
-    if (rewards[i] == r_max) best_mass += std::exp(log_base[i]);
+// ε beyond the largest reachable KL: the constraint cannot bind, the optimum
+// is η → 0 with all weight on the best samples.
+DualSolution GreedySolution(std::span<const double> rewards,
+                            const std::vector<double>& log_base, double r_max,
+                            double best_mass, double max_reachable_kl) {
+  DualSolution solution;
+  solution.weights.resize(rewards.size());
+  for (size_t i = 0; i < rewards.size(); ++i) {
+    solution.weights[i] =
+        rewards[i] == r_max ? std::exp(log_base[i]) / best_mass : 0;
   }
-  const Problem problem{scaled, log_base, options.epsilon, range,
-                        options.regularisation};
-  std::vector<double> q(n);
-  const double max_reachable_kl = -std::log(best_mass);
-  if (options.epsilon >= max_reachable_kl && options.regularisation == 0) {
-    // The constraint cannot bind: the optimum is η → 0, all weight on the best
-    // samples.
-    for (size_t i = 0; i < n; ++i) {
-      solution.weights[i] =
-          rewards[i] == r_max ? std::exp(log_base[i]) / best_mass : 0;
-    }
-    solution.eta = 0;
-    solution.x = kInf;
-    solution.description = "epsilon exceeds the largest reachable KL (" +
-                      std::to_string(max_reachable_kl) +
-                      "): all weight on the best samples";
-    FillDualStats(rewards, log_base, solution);
-    solution.dual_value = r_max;
-    return solution;
-  }
+  solution.eta = 0;
+  solution.x = kInf;
+  solution.description = "epsilon exceeds the largest reachable KL (" +
+                         std::to_string(max_reachable_kl) +
+                         "): all weight on the best samples";
+  FillDualStats(rewards, log_base, solution);
+  solution.dual_value = r_max;
+  return solution;
+}
 
+// Minimises the scaled dual over u = log x in [log min_x, log kMaxScaledX].
+Result<DualSolution> MinimiseDual(const Problem& problem,
+                                  std::span<const double> rewards,
+                                  const std::vector<double>& log_base,
+                                  double r_max, const DualOptions& options) {
+  const double range = problem.range;
+  std::vector<double> q(rewards.size());
   const double low_u = std::log(std::max(options.min_x * range, 1e-300));
   const double high_u = std::log(kMaxScaledX);
   const double start_x =
@@ -193,6 +188,8 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
                       {.relative_x_tolerance = 1e-12,
                        .relative_f_tolerance = 1e-15,
                        .max_evaluations = 200}));
+  DualSolution solution;
+  solution.weights.resize(rewards.size());
   const double scaled_x = std::exp(minimum.x[0]);
   Reweight(problem, scaled_x, solution.weights);
   solution.x = scaled_x / range;
@@ -206,6 +203,39 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
   FillDualStats(rewards, log_base, solution);
   solution.dual_value = minimum.value * range + r_max;
   return solution;
+}
+
+}  // namespace
+
+Result<DualSolution> SolveDual(std::span<const double> rewards,
+                               std::span<const double> base_probabilities,
+                               const DualOptions& options) {
+  REMPS_RETURN_IF_ERROR(ValidateInput(rewards, base_probabilities, options));
+  const size_t n = rewards.size();
+  const std::vector<double> log_base = LogBase(n, base_probabilities);
+  // Only samples with positive base probability take part in the range.
+  double r_max = -kInf, r_min = kInf;
+  for (size_t i = 0; i < n; ++i) {
+    if (log_base[i] == -kInf) continue;
+    r_max = std::max(r_max, rewards[i]);
+    r_min = std::min(r_min, rewards[i]);
+  }
+  const double range = r_max - r_min;
+  if (!(range > 0)) return ConstantRewardSolution(rewards, log_base, r_max);
+  std::vector<double> scaled(n);
+  double best_mass = 0;  // p-mass of the samples at the maximum reward
+  for (size_t i = 0; i < n; ++i) {
+    scaled[i] = (rewards[i] - r_max) / range;
+    if (rewards[i] == r_max) best_mass += std::exp(log_base[i]);
+  }
+  const double max_reachable_kl = -std::log(best_mass);
+  if (options.epsilon >= max_reachable_kl && options.regularisation == 0) {
+    return GreedySolution(rewards, log_base, r_max, best_mass,
+                          max_reachable_kl);
+  }
+  const Problem problem{scaled, log_base, options.epsilon, range,
+                        options.regularisation};
+  return MinimiseDual(problem, rewards, log_base, r_max, options);
 }
 
 }  // namespace remps
