@@ -83,20 +83,34 @@ void Vehicle::Advance(double pedal, double steer, double dt, double substep) {
 
 void Vehicle::Substep(double throttle, double brake, double steer_angle,
                       double h) {
-  const VehicleConstants& c = constants_;
-  VehicleState& s = state_;
-  const double wheelbase = c.cg_to_front + c.cg_to_rear;
+  const double v2 = state_.vx * state_.vx + state_.vy * state_.vy;
+  UpdateAerodynamics(v2);
+  UpdateLoads();
+  const Torques torques = WheelTorques(throttle, brake);
+  const double cos_steer = std::cos(steer_angle),
+               sin_steer = std::sin(steer_angle);
+  BodyForces body;
+  for (int i = 0; i < 4; ++i)
+    StepTyre(i, cos_steer, sin_steer, torques, h, body);
+  IntegrateBody(body, v2, h);
+  ChooseGear();
+}
 
-  // Aerodynamics.
-  const double v2 = s.vx * s.vx + s.vy * s.vy;
+void Vehicle::UpdateAerodynamics(double v2) {
+  const VehicleConstants& c = constants_;
   const double q = 0.5 * c.air_density * c.frontal_area * v2;
   const double cd = c.base_drag + c.drag_per_front_deg * setup_.front_wing_deg +
                     c.drag_per_rear_deg * setup_.rear_wing_deg;
   forces_.drag = q * cd;
   forces_.downforce_front = q * c.lift_per_front_deg * setup_.front_wing_deg;
   forces_.downforce_rear = q * c.lift_per_rear_deg * setup_.rear_wing_deg;
+}
 
-  // Loads: static split, longitudinal and lateral transfer, downforce.
+// Loads: static split, longitudinal and lateral transfer, downforce.
+void Vehicle::UpdateLoads() {
+  const VehicleConstants& c = constants_;
+  VehicleState& s = state_;
+  const double wheelbase = c.cg_to_front + c.cg_to_rear;
   const double weight = c.mass * kGravity;
   const double longitudinal = c.mass * s.ax * c.cg_height / wheelbase;
   const double front = weight * c.cg_to_rear / wheelbase - longitudinal +
@@ -109,105 +123,107 @@ void Vehicle::Substep(double throttle, double brake, double steer_angle,
   const double lateral_front = lateral * roll_front / (roll_front + roll_rear);
   const double lateral_rear = lateral - lateral_front;
   // ay > 0 (to the left) loads the right wheels.
-  std::array<double, 4>& fz = s.load;
-  fz = {std::max(0.0, front / 2 - lateral_front),
-        std::max(0.0, front / 2 + lateral_front),
-        std::max(0.0, rear / 2 - lateral_rear),
-        std::max(0.0, rear / 2 + lateral_rear)};
+  s.load = {std::max(0.0, front / 2 - lateral_front),
+            std::max(0.0, front / 2 + lateral_front),
+            std::max(0.0, rear / 2 - lateral_rear),
+            std::max(0.0, rear / 2 + lateral_rear)};
+}
 
-  // Engine, driveline, brakes.
-  const double ratio = c.gears[s.gear - 1] * c.final_drive;
-  const double engine = throttle * EngineTorque(s.rpm);
-  const double drive_per_rear_wheel =
-      0.5 * engine * ratio * c.driveline_efficiency;
-  const double brake_front = brake * setup_.brake_front_share *
-                             c.brake_pressure_torque * setup_.front_disk_m / 2;
-  const double brake_rear = brake * (1 - setup_.brake_front_share) *
-                            c.brake_pressure_torque * setup_.rear_disk_m / 2;
+// Engine, driveline, brakes.
+Vehicle::Torques Vehicle::WheelTorques(double throttle, double brake) const {
+  const VehicleConstants& c = constants_;
+  const double ratio = c.gears[state_.gear - 1] * c.final_drive;
+  const double engine = throttle * EngineTorque(state_.rpm);
+  return {.drive_per_rear_wheel = 0.5 * engine * ratio * c.driveline_efficiency,
+          .brake_front = brake * setup_.brake_front_share *
+                         c.brake_pressure_torque * setup_.front_disk_m / 2,
+          .brake_rear = brake * (1 - setup_.brake_front_share) *
+                        c.brake_pressure_torque * setup_.rear_disk_m / 2};
+}
 
-  // Tyres.
+void Vehicle::StepTyre(int i, double cos_steer, double sin_steer,
+                       const Torques& torques, double h, BodyForces& body) {
+  const VehicleConstants& c = constants_;
+  VehicleState& s = state_;
   const double half_track = c.track_width / 2;
   const std::array<double, 4> px = {c.cg_to_front, c.cg_to_front, -c.cg_to_rear,
                                     -c.cg_to_rear};
   const std::array<double, 4> py = {half_track, -half_track, half_track,
                                     -half_track};
   const double b_norm = std::tan(std::numbers::pi / (2 * c.shape));
-  const double cos_steer = std::cos(steer_angle),
-               sin_steer = std::sin(steer_angle);
-  double fx_body = 0, fy_body = 0, yaw_moment = 0;
-  for (int i = 0; i < 4; ++i) {
-    const bool steered = i < 2;
-    const double vxw = s.vx - s.yaw_rate * py[i];
-    const double vyw = s.vy + s.yaw_rate * px[i];
-    const double u = steered ? vxw * cos_steer + vyw * sin_steer : vxw;
-    const double w = steered ? -vxw * sin_steer + vyw * cos_steer : vyw;
-    const double reference = std::max(std::abs(u), kMinSlipSpeed);
-    const double slip_ratio =
-        (s.wheel_speed[i] * c.wheel_radius - u) / reference;
-    const double sx = slip_ratio / c.peak_slip_ratio;
-    const double sy = (w / reference) / c.peak_slip_angle;
-    const double slip = std::sqrt(sx * sx + sy * sy);
-    const double mu =
-        c.friction *
-        std::max(0.2, 1 - c.load_sensitivity * (fz[i] - c.nominal_load) /
-                              c.nominal_load);
-    const double peak = mu * fz[i];
-    double fx = 0, fy = 0;
-    // ∂F_x/∂s_x: the local slope of the curve along the slip direction plus
-    // the secant across it; the initial slope at zero slip.
-    double slope = peak * c.shape * b_norm;
-    if (slip > 1e-12) {
-      const double angle = c.shape * std::atan(b_norm * slip);
-      const double force = peak * std::sin(angle);
-      fx = force * sx / slip;
-      fy = -force * sy / slip;
-      const double along = sx / slip, across = sy / slip;
-      const double local = peak * c.shape * b_norm * std::cos(angle) /
-                           (1 + b_norm * b_norm * slip * slip);
-      slope =
-          std::max(0.0, local) * along * along + force / slip * across * across;
-    }
-    // Rolling resistance, faded in from rest so that it never reverses the car.
-    fx -= c.rolling_resistance * fz[i] * std::clamp(u / 0.5, -1.0, 1.0);
-    forces_.fx[i] = fx;
-    forces_.fy[i] = fy;
-    forces_.fz[i] = fz[i];
-    const double bx = steered ? fx * cos_steer - fy * sin_steer : fx;
-    const double by = steered ? fx * sin_steer + fy * cos_steer : fy;
-    fx_body += bx;
-    fy_body += by;
-    yaw_moment += px[i] * by - py[i] * bx;
-
-    // Wheel spin, linearly implicit in the tyre's slip stiffness.
-    const double stiffness = c.wheel_radius * c.wheel_radius * slope /
-                             (c.peak_slip_ratio * reference);
-    const double inertia = c.wheel_inertia + h * stiffness;
-    const double drive = i >= 2 ? drive_per_rear_wheel : 0.0;
-    double omega =
-        s.wheel_speed[i] + h * (drive - fx * c.wheel_radius) / inertia;
-    const double brake_step =
-        h * (steered ? brake_front : brake_rear) / inertia;
-    omega = std::abs(omega) <= brake_step
-                ? 0.0
-                : omega - std::copysign(brake_step, omega);
-    s.wheel_speed[i] = omega;
+  const double fz = s.load[i];
+  const bool steered = i < 2;
+  const double vxw = s.vx - s.yaw_rate * py[i];
+  const double vyw = s.vy + s.yaw_rate * px[i];
+  const double u = steered ? vxw * cos_steer + vyw * sin_steer : vxw;
+  const double w = steered ? -vxw * sin_steer + vyw * cos_steer : vyw;
+  const double reference = std::max(std::abs(u), kMinSlipSpeed);
+  const double slip_ratio = (s.wheel_speed[i] * c.wheel_radius - u) / reference;
+  const double sx = slip_ratio / c.peak_slip_ratio;
+  const double sy = (w / reference) / c.peak_slip_angle;
+  const double slip = std::sqrt(sx * sx + sy * sy);
+  const double mu =
+      c.friction *
+      std::max(0.2, 1 - c.load_sensitivity * (fz - c.nominal_load) /
+                            c.nominal_load);
+  const double peak = mu * fz;
+  double fx = 0, fy = 0;
+  // ∂F_x/∂s_x: the local slope of the curve along the slip direction plus
+  // the secant across it; the initial slope at zero slip.
+  double slope = peak * c.shape * b_norm;
+  if (slip > 1e-12) {
+    const double angle = c.shape * std::atan(b_norm * slip);
+    const double force = peak * std::sin(angle);
+    fx = force * sx / slip;
+    fy = -force * sy / slip;
+    const double along = sx / slip, across = sy / slip;
+    const double local = peak * c.shape * b_norm * std::cos(angle) /
+                         (1 + b_norm * b_norm * slip * slip);
+    slope =
+        std::max(0.0, local) * along * along + force / slip * across * across;
   }
+  // Rolling resistance, faded in from rest so that it never reverses the car.
+  fx -= c.rolling_resistance * fz * std::clamp(u / 0.5, -1.0, 1.0);
+  forces_.fx[i] = fx;
+  forces_.fy[i] = fy;
+  forces_.fz[i] = fz;
+  const double bx = steered ? fx * cos_steer - fy * sin_steer : fx;
+  const double by = steered ? fx * sin_steer + fy * cos_steer : fy;
+  body.fx += bx;
+  body.fy += by;
+  body.yaw_moment += px[i] * by - py[i] * bx;
 
-  // Body, semi-implicit Euler: velocities first, then the pose with them.
+  // Wheel spin, linearly implicit in the tyre's slip stiffness.
+  const double stiffness = c.wheel_radius * c.wheel_radius * slope /
+                           (c.peak_slip_ratio * reference);
+  const double inertia = c.wheel_inertia + h * stiffness;
+  const double drive = i >= 2 ? torques.drive_per_rear_wheel : 0.0;
+  double omega = s.wheel_speed[i] + h * (drive - fx * c.wheel_radius) / inertia;
+  const double brake_step =
+      h * (steered ? torques.brake_front : torques.brake_rear) / inertia;
+  omega = std::abs(omega) <= brake_step
+              ? 0.0
+              : omega - std::copysign(brake_step, omega);
+  s.wheel_speed[i] = omega;
+}
+
+// Semi-implicit Euler: velocities first, then the pose with them.
+void Vehicle::IntegrateBody(const BodyForces& body, double v2, double h) {
+  const VehicleConstants& c = constants_;
+  VehicleState& s = state_;
   const double speed = std::sqrt(v2);
   const double drag_x = speed > 1e-9 ? forces_.drag * s.vx / speed : 0.0;
   const double drag_y = speed > 1e-9 ? forces_.drag * s.vy / speed : 0.0;
-  s.ax = (fx_body - drag_x) / c.mass;
-  s.ay = (fy_body - drag_y) / c.mass;
+  s.ax = (body.fx - drag_x) / c.mass;
+  s.ay = (body.fy - drag_y) / c.mass;
   const double vx = s.vx, vy = s.vy;
   s.vx += h * (s.ax + s.yaw_rate * vy);
   s.vy += h * (s.ay - s.yaw_rate * vx);
-  s.yaw_rate += h * yaw_moment / c.yaw_inertia;
+  s.yaw_rate += h * body.yaw_moment / c.yaw_inertia;
   s.yaw += h * s.yaw_rate;
   const double cos_yaw = std::cos(s.yaw), sin_yaw = std::sin(s.yaw);
   s.x += h * (s.vx * cos_yaw - s.vy * sin_yaw);
   s.y += h * (s.vx * sin_yaw + s.vy * cos_yaw);
-  ChooseGear();
 }
 
 }  // namespace remps

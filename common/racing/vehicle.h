@@ -121,7 +121,26 @@ class Vehicle {
   double EngineTorque(double rpm) const;
 
  private:
+  // Wheel torques of one substep, N·m.
+  struct Torques {
+    double drive_per_rear_wheel = 0, brake_front = 0, brake_rear = 0;
+  };
+  // Forces and moment on the body, body frame.
+  struct BodyForces {
+    double fx = 0, fy = 0, yaw_moment = 0;
+  };
+
+  // One substep of `h` seconds, in the order the physics needs: aerodynamics,
+  // wheel loads, torques, then each tyre (and its wheel's spin), then the body.
   void Substep(double throttle, double brake, double steer_angle, double h);
+  void UpdateAerodynamics(double v2);
+  void UpdateLoads();
+  Torques WheelTorques(double throttle, double brake) const;
+  // Tyre i's forces (into forces_) and its wheel's new spin; adds its share
+  // to `body`.
+  void StepTyre(int i, double cos_steer, double sin_steer,
+                const Torques& torques, double h, BodyForces& body);
+  void IntegrateBody(const BodyForces& body, double v2, double h);
   void ChooseGear();
 
   VehicleConstants constants_;
