@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/base/data_dir.h"
+#include "common/base/file_io.h"
 #include "common/base/process.h"
 #include "deploy/cli/bus_file.h"
 
@@ -50,25 +51,46 @@ void StopAll(std::vector<pid_t>& children) {
   children.clear();
 }
 
-int LaunchDistributedRun(const LaunchOptions& options) {
+namespace {
+
+// The processes of one run on this machine.
+struct Processes {
+  pid_t configurator = 0, learner = 0;
+  std::vector<pid_t> actors;
+
+  std::vector<pid_t> helpers() const {
+    std::vector<pid_t> all = {configurator};
+    all.insert(all.end(), actors.begin(), actors.end());
+    return all;
+  }
+};
+
+// Creates the run directory (refusing one that holds a run unless resuming)
+// and writes the config the processes read; returns its path.
+Result<std::filesystem::path> PrepareRunDirectory(const LaunchOptions& options) {
   std::error_code error;
   std::filesystem::create_directories(options.run_dir, error);
-  if (error || (!options.resume &&
-                std::filesystem::exists(options.run_dir / "metrics.csv"))) {
-    std::fprintf(stderr, "remps run: run directory '%s' %s\n",
-                 options.run_dir.c_str(),
-                 error ? "cannot be created" : "already holds a run");
-    return 1;
+  if (error) {
+    return IoError("run directory '" + options.run_dir.string() +
+                   "' cannot be created");
+  }
+  if (!options.resume &&
+      std::filesystem::exists(options.run_dir / "metrics.csv")) {
+    return FailedPreconditionError("run directory '" +
+                                   options.run_dir.string() +
+                                   "' already holds a run");
   }
   const std::filesystem::path config_path =
       options.run_dir / "launch_config.txt";
-  {
-    std::string text;
-    google::protobuf::TextFormat::PrintToString(options.config, &text);
-    std::ofstream(config_path) << text;
-  }
-  const std::string run_id =
-      options.config.name() + "-" + std::to_string(getpid());
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(options.config, &text);
+  REMPS_RETURN_IF_ERROR(WriteFileAtomically(config_path, text));
+  return config_path;
+}
+
+Processes StartProcesses(const LaunchOptions& options,
+                         const std::filesystem::path& config_path,
+                         const std::string& run_id) {
   const std::filesystem::path bin = ExecutableDir();
   const std::vector<std::string> common = {
       "--config",   config_path.string(),
@@ -76,6 +98,66 @@ int LaunchDistributedRun(const LaunchOptions& options) {
       "--domain",   std::to_string(options.domain_id),
       "--profiles", options.profiles.string(),
       "--profile",  options.participant_profile};
+  auto with = [&](std::string exe, std::vector<std::string> extra) {
+    std::vector<std::string> argv = {(bin / exe).string()};
+    argv.insert(argv.end(), common.begin(), common.end());
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return argv;
+  };
+  Processes p;
+  p.configurator = Spawn(
+      with("remps-configurator", {"--run-dir", options.run_dir.string()}));
+  for (int a = 0; a < options.actors; ++a) {
+    p.actors.push_back(
+        Spawn(with("remps-actor", {"--actor-id", std::to_string(a)})));
+  }
+  std::vector<std::string> learner_flags = {
+      "--run-dir", options.run_dir.string(), "--min-actors",
+      std::to_string(options.actors)};
+  if (options.resume) learner_flags.push_back("--resume");
+  p.learner = Spawn(with("remps-learner", learner_flags));
+  return p;
+}
+
+// Who is who, for operators (and fault tests) that need to signal one process.
+void WriteProcessesFile(const std::filesystem::path& run_dir,
+                        const Processes& p) {
+  std::ofstream processes(run_dir / "processes.txt");
+  processes << "configurator " << p.configurator << "\n";
+  for (size_t a = 0; a < p.actors.size(); ++a)
+    processes << "actor " << a << " " << p.actors[a] << "\n";
+  processes << "learner " << p.learner << "\n";
+}
+
+// Waits for the learner; stops everything on SIGINT/SIGTERM (130).
+int SuperviseUntilTheLearnerEnds(Processes& p) {
+  int status = 0;
+  while (waitpid(p.learner, &status, WNOHANG) != p.learner) {
+    if (ShutdownRequested()) {
+      std::vector<pid_t> all = p.helpers();
+      all.push_back(p.learner);
+      StopAll(all);
+      std::fprintf(stderr, "remps run: interrupted; every process stopped\n");
+      return 130;
+    }
+    std::this_thread::sleep_for(20ms);
+  }
+  std::vector<pid_t> helpers = p.helpers();
+  StopAll(helpers);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+}  // namespace
+
+int LaunchDistributedRun(const LaunchOptions& options) {
+  const auto config_path = PrepareRunDirectory(options);
+  if (!config_path) {
+    std::fprintf(stderr, "remps run: %s\n",
+                 config_path.error().message().c_str());
+    return 1;
+  }
+  const std::string run_id =
+      options.config.name() + "-" + std::to_string(getpid());
   const Status bus_written = WriteBusFile(
       options.run_dir, {.domain_id = options.domain_id,
                         .profiles = options.profiles,
@@ -87,54 +169,13 @@ int LaunchDistributedRun(const LaunchOptions& options) {
     return 1;
   }
   InstallShutdownHandlers();
-  std::vector<pid_t> helpers;
-  auto with = [&](std::string exe, std::vector<std::string> extra) {
-    std::vector<std::string> argv = {(bin / exe).string()};
-    argv.insert(argv.end(), common.begin(), common.end());
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    return argv;
-  };
-  helpers.push_back(Spawn(
-      with("remps-configurator", {"--run-dir", options.run_dir.string()})));
-  for (int a = 0; a < options.actors; ++a) {
-    helpers.push_back(
-        Spawn(with("remps-actor", {"--actor-id", std::to_string(a)})));
-  }
-  std::vector<std::string> learner_flags = {
-      "--run-dir", options.run_dir.string(), "--min-actors",
-      std::to_string(options.actors)};
-  if (options.resume) learner_flags.push_back("--resume");
-  const pid_t learner = Spawn(with("remps-learner", learner_flags));
-  {
-    // Who is who, for operators (and fault tests) that need to signal one
-    // process.
-    std::ofstream processes(options.run_dir / "processes.txt");
-    processes << "configurator " << helpers[0] << "\n";
-    for (int a = 0; a < options.actors; ++a) {
-      processes << "actor " << a << " " << helpers[1 + a] << "\n";
-    }
-    processes << "learner " << learner << "\n";
-  }
+  Processes processes = StartProcesses(options, *config_path, run_id);
+  WriteProcessesFile(options.run_dir, processes);
   std::printf("remps run: %s on domain %u with %d actors (run id %s) -> %s\n",
               options.config.name().c_str(), options.domain_id, options.actors,
               run_id.c_str(), options.run_dir.c_str());
   std::fflush(stdout);
-  int status = 0;
-  while (true) {
-    const pid_t done = waitpid(learner, &status, WNOHANG);
-    if (done == learner) break;
-    if (ShutdownRequested()) {
-      std::vector<pid_t> all = helpers;
-      all.push_back(learner);
-      StopAll(all);
-      helpers.clear();
-      std::fprintf(stderr, "remps run: interrupted; every process stopped\n");
-      return 130;
-    }
-    std::this_thread::sleep_for(20ms);
-  }
-  StopAll(helpers);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+  return SuperviseUntilTheLearnerEnds(processes);
 }
 
 }  // namespace remps

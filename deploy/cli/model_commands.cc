@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/base/file_io.h"
 #include "common/base/number_list.h"
 #include "common/base/process.h"
 #include "common/record/transition_record.h"
@@ -137,91 +138,119 @@ Result<LoadedRecordings> LoadRecordings(
   return loaded;
 }
 
-int CollectCommand(const std::vector<std::string>& args) {
-  CLI::App app("Actors record transitions under the config's initial policy "
-               "and random configurations, for model fitting.",
-               "remps collect");
-  ConfigureApp(app);
-  std::string config_file, out_dir, omega_range;
+namespace {
+
+struct CollectFlags {
+  std::string config, out, omega_range;
   std::vector<std::string> overrides;
   uint64_t transitions = 200'000, seed = 1;
   uint64_t actors = static_cast<uint64_t>(DefaultActors());
-  app.add_option("CONFIG", config_file, "experiment config")->required();
-  app.add_option("--out", out_dir, "directory for actor-<k>.rec")->required();
-  app.add_option("--transitions", transitions, "transitions in all")
+};
+
+void AddCollectFlags(CLI::App& app, CollectFlags& flags) {
+  ConfigureApp(app);
+  app.add_option("CONFIG", flags.config, "experiment config")->required();
+  app.add_option("--out", flags.out, "directory for actor-<k>.rec")
+      ->required();
+  app.add_option("--transitions", flags.transitions, "transitions in all")
       ->check(CLI::Range(uint64_t{1}, uint64_t{1'000'000'000}));
-  app.add_option("--actors", actors, "recording processes")
+  app.add_option("--actors", flags.actors, "recording processes")
       ->check(CLI::Range(uint64_t{1}, uint64_t{256}));
-  app.add_option("--omega-range", omega_range,
+  app.add_option("--omega-range", flags.omega_range,
                  "LO:HI (or LO1,LO2:HI1,HI2): the box configurations are drawn "
                  "from (default: the configuration space)");
-  app.add_option("--seed", seed, "seed of the recordings");
-  app.add_option("--set", overrides, "override one config field (repeatable)")
+  app.add_option("--seed", flags.seed, "seed of the recordings");
+  app.add_option("--set", flags.overrides,
+                 "override one config field (repeatable)")
       ->expected(1)
       ->take_all();
-  if (const auto exit = Parse(app, args)) return *exit;
-  const auto config = LoadConfigWithOverrides(config_file, overrides);
-  if (!config) return Fail("collect", config.error(), 2);
-  if (!omega_range.empty()) {
-    // Checked here, before any process starts.
-    auto env = MakeEnvironment(config->environment());
-    if (!env) return Fail("collect", env.error(), 2);
-  }
-  const fs::path out = out_dir;
+}
+
+// Creates `out`, which must hold no recordings yet, and writes the config the
+// recorders read. Returns its path.
+Result<fs::path> PrepareCollection(const fs::path& out,
+                                   const config::ExperimentConfig& config) {
   std::error_code error;
   fs::create_directories(out, error);
-  if (error) {
-    std::fprintf(stderr, "remps collect: cannot create '%s'\n", out.c_str());
-    return 1;
-  }
+  if (error) return IoError("cannot create '" + out.string() + "'");
   for (const auto& entry : fs::directory_iterator(out, error)) {
     if (entry.path().extension() == ".rec") {
-      std::fprintf(stderr,
-                   "remps collect: '%s' already holds recordings; give another "
-                   "--out\n",
-                   out.c_str());
-      return 2;
+      return FailedPreconditionError("'" + out.string() +
+                                     "' already holds recordings; give "
+                                     "another --out");
     }
   }
   const fs::path config_path = out / "collect_config.txt";
-  {
-    std::string text;
-    google::protobuf::TextFormat::PrintToString(*config, &text);
-    std::ofstream(config_path) << text;
-  }
-  const uint64_t per_actor = (transitions + actors - 1) / actors;
-  std::printf("remps collect: %llu actors, %llu transitions each, into %s\n",
-              static_cast<unsigned long long>(actors),
-              static_cast<unsigned long long>(per_actor), out.c_str());
-  std::fflush(stdout);
-  InstallShutdownHandlers();
+  std::string text;
+  google::protobuf::TextFormat::PrintToString(config, &text);
+  REMPS_RETURN_IF_ERROR(WriteFileAtomically(config_path, text));
+  return config_path;
+}
+
+// One remps-actor in recording mode per actor, each with its own file.
+std::vector<pid_t> StartRecorders(const CollectFlags& flags,
+                                  const fs::path& config_path,
+                                  uint64_t per_actor) {
   std::vector<pid_t> children;
   const fs::path actor_binary = ExecutableDir() / "remps-actor";
-  for (uint64_t k = 0; k < actors; ++k) {
+  for (uint64_t k = 0; k < flags.actors; ++k) {
     std::vector<std::string> argv = {
         actor_binary.string(),
         "--config",
         config_path.string(),
         "--record",
-        (out / ("actor-" + std::to_string(k) + ".rec")).string(),
+        (fs::path(flags.out) / ("actor-" + std::to_string(k) + ".rec"))
+            .string(),
         "--transitions",
         std::to_string(per_actor),
         "--seed",
-        std::to_string(seed),
+        std::to_string(flags.seed),
         "--actor-id",
         std::to_string(k)};
-    if (!omega_range.empty()) {
+    if (!flags.omega_range.empty()) {
       argv.push_back("--omega-range");
-      argv.push_back(omega_range);
+      argv.push_back(flags.omega_range);
     }
     children.push_back(Spawn(argv));
   }
-  const int status = WaitForActors(std::move(children));
+  return children;
+}
+
+}  // namespace
+
+int CollectCommand(const std::vector<std::string>& args) {
+  CLI::App app("Actors record transitions under the config's initial policy "
+               "and random configurations, for model fitting.",
+               "remps collect");
+  CollectFlags flags;
+  AddCollectFlags(app, flags);
+  if (const auto exit = Parse(app, args)) return *exit;
+  const auto config = LoadConfigWithOverrides(flags.config, flags.overrides);
+  if (!config) return Fail("collect", config.error(), 2);
+  if (!flags.omega_range.empty()) {
+    // Checked here, before any process starts.
+    if (auto env = MakeEnvironment(config->environment()); !env)
+      return Fail("collect", env.error(), 2);
+  }
+  const auto config_path = PrepareCollection(flags.out, *config);
+  if (!config_path) {
+    return Fail("collect", config_path.error(),
+                config_path.error().code() == ErrorCode::kIo ? 1 : 2);
+  }
+  const uint64_t per_actor =
+      (flags.transitions + flags.actors - 1) / flags.actors;
+  std::printf("remps collect: %llu actors, %llu transitions each, into %s\n",
+              static_cast<unsigned long long>(flags.actors),
+              static_cast<unsigned long long>(per_actor), flags.out.c_str());
+  std::fflush(stdout);
+  InstallShutdownHandlers();
+  const int status =
+      WaitForActors(StartRecorders(flags, *config_path, per_actor));
   if (status != 0) return status;
-  const auto loaded = LoadRecordings({out.string()});
+  const auto loaded = LoadRecordings({flags.out});
   if (!loaded) return Fail("collect", loaded.error(), 1);
   std::printf("remps collect: %zu transitions in %zu files, in %s\n",
-              loaded->data.size(), loaded->files.size(), out.c_str());
+              loaded->data.size(), loaded->files.size(), flags.out.c_str());
   return 0;
 }
 
