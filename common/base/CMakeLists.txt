@@ -3,7 +3,7 @@ find_package(Boost 1.74 REQUIRED)
 remps_library(NAME remps_base
   SRCS status.cc clock.cc data_dir.cc check.cc logging.cc process.cc file_io.cc number_list.cc
   HDRS status.h clock.h data_dir.h check.h logging.h random.h parallel.h process.h file_io.h
-       number_list.h
+       number_list.h status_matchers.h
   DEPS spdlog::spdlog Boost::headers OpenMP::OpenMP_CXX)
 
 remps_test(NAME base_test

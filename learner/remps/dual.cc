@@ -124,12 +124,15 @@ std::vector<double> LogBase(size_t n, std::span<const double> base) {
   return log_base;
 }
 
+// The cases below fill `solution`, whose weights SolveDual sized first: the
+// order of these large allocations decides whether glibc serves them from
+// memory already mapped or maps (and page-faults) fresh memory every
+// iteration, which costs the warm-started dual more than its arithmetic.
+
 // Constant rewards: nothing to prefer, the weights stay at the base.
 DualSolution ConstantRewardSolution(std::span<const double> rewards,
                                     const std::vector<double>& log_base,
-                                    double r_max) {
-  DualSolution solution;
-  solution.weights.resize(rewards.size());
+                                    double r_max, DualSolution solution) {
   for (size_t i = 0; i < rewards.size(); ++i)
     solution.weights[i] = std::exp(log_base[i]);
   solution.eta = kInf;
@@ -145,9 +148,8 @@ DualSolution ConstantRewardSolution(std::span<const double> rewards,
 // is η → 0 with all weight on the best samples.
 DualSolution GreedySolution(std::span<const double> rewards,
                             const std::vector<double>& log_base, double r_max,
-                            double best_mass, double max_reachable_kl) {
-  DualSolution solution;
-  solution.weights.resize(rewards.size());
+                            double best_mass, double max_reachable_kl,
+                            DualSolution solution) {
   for (size_t i = 0; i < rewards.size(); ++i) {
     solution.weights[i] =
         rewards[i] == r_max ? std::exp(log_base[i]) / best_mass : 0;
@@ -166,9 +168,10 @@ DualSolution GreedySolution(std::span<const double> rewards,
 Result<DualSolution> MinimiseDual(const Problem& problem,
                                   std::span<const double> rewards,
                                   const std::vector<double>& log_base,
-                                  double r_max, const DualOptions& options) {
+                                  double r_max, const DualOptions& options,
+                                  DualSolution solution,
+                                  std::vector<double>& q) {
   const double range = problem.range;
-  std::vector<double> q(rewards.size());
   const double low_u = std::log(std::max(options.min_x * range, 1e-300));
   const double high_u = std::log(kMaxScaledX);
   const double start_x =
@@ -188,8 +191,6 @@ Result<DualSolution> MinimiseDual(const Problem& problem,
                       {.relative_x_tolerance = 1e-12,
                        .relative_f_tolerance = 1e-15,
                        .max_evaluations = 200}));
-  DualSolution solution;
-  solution.weights.resize(rewards.size());
   const double scaled_x = std::exp(minimum.x[0]);
   Reweight(problem, scaled_x, solution.weights);
   solution.x = scaled_x / range;
@@ -220,8 +221,12 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
     r_max = std::max(r_max, rewards[i]);
     r_min = std::min(r_min, rewards[i]);
   }
+  DualSolution solution;
+  solution.weights.resize(n);
   const double range = r_max - r_min;
-  if (!(range > 0)) return ConstantRewardSolution(rewards, log_base, r_max);
+  if (!(range > 0))
+    return ConstantRewardSolution(rewards, log_base, r_max,
+                                  std::move(solution));
   std::vector<double> scaled(n);
   double best_mass = 0;  // p-mass of the samples at the maximum reward
   for (size_t i = 0; i < n; ++i) {
@@ -231,11 +236,13 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
   const double max_reachable_kl = -std::log(best_mass);
   if (options.epsilon >= max_reachable_kl && options.regularisation == 0) {
     return GreedySolution(rewards, log_base, r_max, best_mass,
-                          max_reachable_kl);
+                          max_reachable_kl, std::move(solution));
   }
   const Problem problem{scaled, log_base, options.epsilon, range,
                         options.regularisation};
-  return MinimiseDual(problem, rewards, log_base, r_max, options);
+  std::vector<double> q(n);
+  return MinimiseDual(problem, rewards, log_base, r_max, options,
+                      std::move(solution), q);
 }
 
 }  // namespace remps

@@ -90,5 +90,21 @@ void BM_DualOnCartPoleRewards(benchmark::State& state) {
 }
 BENCHMARK(BM_DualOnCartPoleRewards)->Unit(benchmark::kMillisecond);
 
+// As in a run: warm-started from the last iteration's solution.
+void BM_DualWarmStarted(benchmark::State& state) {
+  const TransitionBatch batch = CartPoleSamples();
+  std::vector<double> rewards(batch.size());
+  for (size_t i = 0; i < batch.size(); ++i) rewards[i] = batch.reward(i);
+  const double x = SolveDual(rewards, {}, {.epsilon = 1e-3})->x;
+  int evaluations = 0;
+  for (auto _ : state) {
+    auto dual = SolveDual(rewards, {}, {.epsilon = 1e-3, .initial_x = x});
+    evaluations = dual->evaluations;
+    benchmark::DoNotOptimize(dual);
+  }
+  state.counters["evaluations"] = evaluations;
+}
+BENCHMARK(BM_DualWarmStarted)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace remps
