@@ -1,5 +1,7 @@
 #include "actor/recording.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -82,17 +84,18 @@ TEST_F(RecordingTest, RangesOutsideTheConfigurationSpaceAreRejected) {
   ASSERT_TRUE(ParseOmegaRange("0.5:15", low, high).has_value());
   EXPECT_EQ(low, std::vector<double>{0.5});
   EXPECT_EQ(high, std::vector<double>{15});
-  EXPECT_FALSE(ParseOmegaRange("0.5-15", low, high).has_value());
-  EXPECT_FALSE(ParseOmegaRange("a:1", low, high).has_value());
+  EXPECT_THAT(ParseOmegaRange("0.5-15", low, high),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParseOmegaRange("a:1", low, high),
+              HasError(ErrorCode::kInvalidArgument));
   const auto outside = RecordTransitions(
       CartPoleConfig(),
       {.out = dir_ / "c.rec", .omega_low = {1}, .omega_high = {99}});
   ASSERT_FALSE(outside.has_value());
   EXPECT_NE(outside.error().message().find("not inside"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / "c.rec"));
-  EXPECT_FALSE(RecordTransitions(CartPoleConfig(),
-                                 {.out = dir_ / "d.rec", .transitions = 0})
-                   .has_value());
+  EXPECT_THAT(RecordTransitions(CartPoleConfig(), {.out = dir_ / "d.rec", .transitions = 0}),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 TEST_F(RecordingTest, ACancelledRecordingLeavesAFileNoReaderTakes) {

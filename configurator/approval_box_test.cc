@@ -1,5 +1,7 @@
 #include "configurator/approval_box.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -1,5 +1,7 @@
 #include "configurator/configuration_policy.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,7 +66,8 @@ TEST(ConfigurationPolicyTest, PolicyFromConfigChecksItsFields) {
             std::string::npos);
   config::ConfiguratorConfig outside;
   outside.add_frozen(2);
-  EXPECT_FALSE(MakeConfigurationPolicy(outside, kSpace).has_value());
+  EXPECT_THAT(MakeConfigurationPolicy(outside, kSpace),
+              HasError(ErrorCode::kOutOfRange));
 }
 
 }  // namespace

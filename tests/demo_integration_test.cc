@@ -5,6 +5,8 @@
 
 #include "deploy/cli/demo.h"
 
+#include "common/base/status_matchers.h"
+
 namespace remps {
 namespace {
 
@@ -42,7 +44,8 @@ TEST(DemoIntegrationTest, BadFlagsAreRejectedWithAClearMessage) {
     EXPECT_NE(bad.error().message().find("--transitions"), std::string::npos)
         << bad.error().message();
   }
-  EXPECT_FALSE(ParseDemoOptions({"--seed"}).has_value());
+  EXPECT_THAT(ParseDemoOptions({"--seed"}),
+              HasError(ErrorCode::kInvalidArgument));
   EXPECT_TRUE(
       ParseDemoOptions({"--transitions", "1000", "--seed", "9"}).has_value());
 }

@@ -11,6 +11,8 @@
 #include <set>
 
 #include "actor/actor_role.h"
+
+#include "common/base/status_matchers.h"
 #include "common/config/experiment_config.h"
 #include "common/registry/registry.h"
 #include "common/transport/in_process_bus.h"

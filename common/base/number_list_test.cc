@@ -1,5 +1,7 @@
 #include "common/base/number_list.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 namespace remps {
@@ -11,11 +13,16 @@ TEST(NumberListTest, ParsesItemsAndQuotesTheBadOne) {
   const auto bad = ParseNumberList("1,x,3");
   ASSERT_FALSE(bad.has_value());
   EXPECT_NE(bad.error().message().find("'x'"), std::string::npos);
-  EXPECT_FALSE(ParseNumberList("").has_value());
-  EXPECT_FALSE(ParseNumberList("1,,2").has_value());
-  EXPECT_FALSE(ParseNumberList("1,2,").has_value());
-  EXPECT_FALSE(ParseNumberList("nan").has_value());
-  EXPECT_FALSE(ParseNumberList("1.5abc").has_value());
+  EXPECT_THAT(ParseNumberList(""),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParseNumberList("1,,2"),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParseNumberList("1,2,"),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParseNumberList("nan"),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParseNumberList("1.5abc"),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 }  // namespace

@@ -21,12 +21,17 @@ namespace remps {
 MATCHER_P(HasError, code,
           std::string(negation ? "is not" : "is") + " an error with code " +
               std::string(ErrorCodeName(code))) {
-  if (arg.has_value()) {
-    *result_listener << "which succeeded";
+  if constexpr (!requires { arg.error().code(); }) {
+    *result_listener << "NOT-A-RESULT";
     return false;
+  } else {
+    if (arg.has_value()) {
+      *result_listener << "which succeeded";
+      return false;
+    }
+    *result_listener << "whose error is " << arg.error().ToString();
+    return arg.error().code() == code;
   }
-  *result_listener << "whose error is " << arg.error().ToString();
-  return arg.error().code() == code;
 }
 
 MATCHER_P2(HasError, code, text,

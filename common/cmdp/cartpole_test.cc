@@ -1,5 +1,7 @@
 #include "common/cmdp/cartpole.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -153,23 +155,30 @@ TEST(CartPoleTest, StateNoiseHasTheSpecifiedStandardDeviation) {
 }
 
 TEST(CartPoleTest, BadInputIsRejected) {
-  EXPECT_FALSE(CartPoleCmdp::Create({.action_noise_std = -1}).has_value());
-  EXPECT_FALSE(CartPoleCmdp::Create({.state_noise_std = NAN}).has_value());
-  EXPECT_FALSE(CartPoleCmdp::Create({.max_steps = 0}).has_value());
+  EXPECT_THAT(CartPoleCmdp::Create({.action_noise_std = -1}),
+              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(CartPoleCmdp::Create({.state_noise_std = NAN}),
+              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(CartPoleCmdp::Create({.max_steps = 0}),
+              HasError(ErrorCode::kOutOfRange));
   auto env = *CartPoleCmdp::Create({});
   const auto too_strong = env->Configure(std::vector<double>{31});
   ASSERT_FALSE(too_strong.has_value());
   EXPECT_NE(too_strong.error().message().find("force_magnitude"),
             std::string::npos);
-  EXPECT_FALSE(env->Configure(std::vector<double>{-0.1}).has_value());
-  EXPECT_FALSE(env->Configure(std::vector<double>{NAN}).has_value());
-  EXPECT_FALSE(env->ResetTo({0, NAN, 0, 0}).has_value());
+  EXPECT_THAT(env->Configure(std::vector<double>{-0.1}),
+              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(env->Configure(std::vector<double>{NAN}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(env->ResetTo({0, NAN, 0, 0}),
+              HasError(ErrorCode::kInvalidArgument));
   Rng rng(1);
   std::vector<double> obs(4);
   env->Reset(rng, obs);
-  EXPECT_FALSE(
-      CheckedStep(*env, std::vector<double>{0.5}, rng, obs).has_value());
-  EXPECT_FALSE(CheckedStep(*env, std::vector<double>{}, rng, obs).has_value());
+  EXPECT_THAT(CheckedStep(*env, std::vector<double>{0.5}, rng, obs),
+              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(CheckedStep(*env, std::vector<double>{}, rng, obs),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 }  // namespace

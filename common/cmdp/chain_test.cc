@@ -1,5 +1,7 @@
 #include "common/cmdp/chain.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -115,12 +117,17 @@ TEST(ChainTest, EpisodesLastExactlyTheirLength) {
 }
 
 TEST(ChainTest, BadInputIsRejected) {
-  EXPECT_FALSE(ChainCmdp::Create({.slip_ratio_k = 1.5}).has_value());
-  EXPECT_FALSE(ChainCmdp::Create({.episode_length = 0}).has_value());
+  EXPECT_THAT(ChainCmdp::Create({.slip_ratio_k = 1.5}),
+              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(ChainCmdp::Create({.episode_length = 0}),
+              HasError(ErrorCode::kOutOfRange));
   auto env = *ChainCmdp::Create({});
-  EXPECT_FALSE(env->Configure(std::vector<double>{1.2}).has_value());
-  EXPECT_FALSE(env->Configure(std::vector<double>{NAN}).has_value());
-  EXPECT_FALSE(env->Configure(std::vector<double>{0.1, 0.2}).has_value());
+  EXPECT_THAT(env->Configure(std::vector<double>{1.2}),
+              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(env->Configure(std::vector<double>{NAN}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(env->Configure(std::vector<double>{0.1, 0.2}),
+              HasError(ErrorCode::kInvalidArgument));
   EXPECT_EQ(env->configuration()[0], 0.8);  // unchanged by the failed calls
   Rng rng(1);
   std::vector<double> obs(2);
@@ -128,10 +135,10 @@ TEST(ChainTest, BadInputIsRejected) {
   ASSERT_FALSE(before_reset.has_value());
   EXPECT_EQ(before_reset.error().code(), ErrorCode::kFailedPrecondition);
   env->Reset(rng, obs);
-  EXPECT_FALSE(CheckedStep(*env, std::vector<double>{2}, rng, obs).has_value());
-  EXPECT_FALSE(CheckedStep(*env, std::vector<double>{0}, rng,
-                           std::span<double>(obs).first(1))
-                   .has_value());
+  EXPECT_THAT(CheckedStep(*env, std::vector<double>{2}, rng, obs),
+              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(CheckedStep(*env, std::vector<double>{0}, rng, std::span<double>(obs).first(1)),
+              HasError(ErrorCode::kInvalidArgument));
   EXPECT_TRUE(CheckedStep(*env, std::vector<double>{1}, rng, obs).has_value());
 }
 

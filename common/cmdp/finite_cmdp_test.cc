@@ -1,5 +1,7 @@
 #include "common/cmdp/finite_cmdp.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -101,10 +103,12 @@ TEST(FiniteCmdpTest, ValueIterationFindsTheBestDeterministicPolicy) {
 
 TEST(FiniteCmdpTest, BadInputGivesErrors) {
   FiniteCmdp cmdp = ThreeStateCmdp();
-  EXPECT_FALSE(EvaluatePolicy(cmdp, MixedPolicy(), 1.0).has_value());
-  EXPECT_FALSE(
-      EvaluatePolicy(cmdp, TabularPolicy::Ones(2, 2), 0.5).has_value());
-  EXPECT_FALSE(ValueIteration(cmdp, 0.9, 1e-12, 1).has_value());
+  EXPECT_THAT(EvaluatePolicy(cmdp, MixedPolicy(), 1.0),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(EvaluatePolicy(cmdp, TabularPolicy::Ones(2, 2), 0.5),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ValueIteration(cmdp, 0.9, 1e-12, 1),
+              HasError(ErrorCode::kNumerical));
   cmdp.transition[0](0, 0) = 0.9;  // the row no longer sums to one
   const auto j = AverageReward(cmdp, MixedPolicy());
   ASSERT_FALSE(j.has_value());

@@ -1,5 +1,7 @@
 #include "common/cmdp/space.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,7 +19,8 @@ TEST(SpaceTest, DiscreteAcceptsOnlyIntegersInRange) {
   EXPECT_TRUE(space.Validate(std::vector<double>{2.0}, "action").has_value());
   EXPECT_TRUE(HasText(space.Validate(std::vector<double>{3.0}, "action"),
                       "action 3 is not one of the 3 values"));
-  EXPECT_FALSE(space.Validate(std::vector<double>{0.5}, "action").has_value());
+  EXPECT_THAT(space.Validate(std::vector<double>{0.5}, "action"),
+              HasError(ErrorCode::kOutOfRange));
   EXPECT_TRUE(HasText(space.Validate(std::vector<double>{0.0, 1.0}, "action"),
                       "action has 2 values; expected 1"));
   EXPECT_TRUE(HasText(space.Validate(std::vector<double>{NAN}, "action"),
@@ -28,9 +31,10 @@ TEST(SpaceTest, OneHotNeedsExactlyOneOne) {
   const Space space = Space::OneHot(2);
   EXPECT_TRUE(space.Validate(std::vector<double>{0, 1}, "state").has_value());
   EXPECT_EQ(space.IndexOf(std::vector<double>{0, 1}), 1);
-  EXPECT_FALSE(space.Validate(std::vector<double>{1, 1}, "state").has_value());
-  EXPECT_FALSE(
-      space.Validate(std::vector<double>{0.5, 0.5}, "state").has_value());
+  EXPECT_THAT(space.Validate(std::vector<double>{1, 1}, "state"),
+              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(space.Validate(std::vector<double>{0.5, 0.5}, "state"),
+              HasError(ErrorCode::kOutOfRange));
   std::vector<double> element(2);
   space.ElementAt(0, element);
   EXPECT_EQ(element, (std::vector<double>{1, 0}));

@@ -1,5 +1,7 @@
 #include "common/config/overrides.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include "experiment.pb.h"
@@ -49,12 +51,15 @@ TEST(OverridesTest, ErrorsNameThePathAndChangeNothing) {
   EXPECT_NE(bad_value.error().message().find("override seed"),
             std::string::npos);
   EXPECT_EQ(config.seed(), 3u);
-  EXPECT_FALSE(
-      ApplyOverride("environment.initial_omega=0.1,abc", config).has_value());
+  EXPECT_THAT(ApplyOverride("environment.initial_omega=0.1,abc", config),
+              HasError(ErrorCode::kInvalidArgument));
   EXPECT_EQ(config.environment().initial_omega(0), 0.8);
-  EXPECT_FALSE(ApplyOverride("seed", config).has_value());
-  EXPECT_FALSE(ApplyOverride("seed.x=1", config).has_value());
-  EXPECT_FALSE(ApplyOverride("algorithm=1", config).has_value());
+  EXPECT_THAT(ApplyOverride("seed", config),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ApplyOverride("seed.x=1", config),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ApplyOverride("algorithm=1", config),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 }  // namespace

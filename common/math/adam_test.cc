@@ -1,5 +1,7 @@
 #include "common/math/adam.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,8 +41,10 @@ TEST(AdamTest, RestoredStateContinuesIdentically) {
   a.AscentStep(std::vector<double>{0.5}, xa);
   b.AscentStep(std::vector<double>{0.5}, xb);
   EXPECT_EQ(xa[0], xb[0]);
-  EXPECT_FALSE(b.Restore({1.0, 2.0}, {1.0, 2.0}, 3).has_value());
-  EXPECT_FALSE(b.Restore({NAN}, {1.0}, 3).has_value());
+  EXPECT_THAT(b.Restore({1.0, 2.0}, {1.0, 2.0}, 3),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(b.Restore({NAN}, {1.0}, 3),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 }  // namespace

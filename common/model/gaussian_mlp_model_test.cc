@@ -1,5 +1,7 @@
 #include "common/model/gaussian_mlp_model.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -196,22 +198,22 @@ TEST(ModelFittingTest, BadDataAndOptionsAreRejectedWithTheirReason) {
             std::string::npos);
   ModelDataset ragged = data;
   ragged.omegas.pop_back();
-  EXPECT_FALSE(FitGaussianMlpModel(ragged, {}).has_value());
-  EXPECT_FALSE(FitGaussianMlpModel(truth.Sample(10, 2), {}).has_value());
-  EXPECT_FALSE(
-      FitGaussianMlpModel(data, {.held_out_fraction = 1.0}).has_value());
-  EXPECT_FALSE(FitGaussianMlpModel(data, {.epochs = 0}).has_value());
+  EXPECT_THAT(FitGaussianMlpModel(ragged, {}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(FitGaussianMlpModel(truth.Sample(10, 2), {}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(FitGaussianMlpModel(data, {.held_out_fraction = 1.0}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(FitGaussianMlpModel(data, {.epochs = 0}),
+              HasError(ErrorCode::kInvalidArgument));
   // The force input needs one action and one configuration dimension.
-  EXPECT_FALSE(
-      GaussianMlpModel::Create({.state_dim = 2,
-                                .action_dim = 2,
-                                .configuration_dim = 1,
-                                .input = model::MODEL_INPUT_STATE_FORCE})
-          .has_value());
+  EXPECT_THAT(GaussianMlpModel::Create({.state_dim = 2, .action_dim = 2, .configuration_dim = 1, .input = model::MODEL_INPUT_STATE_FORCE}),
+              HasError(ErrorCode::kInvalidArgument));
   // A model evaluated on data of other dims.
   const GaussianMlpModel model =
       RandomModel(model::MODEL_INPUT_STATE_FORCE, 1, 2);
-  EXPECT_FALSE(MeanLogLikelihood(model, data).has_value());
+  EXPECT_THAT(MeanLogLikelihood(model, data),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 TEST(GaussianMlpModelTest, SavedModelsLoadIdenticallyAndCorruptOnesFail) {
@@ -232,13 +234,17 @@ TEST(GaussianMlpModelTest, SavedModelsLoadIdenticallyAndCorruptOnesFail) {
   }
   auto proto = model.ToProto();
   proto.mutable_mean()->mutable_params()->RemoveLast();
-  EXPECT_FALSE(GaussianMlpModel::FromProto(proto).has_value());
+  EXPECT_THAT(GaussianMlpModel::FromProto(proto),
+              HasError(ErrorCode::kInvalidArgument));
   proto = model.ToProto();
   proto.set_delta_std(1, 0.0);
-  EXPECT_FALSE(GaussianMlpModel::FromProto(proto).has_value());
+  EXPECT_THAT(GaussianMlpModel::FromProto(proto),
+              HasError(ErrorCode::kInvalidArgument));
   std::ofstream(dir / "junk.pb") << "not a model";
-  EXPECT_FALSE(GaussianMlpModel::Load(dir / "junk.pb").has_value());
-  EXPECT_FALSE(GaussianMlpModel::Load(dir / "missing.pb").has_value());
+  EXPECT_THAT(GaussianMlpModel::Load(dir / "junk.pb"),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(GaussianMlpModel::Load(dir / "missing.pb"),
+              HasError(ErrorCode::kIo));
   std::filesystem::remove_all(dir);
 }
 

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "common/policy/chain_policy.h"
+
+#include "common/base/status_matchers.h"
 #include "common/policy/gaussian_policy.h"
 #include "common/policy/linear_softmax_policy.h"
 
@@ -42,9 +44,12 @@ TEST(ChainPolicyTest, ProbabilitiesGradientAndBounds) {
   EXPECT_NEAR(std::exp(policy->LogProb(s, std::vector<double>{1})), 0.7, 1e-15);
   ExpectGradientMatchesFiniteDifferences(*policy, s, {0});
   ExpectGradientMatchesFiniteDifferences(*policy, s, {1});
-  EXPECT_FALSE(policy->SetParams(std::vector<double>{1.1}).has_value());
-  EXPECT_FALSE(policy->SetParams(std::vector<double>{NAN}).has_value());
-  EXPECT_FALSE(ChainPolicy::Create(2, -0.1).has_value());
+  EXPECT_THAT(policy->SetParams(std::vector<double>{1.1}),
+              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(policy->SetParams(std::vector<double>{NAN}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ChainPolicy::Create(2, -0.1),
+              HasError(ErrorCode::kOutOfRange));
   EXPECT_EQ(policy->params()[0], 0.3);
 }
 
@@ -101,8 +106,10 @@ TEST(LinearSoftmaxPolicyTest,
 }
 
 TEST(LinearSoftmaxPolicyTest, RejectsBadShapesAndParameters) {
-  EXPECT_FALSE(LinearSoftmaxPolicy::Create(0, 2).has_value());
-  EXPECT_FALSE(LinearSoftmaxPolicy::Create(4, 1).has_value());
+  EXPECT_THAT(LinearSoftmaxPolicy::Create(0, 2),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(LinearSoftmaxPolicy::Create(4, 1),
+              HasError(ErrorCode::kInvalidArgument));
   auto policy = *LinearSoftmaxPolicy::Create(4, 2);
   const auto wrong_size = policy->SetParams(std::vector<double>(9, 0.0));
   ASSERT_FALSE(wrong_size.has_value());
@@ -110,7 +117,8 @@ TEST(LinearSoftmaxPolicyTest, RejectsBadShapesAndParameters) {
             std::string::npos);
   std::vector<double> with_inf(10, 0.0);
   with_inf[3] = INFINITY;
-  EXPECT_FALSE(policy->SetParams(with_inf).has_value());
+  EXPECT_THAT(policy->SetParams(with_inf),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 std::unique_ptr<GaussianPolicy> RandomGaussian(std::vector<int> hidden) {
@@ -170,9 +178,10 @@ TEST(GaussianPolicyTest, RejectsOutOfRangeLogStd) {
   auto policy = RandomGaussian({});
   std::vector<double> theta(policy->params().begin(), policy->params().end());
   theta.back() = 50;
-  EXPECT_FALSE(policy->SetParams(theta).has_value());
-  EXPECT_FALSE(
-      GaussianPolicy::Create(3, 1, {.initial_log_std = -100}).has_value());
+  EXPECT_THAT(policy->SetParams(theta),
+              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(GaussianPolicy::Create(3, 1, {.initial_log_std = -100}),
+              HasError(ErrorCode::kOutOfRange));
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "common/racing/driver.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 namespace remps {
@@ -28,7 +30,8 @@ TEST(DriverTest, ABrakeBalanceFarToTheRearSpinsTheCar) {
   const auto rear_biased = BestLap(track, omega);
   ASSERT_TRUE(rear_biased.has_value());
   EXPECT_FALSE(rear_biased->completed);
-  EXPECT_FALSE(BestLap(track, std::vector<double>(3, 0.5)).has_value());
+  EXPECT_THAT(BestLap(track, std::vector<double>(3, 0.5)),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "common/racing/racing_cmdp.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,8 +36,10 @@ TEST(RacingCmdpTest, SpecFollowsTheTorcsInterfaceAndThesisTable) {
   EXPECT_EQ(std::vector<double>(env->configuration().begin(),
                                 env->configuration().end()),
             std::vector<double>(7, 0.5));
-  EXPECT_FALSE(env->Configure(std::vector<double>(7, 1.2)).has_value());
-  EXPECT_FALSE(env->Configure(std::vector<double>(6, 0.5)).has_value());
+  EXPECT_THAT(env->Configure(std::vector<double>(7, 1.2)),
+              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(env->Configure(std::vector<double>(6, 0.5)),
+              HasError(ErrorCode::kInvalidArgument));
   const VehicleSetup low = SetupFromConfiguration(std::vector<double>(7, 0.0));
   const VehicleSetup high = SetupFromConfiguration(std::vector<double>(7, 1.0));
   EXPECT_EQ(low.rear_wing_deg, 0);
@@ -141,13 +145,13 @@ TEST(RacingCmdpTest, BadInputIsRejectedAndLeavesTheEpisodeIntact) {
   EXPECT_EQ(env->steps(), 0);
   std::vector<double> nan_omega(7, 0.5);
   nan_omega[3] = NAN;
-  EXPECT_FALSE(env->Configure(nan_omega).has_value());
+  EXPECT_THAT(env->Configure(nan_omega),
+              HasError(ErrorCode::kInvalidArgument));
   EXPECT_EQ(env->configuration()[3], 0.5);
-  EXPECT_FALSE(RacingCmdp::Create(nullptr, {}).has_value());
-  EXPECT_FALSE(
-      RacingCmdp::Create(std::make_shared<const Track>(*ShippedTrack("fast")),
-                         {.max_steps = 0})
-          .has_value());
+  EXPECT_THAT(RacingCmdp::Create(nullptr, {}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(RacingCmdp::Create(std::make_shared<const Track>(*ShippedTrack("fast")), {.max_steps = 0}),
+              HasError(ErrorCode::kOutOfRange));
 }
 
 // Golden steps, derived by hand from the model's equations.

@@ -1,5 +1,7 @@
 #include "common/racing/track.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,7 +23,8 @@ TEST(TrackTest, ShippedTracksCloseWithTheirDesignedLength) {
   ASSERT_TRUE(technical.has_value()) << technical.error().message();
   EXPECT_EQ(technical->name(), "technical");
   EXPECT_EQ(technical->segments().size(), 14u);
-  EXPECT_FALSE(ShippedTrack("monza").has_value());
+  EXPECT_THAT(ShippedTrack("monza"),
+              HasError(ErrorCode::kNotFound));
 }
 
 TEST(TrackTest, ProjectionInvertsThePoseAtAnyDistanceAndOffset) {

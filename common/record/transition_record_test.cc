@@ -1,5 +1,7 @@
 #include "common/record/transition_record.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -144,7 +146,8 @@ TEST_F(TransitionRecordTest, ForeignAndInconsistentInputIsRejected) {
   auto writer = TransitionRecordWriter::Create(dir_ / "dims.rec", Header());
   ASSERT_TRUE(writer.has_value());
   const double two_omegas[] = {1.0, 2.0};
-  EXPECT_FALSE(writer->Append(two_omegas, Batch(2, 0)).has_value());
+  EXPECT_THAT(writer->Append(two_omegas, Batch(2, 0)),
+              HasError(ErrorCode::kInvalidArgument));
   EXPECT_FALSE(
       writer->Append(std::vector<double>{1.0}, TransitionBatch(3, 1, 2)));
 }

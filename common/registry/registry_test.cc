@@ -1,5 +1,7 @@
 #include "common/registry/registry.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include "common/config/experiment_config.h"
@@ -37,7 +39,8 @@ TEST(RegistryTest, TheRacingTaskIsBuiltFromAShippedTrackOrAFile) {
   EXPECT_FALSE(MakeEnvironment(Environment("racing { track: \"monza\" }")));
   const auto outside = MakeEnvironment(
       Environment("racing {} initial_omega: [2, 0, 0, 0, 0, 0, 0]"));
-  EXPECT_FALSE(outside.has_value());
+  EXPECT_THAT(outside,
+              HasError(ErrorCode::kOutOfRange));
 }
 
 TEST(RegistryTest, TheScrBridgeIsBuiltForLoopbackServersOnly) {

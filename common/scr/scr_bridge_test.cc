@@ -7,6 +7,8 @@
 #include <thread>
 
 #include "common/policy/gaussian_policy.h"
+
+#include "common/base/status_matchers.h"
 #include "common/racing/racing_cmdp.h"
 #include "common/racing/track.h"
 #include "common/rollout/rollout.h"
@@ -236,8 +238,8 @@ TEST(ScrBridgeTest, RefusesHostsOffThisMachine) {
     const auto made = ScrEnvironment::Create(options);
     ASSERT_FALSE(made.has_value()) << host;
     EXPECT_NE(made.error().message().find("loopback"), std::string::npos);
-    EXPECT_FALSE(ScrServer::Create({.host = host, .track = TechnicalTrack()})
-                     .has_value());
+    EXPECT_THAT(ScrServer::Create({.host = host, .track = TechnicalTrack()}),
+                HasError(ErrorCode::kInvalidArgument));
   }
   EXPECT_TRUE(LoopbackEndpoint("localhost", 1).has_value());
 }

@@ -1,5 +1,7 @@
 #include "deploy/cli/aggregate.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -46,9 +48,11 @@ TEST_F(AggregateTest, MissingColumnOrFileIsNamed) {
   ASSERT_FALSE(missing.has_value());
   EXPECT_NE(missing.error().message().find("no column 'omega_0'"),
             std::string::npos);
-  EXPECT_FALSE(AggregateColumn({root_ / "nope"}, "j_exact").has_value());
+  EXPECT_THAT(AggregateColumn({root_ / "nope"}, "j_exact"),
+              HasError(ErrorCode::kIo));
   const auto bad = Run("bad", "iteration,j_exact\nx,1\n");
-  EXPECT_FALSE(AggregateColumn({bad}, "j_exact").has_value());
+  EXPECT_THAT(AggregateColumn({bad}, "j_exact"),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 TEST(StudentT95Test, KnownQuantiles) {

@@ -1,5 +1,7 @@
 #include "deploy/cli/plot.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -63,9 +65,12 @@ TEST_F(PlotTest, DrawsEveryDefaultColumnWithTheMeanOverSeeds) {
 }
 
 TEST_F(PlotTest, BadRequestsNameWhatIsWrong) {
-  EXPECT_FALSE(ParsePlotRequest({}).has_value());
-  EXPECT_FALSE(ParsePlotRequest({"--group", "empty"}).has_value());
-  EXPECT_FALSE(ParsePlotRequest({"--bogus", "x"}).has_value());
+  EXPECT_THAT(ParsePlotRequest({}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParsePlotRequest({"--group", "empty"}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParsePlotRequest({"--bogus", "x"}),
+              HasError(ErrorCode::kInvalidArgument));
   const auto missing = ParsePlotRequest({(root_ / "nothing").string()});
   ASSERT_TRUE(missing.has_value());
   const Status plotted = Plot(*missing);

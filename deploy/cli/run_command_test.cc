@@ -1,5 +1,7 @@
 #include "deploy/cli/run_command.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -42,16 +44,21 @@ TEST_F(RunCommandTest, OverridesApplyInOrderAndOutDefaultsToRunsName) {
 }
 
 TEST_F(RunCommandTest, BadInputIsRejectedWithTheReason) {
-  EXPECT_FALSE(ParseRunCommand({}).has_value());
-  EXPECT_FALSE(ParseRunCommand({"/nonexistent.txt"}).has_value());
-  EXPECT_FALSE(ParseRunCommand({path_.string(), "--bogus"}).has_value());
-  EXPECT_FALSE(ParseRunCommand({path_.string(), "--set"}).has_value());
+  EXPECT_THAT(ParseRunCommand({}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParseRunCommand({"/nonexistent.txt"}),
+              HasError(ErrorCode::kIo));
+  EXPECT_THAT(ParseRunCommand({path_.string(), "--bogus"}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParseRunCommand({path_.string(), "--set"}),
+              HasError(ErrorCode::kInvalidArgument));
   const auto invalid =
       ParseRunCommand({path_.string(), "--set", "algorithm.remps.epsilon=-1"});
   ASSERT_FALSE(invalid.has_value());
   EXPECT_NE(invalid.error().message().find("algorithm.remps.epsilon"),
             std::string::npos);
-  EXPECT_FALSE(ParseRunCommand({path_.string(), "extra.txt"}).has_value());
+  EXPECT_THAT(ParseRunCommand({path_.string(), "extra.txt"}),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 TEST_F(RunCommandTest, ActorsDefaultToTheCoresAndZeroMeansInProcess) {
@@ -65,8 +72,10 @@ TEST_F(RunCommandTest, ActorsDefaultToTheCoresAndZeroMeansInProcess) {
   ASSERT_TRUE(in_process.has_value());
   EXPECT_EQ(in_process->actors, 0);
   EXPECT_EQ(in_process->participant_profile, "x");
-  EXPECT_FALSE(ParseRunCommand({path_.string(), "--actors", "-1"}).has_value());
-  EXPECT_FALSE(ParseRunCommand({path_.string(), "--profile="}).has_value());
+  EXPECT_THAT(ParseRunCommand({path_.string(), "--actors", "-1"}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParseRunCommand({path_.string(), "--profile="}),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 }  // namespace

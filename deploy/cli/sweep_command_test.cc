@@ -1,5 +1,7 @@
 #include "deploy/cli/sweep_command.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include "common/config/experiment_config.h"
@@ -45,8 +47,8 @@ TEST(SweepTest, ConfigurationsAndParametersOutsideTheirSpaceAreRejected) {
       SweepConfigurations(config, theta, {{0.5}, {1.5}}, 10, 1);
   ASSERT_FALSE(outside.has_value());
   const std::vector<double> bad_theta = {0.1, 0.2};
-  EXPECT_FALSE(
-      SweepConfigurations(config, bad_theta, {{0.5}}, 10, 1).has_value());
+  EXPECT_THAT(SweepConfigurations(config, bad_theta, {{0.5}}, 10, 1),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "learner/baselines/gpomdp.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -89,13 +91,11 @@ TEST(GpomdpTest, MismatchedInputIsAnError) {
   const TransitionBatch batch = SampleChain(0.5, 0.5, 10);
   auto policy = *ChainPolicy::Create(2, 0.5);
   const ChainTransitionModel model{ChainParams{}};
-  EXPECT_FALSE(
-      EstimateGradient(batch, *policy, model, std::vector<double>{0.5, 0.1}, {})
-          .has_value());
+  EXPECT_THAT(EstimateGradient(batch, *policy, model, std::vector<double>{0.5, 0.1}, {}),
+              HasError(ErrorCode::kInvalidArgument));
   const TransitionBatch empty(2, 1, 10);
-  EXPECT_FALSE(
-      EstimateGradient(empty, *policy, model, std::vector<double>{0.5}, {})
-          .has_value());
+  EXPECT_THAT(EstimateGradient(empty, *policy, model, std::vector<double>{0.5}, {}),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "learner/remps/dual.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -120,12 +122,18 @@ TEST(DualTest, RegularisationMovesEtaTowardOne) {
 
 TEST(DualTest, BadInputIsAnError) {
   const std::vector<double> r = {1, 2, 3};
-  EXPECT_FALSE(SolveDual({}, {}, {}).has_value());
-  EXPECT_FALSE(SolveDual(r, {}, {.epsilon = 0}).has_value());
-  EXPECT_FALSE(SolveDual(r, {}, {.epsilon = NAN}).has_value());
-  EXPECT_FALSE(SolveDual(std::vector<double>{1, NAN}, {}, {}).has_value());
-  EXPECT_FALSE(SolveDual(std::vector<double>{1, INFINITY}, {}, {}).has_value());
-  EXPECT_FALSE(SolveDual(r, std::vector<double>{0.5, 0.5}, {}).has_value());
+  EXPECT_THAT(SolveDual({}, {}, {}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(SolveDual(r, {}, {.epsilon = 0}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(SolveDual(r, {}, {.epsilon = NAN}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(SolveDual(std::vector<double>{1, NAN}, {}, {}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(SolveDual(std::vector<double>{1, INFINITY}, {}, {}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(SolveDual(r, std::vector<double>{0.5, 0.5}, {}),
+              HasError(ErrorCode::kInvalidArgument));
   const auto not_normalised =
       SolveDual(r, std::vector<double>{0.5, 0.5, 0.5}, {});
   ASSERT_FALSE(not_normalised.has_value());

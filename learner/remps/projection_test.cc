@@ -1,5 +1,7 @@
 #include "learner/remps/projection.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -254,12 +256,12 @@ TEST(ProjectionTest, BadInputIsAnError) {
   ChainFixture f(0.5, 0.5);
   std::vector<double> bad = f.uniform;
   bad[3] = NAN;
-  EXPECT_FALSE(WeightedSamples::Create(f.batch, bad).has_value());
-  EXPECT_FALSE(WeightedSamples::Create(f.batch, std::vector<double>(3, 1.0))
-                   .has_value());
-  EXPECT_FALSE(
-      WeightedSamples::Create(f.batch, std::vector<double>(f.batch.size(), 0.0))
-          .has_value());
+  EXPECT_THAT(WeightedSamples::Create(f.batch, bad),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(WeightedSamples::Create(f.batch, std::vector<double>(3, 1.0)),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(WeightedSamples::Create(f.batch, std::vector<double>(f.batch.size(), 0.0)),
+              HasError(ErrorCode::kInvalidArgument));
   const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
   ProjectionInput input{.samples = &samples,
                         .policy = f.start_policy.get(),
@@ -269,7 +271,8 @@ TEST(ProjectionTest, BadInputIsAnError) {
   EXPECT_FALSE(ProjectDisjoint(input).has_value());  // ω outside [0, 1]
   input.omega = {0.5};
   input.num_threads = 0;
-  EXPECT_FALSE(ProjectDisjoint(input).has_value());
+  EXPECT_THAT(ProjectDisjoint(input),
+              HasError(ErrorCode::kInvalidArgument));
   CartPoleFixture c;
   input.spec = &c.env->spec();
   EXPECT_FALSE(

@@ -1,5 +1,7 @@
 #include "learner/remps/remps_algorithm.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,10 +64,10 @@ TEST(RempsAlgorithmTest, DegenerateOrNonFiniteInputIsAnError) {
   auto remps = Make(Projection::kStationary);
   const std::vector<double> theta{0.2}, omega{0.8};
   const TransitionBatch empty(2, 1, 10);
-  EXPECT_FALSE(remps.Step({.samples = &empty, .theta = theta, .omega = omega})
-                   .has_value());
-  EXPECT_FALSE(remps.Step({.samples = nullptr, .theta = theta, .omega = omega})
-                   .has_value());
+  EXPECT_THAT(remps.Step({.samples = &empty, .theta = theta, .omega = omega}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(remps.Step({.samples = nullptr, .theta = theta, .omega = omega}),
+              HasError(ErrorCode::kInvalidArgument));
   TransitionBatch poisoned(2, 1, 3);
   const std::vector<double> s0{1, 0}, s1{0, 1}, a{0};
   poisoned.Append(s0, a, s1, 0.0, DoneFlag::kRunning, 0, -0.1);
@@ -77,9 +79,8 @@ TEST(RempsAlgorithmTest, DegenerateOrNonFiniteInputIsAnError) {
   EXPECT_NE(result.error().message().find("not finite"), std::string::npos);
   const std::vector<double> bad_theta{1.5};
   const TransitionBatch batch = ChainBatch(100);
-  EXPECT_FALSE(
-      remps.Step({.samples = &batch, .theta = bad_theta, .omega = omega})
-          .has_value());
+  EXPECT_THAT(remps.Step({.samples = &batch, .theta = bad_theta, .omega = omega}),
+              HasError(ErrorCode::kOutOfRange));
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "learner/runner/runner.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -213,7 +215,8 @@ TEST_F(RunnerTest, ALearnedModelReplacesTheExactOneInTheProjection) {
   EXPECT_NE(mismatched.error().message().find("model.learned_model_path"),
             std::string::npos);
   config.mutable_model()->set_learned_model_path((dir_ / "none.pb").string());
-  EXPECT_FALSE(RunExperiment(config, {.run_dir = dir_ / "none"}).has_value());
+  EXPECT_THAT(RunExperiment(config, {.run_dir = dir_ / "none"}),
+              HasError(ErrorCode::kIo));
 }
 
 }  // namespace

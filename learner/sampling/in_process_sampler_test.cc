@@ -1,5 +1,7 @@
 #include "learner/sampling/in_process_sampler.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -94,16 +96,14 @@ TEST(InProcessSamplerTest, AnEpisodeLimitGivesThatManyWholeEpisodes) {
 TEST(InProcessSamplerTest, InvalidParametersAreRejected) {
   auto env = *CartPoleCmdp::Create({});
   auto policy = *LinearSoftmaxPolicy::Create(4, 2);
-  EXPECT_FALSE(InProcessSampler::Create(*env, *policy, 1, 0).has_value());
+  EXPECT_THAT(InProcessSampler::Create(*env, *policy, 1, 0),
+              HasError(ErrorCode::kInvalidArgument));
   auto sampler = *InProcessSampler::Create(*env, *policy, 1, 1);
   TransitionBatch batch(4, 1, 10);
-  EXPECT_FALSE(
-      sampler->Collect(policy->params(), std::vector<double>{40.0}, 0, batch)
-          .has_value());
-  EXPECT_FALSE(sampler
-                   ->Collect(std::vector<double>(3, 0.0),
-                             std::vector<double>{4.0}, 0, batch)
-                   .has_value());
+  EXPECT_THAT(sampler->Collect(policy->params(), std::vector<double>{40.0}, 0, batch),
+              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(sampler ->Collect(std::vector<double>(3, 0.0), std::vector<double>{4.0}, 0, batch),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 }  // namespace

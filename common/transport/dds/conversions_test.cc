@@ -1,5 +1,7 @@
 #include "common/transport/dds/conversions.h"
 
+#include "common/base/status_matchers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,7 +74,8 @@ TEST(ConversionsTest, InconsistentOrAbsurdBatchesAreRejectedUnread) {
   ToWire(Sample(), on_wire);
   wire::TransitionBatch short_states = on_wire;
   short_states.s().pop_back();
-  EXPECT_FALSE(FromWire(short_states).has_value());
+  EXPECT_THAT(FromWire(short_states),
+              HasError(ErrorCode::kInvalidArgument));
   wire::TransitionBatch huge = on_wire;
   huge.num_transitions(kMaxWireTransitions + 1);
   const auto rejected = FromWire(huge);
@@ -80,7 +83,8 @@ TEST(ConversionsTest, InconsistentOrAbsurdBatchesAreRejectedUnread) {
   EXPECT_NE(rejected.error().message().find("absurd"), std::string::npos);
   wire::TransitionBatch zero_dim = on_wire;
   zero_dim.state_dim(0);
-  EXPECT_FALSE(FromWire(zero_dim).has_value());
+  EXPECT_THAT(FromWire(zero_dim),
+              HasError(ErrorCode::kOutOfRange));
 }
 
 TEST(ConversionsTest, ParametersRoundTripAndNonFiniteIsRejected) {
@@ -91,7 +95,8 @@ TEST(ConversionsTest, ParametersRoundTripAndNonFiniteIsRejected) {
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->theta, (std::vector<double>{0.5, -1}));
   on_wire.theta(std::vector<double>{0.5, NAN});
-  EXPECT_FALSE(FromWire(on_wire).has_value());
+  EXPECT_THAT(FromWire(on_wire),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include <thread>
 
 #include "common/transport/dds/conversions.h"
+
+#include "common/base/status_matchers.h"
 #include "common/transport/dds/dds_participant.h"
 #include "remps_topicsPubSubTypes.h"
 
@@ -165,11 +167,10 @@ TEST(DdsLoopbackTest, AWriterKnowsWhichParticipantsItReaches) {
 }
 
 TEST(DdsParticipantTest, BadProfileFileOrDomainIsAnError) {
-  EXPECT_FALSE(
-      DdsParticipant::Create(5, "/nonexistent/profiles.xml", "remps_shm")
-          .has_value());
-  EXPECT_FALSE(
-      DdsParticipant::Create(500, REMPS_DDS_PROFILES, "remps_shm").has_value());
+  EXPECT_THAT(DdsParticipant::Create(5, "/nonexistent/profiles.xml", "remps_shm"),
+              HasError(ErrorCode::kNotFound));
+  EXPECT_THAT(DdsParticipant::Create(500, REMPS_DDS_PROFILES, "remps_shm"),
+              HasError(ErrorCode::kOutOfRange));
 }
 
 }  // namespace
