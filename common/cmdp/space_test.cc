@@ -61,3 +61,17 @@ TEST(ConfigurationSpaceTest, ErrorsNameTheCoordinate) {
 
 }  // namespace
 }  // namespace remps
+
+namespace remps {
+namespace {
+
+// Spaces are built by code, from validated specs: a malformed one is a bug.
+TEST(SpaceDeathTest, MalformedSpacesDie) {
+  EXPECT_DEATH(Space::Discrete(0), "num_values > 0");
+  EXPECT_DEATH(Space::OneHot(-1), "num_values > 0");
+  EXPECT_DEATH(Space::Box({0.0, 1.0}, {1.0}), "low.size\\(\\) == high.size\\(\\)");
+  EXPECT_DEATH(Space::Box({2.0}, {1.0}), "low\\[i\\] <= high\\[i\\]");
+}
+
+}  // namespace
+}  // namespace remps

@@ -49,3 +49,15 @@ TEST(AdamTest, RestoredStateContinuesIdentically) {
 
 }  // namespace
 }  // namespace remps
+
+namespace remps {
+namespace {
+
+TEST(AdamDeathTest, AGradientOfTheWrongSizeDies) {
+  Adam adam(3, {});
+  std::vector<double> x(3, 0.0), gradient(2, 1.0);
+  EXPECT_DEATH(adam.AscentStep(gradient, x), "gradient.size\\(\\) == m_.size\\(\\)");
+}
+
+}  // namespace
+}  // namespace remps

@@ -140,3 +140,15 @@ TEST(MlpTest, BatchedPassesEqualTheSumOfSingleOnes) {
 
 }  // namespace
 }  // namespace remps
+
+namespace remps {
+namespace {
+
+TEST(MlpDeathTest, ParametersOfTheWrongSizeDie) {
+  Mlp mlp = *Mlp::Create(2, {3}, 1);
+  std::vector<double> theta(mlp.num_params() + 1, 0.0);
+  EXPECT_DEATH(mlp.SetParams(theta), "theta.size\\(\\) == params_.size\\(\\)");
+}
+
+}  // namespace
+}  // namespace remps

@@ -255,3 +255,29 @@ TEST(TransitionBatchTest, ReleaseColumnsHandsTheStorageBackAndEmptiesTheBatch) {
 
 }  // namespace
 }  // namespace remps
+
+namespace remps {
+namespace {
+
+// Appending beyond the capacity, or ranges of other dimensions, is a bug
+// that must stop the process rather than write past the columns.
+TEST(TransitionBatchDeathTest, AppendingBeyondTheCapacityDies) {
+  TransitionBatch from(2, 1, 3);
+  for (int i = 0; i < 3; ++i)
+    from.Append(std::vector<double>{0, 1}, std::vector<double>{0},
+                std::vector<double>{1, 0}, 1, DoneFlag::kRunning, 0, -0.5);
+  TransitionBatch small(2, 1, 2);
+  EXPECT_DEATH(small.AppendRange(from, 0, 3), "size_ \\+ n <= capacity_");
+  TransitionBatch other_dims(3, 1, 8);
+  EXPECT_DEATH(other_dims.AppendRange(from, 0, 1),
+               "from.state_dim_ == state_dim_");
+  TransitionBatch big(2, 1, 8);
+  EXPECT_DEATH(big.AppendRange(from, 2, 2), "begin \\+ count <= from.size_");
+}
+
+TEST(TransitionBatchDeathTest, ABatchWithoutDimensionsDies) {
+  EXPECT_DEATH(TransitionBatch(0, 1, 4), "state_dim > 0 && action_dim > 0");
+}
+
+}  // namespace
+}  // namespace remps
