@@ -8,7 +8,9 @@
 //
 // `remps-actor --help` lists the flags.
 
+#include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "actor/actor_core.h"
 #include "actor/actor_role.h"
@@ -27,6 +29,7 @@ struct ActorFlags {
   uint32_t actor_id = 0;
   BusFlags bus;
   uint64_t transitions = 100'000, seed = 1;
+  double learner_timeout_s = kDefaultLearnerSilenceLimit.count();
 };
 
 void AddFlags(CLI::App& app, ActorFlags& flags) {
@@ -38,6 +41,10 @@ void AddFlags(CLI::App& app, ActorFlags& flags) {
                  "this actor's id, unique in the run");
   app.add_option("--run-id", flags.run_id, "the run's id on the bus");
   AddBusFlags(app, flags.bus, /*required=*/false);
+  app.add_option("--learner-timeout", flags.learner_timeout_s,
+                 "exit when no learner of the run was heard of for this many "
+                 "seconds")
+      ->check(CLI::Range(0.1, 1e6));
   app.add_option("--record", flags.record,
                  "record a data set to this file instead of joining a run");
   app.add_option("--transitions", flags.transitions,
@@ -52,6 +59,22 @@ void AddFlags(CLI::App& app, ActorFlags& flags) {
 int Fail(const std::string& message, int code) {
   std::fprintf(stderr, "remps-actor: %s\n", message.c_str());
   return code;
+}
+
+// The actor's last log line; a learner that never came or fell silent is an
+// error (exit 1), the run's end or a shutdown request is not.
+int SayWhyItStopped(const std::optional<std::string>& reason) {
+  if (!reason) {
+    spdlog::info("stopping: {}", ShutdownReason());
+    return kExitOk;
+  }
+  const bool ended = reason->rfind("the run ended", 0) == 0;
+  if (ended) {
+    spdlog::info("stopping: {}", *reason);
+  } else {
+    spdlog::error("stopping: {}", *reason);
+  }
+  return ended ? kExitOk : kExitFailure;
 }
 
 int RunRecording(const ActorFlags& flags,
@@ -89,14 +112,17 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
   if (!bus) return Fail(bus.error().ToString(), kExitFailure);
   auto role = ActorRole::Create(
       **bus, std::move(*core),
-      {.run_id = flags.run_id, .actor_id = flags.actor_id});
+      {.run_id = flags.run_id,
+       .actor_id = flags.actor_id,
+       .learner_silence_limit = std::chrono::milliseconds(
+           static_cast<int64_t>(flags.learner_timeout_s * 1000))});
   if (!role) return Fail(role.error().ToString(), kExitFailure);
   const Status ran = (*role)->Run([] { return ShutdownRequested(); });
   if (!ran) {
     spdlog::error("{}", ran.error().ToString());
     return kExitFailure;
   }
-  return kExitOk;
+  return SayWhyItStopped((*role)->StopReason());
 }
 
 int RunActor(int argc, char** argv) {

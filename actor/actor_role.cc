@@ -18,6 +18,10 @@ Result<std::unique_ptr<ActorRole>> ActorRole::Create(
   REMPS_ASSIGN_OR_RETURN(role->assignments_, bus.SubscribeAssignments());
   REMPS_ASSIGN_OR_RETURN(role->batches_, bus.PublishBatches());
   REMPS_ASSIGN_OR_RETURN(role->reports_, bus.PublishReports());
+  REMPS_ASSIGN_OR_RETURN(
+      role->watch_,
+      RunWatch::Create(bus, options.run_id, options.learner_silence_limit,
+                       clock));
   return role;
 }
 
@@ -34,6 +38,7 @@ ActorRole::ActorRole(std::unique_ptr<ActorCore> core,
               .message = "ready"} {}
 
 Result<bool> ActorRole::Step() {
+  watch_->Poll();
   TakeParameters();
   TakeConfigurations();
   TakeAssignments();
@@ -53,7 +58,7 @@ Status ActorRole::Run(const std::function<bool()>& stop) {
       std::this_thread::sleep_for(options_.report_period);
     }
   });
-  while (!stop()) {
+  while (!stop() && !StopReason()) {
     REMPS_ASSIGN_OR_RETURN(const bool ran, Step());
     // Block on the assignment stream rather than spin: an idle actor costs
     // nothing.
@@ -66,6 +71,7 @@ void ActorRole::TakeParameters() {
   while (auto delivery = parameters_->Take()) {
     if (!delivery->message || delivery->message->run_id != options_.run_id)
       continue;
+    watch_->Heard();
     const bool first = !core_->policy_version().has_value();
     const Status applied = core_->SetParameters(*delivery->message);
     if (!applied) {
@@ -92,10 +98,9 @@ void ActorRole::TakeConfigurations() {
 void ActorRole::TakeAssignments() {
   while (auto delivery = assignments_->Take()) {
     const auto& message = delivery->message;
-    if (message && message->run_id == options_.run_id &&
-        message->actor_id == options_.actor_id) {
-      pending_.push_back(*message);
-    }
+    if (!message || message->run_id != options_.run_id) continue;
+    watch_->Heard();
+    if (message->actor_id == options_.actor_id) pending_.push_back(*message);
   }
 }
 

@@ -26,6 +26,7 @@
 #include "actor/actor_core.h"
 #include "common/base/clock.h"
 #include "common/transport/bus.h"
+#include "common/transport/run_watch.h"
 
 namespace remps {
 
@@ -34,6 +35,8 @@ struct ActorRoleOptions {
   uint32_t actor_id = 0;
   // How often Run() publishes the report.
   std::chrono::milliseconds report_period{200};
+  // Run() ends when no learner of the run was heard of for this long.
+  std::chrono::milliseconds learner_silence_limit = kDefaultLearnerSilenceLimit;
 };
 
 class ActorRole {
@@ -48,8 +51,13 @@ class ActorRole {
   // could not be published (PublishWithRetry).
   Result<bool> Step();
 
-  // Steps until `stop()`, waiting on the assignment stream while idle.
+  // Steps until `stop()` or StopReason(), waiting on the assignment stream
+  // while idle.
   Status Run(const std::function<bool()>& stop);
+
+  // Why the actor should stop on its own: its run ended, or its learner is
+  // silent (run_watch.h); nothing while the run goes on.
+  std::optional<std::string> StopReason() const { return watch_->StopReason(); }
 
   ProcessReport Report() const;
   // Publishes Report(); advisory (bus.h), so a failure is ignored.
@@ -78,6 +86,7 @@ class ActorRole {
   std::unique_ptr<Subscriber<AssignmentMessage>> assignments_;
   std::unique_ptr<Publisher<BatchMessage>> batches_;
   std::unique_ptr<Publisher<ProcessReport>> reports_;
+  std::unique_ptr<RunWatch> watch_;
   std::deque<AssignmentMessage> pending_;
   BatchMessage batch_;  // reused by every assignment
   Clock::TimePoint start_;

@@ -80,7 +80,7 @@ endfunction()
 # build/bin and the DDS profiles in deploy/dds, and is rebuilt with them.
 function(remps_process_test)
   cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS" ${ARGN})
-  remps_test(NAME ${ARG_NAME} SERIAL SRCS ${ARG_SRCS} DEPS ${ARG_DEPS})
+  remps_test(NAME ${ARG_NAME} SERIAL SRCS ${ARG_SRCS} DEPS remps::base ${ARG_DEPS})
   if(TARGET ${ARG_NAME})
     target_compile_definitions(${ARG_NAME} PRIVATE
       REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin"

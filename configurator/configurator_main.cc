@@ -5,6 +5,7 @@
 // configuration in force survives it. `remps-configurator --help` lists the
 // flags.
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -22,6 +23,7 @@ namespace {
 struct ConfiguratorFlags {
   std::string config, run_id, run_dir;
   BusFlags bus;
+  double learner_timeout_s = kDefaultLearnerSilenceLimit.count();
 };
 
 void AddFlags(CLI::App& app, ConfiguratorFlags& flags) {
@@ -35,6 +37,10 @@ void AddFlags(CLI::App& app, ConfiguratorFlags& flags) {
                  "the run directory (configurations.csv, approvals)")
       ->required();
   AddBusFlags(app, flags.bus);
+  app.add_option("--learner-timeout", flags.learner_timeout_s,
+                 "exit when no learner of the run was heard of for this many "
+                 "seconds")
+      ->check(CLI::Range(0.1, 1e6));
 }
 
 int Fail(const std::string& message, int code) {
@@ -71,13 +77,21 @@ int RunConfigurator(int argc, char** argv) {
       ApprovalBox(flags.run_dir),
       {.run_id = flags.run_id,
        .initial_omega = {omega.begin(), omega.end()},
-       .manual_approval = config->configurator().manual_approval()});
+       .manual_approval = config->configurator().manual_approval(),
+       .learner_silence_limit = std::chrono::milliseconds(
+           static_cast<int64_t>(flags.learner_timeout_s * 1000))});
   if (!role) return Fail(role.error().ToString(), kExitFailure);
   const Status ran = (*role)->Run([] { return ShutdownRequested(); });
   if (!ran) {
     spdlog::error("{}", ran.error().ToString());
     return kExitFailure;
   }
+  const auto reason = (*role)->StopReason();
+  if (reason && reason->rfind("the run ended", 0) != 0) {
+    spdlog::error("stopping: {}", *reason);
+    return kExitFailure;
+  }
+  spdlog::info("stopping: {}", reason ? *reason : ShutdownReason());
   return kExitOk;
 }
 

@@ -16,6 +16,10 @@ Result<std::unique_ptr<ConfiguratorRole>> ConfiguratorRole::Create(
   REMPS_ASSIGN_OR_RETURN(role->proposals_, bus.SubscribeProposals());
   REMPS_ASSIGN_OR_RETURN(role->decisions_, bus.PublishConfigurations());
   REMPS_ASSIGN_OR_RETURN(role->reports_, bus.PublishReports());
+  REMPS_ASSIGN_OR_RETURN(
+      role->watch_,
+      RunWatch::Create(bus, options.run_id, options.learner_silence_limit,
+                       clock));
   REMPS_RETURN_IF_ERROR(role->RestorePreviousLife());
   return role;
 }
@@ -45,11 +49,13 @@ Status ConfiguratorRole::RestorePreviousLife() {
 }
 
 Status ConfiguratorRole::Step() {
+  watch_->Poll();
   PublishReportIfDue();
   if (awaiting_approval_) return CheckVerdict();
   while (auto delivery = proposals_->Take()) {
     if (!delivery->message || delivery->message->run_id != options_.run_id)
       continue;
+    watch_->Heard();
     REMPS_RETURN_IF_ERROR(DecideOn(*delivery->message));
     if (awaiting_approval_) break;  // later proposals wait for the verdict
   }
@@ -57,7 +63,7 @@ Status ConfiguratorRole::Step() {
 }
 
 Status ConfiguratorRole::Run(const std::function<bool()>& stop) {
-  while (!stop()) {
+  while (!stop() && !StopReason()) {
     REMPS_RETURN_IF_ERROR(Step());
     // Whatever arrived is taken at the next Step whether or not this wait saw
     // it arrive: a proposal delivered while this process was starting (a

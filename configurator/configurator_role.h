@@ -22,6 +22,7 @@
 
 #include "common/base/clock.h"
 #include "common/transport/bus.h"
+#include "common/transport/run_watch.h"
 #include "configurator/approval_box.h"
 #include "configurator/configuration_history.h"
 #include "configurator/configuration_policy.h"
@@ -35,6 +36,8 @@ struct ConfiguratorRoleOptions {
   // Decisions wait for an operator's verdict (configurator.manual_approval).
   bool manual_approval = false;
   std::chrono::milliseconds report_period{500};
+  // Run() ends when no learner of the run was heard of for this long.
+  std::chrono::milliseconds learner_silence_limit = kDefaultLearnerSilenceLimit;
 };
 
 class ConfiguratorRole {
@@ -51,8 +54,12 @@ class ConfiguratorRole {
   // that arrived. Fails only if a decision cannot be recorded or published.
   Status Step();
 
-  // Steps until `stop()`.
+  // Steps until `stop()` or StopReason().
   Status Run(const std::function<bool()>& stop);
+
+  // Why the configurator should stop on its own: its run ended, or its
+  // learner is silent (run_watch.h); nothing while the run goes on.
+  std::optional<std::string> StopReason() const { return watch_->StopReason(); }
 
   const std::vector<double>& current() const { return current_; }
   // The decision waiting for an operator's verdict, if any.
@@ -81,6 +88,7 @@ class ConfiguratorRole {
   std::unique_ptr<Subscriber<ConfigurationMessage>> proposals_;
   std::unique_ptr<Publisher<ConfigurationMessage>> decisions_;
   std::unique_ptr<Publisher<ProcessReport>> reports_;
+  std::unique_ptr<RunWatch> watch_;
   std::vector<double> current_;
   std::optional<uint64_t> last_version_;
   std::optional<ConfigurationMessage> awaiting_approval_;

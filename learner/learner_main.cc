@@ -55,6 +55,22 @@ void WriteBatchAccounting(const std::filesystem::path& run_dir,
   }
 }
 
+// Tells every role of the run that it is over, so that none outlives it.
+void AnnounceTheEnd(Publisher<ProcessReport>& reports,
+                    const std::string& run_id, const std::string& how) {
+  const ProcessReport last{.run_id = run_id,
+                           .role = ProcessReport::Role::kLearner,
+                           .run_ended = true,
+                           .message = how};
+  if (!PublishWithRetry(reports, last, "the run's end",
+                        [] { return false; }, std::chrono::seconds(5)) ||
+      !reports.WaitForAcknowledgments(std::chrono::seconds(2))) {
+    spdlog::warn("not every role acknowledged the run's end; they stop when "
+                 "they find the learner gone");
+  }
+  spdlog::info("run {} ended: {}", run_id, how);
+}
+
 int RunLearner(int argc, char** argv) {
   // First of all: a SIGTERM during start-up must still end in a clean
   // shutdown.
@@ -75,6 +91,13 @@ int RunLearner(int argc, char** argv) {
                             .participant_profile = flags.bus.profile});
   if (!bus) {
     std::fprintf(stderr, "remps-learner: %s\n", bus.error().message().c_str());
+    return kExitFailure;
+  }
+  // Kept for the whole run, so that the last word below reaches every role.
+  auto reports = (*bus)->PublishReports();
+  if (!reports) {
+    std::fprintf(stderr, "remps-learner: %s\n",
+                 reports.error().message().c_str());
     return kExitFailure;
   }
   const DistributedSamplerOptions options{
@@ -99,6 +122,10 @@ int RunLearner(int argc, char** argv) {
              std::fflush(stdout);
            }});
   WriteBatchAccounting(flags.run_dir, *options.accounting);
+  AnnounceTheEnd(**reports, flags.run_id,
+                 outcome               ? "done"
+                 : ShutdownRequested() ? "stopped: " + ShutdownReason()
+                                       : "failed: " + outcome.error().message());
   if (!outcome) {
     std::fprintf(stderr, "remps-learner: %s\n",
                  outcome.error().ToString().c_str());

@@ -425,5 +425,38 @@ TEST_F(RolesAwaitingTwoActors, NoActorAtAllEndsTheRunAfterTheProgressTimeout) {
       << stats.error().message();
 }
 
+TEST_F(Roles, RolesStopWhenTheLearnerAnnouncesTheEndOfTheRun) {
+  StartConfigurator();
+  AddActor(0);
+  ASSERT_TRUE(Collect(0).has_value());
+  EXPECT_EQ(actors_[0]->StopReason(), std::nullopt);
+  EXPECT_EQ(configurator_->StopReason(), std::nullopt);
+  auto reports = *learner_bus_->PublishReports();
+  ASSERT_TRUE(reports
+                  ->Publish({.run_id = kRun,
+                             .role = ProcessReport::Role::kLearner,
+                             .run_ended = true,
+                             .message = "done"})
+                  .has_value());
+  Round();
+  EXPECT_EQ(actors_[0]->StopReason(), "the run ended (learner: done)");
+  EXPECT_EQ(configurator_->StopReason(), "the run ended (learner: done)");
+}
+
+TEST_F(Roles, RolesStopWhenTheirLearnerFallsSilent) {
+  StartConfigurator();
+  AddActor(0);
+  ASSERT_TRUE(Collect(0).has_value());
+  clock_.Advance(kDefaultLearnerSilenceLimit - 1s);
+  Round();
+  EXPECT_EQ(actors_[0]->StopReason(), std::nullopt);
+  clock_.Advance(2s);
+  Round();
+  ASSERT_TRUE(actors_[0]->StopReason().has_value());
+  EXPECT_NE(actors_[0]->StopReason()->find("has been silent for"),
+            std::string::npos);
+  ASSERT_TRUE(configurator_->StopReason().has_value());
+}
+
 }  // namespace
 }  // namespace remps

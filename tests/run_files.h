@@ -21,6 +21,8 @@
 #include <thread>
 #include <vector>
 
+#include "common/base/number_list.h"
+
 namespace remps {
 
 // Runs `command` (bounded by `timeout` in the command itself) and returns its
@@ -76,9 +78,10 @@ inline std::map<std::string, pid_t> Processes(
   std::stringstream in(Read(run / "processes.txt"));
   for (std::string line; std::getline(in, line);) {
     const size_t last = line.rfind(' ');
-    if (last != std::string::npos) {
-      pids[line.substr(0, last)] = std::stoi(line.substr(last + 1));
-    }
+    const auto pid = last == std::string::npos
+                         ? std::nullopt
+                         : ParseUnsigned(line.substr(last + 1));
+    if (pid) pids[line.substr(0, last)] = static_cast<pid_t>(*pid);
   }
   return pids;
 }

@@ -67,6 +67,15 @@ class Publisher {
   // Whether a subscriber of `participant` is matched, so that what is
   // published from now on reaches it.
   virtual bool Reaches(const ParticipantId& participant) const = 0;
+
+  // Waits until every matched subscriber has what was published (before a
+  // process that just said its last word exits); kDeadlineExceeded after
+  // `timeout`.
+  [[nodiscard]] virtual Status WaitForAcknowledgments(
+      std::chrono::milliseconds timeout) {
+    (void)timeout;
+    return OkStatus();
+  }
 };
 
 template <typename M>

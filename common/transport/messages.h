@@ -81,6 +81,9 @@ struct ProcessReport {
   // Over the run: batches of work finished after its iteration closed
   // (expected, unused), and batches rejected (docs/wire_format.md).
   uint64_t late_batches = 0, rejected_batches = 0;
+  // Learner only: the run is over (finished or failed, `message` says which);
+  // every role of the run exits when it hears this.
+  bool run_ended = false;
   std::string message;
 };
 

@@ -2,10 +2,12 @@
 
 #include <google/protobuf/text_format.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <thread>
@@ -21,8 +23,13 @@ namespace remps {
 using namespace std::chrono_literals;
 
 pid_t Spawn(const std::vector<std::string>& argv) {
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid != 0) return pid;
+  // A child of a launcher that dies (even by SIGKILL) is told to stop: no
+  // process of a run outlives its launcher.
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) _exit(1);  // the launcher died before prctl
   std::vector<char*> args;
   for (const std::string& a : argv)
     args.push_back(const_cast<char*>(a.c_str()));
@@ -59,7 +66,8 @@ struct Processes {
   std::vector<pid_t> actors;
 
   std::vector<pid_t> helpers() const {
-    std::vector<pid_t> all = {configurator};
+    std::vector<pid_t> all;
+    if (configurator > 0) all.push_back(configurator);
     all.insert(all.end(), actors.begin(), actors.end());
     return all;
   }
@@ -129,22 +137,71 @@ void WriteProcessesFile(const std::filesystem::path& run_dir,
   processes << "learner " << p.learner << "\n";
 }
 
-// Waits for the learner; stops everything on SIGINT/SIGTERM (130).
+std::string Describe(int status) {
+  if (WIFSIGNALED(status)) {
+    const int signal = WTERMSIG(status);
+    return "was killed by signal " + std::to_string(signal) + " (" +
+           (sigabbrev_np(signal) ? std::string("SIG") + sigabbrev_np(signal)
+                                 : std::string("?")) +
+           ")";
+  }
+  return "exited with status " + std::to_string(WEXITSTATUS(status));
+}
+
+// The role a pid of `p` is, for messages.
+std::string RoleOf(const Processes& p, pid_t pid) {
+  if (pid == p.learner) return "remps-learner (pid " + std::to_string(pid) + ")";
+  if (pid == p.configurator)
+    return "remps-configurator (pid " + std::to_string(pid) + ")";
+  for (size_t a = 0; a < p.actors.size(); ++a) {
+    if (p.actors[a] == pid)
+      return "remps-actor " + std::to_string(a) + " (pid " +
+             std::to_string(pid) + ")";
+  }
+  return "pid " + std::to_string(pid);
+}
+
+// Waits for the learner, watching every child: a role that exits on its own
+// with an error ends the run (its message is already on stderr); a role
+// killed by a signal is a fault the run survives (another actor redoes the
+// work; a configurator can be restarted by hand). Stops everything on
+// SIGINT/SIGTERM (130).
 int SuperviseUntilTheLearnerEnds(Processes& p) {
-  int status = 0;
-  while (waitpid(p.learner, &status, WNOHANG) != p.learner) {
+  while (true) {
+    int status = 0;
+    const pid_t done = waitpid(-1, &status, WNOHANG);
+    if (done == p.learner) {
+      std::vector<pid_t> helpers = p.helpers();
+      StopAll(helpers);
+      if (WIFEXITED(status)) return WEXITSTATUS(status);
+      std::fprintf(stderr, "remps run: %s %s; every process stopped\n",
+                   RoleOf(p, done).c_str(), Describe(status).c_str());
+      return 1;
+    }
+    if (done > 0) {
+      std::fprintf(stderr, "remps run: %s %s before the run ended\n",
+                   RoleOf(p, done).c_str(), Describe(status).c_str());
+      if (done == p.configurator) p.configurator = 0;
+      std::erase(p.actors, done);
+      if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+        std::vector<pid_t> all = p.helpers();
+        all.push_back(p.learner);
+        std::erase(all, 0);
+        StopAll(all);
+        std::fprintf(stderr, "remps run: the run is stopped\n");
+        return 1;
+      }
+    }
     if (ShutdownRequested()) {
       std::vector<pid_t> all = p.helpers();
       all.push_back(p.learner);
+      std::erase(all, 0);
       StopAll(all);
       std::fprintf(stderr, "remps run: interrupted; every process stopped\n");
       return 130;
     }
-    std::this_thread::sleep_for(20ms);
+    std::this_thread::sleep_for(20ms);  // polling waitpid, bounded by the loop
   }
-  std::vector<pid_t> helpers = p.helpers();
-  StopAll(helpers);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
 }
 
 }  // namespace

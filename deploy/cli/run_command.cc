@@ -13,6 +13,8 @@
 #include "common/config/experiment_config.h"
 #include "common/config/overrides.h"
 #include "common/racing/track.h"
+#include "common/registry/registry.h"
+#include "configurator/configuration_policy.h"
 #include "deploy/cli/launcher.h"
 #include "learner/runner/runner.h"
 
@@ -33,6 +35,12 @@ Result<config::ExperimentConfig> LoadConfigWithOverrides(
   }
   const Status valid = ValidateExperimentConfig(config);
   if (!valid) return std::unexpected(valid.error().WithContext(config_path));
+  // What the configurator will check is checked here too, for every mode and
+  // before any process starts.
+  REMPS_ASSIGN_OR_RETURN(const auto probe, MakeEnvironment(config.environment()));
+  const auto rules = MakeConfigurationPolicy(
+      config.configurator(), probe->spec().configuration_space);
+  if (!rules) return std::unexpected(rules.error().WithContext(config_path));
   // The learner may run elsewhere (another directory, a run directory's
   // copy of the config): a relative model path is fixed here.
   auto& env = *config.mutable_environment();

@@ -78,5 +78,15 @@ TEST_F(RunCommandTest, ActorsDefaultToTheCoresAndZeroMeansInProcess) {
               HasError(ErrorCode::kInvalidArgument));
 }
 
+TEST_F(RunCommandTest, TheConfiguratorsRulesAreCheckedInEveryMode) {
+  // Before any process starts, and with --actors 0 too.
+  for (const char* actors : {"0", "2"}) {
+    EXPECT_THAT(ParseRunCommand({path_.string(), "--actors", actors, "--set",
+                                 "configurator.frozen=5"}),
+                HasError(ErrorCode::kOutOfRange, "configurator.frozen"))
+        << actors;
+  }
+}
+
 }  // namespace
 }  // namespace remps

@@ -132,6 +132,16 @@ Status DistributedSampler::AwaitActors(Clock::TimePoint now) {
   if (!actors_deadline_) actors_deadline_ = now + options_.progress_timeout;
   TakeReports(now);
   const uint32_t live = TransportStatsAt(now).live_actors;
+  // Roles that wait for a learner hear of it while it waits for them.
+  if (!last_waiting_report_ ||
+      now - *last_waiting_report_ > options_.waiting_report_period) {
+    PublishReport({.run_id = options_.run_id,
+                   .role = ProcessReport::Role::kLearner,
+                   .message = "waiting for actors (" + std::to_string(live) +
+                              " of " + std::to_string(options_.min_actors) +
+                              ")"});
+    last_waiting_report_ = now;
+  }
   if (live < options_.min_actors) {
     if (now <= *actors_deadline_) return OkStatus();
     // Better a run with fewer actors than none: the results do not depend

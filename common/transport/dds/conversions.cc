@@ -221,6 +221,7 @@ void ToWire(const ProcessReport& m, wire::ProcessReport& out) {
   out.live_actors(m.live_actors);
   out.late_batches(m.late_batches);
   out.rejected_batches(m.rejected_batches);
+  out.run_ended(m.run_ended);
   out.message(m.message);
 }
 
@@ -246,6 +247,7 @@ ProcessReport FromWire(const wire::ProcessReport& in) {
                        .live_actors = in.live_actors(),
                        .late_batches = in.late_batches(),
                        .rejected_batches = in.rejected_batches(),
+                       .run_ended = in.run_ended(),
                        .message = in.message()};
 }
 

@@ -35,6 +35,9 @@ class DdsPublisher final : public Publisher<M> {
   bool Reaches(const ParticipantId& participant) const override {
     return writer_->Reaches(participant);
   }
+  Status WaitForAcknowledgments(std::chrono::milliseconds timeout) override {
+    return writer_->WaitForAcknowledgments(timeout);
+  }
 
  private:
   std::unique_ptr<DdsWriter<Wire>> writer_;

@@ -1,0 +1,165 @@
+// No process outlives its run: a launcher killed with SIGKILL takes its
+// children with it, roles started by hand exit when the learner announces the
+// run's end, a role that cannot start ends the run, and an actor that finds no
+// learner of its run says so. Every run is on a DDS domain of this test's own,
+// every wait is bounded, and every process started is stopped.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tests/run_files.h"
+#include "tests/shm_cleanup.h"
+
+namespace remps {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Whether `pid` still runs (a zombie nobody reaped has ended).
+bool Alive(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string pid_text, name, state;
+  if (!(stat >> pid_text >> name >> state)) return false;
+  return state != "Z" && state != "X";
+}
+
+class LifetimeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = std::filesystem::temp_directory_path() /
+            ("remps_lifetime_test_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(root_);
+    std::filesystem::create_directories(root_);
+    shm_before_ = SegmentsNow();
+  }
+  void TearDown() override {
+    for (const pid_t pid : started_) {
+      if (Alive(pid)) kill(pid, SIGKILL);
+      waitpid(pid, nullptr, WNOHANG);
+    }
+    RemoveOrphanedSegments(shm_before_);
+    std::filesystem::remove_all(root_);
+  }
+  std::string Domain(int k) const {
+    return std::to_string(220 + static_cast<int>(::getpid() % 3) * 4 + k);
+  }
+  pid_t Start(const std::vector<std::string>& argv,
+              const std::filesystem::path& log) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(fd, 1);
+      dup2(fd, 2);
+      std::vector<char*> args;
+      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      args.push_back(nullptr);
+      execv(args[0], args.data());
+      _exit(127);
+    }
+    started_.push_back(pid);
+    return pid;
+  }
+
+  const std::string bin_ = REMPS_BIN_DIR;
+  std::filesystem::path root_;
+  std::set<std::string> shm_before_;
+  std::vector<pid_t> started_;
+};
+
+TEST_F(LifetimeTest, KillingTheLauncherStopsEveryProcessOfTheRun) {
+  const auto config = WriteChainConfig(root_ / "config.txt", "orphans", 100000, 3);
+  const auto run = root_ / "run";
+  const pid_t launcher =
+      LaunchRun(bin_ + "/remps", config, run, 2, Domain(0));
+  started_.push_back(launcher);
+  // The run is under way once its first iterations are written.
+  ASSERT_TRUE(WaitFor([&] { return Rows(run / "metrics.csv") >= 3; }, 60s));
+  const auto processes = Processes(run);
+  ASSERT_EQ(processes.size(), 4u);  // configurator, 2 actors, learner
+  kill(launcher, SIGKILL);
+  waitpid(launcher, nullptr, 0);
+  for (const auto& [role, pid] : processes) {
+    EXPECT_TRUE(WaitFor([&, pid = pid] { return !Alive(pid); }, 10s))
+        << role << " (pid " << pid << ") outlived its launcher";
+  }
+}
+
+TEST_F(LifetimeTest, HandStartedRolesExitWhenTheLearnerAnnouncesTheEnd) {
+  const auto config = WriteChainConfig(root_ / "config.txt", "by-hand", 3, 5);
+  const auto run = root_ / "run";
+  std::filesystem::create_directories(run);
+  const std::vector<std::string> bus = {"--run-id",   "by-hand-1",
+                                        "--domain",   Domain(1),
+                                        "--profiles", REMPS_DDS_PROFILES};
+  auto with = [&](std::string exe, std::vector<std::string> extra) {
+    std::vector<std::string> argv = {bin_ + "/" + exe, "--config",
+                                     config.string()};
+    argv.insert(argv.end(), bus.begin(), bus.end());
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return argv;
+  };
+  const pid_t configurator = Start(
+      with("remps-configurator", {"--run-dir", run.string()}),
+      root_ / "configurator.log");
+  const pid_t actor =
+      Start(with("remps-actor", {"--actor-id", "0"}), root_ / "actor.log");
+  const pid_t learner = Start(
+      with("remps-learner", {"--run-dir", run.string(), "--min-actors", "1"}),
+      root_ / "learner.log");
+  const int learner_status = WaitForExit(learner, 120s);
+  ASSERT_TRUE(WIFEXITED(learner_status) && WEXITSTATUS(learner_status) == 0)
+      << Read(root_ / "learner.log");
+  for (const auto& [name, pid] :
+       {std::pair{"configurator", configurator}, std::pair{"actor", actor}}) {
+    int status = -1;
+    EXPECT_TRUE(
+        WaitFor([&, pid = pid] { return waitpid(pid, &status, WNOHANG) == pid; },
+                10s))
+        << name << " still runs after the learner ended";
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << name;
+    const std::string log = Read(root_ / (std::string(name) + ".log"));
+    EXPECT_NE(log.find("stopping: the run ended (learner: done)"),
+              std::string::npos)
+        << log;
+  }
+}
+
+TEST_F(LifetimeTest, ARoleThatCannotStartEndsTheRunWithItsMessage) {
+  const auto config = WriteChainConfig(root_ / "config.txt", "broken", 5, 1);
+  const auto run = root_ / "run";
+  // The configurator cannot append its history to a directory.
+  std::filesystem::create_directories(run / "configurations.csv");
+  const auto [output, status] = Capture(
+      "timeout 60 " + bin_ + "/remps run " + config.string() + " --out " +
+      run.string() + " --actors 1 --domain " + Domain(2) + " 2>&1");
+  EXPECT_EQ(status, 1) << output;
+  EXPECT_NE(output.find("configurations.csv"), std::string::npos) << output;
+  EXPECT_NE(output.find("remps-configurator (pid "), std::string::npos)
+      << output;
+  EXPECT_NE(output.find("before the run ended"), std::string::npos) << output;
+}
+
+TEST_F(LifetimeTest, AnActorThatFindsNoLearnerOfItsRunSaysSoAndExits) {
+  const auto config = WriteChainConfig(root_ / "config.txt", "alone", 5, 1);
+  const auto [output, status] = Capture(
+      "timeout 60 " + bin_ + "/remps-actor --config " + config.string() +
+      " --run-id no-such-run --domain " + Domain(3) + " --profiles " +
+      REMPS_DDS_PROFILES + " --learner-timeout 1 2>&1");
+  EXPECT_EQ(status, 1) << output;
+  EXPECT_NE(output.find("no learner of run no-such-run was heard of"),
+            std::string::npos)
+      << output;
+}
+
+}  // namespace
+}  // namespace remps
