@@ -143,4 +143,6 @@ int RunActor(int argc, char** argv) {
 }  // namespace
 }  // namespace remps
 
-int main(int argc, char** argv) { return remps::RunActor(argc, argv); }
+int main(int argc, char** argv) {
+  return remps::GuardedMain("remps-actor", remps::RunActor, argc, argv);
+}

@@ -98,4 +98,6 @@ int RunConfigurator(int argc, char** argv) {
 }  // namespace
 }  // namespace remps
 
-int main(int argc, char** argv) { return remps::RunConfigurator(argc, argv); }
+int main(int argc, char** argv) {
+  return remps::GuardedMain("remps-configurator", remps::RunConfigurator, argc, argv);
+}

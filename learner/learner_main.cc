@@ -137,4 +137,6 @@ int RunLearner(int argc, char** argv) {
 }  // namespace
 }  // namespace remps
 
-int main(int argc, char** argv) { return remps::RunLearner(argc, argv); }
+int main(int argc, char** argv) {
+  return remps::GuardedMain("remps-learner", remps::RunLearner, argc, argv);
+}

@@ -104,6 +104,21 @@ void AddBusFlags(CLI::App& app, BusFlags& flags, bool required) {
                  "(several, docs/operations.md)");
 }
 
+int GuardedMain(std::string_view program, int (*body)(int, char**), int argc,
+                char** argv) {
+  try {
+    return body(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "%s: out of memory\n", program.data());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", program.data(), e.what());
+  } catch (...) {
+    std::fprintf(stderr, "%s: internal error: an unknown exception\n",
+                 program.data());
+  }
+  return kExitFailure;
+}
+
 std::optional<std::string> ClosestName(
     std::string_view given, const std::vector<std::string>& candidates) {
   std::optional<std::string> best;

@@ -48,6 +48,12 @@ struct BusFlags {
 // Adds --domain and --profiles (required when `required`) and --profile.
 void AddBusFlags(CLI::App& app, BusFlags& flags, bool required = true);
 
+// Runs an executable's main so that no exception escapes it: one that does
+// (a library's, or a bug's) becomes a clear last line on stderr and exit code
+// kExitFailure instead of an abort.
+int GuardedMain(std::string_view program, int (*body)(int, char**), int argc,
+                char** argv);
+
 // The name in `candidates` closest to `given` in edit distance, if it is close
 // enough to be a likely typo.
 std::optional<std::string> ClosestName(

@@ -96,4 +96,6 @@ int Main(int argc, char** argv) {
 }  // namespace
 }  // namespace remps
 
-int main(int argc, char** argv) { return remps::Main(argc, argv); }
+int main(int argc, char** argv) {
+  return remps::GuardedMain("remps", remps::Main, argc, argv);
+}

@@ -41,6 +41,8 @@ Result<config::ExperimentConfig> LoadConfigWithOverrides(
   const auto rules = MakeConfigurationPolicy(
       config.configurator(), probe->spec().configuration_space);
   if (!rules) return std::unexpected(rules.error().WithContext(config_path));
+  const Status fits = CheckSampleSetFits(config, probe->spec());
+  if (!fits) return std::unexpected(fits.error().WithContext(config_path));
   // The learner may run elsewhere (another directory, a run directory's
   // copy of the config): a relative model path is fixed here.
   auto& env = *config.mutable_environment();

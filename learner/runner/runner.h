@@ -43,6 +43,13 @@ struct RunOutcome {
   double wall_s = 0;
 };
 
+// Whether an iteration's sample set under `config` fits its memory limit
+// (memory_limit_mib, default half the machine's memory): the set, the batches
+// or lanes that fill it and the learner's per-sample work. Fails with
+// kOutOfRange naming the figure it would need, before anything is allocated.
+Status CheckSampleSetFits(const config::ExperimentConfig& config,
+                          const EnvSpec& spec);
+
 // Fails on an invalid config, an existing metrics.csv in run_dir (a finished or
 // running run is never overwritten), or an error inside an iteration (the
 // message names the iteration; the rows written so far stay).

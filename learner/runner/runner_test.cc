@@ -246,5 +246,20 @@ TEST(AlgorithmFactoryTest, BiasCorrectionNeedsTheDisjointProjection) {
             std::string::npos);
 }
 
+TEST_F(RunnerTest, ASampleSetThatDoesNotFitIsRefusedBeforeAnythingIsAllocated) {
+  auto config = Config("algorithm { remps { projection: PROJECTION_STATIONARY } }");
+  config.set_transitions_per_iteration(UINT64_MAX);
+  EXPECT_THAT(RunExperiment(config, {.run_dir = dir_ / "huge"}),
+              HasError(ErrorCode::kOutOfRange, "half this machine's memory"));
+  config.set_transitions_per_iteration(1'000'000);
+  config.set_memory_limit_mib(10);
+  EXPECT_THAT(RunExperiment(config, {.run_dir = dir_ / "limited"}),
+              HasError(ErrorCode::kOutOfRange, "the limit is 10 MiB"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "limited" / "metrics.csv"));
+  config.set_memory_limit_mib(1000);
+  config.set_iterations(1);
+  EXPECT_TRUE(RunExperiment(config, {.run_dir = dir_ / "fits"}).has_value());
+}
+
 }  // namespace
 }  // namespace remps
