@@ -269,6 +269,20 @@ Result<ExperimentConfig> LoadExperimentConfig(
 
 Status ValidateExperimentConfig(const ExperimentConfig& config) {
   if (config.name().empty()) return InvalidArgumentError("name is required");
+  // The name becomes a directory under runs/ and part of the run id: it may
+  // not leave runs/ or name something else.
+  const std::string& name = config.name();
+  const bool plain =
+      name.size() <= 100 && name != "." && name != ".." &&
+      std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' ||
+               c == '_' || c == '.';
+      });
+  if (!plain) {
+    return InvalidArgumentError(
+        "name must be 1 to 100 letters, digits, '-', '_' or '.' (not '.' or "
+        "'..'), got '" + name + "'");
+  }
   if (!config.has_environment())
     return InvalidArgumentError("environment is required");
   if (!config.has_policy()) return InvalidArgumentError("policy is required");
@@ -283,9 +297,13 @@ Status ValidateExperimentConfig(const ExperimentConfig& config) {
                                   std::to_string(i) + "] is not finite");
     }
   }
+  // One transition gives the dual a constant reward (η = ∞, KL 0) and the
+  // projection a single sample: no iteration learns anything from it.
   if (config.has_transitions_per_iteration() &&
-      config.transitions_per_iteration() == 0) {
-    return OutOfRangeError("transitions_per_iteration must be positive");
+      config.transitions_per_iteration() < 2) {
+    return OutOfRangeError(
+        "transitions_per_iteration must be at least 2, got " +
+        std::to_string(config.transitions_per_iteration()));
   }
   if (config.has_episodes_per_iteration()) {
     if (config.has_transitions_per_iteration()) {

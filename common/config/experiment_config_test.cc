@@ -116,5 +116,26 @@ TEST(ExperimentConfigTest,
   EXPECT_EQ(invalid.error().message().rfind(path.string(), 0), 0u);
 }
 
+TEST(ExperimentConfigTest, ARunNameCannotLeaveTheRunsDirectory) {
+  std::string text = kValid;
+  for (const char* name : {"../../escape", "a/b", "..", ".", "with space"}) {
+    const std::string bad = std::string(text).replace(
+        text.find("chain-remps"), 11, name);
+    EXPECT_NE(ErrorOf(bad).find("name must be"), std::string::npos) << name;
+  }
+  EXPECT_EQ(ErrorOf(std::string(text).replace(text.find("chain-remps"), 11,
+                                              "chain_remps.v2")),
+            "");
+}
+
+TEST(ExperimentConfigTest, ABudgetOfOneTransitionIsRefused) {
+  std::string text = kValid;
+  const std::string one = std::string(text).replace(
+      text.find("transitions_per_iteration: 10000"), 32,
+      "transitions_per_iteration: 1");
+  EXPECT_NE(ErrorOf(one).find("transitions_per_iteration must be at least 2"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace remps

@@ -96,6 +96,13 @@ Status ApplyOverride(std::string_view assignment, Message& root) {
           field->type_name() + (field->is_repeated() ? " list" : " value") +
           (errors.first.empty() ? "" : " (" + errors.first + ")"));
     }
+    // Exactly the one field: "seed=1 iterations: 5" would otherwise set two.
+    std::vector<const FieldDescriptor*> set;
+    scratch->GetReflection()->ListFields(*scratch, &set);
+    if (set.size() != 1 || set[0] != field) {
+      return InvalidArgumentError("override " + path + ": '" + value +
+                                  "' sets more than the field " + path);
+    }
     if (field->is_repeated())
       message->GetReflection()->ClearField(message, field);
     message->MergeFrom(*scratch);

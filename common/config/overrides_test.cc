@@ -62,5 +62,14 @@ TEST(OverridesTest, ErrorsNameThePathAndChangeNothing) {
               HasError(ErrorCode::kInvalidArgument));
 }
 
+TEST(OverridesTest, AnOverrideSetsExactlyOneField) {
+  config::ExperimentConfig config;
+  config.set_seed(3);
+  EXPECT_THAT(ApplyOverride("seed=1 iterations: 5", config),
+              HasError(ErrorCode::kInvalidArgument, "sets more than the field"));
+  EXPECT_EQ(config.seed(), 3u);
+  EXPECT_FALSE(config.has_iterations());
+}
+
 }  // namespace
 }  // namespace remps

@@ -24,6 +24,10 @@ namespace remps {
 Result<config::ExperimentConfig> LoadConfigWithOverrides(
     const std::string& config_path, const std::vector<std::string>& overrides) {
   if (config_path.empty()) return InvalidArgumentError("missing CONFIG file");
+  if (std::filesystem::is_directory(config_path)) {
+    return InvalidArgumentError("config '" + config_path +
+                                "' is a directory, not a config file");
+  }
   std::ifstream in(config_path);
   if (!in) return IoError("cannot open config file '" + config_path + "'");
   std::ostringstream text;

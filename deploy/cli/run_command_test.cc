@@ -88,5 +88,11 @@ TEST_F(RunCommandTest, TheConfiguratorsRulesAreCheckedInEveryMode) {
   }
 }
 
+TEST_F(RunCommandTest, ADirectoryGivenAsTheConfigIsNamedAsSuch) {
+  EXPECT_THAT(
+      ParseRunCommand({path_.parent_path().string(), "--actors", "0"}),
+      HasError(ErrorCode::kInvalidArgument, "is a directory"));
+}
+
 }  // namespace
 }  // namespace remps
