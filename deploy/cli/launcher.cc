@@ -17,6 +17,7 @@
 #include "common/base/file_io.h"
 #include "common/base/process.h"
 #include "deploy/cli/bus_file.h"
+#include "learner/runner/checkpoint_io.h"
 
 namespace remps {
 
@@ -87,6 +88,22 @@ Result<std::filesystem::path> PrepareRunDirectory(const LaunchOptions& options) 
     return FailedPreconditionError("run directory '" +
                                    options.run_dir.string() +
                                    "' already holds a run");
+  }
+  if (options.resume) {
+    // A resume the learner would refuse is refused before any file of the run
+    // directory changes.
+    REMPS_ASSIGN_OR_RETURN(const state::Checkpoint checkpoint,
+                           ReadCheckpoint(options.run_dir / "checkpoint.pb"));
+    REMPS_RETURN_IF_ERROR(CheckResumable(checkpoint.config(), options.config));
+    const uint64_t iterations =
+        options.config.has_iterations() ? options.config.iterations() : 100;
+    if (checkpoint.completed_iterations() >= iterations) {
+      return FailedPreconditionError(
+          "the run in '" + options.run_dir.string() + "' has " +
+          std::to_string(checkpoint.completed_iterations()) +
+          " iterations already; resume it with more (--set iterations=N, N > " +
+          std::to_string(checkpoint.completed_iterations()) + ")");
+    }
   }
   const std::filesystem::path config_path =
       options.run_dir / "launch_config.txt";

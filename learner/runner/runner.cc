@@ -6,11 +6,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>
+#include <sstream>
 
 #include "checkpoint.pb.h"
 #include "common/base/file_io.h"
@@ -86,6 +88,38 @@ Status KeepMetricsBefore(const std::filesystem::path& path, uint64_t first) {
     if (iteration && *iteration < first) kept += line + "\n";
   }
   return WriteFileAtomically(path, kept);
+}
+
+// The per-iteration records of summary.txt for the rows metrics.csv kept: a
+// resumed run's summary describes the whole run, not only its last part.
+Status SummaryFromMetrics(const std::filesystem::path& path,
+                          state::RunSummary& summary) {
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line))
+    return NotFoundError("no '" + path.string() + "' to resume");
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  const auto column = [&](const std::string& name) {
+    return std::find(names.begin(), names.end(), name) - names.begin();
+  };
+  const size_t iteration = column("iteration"), samples = column("samples"),
+               returns = column("return_mean"), j = column("j_exact");
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (cells.size() != names.size()) continue;  // KeepMetricsBefore's rule
+    auto* record = summary.add_iterations();
+    record->set_iteration(ParseUnsigned(cells[iteration]).value_or(0));
+    record->set_samples(ParseUnsigned(cells[samples]).value_or(0));
+    record->set_return_mean(ParseNumber(cells[returns]).value_or(NAN));
+    if (j < cells.size() && !cells[j].empty()) {
+      if (const auto value = ParseNumber(cells[j])) record->set_j_exact(*value);
+    }
+  }
+  return OkStatus();
 }
 
 Status PrepareRunDir(const config::ExperimentConfig& config,
@@ -229,9 +263,17 @@ Status ExperimentRun::RestoreOrPrepare() {
       std::vector<double>(resumed_->omega().begin(), resumed_->omega().end())));
   REMPS_RETURN_IF_ERROR(algorithm_->RestoreState(*resumed_));
   first_ = resumed_->completed_iterations();
+  if (first_ >= iterations_) {
+    return FailedPreconditionError(
+        "the run in '" + options_.run_dir.string() + "' has " +
+        std::to_string(first_) + " iterations already; resume it with more "
+        "(--set iterations=N, N > " + std::to_string(first_) + ")");
+  }
   total_transitions_ = resumed_->total_transitions();
   earlier_s_ = resumed_->elapsed_s();
-  return KeepMetricsBefore(options_.run_dir / "metrics.csv", first_);
+  REMPS_RETURN_IF_ERROR(
+      KeepMetricsBefore(options_.run_dir / "metrics.csv", first_));
+  return SummaryFromMetrics(options_.run_dir / "metrics.csv", summary_);
 }
 
 Status ExperimentRun::RunIterations() {

@@ -261,5 +261,43 @@ TEST_F(RunnerTest, ASampleSetThatDoesNotFitIsRefusedBeforeAnythingIsAllocated) {
   EXPECT_TRUE(RunExperiment(config, {.run_dir = dir_ / "fits"}).has_value());
 }
 
+std::string Read(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The number of per-iteration records in a run's summary.txt.
+size_t SummaryRecords(const std::filesystem::path& run) {
+  std::ifstream in(run / "summary.txt");
+  size_t records = 0;
+  for (std::string line; std::getline(in, line);)
+    records += line.rfind("iterations {", 0) == 0;
+  return records;
+}
+
+TEST_F(RunnerTest, ResumingKeepsTheWholeHistoryAndRefusesToShrinkARun) {
+  auto config = Config("algorithm { gpomdp { learning_rate: 0.05 } }");
+  config.set_iterations(4);
+  ASSERT_TRUE(RunExperiment(config, {.run_dir = dir_}).has_value());
+  ASSERT_EQ(SummaryRecords(dir_), 4u);
+  const std::string metrics = Read(dir_ / "metrics.csv");
+  // Resuming a complete run, or asking for fewer iterations, changes nothing.
+  for (const uint32_t iterations : {4u, 3u}) {
+    config.set_iterations(iterations);
+    EXPECT_THAT(RunExperiment(config, {.run_dir = dir_, .resume = true}),
+                HasError(ErrorCode::kFailedPrecondition, "4 iterations already"));
+    EXPECT_EQ(Read(dir_ / "metrics.csv"), metrics);
+    EXPECT_EQ(SummaryRecords(dir_), 4u);
+  }
+  // Extending it keeps every earlier record.
+  config.set_iterations(6);
+  ASSERT_TRUE(RunExperiment(config, {.run_dir = dir_, .resume = true}).has_value());
+  EXPECT_EQ(SummaryRecords(dir_), 6u);
+  std::ifstream rows(dir_ / "metrics.csv");
+  size_t lines = 0;
+  for (std::string line; std::getline(rows, line);) ++lines;
+  EXPECT_EQ(lines, 7u);
+}
+
 }  // namespace
 }  // namespace remps
