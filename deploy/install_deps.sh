@@ -10,6 +10,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen # DDS transport and its type generator
   libeigen3-dev libnlopt-cxx-dev            # linear algebra, optimisation
   libprotobuf-dev protobuf-compiler         # config, checkpoint and summary schemas
+  zlib1g-dev                                # checksums of checkpoints and models
   libspdlog-dev                             # logging
   libcli11-dev                              # command-line parsing
   libfmt-dev                                # formatting (spdlog uses it too)

@@ -7,10 +7,13 @@
 #include <sstream>
 #include <string>
 
+#include "common/base/checksummed_file.h"
 #include "common/base/file_io.h"
 
 namespace remps {
 namespace {
+
+constexpr char kModelMagic[] = "REMPSMDL";
 
 const double kLog2Pi = std::log(2 * std::numbers::pi);
 constexpr uint32_t kFormatVersion = 1;
@@ -247,10 +250,15 @@ Result<GaussianMlpModel> GaussianMlpModel::FromProto(
 
 Result<GaussianMlpModel> GaussianMlpModel::Load(
     const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return IoError(path.string() + ": cannot open the model");
+  auto bytes = ReadChecksummedFile(path, kModelMagic, "model");
+  if (!bytes) {
+    // A missing model file is an I/O failure of the run that names it.
+    if (bytes.error().code() == ErrorCode::kNotFound)
+      return IoError(path.string() + ": cannot open the model");
+    return std::unexpected(bytes.error());
+  }
   model::GaussianMlpModelProto proto;
-  if (!proto.ParseFromIstream(&in)) {
+  if (!proto.ParseFromString(*bytes)) {
     return InvalidArgumentError(path.string() + ": not a fitted model");
   }
   Result<GaussianMlpModel> model = FromProto(proto);
@@ -263,7 +271,7 @@ Status GaussianMlpModel::Save(const std::filesystem::path& path) const {
   if (!ToProto().SerializeToString(&bytes)) {
     return MakeError(ErrorCode::kInternal, "model: serialisation failed");
   }
-  return WriteFileAtomically(path, bytes);
+  return WriteChecksummedFile(path, kModelMagic, bytes);
 }
 
 // ------------------------------------------------------------ evaluation

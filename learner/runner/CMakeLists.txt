@@ -4,5 +4,5 @@ remps_library(NAME remps_learner_runner
   DEPS remps::learner::sampling remps::learner::baselines remps::learner::remps remps::registry remps::config)
 
 remps_test(NAME runner_test
-  SRCS runner_test.cc
+  SRCS runner_test.cc file_damage_test.cc
   DEPS remps::learner::runner)

@@ -4,9 +4,14 @@
 
 #include <fstream>
 
-#include "common/base/file_io.h"
+#include "common/base/checksummed_file.h"
 
 namespace remps {
+namespace {
+
+constexpr char kCheckpointMagic[] = "REMPSCKP";
+
+}  // namespace
 
 Status WriteCheckpoint(const std::filesystem::path& path,
                        const state::Checkpoint& checkpoint) {
@@ -14,18 +19,17 @@ Status WriteCheckpoint(const std::filesystem::path& path,
   if (!checkpoint.SerializeToString(&bytes)) {
     return MakeError(ErrorCode::kInternal, "cannot serialise the checkpoint");
   }
-  return WriteFileAtomically(path, bytes);
+  return WriteChecksummedFile(path, kCheckpointMagic, bytes);
 }
 
 Result<state::Checkpoint> ReadCheckpoint(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    return NotFoundError("no checkpoint '" + path.string() +
-                         "' to resume from");
+  REMPS_ASSIGN_OR_RETURN(
+      const std::string bytes,
+      ReadChecksummedFile(path, kCheckpointMagic, "checkpoint"));
   state::Checkpoint checkpoint;
-  if (!checkpoint.ParseFromIstream(&in)) {
+  if (!checkpoint.ParseFromString(bytes)) {
     return InvalidArgumentError("checkpoint '" + path.string() +
-                                "' is corrupt");
+                                "' passes its checksum but does not parse");
   }
   return checkpoint;
 }

@@ -1,0 +1,99 @@
+// Every single-bit flip of a checkpoint and of a fitted model is refused,
+// naming the file: a damaged file is never used (seeded by the files' own
+// content, bounded by their size).
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "common/model/gaussian_mlp_model.h"
+#include "learner/runner/checkpoint_io.h"
+
+namespace remps {
+namespace {
+
+std::string ReadBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+void WriteBytes(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+class FileDamageTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("remps_file_damage_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // Flips each bit of `good` in turn into `path` and counts the flips that
+  // `read` accepted.
+  template <typename Read>
+  size_t AcceptedFlips(const std::string& good,
+                       const std::filesystem::path& path, const Read& read) {
+    size_t accepted = 0;
+    for (size_t byte = 0; byte < good.size(); ++byte) {
+      for (int bit = 0; bit < 8; ++bit) {
+        std::string damaged = good;
+        damaged[byte] = static_cast<char>(damaged[byte] ^ (1 << bit));
+        WriteBytes(path, damaged);
+        const auto result = read(path);
+        if (result.has_value()) {
+          ++accepted;
+        } else {
+          EXPECT_NE(result.error().message().find(path.string()),
+                    std::string::npos)
+              << result.error().message();
+        }
+      }
+    }
+    return accepted;
+  }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(FileDamageTest, EveryBitFlipOfACheckpointIsRefused) {
+  state::Checkpoint checkpoint;
+  checkpoint.set_run_id("damage");
+  checkpoint.mutable_config()->set_name("damage");
+  checkpoint.set_completed_iterations(7);
+  for (double t : {0.25, -1.5, 3.0}) checkpoint.add_theta(t);
+  checkpoint.add_omega(0.8);
+  checkpoint.set_last_dual_x(0.05);
+  const auto path = dir_ / "checkpoint.pb";
+  ASSERT_TRUE(WriteCheckpoint(path, checkpoint).has_value());
+  const std::string good = ReadBytes(path);
+  ASSERT_TRUE(ReadCheckpoint(path).has_value());
+  EXPECT_EQ(AcceptedFlips(good, path, ReadCheckpoint), 0u)
+      << "of " << 8 * good.size() << " flips";
+  // Empty and truncated files are named as such.
+  WriteBytes(path, "");
+  EXPECT_NE(ReadCheckpoint(path).error().message().find("is empty"),
+            std::string::npos);
+  WriteBytes(path, good.substr(0, good.size() - 1));
+  EXPECT_NE(ReadCheckpoint(path).error().message().find("is damaged"),
+            std::string::npos);
+}
+
+TEST_F(FileDamageTest, EveryBitFlipOfAFittedModelIsRefused) {
+  const auto model = *GaussianMlpModel::Create(
+      {.state_dim = 2, .action_dim = 1, .configuration_dim = 1, .hidden = {3}});
+  const auto path = dir_ / "model.pb";
+  ASSERT_TRUE(model.Save(path).has_value());
+  const std::string good = ReadBytes(path);
+  ASSERT_TRUE(GaussianMlpModel::Load(path).has_value());
+  EXPECT_EQ(AcceptedFlips(good, path, GaussianMlpModel::Load), 0u)
+      << "of " << 8 * good.size() << " flips";
+}
+
+}  // namespace
+}  // namespace remps
