@@ -21,7 +21,7 @@ Result<std::unique_ptr<ActorRole>> ActorRole::Create(
   REMPS_ASSIGN_OR_RETURN(
       role->watch_,
       RunWatch::Create(bus, options.run_id, options.learner_silence_limit,
-                       clock));
+                       clock, /*reports=*/false));
   return role;
 }
 
@@ -71,6 +71,10 @@ void ActorRole::TakeParameters() {
   while (auto delivery = parameters_->Take()) {
     if (!delivery->message || delivery->message->run_id != options_.run_id)
       continue;
+    if (delivery->message->run_ended) {
+      watch_->Ended("");
+      continue;
+    }
     watch_->Heard();
     const bool first = !core_->policy_version().has_value();
     const Status applied = core_->SetParameters(*delivery->message);

@@ -57,7 +57,16 @@ void WriteBatchAccounting(const std::filesystem::path& run_dir,
 
 // Tells every role of the run that it is over, so that none outlives it.
 void AnnounceTheEnd(Publisher<ProcessReport>& reports,
+                    Publisher<ParameterMessage>& parameters,
                     const std::string& run_id, const std::string& how) {
+  // Actors hear it on the parameters topic, which keeps it for late joiners.
+  if (!PublishWithRetry(parameters,
+                        ParameterMessage{.run_id = run_id, .run_ended = true},
+                        "the run's end", [] { return false; },
+                        std::chrono::seconds(5)) ||
+      !parameters.WaitForAcknowledgments(std::chrono::seconds(2))) {
+    spdlog::warn("not every actor acknowledged the run's end");
+  }
   const ProcessReport last{.run_id = run_id,
                            .role = ProcessReport::Role::kLearner,
                            .run_ended = true,
@@ -95,9 +104,12 @@ int RunLearner(int argc, char** argv) {
   }
   // Kept for the whole run, so that the last word below reaches every role.
   auto reports = (*bus)->PublishReports();
-  if (!reports) {
+  auto last_parameters = (*bus)->PublishParameters();
+  if (!reports || !last_parameters) {
     std::fprintf(stderr, "remps-learner: %s\n",
-                 reports.error().message().c_str());
+                 (!reports ? reports.error() : last_parameters.error())
+                     .message()
+                     .c_str());
     return kExitFailure;
   }
   const DistributedSamplerOptions options{
@@ -122,7 +134,7 @@ int RunLearner(int argc, char** argv) {
              std::fflush(stdout);
            }});
   WriteBatchAccounting(flags.run_dir, *options.accounting);
-  AnnounceTheEnd(**reports, flags.run_id,
+  AnnounceTheEnd(**reports, **last_parameters, flags.run_id,
                  outcome               ? "done"
                  : ShutdownRequested() ? "stopped: " + ShutdownReason()
                                        : "failed: " + outcome.error().message());

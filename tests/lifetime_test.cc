@@ -128,8 +128,7 @@ TEST_F(LifetimeTest, HandStartedRolesExitWhenTheLearnerAnnouncesTheEnd) {
         << name << " still runs after the learner ended";
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << name;
     const std::string log = Read(root_ / (std::string(name) + ".log"));
-    EXPECT_NE(log.find("stopping: the run ended (learner: done)"),
-              std::string::npos)
+    EXPECT_NE(log.find("stopping: the run ended"), std::string::npos)
         << log;
   }
 }

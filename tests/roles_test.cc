@@ -438,12 +438,28 @@ TEST_F(Roles, RolesStopWhenTheLearnerAnnouncesTheEndOfTheRun) {
                              .run_ended = true,
                              .message = "done"})
                   .has_value());
+  // Actors hear it on the parameters topic (not on the report topic, which
+  // would bring them every other actor's heartbeat).
   Round();
-  EXPECT_EQ(actors_[0]->StopReason(), "the run ended (learner: done)");
+  EXPECT_EQ(actors_[0]->StopReason(), std::nullopt);
+  auto parameters = *learner_bus_->PublishParameters();
+  ASSERT_TRUE(
+      parameters->Publish({.run_id = kRun, .run_ended = true}).has_value());
+  Round();
+  EXPECT_EQ(actors_[0]->StopReason(), "the run ended");
   EXPECT_EQ(configurator_->StopReason(), "the run ended (learner: done)");
 }
 
-TEST_F(Roles, RolesStopWhenTheirLearnerFallsSilent) {
+TEST_F(Roles, AnActorThatNeverHearsItsLearnerStops) {
+  const size_t lonely = AddActor(5);
+  clock_.Advance(kDefaultLearnerSilenceLimit + 1s);
+  Round();
+  ASSERT_TRUE(actors_[lonely]->StopReason().has_value());
+  EXPECT_NE(actors_[lonely]->StopReason()->find("no learner of run"),
+            std::string::npos);
+}
+
+TEST_F(Roles, AConfiguratorStopsWhenItsLearnerFallsSilent) {
   StartConfigurator();
   AddActor(0);
   ASSERT_TRUE(Collect(0).has_value());
@@ -452,10 +468,13 @@ TEST_F(Roles, RolesStopWhenTheirLearnerFallsSilent) {
   EXPECT_EQ(actors_[0]->StopReason(), std::nullopt);
   clock_.Advance(2s);
   Round();
-  ASSERT_TRUE(actors_[0]->StopReason().has_value());
-  EXPECT_NE(actors_[0]->StopReason()->find("has been silent for"),
-            std::string::npos);
+  // The configurator hears the learner's reports (every second while it
+  // waits), so a silence means the learner is gone. Actors do not read
+  // reports: once they heard their learner, only its announcement ends them.
   ASSERT_TRUE(configurator_->StopReason().has_value());
+  EXPECT_NE(configurator_->StopReason()->find("has been silent for"),
+            std::string::npos);
+  EXPECT_EQ(actors_[0]->StopReason(), std::nullopt);
 }
 
 }  // namespace

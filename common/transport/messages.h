@@ -29,6 +29,10 @@ struct ParameterMessage {
   std::string run_id;
   uint64_t version = 0;
   std::vector<double> theta;
+  // The learner's last word on this topic (θ empty): the run is over. Actors
+  // read it here rather than on the report topic, which would bring every
+  // actor every other actor's heartbeat.
+  bool run_ended = false;
 };
 
 // A proposed configuration ω of one version (iteration), or the

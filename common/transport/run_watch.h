@@ -25,15 +25,28 @@ inline constexpr std::chrono::seconds kDefaultLearnerSilenceLimit{60};
 
 class RunWatch {
  public:
-  // Subscribes to the reports on `bus`, which must outlive the watch.
+  // With `reports`, subscribes to the reports on `bus` (which must outlive
+  // the watch): the learner's reports, every second while it waits, count as
+  // hearing from it, and a silence after it was heard ends the role too.
+  // Without, only the role's own traffic (Heard, Ended) does, and only a
+  // learner never heard of ends the role — actors use this: the report topic
+  // would bring each of them every other actor's heartbeat.
   static Result<std::unique_ptr<RunWatch>> Create(
       Bus& bus, std::string run_id, std::chrono::milliseconds silence_limit,
-      const Clock& clock = SteadyClock());
+      const Clock& clock = SteadyClock(), bool reports = true);
 
   // Takes the reports that arrived.
   void Poll();
   // Something else of the learner's arrived (parameters, an assignment).
-  void Heard() { last_heard_ = clock_.Now(); }
+  void Heard() {
+    last_heard_ = clock_.Now();
+    learner_seen_ = true;
+  }
+  // The learner announced the end of the run on another topic.
+  void Ended(std::string how) {
+    Heard();
+    ended_ = std::move(how);
+  }
 
   // Why the role should stop (the run ended, or the learner is silent), or
   // nothing: the message is the role's last log line.

@@ -38,15 +38,21 @@ Result<std::map<uint64_t, double>> ReadColumn(const std::filesystem::path& dir,
                          "'");
   }
   std::map<uint64_t, double> values;
+  size_t line_number = 1;
   for (std::string line; std::getline(in, line);) {
+    ++line_number;
     const std::vector<std::string> cells = SplitCsv(line);
-    if (cells.size() <= index || cells[index].empty()) continue;
+    const auto malformed = [&] {
+      return InvalidArgumentError("'" + path.string() + "' line " +
+                                  std::to_string(line_number) +
+                                  ": malformed row '" + line + "'");
+    };
+    // Every row has the header's columns (an empty cell is a missing value).
+    if (cells.size() != names.size()) return malformed();
+    if (index >= cells.size() || cells[index].empty()) continue;
     const auto iteration = ParseUnsigned(cells[iteration_index]);
     const auto value = ParseNumber(cells[index]);
-    if (!iteration || !value) {
-      return InvalidArgumentError("'" + path.string() + "': malformed row '" +
-                                  line + "'");
-    }
+    if (!iteration || !value) return malformed();
     values[*iteration] = *value;
   }
   return values;

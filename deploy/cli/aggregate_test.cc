@@ -52,7 +52,12 @@ TEST_F(AggregateTest, MissingColumnOrFileIsNamed) {
               HasError(ErrorCode::kIo));
   const auto bad = Run("bad", "iteration,j_exact\nx,1\n");
   EXPECT_THAT(AggregateColumn({bad}, "j_exact"),
-              HasError(ErrorCode::kInvalidArgument));
+              HasError(ErrorCode::kInvalidArgument, "line 2: malformed row"));
+  // A row short of the header's columns is refused as well, not skipped: the
+  // plot and the table read rows the same way (both through AggregateColumn).
+  const auto short_row = Run("short", "iteration,j_exact,kl\n0,1,2\n1,2\n");
+  EXPECT_THAT(AggregateColumn({short_row}, "kl"),
+              HasError(ErrorCode::kInvalidArgument, "line 3: malformed row"));
 }
 
 TEST(StudentT95Test, KnownQuantiles) {

@@ -144,6 +144,14 @@ int ApproveCommand(const std::vector<std::string>& args) {
   if (const auto exit = Parse(app, args)) return *exit;
   const ApprovalBox box(run_dir);
   const auto pending = box.Pending();
+  if (!pending && std::filesystem::exists(std::filesystem::path(run_dir) /
+                                          "summary.txt")) {
+    std::fprintf(stderr,
+                 "remps approve: the run in '%s' has ended; nothing waits for "
+                 "approval\n",
+                 run_dir.c_str());
+    return 1;
+  }
   if (!pending) {
     std::fprintf(stderr,
                  "remps approve: no configuration waits for approval in '%s'\n",

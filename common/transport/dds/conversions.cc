@@ -90,10 +90,13 @@ void ToWire(const ParameterMessage& m, wire::ParameterUpdate& out) {
   out.run_id(m.run_id);
   out.version(m.version);
   out.theta(m.theta);
+  out.run_ended(m.run_ended);
 }
 
 Result<ParameterMessage> FromWire(const wire::ParameterUpdate& in) {
-  if (in.theta().empty() || in.theta().size() > (1u << 24)) {
+  // The run's end carries no θ; every other update does.
+  if ((in.theta().empty() && !in.run_ended()) ||
+      in.theta().size() > (1u << 24)) {
     return InvalidArgumentError("parameter update has " +
                                 std::to_string(in.theta().size()) + " values");
   }
@@ -101,8 +104,10 @@ Result<ParameterMessage> FromWire(const wire::ParameterUpdate& in) {
     if (!std::isfinite(t))
       return InvalidArgumentError("parameter update is not finite");
   }
-  return ParameterMessage{
-      .run_id = in.run_id(), .version = in.version(), .theta = in.theta()};
+  return ParameterMessage{.run_id = in.run_id(),
+                          .version = in.version(),
+                          .theta = in.theta(),
+                          .run_ended = in.run_ended()};
 }
 
 namespace {
