@@ -1,5 +1,7 @@
 #include "deploy/cli/bus_file.h"
 
+#include "common/base/number_list.h"
+
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -38,14 +40,12 @@ Result<BusAddress> ReadBusFile(const std::filesystem::path& run_dir) {
   BusAddress address{.profiles = values["profiles"],
                      .participant_profile = values["participant_profile"],
                      .run_id = values["run_id"]};
-  try {
-    const unsigned long domain = std::stoul(values["domain"]);
-    if (domain > 232) throw std::out_of_range("domain");
-    address.domain_id = static_cast<uint32_t>(domain);
-  } catch (const std::exception&) {
+  const std::optional<uint64_t> domain = ParseUnsigned(values["domain"]);
+  if (!domain || *domain > 232) {
     return InvalidArgumentError("'" + path.string() + "' has a bad domain '" +
                                 values["domain"] + "'");
   }
+  address.domain_id = static_cast<uint32_t>(*domain);
   return address;
 }
 
