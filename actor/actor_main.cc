@@ -24,27 +24,20 @@
 namespace remps {
 namespace {
 
-struct ActorFlags {
-  std::string config, run_id, record, omega_range;
+struct ActorFlags : RoleFlags {
+  std::string record, omega_range;
   uint32_t actor_id = 0;
-  BusFlags bus;
   uint64_t transitions = 100'000, seed = 1;
   double learner_timeout_s = kDefaultLearnerSilenceLimit.count();
 };
 
 void AddFlags(CLI::App& app, ActorFlags& flags) {
   ConfigureApp(app);
-  app.add_option("--config", flags.config, "experiment config (text format)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  // Not required: the recording mode joins no run.
+  AddRoleFlags(app, flags, /*required=*/false);
   app.add_option("--actor-id", flags.actor_id,
                  "this actor's id, unique in the run");
-  app.add_option("--run-id", flags.run_id, "the run's id on the bus");
-  AddBusFlags(app, flags.bus, /*required=*/false);
-  app.add_option("--learner-timeout", flags.learner_timeout_s,
-                 "exit when no learner of the run was heard of for this many "
-                 "seconds")
-      ->check(CLI::Range(0.1, 1e6));
+  AddLearnerTimeoutFlag(app, flags.learner_timeout_s);
   app.add_option("--record", flags.record,
                  "record a data set to this file instead of joining a run");
   app.add_option("--transitions", flags.transitions,

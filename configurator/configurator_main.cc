@@ -20,27 +20,18 @@
 namespace remps {
 namespace {
 
-struct ConfiguratorFlags {
-  std::string config, run_id, run_dir;
-  BusFlags bus;
+struct ConfiguratorFlags : RoleFlags {
+  std::string run_dir;
   double learner_timeout_s = kDefaultLearnerSilenceLimit.count();
 };
 
 void AddFlags(CLI::App& app, ConfiguratorFlags& flags) {
   ConfigureApp(app);
-  app.add_option("--config", flags.config, "experiment config (text format)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  app.add_option("--run-id", flags.run_id, "the run's id on the bus")
-      ->required();
+  AddRoleFlags(app, flags);
   app.add_option("--run-dir", flags.run_dir,
                  "the run directory (configurations.csv, approvals)")
       ->required();
-  AddBusFlags(app, flags.bus);
-  app.add_option("--learner-timeout", flags.learner_timeout_s,
-                 "exit when no learner of the run was heard of for this many "
-                 "seconds")
-      ->check(CLI::Range(0.1, 1e6));
+  AddLearnerTimeoutFlag(app, flags.learner_timeout_s);
 }
 
 int Fail(const std::string& message, int code) {

@@ -18,22 +18,16 @@
 namespace remps {
 namespace {
 
-struct LearnerFlags {
-  std::string config, run_id, run_dir;
-  BusFlags bus;
+struct LearnerFlags : RoleFlags {
+  std::string run_dir;
   bool resume = false;
   uint32_t min_actors = 0;
 };
 
 void AddFlags(CLI::App& app, LearnerFlags& flags) {
   ConfigureApp(app);
-  app.add_option("--config", flags.config, "experiment config (text format)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  app.add_option("--run-id", flags.run_id, "the run's id on the bus")
-      ->required();
+  AddRoleFlags(app, flags);
   app.add_option("--run-dir", flags.run_dir, "the run directory")->required();
-  AddBusFlags(app, flags.bus);
   app.add_flag("--resume", flags.resume,
                "continue the run in --run-dir from its checkpoint");
   app.add_option("--min-actors", flags.min_actors,

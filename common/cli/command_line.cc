@@ -119,6 +119,22 @@ int GuardedMain(std::string_view program, int (*body)(int, char**), int argc,
   return kExitFailure;
 }
 
+void AddRoleFlags(CLI::App& app, RoleFlags& flags, bool required) {
+  app.add_option("--config", flags.config, "experiment config (text format)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--run-id", flags.run_id, "the run's id on the bus")
+      ->required(required);
+  AddBusFlags(app, flags.bus, required);
+}
+
+void AddLearnerTimeoutFlag(CLI::App& app, double& seconds) {
+  app.add_option("--learner-timeout", seconds,
+                 "exit when no learner of the run was heard of for this many "
+                 "seconds")
+      ->check(CLI::Range(0.1, 1e6));
+}
+
 std::optional<std::string> ClosestName(
     std::string_view given, const std::vector<std::string>& candidates) {
   std::optional<std::string> best;

@@ -48,6 +48,17 @@ struct BusFlags {
 // Adds --domain and --profiles (required when `required`) and --profile.
 void AddBusFlags(CLI::App& app, BusFlags& flags, bool required = true);
 
+// The flags every role executable takes: the config, the run id and the bus.
+struct RoleFlags {
+  std::string config, run_id;
+  BusFlags bus;
+};
+// Adds --config (always required) and --run-id and the bus flags (required
+// when `required`).
+void AddRoleFlags(CLI::App& app, RoleFlags& flags, bool required = true);
+// Adds --learner-timeout (seconds) for the roles that wait for a learner.
+void AddLearnerTimeoutFlag(CLI::App& app, double& seconds);
+
 // Runs an executable's main so that no exception escapes it: one that does
 // (a library's, or a bug's) becomes a clear last line on stderr and exit code
 // kExitFailure instead of an abort.
