@@ -38,6 +38,13 @@ uint64_t GetLittleEndian(std::string_view in, size_t at, int bytes) {
   return value;
 }
 
+uint32_t Crc32(std::string_view prefix, std::string_view bytes) {
+  uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(prefix.data()),
+                    static_cast<uInt>(prefix.size()));
+  return static_cast<uint32_t>(
+      crc32_combine(crc, Crc32(bytes), static_cast<z_off_t>(bytes.size())));
+}
+
 }  // namespace
 
 Status WriteChecksummedFile(const std::filesystem::path& path,
@@ -70,10 +77,10 @@ Result<std::string> ReadChecksummedFile(const std::filesystem::path& path,
   }
   const uint64_t length = GetLittleEndian(bytes, kMagicSize, 8);
   if (length != bytes.size() - kHeaderSize) {
-    return InvalidArgumentError(
-        name + " is damaged: its header announces " + std::to_string(length) +
-        " bytes of content, it holds " +
-        std::to_string(bytes.size() - kHeaderSize));
+    return InvalidArgumentError(name + " is damaged: its header announces " +
+                                std::to_string(length) +
+                                " bytes of content, it holds " +
+                                std::to_string(bytes.size() - kHeaderSize));
   }
   std::string payload = bytes.substr(kHeaderSize);
   const uint32_t expected =
@@ -84,6 +91,58 @@ Result<std::string> ReadChecksummedFile(const std::filesystem::path& path,
                                 "its content");
   }
   return payload;
+}
+
+Status AppendChecksummedRecord(std::ostream& out, std::string_view payload) {
+  if (payload.size() > kMaxChecksummedRecordBytes) {
+    return InvalidArgumentError("a record of " +
+                                std::to_string(payload.size()) +
+                                " bytes is over the limit of " +
+                                std::to_string(kMaxChecksummedRecordBytes));
+  }
+  std::string frame;
+  PutLittleEndian(payload.size(), 4, frame);
+  PutLittleEndian(Crc32(frame, payload), 4, frame);
+  out.write(frame.data(), static_cast<std::streamsize>(frame.size()));
+  out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+  if (!out) return IoError("write failed");
+  return OkStatus();
+}
+
+Result<bool> ReadChecksummedRecord(std::istream& in, std::string& payload) {
+  std::string frame(8, '\0');
+  in.read(frame.data(), 8);
+  if (in.bad()) return IoError("read failed");
+  if (in.gcount() == 0) return false;
+  if (in.gcount() != 8) {
+    return InvalidArgumentError("truncated: a record's frame is cut short");
+  }
+  const uint64_t length = GetLittleEndian(frame, 0, 4);
+  if (length > kMaxChecksummedRecordBytes) {
+    return InvalidArgumentError("damaged: a record announces " +
+                                std::to_string(length) + " bytes");
+  }
+  // Grown piece by piece, so that a damaged length costs no more memory than
+  // the bytes the file really holds.
+  payload.clear();
+  while (payload.size() < length) {
+    const size_t held = payload.size();
+    const size_t piece = std::min<size_t>(length - held, 1u << 20);
+    payload.resize(held + piece);
+    in.read(payload.data() + held, static_cast<std::streamsize>(piece));
+    if (in.bad()) return IoError("read failed");
+    if (static_cast<size_t>(in.gcount()) != piece) {
+      return InvalidArgumentError("truncated: a record of " +
+                                  std::to_string(length) + " bytes holds " +
+                                  std::to_string(held + in.gcount()));
+    }
+  }
+  const uint32_t expected = static_cast<uint32_t>(GetLittleEndian(frame, 4, 4));
+  if (Crc32(std::string_view(frame).substr(0, 4), payload) != expected) {
+    return InvalidArgumentError(
+        "damaged: a record's checksum does not match its content");
+  }
+  return true;
 }
 
 }  // namespace remps

@@ -14,7 +14,10 @@
 #ifndef REMPS_COMMON_BASE_CHECKSUMMED_FILE_H_
 #define REMPS_COMMON_BASE_CHECKSUMMED_FILE_H_
 
+#include <cstdint>
 #include <filesystem>
+#include <istream>
+#include <ostream>
 #include <string>
 #include <string_view>
 
@@ -32,6 +35,25 @@ Status WriteChecksummedFile(const std::filesystem::path& path,
 Result<std::string> ReadChecksummedFile(const std::filesystem::path& path,
                                         std::string_view magic,
                                         std::string_view what);
+
+// Streams of checksummed records, for files written piece by piece and read
+// back without loading them whole (transition recordings), as LevelDB's log
+// frames its records:
+//
+//   bytes 0–3    payload length, little endian
+//   bytes 4–7    CRC-32 of the length bytes and the payload, little endian
+//   bytes 8–     payload
+//
+// Records larger than this are refused on read (and never written).
+inline constexpr uint32_t kMaxChecksummedRecordBytes = 1u << 30;
+
+Status AppendChecksummedRecord(std::ostream& out, std::string_view payload);
+
+// Reads the next record into `payload`: true, or false at a clean end of the
+// stream (no byte left). kInvalidArgument for a truncated record, an
+// oversized length or a checksum mismatch, kIo for a failing stream; the
+// message says what is damaged and the caller names the file.
+Result<bool> ReadChecksummedRecord(std::istream& in, std::string& payload);
 
 }  // namespace remps
 

@@ -1,17 +1,19 @@
 #include "common/record/transition_record.h"
 
-#include <google/protobuf/io/zero_copy_stream_impl.h>
-#include <google/protobuf/util/delimited_message_util.h>
-
 #include <algorithm>
 #include <array>
 #include <string>
 
+#include "common/base/checksummed_file.h"
+
 namespace remps {
 namespace {
 
-constexpr std::array<char, 8> kMagic = {'R', 'E', 'M', 'P', 'S', 'R', 'E', 'C'};
-constexpr uint32_t kFormatVersion = 1;
+constexpr std::array<char, 8> kMagic = {'R', 'E', 'M', 'P', 'S', 'R', 'C', '2'};
+// Recordings of format 1 had this magic and entries without checksums.
+constexpr std::array<char, 8> kUnchecksummedMagic = {'R', 'E', 'M', 'P',
+                                                     'S', 'R', 'E', 'C'};
+constexpr uint32_t kFormatVersion = 2;
 
 bool ValidDim(uint32_t dim) { return dim > 0 && dim <= kMaxRecordDim; }
 
@@ -50,10 +52,13 @@ Result<TransitionRecordWriter> TransitionRecordWriter::Create(
 }
 
 Status TransitionRecordWriter::WriteEntry(const record::RecordEntry& entry) {
-  if (!google::protobuf::util::SerializeDelimitedToOstream(entry, out_.get()) ||
-      !*out_) {
-    return IoError(path_.string() + ": write failed");
+  std::string bytes;
+  if (!entry.SerializeToString(&bytes)) {
+    return IoError(path_.string() + ": cannot serialise an entry");
   }
+  const Status written = AppendChecksummedRecord(*out_, bytes);
+  if (!written)
+    return std::unexpected(written.error().WithContext(path_.string()));
   return OkStatus();
 }
 
@@ -106,7 +111,20 @@ Status TransitionRecordWriter::Close() {
 
 struct TransitionRecordReader::Stream {
   std::ifstream file;
-  std::optional<google::protobuf::io::IstreamInputStream> input;
+  std::string entry_bytes;  // reused from entry to entry
+
+  // The next entry; false at a clean end of the file.
+  Result<bool> ReadEntry(record::RecordEntry& entry) {
+    REMPS_ASSIGN_OR_RETURN(const bool more,
+                           ReadChecksummedRecord(file, entry_bytes));
+    if (!more) return false;
+    if (!entry.ParseFromString(entry_bytes)) {
+      return InvalidArgumentError(
+          "malformed: an entry's checksum matches but its content does not "
+          "parse");
+    }
+    return true;
+  }
 };
 
 TransitionRecordReader::TransitionRecordReader(std::filesystem::path path,
@@ -130,18 +148,26 @@ Result<TransitionRecordReader> TransitionRecordReader::Open(
   if (!stream->file) return IoError(path.string() + ": cannot open");
   std::array<char, kMagic.size()> magic{};
   stream->file.read(magic.data(), magic.size());
-  if (stream->file.gcount() != static_cast<std::streamsize>(magic.size()) ||
-      magic != kMagic) {
+  const bool whole =
+      stream->file.gcount() == static_cast<std::streamsize>(magic.size());
+  if (whole && magic == kUnchecksummedMagic) {
+    return InvalidArgumentError(
+        path.string() +
+        ": a recording of format 1, without checksums, which this build does "
+        "not read; record the data again");
+  }
+  if (!whole || magic != kMagic) {
     return InvalidArgumentError(path.string() +
                                 ": not a remps transition recording");
   }
-  stream->input.emplace(&stream->file);
   TransitionRecordReader reader(path, std::move(stream));
   record::RecordEntry entry;
-  bool clean_eof = false;
-  if (!google::protobuf::util::ParseDelimitedFromZeroCopyStream(
-          &entry, &*reader.stream_->input, &clean_eof) ||
-      !entry.has_header()) {
+  const Result<bool> header = reader.stream_->ReadEntry(entry);
+  if (!header) {
+    return std::unexpected(
+        header.error().WithContext(path.string() + ": header"));
+  }
+  if (!*header || !entry.has_header()) {
     return reader.Fail("truncated or malformed header");
   }
   reader.header_ = entry.header();
@@ -161,13 +187,15 @@ Result<TransitionRecordReader> TransitionRecordReader::Open(
 Result<bool> TransitionRecordReader::Next(RecordedChunk& out) {
   if (finished_) return false;
   record::RecordEntry entry;
-  bool clean_eof = false;
-  if (!google::protobuf::util::ParseDelimitedFromZeroCopyStream(
-          &entry, &*stream_->input, &clean_eof)) {
-    return Fail(clean_eof ? "truncated: the footer is missing after " +
-                                std::to_string(chunks_) + " chunks"
-                          : "truncated or malformed entry after " +
-                                std::to_string(chunks_) + " chunks");
+  const Result<bool> read = stream_->ReadEntry(entry);
+  if (!read) {
+    return std::unexpected(
+        read.error().WithContext(path_.string() + ": entry after " +
+                                 std::to_string(chunks_) + " chunks"));
+  }
+  if (!*read) {
+    return Fail("truncated: the footer is missing after " +
+                std::to_string(chunks_) + " chunks");
   }
   if (entry.has_footer()) {
     if (entry.footer().chunks() != chunks_ ||
@@ -177,10 +205,8 @@ Result<bool> TransitionRecordReader::Next(RecordedChunk& out) {
                   " transitions, read " + std::to_string(chunks_) + " / " +
                   std::to_string(transitions_));
     }
-    const void* data = nullptr;
-    int size = 0;
-    while (stream_->input->Next(&data, &size)) {
-      if (size > 0) return Fail("data after the footer");
+    if (stream_->file.peek() != std::ifstream::traits_type::eof()) {
+      return Fail("data after the footer");
     }
     finished_ = true;
     return false;

@@ -1,8 +1,9 @@
 // Transition recordings: files of (ω, s, a, s', r) that actors write while they
 // collect a data set for model fitting, and that the fitter streams back chunk
 // by chunk without loading the file whole. The format is in idl/record.proto:
-// a magic, a header, delimited chunks and a footer that repeats the counts, so
-// a file cut short — anywhere, even between two chunks — is detected.
+// a magic, a header, chunks and a footer that repeats the counts, each entry
+// carrying a CRC-32, so a flipped bit anywhere and a file cut short — anywhere,
+// even between two chunks — are detected and the file refused.
 //
 // Errors are values: a missing file, a foreign file, a malformed entry or a
 // truncation is a Status naming the file and what was wrong.

@@ -134,6 +134,19 @@ TEST_F(TransitionRecordTest, ForeignAndInconsistentInputIsRejected) {
             std::string::npos);
   EXPECT_NE(ReadAll(dir_ / "missing.rec", nullptr).find("cannot open"),
             std::string::npos);
+  const fs::path old_format = dir_ / "old.rec";
+  std::ofstream(old_format, std::ios::binary) << "REMPSREC\x0a\x02\x08\x01";
+  EXPECT_NE(ReadAll(old_format, nullptr).find("format 1, without checksums"),
+            std::string::npos);
+  // A changed byte inside a chunk.
+  const fs::path damaged = WriteThreeChunks("damaged.rec");
+  {
+    std::fstream file(damaged, std::ios::binary | std::ios::in | std::ios::out);
+    file.seekp(static_cast<std::streamoff>(fs::file_size(damaged) / 2));
+    file.put('\x7f');
+  }
+  EXPECT_NE(ReadAll(damaged, nullptr).find("checksum does not match"),
+            std::string::npos);
   // Trailing bytes after the footer.
   const fs::path extended = WriteThreeChunks("extended.rec");
   std::ofstream(extended, std::ios::binary | std::ios::app) << "x";

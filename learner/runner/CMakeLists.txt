@@ -5,4 +5,4 @@ remps_library(NAME remps_learner_runner
 
 remps_test(NAME runner_test
   SRCS runner_test.cc file_damage_test.cc
-  DEPS remps::learner::runner)
+  DEPS remps::learner::runner remps::record remps::model)

@@ -1,4 +1,5 @@
-// Every single-bit flip of a checkpoint and of a fitted model is refused,
+// Every single-bit flip of a checkpoint, a transition recording and a fitted
+// model is refused,
 // naming the file: a damaged file is never used (seeded by the files' own
 // content, bounded by their size).
 
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "common/model/gaussian_mlp_model.h"
+#include "common/record/transition_record.h"
 #include "learner/runner/checkpoint_io.h"
 
 namespace remps {
@@ -82,6 +84,41 @@ TEST_F(FileDamageTest, EveryBitFlipOfACheckpointIsRefused) {
   WriteBytes(path, good.substr(0, good.size() - 1));
   EXPECT_NE(ReadCheckpoint(path).error().message().find("is damaged"),
             std::string::npos);
+}
+
+// Reads every chunk of the recording at `path`.
+Status ReadRecording(const std::filesystem::path& path) {
+  const std::filesystem::path paths[] = {path};
+  return ForEachRecordedChunk(
+      paths, [](const auto&, const auto&) { return OkStatus(); });
+}
+
+TEST_F(FileDamageTest, EveryBitFlipOfATransitionRecordingIsRefused) {
+  record::RecordHeader header;
+  header.set_environment("damage");
+  header.set_state_dim(2);
+  header.set_action_dim(1);
+  header.set_configuration_dim(1);
+  const auto path = dir_ / "actor-0.rec";
+  auto writer = TransitionRecordWriter::Create(path, header);
+  ASSERT_TRUE(writer.has_value());
+  for (int chunk = 0; chunk < 2; ++chunk) {
+    TransitionBatch batch(2, 1, 3);
+    for (int t = 0; t < 3; ++t) {
+      const double s[] = {0.5 * t, -1.25}, a[] = {1.0 * chunk},
+                   next[] = {0.5 * t + 0.5, -1.0};
+      batch.Append(s, a, next, 0.75 * t,
+                   t == 2 ? DoneFlag::kTerminal : DoneFlag::kRunning, chunk,
+                   0.0);
+    }
+    const double omega[] = {4.0 + chunk};
+    ASSERT_TRUE(writer->Append(omega, batch).has_value());
+  }
+  ASSERT_TRUE(writer->Close().has_value());
+  const std::string good = ReadBytes(path);
+  ASSERT_TRUE(ReadRecording(path).has_value());
+  EXPECT_EQ(AcceptedFlips(good, path, ReadRecording), 0u)
+      << "of " << 8 * good.size() << " flips";
 }
 
 TEST_F(FileDamageTest, EveryBitFlipOfAFittedModelIsRefused) {
