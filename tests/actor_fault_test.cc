@@ -25,6 +25,7 @@
 
 #include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
+#include "tests/test_domain.h"
 
 namespace remps {
 namespace {
@@ -57,7 +58,7 @@ TEST(ActorFaultTest, KilledActorsEpisodesAreRedoneAndTheRunIsUnchanged) {
                             .c_str()),
             0);
 
-  const std::string domain = std::to_string(200 + ::getpid() % 30);
+  const std::string domain = ReserveTestDomainText();
   const pid_t launcher = LaunchRun(remps, config, root / "faulty", 3, domain);
   // Once the first iteration is in metrics.csv, kill actor 1 without warning.
   ASSERT_TRUE(WaitFor(
@@ -107,7 +108,7 @@ TEST(ActorFaultTest, ARestartedActorRejoinsTheRun) {
   const std::string remps = std::string(REMPS_BIN_DIR) + "/remps";
   const auto before = SegmentsNow();
   const auto run = root / "run";
-  const std::string domain = std::to_string(90 + ::getpid() % 20);
+  const std::string domain = ReserveTestDomainText();
   const pid_t launcher = LaunchRun(remps, config, run, 2, domain);
   ASSERT_TRUE(WaitFor([&] { return Rows(run / "actors.csv") >= 6; }, 120s));
   ASSERT_EQ(kill(Processes(run)["actor 1"], SIGKILL), 0);

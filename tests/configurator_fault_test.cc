@@ -19,6 +19,7 @@
 
 #include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
+#include "tests/test_domain.h"
 
 namespace remps {
 namespace {
@@ -65,7 +66,7 @@ TEST_F(ConfiguratorFaultTest,
                       .c_str()),
       0);
   const auto run = root_ / "run";
-  const std::string domain = std::to_string(60 + ::getpid() % 20);
+  const std::string domain = ReserveTestDomainText();
   const pid_t launcher =
       LaunchRun(remps_, root_ / "config.txt", run, 2, domain);
   ASSERT_TRUE(WaitFor([&] { return Rows(run / "metrics.csv") >= 3; }, 120s));
@@ -98,7 +99,7 @@ TEST_F(ConfiguratorFaultTest,
 
 TEST_F(ConfiguratorFaultTest, SigintStopsEveryProcessAndLeavesNoSharedMemory) {
   const auto run = root_ / "interrupted";
-  const std::string domain = std::to_string(80 + ::getpid() % 20);
+  const std::string domain = ReserveTestDomainText();
   const pid_t launcher =
       LaunchRun(remps_, root_ / "config.txt", run, 2, domain);
   ASSERT_TRUE(WaitFor([&] { return Rows(run / "metrics.csv") >= 2; }, 120s));

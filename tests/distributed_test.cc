@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "tests/run_files.h"
+#include "tests/test_domain.h"
 
 namespace remps {
 namespace {
@@ -50,10 +51,8 @@ class DistributedTest : public ::testing::Test {
                           " --out " + (root_ / name).string() + " --actors " +
                           std::to_string(actors);
     if (actors > 0) {
-      // A domain of this test process's own, different for each run.
-      const int domain =
-          160 + static_cast<int>(::getpid() % 30) * 2 + (actors % 2);
-      command += " --domain " + std::to_string(domain);
+      // A domain no other test holds, different for each run.
+      command += " --domain " + ReserveTestDomainText();
     }
     command += " > " + (root_ / (name + ".log")).string() + " 2>&1";
     return std::system(command.c_str());

@@ -17,6 +17,7 @@
 
 #include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
+#include "tests/test_domain.h"
 
 namespace remps {
 namespace {
@@ -94,7 +95,7 @@ TEST_F(LearnedModelTest, CollectFitEvaluateAndRunWithTheModel) {
   EXPECT_NE(refused.find("cut.rec"), std::string::npos) << refused;
   EXPECT_FALSE(fs::exists(root_ / "x.pb"));
 
-  const std::string domain = std::to_string(120 + ::getpid() % 20);
+  const std::string domain = ReserveTestDomainText();
   const auto [ran, run_status] = Capture(Remps(
       "run " + config + " --actors 1 --domain " + domain + " --out " +
       (root_ / "run").string() + " --set model.learned_model_path=" + model));

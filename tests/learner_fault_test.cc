@@ -17,6 +17,7 @@
 
 #include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
+#include "tests/test_domain.h"
 
 namespace remps {
 namespace {
@@ -49,7 +50,7 @@ TEST(LearnerFaultTest, AKilledLearnerResumesFromItsCheckpoint) {
                             .c_str()),
             0);
   const auto run = root / "killed";
-  const std::string domain = std::to_string(110 + ::getpid() % 15);
+  const std::string domain = ReserveTestDomainText();
   const pid_t launcher = LaunchRun(remps, config, run, 2, domain);
   ASSERT_TRUE(WaitFor(
       [&] {
@@ -62,7 +63,7 @@ TEST(LearnerFaultTest, AKilledLearnerResumesFromItsCheckpoint) {
   const int status = WaitForExit(launcher, 120s);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 0)
       << "the killed run looked fine";
-  const std::string domain2 = std::to_string(125 + ::getpid() % 15);
+  const std::string domain2 = ReserveTestDomainText();
   EXPECT_EQ(
       std::system(("timeout 120 " + remps + " run " + config.string() +
                    " --resume " + run.string() + " --actors 2 --domain " +

@@ -15,10 +15,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
+#include "tests/test_domain.h"
 
 namespace remps {
 namespace {
@@ -44,9 +46,13 @@ class OperationsTest : public ::testing::Test {
                             extra);
   }
 
-  std::string Domain(int offset) const {
-    return std::to_string(60 + (::getpid() % 20) * 2 + offset);
+  // A domain no other test holds (test_domain.h), one per `slot`.
+  std::string Domain(int slot) {
+    auto [entry, fresh] = domains_.try_emplace(slot);
+    if (fresh) entry->second = ReserveTestDomainText();
+    return entry->second;
   }
+  std::map<int, std::string> domains_;
 
   const std::string remps_ = std::string(REMPS_BIN_DIR) + "/remps";
   std::filesystem::path root_;

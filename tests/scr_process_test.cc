@@ -15,6 +15,7 @@
 #include "common/scr/udp_socket.h"
 #include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
+#include "tests/test_domain.h"
 
 namespace remps {
 namespace {
@@ -59,7 +60,7 @@ TEST(ScrProcessTest, ADistributedRunDrivesTheSimulatorThroughTheScrServer) {
          "algorithm { reps { epsilon: 0.01 } }\n"
          "transitions_per_iteration: 2000\n"
          "iterations: 2\n";
-  const std::string domain = std::to_string(160 + ::getpid() % 20);
+  const std::string domain = ReserveTestDomainText();
   // The actors' identifications are retried, so the server may still be
   // starting when they begin.
   const auto [output, status] =

@@ -16,13 +16,18 @@
 #include "common/base/status_matchers.h"
 #include "common/transport/dds/dds_participant.h"
 #include "remps_topicsPubSubTypes.h"
+#include "tests/test_domain.h"
 
 namespace remps {
 namespace {
 
 using namespace std::chrono_literals;
 
-uint32_t TestDomain() { return 100 + static_cast<uint32_t>(::getpid()) % 100; }
+// This test process's domain (test_domain.h).
+uint32_t TestDomain() {
+  static const int domain = ReserveTestDomain();
+  return static_cast<uint32_t>(domain);
+}
 
 // Polls `done` until it holds or `timeout` passes; the bound keeps a broken
 // transport from hanging the suite.
