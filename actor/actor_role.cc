@@ -13,6 +13,7 @@ Result<std::unique_ptr<ActorRole>> ActorRole::Create(
     const Clock& clock) {
   auto role = std::unique_ptr<ActorRole>(
       new ActorRole(std::move(core), options, clock));
+  role->self_ = bus.id();
   REMPS_ASSIGN_OR_RETURN(role->parameters_, bus.SubscribeParameters());
   REMPS_ASSIGN_OR_RETURN(role->configurations_, bus.SubscribeConfigurations());
   REMPS_ASSIGN_OR_RETURN(role->assignments_, bus.SubscribeAssignments());
@@ -42,6 +43,7 @@ Result<bool> ActorRole::Step() {
   TakeParameters();
   TakeConfigurations();
   TakeAssignments();
+  if (dismissed_) return false;
   DropStaleAssignments();
   const bool ready = !pending_.empty() && core_->Ready(pending_.front());
   UpdateReport(pending_.empty() ? "ready" : "simulating");
@@ -104,7 +106,17 @@ void ActorRole::TakeAssignments() {
     const auto& message = delivery->message;
     if (!message || message->run_id != options_.run_id) continue;
     watch_->Heard();
-    if (message->actor_id == options_.actor_id) pending_.push_back(*message);
+    if (message->actor_id != options_.actor_id) continue;
+    if (!message->dismissed) {
+      pending_.push_back(*message);
+    } else if (*message->dismissed == self_) {
+      pending_.clear();
+      dismissed_ = "actor id " + std::to_string(options_.actor_id) +
+                   " is used by another live process of run " +
+                   options_.run_id +
+                   "; the learner told this one to exit (give every actor "
+                   "its own --actor-id)";
+    }
   }
 }
 
@@ -120,8 +132,8 @@ Status ActorRole::RunNextAssignment() {
   pending_.pop_front();
   const Status ran = core_->Run(assignment, batch_);
   if (ran) {
-    REMPS_RETURN_IF_ERROR(PublishWithRetry(*batches_, batch_, "a batch",
-                                           [] { return false; }));
+    REMPS_RETURN_IF_ERROR(
+        PublishWithRetry(*batches_, batch_, "a batch", [] { return false; }));
     transitions_ += batch_.batch.size();
     episodes_ += assignment.episode_ids.size();
   } else {

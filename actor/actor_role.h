@@ -55,9 +55,12 @@ class ActorRole {
   // while idle.
   Status Run(const std::function<bool()>& stop);
 
-  // Why the actor should stop on its own: its run ended, or its learner is
-  // silent (run_watch.h); nothing while the run goes on.
-  std::optional<std::string> StopReason() const { return watch_->StopReason(); }
+  // Why the actor should stop on its own: its run ended, its learner is
+  // silent (run_watch.h), or the learner dismissed it because another live
+  // process uses its actor id; nothing while the run goes on.
+  std::optional<std::string> StopReason() const {
+    return dismissed_ ? dismissed_ : watch_->StopReason();
+  }
 
   ProcessReport Report() const;
   // Publishes Report(); advisory (bus.h), so a failure is ignored.
@@ -87,6 +90,8 @@ class ActorRole {
   std::unique_ptr<Publisher<BatchMessage>> batches_;
   std::unique_ptr<Publisher<ProcessReport>> reports_;
   std::unique_ptr<RunWatch> watch_;
+  ParticipantId self_{};  // this process on the bus
+  std::optional<std::string> dismissed_;
   std::deque<AssignmentMessage> pending_;
   BatchMessage batch_;  // reused by every assignment
   Clock::TimePoint start_;

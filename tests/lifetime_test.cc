@@ -4,9 +4,9 @@
 // learner of its run says so. Every run is on a DDS domain of this test's own,
 // every wait is bounded, and every process started is stopped.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,6 +19,7 @@
 
 #include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
+#include "tests/test_domain.h"
 
 namespace remps {
 namespace {
@@ -50,9 +51,8 @@ class LifetimeTest : public ::testing::Test {
     RemoveOrphanedSegments(shm_before_);
     std::filesystem::remove_all(root_);
   }
-  std::string Domain(int k) const {
-    return std::to_string(220 + static_cast<int>(::getpid() % 3) * 4 + k);
-  }
+  // A domain no other test holds (test_domain.h).
+  std::string Domain() const { return ReserveTestDomainText(); }
   pid_t Start(const std::vector<std::string>& argv,
               const std::filesystem::path& log) {
     const pid_t pid = fork();
@@ -61,7 +61,8 @@ class LifetimeTest : public ::testing::Test {
       dup2(fd, 1);
       dup2(fd, 2);
       std::vector<char*> args;
-      for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+      for (const std::string& a : argv)
+        args.push_back(const_cast<char*>(a.c_str()));
       args.push_back(nullptr);
       execv(args[0], args.data());
       _exit(127);
@@ -77,10 +78,10 @@ class LifetimeTest : public ::testing::Test {
 };
 
 TEST_F(LifetimeTest, KillingTheLauncherStopsEveryProcessOfTheRun) {
-  const auto config = WriteChainConfig(root_ / "config.txt", "orphans", 100000, 3);
+  const auto config =
+      WriteChainConfig(root_ / "config.txt", "orphans", 100000, 3);
   const auto run = root_ / "run";
-  const pid_t launcher =
-      LaunchRun(bin_ + "/remps", config, run, 2, Domain(0));
+  const pid_t launcher = LaunchRun(bin_ + "/remps", config, run, 2, Domain());
   started_.push_back(launcher);
   // The run is under way once its first iterations are written.
   ASSERT_TRUE(WaitFor([&] { return Rows(run / "metrics.csv") >= 3; }, 60s));
@@ -99,7 +100,7 @@ TEST_F(LifetimeTest, HandStartedRolesExitWhenTheLearnerAnnouncesTheEnd) {
   const auto run = root_ / "run";
   std::filesystem::create_directories(run);
   const std::vector<std::string> bus = {"--run-id",   "by-hand-1",
-                                        "--domain",   Domain(1),
+                                        "--domain",   Domain(),
                                         "--profiles", REMPS_DDS_PROFILES};
   auto with = [&](std::string exe, std::vector<std::string> extra) {
     std::vector<std::string> argv = {bin_ + "/" + exe, "--config",
@@ -108,9 +109,9 @@ TEST_F(LifetimeTest, HandStartedRolesExitWhenTheLearnerAnnouncesTheEnd) {
     argv.insert(argv.end(), extra.begin(), extra.end());
     return argv;
   };
-  const pid_t configurator = Start(
-      with("remps-configurator", {"--run-dir", run.string()}),
-      root_ / "configurator.log");
+  const pid_t configurator =
+      Start(with("remps-configurator", {"--run-dir", run.string()}),
+            root_ / "configurator.log");
   const pid_t actor =
       Start(with("remps-actor", {"--actor-id", "0"}), root_ / "actor.log");
   const pid_t learner = Start(
@@ -122,15 +123,54 @@ TEST_F(LifetimeTest, HandStartedRolesExitWhenTheLearnerAnnouncesTheEnd) {
   for (const auto& [name, pid] :
        {std::pair{"configurator", configurator}, std::pair{"actor", actor}}) {
     int status = -1;
-    EXPECT_TRUE(
-        WaitFor([&, pid = pid] { return waitpid(pid, &status, WNOHANG) == pid; },
-                10s))
+    EXPECT_TRUE(WaitFor(
+        [&, pid = pid] { return waitpid(pid, &status, WNOHANG) == pid; }, 10s))
         << name << " still runs after the learner ended";
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << name;
     const std::string log = Read(root_ / (std::string(name) + ".log"));
-    EXPECT_NE(log.find("stopping: the run ended"), std::string::npos)
-        << log;
+    EXPECT_NE(log.find("stopping: the run ended"), std::string::npos) << log;
   }
+}
+
+TEST_F(LifetimeTest, ASecondActorUnderATakenIdIsToldToExit) {
+  const auto config =
+      WriteChainConfig(root_ / "config.txt", "twice", 100000, 7);
+  const auto run = root_ / "run";
+  std::filesystem::create_directories(run);
+  const std::string domain = Domain();
+  auto with = [&](std::string exe, std::vector<std::string> extra) {
+    std::vector<std::string> argv = {
+        bin_ + "/" + exe, "--config",   config.string(),
+        "--run-id",       "twice-1",    "--domain",
+        domain,           "--profiles", REMPS_DDS_PROFILES};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return argv;
+  };
+  Start(with("remps-configurator", {"--run-dir", run.string()}),
+        root_ / "configurator.log");
+  const pid_t first =
+      Start(with("remps-actor", {"--actor-id", "0"}), root_ / "first.log");
+  const pid_t learner = Start(
+      with("remps-learner", {"--run-dir", run.string(), "--min-actors", "1"}),
+      root_ / "learner.log");
+  ASSERT_TRUE(WaitFor([&] { return Rows(run / "metrics.csv") >= 2; }, 60s))
+      << Read(root_ / "learner.log");
+  const pid_t second =
+      Start(with("remps-actor", {"--actor-id", "0"}), root_ / "second.log");
+  const int status = WaitForExit(second, 60s);
+  const std::string log = Read(root_ / "second.log");
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << log;
+  EXPECT_NE(log.find("stopping: actor id 0 is used by another live process"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(Read(root_ / "learner.log").find("impersonation"),
+            std::string::npos);
+  // The run goes on with the first process.
+  const size_t rows = Rows(run / "metrics.csv");
+  EXPECT_TRUE(
+      WaitFor([&] { return Rows(run / "metrics.csv") > rows + 1; }, 60s));
+  EXPECT_TRUE(Alive(first));
+  EXPECT_TRUE(Alive(learner));
 }
 
 TEST_F(LifetimeTest, ARoleThatCannotStartEndsTheRunWithItsMessage) {
@@ -140,7 +180,7 @@ TEST_F(LifetimeTest, ARoleThatCannotStartEndsTheRunWithItsMessage) {
   std::filesystem::create_directories(run / "configurations.csv");
   const auto [output, status] = Capture(
       "timeout 60 " + bin_ + "/remps run " + config.string() + " --out " +
-      run.string() + " --actors 1 --domain " + Domain(2) + " 2>&1");
+      run.string() + " --actors 1 --domain " + Domain() + " 2>&1");
   EXPECT_EQ(status, 1) << output;
   EXPECT_NE(output.find("configurations.csv"), std::string::npos) << output;
   EXPECT_NE(output.find("remps-configurator (pid "), std::string::npos)
@@ -152,7 +192,7 @@ TEST_F(LifetimeTest, AnActorThatFindsNoLearnerOfItsRunSaysSoAndExits) {
   const auto config = WriteChainConfig(root_ / "config.txt", "alone", 5, 1);
   const auto [output, status] = Capture(
       "timeout 60 " + bin_ + "/remps-actor --config " + config.string() +
-      " --run-id no-such-run --domain " + Domain(3) + " --profiles " +
+      " --run-id no-such-run --domain " + Domain() + " --profiles " +
       REMPS_DDS_PROFILES + " --learner-timeout 1 2>&1");
   EXPECT_EQ(status, 1) << output;
   EXPECT_NE(output.find("no learner of run no-such-run was heard of"),

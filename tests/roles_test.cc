@@ -11,7 +11,6 @@
 #include <set>
 
 #include "actor/actor_role.h"
-
 #include "common/base/status_matchers.h"
 #include "common/config/experiment_config.h"
 #include "common/registry/registry.h"
@@ -97,13 +96,13 @@ class Roles : public ::testing::Test {
     auto policy =
         *MakeConfigurationPolicy(rules, env_->spec().configuration_space);
     auto history = *ConfigurationHistory::Open(dir_ / "configurations.csv");
-    auto role = ConfiguratorRole::Create(
-        *configurator_bus_, std::move(policy), std::move(history),
-        ApprovalBox(dir_),
-        {.run_id = kRun,
-         .initial_omega = {8.0},
-         .manual_approval = rules.manual_approval()},
-        clock_);
+    auto role =
+        ConfiguratorRole::Create(*configurator_bus_, std::move(policy),
+                                 std::move(history), ApprovalBox(dir_),
+                                 {.run_id = kRun,
+                                  .initial_omega = {8.0},
+                                  .manual_approval = rules.manual_approval()},
+                                 clock_);
     ASSERT_TRUE(role.has_value()) << role.error().message();
     configurator_ = std::move(*role);
   }
@@ -159,7 +158,8 @@ class Roles : public ::testing::Test {
       Round(tick);
       between(round);
     }
-    return MakeError(ErrorCode::kDeadlineExceeded, "no sample set in 5000 rounds");
+    return MakeError(ErrorCode::kDeadlineExceeded,
+                     "no sample set in 5000 rounds");
   }
 
   config::ExperimentConfig config_;
@@ -232,6 +232,44 @@ TEST_F(Roles, ARestartedActorIdRejoinsAndItsOldWorkIsRedone) {
   EXPECT_GT(actors_[second_life]->Report().episodes, 0u);
 }
 
+TEST_F(Roles, ASecondProcessUnderALiveActorIdIsToldToExit) {
+  StartConfigurator();
+  AddActor(0);
+  const size_t original = AddActor(1);
+  // A second process started with --actor-id 1 while the first runs on: it
+  // hears actor 1's assignments too and works on them.
+  std::optional<size_t> duplicate;
+  std::optional<std::string> duplicate_stopped;
+  const auto between = [&](int) {
+    if (!duplicate) duplicate = AddActor(1);
+    if (!duplicate_stopped && actors_[*duplicate]->StopReason()) {
+      duplicate_stopped = actors_[*duplicate]->StopReason();
+      RemoveActor(*duplicate);  // its process exits
+    }
+  };
+  for (uint64_t k = 0; k < 4 && !duplicate_stopped; ++k) {
+    const auto stats = Collect(k, {8.0}, between, 50ms);
+    ASSERT_TRUE(stats.has_value()) << stats.error().message();
+    ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, k));
+  }
+  ASSERT_TRUE(duplicate_stopped.has_value()) << "never told to exit";
+  EXPECT_NE(duplicate_stopped->find("actor id 1 is used by another live "
+                                    "process of run role-test"),
+            std::string::npos)
+      << *duplicate_stopped;
+  EXPECT_FALSE(actors_[original]->StopReason().has_value());
+  EXPECT_FALSE(actors_[0]->StopReason().has_value());
+  // Whatever it sent was refused as an impersonation, and only that.
+  EXPECT_EQ(accounting_->rejected_total(),
+            accounting_->rejected[BatchRejection::kImpersonation]);
+  // The run goes on with the first process as actor 1.
+  const auto after = Collect(9);
+  ASSERT_TRUE(after.has_value()) << after.error().message();
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 9));
+  EXPECT_EQ(after->transport->live_actors, 2u);
+  EXPECT_GT(actors_[original]->Report().episodes, 0u);
+}
+
 TEST_F(Roles, ALostAssignmentIsHandedToAnotherActor) {
   StartConfigurator();
   AddActor(0);
@@ -296,9 +334,11 @@ TEST_F(Roles, BatchesOfAnotherVersionFromAStrangerAreRejected) {
   auto rogue = *rogue_bus->PublishBatches();
   const auto stats = Collect(0, {8.0}, [&](int round) {
     if (round != 2) return;
+    // Version 7 under an id nobody holds: from the future. Version 0 under
+    // actor 0's id: an impersonation, whatever else it is.
     for (const uint64_t version : {uint64_t{7}, uint64_t{0}}) {
       BatchMessage m{.run_id = kRun,
-                     .actor_id = 0,
+                     .actor_id = version == 7 ? 5u : 0u,
                      .policy_version = version,
                      .configuration_version = version,
                      .sequence_number = 1000 + version,
@@ -307,12 +347,17 @@ TEST_F(Roles, BatchesOfAnotherVersionFromAStrangerAreRejected) {
                      std::vector<double>(4, 0.0), 1, DoneFlag::kTerminal, 0,
                      -0.69);
       ASSERT_TRUE(rogue->Publish(m).has_value());
+      // The same from another run's actor 0 (a run sharing the domain) is
+      // that run's, not an impersonation.
+      m.run_id = "another-run";
+      ASSERT_TRUE(rogue->Publish(m).has_value());
     }
   });
   ASSERT_TRUE(stats.has_value()) << stats.error().message();
   ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 0));
   EXPECT_EQ(accounting_->rejected[BatchRejection::kFutureVersion], 1u);
   EXPECT_EQ(accounting_->rejected[BatchRejection::kImpersonation], 1u);
+  EXPECT_EQ(accounting_->rejected[BatchRejection::kUnknownRun], 2u);
   EXPECT_EQ(accounting_->late, 0u);
 }
 
@@ -320,15 +365,18 @@ TEST_F(Roles, TheLearnerWaitsForTheConfiguratorAndSamplesUnderWhatItApplied) {
   AddActor(0);
   config::ConfiguratorConfig rules;
   rules.add_max_change(0.5);
-  const auto stats = Collect(0, {10.0}, [&](int round) {
-    // No configurator for 100 rounds (10 s): the learner waits, no batch is
-    // simulated.
-    if (round < 100) {
-      EXPECT_EQ(actors_[0]->Report().transitions, 0u);
-    } else if (round == 100) {
-      StartConfigurator(rules);
-    }
-  }, 100ms);
+  const auto stats = Collect(
+      0, {10.0},
+      [&](int round) {
+        // No configurator for 100 rounds (10 s): the learner waits, no batch is
+        // simulated.
+        if (round < 100) {
+          EXPECT_EQ(actors_[0]->Report().transitions, 0u);
+        } else if (round == 100) {
+          StartConfigurator(rules);
+        }
+      },
+      100ms);
   ASSERT_TRUE(stats.has_value()) << stats.error().message();
   ASSERT_TRUE(stats->applied_omega.has_value());
   EXPECT_DOUBLE_EQ((*stats->applied_omega)[0], 8.5);  // clipped: +0.5 at most
@@ -385,7 +433,8 @@ TEST_F(Roles, ARestartedConfiguratorReloadsTheConfigurationInForce) {
 
 TEST_F(Roles, NoBatchForTheProgressTimeoutEndsTheIteration) {
   StartConfigurator();
-  const auto stats = Collect(0, {8.0}, [](int) {}, 1s);
+  const auto stats = Collect(
+      0, {8.0}, [](int) {}, 1s);
   ASSERT_FALSE(stats.has_value());
   EXPECT_EQ(stats.error().code(), ErrorCode::kDeadlineExceeded);
   EXPECT_NE(stats.error().message().find("no batches for 60000 ms"),
@@ -418,7 +467,8 @@ TEST_F(RolesAwaitingTwoActors, TheFirstIterationWaitsForTheActorsItWasToldOf) {
 
 TEST_F(RolesAwaitingTwoActors, NoActorAtAllEndsTheRunAfterTheProgressTimeout) {
   StartConfigurator();
-  const auto stats = Collect(0, {8.0}, [](int) {}, 1s);
+  const auto stats = Collect(
+      0, {8.0}, [](int) {}, 1s);
   ASSERT_FALSE(stats.has_value());
   EXPECT_EQ(stats.error().code(), ErrorCode::kDeadlineExceeded);
   EXPECT_NE(stats.error().message().find("no actor joined"), std::string::npos)

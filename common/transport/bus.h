@@ -42,10 +42,6 @@
 
 namespace remps {
 
-// A participant of the bus (one per process): the sender of a message, and
-// what a publisher can tell it reaches.
-using ParticipantId = std::array<uint8_t, 12>;
-
 // A message taken from a subscriber with its sender, or the error of a sample
 // that arrived but is not a valid message (code kOutOfRange: a header beyond
 // the wire's limits; kInvalidArgument: any other malformation).

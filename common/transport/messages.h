@@ -6,15 +6,20 @@
 #ifndef REMPS_COMMON_TRANSPORT_MESSAGES_H_
 #define REMPS_COMMON_TRANSPORT_MESSAGES_H_
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
-#include <string_view>
 #include <string_view>
 #include <vector>
 
 #include "common/rollout/transition_batch.h"
 
 namespace remps {
+
+// A participant of the bus (one per process): the sender of a message, and
+// what a publisher can tell it reaches.
+using ParticipantId = std::array<uint8_t, 12>;
 
 struct BatchMessage {
   std::string run_id;
@@ -51,7 +56,9 @@ struct ConfigurationMessage {
 // configurations.csv and the logs.
 std::string_view OutcomeName(ConfigurationMessage::Outcome outcome);
 
-// The episodes one actor simulates for one iteration.
+// The episodes one actor simulates for one iteration — or, with `dismissed`
+// set and no episodes, a dismissal: the participant named there uses actor_id
+// while another live process of the run holds it, and must exit.
 struct AssignmentMessage {
   std::string run_id;
   uint32_t actor_id = 0;
@@ -60,6 +67,7 @@ struct AssignmentMessage {
   uint64_t configuration_version = 0;
   uint64_t sequence_number = 0;
   std::vector<uint64_t> episode_ids;
+  std::optional<ParticipantId> dismissed;
 };
 
 // What a process says about itself, periodically (its heartbeat): actors

@@ -163,8 +163,7 @@ Status DistributedSampler::AwaitActors(Clock::TimePoint now) {
 Status DistributedSampler::Propose(Clock::TimePoint now) {
   Iteration& it = *it_;
   it.proposed = true;
-  it.publication_start = it.last_waiting_report = it.last_waiting_warning =
-      now;
+  it.publication_start = it.last_waiting_report = it.last_waiting_warning = now;
   return PublishWithRetry(*proposals_,
                           ConfigurationMessage{.run_id = options_.run_id,
                                                .version = it.number,
@@ -221,11 +220,12 @@ Result<bool> DistributedSampler::AwaitDecision(Clock::TimePoint now) {
 }
 
 Status DistributedSampler::StartCollection(Clock::TimePoint now) {
-  REMPS_RETURN_IF_ERROR(PublishWithRetry(
-      *parameters_,
-      ParameterMessage{
-          .run_id = options_.run_id, .version = it_->number, .theta = it_->theta},
-      "the parameters", options_.cancelled));
+  REMPS_RETURN_IF_ERROR(
+      PublishWithRetry(*parameters_,
+                       ParameterMessage{.run_id = options_.run_id,
+                                        .version = it_->number,
+                                        .theta = it_->theta},
+                       "the parameters", options_.cancelled));
   phase_ = Phase::kCollecting;
   it_->collection_start = it_->last_progress = now;
   return OkStatus();
@@ -243,12 +243,11 @@ Result<bool> DistributedSampler::CollectPass(Clock::TimePoint now) {
   REMPS_RETURN_IF_ERROR(AssignWork(now));
   if (Complete()) return true;
   if (now - it.last_progress > options_.progress_timeout) {
-    return MakeError(ErrorCode::kDeadlineExceeded,
-                     "no batches for " +
-                         std::to_string(options_.progress_timeout.count()) +
-                         " ms in iteration " + std::to_string(it.number) +
-                         " (" + std::to_string(last_seen_.size()) +
-                         " actors seen)");
+    return MakeError(
+        ErrorCode::kDeadlineExceeded,
+        "no batches for " + std::to_string(options_.progress_timeout.count()) +
+            " ms in iteration " + std::to_string(it.number) + " (" +
+            std::to_string(last_seen_.size()) + " actors seen)");
   }
   return false;
 }
@@ -324,6 +323,20 @@ void DistributedSampler::CountUnused(BatchRejection kind,
 BatchVerdict DistributedSampler::Judge(const BatchMessage& message,
                                        const ParticipantId& sender) const {
   BatchVerdict verdict = ValidateBatch(message, it_->expected, last_sequence_);
+  // Actor ids are the run's: another run's actor is not an impersonator. Of
+  // this run, the sender comes before anything else — a second process under
+  // an id restarts its sequence numbers, and would otherwise be taken for an
+  // actor repeating itself.
+  const auto owner = participant_of_.find(message.actor_id);
+  const bool of_this_run =
+      verdict.accepted || verdict.rejection != BatchRejection::kUnknownRun;
+  if (of_this_run && owner != participant_of_.end() &&
+      owner->second != sender) {
+    return {.accepted = false,
+            .rejection = BatchRejection::kImpersonation,
+            .reason = "actor id " + std::to_string(message.actor_id) +
+                      " is already used by another participant"};
+  }
   // Only episodes assigned to this actor may enter: a well-formed batch from a
   // participant that was not asked would otherwise be taken as data.
   for (size_t i = 0; verdict.accepted && i < message.batch.size(); ++i) {
@@ -335,14 +348,6 @@ BatchVerdict DistributedSampler::Judge(const BatchMessage& message,
                            " sent episode " + std::to_string(episode) +
                            ", which it was not assigned"};
     }
-  }
-  const auto owner = participant_of_.find(message.actor_id);
-  if (verdict.accepted && owner != participant_of_.end() &&
-      owner->second != sender) {
-    verdict = {.accepted = false,
-               .rejection = BatchRejection::kImpersonation,
-               .reason = "actor id " + std::to_string(message.actor_id) +
-                         " is already used by another participant"};
   }
   return verdict;
 }
@@ -379,9 +384,9 @@ void DistributedSampler::Accept(BatchMessage message,
   for (size_t i = 0; i < b.size();) {
     size_t j = i;
     while (j < b.size() && b.episode_id(j) == b.episode_id(i)) ++j;
-    it.ledger.Receive(b.episode_id(i), {.message = it.messages.size(),
-                                        .begin = i,
-                                        .length = j - i});
+    it.ledger.Receive(
+        b.episode_id(i),
+        {.message = it.messages.size(), .begin = i, .length = j - i});
     i = j;
   }
   it.messages.push_back(std::move(message));
@@ -529,11 +534,15 @@ std::vector<uint32_t> DistributedSampler::TakeReports(Clock::TimePoint now) {
     const uint32_t actor = report.process_id;
     const auto known = participant_of_.find(actor);
     if (known != participant_of_.end() && known->second != delivery->sender) {
-      if (Live(actor, now)) continue;  // another participant using a live id
+      if (Live(actor, now)) {
+        HearContender(actor, delivery->sender, now);
+        continue;
+      }
       // The actor's process was restarted: it starts its sequence anew.
       spdlog::info("actor {} restarted; it rejoins", actor);
       known->second = delivery->sender;
       last_sequence_.erase(actor);
+      contender_of_.erase(actor);
       restarted.push_back(actor);
     }
     participant_of_.emplace(actor, delivery->sender);
@@ -543,14 +552,46 @@ std::vector<uint32_t> DistributedSampler::TakeReports(Clock::TimePoint now) {
   return restarted;
 }
 
-TransportStats DistributedSampler::TransportStatsAt(Clock::TimePoint now) const {
+void DistributedSampler::HearContender(uint32_t actor,
+                                       const ParticipantId& sender,
+                                       Clock::TimePoint now) {
+  const auto [entry, fresh] = contender_of_.try_emplace(
+      actor, Contender{.participant = sender, .first_heard = now});
+  Contender& contender = entry->second;
+  if (!fresh && contender.participant != sender)
+    contender = {.participant = sender, .first_heard = now};
+  // Within actor_timeout of its first report the newcomer may be the actor
+  // restarted while its old process still counts as live.
+  if (now - contender.first_heard <= options_.actor_timeout) return;
+  // Told again while it goes on reporting, in case it missed the first word.
+  if (contender.dismissed_at &&
+      now - *contender.dismissed_at < options_.assignment_timeout)
+    return;
+  if (!assignments_->Reaches(sender)) return;
+  if (!contender.dismissed_at) {
+    spdlog::warn(
+        "impersonation: a second process uses actor id {} while the first is "
+        "alive; it is told to exit",
+        actor);
+  }
+  const AssignmentMessage dismissal{
+      .run_id = options_.run_id,
+      .actor_id = actor,
+      .sequence_number = next_assignment_sequence_++,
+      .dismissed = sender};
+  // Advisory like a report: if it cannot be queued, the next report retries.
+  if (assignments_->Publish(dismissal)) contender.dismissed_at = now;
+}
+
+TransportStats DistributedSampler::TransportStatsAt(
+    Clock::TimePoint now) const {
   TransportStats stats;
   stats.late_batches = accounting_.late;
   stats.rejected_batches = accounting_.rejected_total();
   for (const auto& [actor, seen] : last_seen_) {
     ActorStats a{.actor_id = actor,
-                   .last_seen_s = Seconds(now - seen),
-                   .live = Live(actor, now)};
+                 .last_seen_s = Seconds(now - seen),
+                 .live = Live(actor, now)};
     const auto report = actor_report_.find(actor);
     if (report != actor_report_.end()) {
       a.transitions = report->second.transitions;

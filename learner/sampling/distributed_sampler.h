@@ -24,6 +24,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -123,6 +124,12 @@ class DistributedSampler final : public Sampler {
   // actors whose id passed to a new process (a restart): the old process's
   // assignments will never be answered.
   std::vector<uint32_t> TakeReports(Clock::TimePoint now);
+  // A report under the live id `actor` from a participant that does not hold
+  // it: a restart while the old process still counts as live, or — once both
+  // were heard for longer than actor_timeout — a second process using the id,
+  // which is logged as an impersonation and told to exit.
+  void HearContender(uint32_t actor, const ParticipantId& sender,
+                     Clock::TimePoint now);
   void TakeBatches(Clock::TimePoint now);
   void Accept(BatchMessage message, const ParticipantId& sender,
               Clock::TimePoint now);
@@ -171,6 +178,14 @@ class DistributedSampler final : public Sampler {
   // impersonation — unless the first fell silent, then the newcomer is the
   // actor restarted.
   std::map<uint32_t, ParticipantId> participant_of_;
+  // A second participant reporting under a live actor id, since when, and
+  // when it was last told to exit.
+  struct Contender {
+    ParticipantId participant{};
+    Clock::TimePoint first_heard;
+    std::optional<Clock::TimePoint> dismissed_at;
+  };
+  std::map<uint32_t, Contender> contender_of_;
   uint64_t next_assignment_sequence_ = 0;
   // Mean episode length of the last iteration (0 before the first): sizes the
   // next iteration's first assignments.

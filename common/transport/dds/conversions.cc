@@ -31,9 +31,8 @@ Status CheckBatchShape(const wire::TransitionBatch& in) {
   if (n == 0 || n > kMaxWireTransitions || sd == 0 || sd > kMaxWireDim ||
       ad == 0 || ad > kMaxWireDim) {
     return OutOfRangeError("batch header is absurd: " + std::to_string(n) +
-                                " transitions of state dim " +
-                                std::to_string(sd) + " and action dim " +
-                                std::to_string(ad));
+                           " transitions of state dim " + std::to_string(sd) +
+                           " and action dim " + std::to_string(ad));
   }
   if (in.s().size() != n * sd || in.s_next().size() != n * sd ||
       in.a().size() != n * ad || in.reward().size() != n ||
@@ -188,9 +187,22 @@ void ToWire(const AssignmentMessage& m, wire::WorkAssignment& out) {
   out.configuration_version(m.configuration_version);
   out.sequence_number(m.sequence_number);
   out.episode_ids(m.episode_ids);
+  out.dismissal(m.dismissed.has_value());
+  out.dismissed_participant(m.dismissed.value_or(ParticipantId{}));
 }
 
 Result<AssignmentMessage> FromWire(const wire::WorkAssignment& in) {
+  if (in.dismissal()) {
+    if (!in.episode_ids().empty()) {
+      return InvalidArgumentError("a dismissal carries " +
+                                  std::to_string(in.episode_ids().size()) +
+                                  " episodes");
+    }
+    return AssignmentMessage{.run_id = in.run_id(),
+                             .actor_id = in.actor_id(),
+                             .sequence_number = in.sequence_number(),
+                             .dismissed = in.dismissed_participant()};
+  }
   if (in.episode_ids().empty() ||
       in.episode_ids().size() > kMaxWireTransitions) {
     return InvalidArgumentError("work assignment has " +

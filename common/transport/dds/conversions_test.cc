@@ -1,11 +1,11 @@
 #include "common/transport/dds/conversions.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
+
+#include "common/base/status_matchers.h"
 
 namespace remps {
 namespace {
@@ -74,8 +74,7 @@ TEST(ConversionsTest, InconsistentOrAbsurdBatchesAreRejectedUnread) {
   ToWire(Sample(), on_wire);
   wire::TransitionBatch short_states = on_wire;
   short_states.s().pop_back();
-  EXPECT_THAT(FromWire(short_states),
-              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(FromWire(short_states), HasError(ErrorCode::kInvalidArgument));
   wire::TransitionBatch huge = on_wire;
   huge.num_transitions(kMaxWireTransitions + 1);
   const auto rejected = FromWire(huge);
@@ -83,8 +82,7 @@ TEST(ConversionsTest, InconsistentOrAbsurdBatchesAreRejectedUnread) {
   EXPECT_NE(rejected.error().message().find("absurd"), std::string::npos);
   wire::TransitionBatch zero_dim = on_wire;
   zero_dim.state_dim(0);
-  EXPECT_THAT(FromWire(zero_dim),
-              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(FromWire(zero_dim), HasError(ErrorCode::kOutOfRange));
 }
 
 TEST(ConversionsTest, ParametersRoundTripAndNonFiniteIsRejected) {
@@ -95,8 +93,37 @@ TEST(ConversionsTest, ParametersRoundTripAndNonFiniteIsRejected) {
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(back->theta, (std::vector<double>{0.5, -1}));
   on_wire.theta(std::vector<double>{0.5, NAN});
-  EXPECT_THAT(FromWire(on_wire),
-              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(FromWire(on_wire), HasError(ErrorCode::kInvalidArgument));
+}
+
+TEST(ConversionsTest, AssignmentsAndDismissalsRoundTrip) {
+  wire::WorkAssignment on_wire;
+  ToWire(AssignmentMessage{.run_id = "r",
+                           .actor_id = 2,
+                           .iteration = 5,
+                           .sequence_number = 17,
+                           .episode_ids = {8, 9}},
+         on_wire);
+  auto back = FromWire(on_wire);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->episode_ids, (std::vector<uint64_t>{8, 9}));
+  EXPECT_FALSE(back->dismissed.has_value());
+
+  const ParticipantId dismissed = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  ToWire(
+      AssignmentMessage{.run_id = "r", .actor_id = 2, .dismissed = dismissed},
+      on_wire);
+  back = FromWire(on_wire);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->dismissed, dismissed);
+  EXPECT_EQ(back->actor_id, 2u);
+  EXPECT_TRUE(back->episode_ids.empty());
+  // Work without episodes, or a dismissal with some, is malformed.
+  on_wire.episode_ids({3});
+  EXPECT_THAT(FromWire(on_wire), HasError(ErrorCode::kInvalidArgument));
+  on_wire.dismissal(false);
+  on_wire.episode_ids({});
+  EXPECT_THAT(FromWire(on_wire), HasError(ErrorCode::kInvalidArgument));
 }
 
 }  // namespace

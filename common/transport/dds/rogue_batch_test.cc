@@ -22,6 +22,7 @@
 #include "remps_topicsPubSubTypes.h"
 #include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
+#include "tests/test_domain.h"
 
 namespace remps {
 namespace {
@@ -29,11 +30,12 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-// One malformed batch of the given kind, at the version the learner is at.
+// One malformed batch of the given kind, at the version the learner is at,
+// under an actor id no actor of the run holds (but for the impersonation).
 wire::TransitionBatch Rogue(int kind, const std::string& run_id,
                             uint64_t version, uint64_t sequence) {
   BatchMessage m{.run_id = run_id,
-                 .actor_id = 0,
+                 .actor_id = 40,
                  .policy_version = version,
                  .configuration_version = version,
                  .sequence_number = sequence,
@@ -59,8 +61,8 @@ wire::TransitionBatch Rogue(int kind, const std::string& run_id,
       a = {5};
       break;  // out of range
     case 5:
-      m.sequence_number = 0;
-      break;  // repeats actor 0's first
+      m.actor_id = 0;
+      break;  // actor 0's id, from another participant
     case 6:
       m.actor_id = 99;
       m.sequence_number = 1000 + sequence;
@@ -102,7 +104,7 @@ TEST(RogueBatchTest, RogueBatchesAreRejectedCountedAndNeverUsed) {
                          " > /dev/null 2>&1")
                             .c_str()),
             0);
-  const uint32_t domain = 140 + static_cast<uint32_t>(::getpid() % 20);
+  const uint32_t domain = static_cast<uint32_t>(ReserveTestDomain());
   const std::string domain_text = std::to_string(domain);
   const pid_t launcher = fork();
   if (launcher == 0) {
@@ -167,7 +169,7 @@ TEST(RogueBatchTest, RogueBatchesAreRejectedCountedAndNeverUsed) {
   };
   // Kinds whose defect does not depend on the version the rogue read.
   for (const char* kind : {"unknown run id", "wrong dimensions",
-                           "future version", "absurd size"}) {
+                           "future version", "absurd size", "impersonation"}) {
     EXPECT_GT(count(kind), 0) << kind << "\n" << text;
   }
   // NaN, out-of-range and broken-episode batches carry the version the rogue
