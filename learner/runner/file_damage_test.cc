@@ -41,6 +41,7 @@ class FileDamageTest : public ::testing::Test {
   template <typename Read>
   size_t AcceptedFlips(const std::string& good,
                        const std::filesystem::path& path, const Read& read) {
+    RecordProperty("flips", static_cast<int>(8 * good.size()));
     size_t accepted = 0;
     for (size_t byte = 0; byte < good.size(); ++byte) {
       for (int bit = 0; bit < 8; ++bit) {
