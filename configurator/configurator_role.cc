@@ -17,9 +17,8 @@ Result<std::unique_ptr<ConfiguratorRole>> ConfiguratorRole::Create(
   REMPS_ASSIGN_OR_RETURN(role->decisions_, bus.PublishConfigurations());
   REMPS_ASSIGN_OR_RETURN(role->reports_, bus.PublishReports());
   REMPS_ASSIGN_OR_RETURN(
-      role->watch_,
-      RunWatch::Create(bus, options.run_id, options.learner_silence_limit,
-                       clock));
+      role->watch_, RunWatch::Create(bus, options.run_id,
+                                     options.learner_silence_limit, clock));
   REMPS_RETURN_IF_ERROR(role->RestorePreviousLife());
   return role;
 }
@@ -109,9 +108,21 @@ Status ConfiguratorRole::Conclude(ConfigurationMessage decision) {
     current_ = decision.omega;
   last_version_ = decision.version;
   REMPS_RETURN_IF_ERROR(history_.Append(decision));
-  REMPS_RETURN_IF_ERROR(PublishWithRetry(*decisions_, decision,
-                                         "a configuration decision",
-                                         [] { return false; }));
+  REMPS_RETURN_IF_ERROR(PublishWithRetry(
+      *decisions_, decision, "a configuration decision", [] { return false; }));
+  switch (decision.outcome) {
+    case ConfigurationMessage::Outcome::kApplied:
+      ++applied_;
+      break;
+    case ConfigurationMessage::Outcome::kClipped:
+      ++clipped_;
+      break;
+    case ConfigurationMessage::Outcome::kRejected:
+      ++rejected_;
+      break;
+    case ConfigurationMessage::Outcome::kProposed:
+      break;
+  }
   last_decision_ = std::string(OutcomeName(decision.outcome)) + " version " +
                    std::to_string(decision.version) + ": " + decision.reason;
   PublishReport();
@@ -129,7 +140,12 @@ void ConfiguratorRole::PublishReport() {
                     .role = ProcessReport::Role::kConfigurator,
                     .iteration = last_version_.value_or(0),
                     .configuration_version = last_version_.value_or(0),
-                    .message = last_decision_});
+                    .message = last_decision_,
+                    .applied = applied_,
+                    .clipped = clipped_,
+                    .rejected = rejected_,
+                    .awaiting_approval = awaiting_approval_.has_value(),
+                    .omega = current_});
   last_report_ = clock_.Now();
 }
 

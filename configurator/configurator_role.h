@@ -93,6 +93,7 @@ class ConfiguratorRole {
   std::optional<uint64_t> last_version_;
   std::optional<ConfigurationMessage> awaiting_approval_;
   std::string last_decision_ = "no proposal yet";
+  uint64_t applied_ = 0, clipped_ = 0, rejected_ = 0;  // decided by this process
   std::optional<Clock::TimePoint> last_report_;
 };
 

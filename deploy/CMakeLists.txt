@@ -1,3 +1,4 @@
+add_subdirectory(monitoring)
 add_subdirectory(cli)
 
 if(REMPS_BUILD_TESTS)

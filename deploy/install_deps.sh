@@ -13,6 +13,9 @@ packages=(
   zlib1g-dev                                # checksums of checkpoints and models
   libspdlog-dev                             # logging
   libcli11-dev                              # command-line parsing
+  prometheus-cpp-dev                        # the metrics endpoint (exposition, HTTP)
+  prometheus                                # promtool and the server the monitoring test scrapes with
+  curl                                      # the monitoring test queries Prometheus's HTTP API
   libfmt-dev                                # formatting (spdlog uses it too)
   libboost-dev                              # ziggurat normal sampler (Boost.Random, header-only)
   libgtest-dev libgmock-dev libbenchmark-dev # tests and benchmarks

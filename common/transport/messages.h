@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -97,6 +98,27 @@ struct ProcessReport {
   // every role of the run exits when it hears this.
   bool run_ended = false;
   std::string message;
+  // Learner only: iterations completed (the last one is iteration
+  // completed_iterations − 1, whose figures this report carries); 0 before
+  // the first.
+  uint64_t completed_iterations = 0;
+  // Learner only: rejected batches over the run per kind, indexed in the
+  // order of BatchRejection (common/transport/batch_validation.h).
+  std::vector<uint64_t> rejected_by_kind;
+  // Learner only: the learning curve at the last iteration (NaN where not
+  // known: j_exact without an exact model, η and KL for methods without a
+  // dual), and how long it has been waiting for the configurator's decision
+  // on the current proposal (0 when not waiting).
+  double return_mean = kUnknown, reward_mean = kUnknown, j_exact = kUnknown,
+         eta = kUnknown, kl = kUnknown, ess = kUnknown, primal = kUnknown;
+  double waiting_for_configurator_s = 0;
+  // Configurator only: its decisions over the run by outcome, whether one
+  // waits for an operator's approval, and the ω in force.
+  uint64_t applied = 0, clipped = 0, rejected = 0;
+  bool awaiting_approval = false;
+  std::vector<double> omega;
+
+  static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace remps

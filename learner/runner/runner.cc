@@ -351,7 +351,14 @@ Status ExperimentRun::RecordIteration(const MetricsRow& row,
                              .collection_s = row.collection_s,
                              .optimisation_s = row.optimisation_s,
                              .projection_s = row.projection_s,
-                             .wall_s = row.wall_s};
+                             .wall_s = row.wall_s,
+                             .return_mean = row.return_mean,
+                             .reward_mean = row.reward_mean,
+                             .j_exact = row.j_exact.value_or(NAN),
+                             .eta = row.eta,
+                             .kl = row.kl,
+                             .ess = row.ess,
+                             .primal = row.primal};
   if (stats.transport) {
     if (!transport_log_) {
       REMPS_ASSIGN_OR_RETURN(

@@ -135,11 +135,9 @@ Status DistributedSampler::AwaitActors(Clock::TimePoint now) {
   // Roles that wait for a learner hear of it while it waits for them.
   if (!last_waiting_report_ ||
       now - *last_waiting_report_ > options_.waiting_report_period) {
-    PublishReport({.run_id = options_.run_id,
-                   .role = ProcessReport::Role::kLearner,
-                   .message = "waiting for actors (" + std::to_string(live) +
-                              " of " + std::to_string(options_.min_actors) +
-                              ")"});
+    PublishReport(WaitingReport("waiting for actors (" + std::to_string(live) +
+                                " of " + std::to_string(options_.min_actors) +
+                                ")"));
     last_waiting_report_ = now;
   }
   if (live < options_.min_actors) {
@@ -176,11 +174,11 @@ Result<bool> DistributedSampler::AwaitDecision(Clock::TimePoint now) {
   Iteration& it = *it_;
   if (!it.proposed) REMPS_RETURN_IF_ERROR(Propose(now));
   if (now - it.last_waiting_report > options_.waiting_report_period) {
-    PublishReport({.run_id = options_.run_id,
-                   .role = ProcessReport::Role::kLearner,
-                   .iteration = it.number,
-                   .transitions = ingested_,
-                   .message = "waiting for the configurator to apply omega"});
+    ProcessReport report =
+        WaitingReport("iteration " + std::to_string(it.number) +
+                      ": waiting for the configurator to apply omega");
+    report.waiting_for_configurator_s = Seconds(now - it.publication_start);
+    PublishReport(report);
     it.last_waiting_report = now;
   }
   if (now - it.last_waiting_warning > options_.waiting_warning_period) {
@@ -607,6 +605,15 @@ TransportStats DistributedSampler::TransportStatsAt(
   return stats;
 }
 
+ProcessReport DistributedSampler::WaitingReport(std::string message) const {
+  ProcessReport report = last_iteration_report_;
+  report.run_id = options_.run_id;
+  report.role = ProcessReport::Role::kLearner;
+  report.transitions = ingested_;
+  report.message = std::move(message);
+  return report;
+}
+
 void DistributedSampler::PublishReport(const ProcessReport& report) {
   // Reports are advisory (bus.h).
   (void)own_reports_->Publish(report);
@@ -623,7 +630,15 @@ void DistributedSampler::ReportIteration(const IterationStats& times,
                        .collection_s = times.collection_s,
                        .optimisation_s = times.optimisation_s,
                        .projection_s = times.projection_s,
-                       .message = "iteration done"};
+                       .message = "iteration done",
+                       .completed_iterations = times.iteration + 1,
+                       .return_mean = times.return_mean,
+                       .reward_mean = times.reward_mean,
+                       .j_exact = times.j_exact,
+                       .eta = times.eta,
+                       .kl = times.kl,
+                       .ess = times.ess,
+                       .primal = times.primal};
   if (stats.transport) {
     report.transitions_per_second = stats.transport->ingest_per_second;
     report.publication_s = stats.transport->publication_s;
@@ -631,6 +646,9 @@ void DistributedSampler::ReportIteration(const IterationStats& times,
     report.late_batches = stats.transport->late_batches;
     report.rejected_batches = stats.transport->rejected_batches;
   }
+  for (const BatchRejection kind : kAllBatchRejections)
+    report.rejected_by_kind.push_back(accounting_.rejected[kind]);
+  last_iteration_report_ = report;
   PublishReport(report);
 }
 

@@ -156,6 +156,9 @@ class DistributedSampler final : public Sampler {
   CollectionProgress Progress(Clock::TimePoint now) const;
   TransportStats TransportStatsAt(Clock::TimePoint now) const;
   void PublishReport(const ProcessReport& report);
+  // A report while the learner waits: the last iteration's figures (so that
+  // the run's counters never seem to go back) with `message`.
+  ProcessReport WaitingReport(std::string message) const;
 
   DistributedSamplerOptions options_;
   EnvSpec spec_;
@@ -171,6 +174,7 @@ class DistributedSampler final : public Sampler {
   Phase phase_ = Phase::kAwaitingActors;
   std::unique_ptr<Iteration> it_;
   std::map<uint32_t, ProcessReport> actor_report_;  // the latest of each
+  ProcessReport last_iteration_report_;  // what ReportIteration published
   std::map<uint32_t, Clock::TimePoint> last_seen_;
   std::map<uint32_t, uint64_t> last_sequence_;
   // The participant behind each actor id, from its first report or accepted

@@ -1,11 +1,10 @@
 #include "learner/sampling/in_process_sampler.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
 #include <vector>
 
+#include "common/base/status_matchers.h"
 #include "common/cmdp/cartpole.h"
 #include "common/policy/linear_softmax_policy.h"
 
@@ -100,9 +99,11 @@ TEST(InProcessSamplerTest, InvalidParametersAreRejected) {
               HasError(ErrorCode::kInvalidArgument));
   auto sampler = *InProcessSampler::Create(*env, *policy, 1, 1);
   TransitionBatch batch(4, 1, 10);
-  EXPECT_THAT(sampler->Collect(policy->params(), std::vector<double>{40.0}, 0, batch),
-              HasError(ErrorCode::kOutOfRange));
-  EXPECT_THAT(sampler ->Collect(std::vector<double>(3, 0.0), std::vector<double>{4.0}, 0, batch),
+  EXPECT_THAT(
+      sampler->Collect(policy->params(), std::vector<double>{40.0}, 0, batch),
+      HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(sampler->Collect(std::vector<double>(3, 0.0),
+                               std::vector<double>{4.0}, 0, batch),
               HasError(ErrorCode::kInvalidArgument));
 }
 

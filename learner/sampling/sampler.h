@@ -11,6 +11,7 @@
 #ifndef REMPS_LEARNER_RUNNER_SAMPLER_H_
 #define REMPS_LEARNER_RUNNER_SAMPLER_H_
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -66,6 +67,9 @@ struct SampleStats {
 struct IterationStats {
   uint64_t iteration = 0;
   double collection_s = 0, optimisation_s = 0, projection_s = 0, wall_s = 0;
+  // The learning curve (metrics.csv's figures; NaN where not known).
+  double return_mean = NAN, reward_mean = NAN, j_exact = NAN, eta = NAN,
+         kl = NAN, ess = NAN, primal = NAN;
 };
 
 // Computes SampleStats from a batch assembled per the contract above.

@@ -240,32 +240,62 @@ void ToWire(const ProcessReport& m, wire::ProcessReport& out) {
   out.rejected_batches(m.rejected_batches);
   out.run_ended(m.run_ended);
   out.message(m.message);
+  out.completed_iterations(m.completed_iterations);
+  out.rejected_by_kind(m.rejected_by_kind);
+  out.return_mean(m.return_mean);
+  out.reward_mean(m.reward_mean);
+  out.j_exact(m.j_exact);
+  out.eta(m.eta);
+  out.kl(m.kl);
+  out.ess(m.ess);
+  out.primal(m.primal);
+  out.waiting_for_configurator_s(m.waiting_for_configurator_s);
+  out.applied(m.applied);
+  out.clipped(m.clipped);
+  out.rejected(m.rejected);
+  out.awaiting_approval(m.awaiting_approval);
+  out.omega(m.omega);
 }
 
 ProcessReport FromWire(const wire::ProcessReport& in) {
-  return ProcessReport{.run_id = in.run_id(),
-                       .role = in.role() == wire::ROLE_ACTOR
-                                   ? ProcessReport::Role::kActor
-                               : in.role() == wire::ROLE_LEARNER
-                                   ? ProcessReport::Role::kLearner
-                                   : ProcessReport::Role::kConfigurator,
-                       .process_id = in.process_id(),
-                       .iteration = in.iteration(),
-                       .policy_version = in.policy_version(),
-                       .configuration_version = in.configuration_version(),
-                       .transitions = in.transitions(),
-                       .episodes = in.episodes(),
-                       .transitions_per_second = in.transitions_per_second(),
-                       .idle_share = in.idle_share(),
-                       .collection_s = in.collection_s(),
-                       .optimisation_s = in.optimisation_s(),
-                       .projection_s = in.projection_s(),
-                       .publication_s = in.publication_s(),
-                       .live_actors = in.live_actors(),
-                       .late_batches = in.late_batches(),
-                       .rejected_batches = in.rejected_batches(),
-                       .run_ended = in.run_ended(),
-                       .message = in.message()};
+  return ProcessReport{
+      .run_id = in.run_id(),
+      .role = in.role() == wire::ROLE_ACTOR ? ProcessReport::Role::kActor
+              : in.role() == wire::ROLE_LEARNER
+                  ? ProcessReport::Role::kLearner
+                  : ProcessReport::Role::kConfigurator,
+      .process_id = in.process_id(),
+      .iteration = in.iteration(),
+      .policy_version = in.policy_version(),
+      .configuration_version = in.configuration_version(),
+      .transitions = in.transitions(),
+      .episodes = in.episodes(),
+      .transitions_per_second = in.transitions_per_second(),
+      .idle_share = in.idle_share(),
+      .collection_s = in.collection_s(),
+      .optimisation_s = in.optimisation_s(),
+      .projection_s = in.projection_s(),
+      .publication_s = in.publication_s(),
+      .live_actors = in.live_actors(),
+      .late_batches = in.late_batches(),
+      .rejected_batches = in.rejected_batches(),
+      .run_ended = in.run_ended(),
+      .message = in.message(),
+      .completed_iterations = in.completed_iterations(),
+      .rejected_by_kind = in.rejected_by_kind(),
+      .return_mean = in.return_mean(),
+      .reward_mean = in.reward_mean(),
+      .j_exact = in.j_exact(),
+      .eta = in.eta(),
+      .kl = in.kl(),
+      .ess = in.ess(),
+      .primal = in.primal(),
+      .waiting_for_configurator_s = in.waiting_for_configurator_s(),
+      .applied = in.applied(),
+      .clipped = in.clipped(),
+      .rejected = in.rejected(),
+      .awaiting_approval = in.awaiting_approval(),
+      .omega = in.omega()};
 }
 
 }  // namespace remps

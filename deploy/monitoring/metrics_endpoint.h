@@ -1,0 +1,47 @@
+// Serves a Prometheus registry over HTTP (GET /metrics) through
+// prometheus-cpp's exposer: the exposition format and the HTTP server are the
+// library's. Binds to loopback unless the address names another interface.
+
+#ifndef REMPS_DEPLOY_MONITORING_METRICS_ENDPOINT_H_
+#define REMPS_DEPLOY_MONITORING_METRICS_ENDPOINT_H_
+
+#include <memory>
+#include <string>
+
+#include "common/base/status.h"
+
+namespace prometheus {
+class Exposer;
+class Registry;
+}  // namespace prometheus
+
+namespace remps {
+
+// "ADDR:PORT" or ":PORT" / "PORT" (loopback); port 0 picks a free one.
+// Fails (kInvalidArgument) on anything else.
+Result<std::string> ParseListenAddress(const std::string& text);
+
+class MetricsEndpoint {
+ public:
+  // Listens on `address` (ParseListenAddress) and serves `registry`. Fails
+  // (kUnavailable) if the address cannot be bound, naming it.
+  static Result<std::unique_ptr<MetricsEndpoint>> Start(
+      const std::string& address,
+      std::shared_ptr<prometheus::Registry> registry);
+  ~MetricsEndpoint();
+
+  // The port it listens on (the one picked, for port 0).
+  int port() const { return port_; }
+  // "http://ADDR:PORT/metrics".
+  const std::string& url() const { return url_; }
+
+ private:
+  MetricsEndpoint() = default;
+  std::unique_ptr<prometheus::Exposer> exposer_;
+  int port_ = 0;
+  std::string url_;
+};
+
+}  // namespace remps
+
+#endif  // REMPS_DEPLOY_MONITORING_METRICS_ENDPOINT_H_

@@ -1,0 +1,165 @@
+#include "deploy/monitoring/run_metrics.h"
+
+#include <gtest/gtest.h>
+#include <prometheus/text_serializer.h>
+
+#include <sstream>
+
+#include "common/base/status_matchers.h"
+#include "common/transport/batch_validation.h"
+#include "deploy/monitoring/metrics_endpoint.h"
+
+namespace remps {
+namespace {
+
+using namespace std::chrono_literals;
+
+// The registry in the exposition format, as a scrape would get it.
+std::string Scrape(const RunMetrics& metrics) {
+  std::ostringstream out;
+  prometheus::TextSerializer().Serialize(out, metrics.registry()->Collect());
+  return out.str();
+}
+
+// The value of the series named exactly `series` (name and labels as
+// exposed), or NaN if there is none.
+double Value(const std::string& text, const std::string& series) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(series + " ", 0) == 0)
+      return std::stod(line.substr(series.size() + 1));
+  }
+  return NAN;
+}
+
+ProcessReport Actor(uint32_t id, uint64_t transitions) {
+  return {.run_id = "r",
+          .role = ProcessReport::Role::kActor,
+          .process_id = id,
+          .policy_version = 3,
+          .transitions = transitions,
+          .episodes = transitions / 10,
+          .transitions_per_second = 2.5e6,
+          .idle_share = 0.25};
+}
+
+TEST(RunMetricsTest, ActorTotalsBecomeCountersThatSurviveARestart) {
+  RunMetrics metrics;
+  const auto t0 = RunMetrics::Clock::time_point{} + 1h;
+  metrics.Update(Actor(1, 100), t0);
+  metrics.Update(Actor(1, 150), t0 + 1s);
+  // The process restarted and counts from zero: its 20 are new.
+  metrics.Update(Actor(1, 20), t0 + 2s);
+  const std::string text = Scrape(metrics);
+  const std::string labels = "{actor=\"1\",role=\"actor\",run_id=\"r\"}";
+  EXPECT_EQ(Value(text, "remps_actor_transitions_total" + labels), 170);
+  EXPECT_EQ(Value(text, "remps_actor_busy_transitions_per_second" + labels),
+            2.5e6);
+  EXPECT_EQ(Value(text, "remps_actor_idle_ratio" + labels), 0.25);
+  EXPECT_EQ(Value(text, "remps_actor_policy_version" + labels), 3);
+  EXPECT_EQ(Value(text, "remps_actor_up" + labels), 1);
+  // Silent for longer than 2 s: down, and the age says for how long.
+  metrics.Refresh(t0 + 12s);
+  const std::string later = Scrape(metrics);
+  EXPECT_EQ(Value(later, "remps_actor_up" + labels), 0);
+  EXPECT_EQ(Value(later, "remps_actor_last_report_age_seconds" + labels), 10);
+}
+
+TEST(RunMetricsTest, TheLearnersIterationSplitAndCurveAreExported) {
+  RunMetrics metrics;
+  const auto now = RunMetrics::Clock::time_point{} + 1h;
+  ProcessReport learner{.run_id = "r",
+                        .role = ProcessReport::Role::kLearner,
+                        .iteration = 4,
+                        .transitions = 50000,
+                        .transitions_per_second = 4e6,
+                        .collection_s = 0.03,
+                        .optimisation_s = 0.01,
+                        .projection_s = 0.2,
+                        .publication_s = 0.001,
+                        .live_actors = 2,
+                        .late_batches = 3,
+                        .message = "iteration done",
+                        .completed_iterations = 5,
+                        .return_mean = 120,
+                        .eta = 0.5,
+                        .kl = 0.01};
+  learner.rejected_by_kind.assign(std::size(kAllBatchRejections), 0);
+  learner.rejected_by_kind[0] = 7;
+  metrics.Update(learner, now);
+  const std::string text = Scrape(metrics);
+  const std::string labels = "{role=\"learner\",run_id=\"r\"}";
+  EXPECT_EQ(Value(text, "remps_learner_iteration" + labels), 4);
+  EXPECT_EQ(Value(text, "remps_learner_ingested_transitions_total" + labels),
+            50000);
+  EXPECT_EQ(Value(text, "remps_learner_live_actors" + labels), 2);
+  EXPECT_EQ(Value(text, "remps_learner_late_batches_total" + labels), 3);
+  EXPECT_EQ(Value(text, "remps_learner_return" + labels), 120);
+  EXPECT_EQ(Value(text, "remps_learner_kl" + labels), 0.01);
+  EXPECT_EQ(Value(text,
+                  "remps_learner_stage_seconds{role=\"learner\",run_id=\"r\","
+                  "stage=\"projection\"}"),
+            0.2);
+  EXPECT_EQ(Value(text,
+                  "remps_learner_rejected_batches_total{kind=\"unknown run "
+                  "id\",role=\"learner\",run_id=\"r\"}"),
+            7);
+  // No exact model: no J series at all, rather than a NaN.
+  EXPECT_EQ(text.find("remps_learner_exact_j{"), std::string::npos);
+  // One observation per iteration, however often the learner reports it.
+  metrics.Update(learner, now + 1s);
+  EXPECT_EQ(Value(Scrape(metrics),
+                  "remps_learner_stage_duration_seconds_count{role=\"learner\","
+                  "run_id=\"r\",stage=\"projection\"}"),
+            1);
+}
+
+TEST(RunMetricsTest, ConfiguratorDecisionsByOutcomeAndOmega) {
+  RunMetrics metrics;
+  metrics.Update({.run_id = "r",
+                  .role = ProcessReport::Role::kConfigurator,
+                  .configuration_version = 9,
+                  .applied = 6,
+                  .clipped = 2,
+                  .rejected = 1,
+                  .awaiting_approval = true,
+                  .omega = {7.5, 0.25}},
+                 RunMetrics::Clock::time_point{} + 1h);
+  const std::string text = Scrape(metrics);
+  EXPECT_EQ(Value(text,
+                  "remps_configurator_decisions_total{outcome=\"clipped\","
+                  "role=\"configurator\",run_id=\"r\"}"),
+            2);
+  EXPECT_EQ(Value(text,
+                  "remps_configurator_awaiting_approval{role=\"configurator\","
+                  "run_id=\"r\"}"),
+            1);
+  EXPECT_EQ(
+      Value(text,
+            "remps_configurator_omega{dimension=\"1\",role=\"configurator\","
+            "run_id=\"r\"}"),
+      0.25);
+}
+
+TEST(MetricsEndpointTest, AddressesAreCheckedAndABusyPortIsRefused) {
+  EXPECT_EQ(*ParseListenAddress("9464"), "127.0.0.1:9464");
+  EXPECT_EQ(*ParseListenAddress(":0"), "127.0.0.1:0");
+  EXPECT_EQ(*ParseListenAddress("0.0.0.0:9464"), "0.0.0.0:9464");
+  EXPECT_THAT(ParseListenAddress("localhost:http"),
+              HasError(ErrorCode::kInvalidArgument, "not ADDR:PORT"));
+  EXPECT_THAT(ParseListenAddress("127.0.0.1:70000"),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParseListenAddress("a b:1"),
+              HasError(ErrorCode::kInvalidArgument, "not a host name"));
+  RunMetrics metrics;
+  auto first = MetricsEndpoint::Start("127.0.0.1:0", metrics.registry());
+  ASSERT_TRUE(first.has_value()) << first.error().message();
+  EXPECT_GT((*first)->port(), 0);
+  EXPECT_NE((*first)->url().find("http://127.0.0.1:"), std::string::npos);
+  const auto second = MetricsEndpoint::Start(
+      "127.0.0.1:" + std::to_string((*first)->port()), metrics.registry());
+  EXPECT_THAT(second, HasError(ErrorCode::kUnavailable, "cannot serve"));
+}
+
+}  // namespace
+}  // namespace remps
