@@ -9,7 +9,8 @@ remps_library(NAME remps_deploy_cli
        sweep_command.h racing_sweep_command.h scr_server_command.h
   DEPS remps::config remps::registry remps::rollout remps::learner::runner remps::model
        remps::record remps::racing remps::scr remps::configurator
-       remps::transport remps::transport::dds remps::cli spdlog::spdlog)
+       remps::transport remps::transport::dds remps::cli remps::deploy::monitoring
+       spdlog::spdlog)
 
 remps_binary(NAME remps
   SRCS remps_main.cc

@@ -7,8 +7,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <thread>
 #include <vector>
@@ -64,19 +64,27 @@ namespace {
 // The processes of one run on this machine.
 struct Processes {
   pid_t configurator = 0, learner = 0;
+  pid_t monitor = 0;  // the metrics exporter, with --prometheus
   std::vector<pid_t> actors;
 
   std::vector<pid_t> helpers() const {
     std::vector<pid_t> all;
     if (configurator > 0) all.push_back(configurator);
     all.insert(all.end(), actors.begin(), actors.end());
+    if (monitor > 0) all.push_back(monitor);
     return all;
   }
 };
 
+// How long the exporter goes on after the run's end, so that the next scrape
+// (every second in deploy/prometheus/remps.yml) gets the last figures; the
+// launcher waits that long and a little more for it before stopping it.
+constexpr int kExporterLingerSeconds = 3;
+
 // Creates the run directory (refusing one that holds a run unless resuming)
 // and writes the config the processes read; returns its path.
-Result<std::filesystem::path> PrepareRunDirectory(const LaunchOptions& options) {
+Result<std::filesystem::path> PrepareRunDirectory(
+    const LaunchOptions& options) {
   std::error_code error;
   std::filesystem::create_directories(options.run_dir, error);
   if (error) {
@@ -85,9 +93,8 @@ Result<std::filesystem::path> PrepareRunDirectory(const LaunchOptions& options) 
   }
   if (!options.resume &&
       std::filesystem::exists(options.run_dir / "metrics.csv")) {
-    return FailedPreconditionError("run directory '" +
-                                   options.run_dir.string() +
-                                   "' already holds a run");
+    return FailedPreconditionError(
+        "run directory '" + options.run_dir.string() + "' already holds a run");
   }
   if (options.resume) {
     // A resume the learner would refuse is refused before any file of the run
@@ -130,6 +137,12 @@ Processes StartProcesses(const LaunchOptions& options,
     return argv;
   };
   Processes p;
+  if (!options.prometheus.empty()) {
+    p.monitor =
+        Spawn({(bin / "remps").string(), "monitor", options.run_dir.string(),
+               "--prometheus", options.prometheus, "--quiet", "--linger",
+               std::to_string(kExporterLingerSeconds)});
+  }
   p.configurator = Spawn(
       with("remps-configurator", {"--run-dir", options.run_dir.string()}));
   for (int a = 0; a < options.actors; ++a) {
@@ -152,6 +165,7 @@ void WriteProcessesFile(const std::filesystem::path& run_dir,
   for (size_t a = 0; a < p.actors.size(); ++a)
     processes << "actor " << a << " " << p.actors[a] << "\n";
   processes << "learner " << p.learner << "\n";
+  if (p.monitor > 0) processes << "monitor " << p.monitor << "\n";
 }
 
 std::string Describe(int status) {
@@ -167,15 +181,33 @@ std::string Describe(int status) {
 
 // The role a pid of `p` is, for messages.
 std::string RoleOf(const Processes& p, pid_t pid) {
-  if (pid == p.learner) return "remps-learner (pid " + std::to_string(pid) + ")";
+  if (pid == p.learner)
+    return "remps-learner (pid " + std::to_string(pid) + ")";
   if (pid == p.configurator)
     return "remps-configurator (pid " + std::to_string(pid) + ")";
+  if (pid == p.monitor)
+    return "remps monitor (pid " + std::to_string(pid) + ")";
   for (size_t a = 0; a < p.actors.size(); ++a) {
     if (p.actors[a] == pid)
       return "remps-actor " + std::to_string(a) + " (pid " +
              std::to_string(pid) + ")";
   }
   return "pid " + std::to_string(pid);
+}
+
+// Gives the exporter the time it lingers after the run's end (bounded), so
+// that the run's last figures are scraped.
+void LetTheExporterFinish(Processes& p) {
+  if (p.monitor <= 0) return;
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::seconds(kExporterLingerSeconds + 5);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (waitpid(p.monitor, nullptr, WNOHANG) == p.monitor) {
+      p.monitor = 0;
+      return;
+    }
+    std::this_thread::sleep_for(20ms);  // polling waitpid, bounded
+  }
 }
 
 // Waits for the learner, watching every child: a role that exits on its own
@@ -188,6 +220,7 @@ int SuperviseUntilTheLearnerEnds(Processes& p) {
     int status = 0;
     const pid_t done = waitpid(-1, &status, WNOHANG);
     if (done == p.learner) {
+      LetTheExporterFinish(p);
       std::vector<pid_t> helpers = p.helpers();
       StopAll(helpers);
       if (WIFEXITED(status)) return WEXITSTATUS(status);
@@ -199,6 +232,7 @@ int SuperviseUntilTheLearnerEnds(Processes& p) {
       std::fprintf(stderr, "remps run: %s %s before the run ended\n",
                    RoleOf(p, done).c_str(), Describe(status).c_str());
       if (done == p.configurator) p.configurator = 0;
+      if (done == p.monitor) p.monitor = 0;
       std::erase(p.actors, done);
       if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
         std::vector<pid_t> all = p.helpers();

@@ -26,6 +26,9 @@ struct LaunchOptions {
   std::filesystem::path profiles;
   std::string participant_profile = "remps_shm";
   bool resume = false;  // continue the run in run_dir from its checkpoint
+  // Non-empty: `remps monitor RUN_DIR --prometheus ADDR:PORT` runs with the
+  // run and exports its metrics.
+  std::string prometheus;
 };
 
 // Returns the process exit status: the learner's, or 130 when interrupted.

@@ -5,13 +5,17 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 
+#include "common/base/file_io.h"
 #include "common/base/process.h"
 #include "common/cli/command_line.h"
 #include "common/transport/dds/dds_bus.h"
 #include "configurator/approval_box.h"
 #include "deploy/cli/bus_file.h"
 #include "deploy/cli/monitor_view.h"
+#include "deploy/monitoring/metrics_endpoint.h"
+#include "deploy/monitoring/run_metrics.h"
 
 namespace remps {
 namespace {
@@ -20,25 +24,30 @@ using namespace std::chrono_literals;
 
 struct MonitorOptions {
   BusAddress bus;
+  std::filesystem::path run_dir;  // empty: the bus was given by flags
   std::chrono::milliseconds interval{1000};
   bool once = false;
   std::chrono::milliseconds timeout{10000};
+  std::string prometheus;  // ADDR:PORT to export metrics on; empty: none
+  bool quiet = false;      // no table (an exporter started with a run)
+  std::chrono::milliseconds linger{0};
 };
 
 std::chrono::milliseconds Milliseconds(double seconds) {
   return std::chrono::milliseconds(static_cast<int64_t>(seconds * 1000));
 }
 
-// Parses the flags; nothing after --help.
+// Parses the flags; nothing after --help. The bus of a run directory is read
+// later (WaitForBus), since the run may be starting.
 Result<std::optional<MonitorOptions>> ParseMonitor(
-    const std::vector<std::string>& args) {
-  CLI::App app("A live view of a running system: actors, learner, "
-               "configurator.",
-               "remps monitor");
+    const std::vector<std::string>& args, BusFlags& bus, bool& bus_flags) {
+  CLI::App app(
+      "A live view of a running system: actors, learner, "
+      "configurator.",
+      "remps monitor");
   ConfigureApp(app);
   std::string run_dir;
-  BusFlags bus;
-  double interval_s = 1, timeout_s = 10;
+  double interval_s = 1, timeout_s = 10, linger_s = 0;
   MonitorOptions options;
   app.add_option("RUN_DIR", run_dir,
                  "a run directory (its bus.txt says where the run meets)");
@@ -49,88 +58,190 @@ Result<std::optional<MonitorOptions>> ParseMonitor(
   app.add_flag("--once", options.once,
                "print one view once every process was heard of, and exit");
   app.add_option("--timeout", timeout_s,
-                 "with --once: seconds to wait for the processes")
+                 "seconds to wait for the run directory's bus.txt, and with "
+                 "--once for the processes")
       ->check(CLI::Range(1e-3, 1e6));
+  app.add_option("--prometheus", options.prometheus,
+                 "export the run's metrics for Prometheus on ADDR:PORT "
+                 "(loopback unless ADDR says otherwise; port 0: any free one)");
+  app.add_flag("--quiet", options.quiet, "no table, only the exporter");
+  app.add_option("--linger", linger_s,
+                 "seconds to go on exporting after the run ended (its last "
+                 "figures reach the next scrape)")
+      ->check(CLI::Range(0.0, 3600.0));
   REMPS_ASSIGN_OR_RETURN(const bool go_on, ParseArgs(app, args));
   if (!go_on) return std::nullopt;
-  const std::string run_id = options.bus.run_id;
-  if (!run_dir.empty()) {
-    REMPS_ASSIGN_OR_RETURN(options.bus, ReadBusFile(run_dir));
-  } else if (bus.profiles.empty() || app.count("--domain") == 0) {
+  if (run_dir.empty() && (bus.profiles.empty() || app.count("--domain") == 0)) {
     return InvalidArgumentError(
         "give a run directory, or --domain and --profiles");
   }
-  if (app.count("--domain")) options.bus.domain_id = bus.domain;
-  if (!bus.profiles.empty()) options.bus.profiles = bus.profiles;
-  if (app.count("--profile") || run_dir.empty())
-    options.bus.participant_profile = bus.profile;
-  if (!run_id.empty()) options.bus.run_id = run_id;
+  if (options.quiet && options.prometheus.empty())
+    return InvalidArgumentError("--quiet is for --prometheus");
+  if (!options.prometheus.empty()) {
+    REMPS_RETURN_IF_ERROR(ParseListenAddress(options.prometheus));
+  }
+  bus_flags = app.count("--domain") > 0;
+  if (!run_dir.empty() && !app.count("--profile")) bus.profile.clear();
+  options.run_dir = run_dir;
   options.interval = Milliseconds(interval_s);
   options.timeout = Milliseconds(timeout_s);
+  options.linger = Milliseconds(linger_s);
   return options;
+}
+
+// Fills options.bus: from the run directory's bus.txt — waiting up to
+// options.timeout for a run that is starting — and the flags over it.
+Status WaitForBus(MonitorOptions& options, const BusFlags& flags,
+                  bool domain_given) {
+  const std::string run_id = options.bus.run_id;
+  if (!options.run_dir.empty()) {
+    const auto path = options.run_dir / "bus.txt";
+    const auto deadline = std::chrono::steady_clock::now() + options.timeout;
+    bool said = false;
+    while (!std::filesystem::exists(path) && !ShutdownRequested() &&
+           std::chrono::steady_clock::now() < deadline) {
+      if (!said) {
+        std::fprintf(stderr, "remps monitor: waiting for %s\n", path.c_str());
+        said = true;
+      }
+      std::this_thread::sleep_for(100ms);  // polling a file, bounded
+    }
+    REMPS_ASSIGN_OR_RETURN(options.bus, ReadBusFile(options.run_dir));
+  } else {
+    options.bus.participant_profile = flags.profile;
+  }
+  if (domain_given) options.bus.domain_id = flags.domain;
+  if (!flags.profiles.empty()) options.bus.profiles = flags.profiles;
+  if (!flags.profile.empty()) options.bus.participant_profile = flags.profile;
+  if (!run_id.empty()) options.bus.run_id = run_id;
+  return OkStatus();
+}
+
+// RUN_DIR/prometheus_targets.json, for Prometheus's file-based discovery
+// (deploy/prometheus/remps.yml): where this run's metrics are.
+Status WriteTargetsFile(const std::filesystem::path& run_dir, int port,
+                        const std::string& address) {
+  std::string host = address.substr(0, address.rfind(':'));
+  if (host == "0.0.0.0") {
+    char name[256] = {};
+    ::gethostname(name, sizeof(name) - 1);
+    host = name;
+  }
+  return WriteFileAtomically(
+      run_dir / "prometheus_targets.json",
+      "[{\"targets\": [\"" + host + ":" + std::to_string(port) + "\"]}]\n");
+}
+
+// The exporter, when asked for: the metrics and their endpoint.
+struct Exporter {
+  RunMetrics metrics;
+  std::unique_ptr<MetricsEndpoint> endpoint;
+};
+
+Result<std::unique_ptr<Exporter>> StartExporter(const MonitorOptions& options) {
+  if (options.prometheus.empty()) return nullptr;
+  auto exporter = std::make_unique<Exporter>();
+  REMPS_ASSIGN_OR_RETURN(
+      exporter->endpoint,
+      MetricsEndpoint::Start(options.prometheus, exporter->metrics.registry()));
+  std::printf("remps monitor: metrics on %s\n",
+              exporter->endpoint->url().c_str());
+  std::fflush(stdout);
+  if (!options.run_dir.empty()) {
+    REMPS_RETURN_IF_ERROR(
+        WriteTargetsFile(options.run_dir, exporter->endpoint->port(),
+                         *ParseListenAddress(options.prometheus)));
+  }
+  return exporter;
+}
+
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "remps monitor: %s\n", message.c_str());
+  return 1;
 }
 
 }  // namespace
 
 int MonitorCommand(const std::vector<std::string>& args) {
-  const auto parsed = ParseMonitor(args);
+  BusFlags flags;
+  bool domain_given = false;
+  auto parsed = ParseMonitor(args, flags, domain_given);
   if (!parsed) {
     std::fprintf(stderr, "remps monitor: %s\n",
                  parsed.error().message().c_str());
     return 2;
   }
   if (!*parsed) return 0;  // --help
-  const auto& options = *parsed;
+  MonitorOptions& options = **parsed;
   InstallShutdownHandlers();
-  auto bus = ConnectDdsBus({.domain_id = options->bus.domain_id,
-                            .profiles = options->bus.profiles,
-                            .participant_profile =
-                                options->bus.participant_profile});
-  if (!bus) {
-    std::fprintf(stderr, "remps monitor: %s\n", bus.error().message().c_str());
-    return 1;
-  }
+  if (const Status bus = WaitForBus(options, flags, domain_given); !bus)
+    return Fail(bus.error().message());
+  auto bus =
+      ConnectDdsBus({.domain_id = options.bus.domain_id,
+                     .profiles = options.bus.profiles,
+                     .participant_profile = options.bus.participant_profile});
+  if (!bus) return Fail(bus.error().message());
   auto reader = (*bus)->SubscribeReports();
-  if (!reader) {
-    std::fprintf(stderr, "remps monitor: %s\n",
-                 reader.error().message().c_str());
-    return 1;
-  }
-  MonitorView view(options->bus.run_id);
+  if (!reader) return Fail(reader.error().message());
+  auto exporter = StartExporter(options);
+  if (!exporter) return Fail(exporter.error().message());
+  MonitorView view(options.bus.run_id);
   const bool terminal = ::isatty(STDOUT_FILENO);
   const auto start = MonitorView::Clock::now();
-  auto next_render = start + options->interval;
+  auto next_render = start + options.interval;
+  std::optional<MonitorView::Clock::time_point> ended_at;
   bool heard = false;
+  int status = 0;
   while (!ShutdownRequested()) {
     (*reader)->WaitForData(100ms);
     const auto now = MonitorView::Clock::now();
     while (auto delivery = (*reader)->Take()) {
       if (!delivery->message) continue;
       view.Update(*delivery->message, now);
+      if (*exporter && delivery->message->run_id == view.run_id())
+        (*exporter)->metrics.Update(*delivery->message, now);
       heard = true;
     }
-    if (options->once) {
-      if (view.complete() || now - start > options->timeout) {
+    if (*exporter) (*exporter)->metrics.Refresh(now);
+    if (options.once) {
+      if (view.complete() || view.ended() || now - start > options.timeout) {
         std::printf("%s", view.Render(now).c_str());
         if (!heard) {
           std::fprintf(stderr,
                        "remps monitor: no remps process heard of on domain %u "
                        "within %.1f s\n",
-                       options->bus.domain_id, options->timeout.count() / 1e3);
+                       options.bus.domain_id, options.timeout.count() / 1e3);
         }
-        return heard ? 0 : 1;
+        status = heard ? 0 : 1;
+        break;
       }
       continue;
     }
-    if (now >= next_render) {
+    if (view.ended() && !ended_at) {
+      ended_at = now;
+      if (!options.quiet) std::printf("%s\n", view.Render(now).c_str());
+      std::printf("remps monitor: run %s ended (%s)\n", view.run_id().c_str(),
+                  view.learner_message().c_str());
+      std::fflush(stdout);
+    }
+    if (ended_at) {
+      if (now - *ended_at >= options.linger) break;
+      continue;
+    }
+    if (!options.quiet && now >= next_render) {
       // Redraw in place on a terminal; append views when piped to a file.
       std::printf("%s%s\n", terminal ? "\033[H\033[2J" : "",
                   view.Render(now).c_str());
       std::fflush(stdout);
-      next_render = now + options->interval;
+      next_render = now + options.interval;
     }
   }
-  return 0;
+  if (*exporter && !options.run_dir.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove(options.run_dir / "prometheus_targets.json",
+                            ignored);
+  }
+  return status;
 }
 
 int ApproveCommand(const std::vector<std::string>& args) {
@@ -144,8 +255,8 @@ int ApproveCommand(const std::vector<std::string>& args) {
   if (const auto exit = Parse(app, args)) return *exit;
   const ApprovalBox box(run_dir);
   const auto pending = box.Pending();
-  if (!pending && std::filesystem::exists(std::filesystem::path(run_dir) /
-                                          "summary.txt")) {
+  if (!pending &&
+      std::filesystem::exists(std::filesystem::path(run_dir) / "summary.txt")) {
     std::fprintf(stderr,
                  "remps approve: the run in '%s' has ended; nothing waits for "
                  "approval\n",

@@ -35,6 +35,11 @@ class MonitorView {
            actors_.size() >= learner_->report.live_actors;
   }
   size_t actor_count() const { return actors_.size(); }
+  // Whether the learner announced the end of the run, and its last word.
+  bool ended() const { return learner_ && learner_->report.run_ended; }
+  std::string learner_message() const {
+    return learner_ ? learner_->report.message : "";
+  }
   const std::string& run_id() const { return run_id_; }
 
   // The table; processes silent for longer than `stale_after` are marked.

@@ -16,10 +16,10 @@
 #include "common/registry/registry.h"
 #include "configurator/configuration_policy.h"
 #include "deploy/cli/launcher.h"
+#include "deploy/monitoring/metrics_endpoint.h"
 #include "learner/runner/runner.h"
 
 namespace remps {
-
 
 Result<config::ExperimentConfig> LoadConfigWithOverrides(
     const std::string& config_path, const std::vector<std::string>& overrides) {
@@ -41,9 +41,10 @@ Result<config::ExperimentConfig> LoadConfigWithOverrides(
   if (!valid) return std::unexpected(valid.error().WithContext(config_path));
   // What the configurator will check is checked here too, for every mode and
   // before any process starts.
-  REMPS_ASSIGN_OR_RETURN(const auto probe, MakeEnvironment(config.environment()));
-  const auto rules = MakeConfigurationPolicy(
-      config.configurator(), probe->spec().configuration_space);
+  REMPS_ASSIGN_OR_RETURN(const auto probe,
+                         MakeEnvironment(config.environment()));
+  const auto rules = MakeConfigurationPolicy(config.configurator(),
+                                             probe->spec().configuration_space);
   if (!rules) return std::unexpected(rules.error().WithContext(config_path));
   const Status fits = CheckSampleSetFits(config, probe->spec());
   if (!fits) return std::unexpected(fits.error().WithContext(config_path));
@@ -71,11 +72,13 @@ int DefaultActors() {
 namespace {
 
 struct RunFlags {
-  std::string config, out, resume, profiles = (DataDir() / "dds" / "profiles.xml").string(),
-                                   profile = "remps_shm";
+  std::string config, out, resume,
+      profiles = (DataDir() / "dds" / "profiles.xml").string(),
+      profile = "remps_shm";
   std::vector<std::string> overrides;
   int actors = DefaultActors();
   std::optional<uint32_t> domain;
+  std::string prometheus;
 };
 
 void AddRunFlags(CLI::App& app, RunFlags& flags) {
@@ -106,6 +109,14 @@ void AddRunFlags(CLI::App& app, RunFlags& flags) {
       ->check([](const std::string& name) {
         return name.empty() ? std::string("must not be empty") : "";
       });
+  app.add_option("--prometheus", flags.prometheus,
+                 "export the run's metrics for Prometheus on ADDR:PORT "
+                 "(loopback unless ADDR says otherwise; port 0: any free one; "
+                 "the address is written to RUN_DIR/prometheus_targets.json)")
+      ->check([](const std::string& text) {
+        const auto address = ParseListenAddress(text);
+        return address ? std::string() : address.error().message();
+      });
 }
 
 }  // namespace
@@ -117,20 +128,27 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
   AddRunFlags(app, flags);
   REMPS_ASSIGN_OR_RETURN(const bool go_on, ParseArgs(app, args));
   if (!go_on) return RunCommand{.help_shown = true};
-  REMPS_ASSIGN_OR_RETURN(config::ExperimentConfig config,
-                         LoadConfigWithOverrides(flags.config, flags.overrides));
+  REMPS_ASSIGN_OR_RETURN(
+      config::ExperimentConfig config,
+      LoadConfigWithOverrides(flags.config, flags.overrides));
   RunCommand command{
       .config = config,
       .run_dir = !flags.resume.empty() ? std::filesystem::path(flags.resume)
-                 : !flags.out.empty()  ? std::filesystem::path(flags.out)
-                                       : std::filesystem::path("runs") /
-                                            config.name(),
+                 : !flags.out.empty()
+                     ? std::filesystem::path(flags.out)
+                     : std::filesystem::path("runs") / config.name(),
       .domain_id =
           flags.domain.value_or(static_cast<uint32_t>(1 + ::getpid() % 200)),
       .profiles = flags.profiles,
       .actors = flags.actors,
       .participant_profile = flags.profile,
-      .resume = !flags.resume.empty()};
+      .resume = !flags.resume.empty(),
+      .prometheus = flags.prometheus};
+  if (!command.prometheus.empty() && command.actors == 0) {
+    return InvalidArgumentError(
+        "--prometheus exports what the processes of a distributed run report; "
+        "give --actors 1 or more");
+  }
   return command;
 }
 
@@ -153,7 +171,8 @@ int ExecuteRunCommand(const RunCommand& command) {
          .domain_id = command.domain_id,
          .profiles = command.profiles,
          .participant_profile = command.participant_profile,
-         .resume = command.resume});
+         .resume = command.resume,
+         .prometheus = command.prometheus});
   }
   std::printf("remps run: %s -> %s\n", command.config.name().c_str(),
               command.run_dir.c_str());

@@ -28,6 +28,8 @@ struct RunCommand {
   int actors = 1;
   std::string participant_profile = "remps_shm";  // --profile
   bool resume = false;  // --resume DIR: continue the run in DIR
+  // --prometheus ADDR:PORT: export the run's metrics (remps monitor).
+  std::string prometheus;
   bool help_shown = false;  // --help or --version: nothing to run
 };
 
