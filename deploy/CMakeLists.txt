@@ -6,4 +6,17 @@ if(REMPS_BUILD_TESTS)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_transport_boundary.sh ${PROJECT_SOURCE_DIR})
   add_test(NAME TransportBoundary.EachKindOfLeakIsCaught
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_transport_boundary_test.sh)
+
+  # The shipped Prometheus files (deploy/prometheus): configs and rules parse, the
+  # alerts fire when, and only when, they should.
+  find_program(PROMTOOL promtool REQUIRED)
+  set(prometheus_dir ${CMAKE_CURRENT_SOURCE_DIR}/prometheus)
+  foreach(config remps remps-slurm)
+    add_test(NAME Prometheus.ScrapeConfig_${config}_IsValid
+      COMMAND ${PROMTOOL} check config ${prometheus_dir}/${config}.yml)
+  endforeach()
+  add_test(NAME Prometheus.RulesAreValid
+    COMMAND ${PROMTOOL} check rules ${prometheus_dir}/rules.yml ${prometheus_dir}/alerts.yml)
+  add_test(NAME Prometheus.AlertsFireAsTheirUnitTestsSay
+    COMMAND ${PROMTOOL} test rules ${prometheus_dir}/alerts_test.yml)
 endif()

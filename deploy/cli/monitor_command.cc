@@ -117,8 +117,17 @@ Status WaitForBus(MonitorOptions& options, const BusFlags& flags,
   return OkStatus();
 }
 
-// RUN_DIR/prometheus_targets.json, for Prometheus's file-based discovery
-// (deploy/prometheus/remps.yml): where this run's metrics are.
+// Where Prometheus's file-based discovery (deploy/prometheus/remps.yml) finds
+// a run's exporter: prometheus_targets/<run dir name>.json beside the run
+// directory — one directory for every run under runs/, since discovery globs
+// only a file name.
+std::filesystem::path TargetsFile(const std::filesystem::path& run_dir) {
+  const auto absolute = std::filesystem::absolute(run_dir).lexically_normal();
+  const auto dir = absolute.has_filename() ? absolute : absolute.parent_path();
+  return dir.parent_path() / "prometheus_targets" /
+         (dir.filename().string() + ".json");
+}
+
 Status WriteTargetsFile(const std::filesystem::path& run_dir, int port,
                         const std::string& address) {
   std::string host = address.substr(0, address.rfind(':'));
@@ -127,9 +136,15 @@ Status WriteTargetsFile(const std::filesystem::path& run_dir, int port,
     ::gethostname(name, sizeof(name) - 1);
     host = name;
   }
-  return WriteFileAtomically(
-      run_dir / "prometheus_targets.json",
-      "[{\"targets\": [\"" + host + ":" + std::to_string(port) + "\"]}]\n");
+  const auto path = TargetsFile(run_dir);
+  std::error_code error;
+  std::filesystem::create_directories(path.parent_path(), error);
+  if (error) {
+    return IoError("cannot create " + path.parent_path().string() + ": " +
+                   error.message());
+  }
+  return WriteFileAtomically(path, "[{\"targets\": [\"" + host + ":" +
+                                       std::to_string(port) + "\"]}]\n");
 }
 
 // The exporter, when asked for: the metrics and their endpoint.
@@ -238,8 +253,7 @@ int MonitorCommand(const std::vector<std::string>& args) {
   }
   if (*exporter && !options.run_dir.empty()) {
     std::error_code ignored;
-    std::filesystem::remove(options.run_dir / "prometheus_targets.json",
-                            ignored);
+    std::filesystem::remove(TargetsFile(options.run_dir), ignored);
   }
   return status;
 }
