@@ -84,7 +84,8 @@ function(remps_process_test)
   if(TARGET ${ARG_NAME})
     target_compile_definitions(${ARG_NAME} PRIVATE
       REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
-      REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
+      REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml"
+      REMPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_dependencies(${ARG_NAME} remps remps-learner remps-actor remps-configurator)
   endif()
 endfunction()

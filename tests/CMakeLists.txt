@@ -11,6 +11,7 @@ remps_process_test(NAME operations_test SRCS operations_test.cc)
 remps_process_test(NAME multi_machine_test SRCS multi_machine_test.cc)
 remps_process_test(NAME learned_model_test SRCS learned_model_test.cc)
 remps_process_test(NAME lifetime_test SRCS lifetime_test.cc)
+remps_process_test(NAME prometheus_test SRCS prometheus_test.cc)
 remps_process_test(NAME scr_process_test SRCS scr_process_test.cc DEPS remps::scr)
 
 # The roles over an in-process bus, stepped from one thread: no processes.
