@@ -97,9 +97,10 @@ Result<std::vector<AggregateRow>> AggregateColumn(
 }
 
 int AggregateCommand(const std::vector<std::string>& args) {
-  CLI::App app("Per-iteration mean and 95% interval of a metrics.csv column "
-               "over runs (CSV).",
-               "remps aggregate");
+  CLI::App app(
+      "Per-iteration mean and 95% interval of a metrics.csv column "
+      "over runs (CSV).",
+      "remps aggregate");
   ConfigureApp(app);
   std::string column;
   std::vector<std::filesystem::path> dirs;
@@ -122,9 +123,10 @@ int AggregateCommand(const std::vector<std::string>& args) {
 }
 
 int ChainSurfaceCommand(const std::vector<std::string>& args) {
-  CLI::App app("The chain's exact average reward J(theta, omega) on a grid "
-               "(CSV).",
-               "remps chain-surface");
+  CLI::App app(
+      "The chain's exact average reward J(theta, omega) on a grid "
+      "(CSV).",
+      "remps chain-surface");
   ConfigureApp(app);
   int grid = 41;
   app.add_option("--grid", grid, "points per axis")->check(CLI::Range(2, 1001));

@@ -1,11 +1,11 @@
 #include "deploy/cli/aggregate.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+
+#include "common/base/status_matchers.h"
 
 namespace remps {
 namespace {

@@ -1,10 +1,10 @@
 #include "deploy/cli/bus_file.h"
 
-#include "common/base/number_list.h"
-
 #include <fstream>
 #include <map>
 #include <sstream>
+
+#include "common/base/number_list.h"
 
 namespace remps {
 

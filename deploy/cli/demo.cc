@@ -97,9 +97,10 @@ std::string Join(const std::vector<double>& values) {
 }  // namespace
 
 Result<DemoOptions> ParseDemoOptions(const std::vector<std::string>& args) {
-  CLI::App app("Simulates the chain and the cart-pole at their thesis start "
-               "parameters.",
-               "remps demo");
+  CLI::App app(
+      "Simulates the chain and the cart-pole at their thesis start "
+      "parameters.",
+      "remps demo");
   ConfigureApp(app);
   DemoOptions options;
   app.add_option("--transitions", options.transitions,

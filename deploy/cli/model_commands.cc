@@ -13,13 +13,13 @@
 #include <sstream>
 #include <thread>
 
+#include "common/base/data_dir.h"
 #include "common/base/file_io.h"
 #include "common/base/number_list.h"
 #include "common/base/process.h"
+#include "common/cli/command_line.h"
 #include "common/record/transition_record.h"
 #include "common/registry/registry.h"
-#include "common/cli/command_line.h"
-#include "common/base/data_dir.h"
 #include "deploy/cli/launcher.h"
 #include "deploy/cli/run_command.h"
 
@@ -150,8 +150,7 @@ struct CollectFlags {
 void AddCollectFlags(CLI::App& app, CollectFlags& flags) {
   ConfigureApp(app);
   app.add_option("CONFIG", flags.config, "experiment config")->required();
-  app.add_option("--out", flags.out, "directory for actor-<k>.rec")
-      ->required();
+  app.add_option("--out", flags.out, "directory for actor-<k>.rec")->required();
   app.add_option("--transitions", flags.transitions, "transitions in all")
       ->check(CLI::Range(uint64_t{1}, uint64_t{1'000'000'000}));
   app.add_option("--actors", flags.actors, "recording processes")
@@ -219,9 +218,10 @@ std::vector<pid_t> StartRecorders(const CollectFlags& flags,
 }  // namespace
 
 int CollectCommand(const std::vector<std::string>& args) {
-  CLI::App app("Actors record transitions under the config's initial policy "
-               "and random configurations, for model fitting.",
-               "remps collect");
+  CLI::App app(
+      "Actors record transitions under the config's initial policy "
+      "and random configurations, for model fitting.",
+      "remps collect");
   CollectFlags flags;
   AddCollectFlags(app, flags);
   if (const auto exit = Parse(app, args)) return *exit;
@@ -311,9 +311,9 @@ int FitCommand(const std::vector<std::string>& args) {
   std::printf(
       "remps fit: held-out log-likelihood %.4f nats per transition (%zu "
       "transitions; train %.4f on %zu; best epoch %d); model written to %s\n",
-      fitted->stats.held_out_log_likelihood,
-      fitted->stats.held_out_transitions, fitted->stats.train_log_likelihood,
-      fitted->stats.train_transitions, fitted->stats.best_epoch, out.c_str());
+      fitted->stats.held_out_log_likelihood, fitted->stats.held_out_transitions,
+      fitted->stats.train_log_likelihood, fitted->stats.train_transitions,
+      fitted->stats.best_epoch, out.c_str());
   return 0;
 }
 

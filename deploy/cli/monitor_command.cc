@@ -13,6 +13,7 @@
 #include "common/transport/dds/dds_bus.h"
 #include "configurator/approval_box.h"
 #include "deploy/cli/bus_file.h"
+#include "deploy/cli/finished_run_view.h"
 #include "deploy/cli/monitor_view.h"
 #include "deploy/monitoring/metrics_endpoint.h"
 #include "deploy/monitoring/run_metrics.h"
@@ -188,6 +189,14 @@ int MonitorCommand(const std::vector<std::string>& args) {
   }
   if (!*parsed) return 0;  // --help
   MonitorOptions& options = **parsed;
+  // A run that has ended: its final figures, from its files.
+  if (options.once && !options.run_dir.empty() &&
+      RunHasEnded(options.run_dir)) {
+    const auto view = RenderFinishedRun(options.run_dir);
+    if (!view) return Fail(view.error().message());
+    std::printf("%s", view->c_str());
+    return 0;
+  }
   InstallShutdownHandlers();
   if (const Status bus = WaitForBus(options, flags, domain_given); !bus)
     return Fail(bus.error().message());

@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
+#include "deploy/cli/throughput_verdict.h"
+
 namespace remps {
 namespace {
 
@@ -23,21 +27,91 @@ std::string Milliseconds(double seconds) {
 
 }  // namespace
 
+void MonitorView::Remember(Seen& seen, const ProcessReport& report,
+                           Clock::time_point now) {
+  seen.report = report;
+  seen.at = now;
+  seen.history.emplace_back(now, report.transitions);
+  while (seen.history.size() > 2 &&
+         now - seen.history.front().first > kRateWindow)
+    seen.history.pop_front();
+}
+
+double MonitorView::EndToEndRate(const Seen& seen) {
+  if (seen.history.size() < 2) return NAN;
+  const auto& [t0, n0] = seen.history.front();
+  const auto& [t1, n1] = seen.history.back();
+  const double span = Seconds(t1 - t0);
+  if (span < 0.1 || n1 < n0) return NAN;
+  return static_cast<double>(n1 - n0) / span;
+}
+
 void MonitorView::Update(const ProcessReport& report, Clock::time_point now) {
   if (run_id_.empty()) run_id_ = report.run_id;
   if (report.run_id != run_id_) return;
-  const Seen seen{report, now};
   switch (report.role) {
     case ProcessReport::Role::kLearner:
-      learner_ = seen;
+      if (!learner_) learner_.emplace();
+      Remember(*learner_, report, now);
+      version_published_at_.try_emplace(report.completed_iterations, now);
       break;
     case ProcessReport::Role::kConfigurator:
-      configurator_ = seen;
+      if (!configurator_) configurator_.emplace();
+      Remember(*configurator_, report, now);
       break;
     case ProcessReport::Role::kActor:
-      actors_[report.process_id] = seen;
+      Remember(actors_[report.process_id], report, now);
       break;
   }
+}
+
+std::string MonitorView::PolicyLag(const ProcessReport& actor,
+                                   Clock::time_point now) const {
+  if (!learner_) return "";
+  const uint64_t latest = learner_->report.completed_iterations;
+  if (actor.policy_version >= latest) return "(0)";
+  // Version held + 1 has been due since it was published.
+  const auto due = version_published_at_.lower_bound(actor.policy_version + 1);
+  if (due == version_published_at_.end()) {
+    return fmt::format("({})", latest - actor.policy_version);
+  }
+  return fmt::format("({}, {:.1f} s)", latest - actor.policy_version,
+                     Seconds(now - due->second));
+}
+
+std::string MonitorView::RenderLearner(
+    Clock::time_point now, std::chrono::milliseconds stale_after) const {
+  if (!learner_) return "learner       not heard of\n";
+  const ProcessReport& l = learner_->report;
+  double busy_sum = 0;
+  for (const auto& [id, seen] : actors_)
+    busy_sum += seen.report.transitions_per_second;
+  const IterationSplit split{
+      .collection_s = l.collection_s,
+      .publication_s = l.publication_s,
+      .optimisation_s = l.optimisation_s,
+      .projection_s = l.projection_s,
+      .simulating_share =
+          busy_sum > 0 ? l.transitions_per_second / busy_sum : NAN,
+      .waiting_for_configurator_s = l.waiting_for_configurator_s};
+  const double age = Seconds(now - learner_->at);
+  const double run_rate = EndToEndRate(*learner_);
+  return fmt::format(
+      "learner       iteration {}  {}  seen {:.1f} s ago{}\n"
+      "  last iteration: collection {} (publication {})  optimisation {}  "
+      "projection {}\n"
+      "  share of wall: {}\n"
+      "  ingest {}/s while collecting, end to end {}/s  ingested {}  live "
+      "actors {}  late batches {}  rejected batches {}\n"
+      "  {}\n",
+      l.iteration, l.message, age,
+      now - learner_->at > stale_after ? " (SILENT)" : "",
+      Milliseconds(l.collection_s), Milliseconds(l.publication_s),
+      Milliseconds(l.optimisation_s), Milliseconds(l.projection_s),
+      StageShares(split), Human(l.transitions_per_second),
+      std::isnan(run_rate) ? std::string("?") : Human(run_rate),
+      Human(static_cast<double>(l.transitions)), l.live_actors, l.late_batches,
+      l.rejected_batches, ThroughputVerdict(split));
 }
 
 std::string MonitorView::Render(Clock::time_point now,
@@ -48,22 +122,7 @@ std::string MonitorView::Render(Clock::time_point now,
                        now - s.at > stale_after ? " (SILENT)" : "");
   };
   std::string out = fmt::format("run {}\n", run_id_.empty() ? "?" : run_id_);
-  if (learner_) {
-    const ProcessReport& l = learner_->report;
-    out += fmt::format(
-        "learner       iteration {}  {}  seen {}\n"
-        "  last iteration: collection {} (publication {})  optimisation {}  "
-        "projection {}\n"
-        "  ingest {}/s  ingested {}  live actors {}  late batches {}  "
-        "rejected batches {}\n",
-        l.iteration, l.message, age(*learner_), Milliseconds(l.collection_s),
-        Milliseconds(l.publication_s), Milliseconds(l.optimisation_s),
-        Milliseconds(l.projection_s), Human(l.transitions_per_second),
-        Human(static_cast<double>(l.transitions)), l.live_actors,
-        l.late_batches, l.rejected_batches);
-  } else {
-    out += "learner       not heard of\n";
-  }
+  out += RenderLearner(now, stale_after);
   if (configurator_) {
     const ProcessReport& c = configurator_->report;
     out += fmt::format("configurator  version {}  {}  seen {}\n",
@@ -71,15 +130,18 @@ std::string MonitorView::Render(Clock::time_point now,
   } else {
     out += "configurator  not heard of\n";
   }
-  out += fmt::format("{:>6} {:>14} {:>10} {:>9} {:>9} {:>6}  {}\n", "actor",
-                     "transitions/s", "episodes", "policy v", "config v",
-                     "idle", "last seen");
+  out += fmt::format("{:>6} {:>12} {:>12} {:>10} {:>18} {:>9} {:>6}  {}\n",
+                     "actor", "busy rate/s", "end to end/s", "episodes",
+                     "policy v (lag)", "config v", "idle", "last seen");
   for (const auto& [id, seen] : actors_) {
     const ProcessReport& a = seen.report;
-    out += fmt::format("{:>6} {:>14} {:>10} {:>9} {:>9} {:>5.0f}%  {}\n", id,
-                       Human(a.transitions_per_second), a.episodes,
-                       a.policy_version, a.configuration_version,
-                       100 * a.idle_share, age(seen));
+    const double e2e = EndToEndRate(seen);
+    out +=
+        fmt::format("{:>6} {:>12} {:>12} {:>10} {:>18} {:>9} {:>5.0f}%  {}\n",
+                    id, Human(a.transitions_per_second),
+                    std::isnan(e2e) ? std::string("?") : Human(e2e), a.episodes,
+                    fmt::format("{} {}", a.policy_version, PolicyLag(a, now)),
+                    a.configuration_version, 100 * a.idle_share, age(seen));
   }
   if (actors_.empty()) out += "  no actor heard of\n";
   return out;

@@ -1,8 +1,12 @@
 // The text of `remps monitor`: the latest report of every process of a run
 // (common/transport/messages.h ProcessReport), rendered as a table — per actor
-// transitions/s, episodes, versions, idle share and last seen; for the learner
-// the iteration, its time split (collection / optimisation / projection /
-// publication), ingest rate, live actors, stale and rejected batches; for the
+// its rate while busy and end to end (transitions over wall time, the last
+// 10 s), episodes, versions and how far its policy lags the learner's (in
+// versions and seconds), idle share and last seen; for the learner the
+// iteration, its time split (collection / optimisation / projection /
+// publication) and the share of wall time each stage takes, the ingest rate
+// and the run's end-to-end rate, live actors, stale and rejected batches, and
+// a verdict on what bounds throughput (throughput_verdict.h); for the
 // configurator its last decision. Transport-free: the command feeds it what it
 // reads from the report topic.
 
@@ -10,6 +14,7 @@
 #define REMPS_DEPLOY_CLI_MONITOR_VIEW_H_
 
 #include <chrono>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -51,11 +56,30 @@ class MonitorView {
   struct Seen {
     ProcessReport report;
     Clock::time_point at;
+    // (time, transitions) of the reports of the last kRateWindow, for the
+    // end-to-end rate.
+    std::deque<std::pair<Clock::time_point, uint64_t>> history;
   };
+  static constexpr std::chrono::seconds kRateWindow{10};
+
+  static void Remember(Seen& seen, const ProcessReport& report,
+                       Clock::time_point now);
+  // Transitions per second of wall time over the window; NaN before two
+  // reports a moment apart.
+  static double EndToEndRate(const Seen& seen);
+  // The actor's policy lag: versions behind the learner's, and for how long
+  // the next one has been due.
+  std::string PolicyLag(const ProcessReport& actor,
+                        Clock::time_point now) const;
+  std::string RenderLearner(Clock::time_point now,
+                            std::chrono::milliseconds stale_after) const;
 
   std::string run_id_;
   std::optional<Seen> learner_, configurator_;
   std::map<uint32_t, Seen> actors_;
+  // When each policy version was first known to be published: version v once
+  // the learner reported v completed iterations.
+  std::map<uint64_t, Clock::time_point> version_published_at_;
 };
 
 }  // namespace remps

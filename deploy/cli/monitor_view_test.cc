@@ -1,6 +1,14 @@
 #include "deploy/cli/monitor_view.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/base/status_matchers.h"
+#include "deploy/cli/finished_run_view.h"
+#include "deploy/cli/throughput_verdict.h"
 
 namespace remps {
 namespace {
@@ -73,6 +81,110 @@ TEST(MonitorViewTest, MarksSilentProcessesAndIgnoresOtherRuns) {
   const std::string text = view.Render(t0 + 5s, 2000ms);
   EXPECT_NE(text.find("SILENT"), std::string::npos) << text;
   EXPECT_NE(text.find("learner       not heard of"), std::string::npos);
+}
+
+TEST(MonitorViewTest, EndToEndRatesPolicyLagAndWhatBoundsThroughput) {
+  MonitorView view;
+  const auto t0 = MonitorView::Clock::now();
+  // The learner spends most of each iteration projecting: the actors, fast
+  // while busy, sit idle.
+  ProcessReport learner{.run_id = "r",
+                        .role = ProcessReport::Role::kLearner,
+                        .iteration = 4,
+                        .transitions = 500000,
+                        .transitions_per_second = 4e6,
+                        .collection_s = 0.03,
+                        .optimisation_s = 0.01,
+                        .projection_s = 0.96,
+                        .publication_s = 0.005,
+                        .message = "iteration done",
+                        .completed_iterations = 5};
+  view.Update(learner, t0);
+  ProcessReport actor = Actor(0, 4e6);
+  actor.policy_version = 5;
+  actor.transitions = 100000;
+  view.Update(actor, t0);
+  learner.completed_iterations = 6;
+  learner.iteration = 5;
+  learner.transitions = 600000;
+  view.Update(learner, t0 + 1s);
+  actor.transitions = 200000;  // 100 000 in 2 s: 50 k/s end to end
+  view.Update(actor, t0 + 2s);
+  const std::string text = view.Render(t0 + 2s);
+  EXPECT_NE(text.find("end to end 100.0 k/s"), std::string::npos) << text;
+  EXPECT_NE(text.find("50.0 k"), std::string::npos) << text;
+  EXPECT_NE(text.find("projection 96%"), std::string::npos) << text;
+  EXPECT_NE(text.find("bound by the learner's projection (96% of each "
+                      "iteration): more actors would not help"),
+            std::string::npos)
+      << text;
+  // Version 6 was published at t0 + 1 s; the actor still holds 5.
+  EXPECT_NE(text.find("5 (1, 1.0 s)"), std::string::npos) << text;
+}
+
+TEST(ThroughputVerdictTest, NamesTheStageThatTakesTheMostWallTime) {
+  IterationSplit busy{.collection_s = 0.9,
+                      .publication_s = 0.01,
+                      .optimisation_s = 0.05,
+                      .projection_s = 0.05,
+                      .simulating_share = 0.95};
+  EXPECT_NE(ThroughputVerdict(busy).find("bound by simulation"),
+            std::string::npos);
+  EXPECT_NE(ThroughputVerdict(busy).find("more actors (on free cores) would "
+                                         "help"),
+            std::string::npos);
+  IterationSplit idle = busy;
+  idle.simulating_share = 0.2;
+  EXPECT_NE(ThroughputVerdict(idle).find("bound by transport"),
+            std::string::npos);
+  IterationSplit held = busy;
+  held.waiting_for_configurator_s = 75;
+  EXPECT_NE(ThroughputVerdict(held).find("held by the configurator: no "
+                                         "decision on ω for 75 s"),
+            std::string::npos);
+  EXPECT_EQ(StageShares(IterationSplit{}), "no iteration yet");
+  EXPECT_EQ(StageShares({.collection_s = 0.5,
+                         .publication_s = 0.1,
+                         .optimisation_s = 0.25,
+                         .projection_s = 0.25,
+                         .simulating_share = 0.5}),
+            "simulation 20%  transport 20%  publication 10%  optimisation "
+            "25%  projection 25%");
+}
+
+TEST(FinishedRunViewTest, AFinishedRunShowsItsFinalFiguresFromItsFiles) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("remps_finished_run_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  EXPECT_FALSE(RunHasEnded(dir));
+  std::ofstream(dir / "summary.txt") << "iterations {}\n";
+  std::ofstream(dir / "metrics.csv")
+      << "iteration,samples,return_mean,j_exact\n0,1000,10,\n1,1000,12,2.5\n";
+  // Two iterations of 1 s, 0.8 s of which the projection.
+  std::ofstream(dir / "status.csv")
+      << "iteration,collection_s,optimisation_s,projection_s,publication_s,"
+         "wall_s\n0,0.1,0.1,0.8,0.0,1.0\n1,0.1,0.1,0.8,0.0,1.0\n";
+  std::ofstream(dir / "actors.csv")
+      << "iteration,actor_id,live,transitions,episodes,"
+         "transitions_per_second,idle_share\n"
+         "1,0,1,1200,12,20000,0.9\n1,1,1,800,8,20000,0.95\n";
+  EXPECT_TRUE(RunHasEnded(dir));
+  const auto text = RenderFinishedRun(dir);
+  ASSERT_TRUE(text.has_value()) << text.error().message();
+  EXPECT_NE(text->find("2 iterations in 2.0 s"), std::string::npos) << *text;
+  EXPECT_NE(text->find("2.0 k transitions, end to end 1.0 k/s"),
+            std::string::npos)
+      << *text;
+  EXPECT_NE(text->find("projection 80%"), std::string::npos) << *text;
+  EXPECT_NE(text->find("bound by the learner's projection"), std::string::npos)
+      << *text;
+  EXPECT_NE(text->find("return 12, exact J 2.5"), std::string::npos) << *text;
+  EXPECT_NE(text->find("600"), std::string::npos) << *text;  // 1200 / 2 s
+  // A malformed row is refused, naming the file and the line.
+  std::ofstream(dir / "status.csv", std::ios::app) << "2,0.1\n";
+  EXPECT_THAT(RenderFinishedRun(dir),
+              HasError(ErrorCode::kInvalidArgument, "status.csv' line 4"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -129,8 +129,8 @@ std::vector<PlotGroup> GroupRuns(const std::vector<std::string>& args) {
     const std::string flag = arg.substr(0, arg.find('='));
     const bool inline_value = flag.size() < arg.size();
     if (flag == "--group") {
-      groups.push_back({.name = inline_value ? arg.substr(flag.size() + 1)
-                                             : args[++i]});
+      groups.push_back(
+          {.name = inline_value ? arg.substr(flag.size() + 1) : args[++i]});
     } else if (flag == "--out" || flag == "--columns" || flag == "--title") {
       if (!inline_value) ++i;
     } else {
@@ -146,9 +146,10 @@ std::vector<PlotGroup> GroupRuns(const std::vector<std::string>& args) {
 }  // namespace
 
 Result<PlotRequest> ParsePlotRequest(const std::vector<std::string>& args) {
-  CLI::App app("Per-iteration mean and 95% band over runs, one colour per "
-               "group, to PNG and SVG (gnuplot).",
-               "remps plot");
+  CLI::App app(
+      "Per-iteration mean and 95% band over runs, one colour per "
+      "group, to PNG and SVG (gnuplot).",
+      "remps plot");
   ConfigureApp(app);
   PlotRequest request;
   std::vector<std::string> runs, group_names, columns;

@@ -1,12 +1,12 @@
 #include "deploy/cli/plot.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <fstream>
 #include <sstream>
+
+#include "common/base/status_matchers.h"
 
 namespace remps {
 namespace {
@@ -65,8 +65,7 @@ TEST_F(PlotTest, DrawsEveryDefaultColumnWithTheMeanOverSeeds) {
 }
 
 TEST_F(PlotTest, BadRequestsNameWhatIsWrong) {
-  EXPECT_THAT(ParsePlotRequest({}),
-              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParsePlotRequest({}), HasError(ErrorCode::kInvalidArgument));
   EXPECT_THAT(ParsePlotRequest({"--group", "empty"}),
               HasError(ErrorCode::kInvalidArgument));
   EXPECT_THAT(ParsePlotRequest({"--bogus", "x"}),

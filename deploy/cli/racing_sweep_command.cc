@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "common/base/number_list.h"
-#include "common/racing/driver.h"
 #include "common/cli/command_line.h"
+#include "common/racing/driver.h"
 
 namespace remps {
 namespace {
@@ -34,12 +34,14 @@ int Fail(const std::string& message) {
 }  // namespace
 
 int RacingSweepCommand(const std::vector<std::string>& args) {
-  CLI::App app("Lap times of a reference driver as the car setup changes "
-               "(CSV).",
-               "remps racing-sweep");
+  CLI::App app(
+      "Lap times of a reference driver as the car setup changes "
+      "(CSV).",
+      "remps racing-sweep");
   ConfigureApp(app);
-  std::string track_name = "technical", values_text =
-      "0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1", omega_text, which = "all";
+  std::string track_name = "technical",
+              values_text = "0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1",
+              omega_text, which = "all";
   app.add_option("--track", track_name, "a shipped track or a track file");
   app.add_option("--parameter", which, "the setup parameter swept: 0-6 or all");
   app.add_option("--values", values_text, "the values it takes, in [0, 1]");

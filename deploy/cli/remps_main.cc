@@ -29,12 +29,18 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
-    {"demo", "simulate the chain and the cart-pole at their thesis start "
-             "parameters", DemoCommand},
-    {"run", "run an experiment: in-process (--actors 0) or as a learner, a "
-            "configurator and N actor processes", RunCommandMain},
-    {"monitor", "a live view of a running system: actors, learner, "
-                "configurator", MonitorCommand},
+    {"demo",
+     "simulate the chain and the cart-pole at their thesis start "
+     "parameters",
+     DemoCommand},
+    {"run",
+     "run an experiment: in-process (--actors 0) or as a learner, a "
+     "configurator and N actor processes",
+     RunCommandMain},
+    {"monitor",
+     "a live view of a running system: actors, learner, "
+     "configurator",
+     MonitorCommand},
     {"approve", "the verdict on the configuration waiting for manual approval",
      ApproveCommand},
     {"plot", "per-iteration mean and 95% band over runs, to PNG and SVG",
@@ -50,8 +56,10 @@ constexpr Command kCommands[] = {
      SweepCommand},
     {"racing-sweep", "lap times of a reference driver as the car setup changes",
      RacingSweepCommand},
-    {"scr-server", "the racing simulator behind TORCS's SCR protocol on "
-                   "loopback", ScrServerCommand},
+    {"scr-server",
+     "the racing simulator behind TORCS's SCR protocol on "
+     "loopback",
+     ScrServerCommand},
     {"chain-surface", "the chain's exact J(theta, omega) on a grid (CSV)",
      ChainSurfaceCommand},
 };
@@ -86,7 +94,8 @@ int Main(int argc, char** argv) {
     names.push_back(c.name);
   }
   const auto closest = ClosestName(name, names);
-  std::fprintf(stderr, "remps: unknown command '%s'%s%s%s (remps --help lists "
+  std::fprintf(stderr,
+               "remps: unknown command '%s'%s%s%s (remps --help lists "
                "them)\n",
                name.c_str(), closest ? "; did you mean '" : "",
                closest ? closest->c_str() : "", closest ? "'?" : "");

@@ -109,11 +109,12 @@ void AddRunFlags(CLI::App& app, RunFlags& flags) {
       ->check([](const std::string& name) {
         return name.empty() ? std::string("must not be empty") : "";
       });
-  app.add_option("--prometheus", flags.prometheus,
-                 "export the run's metrics for Prometheus on ADDR:PORT "
-                 "(loopback unless ADDR says otherwise; port 0: any free one; "
-                 "the address is written to prometheus_targets/<run>.json beside "
-                 "the run directory)")
+  app.add_option(
+         "--prometheus", flags.prometheus,
+         "export the run's metrics for Prometheus on ADDR:PORT "
+         "(loopback unless ADDR says otherwise; port 0: any free one; "
+         "the address is written to prometheus_targets/<run>.json beside "
+         "the run directory)")
       ->check([](const std::string& text) {
         const auto address = ParseListenAddress(text);
         return address ? std::string() : address.error().message();

@@ -1,12 +1,12 @@
 #include "deploy/cli/run_command.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <thread>
+
+#include "common/base/status_matchers.h"
 
 namespace remps {
 namespace {
@@ -44,10 +44,8 @@ TEST_F(RunCommandTest, OverridesApplyInOrderAndOutDefaultsToRunsName) {
 }
 
 TEST_F(RunCommandTest, BadInputIsRejectedWithTheReason) {
-  EXPECT_THAT(ParseRunCommand({}),
-              HasError(ErrorCode::kInvalidArgument));
-  EXPECT_THAT(ParseRunCommand({"/nonexistent.txt"}),
-              HasError(ErrorCode::kIo));
+  EXPECT_THAT(ParseRunCommand({}), HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ParseRunCommand({"/nonexistent.txt"}), HasError(ErrorCode::kIo));
   EXPECT_THAT(ParseRunCommand({path_.string(), "--bogus"}),
               HasError(ErrorCode::kInvalidArgument));
   EXPECT_THAT(ParseRunCommand({path_.string(), "--set"}),
@@ -89,9 +87,8 @@ TEST_F(RunCommandTest, TheConfiguratorsRulesAreCheckedInEveryMode) {
 }
 
 TEST_F(RunCommandTest, ADirectoryGivenAsTheConfigIsNamedAsSuch) {
-  EXPECT_THAT(
-      ParseRunCommand({path_.parent_path().string(), "--actors", "0"}),
-      HasError(ErrorCode::kInvalidArgument, "is a directory"));
+  EXPECT_THAT(ParseRunCommand({path_.parent_path().string(), "--actors", "0"}),
+              HasError(ErrorCode::kInvalidArgument, "is a directory"));
 }
 
 }  // namespace

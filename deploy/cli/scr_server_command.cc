@@ -4,9 +4,9 @@
 #include <cstdio>
 
 #include "common/base/process.h"
+#include "common/cli/command_line.h"
 #include "common/racing/track.h"
 #include "common/scr/scr_server.h"
-#include "common/cli/command_line.h"
 
 namespace remps {
 namespace {
@@ -30,9 +30,10 @@ void PrintCounts(const ScrServerStats& s) {
 }  // namespace
 
 int ScrServerCommand(const std::vector<std::string>& args) {
-  CLI::App app("The racing simulator behind TORCS's SCR protocol on "
-               "loopback.",
-               "remps scr-server");
+  CLI::App app(
+      "The racing simulator behind TORCS's SCR protocol on "
+      "loopback.",
+      "remps scr-server");
   ConfigureApp(app);
   uint16_t port = 3001;
   int max_steps = 2500;

@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "common/base/number_list.h"
+#include "common/cli/command_line.h"
 #include "common/registry/registry.h"
 #include "common/rollout/rollout.h"
 #include "deploy/cli/aggregate.h"
-#include "common/cli/command_line.h"
 #include "learner/runner/checkpoint_io.h"
 
 namespace remps {
@@ -90,9 +90,10 @@ Result<std::vector<SweepRow>> SweepConfigurations(
 }
 
 int SweepCommand(const std::vector<std::string>& args) {
-  CLI::App app("The return of a run's final policy under other "
-               "configurations (CSV).",
-               "remps sweep");
+  CLI::App app(
+      "The return of a run's final policy under other "
+      "configurations (CSV).",
+      "remps sweep");
   ConfigureApp(app);
   std::string run_dir, omega_text;
   uint64_t episodes = 500, seed = 1;
@@ -120,8 +121,8 @@ int SweepCommand(const std::vector<std::string>& args) {
   }
   const std::vector<double> theta(checkpoint->theta().begin(),
                                   checkpoint->theta().end());
-  const auto rows = SweepConfigurations(checkpoint->config(), theta, *omegas,
-                                        episodes, seed);
+  const auto rows =
+      SweepConfigurations(checkpoint->config(), theta, *omegas, episodes, seed);
   if (!rows) {
     std::fprintf(stderr, "remps sweep: %s\n", rows.error().message().c_str());
     return 2;

@@ -1,9 +1,8 @@
 #include "deploy/cli/sweep_command.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
+#include "common/base/status_matchers.h"
 #include "common/config/experiment_config.h"
 #include "common/registry/registry.h"
 
