@@ -1,5 +1,6 @@
 #include "deploy/cli/monitor_command.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -260,9 +261,21 @@ int MonitorCommand(const std::vector<std::string>& args) {
       next_render = now + options.interval;
     }
   }
-  if (*exporter && !options.run_dir.empty()) {
-    std::error_code ignored;
-    std::filesystem::remove(TargetsFile(options.run_dir), ignored);
+  if (*exporter) {
+    if (!options.run_dir.empty()) {
+      std::error_code ignored;
+      std::filesystem::remove(TargetsFile(options.run_dir), ignored);
+    }
+    // What exporting cost, for operators sizing a machine.
+    rusage usage{};
+    ::getrusage(RUSAGE_SELF, &usage);
+    const double cpu_s =
+        usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+        1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+    std::printf("remps monitor: exported for %.1f s using %.2f s of CPU\n",
+                std::chrono::duration<double>(MonitorView::Clock::now() - start)
+                    .count(),
+                cpu_s);
   }
   return status;
 }
