@@ -229,7 +229,10 @@ int MonitorCommand(const std::vector<std::string>& args) {
     }
     if (*exporter) (*exporter)->metrics.Refresh(now);
     if (options.once) {
-      if (view.complete() || view.ended() || now - start > options.timeout) {
+      // Two seconds of reports give the end-to-end rates something to go on.
+      const bool rates = now - start >= 2s;
+      if ((view.complete() && rates) || view.ended() ||
+          now - start > options.timeout) {
         std::printf("%s", view.Render(now).c_str());
         if (!heard) {
           std::fprintf(stderr,
