@@ -8,54 +8,62 @@
 #include "common/base/number_list.h"
 #include "common/cli/command_line.h"
 #include "common/cmdp/chain.h"
+#include "deploy/cli/csv_table.h"
 
 namespace remps {
 namespace {
 
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream in(line);
-  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
+// Per iteration, the column's value (NaN where empty: skipped).
+using Series = std::map<uint64_t, double>;
 
-Result<std::map<uint64_t, double>> ReadColumn(const std::filesystem::path& dir,
-                                              const std::string& column) {
-  const std::filesystem::path path = dir / "metrics.csv";
-  std::ifstream in(path);
-  if (!in) return IoError("cannot open '" + path.string() + "'");
-  std::string header;
-  std::getline(in, header);
-  const std::vector<std::string> names = SplitCsv(header);
-  size_t index = names.size(), iteration_index = names.size();
-  for (size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == column) index = i;
-    if (names[i] == "iteration") iteration_index = i;
-  }
-  if (index == names.size() || iteration_index == names.size()) {
-    return NotFoundError("'" + path.string() + "' has no column '" + column +
+Result<Series> ReadSeries(const std::filesystem::path& dir,
+                          const ColumnSpec& spec) {
+  const std::filesystem::path path = dir / spec.file;
+  if (!std::filesystem::exists(path))
+    return IoError("cannot open '" + path.string() + "'");
+  REMPS_ASSIGN_OR_RETURN(const CsvTable table, ReadCsvTable(path));
+  if (!table.Column(spec.name) || !table.Column("iteration")) {
+    return NotFoundError("'" + path.string() + "' has no column '" + spec.name +
                          "'");
   }
-  std::map<uint64_t, double> values;
-  size_t line_number = 1;
-  for (std::string line; std::getline(in, line);) {
-    ++line_number;
-    const std::vector<std::string> cells = SplitCsv(line);
+  // actors.csv has a row per actor and iteration.
+  const bool summed = spec.name == "transitions" || spec.name == "episodes" ||
+                      spec.name == "transitions_per_second";
+  std::map<uint64_t, std::pair<double, size_t>> sums;
+  for (size_t r = 0; r < table.rows.size(); ++r) {
     const auto malformed = [&] {
       return InvalidArgumentError("'" + path.string() + "' line " +
-                                  std::to_string(line_number) +
-                                  ": malformed row '" + line + "'");
+                                  std::to_string(r + 2) + ": malformed row");
     };
-    // Every row has the header's columns (an empty cell is a missing value).
-    if (cells.size() != names.size()) return malformed();
-    if (index >= cells.size() || cells[index].empty()) continue;
-    const auto iteration = ParseUnsigned(cells[iteration_index]);
-    const auto value = ParseNumber(cells[index]);
+    const auto iteration =
+        ParseUnsigned(table.rows[r][*table.Column("iteration")]);
+    const auto value = table.Number(r, spec.name);
     if (!iteration || !value) return malformed();
-    values[*iteration] = *value;
+    if (!*value) continue;
+    auto& [sum, n] = sums[*iteration];
+    sum += **value;
+    ++n;
   }
-  return values;
+  Series series;
+  for (const auto& [iteration, sum_n] : sums) {
+    const auto& [sum, n] = sum_n;
+    series[iteration] = summed || spec.file != "actors.csv" ? sum : sum / n;
+  }
+  return series;
+}
+
+// Per iteration, the x-axis value: the iteration, or the running total of
+// metrics.csv's samples or wall_s up to and including it.
+Result<Series> ReadXAxis(const std::filesystem::path& dir, XAxis x) {
+  if (x == XAxis::kIteration) return Series{};
+  REMPS_ASSIGN_OR_RETURN(
+      const Series per_iteration,
+      ReadSeries(dir, {.name = x == XAxis::kSamples ? "samples" : "wall_s"}));
+  Series running;
+  double total = 0;
+  for (const auto& [iteration, value] : per_iteration)
+    running[iteration] = total += value;
+  return running;
 }
 
 }  // namespace
@@ -70,16 +78,42 @@ double StudentT95(size_t dof) {
   return dof < std::size(kTable) ? kTable[dof] : 1.96;
 }
 
+Result<ColumnSpec> ParseColumnSpec(const std::string& text) {
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) return ColumnSpec{.name = text};
+  ColumnSpec spec{.file = text.substr(0, colon),
+                  .name = text.substr(colon + 1)};
+  if (spec.file != "metrics.csv" && spec.file != "status.csv" &&
+      spec.file != "actors.csv") {
+    return InvalidArgumentError("'" + text +
+                                "': columns are of metrics.csv, status.csv or "
+                                "actors.csv (FILE:COLUMN)");
+  }
+  if (spec.name.empty())
+    return InvalidArgumentError("'" + text + "' names no column");
+  return spec;
+}
+
 Result<std::vector<AggregateRow>> AggregateColumn(
     const std::vector<std::filesystem::path>& run_dirs,
-    const std::string& column) {
+    const std::string& column, XAxis x) {
   if (run_dirs.empty())
     return InvalidArgumentError("aggregate: no run directories");
+  REMPS_ASSIGN_OR_RETURN(const ColumnSpec spec, ParseColumnSpec(column));
   std::map<uint64_t, std::vector<double>> by_iteration;
+  std::map<uint64_t, std::pair<double, size_t>> x_sums;
   for (const auto& dir : run_dirs) {
-    REMPS_ASSIGN_OR_RETURN(const auto values, ReadColumn(dir, column));
-    for (const auto& [iteration, value] : values)
+    REMPS_ASSIGN_OR_RETURN(const Series values, ReadSeries(dir, spec));
+    REMPS_ASSIGN_OR_RETURN(const Series xs, ReadXAxis(dir, x));
+    for (const auto& [iteration, value] : values) {
       by_iteration[iteration].push_back(value);
+      const auto at = xs.find(iteration);
+      auto& [sum, n] = x_sums[iteration];
+      sum += x == XAxis::kIteration ? static_cast<double>(iteration)
+             : at != xs.end()       ? at->second
+                                    : NAN;
+      ++n;
+    }
   }
   std::vector<AggregateRow> rows;
   for (const auto& [iteration, values] : by_iteration) {
@@ -91,7 +125,8 @@ Result<std::vector<AggregateRow>> AggregateColumn(
     const size_t n = values.size();
     const double half =
         n > 1 ? StudentT95(n - 1) * std::sqrt(var / (n - 1) / n) : 0.0;
-    rows.push_back({iteration, mean, mean - half, mean + half, n});
+    const auto& [x_sum, x_n] = x_sums[iteration];
+    rows.push_back({iteration, x_sum / x_n, mean, mean - half, mean + half, n});
   }
   return rows;
 }
@@ -105,7 +140,10 @@ int AggregateCommand(const std::vector<std::string>& args) {
   std::string column;
   std::vector<std::filesystem::path> dirs;
   app.add_option("RUN_DIR", dirs, "run directories")->required();
-  app.add_option("--column", column, "the metrics.csv column")->required();
+  app.add_option(
+         "--column", column,
+         "the column: metrics.csv's, or status.csv:NAME, actors.csv:NAME")
+      ->required();
   if (const auto exit = Parse(app, args)) return *exit;
   const auto rows = AggregateColumn(dirs, column);
   if (!rows) {

@@ -21,15 +21,32 @@ namespace remps {
 
 struct AggregateRow {
   uint64_t iteration = 0;
+  double x = 0;  // the mean over the runs of the x-axis value (XAxis)
   double mean = 0, ci_low = 0, ci_high = 0;
   size_t runs = 0;
 };
 
-// Reads `column` of each run's metrics.csv. Fails if a file is missing or lacks
-// the column, naming the file.
+// What a figure's x-axis counts: iterations, transitions sampled so far
+// (metrics.csv's samples, summed), or iteration wall time so far (wall_s,
+// summed) — so that methods with different batch sizes compare fairly.
+enum class XAxis { kIteration, kSamples, kWall };
+
+// A column of a run directory's files: "name" is metrics.csv's,
+// "status.csv:name" the learner's per-iteration status, "actors.csv:name" the
+// actors' — summed over the actors for transitions, episodes and
+// transitions_per_second, their mean for the others.
+struct ColumnSpec {
+  std::string file = "metrics.csv";
+  std::string name;
+};
+Result<ColumnSpec> ParseColumnSpec(const std::string& text);
+
+// Reads `column` of each run and aggregates it per iteration. Fails if a file
+// is missing, lacks the column or has a malformed row, naming the file (and
+// the line).
 Result<std::vector<AggregateRow>> AggregateColumn(
     const std::vector<std::filesystem::path>& run_dirs,
-    const std::string& column);
+    const std::string& column, XAxis x = XAxis::kIteration);
 
 // The two-sided 95% quantile of Student's t with `dof` degrees of freedom.
 double StudentT95(size_t dof);

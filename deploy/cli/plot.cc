@@ -40,6 +40,39 @@ std::vector<std::string> DefaultColumns(
   return columns;
 }
 
+// Axis labels, by column name (a FILE: prefix is dropped).
+struct Label {
+  const char* column;
+  const char* text;
+};
+constexpr Label kLabels[] = {
+    {"return_mean", "mean return per episode"},
+    {"length_mean", "mean episode length (steps)"},
+    {"reward_mean", "mean reward per transition"},
+    {"j_exact", "exact expected return J(theta, omega)"},
+    {"samples", "transitions per iteration"},
+    {"episodes", "episodes"},
+    {"primal", "projection objective"},
+    {"eta", "dual variable eta"},
+    {"kl", "KL divergence (nats)"},
+    {"ess", "effective sample size (transitions)"},
+    {"collection_s", "collection time per iteration (s)"},
+    {"optimisation_s", "optimisation time per iteration (s)"},
+    {"projection_s", "projection time per iteration (s)"},
+    {"publication_s", "publication time per iteration (s)"},
+    {"wall_s", "wall time per iteration (s)"},
+    {"ingest_per_second", "learner ingest while collecting (transitions/s)"},
+    {"live_actors", "live actors"},
+    {"late_batches", "late batches (run total)"},
+    {"rejected_batches", "rejected batches (run total)"},
+    {"transitions", "transitions simulated (run total)"},
+    {"transitions_per_second", "simulation rate while busy (transitions/s)"},
+    {"idle_share", "idle share of the actors' time"},
+    {"policy_version", "policy version held"},
+    {"configuration_version", "configuration version held"},
+    {"last_seen_s", "seconds since last heard of"},
+};
+
 // A file-name-safe version of a group name.
 std::string Slug(const std::string& name) {
   std::string slug;
@@ -62,31 +95,40 @@ std::string Script(const PlotRequest& r,
                    const std::vector<std::string>& columns) {
   std::ostringstream gp;
   gp << "set datafile separator \",\"\nset style fill transparent solid 0.25 "
-        "noborder\nset xlabel \"iteration\"\nset key outside bottom center "
-        "horizontal\n";
+        "noborder\nset xlabel "
+     << Quoted(XAxisLabel(r.x))
+     << "\nset key outside bottom center horizontal\n";
   for (const std::string& column : columns) {
     std::ostringstream plot;
+    bool bands = false;
     for (size_t g = 0; g < r.groups.size(); ++g) {
+      const size_t runs = r.groups[g].runs.size();
       const std::string data =
-          Quoted(column + "_" + Slug(r.groups[g].name) + ".csv");
+          Quoted(Slug(column) + "_" + Slug(r.groups[g].name) + ".csv");
       const std::string colour = Quoted(kColours[g % std::size(kColours)]);
-      plot << (g ? ", \\\n     " : "") << data
-           << " using 1:3:4 skip 1 with filledcurves lc rgb " << colour
-           << " notitle, \\\n     " << data
-           << " using 1:2 skip 1 with lines lw 2 lc rgb " << colour << " title "
-           << Quoted(r.groups[g].name + " (" +
-                     std::to_string(r.groups[g].runs.size()) +
-                     (r.groups[g].runs.size() == 1 ? " run)" : " runs)"));
+      plot << (g ? ", \\\n     " : "");
+      // A band only where there is a spread to show: several runs.
+      if (runs > 1) {
+        bands = true;
+        plot << data << " using 2:4:5 skip 1 with filledcurves lc rgb "
+             << colour << " notitle, \\\n     ";
+      }
+      plot << data << " using 2:3 skip 1 with lines lw 2 lc rgb " << colour
+           << " title "
+           << Quoted(r.groups[g].name +
+                     (runs == 1 ? " (1 run)"
+                                : " (mean of " + std::to_string(runs) +
+                                      " runs, 95% band)"));
     }
-    gp << "set ylabel " << Quoted(column) << "\nset title "
-       << Quoted((r.title.empty() ? "" : r.title + ": ") + column +
-                 " per iteration (mean, 95% band)")
+    gp << "set ylabel " << Quoted(ColumnLabel(column)) << "\nset title "
+       << Quoted((r.title.empty() ? "" : r.title + ": ") + ColumnLabel(column) +
+                 (bands ? " (mean over runs, 95% band)" : ""))
        << "\n";
     for (const char* kind : {"png", "svg"}) {
       gp << (std::string(kind) == "png"
                  ? "set terminal pngcairo size 900,600 noenhanced\n"
                  : "set terminal svg size 900,600 noenhanced\n")
-         << "set output " << Quoted(column + "." + kind) << "\nplot "
+         << "set output " << Quoted(Slug(column) + "." + kind) << "\nplot "
          << plot.str() << "\nunset output\n";
     }
   }
@@ -118,6 +160,40 @@ Status RunGnuplot(const std::filesystem::path& dir) {
 
 }  // namespace
 
+std::string ColumnLabel(const std::string& column) {
+  const size_t colon = column.find(':');
+  const std::string file =
+      colon == std::string::npos ? "metrics.csv" : column.substr(0, colon);
+  const std::string name =
+      colon == std::string::npos ? column : column.substr(colon + 1);
+  std::string label = name;
+  for (const Label& l : kLabels) {
+    if (name == l.column) label = l.text;
+  }
+  if (name.rfind("omega_", 0) == 0)
+    label = "configuration omega_" + name.substr(6);
+  if (name.rfind("theta_", 0) == 0)
+    label = "policy parameter theta_" + name.substr(6);
+  if (file == "actors.csv") {
+    const bool summed = name == "transitions" || name == "episodes" ||
+                        name == "transitions_per_second";
+    label += summed ? ", all actors" : ", mean over actors";
+  }
+  return label;
+}
+
+std::string XAxisLabel(XAxis x) {
+  switch (x) {
+    case XAxis::kIteration:
+      return "iteration";
+    case XAxis::kSamples:
+      return "transitions sampled";
+    case XAxis::kWall:
+      return "iteration wall time (s)";
+  }
+  return "iteration";
+}
+
 namespace {
 
 // Which group each run directory belongs to: the one named by the last
@@ -131,7 +207,8 @@ std::vector<PlotGroup> GroupRuns(const std::vector<std::string>& args) {
     if (flag == "--group") {
       groups.push_back(
           {.name = inline_value ? arg.substr(flag.size() + 1) : args[++i]});
-    } else if (flag == "--out" || flag == "--columns" || flag == "--title") {
+    } else if (flag == "--out" || flag == "--columns" || flag == "--title" ||
+               flag == "--x") {
       if (!inline_value) ++i;
     } else {
       if (groups.empty())
@@ -153,31 +230,43 @@ Result<PlotRequest> ParsePlotRequest(const std::vector<std::string>& args) {
   ConfigureApp(app);
   PlotRequest request;
   std::vector<std::string> runs, group_names, columns;
-  std::string out = request.out.string();
+  std::string out;
   app.add_option("RUN_DIR", runs, "run directories (after their --group)")
       ->required();
   app.add_option("--group", group_names,
                  "start a group of runs with this name (repeatable)")
       ->expected(1)
       ->take_all();
-  app.add_option("--out", out, "directory of the figures, data and script");
+  app.add_option("--out", out,
+                 "directory of the figures, data and script (default: "
+                 "figures/ in the first run's directory)");
   app.add_option("--columns", columns,
-                 "metrics.csv columns (default return_mean, length_mean, "
-                 "omega_*)")
+                 "columns: metrics.csv's, status.csv:NAME or actors.csv:NAME "
+                 "(default return_mean, length_mean, omega_*)")
       ->delimiter(',');
+  std::string x = "iteration";
+  app.add_option("--x", x, "the x-axis: iteration, samples or wall")
+      ->check(CLI::IsMember({"iteration", "samples", "wall"}));
   app.add_option("--title", request.title, "the figures' title");
   REMPS_ASSIGN_OR_RETURN(const bool go_on, ParseArgs(app, args));
   if (!go_on) {
     request.help_shown = true;
     return request;
   }
-  request.out = out;
   request.columns = columns;
+  for (const std::string& column : columns) {
+    REMPS_RETURN_IF_ERROR(ParseColumnSpec(column));
+  }
+  request.x = x == "samples" ? XAxis::kSamples
+              : x == "wall"  ? XAxis::kWall
+                             : XAxis::kIteration;
   request.groups = GroupRuns(args);
   for (const PlotGroup& group : request.groups) {
     if (group.runs.empty())
       return InvalidArgumentError("group '" + group.name + "' has no run");
   }
+  request.out = !out.empty() ? std::filesystem::path(out)
+                             : request.groups.at(0).runs.at(0) / "figures";
   return request;
 }
 
@@ -194,13 +283,13 @@ Status Plot(const PlotRequest& request) {
   for (const std::string& column : columns) {
     for (const PlotGroup& group : request.groups) {
       REMPS_ASSIGN_OR_RETURN(const std::vector<AggregateRow> rows,
-                             AggregateColumn(group.runs, column));
+                             AggregateColumn(group.runs, column, request.x));
       std::ofstream out(request.out /
-                        (column + "_" + Slug(group.name) + ".csv"));
-      out << "iteration,mean,ci_low,ci_high,runs\n";
+                        (Slug(column) + "_" + Slug(group.name) + ".csv"));
+      out << "iteration,x,mean,ci_low,ci_high,runs\n";
       for (const AggregateRow& row : rows) {
-        out << row.iteration << "," << row.mean << "," << row.ci_low << ","
-            << row.ci_high << "," << row.runs << "\n";
+        out << row.iteration << "," << row.x << "," << row.mean << ","
+            << row.ci_low << "," << row.ci_high << "," << row.runs << "\n";
       }
       if (!out) return IoError("cannot write the data of '" + column + "'");
     }

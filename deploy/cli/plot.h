@@ -1,12 +1,17 @@
-// `remps plot [--out DIR] [--columns a,b,...] [--title TEXT]
-//             [--group NAME] RUN_DIR... [--group NAME RUN_DIR...]...`
-// Figures of runs: for each column of metrics.csv (default return_mean,
-// length_mean and every omega_* column), the per-iteration mean over the runs
-// of each group (seeds) with a 95% band (deploy/aggregate.h), drawn by gnuplot
-// to DIR/<column>.png and DIR/<column>.svg. DIR (default figures/) also
-// receives the data (<column>_<group>.csv) and the script (plot.gp), so that a
-// figure can be restyled without rerunning anything. Without --group, all runs
-// form one group named after the first run's directory.
+// `remps plot [--out DIR] [--columns a,b,...] [--x iteration|samples|wall]
+//             [--title TEXT] [--group NAME] RUN_DIR... [--group NAME
+//             RUN_DIR...]...`
+// Figures of runs: for each column (default return_mean, length_mean and every
+// omega_* column of metrics.csv; status.csv:NAME and actors.csv:NAME for the
+// runtime's figures — throughput, ingest, the time split), the per-iteration
+// mean over the runs of each group (seeds), with a 95% band where a group has
+// several runs (deploy/aggregate.h), against iterations, transitions sampled
+// or wall time, drawn by gnuplot to DIR/<column>.png and .svg with axes named
+// in words and units. DIR (default: figures/ in the first run's directory,
+// never the current directory unasked) also receives the data
+// (<column>_<group>.csv) and the script (plot.gp), so that a figure can be
+// restyled without rerunning anything. Without --group, all runs form one
+// group named after the first run's directory.
 
 #ifndef REMPS_DEPLOY_CLI_PLOT_H_
 #define REMPS_DEPLOY_CLI_PLOT_H_
@@ -16,6 +21,7 @@
 #include <vector>
 
 #include "common/base/status.h"
+#include "deploy/cli/aggregate.h"
 
 namespace remps {
 
@@ -27,10 +33,16 @@ struct PlotGroup {
 struct PlotRequest {
   std::vector<PlotGroup> groups;
   std::vector<std::string> columns;  // empty: the defaults above
-  std::filesystem::path out = "figures";
+  XAxis x = XAxis::kIteration;
+  std::filesystem::path out;  // empty: figures/ in the first run's directory
   std::string title;
   bool help_shown = false;  // --help or --version: nothing to plot
 };
+
+// The axis label of a column ("mean return per episode", "learner ingest
+// (transitions/s)"), and of an x-axis.
+std::string ColumnLabel(const std::string& column);
+std::string XAxisLabel(XAxis x);
 
 // Errors name the flag or argument that is wrong.
 Result<PlotRequest> ParsePlotRequest(const std::vector<std::string>& args);

@@ -60,8 +60,70 @@ TEST_F(PlotTest, DrawsEveryDefaultColumnWithTheMeanOverSeeds) {
   }
   // The mean over the two seeds: 100, 110, 120.
   const std::string data = Read(root_ / "figures" / "return_mean_REMPS.csv");
-  EXPECT_NE(data.find("\n0,100,"), std::string::npos) << data;
-  EXPECT_NE(data.find("\n2,120,"), std::string::npos) << data;
+  EXPECT_NE(data.find("\n0,0,100,"), std::string::npos) << data;
+  EXPECT_NE(data.find("\n2,2,120,"), std::string::npos) << data;
+  // Axes in words, a band where there are several runs, and how many.
+  const std::string script = Read(root_ / "figures" / "plot.gp");
+  EXPECT_NE(script.find("set ylabel \"mean return per episode\""),
+            std::string::npos)
+      << script;
+  EXPECT_NE(script.find("set xlabel \"iteration\""), std::string::npos);
+  EXPECT_NE(script.find("filledcurves"), std::string::npos);
+  EXPECT_NE(script.find("REMPS (mean of 2 runs, 95% band)"), std::string::npos)
+      << script;
+}
+
+TEST_F(PlotTest, SamplesOnTheXAxisRuntimeColumnsAndTheRunsOwnDirectory) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gnuplot is not installed";
+  const auto run = root_ / "one";
+  std::filesystem::create_directories(run);
+  // Iterations of 100 then 300 transitions; two actors.
+  std::ofstream(run / "metrics.csv")
+      << "iteration,samples,return_mean,wall_s\n0,100,5,0.5\n1,300,7,0.5\n";
+  std::ofstream(run / "status.csv")
+      << "iteration,ingest_per_second\n0,1000\n1,3000\n";
+  std::ofstream(run / "actors.csv")
+      << "iteration,actor_id,transitions_per_second,idle_share\n"
+         "0,0,10,0.5\n0,1,30,0.7\n1,0,20,0.6\n1,1,40,0.8\n";
+  const auto request = ParsePlotRequest(
+      {"--x", "samples", "--columns",
+       "return_mean,status.csv:ingest_per_second,actors.csv:transitions_per_"
+       "second,actors.csv:idle_share",
+       run.string()});
+  ASSERT_TRUE(request.has_value()) << request.error().message();
+  // No --out: under the run's own directory, not the current one.
+  EXPECT_EQ(request->out, run / "figures");
+  ASSERT_TRUE(Plot(*request));
+  const auto figures = run / "figures";
+  // x: transitions sampled so far (100, then 400).
+  EXPECT_NE(Read(figures / "return_mean_one.csv").find("\n1,400,7,"),
+            std::string::npos)
+      << Read(figures / "return_mean_one.csv");
+  EXPECT_NE(Read(figures / "status_csv_ingest_per_second_one.csv")
+                .find("\n1,400,3000,"),
+            std::string::npos);
+  // Rates of the actors add up; shares are averaged.
+  EXPECT_NE(Read(figures / "actors_csv_transitions_per_second_one.csv")
+                .find("\n1,400,60,"),
+            std::string::npos);
+  EXPECT_NE(
+      Read(figures / "actors_csv_idle_share_one.csv").find("\n1,400,0.7,"),
+      std::string::npos);
+  const std::string script = Read(figures / "plot.gp");
+  EXPECT_NE(script.find("set xlabel \"transitions sampled\""),
+            std::string::npos);
+  EXPECT_NE(script.find("learner ingest while collecting (transitions/s)"),
+            std::string::npos);
+  // One run: no band, and the legend says so.
+  EXPECT_EQ(script.find("filledcurves"), std::string::npos);
+  EXPECT_NE(script.find("one (1 run)"), std::string::npos);
+  EXPECT_EQ(Read(figures / "status_csv_ingest_per_second.png").substr(1, 3),
+            "PNG");
+  EXPECT_THAT(ParsePlotRequest({"--columns", "bogus.csv:x", run.string()}),
+              HasError(ErrorCode::kInvalidArgument, "FILE:COLUMN"));
+  EXPECT_THAT(ParsePlotRequest({"--x", "time", run.string()}),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 TEST_F(PlotTest, BadRequestsNameWhatIsWrong) {
