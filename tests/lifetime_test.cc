@@ -55,18 +55,7 @@ class LifetimeTest : public ::testing::Test {
   std::string Domain() const { return ReserveTestDomainText(); }
   pid_t Start(const std::vector<std::string>& argv,
               const std::filesystem::path& log) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(fd, 1);
-      dup2(fd, 2);
-      std::vector<char*> args;
-      for (const std::string& a : argv)
-        args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      execv(args[0], args.data());
-      _exit(127);
-    }
+    const pid_t pid = StartLogged(argv, log);
     started_.push_back(pid);
     return pid;
   }

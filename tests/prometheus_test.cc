@@ -47,23 +47,6 @@ int FreeLoopbackPort() {
   return port;
 }
 
-pid_t Start(const std::vector<std::string>& argv,
-            const std::filesystem::path& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> args;
-    for (const std::string& a : argv)
-      args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execvp(args[0], args.data());
-    _exit(127);
-  }
-  return pid;
-}
-
 // The first sample value of an instant query's answer, if any.
 std::optional<double> FirstValue(const std::string& json) {
   const size_t at = json.find("\"value\":[");
@@ -113,7 +96,7 @@ class PrometheusTest : public ::testing::Test {
         << "      - files: ['" << (root_ / "runs/prometheus_targets").string()
         << "/*.json']\n"
         << "        refresh_interval: 1s\n";
-    prometheus_ = Start(
+    prometheus_ = StartLogged(
         {"prometheus", "--config.file=" + (root_ / "prometheus.yml").string(),
          "--storage.tsdb.path=" + (root_ / "data").string(),
          "--web.listen-address=127.0.0.1:" + std::to_string(port_),
@@ -149,11 +132,11 @@ TEST_F(PrometheusTest, ARealPrometheusSeesTheRunAndItsSilentActor) {
   const auto config =
       WriteChainConfig(root_ / "config.txt", "scraped", 100000, 4);
   const auto run = root_ / "runs" / "scraped";
-  launcher_ =
-      Start({std::string(REMPS_BIN_DIR) + "/remps", "run", config.string(),
-             "--out", run.string(), "--actors", "2", "--domain",
-             ReserveTestDomainText(), "--prometheus", "127.0.0.1:0"},
-            root_ / "run.log");
+  launcher_ = StartLogged(
+      {std::string(REMPS_BIN_DIR) + "/remps", "run", config.string(), "--out",
+       run.string(), "--actors", "2", "--domain", ReserveTestDomainText(),
+       "--prometheus", "127.0.0.1:0"},
+      root_ / "run.log");
   // Both actors simulate: their transition counters rise.
   const std::string rising =
       "count(rate(remps_actor_transitions_total[5s]) > 0)";

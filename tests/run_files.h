@@ -5,6 +5,7 @@
 #ifndef REMPS_TESTS_RUN_FILES_H_
 #define REMPS_TESTS_RUN_FILES_H_
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -131,6 +132,25 @@ inline pid_t LaunchRun(const std::string& remps,
     execl(remps.c_str(), remps.c_str(), "run", config.c_str(), "--out",
           run.c_str(), "--actors", n.c_str(), "--domain", domain.c_str(),
           static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+// Starts `argv` (argv[0] a path, or a name looked up on PATH) with its
+// standard output and error in `log`; returns its pid.
+inline pid_t StartLogged(const std::vector<std::string>& argv,
+                         const std::filesystem::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> args;
+    for (const std::string& a : argv)
+      args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
     _exit(127);
   }
   return pid;
