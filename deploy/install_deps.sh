@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev            # linear algebra, optimisation
   libprotobuf-dev protobuf-compiler         # config, checkpoint and summary schemas
   zlib1g-dev                                # checksums of checkpoints and models
+  openssl                                   # remps security: CAs, certificates, signed permissions
   libspdlog-dev                             # logging
   libcli11-dev                              # command-line parsing
   prometheus-cpp-dev                        # the metrics endpoint (exposition, HTTP)

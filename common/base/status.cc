@@ -24,6 +24,8 @@ std::string_view ErrorCodeName(ErrorCode code) {
       return "deadline exceeded";
     case ErrorCode::kInternal:
       return "internal error";
+    case ErrorCode::kPermissionDenied:
+      return "permission denied";
   }
   return "unknown error";
 }

@@ -28,6 +28,7 @@ enum class ErrorCode {
   kUnavailable,  // a peer is not (yet) reachable
   kDeadlineExceeded,  // a bounded wait ran out
   kInternal,          // a failure inside a library we call
+  kPermissionDenied,  // credentials missing, refused or not allowing this
 };
 
 std::string_view ErrorCodeName(ErrorCode code);

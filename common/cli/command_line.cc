@@ -21,12 +21,16 @@ size_t EditDistance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-// Every long flag of `app`, with its dashes ("--config").
+// Every long flag of `app` and of its subcommands, with its dashes
+// ("--config").
 std::vector<std::string> LongFlags(const CLI::App& app) {
   std::vector<std::string> names;
   for (const CLI::Option* option : app.get_options()) {
     for (const std::string& name : option->get_lnames())
       names.push_back("--" + name);
+  }
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    for (std::string& name : LongFlags(*sub)) names.push_back(std::move(name));
   }
   return names;
 }

@@ -17,6 +17,7 @@
 #include "deploy/cli/racing_sweep_command.h"
 #include "deploy/cli/run_command.h"
 #include "deploy/cli/scr_server_command.h"
+#include "deploy/cli/security_command.h"
 #include "deploy/cli/sweep_command.h"
 
 namespace remps {
@@ -62,6 +63,10 @@ constexpr Command kCommands[] = {
      ScrServerCommand},
     {"chain-surface", "the chain's exact J(theta, omega) on a grid (CSV)",
      ChainSurfaceCommand},
+    {"security",
+     "DDS Security material for secured runs (init DIR --actors N, add-actor "
+     "DIR K)",
+     SecurityCommand},
 };
 
 void PrintUsage(std::FILE* out) {

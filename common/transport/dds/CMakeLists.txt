@@ -15,6 +15,16 @@ if(TARGET transport_dds_test)
     REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 endif()
 
+# DDS Security with the material of deploy/security/remps-security.sh.
+remps_test(NAME transport_security_test
+  SRCS security_test.cc
+  DEPS remps::transport::dds remps::idl::dds)
+if(TARGET transport_security_test)
+  target_compile_definitions(transport_security_test PRIVATE
+    REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml"
+    REMPS_SECURITY_SCRIPT="${PROJECT_SOURCE_DIR}/deploy/security/remps-security.sh")
+endif()
+
 # A rogue participant floods a real run with malformed batches (wire-level, so
 # it lives with the adapter).
 remps_process_test(NAME rogue_batch_test

@@ -180,8 +180,13 @@ class DdsBus final : public Bus {
 Result<std::unique_ptr<Bus>> ConnectDdsBus(const DdsBusOptions& options) {
   REMPS_ASSIGN_OR_RETURN(
       auto participant,
-      DdsParticipant::Create(options.domain_id, options.profiles,
-                             options.participant_profile));
+      DdsParticipant::Create(
+          options.domain_id, options.profiles, options.participant_profile,
+          options.security_dir.empty()
+              ? std::nullopt
+              : std::optional<SecurityIdentity>(
+                    SecurityIdentity{.dir = options.security_dir,
+                                     .identity = options.identity})));
   return std::make_unique<DdsBus>(std::move(participant));
 }
 

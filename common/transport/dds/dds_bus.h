@@ -20,10 +20,15 @@ namespace remps {
 inline constexpr char kSharedMemoryProfile[] = "remps_shm";
 
 struct DdsBusOptions {
-  uint32_t domain_id = 0;  // in [0, 232]
+  uint32_t domain_id = 0;          // in [0, 232]
   std::filesystem::path profiles;  // the XML profile file
   // The participant profile: remps_shm (one machine) or remps_udp (several).
   std::string participant_profile = kSharedMemoryProfile;
+  // DDS Security: the directory `remps security init` made (empty: none) and
+  // the identity in it this process takes (learner, configurator, monitor,
+  // actor-<k>).
+  std::filesystem::path security_dir;
+  std::string identity;
 };
 
 // Joins the domain; fails naming the profile file, profile or domain.

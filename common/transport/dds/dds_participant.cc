@@ -30,26 +30,79 @@ Status LoadProfilesOnce(const std::filesystem::path& profiles) {
   return OkStatus();
 }
 
+// Adds the builtin security plugins' properties for `security` to `qos`;
+// fails naming a file that is missing.
+Status AddSecurityProperties(const SecurityIdentity& security,
+                             dds::DomainParticipantQos& qos) {
+  const std::filesystem::path dir = std::filesystem::absolute(security.dir);
+  const std::filesystem::path own = dir / security.identity;
+  const std::pair<const char*, std::filesystem::path> files[] = {
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", dir / "identity_ca.pem"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", own / "cert.pem"},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", own / "key.pem"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca",
+       dir / "permissions_ca.pem"},
+      {"dds.sec.access.builtin.Access-Permissions.governance",
+       dir / "governance.p7s"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions",
+       own / "permissions.p7s"}};
+  for (const auto& [name, path] : files) {
+    if (!std::filesystem::exists(path)) {
+      return NotFoundError(
+          "security: '" + path.string() + "' does not exist (" +
+          (std::filesystem::exists(own)
+               ? std::string("the material in ") + dir.string() +
+                     " is incomplete"
+               : "no identity '" + security.identity + "' in " + dir.string() +
+                     "; remps security add-actor makes one for an actor") +
+          ")");
+    }
+  }
+  auto& properties = qos.properties().properties();
+  properties.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  properties.emplace_back("dds.sec.access.plugin",
+                          "builtin.Access-Permissions");
+  properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  for (const auto& [name, path] : files)
+    properties.emplace_back(name, "file://" + path.string());
+  return OkStatus();
+}
+
 }  // namespace
 
 Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
     uint32_t domain_id, const std::filesystem::path& profiles,
-    const std::string& profile) {
+    const std::string& profile,
+    const std::optional<SecurityIdentity>& security) {
   if (domain_id > 232) {
     return OutOfRangeError("dds domain id must be in [0, 232], got " +
                            std::to_string(domain_id));
   }
   REMPS_RETURN_IF_ERROR(LoadProfilesOnce(profiles));
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    return NotFoundError("dds profile file '" + profiles.string() +
+                         "' has no participant profile '" + profile + "'");
+  }
+  if (security) REMPS_RETURN_IF_ERROR(AddSecurityProperties(*security, qos));
   dds::DomainParticipant* participant =
-      dds::DomainParticipantFactory::get_instance()
-          ->create_participant_with_profile(
-              static_cast<dds::DomainId_t>(domain_id), profile);
+      factory->create_participant(static_cast<dds::DomainId_t>(domain_id), qos);
   if (participant == nullptr) {
-    return MakeError(ErrorCode::kInternal,
-                     "cannot create a dds participant with profile '" +
-                         profile + "' on domain " + std::to_string(domain_id));
+    return MakeError(
+        security ? ErrorCode::kPermissionDenied : ErrorCode::kInternal,
+        "cannot create a dds participant with profile '" + profile +
+            "' on domain " + std::to_string(domain_id) +
+            (security ? " as '" + security->identity + "' of " +
+                            security->dir.string() +
+                            ": its certificate, key, governance or "
+                            "permissions were refused (signed by another "
+                            "CA? expired? tampered with?)"
+                      : ""));
   }
   auto made = std::unique_ptr<DdsParticipant>(new DdsParticipant(participant));
+  if (security) made->identity_ = security->identity;
   made->publisher_ = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   made->subscriber_ =
       participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -93,6 +146,19 @@ DdsParticipant::~DdsParticipant() {
   participant_->delete_contained_entities();
   dds::DomainParticipantFactory::get_instance()->delete_participant(
       participant_);
+}
+
+std::unexpected<Error> DdsParticipant::EndpointRefused(
+    const char* kind, const char* verb, const std::string& topic,
+    const std::string& qos_profile) const {
+  if (identity_) {
+    return MakeError(ErrorCode::kPermissionDenied,
+                     "'" + *identity_ + "' may not " + verb + " '" + topic +
+                         "' (its signed permissions do not allow it)");
+  }
+  return MakeError(ErrorCode::kInternal,
+                   std::string("cannot create a dds ") + kind + " on '" +
+                       topic + "' with profile '" + qos_profile + "'");
 }
 
 Result<dds::Topic*> DdsParticipant::GetTopic(const std::string& name,

@@ -26,6 +26,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "common/base/status.h"
@@ -153,13 +154,25 @@ class DdsReader {
   dds::DataReader* reader_;
 };
 
+// The DDS Security material of one participant, as `remps security init DIR`
+// lays it out: DIR/identity_ca.pem, DIR/permissions_ca.pem,
+// DIR/governance.p7s and DIR/<identity>/{cert.pem,key.pem,permissions.p7s}.
+struct SecurityIdentity {
+  std::filesystem::path dir;
+  std::string identity;  // learner, configurator, monitor, actor-<k>
+};
+
 class DdsParticipant {
  public:
   // Loads `profiles` (once per process) and creates a participant of `profile`
-  // on `domain_id`. Fails naming the file, profile or domain.
+  // on `domain_id`; with `security`, authenticated (PKI-DH), under access
+  // control (the signed governance and permissions) and with the governance's
+  // protection (AES-GCM-GMAC). Fails naming the file, profile, domain, or the
+  // security file that is missing or refused.
   static Result<std::unique_ptr<DdsParticipant>> Create(
       uint32_t domain_id, const std::filesystem::path& profiles,
-      const std::string& profile);
+      const std::string& profile,
+      const std::optional<SecurityIdentity>& security = std::nullopt);
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;
@@ -176,11 +189,8 @@ class DdsParticipant {
     auto matches = std::make_unique<ReaderMatches>();
     dds::DataWriter* writer = publisher_->create_datawriter_with_profile(
         t, qos_profile, matches.get(), dds::StatusMask::publication_matched());
-    if (writer == nullptr) {
-      return MakeError(ErrorCode::kInternal, "cannot create a dds writer on '" +
-                                                 topic + "' with profile '" +
-                                                 qos_profile + "'");
-    }
+    if (writer == nullptr)
+      return EndpointRefused("writer", "publish", topic, qos_profile);
     return std::make_unique<DdsWriter<typename PubSub::type>>(
         publisher_, writer, std::move(matches));
   }
@@ -191,11 +201,8 @@ class DdsParticipant {
     REMPS_ASSIGN_OR_RETURN(dds::Topic * t, GetTopic(topic, new PubSub()));
     dds::DataReader* reader =
         subscriber_->create_datareader_with_profile(t, qos_profile);
-    if (reader == nullptr) {
-      return MakeError(ErrorCode::kInternal, "cannot create a dds reader on '" +
-                                                 topic + "' with profile '" +
-                                                 qos_profile + "'");
-    }
+    if (reader == nullptr)
+      return EndpointRefused("reader", "subscribe to", topic, qos_profile);
     return std::make_unique<DdsReader<typename PubSub::type>>(subscriber_,
                                                               reader);
   }
@@ -203,6 +210,11 @@ class DdsParticipant {
  private:
   explicit DdsParticipant(dds::DomainParticipant* participant);
 
+  // The error of a writer or reader Fast DDS would not create: with security,
+  // most likely what the identity's permissions do not allow.
+  std::unexpected<Error> EndpointRefused(const char* kind, const char* verb,
+                                         const std::string& topic,
+                                         const std::string& qos_profile) const;
   // The topic of that name, created (and its type registered) on first use.
   // Takes ownership of `type`.
   Result<dds::Topic*> GetTopic(const std::string& name,
@@ -212,6 +224,7 @@ class DdsParticipant {
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, dds::Topic*> topics_;
+  std::optional<std::string> identity_;  // with security: who this is
 };
 
 }  // namespace remps

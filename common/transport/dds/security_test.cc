@@ -1,0 +1,209 @@
+// DDS Security with the material `remps security init` makes: an authenticated
+// learner's parameters reach an authenticated actor; an actor's identity may
+// not publish parameters, assignments or applied configurations (so a
+// compromised actor cannot steer θ or ω); a participant without certificates,
+// or with material of another CA, a wrong key or tampered permissions, cannot
+// take part. Each case on a domain of its own, over shared memory.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "common/base/status_matchers.h"
+#include "common/transport/dds/conversions.h"
+#include "common/transport/dds/dds_participant.h"
+#include "common/transport/dds/remps_bus.h"
+#include "remps_topics.h"
+#include "remps_topicsPubSubTypes.h"
+#include "tests/test_domain.h"
+
+namespace remps {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+template <typename Predicate>
+bool WaitUntil(Predicate done, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(10ms);
+  }
+  return true;
+}
+
+class SecurityTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() /
+            ("remps_security_test_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    // Two independent sets of material: the run's, and an outsider's.
+    for (const char* name : {"run", "other"}) {
+      const std::string command = std::string("bash ") + REMPS_SECURITY_SCRIPT +
+                                  " init " + (root_ / name).string() +
+                                  " --actors 1 > /dev/null";
+      ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    }
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+
+  Result<std::unique_ptr<DdsParticipant>> Join(const std::string& identity,
+                                               const fs::path& dir = root_ /
+                                                                     "run") {
+    return DdsParticipant::Create(
+        domain_, REMPS_DDS_PROFILES, "remps_shm",
+        SecurityIdentity{.dir = dir, .identity = identity});
+  }
+
+  static fs::path root_;
+  const uint32_t domain_ = static_cast<uint32_t>(ReserveTestDomain());
+};
+fs::path SecurityTest::root_;
+
+wire::ParameterUpdate Parameters() {
+  wire::ParameterUpdate update;
+  ToWire(ParameterMessage{.run_id = "sec", .version = 3, .theta = {0.5, -1}},
+         update);
+  return update;
+}
+
+TEST_F(SecurityTest, KeysArePrivateAndTheMaterialIsComplete) {
+  const fs::path dir = root_ / "run";
+  for (const char* identity :
+       {"learner", "configurator", "monitor", "actor-0"}) {
+    const auto key = dir / identity / "key.pem";
+    ASSERT_TRUE(fs::exists(key)) << key;
+    EXPECT_EQ(fs::status(key).permissions() & fs::perms::all,
+              fs::perms::owner_read | fs::perms::owner_write)
+        << key;
+    EXPECT_TRUE(fs::exists(dir / identity / "permissions.p7s"));
+  }
+  EXPECT_EQ(
+      fs::status(dir / "ca" / "identity_ca.key").permissions() & fs::perms::all,
+      fs::perms::owner_read | fs::perms::owner_write);
+  // add-actor extends the material; an existing identity is not overwritten.
+  const std::string add = std::string("bash ") + REMPS_SECURITY_SCRIPT +
+                          " add-actor " + dir.string() + " 7 > /dev/null";
+  EXPECT_EQ(std::system(add.c_str()), 0);
+  EXPECT_TRUE(fs::exists(dir / "actor-7" / "cert.pem"));
+  EXPECT_NE(std::system(add.c_str()), 0);
+}
+
+TEST_F(SecurityTest, AuthenticatedRolesExchangeData) {
+  auto learner = Join("learner");
+  auto actor = Join("actor-0");
+  ASSERT_TRUE(learner.has_value()) << learner.error().message();
+  ASSERT_TRUE(actor.has_value()) << actor.error().message();
+  auto writer = (*learner)->CreateWriter<wire::ParameterUpdatePubSubType>(
+      topics::kParameters, topics::kLatestProfile);
+  auto reader = (*actor)->CreateReader<wire::ParameterUpdatePubSubType>(
+      topics::kParameters, topics::kLatestProfile);
+  ASSERT_TRUE(writer.has_value()) << writer.error().message();
+  ASSERT_TRUE(reader.has_value()) << reader.error().message();
+  ASSERT_TRUE(
+      WaitUntil([&] { return (*writer)->matched_readers() == 1; }, 20s));
+  ASSERT_TRUE((*writer)->Write(Parameters()).has_value());
+  wire::ParameterUpdate got;
+  EXPECT_TRUE(WaitUntil([&] { return (*reader)->Take(got); }, 10s));
+  EXPECT_EQ(got.version(), 3u);
+}
+
+TEST_F(SecurityTest, AnActorCannotSteerThetaOrOmega) {
+  auto actor = Join("actor-0");
+  ASSERT_TRUE(actor.has_value()) << actor.error().message();
+  EXPECT_THAT((*actor)->CreateWriter<wire::ParameterUpdatePubSubType>(
+                  topics::kParameters, topics::kLatestProfile),
+              HasError(ErrorCode::kPermissionDenied,
+                       "'actor-0' may not publish 'remps_parameters'"));
+  EXPECT_THAT((*actor)->CreateWriter<wire::WorkAssignmentPubSubType>(
+                  topics::kAssignments, topics::kCommandProfile),
+              HasError(ErrorCode::kPermissionDenied));
+  EXPECT_THAT((*actor)->CreateWriter<wire::AppliedConfigurationPubSubType>(
+                  topics::kConfigurations, topics::kLatestProfile),
+              HasError(ErrorCode::kPermissionDenied));
+  // What an actor does is allowed.
+  EXPECT_TRUE((*actor)
+                  ->CreateWriter<wire::TransitionBatchPubSubType>(
+                      topics::kTransitions, topics::kStreamProfile)
+                  .has_value());
+  // The monitor only reads.
+  auto monitor = Join("monitor");
+  ASSERT_TRUE(monitor.has_value()) << monitor.error().message();
+  EXPECT_THAT((*monitor)->CreateWriter<wire::ProcessReportPubSubType>(
+                  topics::kStatus, topics::kCommandProfile),
+              HasError(ErrorCode::kPermissionDenied));
+  EXPECT_TRUE((*monitor)
+                  ->CreateReader<wire::ProcessReportPubSubType>(
+                      topics::kStatus, topics::kCommandProfile)
+                  .has_value());
+}
+
+TEST_F(SecurityTest, AParticipantWithoutCertificatesNeverMatches) {
+  auto learner = Join("learner");
+  ASSERT_TRUE(learner.has_value()) << learner.error().message();
+  auto writer = (*learner)->CreateWriter<wire::ParameterUpdatePubSubType>(
+      topics::kParameters, topics::kLatestProfile);
+  ASSERT_TRUE(writer.has_value());
+  auto stranger =
+      DdsParticipant::Create(domain_, REMPS_DDS_PROFILES, "remps_shm");
+  ASSERT_TRUE(stranger.has_value());
+  auto reader = (*stranger)->CreateReader<wire::ParameterUpdatePubSubType>(
+      topics::kParameters, topics::kLatestProfile);
+  ASSERT_TRUE(reader.has_value());
+  // A secured actor matches within the bound; the stranger never does.
+  auto actor = Join("actor-0");
+  ASSERT_TRUE(actor.has_value());
+  auto actor_reader = (*actor)->CreateReader<wire::ParameterUpdatePubSubType>(
+      topics::kParameters, topics::kLatestProfile);
+  ASSERT_TRUE(
+      WaitUntil([&] { return (*writer)->matched_readers() >= 1; }, 20s));
+  ASSERT_TRUE((*writer)->Write(Parameters()).has_value());
+  wire::ParameterUpdate got;
+  ASSERT_TRUE(WaitUntil([&] { return (*actor_reader)->Take(got); }, 10s));
+  EXPECT_EQ((*writer)->matched_readers(), 1u);
+  EXPECT_FALSE((*reader)->Take(got));
+}
+
+TEST_F(SecurityTest, ForeignWrongOrTamperedMaterialCannotJoin) {
+  // A certificate of another CA against this run's CAs.
+  const fs::path mixed = root_ / "mixed";
+  fs::remove_all(mixed);
+  fs::copy(root_ / "run", mixed, fs::copy_options::recursive);
+  constexpr auto kReplace =
+      fs::copy_options::recursive | fs::copy_options::overwrite_existing;
+  fs::copy(root_ / "other" / "actor-0", mixed / "actor-0", kReplace);
+  EXPECT_THAT(Join("actor-0", mixed), HasError(ErrorCode::kPermissionDenied));
+  // The right certificate with another key.
+  fs::copy(root_ / "run" / "actor-0", mixed / "actor-0", kReplace);
+  fs::copy_file(root_ / "other" / "actor-0" / "key.pem",
+                mixed / "actor-0" / "key.pem",
+                fs::copy_options::overwrite_existing);
+  EXPECT_THAT(Join("actor-0", mixed), HasError(ErrorCode::kPermissionDenied));
+  // Permissions edited after signing: an actor granting itself the parameters.
+  fs::copy(root_ / "run" / "actor-0", mixed / "actor-0", kReplace);
+  {
+    std::ifstream in(mixed / "actor-0" / "permissions.p7s");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const size_t at = text.find("remps_transitions");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, std::string("remps_transitions").size(),
+                 "remps_parameters");
+    std::ofstream(mixed / "actor-0" / "permissions.p7s") << text;
+  }
+  EXPECT_THAT(Join("actor-0", mixed), HasError(ErrorCode::kPermissionDenied));
+  // An identity the material does not have.
+  EXPECT_THAT(Join("actor-5"),
+              HasError(ErrorCode::kNotFound, "remps security add-actor"));
+  fs::remove_all(mixed);
+}
+
+}  // namespace
+}  // namespace remps
