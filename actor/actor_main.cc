@@ -99,9 +99,12 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
   (void)InitLogging("remps-actor-" + std::to_string(flags.actor_id), "info");
   auto core = ActorCore::Create(config, flags.run_id, flags.actor_id);
   if (!core) return Fail(core.error().ToString(), kExitFailure);
-  auto bus = ConnectDdsBus({.domain_id = flags.bus.domain,
-                            .profiles = flags.bus.profiles,
-                            .participant_profile = flags.bus.profile});
+  auto bus =
+      ConnectDdsBus({.domain_id = flags.bus.domain,
+                     .profiles = flags.bus.profiles,
+                     .participant_profile = flags.bus.profile,
+                     .security_dir = flags.bus.security,
+                     .identity = "actor-" + std::to_string(flags.actor_id)});
   if (!bus) return Fail(bus.error().ToString(), kExitFailure);
   auto role = ActorRole::Create(
       **bus, std::move(*core),

@@ -60,7 +60,9 @@ int RunConfigurator(int argc, char** argv) {
   if (!history) return Fail(history.error().ToString(), kExitFailure);
   auto bus = ConnectDdsBus({.domain_id = flags.bus.domain,
                             .profiles = flags.bus.profiles,
-                            .participant_profile = flags.bus.profile});
+                            .participant_profile = flags.bus.profile,
+                            .security_dir = flags.bus.security,
+                            .identity = "configurator"});
   if (!bus) return Fail(bus.error().ToString(), kExitFailure);
   const auto omega = (*env)->configuration();
   auto role = ConfiguratorRole::Create(
@@ -90,5 +92,6 @@ int RunConfigurator(int argc, char** argv) {
 }  // namespace remps
 
 int main(int argc, char** argv) {
-  return remps::GuardedMain("remps-configurator", remps::RunConfigurator, argc, argv);
+  return remps::GuardedMain("remps-configurator", remps::RunConfigurator, argc,
+                            argv);
 }

@@ -54,10 +54,9 @@ void AnnounceTheEnd(Publisher<ProcessReport>& reports,
                     Publisher<ParameterMessage>& parameters,
                     const std::string& run_id, const std::string& how) {
   // Actors hear it on the parameters topic, which keeps it for late joiners.
-  if (!PublishWithRetry(parameters,
-                        ParameterMessage{.run_id = run_id, .run_ended = true},
-                        "the run's end", [] { return false; },
-                        std::chrono::seconds(5)) ||
+  if (!PublishWithRetry(
+          parameters, ParameterMessage{.run_id = run_id, .run_ended = true},
+          "the run's end", [] { return false; }, std::chrono::seconds(5)) ||
       !parameters.WaitForAcknowledgments(std::chrono::seconds(2))) {
     spdlog::warn("not every actor acknowledged the run's end");
   }
@@ -65,11 +64,13 @@ void AnnounceTheEnd(Publisher<ProcessReport>& reports,
                            .role = ProcessReport::Role::kLearner,
                            .run_ended = true,
                            .message = how};
-  if (!PublishWithRetry(reports, last, "the run's end",
-                        [] { return false; }, std::chrono::seconds(5)) ||
+  if (!PublishWithRetry(
+          reports, last, "the run's end", [] { return false; },
+          std::chrono::seconds(5)) ||
       !reports.WaitForAcknowledgments(std::chrono::seconds(2))) {
-    spdlog::warn("not every role acknowledged the run's end; they stop when "
-                 "they find the learner gone");
+    spdlog::warn(
+        "not every role acknowledged the run's end; they stop when "
+        "they find the learner gone");
   }
   spdlog::info("run {} ended: {}", run_id, how);
 }
@@ -91,7 +92,9 @@ int RunLearner(int argc, char** argv) {
   (void)InitLogging("remps-learner", "info");
   auto bus = ConnectDdsBus({.domain_id = flags.bus.domain,
                             .profiles = flags.bus.profiles,
-                            .participant_profile = flags.bus.profile});
+                            .participant_profile = flags.bus.profile,
+                            .security_dir = flags.bus.security,
+                            .identity = "learner"});
   if (!bus) {
     std::fprintf(stderr, "remps-learner: %s\n", bus.error().message().c_str());
     return kExitFailure;
@@ -116,9 +119,8 @@ int RunLearner(int argc, char** argv) {
       {.run_dir = flags.run_dir,
        .make_sampler = [&](const ConfMdp& env, const Policy&,
                            uint64_t) -> Result<std::unique_ptr<Sampler>> {
-         REMPS_ASSIGN_OR_RETURN(
-             auto sampler,
-             DistributedSampler::Create(**bus, options, env.spec()));
+         REMPS_ASSIGN_OR_RETURN(auto sampler, DistributedSampler::Create(
+                                                  **bus, options, env.spec()));
          return std::unique_ptr<Sampler>(std::move(sampler));
        },
        .resume = flags.resume,
@@ -129,9 +131,10 @@ int RunLearner(int argc, char** argv) {
            }});
   WriteBatchAccounting(flags.run_dir, *options.accounting);
   AnnounceTheEnd(**reports, **last_parameters, flags.run_id,
-                 outcome               ? "done"
-                 : ShutdownRequested() ? "stopped: " + ShutdownReason()
-                                       : "failed: " + outcome.error().message());
+                 outcome ? "done"
+                 : ShutdownRequested()
+                     ? "stopped: " + ShutdownReason()
+                     : "failed: " + outcome.error().message());
   if (!outcome) {
     std::fprintf(stderr, "remps-learner: %s\n",
                  outcome.error().ToString().c_str());

@@ -106,6 +106,10 @@ void AddBusFlags(CLI::App& app, BusFlags& flags, bool required) {
   app.add_option("--profile", flags.profile,
                  "participant profile: remps_shm (one machine) or remps_udp "
                  "(several, docs/operations.md)");
+  app.add_option("--security", flags.security,
+                 "DDS Security: the directory remps security init made (this "
+                 "process takes its role's identity in it; docs/security.md)")
+      ->check(CLI::ExistingDirectory);
 }
 
 int GuardedMain(std::string_view program, int (*body)(int, char**), int argc,

@@ -42,8 +42,10 @@ std::optional<int> Parse(CLI::App& app, int argc, const char* const* argv);
 // and `remps monitor` take them.
 struct BusFlags {
   uint32_t domain = 0;
-  std::string profiles;  // the DDS XML profile file
+  std::string profiles;               // the DDS XML profile file
   std::string profile = "remps_shm";  // its participant profile
+  // DDS Security: the directory `remps security init` made; empty: none.
+  std::string security;
 };
 // Adds --domain and --profiles (required when `required`) and --profile.
 void AddBusFlags(CLI::App& app, BusFlags& flags, bool required = true);

@@ -13,6 +13,8 @@ Status WriteBusFile(const std::filesystem::path& run_dir, const BusAddress& a) {
   out << "domain " << a.domain_id << "\nprofiles " << a.profiles.string()
       << "\nparticipant_profile " << a.participant_profile << "\nrun_id "
       << a.run_id << "\n";
+  if (!a.security_dir.empty())
+    out << "security " << a.security_dir.string() << "\n";
   if (!out)
     return IoError("cannot write '" + (run_dir / "bus.txt").string() + "'");
   return OkStatus();
@@ -39,7 +41,8 @@ Result<BusAddress> ReadBusFile(const std::filesystem::path& run_dir) {
   }
   BusAddress address{.profiles = values["profiles"],
                      .participant_profile = values["participant_profile"],
-                     .run_id = values["run_id"]};
+                     .run_id = values["run_id"],
+                     .security_dir = values["security"]};
   const std::optional<uint64_t> domain = ParseUnsigned(values["domain"]);
   if (!domain || *domain > 232) {
     return InvalidArgumentError("'" + path.string() + "' has a bad domain '" +

@@ -19,6 +19,8 @@ struct BusAddress {
   std::filesystem::path profiles;
   std::string participant_profile;
   std::string run_id;
+  // DDS Security material of a secured run (absolute); empty: not secured.
+  std::filesystem::path security_dir;
 };
 
 Status WriteBusFile(const std::filesystem::path& run_dir,

@@ -83,8 +83,30 @@ constexpr int kExporterLingerSeconds = 3;
 
 // Creates the run directory (refusing one that holds a run unless resuming)
 // and writes the config the processes read; returns its path.
+// With security, every process needs its identity in the material.
+Status CheckIdentities(const LaunchOptions& options) {
+  if (options.security_dir.empty()) return OkStatus();
+  std::vector<std::string> identities = {"learner", "configurator"};
+  if (!options.prometheus.empty()) identities.push_back("monitor");
+  for (int a = 0; a < options.actors; ++a)
+    identities.push_back("actor-" + std::to_string(a));
+  for (const std::string& identity : identities) {
+    if (!std::filesystem::exists(options.security_dir / identity /
+                                 "cert.pem")) {
+      return NotFoundError(
+          "no identity '" + identity + "' in " + options.security_dir.string() +
+          (identity.rfind("actor-", 0) == 0
+               ? " (remps security add-actor " + options.security_dir.string() +
+                     " " + identity.substr(6) + ")"
+               : " (made by remps security init?)"));
+    }
+  }
+  return OkStatus();
+}
+
 Result<std::filesystem::path> PrepareRunDirectory(
     const LaunchOptions& options) {
+  REMPS_RETURN_IF_ERROR(CheckIdentities(options));
   std::error_code error;
   std::filesystem::create_directories(options.run_dir, error);
   if (error) {
@@ -124,12 +146,16 @@ Processes StartProcesses(const LaunchOptions& options,
                          const std::filesystem::path& config_path,
                          const std::string& run_id) {
   const std::filesystem::path bin = ExecutableDir();
-  const std::vector<std::string> common = {
+  std::vector<std::string> common = {
       "--config",   config_path.string(),
       "--run-id",   run_id,
       "--domain",   std::to_string(options.domain_id),
       "--profiles", options.profiles.string(),
       "--profile",  options.participant_profile};
+  if (!options.security_dir.empty()) {
+    common.push_back("--security");
+    common.push_back(options.security_dir.string());
+  }
   auto with = [&](std::string exe, std::vector<std::string> extra) {
     std::vector<std::string> argv = {(bin / exe).string()};
     argv.insert(argv.end(), common.begin(), common.end());
@@ -270,7 +296,8 @@ int LaunchDistributedRun(const LaunchOptions& options) {
       options.run_dir, {.domain_id = options.domain_id,
                         .profiles = options.profiles,
                         .participant_profile = options.participant_profile,
-                        .run_id = run_id});
+                        .run_id = run_id,
+                        .security_dir = options.security_dir});
   if (!bus_written) {
     std::fprintf(stderr, "remps run: %s\n",
                  bus_written.error().message().c_str());

@@ -29,6 +29,9 @@ struct LaunchOptions {
   // Non-empty: `remps monitor RUN_DIR --prometheus ADDR:PORT` runs with the
   // run and exports its metrics.
   std::string prometheus;
+  // Non-empty: DDS Security with the material `remps security init` made
+  // there; every process takes its role's identity.
+  std::filesystem::path security_dir;
 };
 
 // Returns the process exit status: the learner's, or 130 when interrupted.

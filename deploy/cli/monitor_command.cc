@@ -115,6 +115,7 @@ Status WaitForBus(MonitorOptions& options, const BusFlags& flags,
   if (domain_given) options.bus.domain_id = flags.domain;
   if (!flags.profiles.empty()) options.bus.profiles = flags.profiles;
   if (!flags.profile.empty()) options.bus.participant_profile = flags.profile;
+  if (!flags.security.empty()) options.bus.security_dir = flags.security;
   if (!run_id.empty()) options.bus.run_id = run_id;
   return OkStatus();
 }
@@ -204,7 +205,9 @@ int MonitorCommand(const std::vector<std::string>& args) {
   auto bus =
       ConnectDdsBus({.domain_id = options.bus.domain_id,
                      .profiles = options.bus.profiles,
-                     .participant_profile = options.bus.participant_profile});
+                     .participant_profile = options.bus.participant_profile,
+                     .security_dir = options.bus.security_dir,
+                     .identity = "monitor"});
   if (!bus) return Fail(bus.error().message());
   auto reader = (*bus)->SubscribeReports();
   if (!reader) return Fail(reader.error().message());

@@ -79,6 +79,7 @@ struct RunFlags {
   int actors = DefaultActors();
   std::optional<uint32_t> domain;
   std::string prometheus;
+  std::string security;
 };
 
 void AddRunFlags(CLI::App& app, RunFlags& flags) {
@@ -109,6 +110,10 @@ void AddRunFlags(CLI::App& app, RunFlags& flags) {
       ->check([](const std::string& name) {
         return name.empty() ? std::string("must not be empty") : "";
       });
+  app.add_option("--security", flags.security,
+                 "DDS Security: the material remps security init made in this "
+                 "directory (docs/security.md)")
+      ->check(CLI::ExistingDirectory);
   app.add_option(
          "--prometheus", flags.prometheus,
          "export the run's metrics for Prometheus on ADDR:PORT "
@@ -145,7 +150,15 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
       .actors = flags.actors,
       .participant_profile = flags.profile,
       .resume = !flags.resume.empty(),
-      .prometheus = flags.prometheus};
+      .prometheus = flags.prometheus,
+      .security_dir = flags.security.empty()
+                          ? std::filesystem::path()
+                          : std::filesystem::absolute(flags.security)};
+  if (!command.security_dir.empty() && command.actors == 0) {
+    return InvalidArgumentError(
+        "--security secures the processes of a distributed run; give "
+        "--actors 1 or more");
+  }
   if (!command.prometheus.empty() && command.actors == 0) {
     return InvalidArgumentError(
         "--prometheus exports what the processes of a distributed run report; "
@@ -174,7 +187,8 @@ int ExecuteRunCommand(const RunCommand& command) {
          .profiles = command.profiles,
          .participant_profile = command.participant_profile,
          .resume = command.resume,
-         .prometheus = command.prometheus});
+         .prometheus = command.prometheus,
+         .security_dir = command.security_dir});
   }
   std::printf("remps run: %s -> %s\n", command.config.name().c_str(),
               command.run_dir.c_str());

@@ -30,6 +30,8 @@ struct RunCommand {
   bool resume = false;  // --resume DIR: continue the run in DIR
   // --prometheus ADDR:PORT: export the run's metrics (remps monitor).
   std::string prometheus;
+  // --security DIR: DDS Security with that material (remps security init).
+  std::filesystem::path security_dir;
   bool help_shown = false;  // --help or --version: nothing to run
 };
 

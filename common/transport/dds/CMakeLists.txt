@@ -31,6 +31,11 @@ remps_process_test(NAME rogue_batch_test
   SRCS rogue_batch_test.cc
   DEPS remps::transport::dds remps::idl::dds)
 
+# A secured run against a participant without certificates.
+remps_process_test(NAME secure_run_test
+  SRCS secure_run_test.cc
+  DEPS remps::transport::dds remps::idl::dds)
+
 remps_benchmark(NAME transport_benchmark
   SRCS transport_benchmark.cc
   DEPS remps::transport::dds remps::idl::dds remps::rollout remps::cmdp
