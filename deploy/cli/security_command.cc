@@ -29,9 +29,10 @@ int SecurityCommand(const std::vector<std::string>& args) {
   init->add_option("--actors", actors, "actor identities to make")
       ->required()
       ->check(CLI::Range(0u, 256u));
-  init->add_option("--protection", protection,
-                   "encrypt (default) or sign: data authenticated but sent in "
-                   "the clear")
+  init->add_option(
+          "--protection", protection,
+          "encrypt (default) or sign (authenticated, sent in the clear; "
+          "does not start a run yet, docs/security.md)")
       ->check(CLI::IsMember({"encrypt", "sign"}));
   CLI::App* add = app.add_subcommand(
       "add-actor", "add the identity of actor K to the material in DIR");
