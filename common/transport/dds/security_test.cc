@@ -20,6 +20,7 @@
 #include "common/transport/dds/remps_bus.h"
 #include "remps_topics.h"
 #include "remps_topicsPubSubTypes.h"
+#include "tests/run_files.h"
 #include "tests/test_domain.h"
 
 namespace remps {
@@ -27,16 +28,6 @@ namespace {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-
-template <typename Predicate>
-bool WaitUntil(Predicate done, std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(10ms);
-  }
-  return true;
-}
 
 class SecurityTest : public ::testing::Test {
  protected:
@@ -108,11 +99,10 @@ TEST_F(SecurityTest, AuthenticatedRolesExchangeData) {
       topics::kParameters, topics::kLatestProfile);
   ASSERT_TRUE(writer.has_value()) << writer.error().message();
   ASSERT_TRUE(reader.has_value()) << reader.error().message();
-  ASSERT_TRUE(
-      WaitUntil([&] { return (*writer)->matched_readers() == 1; }, 20s));
+  ASSERT_TRUE(WaitFor([&] { return (*writer)->matched_readers() == 1; }, 20s));
   ASSERT_TRUE((*writer)->Write(Parameters()).has_value());
   wire::ParameterUpdate got;
-  EXPECT_TRUE(WaitUntil([&] { return (*reader)->Take(got); }, 10s));
+  EXPECT_TRUE(WaitFor([&] { return (*reader)->Take(got); }, 10s));
   EXPECT_EQ(got.version(), 3u);
 }
 
@@ -163,11 +153,10 @@ TEST_F(SecurityTest, AParticipantWithoutCertificatesNeverMatches) {
   ASSERT_TRUE(actor.has_value());
   auto actor_reader = (*actor)->CreateReader<wire::ParameterUpdatePubSubType>(
       topics::kParameters, topics::kLatestProfile);
-  ASSERT_TRUE(
-      WaitUntil([&] { return (*writer)->matched_readers() >= 1; }, 20s));
+  ASSERT_TRUE(WaitFor([&] { return (*writer)->matched_readers() >= 1; }, 20s));
   ASSERT_TRUE((*writer)->Write(Parameters()).has_value());
   wire::ParameterUpdate got;
-  ASSERT_TRUE(WaitUntil([&] { return (*actor_reader)->Take(got); }, 10s));
+  ASSERT_TRUE(WaitFor([&] { return (*actor_reader)->Take(got); }, 10s));
   EXPECT_EQ((*writer)->matched_readers(), 1u);
   EXPECT_FALSE((*reader)->Take(got));
 }
