@@ -52,6 +52,15 @@ foreach(dir ${REMPS_DATA_DIRS})
        ${PROJECT_BINARY_DIR}/share/remps/${dir} SYMBOLIC)
 endforeach()
 
+# An installation has the same layout (GNUInstallDirs: bin/, share/remps/), so
+# every executable finds its data relative to where it is installed.
+include(GNUInstallDirs)
+foreach(dir ${REMPS_DATA_DIRS})
+  install(DIRECTORY deploy/${dir} DESTINATION ${CMAKE_INSTALL_DATADIR}/remps
+          USE_SOURCE_PERMISSIONS)
+endforeach()
+include(cmake/Packaging.cmake)
+
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(actor)

@@ -59,6 +59,7 @@ function(remps_binary)
   target_compile_options(${ARG_NAME} PRIVATE ${REMPS_WARNINGS})
   set_target_properties(${ARG_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                ${PROJECT_BINARY_DIR}/bin)
+  install(TARGETS ${ARG_NAME} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
 # remps_benchmark(NAME name SRCS ... [DEPS ...])

@@ -7,6 +7,11 @@ if(REMPS_BUILD_TESTS)
   add_test(NAME TransportBoundary.EachKindOfLeakIsCaught
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_transport_boundary_test.sh)
 
+  # The .deb, extracted into a temporary root, runs on its own.
+  add_test(NAME Package.TheDebRunsFromAnExtractedRoot
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(Package.TheDebRunsFromAnExtractedRoot PROPERTIES RUN_SERIAL TRUE)
+
   # The shipped Prometheus files (deploy/prometheus): configs and rules parse, the
   # alerts fire when, and only when, they should.
   find_program(PROMTOOL promtool REQUIRED)

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# The installable package works on its own: cpack builds remps_<version>_<arch>.deb
+# from BUILD_DIR, the test extracts it into a temporary root (dpkg-deb -x, nothing is
+# installed on this machine) and runs `remps demo` and a short distributed `remps run`
+# from there, with no source or build tree in reach: every executable must find its
+# data relative to where it is installed. The run uses a DDS domain no other test
+# holds and shared memory only; everything is removed at the end.
+#
+#   deploy/package_test.sh BUILD_DIR
+set -euo pipefail
+build=$(realpath "$1")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "package_test: $*" >&2; exit 1; }
+
+(cd "$build" && cpack -B "$work/pkg" > "$work/cpack.log" 2>&1) ||
+  { cat "$work/cpack.log" >&2; fail "cpack failed"; }
+deb=$(ls "$work"/pkg/remps_*.deb)
+dpkg-deb --info "$deb" | grep -q "Depends:.*libfastrtps" || fail "$deb declares no Fast DDS dependency"
+dpkg-deb -x "$deb" "$work/root"
+for exe in remps remps-learner remps-actor remps-configurator; do
+  [ -x "$work/root/usr/bin/$exe" ] || fail "$exe is not in the package"
+done
+for data in dds/profiles.xml configs/chain_remps.txt security/remps-security.sh prometheus/alerts.yml; do
+  [ -f "$work/root/usr/share/remps/$data" ] || fail "share/remps/$data is not in the package"
+done
+
+# Run from a directory of its own, with the source and build trees out of sight.
+mkdir "$work/cwd"
+cd "$work/cwd"
+remps="$work/root/usr/bin/remps"
+"$remps" demo --transitions 2000 > demo.log 2>&1 || { cat demo.log >&2; fail "remps demo failed"; }
+grep -q "exact J 2.3456" demo.log || { cat demo.log >&2; fail "remps demo printed no chain result"; }
+
+# A domain no other test holds (tests/test_domain.h's lock files).
+locks="${TMPDIR:-/tmp}/remps-test-domains"
+mkdir -p "$locks"
+domain=""
+for d in $(seq 10 232); do
+  exec {lock}> "$locks/$d.lock"
+  if flock -n "$lock"; then domain=$d; break; fi
+  exec {lock}>&-
+done
+[ -n "$domain" ] || fail "no free DDS domain"
+timeout 120 "$remps" run "$work/root/usr/share/remps/configs/chain_remps.txt" --actors 1 \
+  --set iterations=3 --out run --domain "$domain" > run.log 2>&1 ||
+  { cat run.log >&2; fail "remps run from the package failed"; }
+rows=$(($(wc -l < run/metrics.csv) - 1))
+[ "$rows" -eq 3 ] || fail "the run wrote $rows iterations, not 3"
+echo "package_test: $(basename "$deb") runs from an extracted root"
