@@ -9,6 +9,7 @@
 
 #include "common/base/logging.h"
 #include "common/base/process.h"
+#include "common/cli/bus_file.h"
 #include "common/cli/command_line.h"
 #include "common/config/experiment_config.h"
 #include "common/transport/dds/dds_bus.h"
@@ -97,6 +98,24 @@ int RunLearner(int argc, char** argv) {
                             .identity = "learner"});
   if (!bus) {
     std::fprintf(stderr, "remps-learner: %s\n", bus.error().message().c_str());
+    return kExitFailure;
+  }
+  // Where the run meets, for `remps monitor RUN_DIR` — a run started by hand
+  // has no launcher to write it.
+  std::error_code made;
+  std::filesystem::create_directories(flags.run_dir, made);
+  const Status bus_written = WriteBusFile(
+      flags.run_dir,
+      {.domain_id = flags.bus.domain,
+       .profiles = std::filesystem::absolute(flags.bus.profiles),
+       .participant_profile = flags.bus.profile,
+       .run_id = flags.run_id,
+       .security_dir = flags.bus.security.empty()
+                           ? std::filesystem::path()
+                           : std::filesystem::absolute(flags.bus.security)});
+  if (!bus_written) {
+    std::fprintf(stderr, "remps-learner: %s\n",
+                 bus_written.error().message().c_str());
     return kExitFailure;
   }
   // Kept for the whole run, so that the last word below reaches every role.

@@ -144,6 +144,14 @@ TEST_F(LifetimeTest, ASecondActorUnderATakenIdIsToldToExit) {
       root_ / "learner.log");
   ASSERT_TRUE(WaitFor([&] { return Rows(run / "metrics.csv") >= 2; }, 60s))
       << Read(root_ / "learner.log");
+  // Started by hand, the run is still found from its directory: the learner
+  // wrote bus.txt.
+  const auto [view, monitor_status] =
+      Capture("timeout 60 " + bin_ + "/remps monitor " + run.string() +
+              " --once --timeout 20 2>&1");
+  EXPECT_EQ(monitor_status, 0) << view;
+  EXPECT_NE(view.find("run twice-1"), std::string::npos) << view;
+  EXPECT_NE(view.find("configurator  version"), std::string::npos) << view;
   const pid_t second =
       Start(with("remps-actor", {"--actor-id", "0"}), root_ / "second.log");
   const int status = WaitForExit(second, 60s);

@@ -1,9 +1,10 @@
 find_package(CLI11 REQUIRED)
 
-# Command-line parsing shared by every executable (CLI11).
+# Command-line parsing shared by every executable (CLI11), and RUN_DIR/bus.txt:
+# where a run's processes meet.
 remps_library(NAME remps_cli
-  SRCS command_line.cc
-  HDRS command_line.h
+  SRCS command_line.cc bus_file.cc
+  HDRS command_line.h bus_file.h
   DEPS remps::base CLI11::CLI11)
 target_compile_definitions(remps_cli PRIVATE
   REMPS_VERSION="${PROJECT_VERSION}")

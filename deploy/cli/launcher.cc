@@ -16,7 +16,7 @@
 #include "common/base/data_dir.h"
 #include "common/base/file_io.h"
 #include "common/base/process.h"
-#include "deploy/cli/bus_file.h"
+#include "common/cli/bus_file.h"
 #include "learner/runner/checkpoint_io.h"
 
 namespace remps {

@@ -13,7 +13,7 @@
 #include "common/cli/command_line.h"
 #include "common/transport/dds/dds_bus.h"
 #include "configurator/approval_box.h"
-#include "deploy/cli/bus_file.h"
+#include "common/cli/bus_file.h"
 #include "deploy/cli/finished_run_view.h"
 #include "deploy/cli/monitor_view.h"
 #include "deploy/monitoring/metrics_endpoint.h"

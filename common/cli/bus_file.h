@@ -1,10 +1,11 @@
 // RUN_DIR/bus.txt: where a distributed run's processes meet — DDS domain,
-// profile file, participant profile and run id — written by `remps run` and
-// read by `remps monitor RUN_DIR`, so that operators need not repeat them.
-// One "key value" per line.
+// profile file, participant profile, run id and the security material —
+// written by `remps run` and by remps-learner (so a run started by hand can be
+// found too), read by `remps monitor RUN_DIR`, so that operators need not
+// repeat them. One "key value" per line; written atomically.
 
-#ifndef REMPS_DEPLOY_CLI_BUS_FILE_H_
-#define REMPS_DEPLOY_CLI_BUS_FILE_H_
+#ifndef REMPS_COMMON_CLI_BUS_FILE_H_
+#define REMPS_COMMON_CLI_BUS_FILE_H_
 
 #include <cstdint>
 #include <filesystem>
@@ -31,4 +32,4 @@ Result<BusAddress> ReadBusFile(const std::filesystem::path& run_dir);
 
 }  // namespace remps
 
-#endif  // REMPS_DEPLOY_CLI_BUS_FILE_H_
+#endif  // REMPS_COMMON_CLI_BUS_FILE_H_

@@ -1,23 +1,22 @@
-#include "deploy/cli/bus_file.h"
+#include "common/cli/bus_file.h"
 
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "common/base/file_io.h"
 #include "common/base/number_list.h"
 
 namespace remps {
 
 Status WriteBusFile(const std::filesystem::path& run_dir, const BusAddress& a) {
-  std::ofstream out(run_dir / "bus.txt", std::ios::trunc);
-  out << "domain " << a.domain_id << "\nprofiles " << a.profiles.string()
-      << "\nparticipant_profile " << a.participant_profile << "\nrun_id "
-      << a.run_id << "\n";
+  std::ostringstream text;
+  text << "domain " << a.domain_id << "\nprofiles " << a.profiles.string()
+       << "\nparticipant_profile " << a.participant_profile << "\nrun_id "
+       << a.run_id << "\n";
   if (!a.security_dir.empty())
-    out << "security " << a.security_dir.string() << "\n";
-  if (!out)
-    return IoError("cannot write '" + (run_dir / "bus.txt").string() + "'");
-  return OkStatus();
+    text << "security " << a.security_dir.string() << "\n";
+  return WriteFileAtomically(run_dir / "bus.txt", text.str());
 }
 
 Result<BusAddress> ReadBusFile(const std::filesystem::path& run_dir) {
