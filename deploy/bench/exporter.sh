@@ -18,25 +18,11 @@ command -v prometheus > /dev/null || { echo "prometheus is missing (deploy/insta
 rm -rf "$out"
 mkdir -p "$out/runs"
 
-# A Prometheus on a free loopback port, scraping the runs under $out/runs.
-port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-cat > "$out/prometheus.yml" <<YML
-global: {scrape_interval: 1s, evaluation_interval: 1s, scrape_timeout: 1s}
-scrape_configs:
-  - job_name: remps
-    honor_labels: true
-    file_sd_configs:
-      - files: ['$(realpath "$out")/runs/prometheus_targets/*.json']
-        refresh_interval: 1s
-YML
-prometheus --config.file="$out/prometheus.yml" --storage.tsdb.path="$out/data" \
-  --web.listen-address="127.0.0.1:$port" --log.level=warn > "$out/prometheus.log" 2>&1 &
-prometheus_pid=$!
+# A Prometheus of its own, scraping the runs under $out/runs.
+source deploy/prometheus/local_prometheus.sh
 trap 'kill $prometheus_pid 2> /dev/null; wait $prometheus_pid 2> /dev/null || true' EXIT
-for _ in $(seq 1 300); do
-  curl -s --max-time 1 "http://127.0.0.1:$port/-/ready" | grep -q Ready && break
-  sleep 0.1
-done
+start_local_prometheus "$out"
+port=$prometheus_port
 query() {
   curl -s --max-time 5 "http://127.0.0.1:$port/api/v1/query" --data-urlencode "query=$1" |
     python3 -c 'import json, sys; r = json.load(sys.stdin)["data"]["result"]; print(r[0]["value"][1] if r else "nan")'

@@ -8,7 +8,7 @@ remps_library(NAME remps_deploy_cli
        sweep_command.cc racing_sweep_command.cc scr_server_command.cc
   HDRS demo.h run_command.h launcher.h aggregate.h plot.h monitor_view.h
        throughput_verdict.h csv_table.h finished_run_view.h
-       security_command.h
+       security_command.h human_number.h
        monitor_command.h model_commands.h
        sweep_command.h racing_sweep_command.h scr_server_command.h
   DEPS remps::config remps::registry remps::rollout remps::learner::runner remps::model

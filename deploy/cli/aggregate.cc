@@ -27,8 +27,7 @@ Result<Series> ReadSeries(const std::filesystem::path& dir,
                          "'");
   }
   // actors.csv has a row per actor and iteration.
-  const bool summed = spec.name == "transitions" || spec.name == "episodes" ||
-                      spec.name == "transitions_per_second";
+  const bool summed = SummedOverActors(spec.name);
   std::map<uint64_t, std::pair<double, size_t>> sums;
   for (size_t r = 0; r < table.rows.size(); ++r) {
     const auto malformed = [&] {
@@ -76,6 +75,11 @@ double StudentT95(size_t dof) {
       2.064, 2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
   if (dof == 0) return NAN;
   return dof < std::size(kTable) ? kTable[dof] : 1.96;
+}
+
+bool SummedOverActors(const std::string& name) {
+  return name == "transitions" || name == "episodes" ||
+         name == "transitions_per_second";
 }
 
 Result<ColumnSpec> ParseColumnSpec(const std::string& text) {

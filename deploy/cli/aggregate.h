@@ -41,6 +41,10 @@ struct ColumnSpec {
 };
 Result<ColumnSpec> ParseColumnSpec(const std::string& text);
 
+// Whether an actors.csv column adds up over the actors (their transitions,
+// episodes and rates) rather than being averaged (shares, versions, ages).
+bool SummedOverActors(const std::string& name);
+
 // Reads `column` of each run and aggregates it per iteration. Fails if a file
 // is missing, lacks the column or has a malformed row, naming the file (and
 // the line).

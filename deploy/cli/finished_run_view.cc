@@ -6,17 +6,11 @@
 #include <map>
 
 #include "deploy/cli/csv_table.h"
+#include "deploy/cli/human_number.h"
 #include "deploy/cli/throughput_verdict.h"
 
 namespace remps {
 namespace {
-
-std::string Human(double value) {
-  if (value >= 1e9) return fmt::format("{:.2f} G", value / 1e9);
-  if (value >= 1e6) return fmt::format("{:.2f} M", value / 1e6);
-  if (value >= 1e3) return fmt::format("{:.1f} k", value / 1e3);
-  return fmt::format("{:.0f}", value);
-}
 
 // The sum of a column over every row.
 Result<double> Sum(const CsvTable& table, const std::string& column) {

@@ -74,6 +74,12 @@ struct Processes {
     if (monitor > 0) all.push_back(monitor);
     return all;
   }
+  // The helpers and the learner.
+  std::vector<pid_t> all() const {
+    std::vector<pid_t> all = helpers();
+    if (learner > 0) all.push_back(learner);
+    return all;
+  }
 };
 
 // How long the exporter goes on after the run's end, so that the next scrape
@@ -261,18 +267,14 @@ int SuperviseUntilTheLearnerEnds(Processes& p) {
       if (done == p.monitor) p.monitor = 0;
       std::erase(p.actors, done);
       if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
-        std::vector<pid_t> all = p.helpers();
-        all.push_back(p.learner);
-        std::erase(all, 0);
+        std::vector<pid_t> all = p.all();
         StopAll(all);
         std::fprintf(stderr, "remps run: the run is stopped\n");
         return 1;
       }
     }
     if (ShutdownRequested()) {
-      std::vector<pid_t> all = p.helpers();
-      all.push_back(p.learner);
-      std::erase(all, 0);
+      std::vector<pid_t> all = p.all();
       StopAll(all);
       std::fprintf(stderr, "remps run: interrupted; every process stopped\n");
       return 130;

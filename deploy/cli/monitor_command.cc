@@ -10,10 +10,10 @@
 
 #include "common/base/file_io.h"
 #include "common/base/process.h"
+#include "common/cli/bus_file.h"
 #include "common/cli/command_line.h"
 #include "common/transport/dds/dds_bus.h"
 #include "configurator/approval_box.h"
-#include "common/cli/bus_file.h"
 #include "deploy/cli/finished_run_view.h"
 #include "deploy/cli/monitor_view.h"
 #include "deploy/monitoring/metrics_endpoint.h"

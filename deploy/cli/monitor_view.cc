@@ -4,22 +4,12 @@
 
 #include <cmath>
 
+#include "common/base/clock.h"
+#include "deploy/cli/human_number.h"
 #include "deploy/cli/throughput_verdict.h"
 
 namespace remps {
 namespace {
-
-double Seconds(MonitorView::Clock::duration d) {
-  return std::chrono::duration<double>(d).count();
-}
-
-// 12.3 M, 456 k, 789: rates and counts at a glance.
-std::string Human(double value) {
-  if (value >= 1e9) return fmt::format("{:.2f} G", value / 1e9);
-  if (value >= 1e6) return fmt::format("{:.2f} M", value / 1e6);
-  if (value >= 1e3) return fmt::format("{:.1f} k", value / 1e3);
-  return fmt::format("{:.0f}", value);
-}
 
 std::string Milliseconds(double seconds) {
   return fmt::format("{:.1f} ms", seconds * 1e3);

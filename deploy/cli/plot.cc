@@ -10,6 +10,7 @@
 
 #include "common/cli/command_line.h"
 #include "deploy/cli/aggregate.h"
+#include "deploy/cli/csv_table.h"
 
 namespace remps {
 namespace {
@@ -19,16 +20,8 @@ constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c",
 
 // The header of the first run's metrics.csv.
 Result<std::vector<std::string>> Header(const std::filesystem::path& run) {
-  std::ifstream in(run / "metrics.csv");
-  std::string line;
-  if (!in || !std::getline(in, line)) {
-    return NotFoundError("'" + (run / "metrics.csv").string() +
-                         "' does not exist or is empty");
-  }
-  std::vector<std::string> names;
-  std::stringstream cells(line);
-  for (std::string cell; std::getline(cells, cell, ',');) names.push_back(cell);
-  return names;
+  REMPS_ASSIGN_OR_RETURN(CsvTable table, ReadCsvTable(run / "metrics.csv"));
+  return std::move(table.names);
 }
 
 std::vector<std::string> DefaultColumns(
@@ -174,11 +167,8 @@ std::string ColumnLabel(const std::string& column) {
     label = "configuration omega_" + name.substr(6);
   if (name.rfind("theta_", 0) == 0)
     label = "policy parameter theta_" + name.substr(6);
-  if (file == "actors.csv") {
-    const bool summed = name == "transitions" || name == "episodes" ||
-                        name == "transitions_per_second";
-    label += summed ? ", all actors" : ", mean over actors";
-  }
+  if (file == "actors.csv")
+    label += SummedOverActors(name) ? ", all actors" : ", mean over actors";
   return label;
 }
 

@@ -13,20 +13,9 @@ remps=build/bin/remps
 [ -x "$remps" ] || { echo "build first: $remps is missing" >&2; exit 2; }
 command -v chromium > /dev/null || { echo "chromium is missing (apt-get install chromium)" >&2; exit 2; }
 work=$(mktemp -d)
-port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-cat > "$work/prometheus.yml" <<YML
-global: {scrape_interval: 1s, evaluation_interval: 1s, scrape_timeout: 1s}
-rule_files: ['$(realpath deploy/prometheus/rules.yml)']
-scrape_configs:
-  - job_name: remps
-    honor_labels: true
-    file_sd_configs:
-      - files: ['$work/runs/prometheus_targets/*.json']
-        refresh_interval: 1s
-YML
-prometheus --config.file="$work/prometheus.yml" --storage.tsdb.path="$work/data" \
-  --web.listen-address="127.0.0.1:$port" --log.level=warn > "$work/prometheus.log" 2>&1 &
-prometheus_pid=$!
+source deploy/prometheus/local_prometheus.sh
+start_local_prometheus "$work" deploy/prometheus/rules.yml
+port=$prometheus_port
 "$remps" run deploy/configs/cartpole_remps.txt --actors 2 --set iterations=100000 \
   --out "$work/runs/cartpole" --domain $((200 + $$ % 30)) --prometheus 127.0.0.1:0 \
   > "$work/run.log" 2>&1 &

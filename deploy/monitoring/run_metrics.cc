@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/base/clock.h"
 #include "common/transport/batch_validation.h"
 
 namespace remps {
@@ -10,10 +11,6 @@ namespace {
 using prometheus::BuildCounter;
 using prometheus::BuildGauge;
 using prometheus::BuildHistogram;
-
-double Seconds(std::chrono::steady_clock::duration d) {
-  return std::chrono::duration<double>(d).count();
-}
 
 std::string RoleName(ProcessReport::Role role) {
   switch (role) {
@@ -232,7 +229,6 @@ void RunMetrics::Update(const ProcessReport& report, Clock::time_point now) {
       UpdateConfigurator(report, now);
       break;
   }
-  Refresh(now);
 }
 
 RunMetrics::ActorSeries& RunMetrics::ActorOf(const ProcessReport& report) {
@@ -262,13 +258,17 @@ void RunMetrics::UpdateActor(const ProcessReport& report,
   a.policy_version->Set(static_cast<double>(report.policy_version));
   a.configuration_version->Set(
       static_cast<double>(report.configuration_version));
+  // Just heard: the rest of the ages move on in Refresh.
   a.last_report = now;
+  a.last_report_age->Set(0);
+  a.up->Set(1);
 }
 
 void RunMetrics::UpdateLearner(const ProcessReport& report,
                                Clock::time_point now) {
   const prometheus::Labels labels = Labels(report);
   learner_seen_[report.run_id] = now;
+  SetGauge(learner_last_report_age_, labels, 0);
   SetGauge(run_ended_, labels, report.run_ended ? 1 : 0);
   SetGauge(learner_waiting_, labels, report.waiting_for_configurator_s);
   CounterOf(learner_ingested_, labels)
@@ -319,6 +319,7 @@ void RunMetrics::UpdateConfigurator(const ProcessReport& report,
                                     Clock::time_point now) {
   const prometheus::Labels labels = Labels(report);
   configurator_seen_[report.run_id] = now;
+  SetGauge(configurator_last_report_age_, labels, 0);
   const std::pair<const char*, uint64_t> outcomes[] = {
       {"applied", report.applied},
       {"clipped", report.clipped},

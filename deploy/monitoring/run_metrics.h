@@ -47,7 +47,7 @@ class RunMetrics {
 
   std::shared_ptr<prometheus::Registry> registry() const { return registry_; }
 
-  // Takes one report, of any role.
+  // Takes one report, of any role; its sender's report age is 0 from now.
   void Update(const ProcessReport& report, Clock::time_point now);
   // Brings the seconds since each process's last report, and the actors'
   // liveness, up to `now`; call about once a second.
