@@ -104,7 +104,8 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
                      .profiles = flags.bus.profiles,
                      .participant_profile = flags.bus.profile,
                      .security_dir = flags.bus.security,
-                     .identity = "actor-" + std::to_string(flags.actor_id)});
+                     .identity = "actor-" + std::to_string(flags.actor_id),
+                            .peers = flags.bus.peers});
   if (!bus) return Fail(bus.error().ToString(), kExitFailure);
   auto role = ActorRole::Create(
       **bus, std::move(*core),

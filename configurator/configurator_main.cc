@@ -62,7 +62,8 @@ int RunConfigurator(int argc, char** argv) {
                             .profiles = flags.bus.profiles,
                             .participant_profile = flags.bus.profile,
                             .security_dir = flags.bus.security,
-                            .identity = "configurator"});
+                            .identity = "configurator",
+                            .peers = flags.bus.peers});
   if (!bus) return Fail(bus.error().ToString(), kExitFailure);
   const auto omega = (*env)->configuration();
   auto role = ConfiguratorRole::Create(

@@ -95,7 +95,8 @@ int RunLearner(int argc, char** argv) {
                             .profiles = flags.bus.profiles,
                             .participant_profile = flags.bus.profile,
                             .security_dir = flags.bus.security,
-                            .identity = "learner"});
+                            .identity = "learner",
+                            .peers = flags.bus.peers});
   if (!bus) {
     std::fprintf(stderr, "remps-learner: %s\n", bus.error().message().c_str());
     return kExitFailure;
@@ -112,7 +113,8 @@ int RunLearner(int argc, char** argv) {
        .run_id = flags.run_id,
        .security_dir = flags.bus.security.empty()
                            ? std::filesystem::path()
-                           : std::filesystem::absolute(flags.bus.security)});
+                           : std::filesystem::absolute(flags.bus.security),
+       .peers = flags.bus.peers});
   if (!bus_written) {
     std::fprintf(stderr, "remps-learner: %s\n",
                  bus_written.error().message().c_str());

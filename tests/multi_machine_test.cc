@@ -4,8 +4,12 @@
 // this test, with addresses of its own, so that no traffic reaches any other
 // network. They speak the UDP profile (remps_udp) and find each other through
 // fast-discovery-server (ROS_DISCOVERY_SERVER); the run must complete and
-// reproduce the in-process run exactly. Needs root (network namespaces), ip
-// and fast-discovery-server; otherwise it is skipped, saying why.
+// reproduce the in-process run exactly. The secured variant runs the same
+// with DDS Security on and the switch dropping all multicast: every process
+// announces itself by unicast to the learner's and the configurator's hosts
+// (--peers), since Fast DDS 2.9 cannot secure a discovery server. Needs root
+// (network namespaces), ip and fast-discovery-server; otherwise it is skipped,
+// saying why.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -52,9 +56,13 @@ class Network {
   }
 
   // The switch namespace, then one namespace per host with a veth pair to it.
-  bool Create(const std::vector<std::string>& hosts) {
+  // With `multicast` false the switch floods no multicast to any port (the
+  // bridge's snooping off and every port's mcast_flood off), as on networks
+  // that carry none.
+  bool Create(const std::vector<std::string>& hosts, bool multicast = true) {
     const std::string sw = Namespace("sw");
-    if (!Add(sw) || !Sh("ip -n " + sw + " link add br0 type bridge") ||
+    if (!Add(sw) ||
+        !Sh("ip -n " + sw + " link add br0 type bridge mcast_snooping 0") ||
         !Sh("ip -n " + sw + " link set br0 up")) {
       return false;
     }
@@ -68,7 +76,9 @@ class Network {
               "/24 dev eth0") ||
           !Sh("ip -n " + ns + " link set eth0 up") ||
           !Sh("ip -n " + sw + " link set " + port + " master br0") ||
-          !Sh("ip -n " + sw + " link set " + port + " up")) {
+          !Sh("ip -n " + sw + " link set " + port + " up") ||
+          (!multicast && !Sh("ip -n " + sw + " link set " + port +
+                             " type bridge_slave mcast_flood off"))) {
         return false;
       }
     }
@@ -111,39 +121,56 @@ pid_t StartIn(const std::string& ns, const std::vector<std::string>& env,
   return pid;
 }
 
-TEST(MultiMachineTest, ARunAcrossFourNamespacesOverUdpWithADiscoveryServer) {
-  if (::geteuid() != 0) GTEST_SKIP() << "network namespaces need root";
-  if (!std::filesystem::exists("/usr/sbin/ip") ||
-      !std::filesystem::exists(kDiscoveryServer)) {
-    GTEST_SKIP() << "needs ip (iproute2) and " << kDiscoveryServer
-                 << " (fastdds-tools); deploy/install_deps.sh installs both";
-  }
+// How the emulated machines find each other.
+enum class Discovery {
+  kDiscoveryServer,   // unsecured, through fast-discovery-server
+  kSecuredUnicast,    // DDS Security, --peers, no multicast on the network
+};
+
+// Runs the chain across four namespaces and checks that it reproduces the
+// in-process run.
+void RunAcrossNamespaces(Discovery discovery, const std::string& name) {
   const auto root = std::filesystem::temp_directory_path() /
-                    ("remps_multi_machine_" + std::to_string(::getpid()));
+                    ("remps_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(root);
   std::filesystem::create_directories(root);
-  const auto config =
-      WriteChainConfig(root / "config.txt", "multi-machine", 4, 9);
+  const auto config = WriteChainConfig(root / "config.txt", name, 4, 9);
   const std::string bin = REMPS_BIN_DIR;
   ASSERT_EQ(std::system(("timeout 120 " + bin + "/remps run " +
                          config.string() + " --actors 0 --out " +
                          (root / "reference").string() + " > /dev/null 2>&1")
                             .c_str()),
             0);
+  const bool secured = discovery == Discovery::kSecuredUnicast;
+  const auto security = root / "security";
+  if (secured) {
+    ASSERT_EQ(std::system(("timeout 60 " + bin + "/remps security init " +
+                           security.string() + " --actors 2 > /dev/null")
+                              .c_str()),
+              0);
+  }
   const auto segments = SegmentsNow();
 
   Network network;
   const std::vector<std::string> hosts = {"learner", "configurator", "actor0",
                                           "actor1"};
-  ASSERT_TRUE(network.Create(hosts)) << "could not create the namespaces";
+  ASSERT_TRUE(network.Create(hosts, /*multicast=*/!secured))
+      << "could not create the namespaces";
   const std::string server = network.Address(0) + ":11811";
-  const std::vector<std::string> client = {"ROS_DISCOVERY_SERVER=" + server};
+  const std::vector<std::string> client =
+      secured ? std::vector<std::string>{}
+              : std::vector<std::string>{"ROS_DISCOVERY_SERVER=" + server};
   const auto run = root / "run";
-  const std::vector<std::string> common = {"--config",   config.string(),
-                                           "--run-id",   "multi-machine",
-                                           "--domain",   "7",
-                                           "--profiles", REMPS_DDS_PROFILES,
-                                           "--profile",  "remps_udp"};
+  std::vector<std::string> common = {"--config",   config.string(),
+                                     "--run-id",   name,
+                                     "--domain",   "7",
+                                     "--profiles", REMPS_DDS_PROFILES,
+                                     "--profile",  "remps_udp"};
+  if (secured) {
+    common.insert(common.end(),
+                  {"--security", security.string(), "--peers",
+                   network.Address(0) + "," + network.Address(1)});
+  }
   const auto with = [&](const std::string& exe,
                         std::vector<std::string> extra) {
     std::vector<std::string> argv = {bin + "/" + exe};
@@ -152,10 +179,12 @@ TEST(MultiMachineTest, ARunAcrossFourNamespacesOverUdpWithADiscoveryServer) {
     return argv;
   };
   std::vector<pid_t> helpers;
-  helpers.push_back(StartIn(
-      network.Namespace("learner"), {},
-      {kDiscoveryServer, "-i", "0", "-l", network.Address(0), "-p", "11811"},
-      root / "discovery.log"));
+  if (!secured) {
+    helpers.push_back(StartIn(
+        network.Namespace("learner"), {},
+        {kDiscoveryServer, "-i", "0", "-l", network.Address(0), "-p", "11811"},
+        root / "discovery.log"));
+  }
   helpers.push_back(
       StartIn(network.Namespace("configurator"), client,
               with("remps-configurator", {"--run-dir", run.string()}),
@@ -183,7 +212,37 @@ TEST(MultiMachineTest, ARunAcrossFourNamespacesOverUdpWithADiscoveryServer) {
   const std::string actors = Read(run / "actors.csv");
   EXPECT_NE(actors.find("\n3,0,1,"), std::string::npos) << actors;
   EXPECT_NE(actors.find("\n3,1,1,"), std::string::npos) << actors;
+  if (secured) {
+    EXPECT_NE(Read(run / "bus.txt").find("peers " + network.Address(0)),
+              std::string::npos);
+  }
   std::filesystem::remove_all(root);
+}
+
+bool CanEmulateMachines(std::string& why) {
+  if (::geteuid() != 0) {
+    why = "network namespaces need root";
+    return false;
+  }
+  if (!std::filesystem::exists("/usr/sbin/ip") ||
+      !std::filesystem::exists(kDiscoveryServer)) {
+    why = std::string("needs ip (iproute2) and ") + kDiscoveryServer +
+          " (fastdds-tools); deploy/install_deps.sh installs both";
+    return false;
+  }
+  return true;
+}
+
+TEST(MultiMachineTest, ARunAcrossFourNamespacesOverUdpWithADiscoveryServer) {
+  std::string why;
+  if (!CanEmulateMachines(why)) GTEST_SKIP() << why;
+  RunAcrossNamespaces(Discovery::kDiscoveryServer, "multi-machine");
+}
+
+TEST(MultiMachineTest, ASecuredRunAcrossNamespacesWithoutMulticast) {
+  std::string why;
+  if (!CanEmulateMachines(why)) GTEST_SKIP() << why;
+  RunAcrossNamespaces(Discovery::kSecuredUnicast, "secured-multi-machine");
 }
 
 }  // namespace

@@ -16,6 +16,12 @@ Status WriteBusFile(const std::filesystem::path& run_dir, const BusAddress& a) {
        << a.run_id << "\n";
   if (!a.security_dir.empty())
     text << "security " << a.security_dir.string() << "\n";
+  if (!a.peers.empty()) {
+    text << "peers";
+    for (size_t i = 0; i < a.peers.size(); ++i)
+      text << (i == 0 ? " " : ",") << a.peers[i];
+    text << "\n";
+  }
   return WriteFileAtomically(run_dir / "bus.txt", text.str());
 }
 
@@ -48,6 +54,9 @@ Result<BusAddress> ReadBusFile(const std::filesystem::path& run_dir) {
                                 values["domain"] + "'");
   }
   address.domain_id = static_cast<uint32_t>(*domain);
+  std::istringstream peers(values["peers"]);
+  for (std::string peer; std::getline(peers, peer, ',');)
+    if (!peer.empty()) address.peers.push_back(peer);
   return address;
 }
 

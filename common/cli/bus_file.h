@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "common/base/status.h"
 
@@ -22,6 +23,8 @@ struct BusAddress {
   std::string run_id;
   // DDS Security material of a secured run (absolute); empty: not secured.
   std::filesystem::path security_dir;
+  // Hosts of unicast discovery (--peers); empty: the profile's discovery.
+  std::vector<std::string> peers;
 };
 
 Status WriteBusFile(const std::filesystem::path& run_dir,

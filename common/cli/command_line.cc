@@ -110,6 +110,12 @@ void AddBusFlags(CLI::App& app, BusFlags& flags, bool required) {
                  "DDS Security: the directory remps security init made (this "
                  "process takes its role's identity in it; docs/security.md)")
       ->check(CLI::ExistingDirectory);
+  app.add_option("--peers", flags.peers,
+                 "hosts (names or IPv4 addresses, comma-separated) to "
+                 "announce this participant to: discovery without multicast "
+                 "or a discovery server, as secured runs across machines "
+                 "need (docs/operations.md)")
+      ->delimiter(',');
 }
 
 int GuardedMain(std::string_view program, int (*body)(int, char**), int argc,

@@ -46,6 +46,10 @@ struct BusFlags {
   std::string profile = "remps_shm";  // its participant profile
   // DDS Security: the directory `remps security init` made; empty: none.
   std::string security;
+  // Hosts whose participants this one announces itself to (unicast discovery
+  // without multicast or a discovery server, the way secured runs cross
+  // machines); empty: the profile's discovery.
+  std::vector<std::string> peers;
 };
 // Adds --domain and --profiles (required when `required`) and --profile.
 void AddBusFlags(CLI::App& app, BusFlags& flags, bool required = true);

@@ -116,6 +116,7 @@ Status WaitForBus(MonitorOptions& options, const BusFlags& flags,
   if (!flags.profiles.empty()) options.bus.profiles = flags.profiles;
   if (!flags.profile.empty()) options.bus.participant_profile = flags.profile;
   if (!flags.security.empty()) options.bus.security_dir = flags.security;
+  if (!flags.peers.empty()) options.bus.peers = flags.peers;
   if (!run_id.empty()) options.bus.run_id = run_id;
   return OkStatus();
 }
@@ -207,7 +208,8 @@ int MonitorCommand(const std::vector<std::string>& args) {
                      .profiles = options.bus.profiles,
                      .participant_profile = options.bus.participant_profile,
                      .security_dir = options.bus.security_dir,
-                     .identity = "monitor"});
+                     .identity = "monitor",
+                     .peers = options.bus.peers});
   if (!bus) return Fail(bus.error().message());
   auto reader = (*bus)->SubscribeReports();
   if (!reader) return Fail(reader.error().message());

@@ -9,7 +9,10 @@
      remps_udp: several machines, UDPv4 only, 4 MiB socket buffers. Discovery is
      simple (multicast) unless ROS_DISCOVERY_SERVER=IP:PORT is set, which makes every
      participant a client of that discovery server (fast-discovery-server, package
-     fastdds-tools), as on networks without multicast. -->
+     fastdds-tools), as on networks without multicast. With --peers HOST,... (secured
+     runs: Fast DDS 2.9 cannot secure a discovery server) a participant announces
+     itself by unicast to the discovery ports of the first 16 participants of each
+     host (maxInitialPeersRange) instead. -->
 <profiles xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <library_settings>
     <intraprocess_delivery>OFF</intraprocess_delivery>
@@ -26,6 +29,7 @@
       <type>UDPv4</type>
       <sendBufferSize>4194304</sendBufferSize>
       <receiveBufferSize>4194304</receiveBufferSize>
+      <maxInitialPeersRange>16</maxInitialPeersRange>
     </transport_descriptor>
   </transport_descriptors>
   <participant profile_name="remps_shm">

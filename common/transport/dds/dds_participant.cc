@@ -1,6 +1,11 @@
 #include "common/transport/dds/dds_participant.h"
 
+#include <arpa/inet.h>
+#include <netdb.h>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/common/Locator.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <mutex>
 #include <set>
 
@@ -68,12 +73,52 @@ Status AddSecurityProperties(const SecurityIdentity& security,
   return OkStatus();
 }
 
+// The IPv4 address `host` names (a dotted address or a name the resolver
+// knows); fails naming the host.
+Result<std::string> ResolveIpv4(const std::string& host) {
+  addrinfo hints{};
+  hints.ai_family = AF_INET;
+  hints.ai_socktype = SOCK_DGRAM;
+  addrinfo* found = nullptr;
+  const int error = ::getaddrinfo(host.c_str(), nullptr, &hints, &found);
+  if (error != 0 || found == nullptr) {
+    return NotFoundError("peer '" + host + "' cannot be resolved to an IPv4 " +
+                         "address: " + ::gai_strerror(error));
+  }
+  char text[INET_ADDRSTRLEN] = {};
+  ::inet_ntop(AF_INET,
+              &reinterpret_cast<const sockaddr_in*>(found->ai_addr)->sin_addr,
+              text, sizeof text);
+  ::freeaddrinfo(found);
+  return std::string(text);
+}
+
+// Makes `peers` the participant's initial peers: its announcements go to
+// them by unicast instead of to the multicast group. Port 0 stands for the
+// well-known discovery ports of the first participants of each host (as many
+// as the transport's maxInitialPeersRange, 16 in remps_udp).
+Status SetInitialPeers(const std::vector<std::string>& peers,
+                       dds::DomainParticipantQos& qos) {
+  auto& list = qos.wire_protocol().builtin.initialPeersList;
+  list.clear();
+  for (const std::string& peer : peers) {
+    REMPS_ASSIGN_OR_RETURN(const std::string address, ResolveIpv4(peer));
+    eprosima::fastrtps::rtps::Locator_t locator;
+    locator.kind = LOCATOR_KIND_UDPv4;
+    locator.port = 0;
+    eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, address);
+    list.push_back(locator);
+  }
+  return OkStatus();
+}
+
 }  // namespace
 
 Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
     uint32_t domain_id, const std::filesystem::path& profiles,
     const std::string& profile,
-    const std::optional<SecurityIdentity>& security) {
+    const std::optional<SecurityIdentity>& security,
+    const std::vector<std::string>& peers) {
   if (domain_id > 232) {
     return OutOfRangeError("dds domain id must be in [0, 232], got " +
                            std::to_string(domain_id));
@@ -87,6 +132,7 @@ Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
                          "' has no participant profile '" + profile + "'");
   }
   if (security) REMPS_RETURN_IF_ERROR(AddSecurityProperties(*security, qos));
+  if (!peers.empty()) REMPS_RETURN_IF_ERROR(SetInitialPeers(peers, qos));
   dds::DomainParticipant* participant =
       factory->create_participant(static_cast<dds::DomainId_t>(domain_id), qos);
   if (participant == nullptr) {

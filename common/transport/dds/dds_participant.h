@@ -168,11 +168,17 @@ class DdsParticipant {
   // on `domain_id`; with `security`, authenticated (PKI-DH), under access
   // control (the signed governance and permissions) and with the governance's
   // protection (AES-GCM-GMAC). Fails naming the file, profile, domain, or the
-  // security file that is missing or refused.
+  // security file that is missing or refused. With `peers` (host names or
+  // IPv4 addresses) the participant announces itself to the participants of
+  // those hosts by unicast instead of to the multicast group: discovery across
+  // machines without multicast and without a discovery server, which Fast DDS
+  // 2.9 cannot combine with security. Fails naming a peer that does not
+  // resolve.
   static Result<std::unique_ptr<DdsParticipant>> Create(
       uint32_t domain_id, const std::filesystem::path& profiles,
       const std::string& profile,
-      const std::optional<SecurityIdentity>& security = std::nullopt);
+      const std::optional<SecurityIdentity>& security = std::nullopt,
+      const std::vector<std::string>& peers = {});
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;
