@@ -45,7 +45,7 @@ endif()
 
 # The build tree has an installation's layout: executables in bin/, shipped data
 # in share/remps/ (linked to the sources, so edits need no rebuild).
-set(REMPS_DATA_DIRS tracks dds configs security prometheus)
+set(REMPS_DATA_DIRS tracks dds configs security prometheus slurm)
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/remps)
 foreach(dir ${REMPS_DATA_DIRS})
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/deploy/${dir}

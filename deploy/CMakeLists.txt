@@ -12,6 +12,12 @@ if(REMPS_BUILD_TESTS)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(Package.TheDebRunsFromAnExtractedRoot PROPERTIES RUN_SERIAL TRUE)
 
+  # The Slurm launch on a real one-node cluster (slurm-wlm, munge), secured.
+  add_test(NAME Slurm.ASecuredJobReproducesTheInProcessRun
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(Slurm.ASecuredJobReproducesTheInProcessRun PROPERTIES
+    RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
   # The shipped Prometheus files (deploy/prometheus): configs and rules parse, the
   # alerts fire when, and only when, they should.
   find_program(PROMTOOL promtool REQUIRED)

@@ -24,6 +24,7 @@ packages=(
   fastdds-tools                             # fast-discovery-server, for several machines
   iproute2                                  # ip netns: the several-machines test
   bc                                        # arithmetic of deploy/bench/runtime.sh
+  slurm-wlm munge                           # the Slurm launch and its test on a one-node cluster
 )
 
 missing=()

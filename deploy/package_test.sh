@@ -33,15 +33,8 @@ remps="$work/root/usr/bin/remps"
 grep -q "exact J 2.3456" demo.log || { cat demo.log >&2; fail "remps demo printed no chain result"; }
 
 # A domain no other test holds (tests/test_domain.h's lock files).
-locks="${TMPDIR:-/tmp}/remps-test-domains"
-mkdir -p "$locks"
-domain=""
-for d in $(seq 10 232); do
-  exec {lock}> "$locks/$d.lock"
-  if flock -n "$lock"; then domain=$d; break; fi
-  exec {lock}>&-
-done
-[ -n "$domain" ] || fail "no free DDS domain"
+source "$(dirname "$0")/test_domain.sh"
+reserve_test_domain || fail "no free DDS domain"
 timeout 120 "$remps" run "$work/root/usr/share/remps/configs/chain_remps.txt" --actors 1 \
   --set iterations=3 --out run --domain "$domain" > run.log 2>&1 ||
   { cat run.log >&2; fail "remps run from the package failed"; }
