@@ -1,6 +1,10 @@
 #include "common/transport/dds/dds_bus.h"
 
+#include <optional>
+#include <thread>
 #include <vector>
+
+#include "common/base/number_list.h"
 
 #include "common/transport/dds/conversions.h"
 #include "common/transport/dds/dds_participant.h"
@@ -177,7 +181,21 @@ class DdsBus final : public Bus {
 
 }  // namespace
 
+std::chrono::milliseconds SecuredJoinOffset(const std::string& identity) {
+  using std::chrono::milliseconds;
+  if (identity == "learner") return milliseconds(1000);
+  if (identity.rfind("actor-", 0) == 0) {
+    const std::optional<uint64_t> id = ParseUnsigned(identity.substr(6));
+    return milliseconds(2000 + 500 * static_cast<int64_t>(id ? *id % 8 : 0));
+  }
+  return milliseconds(0);  // the configurator, the monitor
+}
+
 Result<std::unique_ptr<Bus>> ConnectDdsBus(const DdsBusOptions& options) {
+  if (!options.security_dir.empty()) {
+    std::this_thread::sleep_for(options.join_offset.value_or(
+        SecuredJoinOffset(options.identity)));
+  }
   REMPS_ASSIGN_OR_RETURN(
       auto participant,
       DdsParticipant::Create(
@@ -186,7 +204,8 @@ Result<std::unique_ptr<Bus>> ConnectDdsBus(const DdsBusOptions& options) {
               ? std::nullopt
               : std::optional<SecurityIdentity>(
                     SecurityIdentity{.dir = options.security_dir,
-                                     .identity = options.identity})));
+                                     .identity = options.identity}),
+          options.peers));
   return std::make_unique<DdsBus>(std::move(participant));
 }
 

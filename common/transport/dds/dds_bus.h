@@ -7,10 +7,13 @@
 #ifndef REMPS_COMMON_TRANSPORT_DDS_DDS_BUS_H_
 #define REMPS_COMMON_TRANSPORT_DDS_DDS_BUS_H_
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "common/base/status.h"
 #include "common/transport/bus.h"
@@ -29,9 +32,27 @@ struct DdsBusOptions {
   // actor-<k>).
   std::filesystem::path security_dir;
   std::string identity;
+  // Unicast discovery: hosts to announce this participant to (see
+  // DdsParticipant::Create); empty: the profile's discovery.
+  std::vector<std::string> peers;
+  // With security: how long to wait before joining; unset: the identity's
+  // SecuredJoinOffset.
+  std::optional<std::chrono::milliseconds> join_offset;
 };
 
-// Joins the domain; fails naming the profile file, profile or domain.
+// How long a secured participant of `identity` waits before it joins: the
+// configurator at once, the learner after 1 s, actor k after 2 s + 0.5 s ·
+// (k mod 8). Fast DDS 2.9's security handshake now and then loses the crypto
+// tokens of an endpoint when two participants join at the same moment, and
+// that endpoint's data then never arrives (measured on a 2-core VM: 7 of 106
+// secured runs with every process started at once stalled; 0 of 110 with the
+// processes 1 s apart; docs/security.md). The offsets keep the roles of a run
+// started at once — by `remps run`, srun or a script — out of each other's
+// handshakes, whoever starts them.
+std::chrono::milliseconds SecuredJoinOffset(const std::string& identity);
+
+// Joins the domain (a secured participant after its join offset); fails
+// naming the profile file, profile or domain.
 Result<std::unique_ptr<Bus>> ConnectDdsBus(const DdsBusOptions& options);
 
 }  // namespace remps

@@ -46,13 +46,8 @@ wire::TransitionBatch Forged(const std::string& run_id, uint64_t sequence) {
   return sample;
 }
 
-// Disabled: about 1 secured run in 8 on this 2-core VM never completes the
-// security handshake between the learner and its actors (both actors exit
-// after --learner-timeout with "no learner of run … was heard of"; the same
-// happens without the stranger, 1 in 12 plain `remps run --security` runs).
-// Run it by hand with --gtest_also_run_disabled_tests while that is open.
 TEST(SecureRunTest,
-     DISABLED_ASecuredRunMatchesTheInProcessOneAndAStrangerGetsNothingIn) {
+     ASecuredRunMatchesTheInProcessOneAndAStrangerGetsNothingIn) {
   const fs::path root = fs::temp_directory_path() /
                         ("remps_secure_run_test_" + std::to_string(::getpid()));
   fs::remove_all(root);

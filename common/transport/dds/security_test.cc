@@ -12,10 +12,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <string>
 #include <thread>
 
 #include "common/base/status_matchers.h"
 #include "common/transport/dds/conversions.h"
+#include "common/transport/dds/dds_bus.h"
 #include "common/transport/dds/dds_participant.h"
 #include "common/transport/dds/remps_bus.h"
 #include "remps_topics.h"
@@ -64,6 +67,21 @@ wire::ParameterUpdate Parameters() {
   ToWire(ParameterMessage{.run_id = "sec", .version = 3, .theta = {0.5, -1}},
          update);
   return update;
+}
+
+// The roles of a run started at once join one after another: no two of the
+// configurator, the learner and the first eight actors share a join time.
+TEST(SecuredJoinOffsetTest, RolesStartedAtOnceJoinApart) {
+  std::set<int64_t> offsets;
+  std::vector<std::string> identities = {"configurator", "learner"};
+  for (int k = 0; k < 8; ++k) identities.push_back("actor-" + std::to_string(k));
+  for (const std::string& identity : identities)
+    offsets.insert(SecuredJoinOffset(identity).count());
+  EXPECT_EQ(offsets.size(), identities.size());
+  EXPECT_EQ(SecuredJoinOffset("configurator").count(), 0);
+  EXPECT_LT(SecuredJoinOffset("learner"), SecuredJoinOffset("actor-0"));
+  EXPECT_EQ(SecuredJoinOffset("actor-9"), SecuredJoinOffset("actor-1"));
+  EXPECT_EQ(SecuredJoinOffset("monitor").count(), 0);
 }
 
 TEST_F(SecurityTest, KeysArePrivateAndTheMaterialIsComplete) {
