@@ -1,6 +1,6 @@
 remps_library(NAME remps_actor
-  SRCS actor_core.cc actor_role.cc recording.cc
-  HDRS actor_core.h actor_role.h recording.h
+  SRCS actor_core.cc actor_role.cc actor_id_grant.cc recording.cc
+  HDRS actor_core.h actor_role.h actor_id_grant.h recording.h
   DEPS remps::rollout remps::registry remps::transport remps::record)
 
 remps_binary(NAME remps-actor

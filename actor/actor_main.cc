@@ -13,9 +13,11 @@
 #include <optional>
 
 #include "actor/actor_core.h"
+#include "actor/actor_id_grant.h"
 #include "actor/actor_role.h"
 #include "actor/recording.h"
 #include "common/base/logging.h"
+#include "common/base/number_list.h"
 #include "common/base/process.h"
 #include "common/cli/command_line.h"
 #include "common/config/experiment_config.h"
@@ -26,7 +28,8 @@ namespace {
 
 struct ActorFlags : RoleFlags {
   std::string record, omega_range;
-  uint32_t actor_id = 0;
+  // A number, or "auto": the learner grants one (actor_id_grant.h).
+  std::string actor_id = "auto";
   uint64_t transitions = 100'000, seed = 1;
   double learner_timeout_s = kDefaultLearnerSilenceLimit.count();
 };
@@ -36,7 +39,17 @@ void AddFlags(CLI::App& app, ActorFlags& flags) {
   // Not required: the recording mode joins no run.
   AddRoleFlags(app, flags, /*required=*/false);
   app.add_option("--actor-id", flags.actor_id,
-                 "this actor's id, unique in the run");
+                 "this actor's id, unique in the run, or auto: the learner "
+                 "grants the lowest free one (not with --security, where the "
+                 "id is the identity's; --record: 0)")
+      ->capture_default_str()
+      ->check([](const std::string& value) -> std::string {
+        if (value == "auto") return "";
+        const std::optional<uint64_t> id = ParseUnsigned(value);
+        if (!id || *id >= kUnassignedActorId)
+          return "expected a number or auto, got '" + value + "'";
+        return "";
+      });
   AddLearnerTimeoutFlag(app, flags.learner_timeout_s);
   app.add_option("--record", flags.record,
                  "record a data set to this file instead of joining a run");
@@ -72,10 +85,13 @@ int SayWhyItStopped(const std::optional<std::string>& reason) {
 
 int RunRecording(const ActorFlags& flags,
                  const config::ExperimentConfig& config) {
-  RecordingOptions options{.out = flags.record,
-                           .transitions = flags.transitions,
-                           .seed = flags.seed,
-                           .actor_id = flags.actor_id};
+  RecordingOptions options{
+      .out = flags.record,
+      .transitions = flags.transitions,
+      .seed = flags.seed,
+      .actor_id = flags.actor_id == "auto"
+                      ? 0
+                      : static_cast<uint32_t>(*ParseUnsigned(flags.actor_id))};
   if (!flags.omega_range.empty()) {
     const Status parsed = ParseOmegaRange(flags.omega_range, options.omega_low,
                                           options.omega_high);
@@ -96,21 +112,43 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
   if (flags.run_id.empty() || flags.bus.profiles.empty())
     return Fail("give --run-id, --domain and --profiles (or --record)",
                 kExitUsage);
-  (void)InitLogging("remps-actor-" + std::to_string(flags.actor_id), "info");
-  auto core = ActorCore::Create(config, flags.run_id, flags.actor_id);
-  if (!core) return Fail(core.error().ToString(), kExitFailure);
-  auto bus =
-      ConnectDdsBus({.domain_id = flags.bus.domain,
-                     .profiles = flags.bus.profiles,
-                     .participant_profile = flags.bus.profile,
-                     .security_dir = flags.bus.security,
-                     .identity = "actor-" + std::to_string(flags.actor_id),
-                            .peers = flags.bus.peers});
+  const bool granted = flags.actor_id == "auto";
+  const uint32_t given =
+      granted ? 0 : static_cast<uint32_t>(*ParseUnsigned(flags.actor_id));
+  if (granted && !flags.bus.security.empty()) {
+    return Fail(
+        "a secured actor's id is its identity's: give --actor-id K to act as "
+        "actor-K of " +
+            flags.bus.security,
+        kExitUsage);
+  }
+  auto bus = ConnectDdsBus(
+      {.domain_id = flags.bus.domain,
+       .profiles = flags.bus.profiles,
+       .participant_profile = flags.bus.profile,
+       .security_dir = flags.bus.security,
+       .identity = granted ? std::string() : "actor-" + std::to_string(given),
+       .peers = flags.bus.peers,
+       .discovery_server = flags.bus.discovery_server});
   if (!bus) return Fail(bus.error().ToString(), kExitFailure);
+  uint32_t actor_id = given;
+  if (granted) {
+    const auto id = RequestActorId(
+        **bus, {.run_id = flags.run_id,
+                .timeout = std::chrono::milliseconds(
+                    static_cast<int64_t>(flags.learner_timeout_s * 1000)),
+                .cancelled = [] { return ShutdownRequested(); }});
+    if (!id) return Fail(id.error().message(), kExitFailure);
+    actor_id = *id;
+  }
+  (void)InitLogging("remps-actor-" + std::to_string(actor_id), "info");
+  if (granted) spdlog::info("the learner granted actor id {}", actor_id);
+  auto core = ActorCore::Create(config, flags.run_id, actor_id);
+  if (!core) return Fail(core.error().ToString(), kExitFailure);
   auto role = ActorRole::Create(
       **bus, std::move(*core),
       {.run_id = flags.run_id,
-       .actor_id = flags.actor_id,
+       .actor_id = actor_id,
        .learner_silence_limit = std::chrono::milliseconds(
            static_cast<int64_t>(flags.learner_timeout_s * 1000))});
   if (!role) return Fail(role.error().ToString(), kExitFailure);

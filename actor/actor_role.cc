@@ -106,7 +106,7 @@ void ActorRole::TakeAssignments() {
     const auto& message = delivery->message;
     if (!message || message->run_id != options_.run_id) continue;
     watch_->Heard();
-    if (message->actor_id != options_.actor_id) continue;
+    if (message->actor_id != options_.actor_id || message->granted) continue;
     if (!message->dismissed) {
       pending_.push_back(*message);
     } else if (*message->dismissed == self_) {

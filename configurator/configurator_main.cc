@@ -11,6 +11,7 @@
 
 #include "common/base/logging.h"
 #include "common/base/process.h"
+#include "common/cli/bus_file.h"
 #include "common/cli/command_line.h"
 #include "common/config/experiment_config.h"
 #include "common/registry/registry.h"
@@ -63,8 +64,16 @@ int RunConfigurator(int argc, char** argv) {
                             .participant_profile = flags.bus.profile,
                             .security_dir = flags.bus.security,
                             .identity = "configurator",
-                            .peers = flags.bus.peers});
+                            .peers = flags.bus.peers,
+                            .discovery_server = flags.bus.discovery_server});
   if (!bus) return Fail(bus.error().ToString(), kExitFailure);
+  // Any role's run directory is enough for `remps monitor RUN_DIR`, also on a
+  // machine the learner does not share its directory with.
+  if (const Status written = WriteBusFile(
+          flags.run_dir, BusAddressOf(flags.bus, flags.run_id));
+      !written) {
+    return Fail(written.error().ToString(), kExitFailure);
+  }
   const auto omega = (*env)->configuration();
   auto role = ConfiguratorRole::Create(
       **bus, std::move(*policy), std::move(*history),

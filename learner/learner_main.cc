@@ -96,7 +96,8 @@ int RunLearner(int argc, char** argv) {
                             .participant_profile = flags.bus.profile,
                             .security_dir = flags.bus.security,
                             .identity = "learner",
-                            .peers = flags.bus.peers});
+                            .peers = flags.bus.peers,
+                            .discovery_server = flags.bus.discovery_server});
   if (!bus) {
     std::fprintf(stderr, "remps-learner: %s\n", bus.error().message().c_str());
     return kExitFailure;
@@ -105,16 +106,8 @@ int RunLearner(int argc, char** argv) {
   // has no launcher to write it.
   std::error_code made;
   std::filesystem::create_directories(flags.run_dir, made);
-  const Status bus_written = WriteBusFile(
-      flags.run_dir,
-      {.domain_id = flags.bus.domain,
-       .profiles = std::filesystem::absolute(flags.bus.profiles),
-       .participant_profile = flags.bus.profile,
-       .run_id = flags.run_id,
-       .security_dir = flags.bus.security.empty()
-                           ? std::filesystem::path()
-                           : std::filesystem::absolute(flags.bus.security),
-       .peers = flags.bus.peers});
+  const Status bus_written =
+      WriteBusFile(flags.run_dir, BusAddressOf(flags.bus, flags.run_id));
   if (!bus_written) {
     std::fprintf(stderr, "remps-learner: %s\n",
                  bus_written.error().message().c_str());

@@ -121,6 +121,55 @@ TEST_F(LifetimeTest, HandStartedRolesExitWhenTheLearnerAnnouncesTheEnd) {
   }
 }
 
+// Actors started with one and the same command line (no --actor-id) are
+// granted ids 0 and 1 by the learner, and the run is the in-process one. The
+// configurator's own run directory names the run too (bus.txt).
+TEST_F(LifetimeTest, OneActorCommandLineServesEveryHost) {
+  const auto config = WriteChainConfig(root_ / "config.txt", "granted", 4, 8);
+  ASSERT_EQ(std::system((bin_ + "/remps run " + config.string() +
+                         " --actors 0 --out " + (root_ / "reference").string() +
+                         " > /dev/null 2>&1")
+                            .c_str()),
+            0);
+  const auto run = root_ / "run", configurator_dir = root_ / "configurator";
+  const std::vector<std::string> bus = {"--config",   config.string(),
+                                        "--run-id",   "granted-1",
+                                        "--domain",   Domain(),
+                                        "--profiles", REMPS_DDS_PROFILES};
+  auto with = [&](std::string exe, std::vector<std::string> extra) {
+    std::vector<std::string> argv = {bin_ + "/" + exe};
+    argv.insert(argv.end(), bus.begin(), bus.end());
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return argv;
+  };
+  Start(with("remps-configurator", {"--run-dir", configurator_dir.string()}),
+        root_ / "configurator.log");
+  const pid_t first = Start(with("remps-actor", {}), root_ / "actor-a.log");
+  const pid_t second = Start(with("remps-actor", {}), root_ / "actor-b.log");
+  const pid_t learner = Start(
+      with("remps-learner", {"--run-dir", run.string(), "--min-actors", "2"}),
+      root_ / "learner.log");
+  const int learner_status = WaitForExit(learner, 120s);
+  ASSERT_TRUE(WIFEXITED(learner_status) && WEXITSTATUS(learner_status) == 0)
+      << Read(root_ / "learner.log");
+  EXPECT_EQ(MetricsWithoutTimes(run / "metrics.csv"),
+            MetricsWithoutTimes(root_ / "reference" / "metrics.csv"));
+  std::set<std::string> granted;
+  for (const pid_t pid : {first, second}) WaitForExit(pid, 20s);
+  for (const char* log : {"actor-a.log", "actor-b.log"}) {
+    const std::string text = Read(root_ / log);
+    const size_t at = text.find("the learner granted actor id ");
+    ASSERT_NE(at, std::string::npos) << text;
+    granted.insert(text.substr(at + 29, 1));
+  }
+  EXPECT_EQ(granted, (std::set<std::string>{"0", "1"}));
+  const std::string actors = Read(run / "actors.csv");
+  EXPECT_NE(actors.find("\n3,0,1,"), std::string::npos) << actors;
+  EXPECT_NE(actors.find("\n3,1,1,"), std::string::npos) << actors;
+  EXPECT_NE(Read(configurator_dir / "bus.txt").find("run_id granted-1"),
+            std::string::npos);
+}
+
 TEST_F(LifetimeTest, ASecondActorUnderATakenIdIsToldToExit) {
   const auto config =
       WriteChainConfig(root_ / "config.txt", "twice", 100000, 7);

@@ -270,6 +270,50 @@ TEST_F(Roles, ASecondProcessUnderALiveActorIdIsToldToExit) {
   EXPECT_GT(actors_[original]->Report().episodes, 0u);
 }
 
+// Two actors started without ids ask under kUnassignedActorId: each gets an id
+// of its own that no actor of the run holds, and the same one when it asks
+// again; the run's work is untouched.
+TEST_F(Roles, ActorsStartedWithoutAnIdAreGrantedFreeOnes) {
+  StartConfigurator();
+  AddActor(0);
+  auto first = network_.Connect(), second = network_.Connect();
+  auto first_grants = *first->SubscribeAssignments();
+  auto second_grants = *second->SubscribeAssignments();
+  auto first_asks = *first->PublishReports(), second_asks = *second->PublishReports();
+  const ProcessReport ask{.run_id = kRun,
+                          .role = ProcessReport::Role::kActor,
+                          .process_id = kUnassignedActorId};
+  std::vector<uint32_t> first_ids, second_ids;
+  const auto take = [](auto& grants, const ParticipantId& self,
+                       std::vector<uint32_t>& ids) {
+    while (auto a = grants->Take())
+      if (a->message && a->message->granted == self)
+        ids.push_back(a->message->actor_id);
+  };
+  const auto stats = Collect(
+      0, {8.0},
+      [&](int) {
+        ASSERT_TRUE(first_asks->Publish(ask).has_value());
+        ASSERT_TRUE(second_asks->Publish(ask).has_value());
+        take(first_grants, first->id(), first_ids);
+        take(second_grants, second->id(), second_ids);
+      },
+      20ms);
+  ASSERT_TRUE(stats.has_value()) << stats.error().message();
+  ExpectSameSamples(out_, Reference(config_, theta_, {8.0}, 0));
+  ASSERT_GE(first_ids.size(), 2u) << "asked more than once, granted each time";
+  ASSERT_GE(second_ids.size(), 2u);
+  const std::set<uint32_t> firsts(first_ids.begin(), first_ids.end()),
+      seconds(second_ids.begin(), second_ids.end());
+  EXPECT_EQ(firsts.size(), 1u) << "the same id every time";
+  EXPECT_EQ(seconds.size(), 1u);
+  EXPECT_NE(*firsts.begin(), *seconds.begin());
+  EXPECT_NE(*firsts.begin(), 0u) << "actor 0 is taken";
+  EXPECT_NE(*seconds.begin(), 0u);
+  // Asking is not being an actor: only actor 0 is live.
+  EXPECT_EQ(stats->transport->live_actors, 1u);
+}
+
 TEST_F(Roles, ALostAssignmentIsHandedToAnotherActor) {
   StartConfigurator();
   AddActor(0);

@@ -2,13 +2,20 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
+#include <string>
 
 namespace remps {
 
 Status WriteFileAtomically(const std::filesystem::path& path,
                            std::string_view bytes) {
-  const std::filesystem::path temporary = path.string() + ".tmp";
+  // A temporary name of this writer's own: two processes may replace the
+  // same file at once (the learner and the configurator both write bus.txt).
+  static std::atomic<uint64_t> writes{0};
+  const std::filesystem::path temporary =
+      path.string() + "." + std::to_string(::getpid()) + "." +
+      std::to_string(writes++) + ".tmp";
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (file == nullptr)
     return IoError("cannot write '" + temporary.string() + "'");

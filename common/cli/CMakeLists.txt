@@ -10,5 +10,5 @@ target_compile_definitions(remps_cli PRIVATE
   REMPS_VERSION="${PROJECT_VERSION}")
 
 remps_test(NAME cli_test
-  SRCS command_line_test.cc
+  SRCS command_line_test.cc bus_file_test.cc
   DEPS remps::cli)

@@ -1,13 +1,33 @@
 #include "common/cli/bus_file.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "common/base/file_io.h"
 #include "common/base/number_list.h"
+#include "common/cli/command_line.h"
 
 namespace remps {
+
+BusAddress BusAddressOf(const BusFlags& flags, const std::string& run_id) {
+  const char* environment = std::getenv("ROS_DISCOVERY_SERVER");
+  const auto absolute = [](const std::string& path) {
+    std::error_code error;
+    return path.empty() ? std::filesystem::path()
+                        : std::filesystem::absolute(path, error);
+  };
+  return {.domain_id = flags.domain,
+          .profiles = absolute(flags.profiles),
+          .participant_profile = flags.profile,
+          .run_id = run_id,
+          .security_dir = absolute(flags.security),
+          .peers = flags.peers,
+          .discovery_server = !flags.discovery_server.empty()
+                                  ? flags.discovery_server
+                                  : (environment ? environment : "")};
+}
 
 Status WriteBusFile(const std::filesystem::path& run_dir, const BusAddress& a) {
   std::ostringstream text;
@@ -22,6 +42,8 @@ Status WriteBusFile(const std::filesystem::path& run_dir, const BusAddress& a) {
       text << (i == 0 ? " " : ",") << a.peers[i];
     text << "\n";
   }
+  if (!a.discovery_server.empty())
+    text << "discovery_server " << a.discovery_server << "\n";
   return WriteFileAtomically(run_dir / "bus.txt", text.str());
 }
 
@@ -54,6 +76,7 @@ Result<BusAddress> ReadBusFile(const std::filesystem::path& run_dir) {
                                 values["domain"] + "'");
   }
   address.domain_id = static_cast<uint32_t>(*domain);
+  address.discovery_server = values["discovery_server"];
   std::istringstream peers(values["peers"]);
   for (std::string peer; std::getline(peers, peer, ',');)
     if (!peer.empty()) address.peers.push_back(peer);

@@ -25,7 +25,15 @@ struct BusAddress {
   std::filesystem::path security_dir;
   // Hosts of unicast discovery (--peers); empty: the profile's discovery.
   std::vector<std::string> peers;
+  // IP:PORT of the run's discovery server; empty: none.
+  std::string discovery_server;
 };
+
+struct BusFlags;
+
+// The address a role started with `flags` meets its run at: absolute paths,
+// and the discovery server from --discovery-server or ROS_DISCOVERY_SERVER.
+BusAddress BusAddressOf(const BusFlags& flags, const std::string& run_id);
 
 Status WriteBusFile(const std::filesystem::path& run_dir,
                     const BusAddress& address);

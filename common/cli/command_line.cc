@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "common/base/number_list.h"
+
 namespace remps {
 namespace {
 
@@ -116,6 +118,17 @@ void AddBusFlags(CLI::App& app, BusFlags& flags, bool required) {
                  "or a discovery server, as secured runs across machines "
                  "need (docs/operations.md)")
       ->delimiter(',');
+  app.add_option("--discovery-server", flags.discovery_server,
+                 "IPv4:PORT of a Fast DDS discovery server to be a client of "
+                 "(as ROS_DISCOVERY_SERVER=IPv4:PORT does; unsecured runs "
+                 "across machines, docs/operations.md)")
+      ->check([](const std::string& value) -> std::string {
+        const size_t colon = value.rfind(':');
+        if (colon == std::string::npos || colon == 0 ||
+            !ParseUnsigned(value.substr(colon + 1)))
+          return "expected IPv4:PORT, e.g. 10.0.0.1:11811, got '" + value + "'";
+        return "";
+      });
 }
 
 int GuardedMain(std::string_view program, int (*body)(int, char**), int argc,

@@ -50,6 +50,9 @@ struct BusFlags {
   // without multicast or a discovery server, the way secured runs cross
   // machines); empty: the profile's discovery.
   std::vector<std::string> peers;
+  // A Fast DDS discovery server (IP:PORT) to be a client of, as
+  // ROS_DISCOVERY_SERVER does; empty: that variable, or the profile's discovery.
+  std::string discovery_server;
 };
 // Adds --domain and --profiles (required when `required`) and --profile.
 void AddBusFlags(CLI::App& app, BusFlags& flags, bool required = true);

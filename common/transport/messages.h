@@ -69,7 +69,14 @@ struct AssignmentMessage {
   uint64_t sequence_number = 0;
   std::vector<uint64_t> episode_ids;
   std::optional<ParticipantId> dismissed;
+  // An id grant: `actor_id` is the id of this participant, an actor that
+  // started without one (no episodes).
+  std::optional<ParticipantId> granted;
 };
+
+// The id an actor started without one (--actor-id auto) reports under until
+// the learner grants it one.
+inline constexpr uint32_t kUnassignedActorId = 0xffffffffu;
 
 // What a process says about itself, periodically (its heartbeat): actors
 // "ready for work at this version" and their rates, the learner its iteration's

@@ -3,10 +3,12 @@
 # workload (deploy/configs/cartpole_remps.txt, 100 000 transitions per iteration, 2
 # actors, shared memory): the learner's collection time and ingest rate per iteration,
 # and the wall time per iteration, unsecured, secured with encryption and secured with
-# signing only, in alternating rounds. A secured run that fails to start (the
-# handshake limitation of docs/security.md) is reported and left out.
+# signing only, in alternating rounds. Two more show where the time of encryption
+# goes: only the payloads encrypted (`--protection data`), and only the RTPS messages
+# (message-only, a governance made here); the default encrypts all three layers. A secured run that fails to
+# start (the handshake limitation of docs/security.md) is reported and left out.
 #
-#   deploy/bench/security.sh [OUT_DIR [ROUNDS [ITERATIONS]]]   (about 3 minutes)
+#   deploy/bench/security.sh [OUT_DIR [ROUNDS [ITERATIONS]]]   (about 4 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 remps=build/bin/remps
@@ -19,6 +21,18 @@ rm -rf "$out"
 mkdir -p "$out"
 "$remps" security init "$out/encrypt" --actors 2 > /dev/null
 "$remps" security init "$out/sign" --actors 2 --protection sign > /dev/null
+"$remps" security init "$out/data" --actors 2 --protection data > /dev/null
+# variant NAME RTPS METADATA DATA: the encrypt material with another governance,
+# signed again by its permissions CA.
+variant() {
+  cp -r "$out/encrypt" "$out/$1"
+  sed -i -e "s|<rtps_protection_kind>[A-Z]*<|<rtps_protection_kind>$2<|" \
+    -e "s|<metadata_protection_kind>[A-Z]*<|<metadata_protection_kind>$3<|" \
+    -e "s|<data_protection_kind>[A-Z]*<|<data_protection_kind>$4<|" "$out/$1/governance.xml"
+  openssl smime -sign -in "$out/$1/governance.xml" -text -out "$out/$1/governance.p7s" \
+    -signer "$out/$1/ca/permissions_ca.pem" -inkey "$out/$1/ca/permissions_ca.key"
+}
+variant message-only ENCRYPT NONE NONE
 # mean of a status.csv column over the iterations after the first (start-up).
 mean() {
   awk -F, -v name="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i; next }
@@ -26,7 +40,7 @@ mean() {
 }
 domain=$((120 + $$ % 60))
 for round in $(seq 1 "$rounds"); do
-  for mode in plain encrypt sign; do
+  for mode in plain encrypt data sign message-only; do
     run="$out/$mode-$round"
     flags=()
     [ "$mode" != plain ] && flags=(--security "$out/$mode")

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "common/base/data_dir.h"
 #include "common/base/file_io.h"
 #include "common/base/process.h"
 #include "common/cli/bus_file.h"
@@ -73,10 +74,14 @@ Result<std::optional<MonitorOptions>> ParseMonitor(
       ->check(CLI::Range(0.0, 3600.0));
   REMPS_ASSIGN_OR_RETURN(const bool go_on, ParseArgs(app, args));
   if (!go_on) return std::nullopt;
-  if (run_dir.empty() && (bus.profiles.empty() || app.count("--domain") == 0)) {
+  if (run_dir.empty() && app.count("--domain") == 0) {
     return InvalidArgumentError(
-        "give a run directory, or --domain and --profiles");
+        "give a run directory, or --domain (with --run-id, and "
+        "--discovery-server or --peers for a run across machines)");
   }
+  // Without a run directory the installed profiles serve.
+  if (run_dir.empty() && bus.profiles.empty())
+    bus.profiles = (DataDir() / "dds" / "profiles.xml").string();
   if (options.quiet && options.prometheus.empty())
     return InvalidArgumentError("--quiet is for --prometheus");
   if (!options.prometheus.empty()) {
@@ -117,6 +122,8 @@ Status WaitForBus(MonitorOptions& options, const BusFlags& flags,
   if (!flags.profile.empty()) options.bus.participant_profile = flags.profile;
   if (!flags.security.empty()) options.bus.security_dir = flags.security;
   if (!flags.peers.empty()) options.bus.peers = flags.peers;
+  if (!flags.discovery_server.empty())
+    options.bus.discovery_server = flags.discovery_server;
   if (!run_id.empty()) options.bus.run_id = run_id;
   return OkStatus();
 }
@@ -209,7 +216,8 @@ int MonitorCommand(const std::vector<std::string>& args) {
                      .participant_profile = options.bus.participant_profile,
                      .security_dir = options.bus.security_dir,
                      .identity = "monitor",
-                     .peers = options.bus.peers});
+                     .peers = options.bus.peers,
+                     .discovery_server = options.bus.discovery_server});
   if (!bus) return Fail(bus.error().message());
   auto reader = (*bus)->SubscribeReports();
   if (!reader) return Fail(reader.error().message());

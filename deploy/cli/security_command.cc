@@ -31,9 +31,10 @@ int SecurityCommand(const std::vector<std::string>& args) {
       ->check(CLI::Range(0u, 256u));
   init->add_option(
           "--protection", protection,
-          "encrypt (default) or sign (authenticated, sent in the clear; "
-          "does not start a run yet, docs/security.md)")
-      ->check(CLI::IsMember({"encrypt", "sign"}));
+          "encrypt (default: messages, submessages and payloads), data "
+          "(payloads only: faster, headers unauthenticated) or sign "
+          "(authenticated, sent in the clear); docs/security.md")
+      ->check(CLI::IsMember({"encrypt", "data", "sign"}));
   CLI::App* add = app.add_subcommand(
       "add-actor", "add the identity of actor K to the material in DIR");
   add->add_option("DIR", dir, "the directory remps security init made")

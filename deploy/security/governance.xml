@@ -21,7 +21,7 @@
           <enable_liveliness_protection>true</enable_liveliness_protection>
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
-          <metadata_protection_kind>@DATA_PROTECTION@</metadata_protection_kind>
+          <metadata_protection_kind>@METADATA_PROTECTION@</metadata_protection_kind>
           <data_protection_kind>@DATA_PROTECTION@</data_protection_kind>
         </topic_rule>
       </topic_access_rules>

@@ -2,7 +2,7 @@
 # Security material for secured remps runs (DDS Security 1.1 builtin plugins:
 # PKI-DH authentication, Access-Permissions, AES-GCM-GMAC), made with OpenSSL:
 #
-#   remps-security.sh init DIR --actors N [--protection encrypt|sign]
+#   remps-security.sh init DIR --actors N [--protection encrypt|data|sign]
 #   remps-security.sh add-actor DIR K
 #
 # init makes, in DIR (which must not exist or be empty):
@@ -12,13 +12,14 @@
 #   NAME/key.pem, NAME/cert.pem, NAME/permissions.p7s       per participant: learner,
 #                                                           configurator, monitor, actor-0..N-1
 # Keys are written with mode 0600 (the CA keys' directory 0700). Only file names are
-# printed; nothing secret goes to the terminal. `--protection sign` authenticates
-# data without encrypting it (for measuring what encryption costs).
+# printed; nothing secret goes to the terminal. `--protection data` encrypts only
+# the payloads, `--protection sign` authenticates messages without encrypting them
+# (docs/security.md weighs them).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 days=3650
 usage() {
-  echo "usage: remps security init DIR --actors N [--protection encrypt|sign]" >&2
+  echo "usage: remps security init DIR --actors N [--protection encrypt|data|sign]" >&2
   echo "       remps security add-actor DIR K" >&2
   exit 2
 }
@@ -133,16 +134,23 @@ case "$command" in
     [[ "$actors" =~ ^[0-9]+$ ]] && [ "$actors" -le 256 ] ||
       fail "--actors must be a number from 0 to 256, got '$actors'"
     case "$protection" in
-      encrypt) kind=ENCRYPT ;;
-      sign) kind=SIGN ;;
-      *) fail "--protection must be encrypt or sign, got '$protection'" ;;
+      encrypt) kind=ENCRYPT data=ENCRYPT ;;
+      # Only the payloads encrypted (and authenticated): the cheapest way to keep
+      # the data confidential; submessage headers (sequence numbers, heartbeats)
+      # go unauthenticated (docs/security.md).
+      data) kind=NONE data=ENCRYPT ;;
+      # Signed submessages cover the payload they carry; Fast DDS 2.9 cannot
+      # decode a payload protected with SIGN ("Error decoding encoded payload").
+      sign) kind=SIGN data=NONE ;;
+      *) fail "--protection must be encrypt, data or sign, got '$protection'" ;;
     esac
     if [ -e "$dir" ] && [ -n "$(ls -A "$dir")" ]; then fail "$dir exists and is not empty"; fi
     mkdir -p "$dir/ca"
     chmod 700 "$dir/ca"
     ca "$dir" identity_ca identity
     ca "$dir" permissions_ca permissions
-    sed -e "s/@RTPS_PROTECTION@/$kind/" -e "s/@DATA_PROTECTION@/$kind/" "$here/governance.xml" \
+    sed -e "s/@RTPS_PROTECTION@/$kind/" -e "s/@METADATA_PROTECTION@/$kind/" \
+      -e "s/@DATA_PROTECTION@/$data/" "$here/governance.xml" \
       > "$dir/governance.xml"
     openssl smime -sign -in "$dir/governance.xml" -text -out "$dir/governance.p7s" \
       -signer "$dir/ca/permissions_ca.pem" -inkey "$dir/ca/permissions_ca.key" 2> /dev/null

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <set>
 
 namespace remps {
 namespace {
@@ -530,6 +531,10 @@ std::vector<uint32_t> DistributedSampler::TakeReports(Clock::TimePoint now) {
         report.role != ProcessReport::Role::kActor)
       continue;
     const uint32_t actor = report.process_id;
+    if (actor == kUnassignedActorId) {
+      GrantId(delivery->sender);
+      continue;
+    }
     const auto known = participant_of_.find(actor);
     if (known != participant_of_.end() && known->second != delivery->sender) {
       if (Live(actor, now)) {
@@ -548,6 +553,25 @@ std::vector<uint32_t> DistributedSampler::TakeReports(Clock::TimePoint now) {
     actor_report_[actor] = std::move(report);
   }
   return restarted;
+}
+
+void DistributedSampler::GrantId(const ParticipantId& sender) {
+  auto granted = granted_.find(sender);
+  if (granted == granted_.end()) {
+    std::set<uint32_t> taken;
+    for (const auto& [actor, participant] : participant_of_) taken.insert(actor);
+    for (const auto& [actor, contender] : contender_of_) taken.insert(actor);
+    for (const auto& [participant, actor] : granted_) taken.insert(actor);
+    uint32_t id = 0;
+    while (taken.count(id)) ++id;
+    granted = granted_.emplace(sender, id).first;
+    spdlog::info("actor id {} granted to an actor started without one", id);
+  }
+  // Advisory like a report: if it cannot be queued, the next report asks again.
+  (void)assignments_->Publish({.run_id = options_.run_id,
+                               .actor_id = granted->second,
+                               .sequence_number = next_assignment_sequence_++,
+                               .granted = sender});
 }
 
 void DistributedSampler::HearContender(uint32_t actor,

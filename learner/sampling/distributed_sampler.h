@@ -130,6 +130,10 @@ class DistributedSampler final : public Sampler {
   // which is logged as an impersonation and told to exit.
   void HearContender(uint32_t actor, const ParticipantId& sender,
                      Clock::TimePoint now);
+  // An actor that started without an id (kUnassignedActorId) gets the lowest
+  // id no participant of the run has used, on the assignments topic; the same
+  // one each time it asks.
+  void GrantId(const ParticipantId& sender);
   void TakeBatches(Clock::TimePoint now);
   void Accept(BatchMessage message, const ParticipantId& sender,
               Clock::TimePoint now);
@@ -190,6 +194,9 @@ class DistributedSampler final : public Sampler {
     std::optional<Clock::TimePoint> dismissed_at;
   };
   std::map<uint32_t, Contender> contender_of_;
+  // The ids granted to actors that started without one, by participant: a
+  // participant keeps its id when it asks again (it missed the grant).
+  std::map<ParticipantId, uint32_t> granted_;
   uint64_t next_assignment_sequence_ = 0;
   // Mean episode length of the last iteration (0 before the first): sizes the
   // next iteration's first assignments.

@@ -44,3 +44,13 @@ if(TARGET transport_benchmark)
   target_compile_definitions(transport_benchmark PRIVATE
     REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
 endif()
+
+# How long joining a running run takes, unsecured and secured.
+remps_benchmark(NAME join_benchmark
+  SRCS join_benchmark.cc
+  DEPS remps::transport::dds remps::idl::dds)
+if(TARGET join_benchmark)
+  target_compile_definitions(join_benchmark PRIVATE
+    REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml"
+    REMPS_SECURITY_SCRIPT="${PROJECT_SOURCE_DIR}/deploy/security/remps-security.sh")
+endif()

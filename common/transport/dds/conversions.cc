@@ -188,20 +188,29 @@ void ToWire(const AssignmentMessage& m, wire::WorkAssignment& out) {
   out.sequence_number(m.sequence_number);
   out.episode_ids(m.episode_ids);
   out.dismissal(m.dismissed.has_value());
-  out.dismissed_participant(m.dismissed.value_or(ParticipantId{}));
+  out.grant(m.granted.has_value());
+  out.addressee(m.dismissed   ? *m.dismissed
+                : m.granted ? *m.granted
+                            : ParticipantId{});
 }
 
 Result<AssignmentMessage> FromWire(const wire::WorkAssignment& in) {
-  if (in.dismissal()) {
+  if (in.dismissal() || in.grant()) {
+    const char* what = in.dismissal() ? "a dismissal" : "an id grant";
+    if (in.dismissal() && in.grant())
+      return InvalidArgumentError("an assignment is a dismissal and a grant");
     if (!in.episode_ids().empty()) {
-      return InvalidArgumentError("a dismissal carries " +
+      return InvalidArgumentError(std::string(what) + " carries " +
                                   std::to_string(in.episode_ids().size()) +
                                   " episodes");
     }
-    return AssignmentMessage{.run_id = in.run_id(),
-                             .actor_id = in.actor_id(),
-                             .sequence_number = in.sequence_number(),
-                             .dismissed = in.dismissed_participant()};
+    if (in.grant() && in.actor_id() == kUnassignedActorId)
+      return InvalidArgumentError("an id grant of no id");
+    AssignmentMessage m{.run_id = in.run_id(),
+                        .actor_id = in.actor_id(),
+                        .sequence_number = in.sequence_number()};
+    (in.dismissal() ? m.dismissed : m.granted) = in.addressee();
+    return m;
   }
   if (in.episode_ids().empty() ||
       in.episode_ids().size() > kMaxWireTransitions) {

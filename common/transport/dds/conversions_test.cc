@@ -126,5 +126,22 @@ TEST(ConversionsTest, AssignmentsAndDismissalsRoundTrip) {
   EXPECT_THAT(FromWire(on_wire), HasError(ErrorCode::kInvalidArgument));
 }
 
+TEST(ConversionsTest, IdGrantsRoundTripAndMustNameAnId) {
+  const ParticipantId newcomer = {9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 1};
+  wire::WorkAssignment on_wire;
+  ToWire(AssignmentMessage{.run_id = "r", .actor_id = 4, .granted = newcomer},
+         on_wire);
+  auto back = FromWire(on_wire);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->granted, newcomer);
+  EXPECT_FALSE(back->dismissed.has_value());
+  EXPECT_EQ(back->actor_id, 4u);
+  on_wire.actor_id(kUnassignedActorId);
+  EXPECT_THAT(FromWire(on_wire), HasError(ErrorCode::kInvalidArgument));
+  on_wire.actor_id(4);
+  on_wire.dismissal(true);  // both at once
+  EXPECT_THAT(FromWire(on_wire), HasError(ErrorCode::kInvalidArgument));
+}
+
 }  // namespace
 }  // namespace remps

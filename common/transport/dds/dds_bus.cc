@@ -1,5 +1,6 @@
 #include "common/transport/dds/dds_bus.h"
 
+#include <cstdlib>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -192,6 +193,9 @@ std::chrono::milliseconds SecuredJoinOffset(const std::string& identity) {
 }
 
 Result<std::unique_ptr<Bus>> ConnectDdsBus(const DdsBusOptions& options) {
+  // Fast DDS reads the variable when it creates the participant.
+  if (!options.discovery_server.empty())
+    ::setenv("ROS_DISCOVERY_SERVER", options.discovery_server.c_str(), 1);
   if (!options.security_dir.empty()) {
     std::this_thread::sleep_for(options.join_offset.value_or(
         SecuredJoinOffset(options.identity)));

@@ -35,6 +35,9 @@ struct DdsBusOptions {
   // Unicast discovery: hosts to announce this participant to (see
   // DdsParticipant::Create); empty: the profile's discovery.
   std::vector<std::string> peers;
+  // IP:PORT of a discovery server to be a client of (sets
+  // ROS_DISCOVERY_SERVER for this process); empty: the environment's.
+  std::string discovery_server;
   // With security: how long to wait before joining; unset: the identity's
   // SecuredJoinOffset.
   std::optional<std::chrono::milliseconds> join_offset;
