@@ -206,6 +206,40 @@ TEST_F(SecurityTest, ForeignWrongOrTamperedMaterialCannotJoin) {
     std::ofstream(mixed / "actor-0" / "permissions.p7s") << text;
   }
   EXPECT_THAT(Join("actor-0", mixed), HasError(ErrorCode::kPermissionDenied));
+  // A certificate of this run's CA, for the right name and key, but expired
+  // (valid in 2020 only), made with `openssl ca` and explicit dates. The same
+  // recipe with dates that hold joins: the dates alone refuse it.
+  const fs::path ca = root_ / "dated-ca";
+  fs::create_directories(ca);
+  std::ofstream(ca / "ca.cnf")
+      << "[ca]\ndefault_ca = d\n[d]\ndatabase = " << (ca / "index.txt").string()
+      << "\nnew_certs_dir = " << ca.string() << "\nserial = "
+      << (ca / "serial").string()
+      << "\ndefault_md = sha256\npolicy = p\nunique_subject = no\n"
+         "[p]\ncountryName = optional\norganizationName = optional\n"
+         "commonName = supplied\n[v3]\nbasicConstraints = CA:FALSE\n"
+         "keyUsage = critical,digitalSignature,keyAgreement\n";
+  std::ofstream(ca / "index.txt");
+  std::ofstream(ca / "serial") << "01\n";
+  const auto dated = [&](const std::string& start, const std::string& end) {
+    fs::copy(root_ / "run" / "actor-0", mixed / "actor-0", kReplace);
+    const fs::path own = mixed / "actor-0";
+    const std::string command =
+        "openssl req -new -key " + (own / "key.pem").string() +
+        " -subj /C=ES/O=remps/CN=actor-0 -out " + (ca / "c.csr").string() +
+        " 2>/dev/null && openssl ca -batch -config " +
+        (ca / "ca.cnf").string() + " -cert " +
+        (mixed / "ca" / "identity_ca.pem").string() + " -keyfile " +
+        (mixed / "ca" / "identity_ca.key").string() + " -in " +
+        (ca / "c.csr").string() + " -out " + (own / "cert.pem").string() +
+        " -startdate " + start + " -enddate " + end +
+        " -extensions v3 > /dev/null 2>&1";
+    return std::system(command.c_str()) == 0;
+  };
+  ASSERT_TRUE(dated("20200101000000Z", "20991231000000Z"));
+  EXPECT_TRUE(Join("actor-0", mixed).has_value());
+  ASSERT_TRUE(dated("20200101000000Z", "20210101000000Z"));
+  EXPECT_THAT(Join("actor-0", mixed), HasError(ErrorCode::kPermissionDenied));
   // An identity the material does not have.
   EXPECT_THAT(Join("actor-5"),
               HasError(ErrorCode::kNotFound, "remps security add-actor"));
