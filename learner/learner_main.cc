@@ -37,10 +37,15 @@ void AddFlags(CLI::App& app, LearnerFlags& flags) {
 }
 
 // Rejected batches per kind, for operators and the bad-input tests; the
-// same counts the learner's reports carry to the monitor.
+// same counts the learner's reports carry to the monitor. With security, also
+// the participants the learner refused at authentication: they never matched,
+// so nothing of theirs was even counted as a batch.
 void WriteBatchAccounting(const std::filesystem::path& run_dir,
-                          const BatchAccounting& accounting) {
+                          const BatchAccounting& accounting,
+                          uint64_t refused_participants) {
   std::ofstream out(run_dir / "rejected_batches.txt");
+  out << "participants refused at authentication (never matched): "
+      << refused_participants << "\n";
   out << "late (finished after its iteration closed, not an error): "
       << accounting.late << "\n";
   for (const BatchRejection kind : kAllBatchRejections) {
@@ -143,7 +148,8 @@ int RunLearner(int argc, char** argv) {
              std::printf("%s\n", line.c_str());
              std::fflush(stdout);
            }});
-  WriteBatchAccounting(flags.run_dir, *options.accounting);
+  WriteBatchAccounting(flags.run_dir, *options.accounting,
+                       (*bus)->refused_participants());
   AnnounceTheEnd(**reports, **last_parameters, flags.run_id,
                  outcome ? "done"
                  : ShutdownRequested()

@@ -101,6 +101,13 @@ class Bus {
   // This participant's id, as others see it in Delivery::sender.
   virtual ParticipantId id() const = 0;
 
+  // Participants this one refused at authentication so far (a secured bus:
+  // a certificate of another CA, or one that failed the handshake); 0 where
+  // nothing authenticates. A failed handshake is counted by the side that
+  // received the other's credentials and refused them, so a participant may
+  // never count a stranger that refused it instead.
+  virtual uint64_t refused_participants() const { return 0; }
+
   template <typename M>
   using PublisherOf = Result<std::unique_ptr<Publisher<M>>>;
   template <typename M>

@@ -110,6 +110,9 @@ class DdsBus final : public Bus {
   explicit DdsBus(std::unique_ptr<DdsParticipant> participant)
       : participant_(std::move(participant)) {}
   ParticipantId id() const override { return participant_->id(); }
+  uint64_t refused_participants() const override {
+    return participant_->refused_participants();
+  }
 
   PublisherOf<ParameterMessage> PublishParameters() override {
     return Pub<ParameterMessage, wire::ParameterUpdatePubSubType>(

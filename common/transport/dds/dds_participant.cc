@@ -133,8 +133,10 @@ Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
   }
   if (security) REMPS_RETURN_IF_ERROR(AddSecurityProperties(*security, qos));
   if (!peers.empty()) REMPS_RETURN_IF_ERROR(SetInitialPeers(peers, qos));
-  dds::DomainParticipant* participant =
-      factory->create_participant(static_cast<dds::DomainId_t>(domain_id), qos);
+  auto authentication = std::make_unique<AuthenticationCounter>();
+  dds::DomainParticipant* participant = factory->create_participant(
+      static_cast<dds::DomainId_t>(domain_id), qos, authentication.get(),
+      dds::StatusMask::none());
   if (participant == nullptr) {
     return MakeError(
         security ? ErrorCode::kPermissionDenied : ErrorCode::kInternal,
@@ -147,7 +149,8 @@ Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
                             "CA? expired? tampered with?)"
                       : ""));
   }
-  auto made = std::unique_ptr<DdsParticipant>(new DdsParticipant(participant));
+  auto made = std::unique_ptr<DdsParticipant>(
+      new DdsParticipant(participant, std::move(authentication)));
   if (security) made->identity_ = security->identity;
   made->publisher_ = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   made->subscriber_ =
@@ -178,8 +181,19 @@ bool ReaderMatches::Contains(const ParticipantId& participant) const {
   return readers_.count(participant) > 0;
 }
 
-DdsParticipant::DdsParticipant(dds::DomainParticipant* participant)
-    : participant_(participant) {}
+void AuthenticationCounter::onParticipantAuthentication(
+    dds::DomainParticipant* /*participant*/,
+    eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
+  if (info.status ==
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::
+          UNAUTHORIZED_PARTICIPANT)
+    ++refused_;
+}
+
+DdsParticipant::DdsParticipant(
+    dds::DomainParticipant* participant,
+    std::unique_ptr<AuthenticationCounter> authentication)
+    : authentication_(std::move(authentication)), participant_(participant) {}
 
 std::array<uint8_t, 12> DdsParticipant::id() const {
   std::array<uint8_t, 12> prefix;

@@ -12,8 +12,10 @@
 #define REMPS_COMMON_TRANSPORT_DDS_DDS_PARTICIPANT_H_
 
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -162,6 +164,18 @@ struct SecurityIdentity {
   std::string identity;  // learner, configurator, monitor, actor-<k>
 };
 
+// Counts the remote participants the security handshake refused.
+class AuthenticationCounter final : public dds::DomainParticipantListener {
+ public:
+  void onParticipantAuthentication(
+      dds::DomainParticipant* participant,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+  uint64_t refused() const { return refused_.load(); }
+
+ private:
+  std::atomic<uint64_t> refused_{0};
+};
+
 class DdsParticipant {
  public:
   // Loads `profiles` (once per process) and creates a participant of `profile`
@@ -185,6 +199,9 @@ class DdsParticipant {
 
   // The participant's GUID prefix: how others tell its samples apart.
   std::array<uint8_t, 12> id() const;
+
+  // Remote participants refused at authentication (secured only).
+  uint64_t refused_participants() const { return authentication_->refused(); }
 
   // A writer / reader of topic `topic` with type support `PubSub` (a fastddsgen
   // PubSubType) and the data_writer / data_reader profile `qos_profile`.
@@ -214,7 +231,8 @@ class DdsParticipant {
   }
 
  private:
-  explicit DdsParticipant(dds::DomainParticipant* participant);
+  DdsParticipant(dds::DomainParticipant* participant,
+                 std::unique_ptr<AuthenticationCounter> authentication);
 
   // The error of a writer or reader Fast DDS would not create: with security,
   // most likely what the identity's permissions do not allow.
@@ -226,6 +244,8 @@ class DdsParticipant {
   Result<dds::Topic*> GetTopic(const std::string& name,
                                dds::TopicDataType* type);
 
+  // Outlives participant_, whose listener it is.
+  std::unique_ptr<AuthenticationCounter> authentication_;
   dds::DomainParticipant* participant_;
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;

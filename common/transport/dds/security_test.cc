@@ -179,6 +179,36 @@ TEST_F(SecurityTest, AParticipantWithoutCertificatesNeverMatches) {
   EXPECT_FALSE((*reader)->Take(got));
 }
 
+// A participant of another run's material (its own CAs, so it can be
+// created) fails the handshake with each of the run's participants. Each
+// failed handshake is counted by the side that refused it (the one that
+// received the other's credentials), so the three counts add up to at least
+// the two handshakes; an authenticated peer is not counted.
+TEST_F(SecurityTest, AParticipantOfAnotherCaIsCountedAsRefused) {
+  auto learner = Join("learner");
+  ASSERT_TRUE(learner.has_value()) << learner.error().message();
+  auto insider = Join("actor-0");
+  ASSERT_TRUE(insider.has_value()) << insider.error().message();
+  auto writer = (*learner)->CreateWriter<wire::ParameterUpdatePubSubType>(
+      topics::kParameters, topics::kLatestProfile);
+  auto reader = (*insider)->CreateReader<wire::ParameterUpdatePubSubType>(
+      topics::kParameters, topics::kLatestProfile);
+  ASSERT_TRUE(writer.has_value() && reader.has_value());
+  ASSERT_TRUE(WaitFor([&] { return (*writer)->matched_readers() == 1; }, 10s));
+  EXPECT_EQ((*learner)->refused_participants(), 0u);
+  EXPECT_EQ((*insider)->refused_participants(), 0u);
+  auto outsider = Join("actor-0", root_ / "other");
+  ASSERT_TRUE(outsider.has_value()) << outsider.error().message();
+  const auto refused = [&] {
+    return (*learner)->refused_participants() +
+           (*insider)->refused_participants() +
+           (*outsider)->refused_participants();
+  };
+  EXPECT_TRUE(WaitFor([&] { return refused() >= 2; }, 10s))
+      << "refused so far: " << refused();
+  EXPECT_EQ((*writer)->matched_readers(), 1);
+}
+
 TEST_F(SecurityTest, ForeignWrongOrTamperedMaterialCannotJoin) {
   // A certificate of another CA against this run's CAs.
   const fs::path mixed = root_ / "mixed";
