@@ -29,7 +29,10 @@ RempsAlgorithm::RempsAlgorithm(const RempsOptions& options,
     : options_(options),
       policy_(std::move(policy)),
       model_(std::move(model)),
-      spec_(std::move(spec)) {}
+      spec_(std::move(spec)) {
+  if (options_.adaptive_epsilon)
+    adaptive_.emplace(*options_.adaptive_epsilon, options_.epsilon);
+}
 
 std::string RempsAlgorithm::name() const {
   return options_.projection == Projection::kPolicyOnly ? "reps" : "remps";
@@ -42,18 +45,26 @@ Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
   const TransitionBatch& batch = *context.samples;
   REMPS_RETURN_IF_ERROR(policy_->SetParams(context.theta));
   std::vector<double> rewards(batch.size());
-  for (size_t i = 0; i < batch.size(); ++i) rewards[i] = batch.reward(i);
+  double reward_sum = 0;
+  for (size_t i = 0; i < batch.size(); ++i) {
+    rewards[i] = batch.reward(i);
+    reward_sum += rewards[i];
+  }
+  const double reward_mean = reward_sum / static_cast<double>(batch.size());
+  const double epsilon =
+      adaptive_ ? adaptive_->Before(reward_mean) : options_.epsilon;
 
   const auto dual_start = std::chrono::steady_clock::now();
   REMPS_ASSIGN_OR_RETURN(
       const DualSolution dual,
       SolveDual(rewards, {},
-                {.epsilon = options_.epsilon,
+                {.epsilon = epsilon,
                  .regularisation = options_.dual_regularisation,
                  .initial_x = last_dual_x_}));
   IterationResult result;
   result.optimisation_s = SecondsSince(dual_start);
   RecordDual(dual, result);
+  if (adaptive_) adaptive_->After(dual.primal, reward_mean);
 
   const auto projection_start = std::chrono::steady_clock::now();
   REMPS_ASSIGN_OR_RETURN(const WeightedSamples samples,
@@ -94,6 +105,12 @@ Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
 
 void RempsAlgorithm::SaveState(state::Checkpoint& checkpoint) const {
   checkpoint.set_last_dual_x(last_dual_x_);
+  if (!adaptive_) return;
+  const AdaptiveEpsilon::State s = adaptive_->state();
+  auto& saved = *checkpoint.mutable_adaptive_epsilon();
+  saved.set_epsilon(s.epsilon);
+  if (s.last_primal) saved.set_last_primal(*s.last_primal);
+  if (s.last_reward_mean) saved.set_last_reward_mean(*s.last_reward_mean);
 }
 
 Status RempsAlgorithm::RestoreState(const state::Checkpoint& checkpoint) {
@@ -103,7 +120,17 @@ Status RempsAlgorithm::RestoreState(const state::Checkpoint& checkpoint) {
         "checkpoint: last_dual_x must be finite and >= 0");
   }
   last_dual_x_ = checkpoint.last_dual_x();
-  return OkStatus();
+  if (!adaptive_) return OkStatus();
+  const auto& saved = checkpoint.adaptive_epsilon();
+  if (saved.epsilon() == 0) {
+    return InvalidArgumentError(
+        "checkpoint: the run had no adaptive KL bound; its config now has one");
+  }
+  AdaptiveEpsilon::State s{.epsilon = saved.epsilon()};
+  if (saved.has_last_primal()) s.last_primal = saved.last_primal();
+  if (saved.has_last_reward_mean())
+    s.last_reward_mean = saved.last_reward_mean();
+  return adaptive_->Restore(s);
 }
 
 }  // namespace remps

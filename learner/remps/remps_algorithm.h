@@ -8,11 +8,13 @@
 #define REMPS_LEARNER_REMPS_REMPS_ALGORITHM_H_
 
 #include <memory>
+#include <optional>
 
 #include "common/cmdp/conf_mdp.h"
 #include "common/model/transition_model.h"
 #include "common/policy/policy.h"
 #include "learner/algorithm/algorithm.h"
+#include "learner/remps/adaptive_epsilon.h"
 #include "learner/remps/dual.h"
 
 namespace remps {
@@ -27,6 +29,8 @@ struct RempsOptions {
   bool configuration_bias_correction = false;  // disjoint projection only
   int num_threads = 1;
   int max_projection_evaluations = 200;
+  // Set: ε adapts from `epsilon` within the options' bounds.
+  std::optional<AdaptiveEpsilonOptions> adaptive_epsilon;
 };
 
 // Copies the dual's diagnostics (primal, η, KL, effective sample size) into a
@@ -51,6 +55,7 @@ class RempsAlgorithm final : public Algorithm {
   std::shared_ptr<const TransitionModel> model_;
   EnvSpec spec_;
   double last_dual_x_ = 0;  // warm start of the dual
+  std::optional<AdaptiveEpsilon> adaptive_;
 };
 
 }  // namespace remps

@@ -102,6 +102,22 @@ int Threads(const config::ExperimentConfig& config) {
 
 using MadeAlgorithm = Result<std::unique_ptr<Algorithm>>;
 
+// The adaptive KL bound a config asks for (`present`: it has the message),
+// its defaults relative to the configured ε; none when it asks for none.
+Result<std::optional<AdaptiveEpsilonOptions>> AdaptiveBound(
+    bool present, const config::AdaptiveEpsilonConfig& c, double epsilon) {
+  if (!present) return std::nullopt;
+  const AdaptiveEpsilonOptions options{
+      .min = c.has_min() ? c.min() : epsilon / 10,
+      .max = c.has_max() ? c.max() : epsilon * 10,
+      .shrink = c.has_shrink() ? c.shrink() : 0.5,
+      .grow = c.has_grow() ? c.grow() : 1.5,
+      .low_ratio = c.has_low_ratio() ? c.low_ratio() : 0.25,
+      .high_ratio = c.has_high_ratio() ? c.high_ratio() : 0.75};
+  REMPS_RETURN_IF_ERROR(ValidateAdaptiveEpsilon(options));
+  return options;
+}
+
 MadeAlgorithm MakeExactRemps(const config::ExperimentConfig& config,
                              const EnvSpec& spec, const Policy& policy,
                              std::shared_ptr<const TransitionModel> model) {
@@ -122,6 +138,11 @@ MadeAlgorithm MakeRemps(const config::ExperimentConfig& config,
   REMPS_ASSIGN_OR_RETURN(const Projection projection,
                          ToProjection(r.projection()));
   if (r.exact()) {
+    if (r.has_adaptive_epsilon()) {
+      return InvalidArgumentError(
+          "algorithm.remps.adaptive_epsilon is for sample-based REMPS, not "
+          "algorithm.remps.exact");
+    }
     if (projection != Projection::kStationary ||
         r.mis_specified_chain_model()) {
       return InvalidArgumentError(
@@ -136,13 +157,18 @@ MadeAlgorithm MakeRemps(const config::ExperimentConfig& config,
         "algorithm.remps.configuration_bias_correction needs projection "
         "PROJECTION_DISJOINT");
   }
+  const double epsilon = r.has_epsilon() ? r.epsilon() : 1e-3;
+  REMPS_ASSIGN_OR_RETURN(
+      auto adaptive,
+      AdaptiveBound(r.has_adaptive_epsilon(), r.adaptive_epsilon(), epsilon));
   const RempsOptions options{
-      .epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
+      .epsilon = epsilon,
       .dual_regularisation = r.dual_regularisation(),
       .projection = projection,
       .policy_l2 = r.policy_l2(),
       .configuration_bias_correction = r.configuration_bias_correction(),
-      .num_threads = Threads(config)};
+      .num_threads = Threads(config),
+      .adaptive_epsilon = adaptive};
   return std::unique_ptr<Algorithm>(
       new RempsAlgorithm(options, policy.Clone(), std::move(model), spec));
 }
@@ -158,10 +184,15 @@ MadeAlgorithm MakeReps(const config::ExperimentConfig& config,
   } else if (!config.model().learned_model_path().empty()) {
     return std::unexpected(made.error());
   }
-  const RempsOptions options{.epsilon = r.has_epsilon() ? r.epsilon() : 1e-3,
+  const double epsilon = r.has_epsilon() ? r.epsilon() : 1e-3;
+  REMPS_ASSIGN_OR_RETURN(
+      auto adaptive,
+      AdaptiveBound(r.has_adaptive_epsilon(), r.adaptive_epsilon(), epsilon));
+  const RempsOptions options{.epsilon = epsilon,
                              .projection = Projection::kPolicyOnly,
                              .policy_l2 = r.policy_l2(),
-                             .num_threads = Threads(config)};
+                             .num_threads = Threads(config),
+                             .adaptive_epsilon = adaptive};
   return std::unique_ptr<Algorithm>(
       new RempsAlgorithm(options, policy.Clone(), std::move(model), spec));
 }

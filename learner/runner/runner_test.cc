@@ -95,6 +95,8 @@ TEST_F(RunnerTest, AResumedRunEqualsAnUninterruptedOne) {
   // checkpoint: both must continue exactly.
   for (const std::string algorithm :
        {"algorithm { remps { projection: PROJECTION_STATIONARY } }",
+        "algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY "
+        "adaptive_epsilon { grow: 2 } } }",
         "algorithm { gpomdp { learning_rate: 0.05 } }"}) {
     auto config = Config(algorithm);
     config.set_iterations(6);
@@ -134,6 +136,65 @@ TEST_F(RunnerTest, AResumedRunEqualsAnUninterruptedOne) {
           << algorithm << " row " << i;
     }
   }
+}
+
+// With an adaptive bound the KL the dual reaches (metrics.csv's kl) moves
+// between iterations and stays within [min, max]; with a fixed one it does
+// not move.
+TEST_F(RunnerTest, AnAdaptiveBoundMovesTheKlWithinItsLimits) {
+  auto kls = [&](const std::string& algorithm, const std::string& name) {
+    auto config = Config(algorithm);
+    config.set_iterations(12);
+    EXPECT_TRUE(RunExperiment(config, {.run_dir = dir_ / name}).has_value());
+    const auto lines = Lines(dir_ / name / "metrics.csv");
+    std::vector<double> kl;
+    for (size_t i = 1; i < lines.size(); ++i) {
+      std::stringstream row(lines[i]);
+      std::string cell;
+      for (int c = 0; c <= 9; ++c) std::getline(row, cell, ',');
+      kl.push_back(std::stod(cell));
+    }
+    return kl;
+  };
+  const auto adaptive = kls(
+      "algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY "
+      "adaptive_epsilon { min: 0.002 max: 0.05 } } }",
+      "adaptive");
+  const auto fixed = kls(
+      "algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY } }",
+      "fixed");
+  ASSERT_EQ(adaptive.size(), 12u);
+  ASSERT_EQ(fixed.size(), 12u);
+  EXPECT_NEAR(adaptive[0], 0.01, 1e-6);  // the first step: the configured ε
+  double lowest = 1, highest = 0;
+  for (const double kl : adaptive) {
+    lowest = std::min(lowest, kl);
+    highest = std::max(highest, kl);
+  }
+  EXPECT_GT(highest - lowest, 1e-3) << "the bound never moved";
+  EXPECT_GE(lowest, 0.002 - 1e-6);
+  EXPECT_LE(highest, 0.05 + 1e-6);
+  for (const double kl : fixed) EXPECT_NEAR(kl, 0.01, 1e-6);
+}
+
+TEST(AlgorithmFactoryTest, AnAdaptiveBoundIsRefusedForExactRempsAndBadLimits) {
+  const auto make = [](const std::string& algorithm) {
+    const auto config = *ParseExperimentConfig(
+        "name: \"t\" environment { chain {} initial_omega: 0.8 } "
+        "policy { chain { initial_theta: 0.2 } } " +
+            algorithm,
+        "t");
+    auto env = MakeEnvironment(config.environment());
+    auto policy = MakePolicy(config.policy(), (*env)->spec(), 1);
+    return MakeAlgorithm(config, (*env)->spec(), **policy);
+  };
+  EXPECT_THAT(make("algorithm { remps { exact: true projection: "
+                   "PROJECTION_STATIONARY adaptive_epsilon {} } }"),
+              HasError(ErrorCode::kInvalidArgument, "not algorithm.remps.exact"));
+  EXPECT_THAT(make("algorithm { remps { projection: PROJECTION_STATIONARY "
+                   "adaptive_epsilon { min: 0.1 max: 0.01 } } }"),
+              HasError(ErrorCode::kInvalidArgument, "max must be >= min"));
+  EXPECT_TRUE(make("algorithm { reps { adaptive_epsilon {} } }").has_value());
 }
 
 TEST_F(RunnerTest, ResumeRefusesAnotherConfigOrAMissingCheckpoint) {
