@@ -7,7 +7,8 @@
 namespace remps {
 namespace {
 
-std::vector<double> Rewards(const TransitionBatch& batch, bool standardise) {
+std::vector<double> Rewards(const TransitionBatch& batch, bool standardise,
+                            bool scale_only) {
   std::vector<double> r(batch.size());
   double mean = 0;
   for (size_t i = 0; i < r.size(); ++i) mean += r[i] = batch.reward(i);
@@ -16,7 +17,8 @@ std::vector<double> Rewards(const TransitionBatch& batch, bool standardise) {
   double var = 0;
   for (double x : r) var += (x - mean) * (x - mean);
   const double std = std::sqrt(var / r.size());
-  for (double& x : r) x = std > 0 ? (x - mean) / std : 0.0;
+  const double shift = scale_only ? 0.0 : mean;
+  for (double& x : r) x = std > 0 ? (x - shift) / std : (scale_only ? x : 0.0);
   return r;
 }
 
@@ -37,7 +39,7 @@ Result<GradientEstimate> EstimateGradient(const TransitionBatch& batch,
   }
   const int p = policy.num_params(), k = model.configuration_dim();
   const std::vector<double> rewards =
-      Rewards(batch, options.standardise_rewards);
+      Rewards(batch, options.standardise_rewards, options.scale_rewards_only);
   std::vector<double> s(batch.state_dim()), a(batch.action_dim()),
       next(batch.state_dim());
   std::vector<double> score(p + k), total_score(p + k), episode_grad(p + k),

@@ -8,7 +8,10 @@
 //
 // averaged over the episodes of the sample set (an episode cut by the budget
 // counts as a shorter horizon). Rewards are standardised over the batch when
-// asked (the thesis setting); there is no baseline.
+// asked (the thesis setting); there is no baseline. Standardising subtracts
+// the batch mean m from every step's reward, so with episodes of varying
+// length the estimate follows ∇(J − m·E[T]), not ∇J; `scale_rewards_only`
+// divides by the standard deviation alone, which keeps ∇J's direction.
 
 #ifndef REMPS_LEARNER_BASELINES_GPOMDP_H_
 #define REMPS_LEARNER_BASELINES_GPOMDP_H_
@@ -27,6 +30,7 @@ struct GpomdpOptions {
   double learning_rate = 1e-2;
   double discount = 1.0;
   bool standardise_rewards = true;
+  bool scale_rewards_only = false;  // with standardise_rewards: no mean shift
   bool reinforce = false;
 };
 

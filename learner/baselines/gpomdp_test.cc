@@ -71,6 +71,31 @@ TEST(GpomdpTest, ReinforceAgreesWithTheExactGradientOnTheChain) {
   ExpectMatchesExactGradient(true);
 }
 
+// Scaling the rewards by their spread, without the mean shift, leaves the
+// raw estimate's direction (every component divided by the same factor);
+// standardising does not, since it subtracts the batch mean from every step.
+TEST(GpomdpTest, ScalingOnlyKeepsTheRawGradientsDirection) {
+  const double theta = 0.4, omega = 0.3;
+  const TransitionBatch batch = SampleChain(theta, omega, 2000);
+  auto policy = *ChainPolicy::Create(2, theta);
+  const ChainTransitionModel model{ChainParams{}};
+  const auto estimate = [&](bool standardise, bool scale_only) {
+    return *EstimateGradient(batch, *policy, model, std::vector<double>{omega},
+                             {.discount = 1.0,
+                              .standardise_rewards = standardise,
+                              .scale_rewards_only = scale_only});
+  };
+  const auto raw = estimate(false, false), scaled = estimate(true, true),
+             standardised = estimate(true, false);
+  const double factor = scaled.mean[0] / raw.mean[0];
+  EXPECT_GT(factor, 0);
+  EXPECT_NEAR(scaled.mean[1] / raw.mean[1], factor, 1e-9 * std::abs(factor));
+  // The standardised estimate points elsewhere (its ratios differ).
+  EXPECT_GT(std::abs(standardised.mean[1] / standardised.mean[0] -
+                     raw.mean[1] / raw.mean[0]),
+            1e-3 * std::abs(raw.mean[1] / raw.mean[0]));
+}
+
 TEST(GpomdpTest, StepFollowsTheGradientAndStaysInBounds) {
   const TransitionBatch batch = SampleChain(0.95, 0.05, 200);
   auto model = std::make_shared<ChainTransitionModel>(ChainParams{});

@@ -206,6 +206,7 @@ MadeAlgorithm MakeGpomdp(const config::ExperimentConfig& config,
       .discount = g.has_discount() ? g.discount() : 1.0,
       .standardise_rewards =
           g.has_standardise_rewards() ? g.standardise_rewards() : true,
+      .scale_rewards_only = g.scale_rewards_only(),
       .reinforce = g.reinforce()};
   return std::unique_ptr<Algorithm>(
       new GpomdpAlgorithm(options, policy.Clone(), std::move(model), spec));
