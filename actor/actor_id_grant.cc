@@ -1,7 +1,5 @@
 #include "actor/actor_id_grant.h"
 
-#include <spdlog/spdlog.h>
-
 namespace remps {
 
 Result<uint32_t> RequestActorId(Bus& bus, const IdRequestOptions& options) {
@@ -13,7 +11,8 @@ Result<uint32_t> RequestActorId(Bus& bus, const IdRequestOptions& options) {
                               .process_id = kUnassignedActorId};
   const auto deadline = std::chrono::steady_clock::now() + options.timeout;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (options.cancelled()) return MakeError(ErrorCode::kUnavailable,
+    if (options.cancelled())
+      return MakeError(ErrorCode::kUnavailable,
                        "shutting down while asking for an actor id");
     // Asking is a report; one lost is asked again.
     (void)reports->Publish(request);
@@ -32,11 +31,11 @@ Result<uint32_t> RequestActorId(Bus& bus, const IdRequestOptions& options) {
   return MakeError(
       ErrorCode::kDeadlineExceeded,
       "no learner of run " + options.run_id + " was heard of in " +
-      std::to_string(
-          std::chrono::duration_cast<std::chrono::seconds>(options.timeout)
-              .count()) +
-      " s while this actor asked for an id (is the run id right? is the "
-      "learner up?)");
+          std::to_string(
+              std::chrono::duration_cast<std::chrono::seconds>(options.timeout)
+                  .count()) +
+          " s while this actor asked for an id (is the run id right? is the "
+          "learner up?)");
 }
 
 }  // namespace remps

@@ -62,6 +62,12 @@ void AddFlags(CLI::App& app, ActorFlags& flags) {
                  "configurations are drawn from (default: the space's)");
 }
 
+// --actor-id as given; none for "auto".
+std::optional<uint32_t> GivenActorId(const ActorFlags& flags) {
+  if (flags.actor_id == "auto") return std::nullopt;
+  return static_cast<uint32_t>(*ParseUnsigned(flags.actor_id));  // checked
+}
+
 int Fail(const std::string& message, int code) {
   std::fprintf(stderr, "remps-actor: %s\n", message.c_str());
   return code;
@@ -85,13 +91,10 @@ int SayWhyItStopped(const std::optional<std::string>& reason) {
 
 int RunRecording(const ActorFlags& flags,
                  const config::ExperimentConfig& config) {
-  RecordingOptions options{
-      .out = flags.record,
-      .transitions = flags.transitions,
-      .seed = flags.seed,
-      .actor_id = flags.actor_id == "auto"
-                      ? 0
-                      : static_cast<uint32_t>(*ParseUnsigned(flags.actor_id))};
+  RecordingOptions options{.out = flags.record,
+                           .transitions = flags.transitions,
+                           .seed = flags.seed,
+                           .actor_id = GivenActorId(flags).value_or(0)};
   if (!flags.omega_range.empty()) {
     const Status parsed = ParseOmegaRange(flags.omega_range, options.omega_low,
                                           options.omega_high);
@@ -112,9 +115,8 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
   if (flags.run_id.empty() || flags.bus.profiles.empty())
     return Fail("give --run-id, --domain and --profiles (or --record)",
                 kExitUsage);
-  const bool granted = flags.actor_id == "auto";
-  const uint32_t given =
-      granted ? 0 : static_cast<uint32_t>(*ParseUnsigned(flags.actor_id));
+  const std::optional<uint32_t> given = GivenActorId(flags);
+  const bool granted = !given;
   if (granted && !flags.bus.security.empty()) {
     return Fail(
         "a secured actor's id is its identity's: give --actor-id K to act as "
@@ -127,11 +129,11 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
        .profiles = flags.bus.profiles,
        .participant_profile = flags.bus.profile,
        .security_dir = flags.bus.security,
-       .identity = granted ? std::string() : "actor-" + std::to_string(given),
+       .identity = granted ? std::string() : "actor-" + std::to_string(*given),
        .peers = flags.bus.peers,
        .discovery_server = flags.bus.discovery_server});
   if (!bus) return Fail(bus.error().ToString(), kExitFailure);
-  uint32_t actor_id = given;
+  uint32_t actor_id = given.value_or(0);
   if (granted) {
     const auto id = RequestActorId(
         **bus, {.run_id = flags.run_id,

@@ -1,7 +1,8 @@
 // RUN_DIR/bus.txt: where a distributed run's processes meet — DDS domain,
-// profile file, participant profile, run id and the security material —
-// written by `remps run` and by remps-learner (so a run started by hand can be
-// found too), read by `remps monitor RUN_DIR`, so that operators need not
+// profile file, participant profile, run id, discovery and the security
+// material — written by remps-learner and remps-configurator into their run
+// directories (so any role's directory finds the run, however it was
+// started), read by `remps monitor RUN_DIR`, so that operators need not
 // repeat them. One "key value" per line; written atomically.
 
 #ifndef REMPS_COMMON_CLI_BUS_FILE_H_

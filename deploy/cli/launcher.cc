@@ -16,7 +16,6 @@
 #include "common/base/data_dir.h"
 #include "common/base/file_io.h"
 #include "common/base/process.h"
-#include "common/cli/bus_file.h"
 #include "learner/runner/checkpoint_io.h"
 
 namespace remps {
@@ -87,8 +86,6 @@ struct Processes {
 // launcher waits that long and a little more for it before stopping it.
 constexpr int kExporterLingerSeconds = 3;
 
-// Creates the run directory (refusing one that holds a run unless resuming)
-// and writes the config the processes read; returns its path.
 // With security, every process needs its identity in the material.
 Status CheckIdentities(const LaunchOptions& options) {
   if (options.security_dir.empty()) return OkStatus();
@@ -110,6 +107,8 @@ Status CheckIdentities(const LaunchOptions& options) {
   return OkStatus();
 }
 
+// Creates the run directory (refusing one that holds a run unless resuming)
+// and writes the config the processes read; returns its path.
 Result<std::filesystem::path> PrepareRunDirectory(
     const LaunchOptions& options) {
   REMPS_RETURN_IF_ERROR(CheckIdentities(options));
@@ -294,17 +293,6 @@ int LaunchDistributedRun(const LaunchOptions& options) {
   }
   const std::string run_id =
       options.config.name() + "-" + std::to_string(getpid());
-  const Status bus_written = WriteBusFile(
-      options.run_dir, {.domain_id = options.domain_id,
-                        .profiles = options.profiles,
-                        .participant_profile = options.participant_profile,
-                        .run_id = run_id,
-                        .security_dir = options.security_dir});
-  if (!bus_written) {
-    std::fprintf(stderr, "remps run: %s\n",
-                 bus_written.error().message().c_str());
-    return 1;
-  }
   InstallShutdownHandlers();
   Processes processes = StartProcesses(options, *config_path, run_id);
   WriteProcessesFile(options.run_dir, processes);

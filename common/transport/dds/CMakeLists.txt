@@ -7,23 +7,26 @@ remps_library(NAME remps_transport_dds
   DEPS remps::transport
   PRIVATE_DEPS remps::idl::dds fastrtps fastcdr)
 
+# The shipped DDS profiles and the security script, by path, for the tests and
+# benchmarks that create participants themselves (when the target is built).
+function(remps_dds_paths target)
+  if(TARGET ${target})
+    target_compile_definitions(${target} PRIVATE
+      REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml"
+      REMPS_SECURITY_SCRIPT="${PROJECT_SOURCE_DIR}/deploy/security/remps-security.sh")
+  endif()
+endfunction()
+
 remps_test(NAME transport_dds_test
   SRCS conversions_test.cc dds_loopback_test.cc
   DEPS remps::transport::dds remps::idl::dds)
-if(TARGET transport_dds_test)
-  target_compile_definitions(transport_dds_test PRIVATE
-    REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
-endif()
+remps_dds_paths(transport_dds_test)
 
 # DDS Security with the material of deploy/security/remps-security.sh.
 remps_test(NAME transport_security_test
   SRCS security_test.cc
   DEPS remps::transport::dds remps::idl::dds)
-if(TARGET transport_security_test)
-  target_compile_definitions(transport_security_test PRIVATE
-    REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml"
-    REMPS_SECURITY_SCRIPT="${PROJECT_SOURCE_DIR}/deploy/security/remps-security.sh")
-endif()
+remps_dds_paths(transport_security_test)
 
 # A rogue participant floods a real run with malformed batches (wire-level, so
 # it lives with the adapter).
@@ -40,17 +43,10 @@ remps_benchmark(NAME transport_benchmark
   SRCS transport_benchmark.cc
   DEPS remps::transport::dds remps::idl::dds remps::rollout remps::cmdp
        remps::policy)
-if(TARGET transport_benchmark)
-  target_compile_definitions(transport_benchmark PRIVATE
-    REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml")
-endif()
+remps_dds_paths(transport_benchmark)
 
 # How long joining a running run takes, unsecured and secured.
 remps_benchmark(NAME join_benchmark
   SRCS join_benchmark.cc
   DEPS remps::transport::dds remps::idl::dds)
-if(TARGET join_benchmark)
-  target_compile_definitions(join_benchmark PRIVATE
-    REMPS_DDS_PROFILES="${PROJECT_SOURCE_DIR}/deploy/dds/profiles.xml"
-    REMPS_SECURITY_SCRIPT="${PROJECT_SOURCE_DIR}/deploy/security/remps-security.sh")
-endif()
+remps_dds_paths(join_benchmark)

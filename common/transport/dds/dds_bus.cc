@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "common/base/number_list.h"
-
 #include "common/transport/dds/conversions.h"
 #include "common/transport/dds/dds_participant.h"
 #include "common/transport/dds/remps_bus.h"
@@ -200,8 +199,7 @@ Result<std::unique_ptr<Bus>> ConnectDdsBus(const DdsBusOptions& options) {
   if (!options.discovery_server.empty())
     ::setenv("ROS_DISCOVERY_SERVER", options.discovery_server.c_str(), 1);
   if (!options.security_dir.empty()) {
-    std::this_thread::sleep_for(options.join_offset.value_or(
-        SecuredJoinOffset(options.identity)));
+    std::this_thread::sleep_for(SecuredJoinOffset(options.identity));
   }
   REMPS_ASSIGN_OR_RETURN(
       auto participant,
@@ -209,9 +207,8 @@ Result<std::unique_ptr<Bus>> ConnectDdsBus(const DdsBusOptions& options) {
           options.domain_id, options.profiles, options.participant_profile,
           options.security_dir.empty()
               ? std::nullopt
-              : std::optional<SecurityIdentity>(
-                    SecurityIdentity{.dir = options.security_dir,
-                                     .identity = options.identity}),
+              : std::optional<SecurityIdentity>(SecurityIdentity{
+                    .dir = options.security_dir, .identity = options.identity}),
           options.peers));
   return std::make_unique<DdsBus>(std::move(participant));
 }

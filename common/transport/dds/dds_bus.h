@@ -11,7 +11,6 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,9 +37,6 @@ struct DdsBusOptions {
   // IP:PORT of a discovery server to be a client of (sets
   // ROS_DISCOVERY_SERVER for this process); empty: the environment's.
   std::string discovery_server;
-  // With security: how long to wait before joining; unset: the identity's
-  // SecuredJoinOffset.
-  std::optional<std::chrono::milliseconds> join_offset;
 };
 
 // How long a secured participant of `identity` waits before it joins: the
