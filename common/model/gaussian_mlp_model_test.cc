@@ -103,6 +103,75 @@ TEST(ModelFittingTest, RecoversAKnownLinearGaussianSystem) {
   EXPECT_GT(std::abs((*MeanOmegaScore(biased, fresh))[0]), 1.0);
 }
 
+TEST(ModelFittingTest, ARefitFollowsAChangedSystemAndRemovesItsOmegaBias) {
+  const LinearGaussian before;
+  const auto fitted = FitGaussianMlpModel(
+      before.Sample(20000, 7),
+      {.hidden = {}, .epochs = 20, .learning_rate = 3e-3, .seed = 3});
+  ASSERT_TRUE(fitted.has_value()) << fitted.error().message();
+  LinearGaussian after;  // the configuration now acts more on s0, less on s1
+  after.c[0] = 0.5;
+  after.c[1] = 0.1;
+  const ModelDataset train = after.Sample(20000, 11),
+                     held_out = after.Sample(5000, 12);
+  const auto stale = *SummariseOmegaScore(fitted->model, held_out);
+  EXPECT_GT(std::abs(stale.mean[0]), 10 * stale.standard_error[0]);
+
+  const auto refit = RefitGaussianMlpModel(
+      fitted->model, train, held_out,
+      {.epochs = 30, .learning_rate = 1e-2, .seed = 5});
+  ASSERT_TRUE(refit.has_value()) << refit.error().message();
+  EXPECT_NEAR(refit->stats.start_held_out_log_likelihood,
+              *MeanLogLikelihood(fitted->model, held_out), 1e-9);
+  EXPECT_GT(refit->stats.held_out_log_likelihood,
+            refit->stats.start_held_out_log_likelihood + 1.0);
+  EXPECT_NEAR(refit->stats.held_out_log_likelihood,
+              *MeanLogLikelihood(refit->model, held_out), 1e-9);
+  EXPECT_GT(refit->stats.best_epoch, 0);
+  // The warm start keeps the standardisation the model was fitted with.
+  EXPECT_EQ(refit->model.input_mean(), fitted->model.input_mean());
+  EXPECT_EQ(refit->model.delta_std(), fitted->model.delta_std());
+  const auto fresh = *SummariseOmegaScore(refit->model, held_out);
+  EXPECT_LT(std::abs(fresh.mean[0]), 4 * fresh.standard_error[0]);
+  EXPECT_EQ(refit->model.fit_record().held_out_transitions, 5000u);
+  EXPECT_EQ(refit->model.fit_record().train_transitions, 20000u);
+}
+
+TEST(ModelFittingTest, ARefitWithoutEpochsOnlyEvaluatesAndBadInputIsRefused) {
+  const LinearGaussian truth;
+  const auto fitted = FitGaussianMlpModel(
+      truth.Sample(2000, 7), {.hidden = {}, .epochs = 2, .seed = 3});
+  ASSERT_TRUE(fitted.has_value());
+  const ModelDataset held_out = truth.Sample(500, 9);
+  const auto evaluated = RefitGaussianMlpModel(fitted->model, ModelDataset{},
+                                               held_out, {.epochs = 0});
+  ASSERT_TRUE(evaluated.has_value()) << evaluated.error().message();
+  EXPECT_EQ(evaluated->model.network_params(), fitted->model.network_params());
+  EXPECT_EQ(evaluated->stats.best_epoch, 0);
+  EXPECT_EQ(evaluated->stats.held_out_log_likelihood,
+            evaluated->stats.start_held_out_log_likelihood);
+
+  EXPECT_THAT(RefitGaussianMlpModel(fitted->model, held_out, ModelDataset{},
+                                    {.epochs = 1}),
+              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(RefitGaussianMlpModel(fitted->model, ModelDataset{}, held_out,
+                                    {.epochs = 1}),
+              HasError(ErrorCode::kInvalidArgument));
+  ModelDataset wider{.state_dim = 3, .action_dim = 1, .configuration_dim = 1};
+  for (int i = 0; i < 30; ++i) {
+    wider.Append(std::vector<double>{0, 0, 0}, std::vector<double>{0},
+                 std::vector<double>{0, 0, 0}, std::vector<double>{1});
+  }
+  const auto mismatched =
+      RefitGaussianMlpModel(fitted->model, wider, held_out, {.epochs = 1});
+  ASSERT_FALSE(mismatched.has_value());
+  EXPECT_NE(mismatched.error().message().find("training set's dims"),
+            std::string::npos);
+  EXPECT_THAT(RefitGaussianMlpModel(fitted->model, held_out, held_out,
+                                    {.epochs = 1, .learning_rate = 0}),
+              HasError(ErrorCode::kInvalidArgument));
+}
+
 GaussianMlpModel RandomModel(model::ModelInput input, int action_dim,
                              uint64_t seed) {
   auto model = *GaussianMlpModel::Create({.state_dim = 3,

@@ -80,6 +80,84 @@ double ChunkedLogLikelihood(const GaussianMlpModel& model,
   return sum / static_cast<double>(rows.size());
 }
 
+// Rows of a data set, for the training loop.
+struct Rows {
+  const ModelDataset& data;
+  std::vector<size_t> rows;
+};
+
+struct EpochOptions {
+  int epochs = 1, batch_size = 256;
+  double learning_rate = 1e-3;
+  // Whether the parameters `model` starts with compete for the best held-out
+  // figure (a refit) or are a random start that any epoch beats (a fit).
+  bool keep_start = false;
+  std::function<void(const FitProgress&)> progress;
+};
+
+struct EpochsOutcome {
+  double held_out_log_likelihood = 0, start_held_out_log_likelihood = 0;
+  int best_epoch = 0;
+};
+
+// Minibatch Adam on `train` for options.epochs passes; leaves `model` with the
+// parameters of the best held-out log-likelihood.
+Result<EpochsOutcome> TrainEpochs(GaussianMlpModel& model, Rows train,
+                                  const Rows& held_out,
+                                  const EpochOptions& options, Rng& rng) {
+  std::vector<double> params = model.network_params(), best = params, gradient;
+  Adam adam(static_cast<int>(params.size()),
+            {.learning_rate = options.learning_rate});
+  EpochsOutcome outcome;
+  outcome.start_held_out_log_likelihood =
+      ChunkedLogLikelihood(model, held_out.data, held_out.rows);
+  outcome.held_out_log_likelihood = outcome.start_held_out_log_likelihood;
+  const size_t batch = static_cast<size_t>(options.batch_size);
+  for (int epoch = 1; epoch <= options.epochs; ++epoch) {
+    Shuffle(train.rows, rng);
+    double epoch_sum = 0;
+    for (size_t begin = 0; begin < train.rows.size(); begin += batch) {
+      const auto rows = std::span<const size_t>(train.rows).subspan(
+          begin, std::min(batch, train.rows.size() - begin));
+      const double ll = BatchLogLikelihood(model, train.data, rows, &gradient);
+      if (!std::isfinite(ll) ||
+          !std::all_of(gradient.begin(), gradient.end(),
+                       [](double g) { return std::isfinite(g); })) {
+        return MakeError(ErrorCode::kNumerical,
+                         "fit: the log-likelihood diverged in epoch " +
+                             std::to_string(epoch) +
+                             " (lower the learning rate)");
+      }
+      epoch_sum += ll * rows.size();
+      adam.AscentStep(gradient, params);
+      model.SetNetworkParams(params);
+    }
+    const double held_ll =
+        ChunkedLogLikelihood(model, held_out.data, held_out.rows);
+    const bool first = outcome.best_epoch == 0 && !options.keep_start;
+    if (held_ll > outcome.held_out_log_likelihood || first) {
+      outcome.held_out_log_likelihood = held_ll;
+      outcome.best_epoch = epoch;
+      best = params;
+    }
+    if (options.progress) {
+      options.progress(
+          {.epoch = epoch,
+           .epochs = options.epochs,
+           .train_log_likelihood = epoch_sum / train.rows.size(),
+           .held_out_log_likelihood = held_ll});
+    }
+  }
+  model.SetNetworkParams(best);
+  return outcome;
+}
+
+std::vector<size_t> AllRows(const ModelDataset& data) {
+  std::vector<size_t> rows(data.size());
+  std::iota(rows.begin(), rows.end(), size_t{0});
+  return rows;
+}
+
 }  // namespace
 
 void ModelDataset::Append(std::span<const double> s, std::span<const double> a,
@@ -213,50 +291,23 @@ Result<FittedModel> FitGaussianMlpModel(const ModelDataset& data,
       static_cast<size_t>(std::lround(options.held_out_fraction * n)), 1,
       n - 1);
   std::vector<size_t> train(order.begin(), order.end() - held);
-  const std::vector<size_t> held_out(order.end() - held, order.end());
+  std::vector<size_t> held_out(order.end() - held, order.end());
   REMPS_RETURN_IF_ERROR(Standardise(model, data, train));
   model.InitRandom(rng);
 
-  std::vector<double> params = model.network_params(), best = params, gradient;
-  Adam adam(static_cast<int>(params.size()),
-            {.learning_rate = options.learning_rate});
   FitStats report{.train_transitions = train.size(),
                    .held_out_transitions = held_out.size()};
-  report.held_out_log_likelihood = ChunkedLogLikelihood(model, data, held_out);
-  const size_t batch = static_cast<size_t>(options.batch_size);
-  for (int epoch = 1; epoch <= options.epochs; ++epoch) {
-    Shuffle(train, rng);
-    double epoch_sum = 0;
-    for (size_t begin = 0; begin < train.size(); begin += batch) {
-      const auto rows = std::span<const size_t>(train).subspan(
-          begin, std::min(batch, train.size() - begin));
-      const double ll = BatchLogLikelihood(model, data, rows, &gradient);
-      if (!std::isfinite(ll) ||
-          !std::all_of(gradient.begin(), gradient.end(),
-                       [](double g) { return std::isfinite(g); })) {
-        return MakeError(ErrorCode::kNumerical,
-                         "fit: the log-likelihood diverged in epoch " +
-                             std::to_string(epoch) +
-                             " (lower the learning rate)");
-      }
-      epoch_sum += ll * rows.size();
-      adam.AscentStep(gradient, params);
-      model.SetNetworkParams(params);
-    }
-    const double held_ll = ChunkedLogLikelihood(model, data, held_out);
-    if (held_ll > report.held_out_log_likelihood || report.best_epoch == 0) {
-      report.held_out_log_likelihood = held_ll;
-      report.best_epoch = epoch;
-      best = params;
-    }
-    if (options.progress) {
-      options.progress({.epoch = epoch,
-                        .epochs = options.epochs,
-                        .train_log_likelihood = epoch_sum / train.size(),
-                        .held_out_log_likelihood = held_ll});
-    }
-  }
-  model.SetNetworkParams(best);
+  REMPS_ASSIGN_OR_RETURN(
+      const EpochsOutcome trained,
+      TrainEpochs(model, {data, train}, {data, std::move(held_out)},
+                  {.epochs = options.epochs,
+                   .batch_size = options.batch_size,
+                   .learning_rate = options.learning_rate,
+                   .keep_start = false,
+                   .progress = options.progress},
+                  rng));
+  report.held_out_log_likelihood = trained.held_out_log_likelihood;
+  report.best_epoch = trained.best_epoch;
   report.train_log_likelihood = ChunkedLogLikelihood(model, data, train);
   model.set_fit_record(
       {.train_log_likelihood = report.train_log_likelihood,
@@ -264,6 +315,61 @@ Result<FittedModel> FitGaussianMlpModel(const ModelDataset& data,
        .train_transitions = report.train_transitions,
        .held_out_transitions = report.held_out_transitions});
   return FittedModel{std::move(model), report};
+}
+
+namespace {
+
+Status CheckDims(const GaussianMlpModel& model, const ModelDataset& data,
+                 const char* what) {
+  if (model.state_dim() != data.state_dim ||
+      model.action_dim() != data.action_dim ||
+      model.configuration_dim() != data.configuration_dim) {
+    return InvalidArgumentError(std::string("refit: the ") + what +
+                                " set's dims differ from the model's");
+  }
+  return OkStatus();
+}
+
+}  // namespace
+
+Result<RefittedModel> RefitGaussianMlpModel(const GaussianMlpModel& start,
+                                            const ModelDataset& train,
+                                            const ModelDataset& held_out,
+                                            const RefitOptions& options) {
+  if (options.epochs < 0 || options.batch_size < 1 ||
+      !(options.learning_rate > 0)) {
+    return InvalidArgumentError(
+        "refit: epochs must be at least 0, the batch size and the learning "
+        "rate positive");
+  }
+  REMPS_RETURN_IF_ERROR(ValidateDataset(held_out));
+  REMPS_RETURN_IF_ERROR(CheckDims(start, held_out, "held-out"));
+  if (options.epochs > 0) {
+    REMPS_RETURN_IF_ERROR(ValidateDataset(train));
+    REMPS_RETURN_IF_ERROR(CheckDims(start, train, "training"));
+  }
+  GaussianMlpModel model = start;
+  Rng rng(options.seed);
+  REMPS_ASSIGN_OR_RETURN(
+      const EpochsOutcome trained,
+      TrainEpochs(model, {train, options.epochs > 0 ? AllRows(train)
+                                                     : std::vector<size_t>{}},
+                  {held_out, AllRows(held_out)},
+                  {.epochs = options.epochs,
+                   .batch_size = options.batch_size,
+                   .learning_rate = options.learning_rate,
+                   .keep_start = true},
+                  rng));
+  GaussianMlpModel::FitRecord record = start.fit_record();
+  record.held_out_log_likelihood = trained.held_out_log_likelihood;
+  record.held_out_transitions = held_out.size();
+  if (options.epochs > 0) record.train_transitions = train.size();
+  model.set_fit_record(record);
+  return RefittedModel{
+      std::move(model),
+      {.start_held_out_log_likelihood = trained.start_held_out_log_likelihood,
+       .held_out_log_likelihood = trained.held_out_log_likelihood,
+       .best_epoch = trained.best_epoch}};
 }
 
 namespace {
@@ -309,6 +415,36 @@ Result<std::vector<double>> MeanOmegaScore(const TransitionModel& model,
   }
   for (double& m : mean) m /= static_cast<double>(data.size());
   return mean;
+}
+
+Result<OmegaScoreSummary> SummariseOmegaScore(const TransitionModel& model,
+                                              const ModelDataset& data) {
+  REMPS_RETURN_IF_ERROR(CheckDataFitsModel(model, data));
+  const int dim = data.configuration_dim;
+  const double n = static_cast<double>(data.size());
+  std::vector<double> sum(dim, 0.0), sum_sq(dim, 0.0), grad(dim);
+  for (size_t i = 0; i < data.size(); ++i) {
+    model.LogDensityGradient(Row(data.states, i, data.state_dim),
+                             Row(data.actions, i, data.action_dim),
+                             Row(data.next_states, i, data.state_dim),
+                             Row(data.omegas, i, dim), grad);
+    for (int k = 0; k < dim; ++k) {
+      sum[k] += grad[k];
+      sum_sq[k] += grad[k] * grad[k];
+    }
+  }
+  OmegaScoreSummary summary{std::vector<double>(dim),
+                            std::vector<double>(dim, 0.0)};
+  for (int k = 0; k < dim; ++k) {
+    summary.mean[k] = sum[k] / n;
+    if (n > 1) {
+      const double variance =
+          std::max(0.0, (sum_sq[k] - n * summary.mean[k] * summary.mean[k]) /
+                            (n - 1));
+      summary.standard_error[k] = std::sqrt(variance / n);
+    }
+  }
+  return summary;
 }
 
 }  // namespace remps

@@ -71,6 +71,37 @@ struct FittedModel {
 Result<FittedModel> FitGaussianMlpModel(const ModelDataset& data,
                                         const FitOptions& options);
 
+// A refit: `start` trained further on `train`, its standardisation and shape
+// kept so that the warm start stays valid, for `epochs` passes of minibatch
+// Adam. The parameters with the best log-likelihood on `held_out` are kept,
+// the start's own among them, so a refit never makes the held-out figure
+// worse; epochs = 0 evaluates only.
+struct RefitOptions {
+  int epochs = 3;
+  int batch_size = 256;
+  double learning_rate = 1e-3;
+  uint64_t seed = 1;
+};
+
+struct RefitStats {
+  double start_held_out_log_likelihood = 0;  // of `start`
+  double held_out_log_likelihood = 0;        // of the result
+  int best_epoch = 0;                        // 0: the start was kept
+};
+
+struct RefittedModel {
+  GaussianMlpModel model;
+  RefitStats stats;
+};
+
+// Fails on invalid data, dims that differ from the model's, an empty held-out
+// set, a training set that is empty while epochs > 0, options out of range, or
+// a diverging fit.
+Result<RefittedModel> RefitGaussianMlpModel(const GaussianMlpModel& start,
+                                            const ModelDataset& train,
+                                            const ModelDataset& held_out,
+                                            const RefitOptions& options);
+
 // The fitting objective on `rows` of `data`: the mean log-likelihood and,
 // when `gradient` is given, its gradient in model.network_params(). Exposed for
 // tests. Preconditions: the dims match; rows are in range.
@@ -91,6 +122,15 @@ Result<double> MeanLogLikelihood(const TransitionModel& model,
 // Fails as MeanLogLikelihood() does.
 Result<std::vector<double>> MeanOmegaScore(const TransitionModel& model,
                                            const ModelDataset& data);
+
+// MeanOmegaScore() with the standard error of each mean (the transitions'
+// sample spread over √n; transitions of one episode are correlated, so it is
+// a lower bound on the mean's true uncertainty).
+struct OmegaScoreSummary {
+  std::vector<double> mean, standard_error;
+};
+Result<OmegaScoreSummary> SummariseOmegaScore(const TransitionModel& model,
+                                              const ModelDataset& data);
 
 }  // namespace remps
 

@@ -18,6 +18,7 @@
 #include "common/base/number_list.h"
 #include "common/base/process.h"
 #include "common/cli/command_line.h"
+#include "common/record/recorded_dataset.h"
 #include "common/record/transition_record.h"
 #include "common/registry/registry.h"
 #include "deploy/cli/launcher.h"
@@ -90,55 +91,6 @@ int WaitForActors(std::vector<pid_t> children) {
   }
   return status;
 }
-
-}  // namespace
-
-Result<LoadedRecordings> LoadRecordings(
-    const std::vector<std::string>& inputs) {
-  LoadedRecordings loaded;
-  for (const std::string& input : inputs) {
-    std::error_code error;
-    if (fs::is_directory(input, error)) {
-      std::vector<fs::path> files;
-      for (const auto& entry : fs::directory_iterator(input, error)) {
-        if (entry.path().extension() == ".rec") files.push_back(entry.path());
-      }
-      std::sort(files.begin(), files.end());
-      if (files.empty()) {
-        return NotFoundError(input +
-                             ": a directory without recordings (*.rec)");
-      }
-      loaded.files.insert(loaded.files.end(), files.begin(), files.end());
-    } else {
-      loaded.files.push_back(input);
-    }
-  }
-  if (loaded.files.empty()) return InvalidArgumentError("no recordings given");
-  ModelDataset& data = loaded.data;
-  std::vector<double> s, a, s_next;
-  REMPS_RETURN_IF_ERROR(ForEachRecordedChunk(
-      loaded.files,
-      [&](const record::RecordHeader& header, const RecordedChunk& chunk) {
-        if (data.state_dim == 0) {
-          data.state_dim = static_cast<int>(header.state_dim());
-          data.action_dim = static_cast<int>(header.action_dim());
-          data.configuration_dim = static_cast<int>(header.configuration_dim());
-          loaded.environment = header.environment();
-        }
-        const TransitionBatch& batch = *chunk.batch;
-        for (size_t i = 0; i < batch.size(); ++i) {
-          s.assign(batch.state(i).begin(), batch.state(i).end());
-          a.assign(batch.action(i).begin(), batch.action(i).end());
-          s_next.assign(batch.next_state(i).begin(), batch.next_state(i).end());
-          data.Append(s, a, s_next, chunk.omega);
-        }
-        return OkStatus();
-      }));
-  REMPS_RETURN_IF_ERROR(ValidateDataset(data));
-  return loaded;
-}
-
-namespace {
 
 struct CollectFlags {
   std::string config, out, omega_range;

@@ -23,25 +23,10 @@
 #ifndef REMPS_DEPLOY_CLI_MODEL_COMMANDS_H_
 #define REMPS_DEPLOY_CLI_MODEL_COMMANDS_H_
 
-#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "common/base/status.h"
-#include "common/model/model_fitting.h"
-
 namespace remps {
-
-struct LoadedRecordings {
-  ModelDataset data;
-  std::string environment;
-  std::vector<std::filesystem::path> files;
-};
-
-// Reads the recordings named by `inputs`: files, or directories whose *.rec
-// files are read in name order. Fails if there are none, on any unreadable,
-// truncated or mismatched file, naming it.
-Result<LoadedRecordings> LoadRecordings(const std::vector<std::string>& inputs);
 
 int CollectCommand(const std::vector<std::string>& args);
 int FitCommand(const std::vector<std::string>& args);
