@@ -2,6 +2,7 @@ add_subdirectory(algorithm)
 add_subdirectory(remps)
 add_subdirectory(baselines)
 add_subdirectory(sampling)
+add_subdirectory(refit)
 add_subdirectory(runner)
 
 remps_binary(NAME remps-learner

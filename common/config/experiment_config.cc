@@ -238,6 +238,46 @@ Status ValidateAlgorithm(const config::AlgorithmConfig& algorithm) {
   return OkStatus();
 }
 
+// The online refit's rules: a learned model to refit, an algorithm that uses
+// it, and settings in range.
+Status ValidateModelRefit(const ExperimentConfig& config) {
+  if (!config.model().has_refit()) return OkStatus();
+  const auto& refit = config.model().refit();
+  if (config.model().learned_model_path().empty()) {
+    return InvalidArgumentError(
+        "model.refit needs model.learned_model_path: only a learned model is "
+        "refitted");
+  }
+  const auto& algorithm = config.algorithm();
+  const bool uses_model =
+      algorithm.has_gpomdp() ||
+      (algorithm.has_remps() &&
+       algorithm.remps().projection() != config::PROJECTION_STATIONARY);
+  if (!uses_model) {
+    return InvalidArgumentError(
+        "model.refit applies to REMPS with the state-kernel or disjoint "
+        "projection and to G(PO)MDP, the algorithms that use a learned model");
+  }
+  if (refit.has_every() && refit.every() == 0)
+    return OutOfRangeError("model.refit.every must be at least 1");
+  if (refit.has_window_transitions() && refit.window_transitions() == 0)
+    return OutOfRangeError("model.refit.window_transitions must be positive");
+  if (refit.has_batch_size() && refit.batch_size() == 0)
+    return OutOfRangeError("model.refit.batch_size must be positive");
+  if (refit.has_learning_rate()) {
+    REMPS_RETURN_IF_ERROR(RequirePositive(refit.learning_rate(),
+                                          "model.refit.learning_rate"));
+  }
+  // The newest iteration is held out: a refit after every iteration would
+  // have nothing to train on at the first one without the initial data.
+  if (refit.has_every() && refit.every() == 1 && refit.initial_data().empty()) {
+    return InvalidArgumentError(
+        "model.refit.every = 1 needs model.refit.initial_data: the newest "
+        "iteration is held out, so the first refit has no other data");
+  }
+  return OkStatus();
+}
+
 }  // namespace
 
 Result<ExperimentConfig> ParseExperimentConfig(std::string_view text,
@@ -291,6 +331,7 @@ Status ValidateExperimentConfig(const ExperimentConfig& config) {
   REMPS_RETURN_IF_ERROR(ValidateEnvironment(config.environment()));
   REMPS_RETURN_IF_ERROR(ValidatePolicyConfig(config.policy()));
   REMPS_RETURN_IF_ERROR(ValidateAlgorithm(config.algorithm()));
+  REMPS_RETURN_IF_ERROR(ValidateModelRefit(config));
   for (int i = 0; i < config.environment().initial_omega_size(); ++i) {
     if (!std::isfinite(config.environment().initial_omega(i))) {
       return InvalidArgumentError("environment.initial_omega[" +

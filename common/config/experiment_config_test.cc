@@ -137,5 +137,41 @@ TEST(ExperimentConfigTest, ABudgetOfOneTransitionIsRefused) {
             std::string::npos);
 }
 
+TEST(ExperimentConfigTest, AModelRefitNeedsALearnedModelThatTheAlgorithmUses) {
+  const std::string base = R"pb(
+    name: "cartpole"
+    environment { cartpole {} }
+    policy { linear_softmax {} }
+  )pb";
+  const std::string kernel =
+      "algorithm { remps { projection: PROJECTION_STATE_KERNEL } }";
+  const std::string learned = R"pb(learned_model_path: "m.pb")pb";
+  const auto with = [&](const std::string& algorithm,
+                        const std::string& model) {
+    return ErrorOf(base + algorithm + " model { " + model + " }");
+  };
+  EXPECT_EQ(with(kernel, learned + " refit { every: 5 }"), "");
+  EXPECT_EQ(with("algorithm { gpomdp {} }", learned + " refit {}"), "");
+  EXPECT_NE(with(kernel, "refit {}").find("needs model.learned_model_path"),
+            std::string::npos);
+  EXPECT_NE(with("algorithm { reps {} }", learned + " refit {}")
+                .find("algorithms that use a learned model"),
+            std::string::npos);
+  EXPECT_NE(with(kernel, learned + " refit { every: 0 }")
+                .find("model.refit.every must be at least 1"),
+            std::string::npos);
+  EXPECT_NE(with(kernel, learned + " refit { every: 1 }")
+                .find("needs model.refit.initial_data"),
+            std::string::npos);
+  EXPECT_EQ(with(kernel, learned + R"pb( refit { every: 1 initial_data: "d" })pb"),
+            "");
+  EXPECT_NE(with(kernel, learned + " refit { window_transitions: 0 }")
+                .find("window_transitions must be positive"),
+            std::string::npos);
+  EXPECT_NE(with(kernel, learned + " refit { learning_rate: -1 }")
+                .find("model.refit.learning_rate must be finite and > 0"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace remps

@@ -11,13 +11,12 @@
 namespace remps {
 namespace {
 
-// The model of model.learned_model_path, checked against the environment.
-Result<std::shared_ptr<const TransitionModel>> LoadLearnedModel(
-    const config::ExperimentConfig& config) {
+}  // namespace
+
+Result<GaussianMlpModel> LoadLearnedModel(const config::ExperimentConfig& config,
+                                          const EnvSpec& spec) {
   const std::string& path = config.model().learned_model_path();
   REMPS_ASSIGN_OR_RETURN(GaussianMlpModel model, GaussianMlpModel::Load(path));
-  REMPS_ASSIGN_OR_RETURN(auto env, MakeEnvironment(config.environment()));
-  const EnvSpec& spec = env->spec();
   const int state_dim = spec.observation_space.dim();
   const int action_dim = spec.action_space.dim();
   const int configuration_dim = spec.configuration_space.dim();
@@ -32,12 +31,17 @@ Result<std::shared_ptr<const TransitionModel>> LoadLearnedModel(
         std::to_string(state_dim) + "/" + std::to_string(action_dim) + "/" +
         std::to_string(configuration_dim));
   }
-  return std::shared_ptr<const TransitionModel>(
-      std::make_shared<GaussianMlpModel>(std::move(model)));
+  return model;
 }
 
+namespace {
+
+// The model an algorithm projects with: `learned` (a run's refitted model)
+// when given, else the one of model.learned_model_path, the chain's
+// mis-specified variant, or the environment's exact model.
 Result<std::shared_ptr<const TransitionModel>> ProjectionModel(
-    const config::ExperimentConfig& config, bool mis_specified) {
+    const config::ExperimentConfig& config, const EnvSpec& spec,
+    bool mis_specified, std::shared_ptr<const TransitionModel> learned) {
   const auto& env = config.environment();
   if (mis_specified) {
     if (env.kind_case() != config::EnvironmentConfig::kChain ||
@@ -58,7 +62,11 @@ Result<std::shared_ptr<const TransitionModel>> ProjectionModel(
           "algorithm.remps.mis_specified_chain_model and "
           "model.learned_model_path exclude each other");
     }
-    return LoadLearnedModel(config);
+    if (learned) return learned;
+    REMPS_ASSIGN_OR_RETURN(GaussianMlpModel model,
+                           LoadLearnedModel(config, spec));
+    return std::shared_ptr<const TransitionModel>(
+        std::make_shared<GaussianMlpModel>(std::move(model)));
   }
   REMPS_ASSIGN_OR_RETURN(auto model, MakeExactModel(env));
   return std::shared_ptr<const TransitionModel>(std::move(model));
@@ -131,10 +139,12 @@ MadeAlgorithm MakeExactRemps(const config::ExperimentConfig& config,
 }
 
 MadeAlgorithm MakeRemps(const config::ExperimentConfig& config,
-                        const EnvSpec& spec, const Policy& policy) {
+                        const EnvSpec& spec, const Policy& policy,
+                        std::shared_ptr<const TransitionModel> learned) {
   const auto& r = config.algorithm().remps();
   REMPS_ASSIGN_OR_RETURN(
-      auto model, ProjectionModel(config, r.mis_specified_chain_model()));
+      auto model, ProjectionModel(config, spec, r.mis_specified_chain_model(),
+                                  std::move(learned)));
   REMPS_ASSIGN_OR_RETURN(const Projection projection,
                          ToProjection(r.projection()));
   if (r.exact()) {
@@ -174,12 +184,13 @@ MadeAlgorithm MakeRemps(const config::ExperimentConfig& config,
 }
 
 MadeAlgorithm MakeReps(const config::ExperimentConfig& config,
-                       const EnvSpec& spec, const Policy& policy) {
+                       const EnvSpec& spec, const Policy& policy,
+                       std::shared_ptr<const TransitionModel> learned) {
   const auto& r = config.algorithm().reps();
   // REPS projects the policy alone and needs no model: an environment
   // without an exact one (the racing task) runs it without.
   std::shared_ptr<const TransitionModel> model;
-  if (auto made = ProjectionModel(config, false)) {
+  if (auto made = ProjectionModel(config, spec, false, std::move(learned))) {
     model = std::move(*made);
   } else if (!config.model().learned_model_path().empty()) {
     return std::unexpected(made.error());
@@ -198,9 +209,11 @@ MadeAlgorithm MakeReps(const config::ExperimentConfig& config,
 }
 
 MadeAlgorithm MakeGpomdp(const config::ExperimentConfig& config,
-                         const EnvSpec& spec, const Policy& policy) {
+                         const EnvSpec& spec, const Policy& policy,
+                         std::shared_ptr<const TransitionModel> learned) {
   const auto& g = config.algorithm().gpomdp();
-  REMPS_ASSIGN_OR_RETURN(auto model, ProjectionModel(config, false));
+  REMPS_ASSIGN_OR_RETURN(auto model, ProjectionModel(config, spec, false,
+                                                     std::move(learned)));
   const GpomdpOptions options{
       .learning_rate = g.has_learning_rate() ? g.learning_rate() : 1e-2,
       .discount = g.has_discount() ? g.discount() : 1.0,
@@ -232,14 +245,14 @@ MadeAlgorithm MakeSpmi(const config::ExperimentConfig& config,
 
 Result<std::unique_ptr<Algorithm>> MakeAlgorithm(
     const config::ExperimentConfig& config, const EnvSpec& spec,
-    const Policy& policy) {
+    const Policy& policy, std::shared_ptr<const TransitionModel> learned) {
   switch (config.algorithm().kind_case()) {
     case config::AlgorithmConfig::kRemps:
-      return MakeRemps(config, spec, policy);
+      return MakeRemps(config, spec, policy, std::move(learned));
     case config::AlgorithmConfig::kReps:
-      return MakeReps(config, spec, policy);
+      return MakeReps(config, spec, policy, std::move(learned));
     case config::AlgorithmConfig::kGpomdp:
-      return MakeGpomdp(config, spec, policy);
+      return MakeGpomdp(config, spec, policy, std::move(learned));
     case config::AlgorithmConfig::kSpmi:
       return MakeSpmi(config, spec, policy);
     case config::AlgorithmConfig::KIND_NOT_SET:

@@ -18,6 +18,7 @@
 #include "common/base/file_io.h"
 #include "common/config/experiment_config.h"
 #include "common/registry/registry.h"
+#include "learner/refit/online_refit.h"
 #include "learner/runner/algorithm_factory.h"
 #include "learner/runner/checkpoint_io.h"
 #include "learner/sampling/in_process_sampler.h"
@@ -219,6 +220,7 @@ class ExperimentRun {
   const uint64_t iterations_, seed_;
   std::unique_ptr<ConfMdp> env_;
   std::unique_ptr<Policy> policy_;
+  std::unique_ptr<OnlineRefit> refit_;  // runs with model.refit
   std::unique_ptr<Algorithm> algorithm_;
   std::unique_ptr<Sampler> sampler_;
   std::optional<state::Checkpoint> resumed_;
@@ -237,8 +239,16 @@ Status ExperimentRun::Build() {
   REMPS_RETURN_IF_ERROR(CheckSampleSetFits(config_, env_->spec()));
   REMPS_ASSIGN_OR_RETURN(policy_,
                          MakePolicy(config_.policy(), env_->spec(), seed_));
-  REMPS_ASSIGN_OR_RETURN(algorithm_,
-                         MakeAlgorithm(config_, env_->spec(), *policy_));
+  if (config_.model().has_refit()) {
+    REMPS_ASSIGN_OR_RETURN(GaussianMlpModel model,
+                           LoadLearnedModel(config_, env_->spec()));
+    REMPS_ASSIGN_OR_RETURN(
+        refit_, OnlineRefit::Create(config_, std::move(model),
+                                    env_->spec().name, options_.run_dir));
+  }
+  REMPS_ASSIGN_OR_RETURN(
+      algorithm_, MakeAlgorithm(config_, env_->spec(), *policy_,
+                                refit_ ? refit_->model() : nullptr));
   if (options_.make_sampler) {
     REMPS_ASSIGN_OR_RETURN(sampler_,
                            options_.make_sampler(*env_, *policy_, seed_));
@@ -263,6 +273,11 @@ Status ExperimentRun::RestoreOrPrepare() {
       std::vector<double>(resumed_->omega().begin(), resumed_->omega().end())));
   REMPS_RETURN_IF_ERROR(algorithm_->RestoreState(*resumed_));
   first_ = resumed_->completed_iterations();
+  if (refit_) {
+    REMPS_RETURN_IF_ERROR(refit_->Restore(*resumed_));
+    // A refit due when the run stopped runs again, from the same data.
+    REMPS_RETURN_IF_ERROR(refit_->AfterCheckpoint(first_, first_ < iterations_));
+  }
   if (first_ >= iterations_) {
     return FailedPreconditionError(
         "the run in '" + options_.run_dir.string() + "' has " +
@@ -305,6 +320,7 @@ Status ExperimentRun::RunIteration(uint64_t k) {
     stats = std::move(*collected);
   }
   row.collection_s = Since(iteration_start);
+  if (refit_) REMPS_RETURN_IF_ERROR(refit_->BeforeStep(k));
   row.j_exact = ExactAverageReward(config_.environment(), theta_, omega_);
   const Result<IterationResult> step = algorithm_->Step(
       {.samples = algorithm_->uses_samples() ? &*batch_ : nullptr,
@@ -320,10 +336,15 @@ Status ExperimentRun::RunIteration(uint64_t k) {
   row.projection_s = step->projection_s;
   row.wall_s = Since(iteration_start);
   REMPS_RETURN_IF_ERROR(RecordIteration(row, stats));
+  if (refit_) REMPS_RETURN_IF_ERROR(refit_->AddIteration(k, omega_, *batch_));
   theta_ = step->theta;
   omega_ = step->omega;
   total_transitions_ += row.samples;
-  return WriteCheckpoint(k + 1);
+  REMPS_RETURN_IF_ERROR(WriteCheckpoint(k + 1));
+  if (refit_) {
+    REMPS_RETURN_IF_ERROR(refit_->AfterCheckpoint(k + 1, k + 1 < iterations_));
+  }
+  return OkStatus();
 }
 
 Result<SampleStats> ExperimentRun::CollectSamples(uint64_t k, MetricsRow& row) {
@@ -389,6 +410,7 @@ Status ExperimentRun::WriteCheckpoint(uint64_t completed) {
   checkpoint.set_total_transitions(total_transitions_);
   checkpoint.set_elapsed_s(earlier_s_ + Since(start_));
   algorithm_->SaveState(checkpoint);
+  if (refit_) refit_->SaveState(checkpoint);
   return remps::WriteCheckpoint(options_.run_dir / "checkpoint.pb", checkpoint);
 }
 
