@@ -60,6 +60,12 @@ Result<config::ExperimentConfig> LoadConfigWithOverrides(
         std::filesystem::absolute(config.model().learned_model_path())
             .string());
   }
+  if (config.model().has_refit()) {
+    for (std::string& path :
+         *config.mutable_model()->mutable_refit()->mutable_initial_data()) {
+      path = std::filesystem::absolute(path).string();
+    }
+  }
   return config;
 }
 

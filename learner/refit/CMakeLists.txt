@@ -6,3 +6,7 @@ remps_library(NAME remps_learner_refit
 remps_test(NAME refit_test
   SRCS online_refit_test.cc
   DEPS remps::learner::refit remps::config)
+
+remps_benchmark(NAME refit_benchmark
+  SRCS refit_benchmark.cc
+  DEPS remps::learner::refit remps::policy)

@@ -307,6 +307,91 @@ TEST(AlgorithmFactoryTest, BiasCorrectionNeedsTheDisjointProjection) {
             std::string::npos);
 }
 
+// The omega column of each metrics.csv row.
+std::vector<double> OmegaColumn(const std::filesystem::path& metrics) {
+  std::ifstream in(metrics);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  const size_t column =
+      std::find(names.begin(), names.end(), "omega_0") - names.begin();
+  std::vector<double> omega;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (size_t i = 0; i <= column; ++i) std::getline(row, cell, ',');
+    omega.push_back(std::stod(cell));
+  }
+  return omega;
+}
+
+TEST_F(RunnerTest, ARefittedModelLearnsWhatTheStartingOneMissedAndResumesExactly) {
+  std::filesystem::create_directories(dir_);
+  // The starting model says ω does nothing (as in the test above); the
+  // cart-pole's own samples say otherwise.
+  auto flat = *GaussianMlpModel::Create(
+      {.state_dim = 4,
+       .action_dim = 1,
+       .configuration_dim = 1,
+       .input = model::MODEL_INPUT_STATE_ACTION_CONFIGURATION,
+       .hidden = {}});
+  std::vector<double> params = flat.network_params();
+  params[1 * 6 + 4] = 1.0;
+  flat.SetNetworkParams(params);
+  ASSERT_TRUE(flat.Save(dir_ / "flat.pb").has_value());
+  auto config = *ParseExperimentConfig(
+      R"pb(
+        name: "refit"
+        environment {
+          cartpole {}
+          initial_omega: 8
+        }
+        policy { linear_softmax {} }
+        algorithm {
+          remps { epsilon: 0.01 projection: PROJECTION_STATE_KERNEL }
+        }
+        model { refit { every: 2 epochs: 5 learning_rate: 0.01 } }
+        transitions_per_iteration: 2000
+        iterations: 6
+      )pb",
+      "test");
+  config.mutable_model()->set_learned_model_path((dir_ / "flat.pb").string());
+  const auto whole = RunExperiment(config, {.run_dir = dir_ / "whole"});
+  ASSERT_TRUE(whole.has_value()) << whole.error().message();
+  // Iterations 0-2 project with the flat model and leave ω at 8; the refit
+  // after iteration 1 is in force from iteration 2's step on.
+  const std::vector<double> omega = OmegaColumn(dir_ / "whole" / "metrics.csv");
+  ASSERT_EQ(omega.size(), 6u);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(omega[k], 8.0, 1e-6) << k;
+  EXPECT_GT(std::abs(omega[3] - 8.0), 1e-3);
+  const auto refits = Lines(dir_ / "whole" / "model.csv");
+  ASSERT_EQ(refits.size(), 3u);  // header, refits after iterations 1 and 3
+  EXPECT_EQ(refits[1].rfind("0,1,2000,0,2000,", 0), 0u) << refits[1];
+
+  // Stopped with the refit due after iteration 3 not yet run: the resumed
+  // run runs it again and continues exactly.
+  auto first_part = config;
+  first_part.set_iterations(4);
+  ASSERT_TRUE(RunExperiment(first_part, {.run_dir = dir_ / "split"}).has_value());
+  EXPECT_EQ(Lines(dir_ / "split" / "model.csv").size(), 2u);
+  const auto resumed =
+      RunExperiment(config, {.run_dir = dir_ / "split", .resume = true});
+  ASSERT_TRUE(resumed.has_value()) << resumed.error().message();
+  EXPECT_EQ(resumed->theta, whole->theta);
+  EXPECT_EQ(resumed->omega, whole->omega);
+  const auto without_times = [](std::vector<std::string> lines, int columns) {
+    for (std::string& line : lines)
+      for (int k = 0; k < columns; ++k) line.erase(line.rfind(','));
+    return lines;
+  };
+  EXPECT_EQ(without_times(Lines(dir_ / "split" / "model.csv"), 2),
+            without_times(refits, 2));
+  EXPECT_EQ(without_times(Lines(dir_ / "split" / "metrics.csv"), 4),
+            without_times(Lines(dir_ / "whole" / "metrics.csv"), 4));
+}
+
 TEST_F(RunnerTest, ASampleSetThatDoesNotFitIsRefusedBeforeAnythingIsAllocated) {
   auto config = Config("algorithm { remps { projection: PROJECTION_STATIONARY } }");
   config.set_transitions_per_iteration(UINT64_MAX);
