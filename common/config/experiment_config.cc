@@ -258,8 +258,13 @@ Status ValidateModelRefit(const ExperimentConfig& config) {
         "model.refit applies to REMPS with the state-kernel or disjoint "
         "projection and to G(PO)MDP, the algorithms that use a learned model");
   }
-  if (refit.has_every() && refit.every() == 0)
-    return OutOfRangeError("model.refit.every must be at least 1");
+  // A refit runs through the iteration after the one it follows, so one
+  // could not start after every iteration.
+  if (refit.has_every() && refit.every() < 2) {
+    return OutOfRangeError(
+        "model.refit.every must be at least 2 (a refit runs through the "
+        "iteration after it starts)");
+  }
   if (refit.has_window_transitions() && refit.window_transitions() == 0)
     return OutOfRangeError("model.refit.window_transitions must be positive");
   if (refit.has_batch_size() && refit.batch_size() == 0)
@@ -267,13 +272,6 @@ Status ValidateModelRefit(const ExperimentConfig& config) {
   if (refit.has_learning_rate()) {
     REMPS_RETURN_IF_ERROR(RequirePositive(refit.learning_rate(),
                                           "model.refit.learning_rate"));
-  }
-  // The newest iteration is held out: a refit after every iteration would
-  // have nothing to train on at the first one without the initial data.
-  if (refit.has_every() && refit.every() == 1 && refit.initial_data().empty()) {
-    return InvalidArgumentError(
-        "model.refit.every = 1 needs model.refit.initial_data: the newest "
-        "iteration is held out, so the first refit has no other data");
   }
   return OkStatus();
 }

@@ -157,13 +157,10 @@ TEST(ExperimentConfigTest, AModelRefitNeedsALearnedModelThatTheAlgorithmUses) {
   EXPECT_NE(with("algorithm { reps {} }", learned + " refit {}")
                 .find("algorithms that use a learned model"),
             std::string::npos);
-  EXPECT_NE(with(kernel, learned + " refit { every: 0 }")
-                .find("model.refit.every must be at least 1"),
-            std::string::npos);
   EXPECT_NE(with(kernel, learned + " refit { every: 1 }")
-                .find("needs model.refit.initial_data"),
+                .find("model.refit.every must be at least 2"),
             std::string::npos);
-  EXPECT_EQ(with(kernel, learned + R"pb( refit { every: 1 initial_data: "d" })pb"),
+  EXPECT_EQ(with(kernel, learned + R"pb( refit { every: 2 initial_data: "d" })pb"),
             "");
   EXPECT_NE(with(kernel, learned + " refit { window_transitions: 0 }")
                 .find("window_transitions must be positive"),

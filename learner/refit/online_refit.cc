@@ -126,26 +126,26 @@ Status OnlineRefit::AddIteration(uint64_t k, std::span<const double> omega,
   return OkStatus();
 }
 
-ModelDataset OnlineRefit::TrainingSet(size_t older_size, Rng& rng) const {
-  ModelDataset train = window_.Older();
+ModelDataset OnlineRefit::TrainingSet(ModelDataset older, Rng& rng) const {
+  ModelDataset train = std::move(older);
   const size_t available = initial_.size();
   const size_t wanted = std::min<size_t>(
       available, settings_.initial_transitions_set
                      ? settings_.initial_transitions
-                     : older_size);
+                     : train.size());
   // A partial Fisher–Yates shuffle draws `wanted` rows without replacement.
   std::vector<size_t> rows(available);
   std::iota(rows.begin(), rows.end(), size_t{0});
+  const auto slice = [](const std::vector<double>& v, size_t row, int dim) {
+    return std::span<const double>(v.data() + row * dim,
+                                   static_cast<size_t>(dim));
+  };
   for (size_t i = 0; i < wanted; ++i) {
     const size_t j =
         i + std::min(static_cast<size_t>(rng.Uniform() * (available - i)),
                      available - i - 1);
     std::swap(rows[i], rows[j]);
     const size_t r = rows[i];
-    const auto slice = [](const std::vector<double>& v, size_t row, int dim) {
-      return std::span<const double>(v.data() + row * dim,
-                                     static_cast<size_t>(dim));
-    };
     train.Append(slice(initial_.states, r, initial_.state_dim),
                  slice(initial_.actions, r, initial_.action_dim),
                  slice(initial_.next_states, r, initial_.state_dim),
@@ -154,27 +154,20 @@ ModelDataset OnlineRefit::TrainingSet(size_t older_size, Rng& rng) const {
   return train;
 }
 
-Status OnlineRefit::AfterCheckpoint(uint64_t completed,
-                                    bool another_iteration_follows) {
-  REMPS_RETURN_IF_ERROR(window_.Prune());
-  const uint64_t due = completed / settings_.every;
-  if (!another_iteration_follows || running_.valid() || due <= refits_ ||
-      window_.empty()) {
-    return OkStatus();
-  }
+void OnlineRefit::Launch(ModelDataset older, ModelDataset held_out,
+                         std::vector<uint64_t> iterations) {
   Rng rng(DeriveSeed(settings_.seed, {kRefitStream, refits_}));
-  const ModelDataset older = window_.Older();
   Outcome job;
   job.refit = refits_;
-  job.after_iteration = completed - 1;
+  job.after_iteration = iterations.back();
   job.window_transitions = older.size();
-  ModelDataset train = TrainingSet(older.size(), rng);
-  job.initial_transitions = train.size() - older.size();
-  ModelDataset held_out = window_.Newest();
+  ModelDataset train = TrainingSet(std::move(older), rng);
+  job.initial_transitions = train.size() - job.window_transitions;
   job.held_out_transitions = held_out.size();
   RefitOptions options = settings_.fit;
   options.seed = rng();
   GaussianMlpModel start = model_->current();
+  pending_iterations_ = std::move(iterations);
   running_ = std::async(
       std::launch::async,
       [job = std::move(job), train = std::move(train),
@@ -191,14 +184,28 @@ Status OnlineRefit::AfterCheckpoint(uint64_t completed,
         job.fit_s = Since(began);
         return job;
       });
+}
+
+Status OnlineRefit::AfterCheckpoint(uint64_t completed,
+                                    uint64_t total_iterations) {
+  REMPS_RETURN_IF_ERROR(window_.Prune(pending_iterations_));
+  const uint64_t due = completed / settings_.every;
+  // The refit is put in force at the step of iteration completed + 1.
+  if (completed + 1 >= total_iterations || running_.valid() ||
+      due <= refits_ || window_.empty()) {
+    return OkStatus();
+  }
+  Launch(window_.Older(), window_.Newest(), window_.iterations());
   return OkStatus();
 }
 
 Status OnlineRefit::BeforeStep(uint64_t k) {
-  if (!running_.valid()) return OkStatus();
+  if (!running_.valid() || k < pending_iterations_.back() + 2)
+    return OkStatus();
   const auto began = Clock::now();
   Result<Outcome> outcome = running_.get();
   const double wait_s = Since(began);
+  pending_iterations_.clear();
   if (!outcome) {
     return std::unexpected(outcome.error().WithContext(
         "model refit " + std::to_string(refits_) + " (before iteration " +
@@ -247,6 +254,7 @@ void OnlineRefit::SaveState(state::Checkpoint& checkpoint) const {
   *saved->mutable_model() = model_->current().ToProto();
   saved->set_refits(refits_);
   for (uint64_t k : window_.iterations()) saved->add_window_iterations(k);
+  for (uint64_t k : pending_iterations_) saved->add_pending_iterations(k);
 }
 
 Status OnlineRefit::Restore(const state::Checkpoint& checkpoint) {
@@ -264,7 +272,31 @@ Status OnlineRefit::Restore(const state::Checkpoint& checkpoint) {
   model_->Replace(std::move(model));
   refits_ = saved.refits();
   REMPS_RETURN_IF_ERROR(KeepRowsBefore(csv_path_, refits_));
-  return OpenCsv(/*append=*/true);
+  REMPS_RETURN_IF_ERROR(OpenCsv(/*append=*/true));
+  if (saved.pending_iterations().empty()) return OkStatus();
+  // The refit that was running when the run stopped starts again on the data
+  // it was given.
+  std::vector<uint64_t> pending(saved.pending_iterations().begin(),
+                                saved.pending_iterations().end());
+  ModelDataset older{.state_dim = model_->state_dim(),
+                     .action_dim = model_->action_dim(),
+                     .configuration_dim = model_->configuration_dim()};
+  for (size_t i = 0; i + 1 < pending.size(); ++i) {
+    REMPS_ASSIGN_OR_RETURN(const ModelDataset part,
+                           window_.ReadRecording(pending[i]));
+    older.states.insert(older.states.end(), part.states.begin(),
+                        part.states.end());
+    older.actions.insert(older.actions.end(), part.actions.begin(),
+                         part.actions.end());
+    older.next_states.insert(older.next_states.end(), part.next_states.begin(),
+                             part.next_states.end());
+    older.omegas.insert(older.omegas.end(), part.omegas.begin(),
+                        part.omegas.end());
+  }
+  REMPS_ASSIGN_OR_RETURN(ModelDataset newest,
+                         window_.ReadRecording(pending.back()));
+  Launch(std::move(older), std::move(newest), std::move(pending));
+  return OkStatus();
 }
 
 }  // namespace remps

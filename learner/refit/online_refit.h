@@ -4,10 +4,11 @@
 // `every`-th iteration a refit trains the model further in a background
 // thread, warm-started (common/model/model_fitting.h RefitGaussianMlpModel),
 // on the window's older iterations plus fresh draws from the initial data
-// set, and evaluates it on the newest iteration, which it holds out. The
-// refit runs while the next iteration's samples are collected and is put in
-// force before that iteration's step, so iteration k+1 of a refit after k
-// still projects with the model before it, and k+2 with the new one.
+// set, and evaluates it on the newest iteration, which it holds out. A refit
+// started after iteration k runs through the whole of iteration k+1 (its
+// sampling and its step, which still project with the model before it) and
+// is put in force before the step of iteration k+2, so on a machine with a
+// core to spare it costs no wall time.
 //
 // Every refit is a row of RUN_DIR/model.csv:
 //   refit, after_iteration, window_transitions, initial_transitions,
@@ -58,18 +59,19 @@ class OnlineRefit {
   // Iteration k's samples, drawn under `omega`, join the window.
   Status AddIteration(uint64_t k, std::span<const double> omega,
                       const TransitionBatch& batch);
-  // After the checkpoint of `completed` iterations was written: deletes the
-  // recordings that left the window and, when another iteration follows,
-  // starts the refit due now, if any.
-  Status AfterCheckpoint(uint64_t completed, bool another_iteration_follows);
-  // Before iteration k's step: waits for a started refit, puts its model in
-  // force and writes its model.csv row. Fails if the refit failed.
+  // After the checkpoint of `completed` iterations (of `total_iterations`)
+  // was written: deletes the recordings no longer needed and starts the refit
+  // due now, if any and if an iteration follows that would use it.
+  Status AfterCheckpoint(uint64_t completed, uint64_t total_iterations);
+  // Before iteration k's step: waits for the refit due to be in force at k,
+  // if one is, puts its model in force and writes its model.csv row. Fails if
+  // the refit failed.
   Status BeforeStep(uint64_t k);
 
   void SaveState(state::Checkpoint& checkpoint) const;
   // Restores the model in force and the window from a checkpoint written by
-  // SaveState(), and trims model.csv to the refits it counts. Call
-  // AfterCheckpoint() next to restart a refit that was due.
+  // SaveState(), trims model.csv to the refits it counts and starts again a
+  // refit that was running. Call AfterCheckpoint() next, for one that was due.
   Status Restore(const state::Checkpoint& checkpoint);
 
  private:
@@ -95,7 +97,12 @@ class OnlineRefit {
               TransitionWindow window, std::filesystem::path csv_path,
               ModelDataset initial);
   Status OpenCsv(bool append);
-  ModelDataset TrainingSet(size_t older_size, Rng& rng) const;
+  // The window's older part plus the draws from the initial data.
+  ModelDataset TrainingSet(ModelDataset older, Rng& rng) const;
+  // Starts refit number refits_ on `older` and `held_out`, the data of
+  // `iterations` (held_out: the last of them).
+  void Launch(ModelDataset older, ModelDataset held_out,
+              std::vector<uint64_t> iterations);
   Status WriteRow(const Outcome& outcome, double wait_s);
 
   Settings settings_;
@@ -106,6 +113,7 @@ class OnlineRefit {
   std::ofstream csv_;
   uint32_t refits_ = 0;
   std::future<Result<Outcome>> running_;
+  std::vector<uint64_t> pending_iterations_;  // the running refit's data
 };
 
 }  // namespace remps

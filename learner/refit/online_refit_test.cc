@@ -98,7 +98,7 @@ class OnlineRefitTest : public ::testing::Test {
                       .has_value());
       checkpoint.Clear();
       refit.SaveState(checkpoint);
-      ASSERT_TRUE(refit.AfterCheckpoint(k + 1, k + 1 < total).has_value());
+      ASSERT_TRUE(refit.AfterCheckpoint(k + 1, total).has_value());
     }
   }
 
@@ -111,8 +111,9 @@ TEST_F(OnlineRefitTest, RefitsOnScheduleOnTheWindowAndHoldsOutTheNewest) {
       StartingModel(), "linear", dir_);
   ASSERT_TRUE(refit.has_value()) << refit.error().message();
   state::Checkpoint checkpoint;
-  Drive(**refit, 0, 7, 7, checkpoint);
-  // Refits after iterations 1, 3 and 5 were put in force before 2, 4 and 6.
+  Drive(**refit, 0, 8, 8, checkpoint);
+  // Refits after iterations 1, 3 and 5 ran through iterations 2, 4 and 6 and
+  // were put in force before the steps of 3, 5 and 7.
   EXPECT_EQ((*refit)->refits(), 3u);
   const auto lines = Lines(dir_ / "model.csv");
   ASSERT_EQ(lines.size(), 4u);
@@ -137,16 +138,17 @@ TEST_F(OnlineRefitTest, RefitsOnScheduleOnTheWindowAndHoldsOutTheNewest) {
   EXPECT_EQ(saved.refits(), 3u);
   EXPECT_EQ(std::vector<uint64_t>(saved.window_iterations().begin(),
                                   saved.window_iterations().end()),
-            (std::vector<uint64_t>{4, 5, 6}));
+            (std::vector<uint64_t>{5, 6, 7}));
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(dir_ / "model_window"))
     files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files, (std::vector<std::string>{"iteration-000004.rec",
-                                             "iteration-000005.rec",
-                                             "iteration-000006.rec"}));
+  EXPECT_EQ(files, (std::vector<std::string>{"iteration-000005.rec",
+                                             "iteration-000006.rec",
+                                             "iteration-000007.rec"}));
+  EXPECT_TRUE(saved.pending_iterations().empty());
   // No refit is started after the last iteration.
-  EXPECT_TRUE((*refit)->BeforeStep(7).has_value());
+  EXPECT_TRUE((*refit)->BeforeStep(8).has_value());
   EXPECT_EQ(Lines(dir_ / "model.csv").size(), 4u);
 }
 
@@ -176,15 +178,23 @@ TEST_F(OnlineRefitTest, AResumedRunRefitsExactlyAsAnUninterruptedOne) {
     fs::create_directories(dir_ / "parts");
     auto first = *OnlineRefit::Create(config, StartingModel(), "linear",
                                       dir_ / "parts");
-    // Stopped after the checkpoint of 4 iterations, with the refit due after
-    // iteration 3 running (the destructor waits for it and drops it).
-    Drive(*first, 0, 4, 8, checkpoint);
+    // Stopped after the checkpoint of 5 iterations, with the refit started
+    // after iteration 3 still running (the destructor waits for it and drops
+    // it). The checkpoint names its data, and their recordings are kept
+    // though iteration 1 has left the window.
+    Drive(*first, 0, 5, 8, checkpoint);
   }
+  EXPECT_EQ(std::vector<uint64_t>(
+                checkpoint.model_refit().pending_iterations().begin(),
+                checkpoint.model_refit().pending_iterations().end()),
+            (std::vector<uint64_t>{1, 2, 3}));
+  EXPECT_EQ(checkpoint.model_refit().window_iterations(0), 2u);
+  EXPECT_TRUE(fs::exists(dir_ / "parts" / "model_window" / "iteration-000001.rec"));
   auto second = *OnlineRefit::Create(config, StartingModel(), "linear",
                                      dir_ / "parts");
   ASSERT_TRUE(second->Restore(checkpoint).has_value());
-  ASSERT_TRUE(second->AfterCheckpoint(4, true).has_value());
-  Drive(*second, 4, 8, 8, checkpoint);
+  ASSERT_TRUE(second->AfterCheckpoint(5, 8).has_value());
+  Drive(*second, 5, 8, 8, checkpoint);
   EXPECT_EQ(checkpoint.model_refit().model().SerializeAsString(), whole_model);
   EXPECT_EQ(RowsWithoutTimes(dir_ / "parts" / "model.csv"),
             RowsWithoutTimes(dir_ / "whole" / "model.csv"));

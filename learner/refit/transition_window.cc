@@ -79,10 +79,11 @@ void TransitionWindow::DropOverCapacity() {
   }
 }
 
-Status TransitionWindow::Prune() {
+Status TransitionWindow::Prune(std::span<const uint64_t> also_keep) {
   std::error_code error;
   if (!fs::is_directory(dir_, error)) return OkStatus();
-  const std::vector<uint64_t> kept = iterations();
+  std::vector<uint64_t> kept = iterations();
+  kept.insert(kept.end(), also_keep.begin(), also_keep.end());
   for (const auto& entry : fs::directory_iterator(dir_, error)) {
     const fs::path& path = entry.path();
     const std::string name = path.filename().string();
@@ -103,23 +104,29 @@ Status TransitionWindow::Prune() {
   return OkStatus();
 }
 
+Result<ModelDataset> TransitionWindow::ReadRecording(
+    uint64_t iteration) const {
+  const fs::path path = RecordingPath(iteration);
+  REMPS_ASSIGN_OR_RETURN(LoadedRecordings loaded,
+                         LoadRecordings({path.string()}));
+  const ModelDataset& data = loaded.data;
+  if (data.state_dim != shape_.state_dim ||
+      data.action_dim != shape_.action_dim ||
+      data.configuration_dim != shape_.configuration_dim) {
+    return InvalidArgumentError("'" + path.string() +
+                                "' holds transitions of other dims than "
+                                "the model's");
+  }
+  return std::move(loaded.data);
+}
+
 Status TransitionWindow::Restore(std::span<const uint64_t> iterations) {
   std::deque<Segment> restored;
   size_t transitions = 0;
   for (uint64_t iteration : iterations) {
-    const fs::path path = RecordingPath(iteration);
-    REMPS_ASSIGN_OR_RETURN(LoadedRecordings loaded,
-                           LoadRecordings({path.string()}));
-    const ModelDataset& data = loaded.data;
-    if (data.state_dim != shape_.state_dim ||
-        data.action_dim != shape_.action_dim ||
-        data.configuration_dim != shape_.configuration_dim) {
-      return InvalidArgumentError("'" + path.string() +
-                                  "' holds transitions of other dims than "
-                                  "the model's");
-    }
+    REMPS_ASSIGN_OR_RETURN(ModelDataset data, ReadRecording(iteration));
     transitions += data.size();
-    restored.push_back({iteration, std::move(loaded.data)});
+    restored.push_back({iteration, std::move(data)});
   }
   segments_ = std::move(restored);
   transitions_ = transitions;

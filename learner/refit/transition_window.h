@@ -5,7 +5,8 @@
 // rebuilds the same window from the iterations its checkpoint names.
 //
 // Usage per iteration k: Add(k, ω, batch), write the checkpoint with
-// iterations(), then Prune() to delete the recordings that fell out.
+// iterations(), then Prune() to delete the recordings that fell out (except
+// those a refit still running was given).
 
 #ifndef REMPS_LEARNER_REFIT_TRANSITION_WINDOW_H_
 #define REMPS_LEARNER_REFIT_TRANSITION_WINDOW_H_
@@ -38,10 +39,14 @@ class TransitionWindow {
   // an unwritable directory; the window is unchanged then.
   Status Add(uint64_t iteration, std::span<const double> omega,
              const TransitionBatch& batch);
-  // Deletes the recordings of iterations no longer in the window.
-  Status Prune();
-  // Replaces the window with the named iterations' recordings. Fails, naming
-  // the file, if one is missing, damaged or of other dims.
+  // Deletes the recordings of iterations neither in the window nor in
+  // `also_keep`.
+  Status Prune(std::span<const uint64_t> also_keep);
+  // Iteration k's transitions, read back from its recording. Fails, naming
+  // the file, if it is missing, damaged or of other dims.
+  Result<ModelDataset> ReadRecording(uint64_t iteration) const;
+  // Replaces the window with the named iterations' recordings; fails as
+  // ReadRecording() does.
   Status Restore(std::span<const uint64_t> iterations);
 
   std::vector<uint64_t> iterations() const;

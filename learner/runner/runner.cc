@@ -275,8 +275,9 @@ Status ExperimentRun::RestoreOrPrepare() {
   first_ = resumed_->completed_iterations();
   if (refit_) {
     REMPS_RETURN_IF_ERROR(refit_->Restore(*resumed_));
-    // A refit due when the run stopped runs again, from the same data.
-    REMPS_RETURN_IF_ERROR(refit_->AfterCheckpoint(first_, first_ < iterations_));
+    // A refit running or due when the run stopped runs again, from the
+    // same data.
+    REMPS_RETURN_IF_ERROR(refit_->AfterCheckpoint(first_, iterations_));
   }
   if (first_ >= iterations_) {
     return FailedPreconditionError(
@@ -342,7 +343,7 @@ Status ExperimentRun::RunIteration(uint64_t k) {
   total_transitions_ += row.samples;
   REMPS_RETURN_IF_ERROR(WriteCheckpoint(k + 1));
   if (refit_) {
-    REMPS_RETURN_IF_ERROR(refit_->AfterCheckpoint(k + 1, k + 1 < iterations_));
+    REMPS_RETURN_IF_ERROR(refit_->AfterCheckpoint(k + 1, iterations_));
   }
   return OkStatus();
 }

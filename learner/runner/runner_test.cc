@@ -361,17 +361,18 @@ TEST_F(RunnerTest, ARefittedModelLearnsWhatTheStartingOneMissedAndResumesExactly
   const auto whole = RunExperiment(config, {.run_dir = dir_ / "whole"});
   ASSERT_TRUE(whole.has_value()) << whole.error().message();
   // Iterations 0-2 project with the flat model and leave ω at 8; the refit
-  // after iteration 1 is in force from iteration 2's step on.
+  // after iteration 1 runs through iteration 2 and is in force from
+  // iteration 3's step on.
   const std::vector<double> omega = OmegaColumn(dir_ / "whole" / "metrics.csv");
   ASSERT_EQ(omega.size(), 6u);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(omega[k], 8.0, 1e-6) << k;
-  EXPECT_GT(std::abs(omega[3] - 8.0), 1e-3);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(omega[k], 8.0, 1e-6) << k;
+  EXPECT_GT(std::abs(omega[4] - 8.0), 1e-3);
   const auto refits = Lines(dir_ / "whole" / "model.csv");
   ASSERT_EQ(refits.size(), 3u);  // header, refits after iterations 1 and 3
   EXPECT_EQ(refits[1].rfind("0,1,2000,0,2000,", 0), 0u) << refits[1];
 
-  // Stopped with the refit due after iteration 3 not yet run: the resumed
-  // run runs it again and continues exactly.
+  // Stopped with the refit due after iteration 3 not yet started: the
+  // resumed run starts it and continues exactly.
   auto first_part = config;
   first_part.set_iterations(4);
   ASSERT_TRUE(RunExperiment(first_part, {.run_dir = dir_ / "split"}).has_value());
