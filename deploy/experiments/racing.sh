@@ -7,7 +7,8 @@
 # report, remedies (REMPS with a trust region on ω and with the bias-corrected
 # disjoint projection; REPS with the setup fixed at ω = 0, the setup the sensitivity
 # section finds best for early policies), sensitivity (the REPS policies' returns
-# under other setups), long (for longer runs in their own RUNS_DIR, after `runs`: REPS
+# under other setups), refit (REMPS whose learned model is refitted online every 5
+# iterations, and REPS; a table of both, and of plain REMPS where `runs` ran), long (for longer runs in their own RUNS_DIR, after `runs`: REPS
 # at ω = 0 and bias-corrected REMPS, and a table of every method there). Completed runs are kept. SEEDS (default "1 2 3 4 5"), ITERATIONS (default
 # 100) and TRANSITIONS per iteration (default 20000) set the scale. Writes
 # docs/data/racing/ and docs/figures/racing/.
@@ -35,6 +36,10 @@ variant() {
   case $method in
     remps-tr) extra=(--set configurator.max_change=0.05,0.05,0.05,0.05,0.05,0.05,0.05) ;;
     remps-bc) extra=(--set algorithm.remps.configuration_bias_correction=true) ;;
+    remps-refit)
+      extra=(--set model.refit.every=5 --set model.refit.window_transitions=50000
+             --set model.refit.initial_data="$model_dir/data")
+      ;;
     reps-zero)
       config=deploy/configs/racing_reps.txt
       extra=(--set environment.initial_omega=0,0,0,0,0,0,0)
@@ -140,6 +145,32 @@ for section in $sections; do
     done
     column -s, -t "$data/sensitivity.csv"
     ;;
+  refit)
+    echo "racing: REMPS with its learned model refitted every 5 iterations, and REPS"
+    for s in $seeds; do
+      run "reps-s$s" deploy/configs/racing_reps.txt --set seed=$s \
+        --set iterations="$iterations" --set transitions_per_iteration="$transitions"
+      variant remps-refit "$s"
+    done
+    echo "seed,method,reward_all,reward_last10,final_omega" > "$data/refit.csv"
+    for s in $seeds; do
+      for method in reps remps remps-refit; do
+        [ -f "$runs/$method-s$s/metrics.csv" ] || continue  # plain REMPS: section runs
+        awk -F, -v s="$s" -v m="$method" 'NR > 1 { all += $6; n++; last[n] = $6
+            o = sprintf("%.2f %.2f %.2f %.2f %.2f %.2f %.2f", $13, $14, $15, $16, $17, $18, $19) }
+          END { for (i = n - 9; i <= n; i++) l += last[i]
+                printf "%s,%s,%.3f,%.3f,%s\n", s, m, all / n, l / 10, o }' \
+          "$runs/$method-s$s/metrics.csv" >> "$data/refit.csv"
+      done
+    done
+    # The model's held-out figures per refit, over the seeds.
+    echo "refit,after_iteration,held_out_ll_before,held_out_ll_after,runs" > "$data/refit_model.csv"
+    awk -F, 'FNR == 1 { next } { k = $1; it[k] = $2; b[k] += $6; a[k] += $7; n[k]++ }
+      END { for (k = 0; k in n; k++) printf "%d,%d,%.3f,%.3f,%d\n", k, it[k], b[k] / n[k], a[k] / n[k], n[k] }' \
+      "$runs"/remps-refit-s*/model.csv >> "$data/refit_model.csv"
+    column -s, -t "$data/refit.csv"
+    column -s, -t "$data/refit_model.csv"
+    ;;
   long)
     echo "racing: REPS at omega 0 and bias-corrected REMPS, $iterations iterations"
     for s in $seeds; do
@@ -158,6 +189,6 @@ for section in $sections; do
     done
     column -s, -t "$data/long_runs.csv"
     ;;
-  *) echo "unknown section '$section' (model, runs, report, remedies, sensitivity, long)" >&2; exit 2 ;;
+  *) echo "unknown section '$section' (model, runs, report, remedies, sensitivity, refit, long)" >&2; exit 2 ;;
   esac
 done
