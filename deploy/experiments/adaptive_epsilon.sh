@@ -2,9 +2,10 @@
 # The adaptive KL bound on the chain (docs/results-chain.md, "An adaptive KL bound"):
 # sampled REMPS with the consistent model from (0.2, 0.8), 10 seeds, 100 iterations,
 # fixed ε = 0.01 and ε = 2 against the adaptive bound started at 0.01 and at 2 (limits
-# 0.001 and 5 for both). Per variant: how many seeds reach the global maximum (J > 9.9),
+# 0.001 and 5 for both), with the dual's primal as the promise and with the projected
+# prediction. Per variant: how many seeds reach the global maximum (J > 9.9),
 # the median first iteration with J > 2.99 (the local maximum, or beyond), the mean
-# final J and the KL of the last iteration (the bound in force). About a minute.
+# final J and the KL of the last iteration (the bound in force). About two minutes.
 #   bash deploy/experiments/adaptive_epsilon.sh [RUNS_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -42,4 +43,8 @@ variant adaptive-from-0.01 --set algorithm.remps.epsilon=0.01 \
   --set algorithm.remps.adaptive_epsilon.min=0.001 --set algorithm.remps.adaptive_epsilon.max=5 >> "$out"
 variant adaptive-from-2 --set algorithm.remps.epsilon=2 \
   --set algorithm.remps.adaptive_epsilon.min=0.001 --set algorithm.remps.adaptive_epsilon.max=5 >> "$out"
+projected=(--set algorithm.remps.adaptive_epsilon.min=0.001 --set algorithm.remps.adaptive_epsilon.max=5
+           --set algorithm.remps.adaptive_epsilon.prediction=ADAPTIVE_PREDICTION_PROJECTED)
+variant projected-from-0.01 --set algorithm.remps.epsilon=0.01 "${projected[@]}" >> "$out"
+variant projected-from-2 --set algorithm.remps.epsilon=2 "${projected[@]}" >> "$out"
 column -s, -t "$out"

@@ -51,8 +51,8 @@ double AdaptiveEpsilon::Before(double reward_mean) {
   return epsilon_;
 }
 
-void AdaptiveEpsilon::After(double primal, double reward_mean) {
-  last_primal_ = primal;
+void AdaptiveEpsilon::After(double promise, double reward_mean) {
+  last_primal_ = promise;
   last_reward_mean_ = reward_mean;
 }
 

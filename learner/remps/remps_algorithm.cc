@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "learner/remps/projected_reward.h"
 #include "learner/remps/projection.h"
 #include "learner/remps/sample_set.h"
 
@@ -64,7 +65,6 @@ Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
   IterationResult result;
   result.optimisation_s = SecondsSince(dual_start);
   RecordDual(dual, result);
-  if (adaptive_) adaptive_->After(dual.primal, reward_mean);
 
   const auto projection_start = std::chrono::steady_clock::now();
   REMPS_ASSIGN_OR_RETURN(const WeightedSamples samples,
@@ -96,6 +96,15 @@ Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
     return std::unexpected(
         projected.error().WithContext(name() + " projection"));
   result.projection_s = SecondsSince(projection_start);
+  if (adaptive_) {
+    double promise = dual.primal;
+    if (adaptive_->projected_prediction()) {
+      REMPS_RETURN_IF_ERROR(policy_->SetParams(projected->theta));
+      promise = ProjectedRewardMean(batch, *policy_, model_.get(),
+                                    context.omega, projected->omega);
+    }
+    adaptive_->After(promise, reward_mean);
+  }
   result.theta = std::move(projected->theta);
   result.omega = std::move(projected->omega);
   result.description = "dual: " + dual.description + "; projection: " + projected->description;

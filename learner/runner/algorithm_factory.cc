@@ -121,7 +121,9 @@ Result<std::optional<AdaptiveEpsilonOptions>> AdaptiveBound(
       .shrink = c.has_shrink() ? c.shrink() : 0.5,
       .grow = c.has_grow() ? c.grow() : 1.5,
       .low_ratio = c.has_low_ratio() ? c.low_ratio() : 0.25,
-      .high_ratio = c.has_high_ratio() ? c.high_ratio() : 0.75};
+      .high_ratio = c.has_high_ratio() ? c.high_ratio() : 0.75,
+      .projected_prediction =
+          c.prediction() == config::ADAPTIVE_PREDICTION_PROJECTED};
   REMPS_RETURN_IF_ERROR(ValidateAdaptiveEpsilon(options));
   return options;
 }

@@ -97,6 +97,9 @@ TEST_F(RunnerTest, AResumedRunEqualsAnUninterruptedOne) {
        {"algorithm { remps { projection: PROJECTION_STATIONARY } }",
         "algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY "
         "adaptive_epsilon { grow: 2 } } }",
+        "algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY "
+        "adaptive_epsilon { grow: 2 prediction: ADAPTIVE_PREDICTION_PROJECTED "
+        "} } }",
         "algorithm { gpomdp { learning_rate: 0.05 } }"}) {
     auto config = Config(algorithm);
     config.set_iterations(6);
@@ -163,6 +166,19 @@ TEST_F(RunnerTest, AnAdaptiveBoundMovesTheKlWithinItsLimits) {
   const auto fixed = kls(
       "algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY } }",
       "fixed");
+  // The projected prediction promises what the projected parameters keep, so
+  // the bound takes another path from the same start.
+  const auto projected = kls(
+      "algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY "
+      "adaptive_epsilon { min: 0.002 max: 0.05 prediction: "
+      "ADAPTIVE_PREDICTION_PROJECTED } } }",
+      "projected");
+  ASSERT_EQ(projected.size(), 12u);
+  EXPECT_NE(projected, adaptive);
+  for (const double kl : projected) {
+    EXPECT_GE(kl, 0.002 - 1e-6);
+    EXPECT_LE(kl, 0.05 + 1e-6);
+  }
   ASSERT_EQ(adaptive.size(), 12u);
   ASSERT_EQ(fixed.size(), 12u);
   EXPECT_NEAR(adaptive[0], 0.01, 1e-6);  // the first step: the configured ε
