@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The adaptive KL bound on the chain (docs/results-chain.md, "An adaptive KL bound"):
 # sampled REMPS with the consistent model from (0.2, 0.8), 10 seeds, 100 iterations,
-# fixed ε = 0.01 and ε = 2 against the adaptive bound started at 0.01 and at 2 (limits
+# fixed ε from 0.01 to 5 against the adaptive bound started at 0.01 and at 2 (limits
 # 0.001 and 5 for both), with the dual's primal as the promise and with the projected
 # prediction. Per variant: how many seeds reach the global maximum (J > 9.9),
 # the median first iteration with J > 2.99 (the local maximum, or beyond), the mean
@@ -37,8 +37,9 @@ variant() {  # variant NAME --set ...
     END { printf "%s,%d,%s,%.4f,%s\n", name, global, median, j / n, kl }' "$runs/$name.seeds"
 }
 echo "variant,seeds_at_global_max,median_first_iteration_j_above_2.99,mean_final_j,final_kl_per_seed" > "$out"
-variant fixed-0.01 --set algorithm.remps.epsilon=0.01 >> "$out"
-variant fixed-2 --set algorithm.remps.epsilon=2 >> "$out"
+for epsilon in 0.01 0.1 0.5 1 2 5; do
+  variant "fixed-$epsilon" --set algorithm.remps.epsilon="$epsilon" >> "$out"
+done
 variant adaptive-from-0.01 --set algorithm.remps.epsilon=0.01 \
   --set algorithm.remps.adaptive_epsilon.min=0.001 --set algorithm.remps.adaptive_epsilon.max=5 >> "$out"
 variant adaptive-from-2 --set algorithm.remps.epsilon=2 \
