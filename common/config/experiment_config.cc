@@ -270,8 +270,8 @@ Status ValidateModelRefit(const ExperimentConfig& config) {
   if (refit.has_batch_size() && refit.batch_size() == 0)
     return OutOfRangeError("model.refit.batch_size must be positive");
   if (refit.has_learning_rate()) {
-    REMPS_RETURN_IF_ERROR(RequirePositive(refit.learning_rate(),
-                                          "model.refit.learning_rate"));
+    REMPS_RETURN_IF_ERROR(
+        RequirePositive(refit.learning_rate(), "model.refit.learning_rate"));
   }
   return OkStatus();
 }
@@ -310,16 +310,16 @@ Status ValidateExperimentConfig(const ExperimentConfig& config) {
   // The name becomes a directory under runs/ and part of the run id: it may
   // not leave runs/ or name something else.
   const std::string& name = config.name();
-  const bool plain =
-      name.size() <= 100 && name != "." && name != ".." &&
-      std::all_of(name.begin(), name.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' ||
-               c == '_' || c == '.';
-      });
+  const bool plain = name.size() <= 100 && name != "." && name != ".." &&
+                     std::all_of(name.begin(), name.end(), [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) ||
+                              c == '-' || c == '_' || c == '.';
+                     });
   if (!plain) {
     return InvalidArgumentError(
         "name must be 1 to 100 letters, digits, '-', '_' or '.' (not '.' or "
-        "'..'), got '" + name + "'");
+        "'..'), got '" +
+        name + "'");
   }
   if (!config.has_environment())
     return InvalidArgumentError("environment is required");

@@ -119,8 +119,8 @@ TEST(ExperimentConfigTest,
 TEST(ExperimentConfigTest, ARunNameCannotLeaveTheRunsDirectory) {
   std::string text = kValid;
   for (const char* name : {"../../escape", "a/b", "..", ".", "with space"}) {
-    const std::string bad = std::string(text).replace(
-        text.find("chain-remps"), 11, name);
+    const std::string bad =
+        std::string(text).replace(text.find("chain-remps"), 11, name);
     EXPECT_NE(ErrorOf(bad).find("name must be"), std::string::npos) << name;
   }
   EXPECT_EQ(ErrorOf(std::string(text).replace(text.find("chain-remps"), 11,
@@ -130,9 +130,9 @@ TEST(ExperimentConfigTest, ARunNameCannotLeaveTheRunsDirectory) {
 
 TEST(ExperimentConfigTest, ABudgetOfOneTransitionIsRefused) {
   std::string text = kValid;
-  const std::string one = std::string(text).replace(
-      text.find("transitions_per_iteration: 10000"), 32,
-      "transitions_per_iteration: 1");
+  const std::string one =
+      std::string(text).replace(text.find("transitions_per_iteration: 10000"),
+                                32, "transitions_per_iteration: 1");
   EXPECT_NE(ErrorOf(one).find("transitions_per_iteration must be at least 2"),
             std::string::npos);
 }
@@ -160,8 +160,9 @@ TEST(ExperimentConfigTest, AModelRefitNeedsALearnedModelThatTheAlgorithmUses) {
   EXPECT_NE(with(kernel, learned + " refit { every: 1 }")
                 .find("model.refit.every must be at least 2"),
             std::string::npos);
-  EXPECT_EQ(with(kernel, learned + R"pb( refit { every: 2 initial_data: "d" })pb"),
-            "");
+  EXPECT_EQ(
+      with(kernel, learned + R"pb(refit { every: 2 initial_data: "d" })pb"),
+      "");
   EXPECT_NE(with(kernel, learned + " refit { window_transitions: 0 }")
                 .find("window_transitions must be positive"),
             std::string::npos);

@@ -1,7 +1,5 @@
 #include "common/model/gaussian_mlp_model.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,6 +9,7 @@
 #include <numbers>
 #include <vector>
 
+#include "common/base/status_matchers.h"
 #include "common/model/model_fitting.h"
 
 namespace remps {
@@ -117,9 +116,9 @@ TEST(ModelFittingTest, ARefitFollowsAChangedSystemAndRemovesItsOmegaBias) {
   const auto stale = *SummariseOmegaScore(fitted->model, held_out);
   EXPECT_GT(std::abs(stale.mean[0]), 10 * stale.standard_error[0]);
 
-  const auto refit = RefitGaussianMlpModel(
-      fitted->model, train, held_out,
-      {.epochs = 30, .learning_rate = 1e-2, .seed = 5});
+  const auto refit =
+      RefitGaussianMlpModel(fitted->model, train, held_out,
+                            {.epochs = 30, .learning_rate = 1e-2, .seed = 5});
   ASSERT_TRUE(refit.has_value()) << refit.error().message();
   EXPECT_NEAR(refit->stats.start_held_out_log_likelihood,
               *MeanLogLikelihood(fitted->model, held_out), 1e-9);
@@ -276,8 +275,12 @@ TEST(ModelFittingTest, BadDataAndOptionsAreRejectedWithTheirReason) {
   EXPECT_THAT(FitGaussianMlpModel(data, {.epochs = 0}),
               HasError(ErrorCode::kInvalidArgument));
   // The force input needs one action and one configuration dimension.
-  EXPECT_THAT(GaussianMlpModel::Create({.state_dim = 2, .action_dim = 2, .configuration_dim = 1, .input = model::MODEL_INPUT_STATE_FORCE}),
-              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(
+      GaussianMlpModel::Create({.state_dim = 2,
+                                .action_dim = 2,
+                                .configuration_dim = 1,
+                                .input = model::MODEL_INPUT_STATE_FORCE}),
+      HasError(ErrorCode::kInvalidArgument));
   // A model evaluated on data of other dims.
   const GaussianMlpModel model =
       RandomModel(model::MODEL_INPUT_STATE_FORCE, 1, 2);

@@ -117,8 +117,9 @@ Result<EpochsOutcome> TrainEpochs(GaussianMlpModel& model, Rows train,
     Shuffle(train.rows, rng);
     double epoch_sum = 0;
     for (size_t begin = 0; begin < train.rows.size(); begin += batch) {
-      const auto rows = std::span<const size_t>(train.rows).subspan(
-          begin, std::min(batch, train.rows.size() - begin));
+      const auto rows =
+          std::span<const size_t>(train.rows)
+              .subspan(begin, std::min(batch, train.rows.size() - begin));
       const double ll = BatchLogLikelihood(model, train.data, rows, &gradient);
       if (!std::isfinite(ll) ||
           !std::all_of(gradient.begin(), gradient.end(),
@@ -141,11 +142,10 @@ Result<EpochsOutcome> TrainEpochs(GaussianMlpModel& model, Rows train,
       best = params;
     }
     if (options.progress) {
-      options.progress(
-          {.epoch = epoch,
-           .epochs = options.epochs,
-           .train_log_likelihood = epoch_sum / train.rows.size(),
-           .held_out_log_likelihood = held_ll});
+      options.progress({.epoch = epoch,
+                        .epochs = options.epochs,
+                        .train_log_likelihood = epoch_sum / train.rows.size(),
+                        .held_out_log_likelihood = held_ll});
     }
   }
   model.SetNetworkParams(best);
@@ -296,7 +296,7 @@ Result<FittedModel> FitGaussianMlpModel(const ModelDataset& data,
   model.InitRandom(rng);
 
   FitStats report{.train_transitions = train.size(),
-                   .held_out_transitions = held_out.size()};
+                  .held_out_transitions = held_out.size()};
   REMPS_ASSIGN_OR_RETURN(
       const EpochsOutcome trained,
       TrainEpochs(model, {data, train}, {data, std::move(held_out)},
@@ -352,14 +352,15 @@ Result<RefittedModel> RefitGaussianMlpModel(const GaussianMlpModel& start,
   Rng rng(options.seed);
   REMPS_ASSIGN_OR_RETURN(
       const EpochsOutcome trained,
-      TrainEpochs(model, {train, options.epochs > 0 ? AllRows(train)
-                                                     : std::vector<size_t>{}},
-                  {held_out, AllRows(held_out)},
-                  {.epochs = options.epochs,
-                   .batch_size = options.batch_size,
-                   .learning_rate = options.learning_rate,
-                   .keep_start = true},
-                  rng));
+      TrainEpochs(
+          model,
+          {train, options.epochs > 0 ? AllRows(train) : std::vector<size_t>{}},
+          {held_out, AllRows(held_out)},
+          {.epochs = options.epochs,
+           .batch_size = options.batch_size,
+           .learning_rate = options.learning_rate,
+           .keep_start = true},
+          rng));
   GaussianMlpModel::FitRecord record = start.fit_record();
   record.held_out_log_likelihood = trained.held_out_log_likelihood;
   record.held_out_transitions = held_out.size();
@@ -438,9 +439,8 @@ Result<OmegaScoreSummary> SummariseOmegaScore(const TransitionModel& model,
   for (int k = 0; k < dim; ++k) {
     summary.mean[k] = sum[k] / n;
     if (n > 1) {
-      const double variance =
-          std::max(0.0, (sum_sq[k] - n * summary.mean[k] * summary.mean[k]) /
-                            (n - 1));
+      const double variance = std::max(
+          0.0, (sum_sq[k] - n * summary.mean[k] * summary.mean[k]) / (n - 1));
       summary.standard_error[k] = std::sqrt(variance / n);
     }
   }

@@ -3,8 +3,9 @@
 // between iterations, so the algorithms hold it as they hold any model.
 //
 // Thread contract: Replace() only while no other thread uses the model (the
-// runner calls it between sampling and the algorithm's step); PreparedTransitions
-// bound before a Replace() keep the model they were prepared with alive.
+// runner calls it between sampling and the algorithm's step);
+// PreparedTransitions bound before a Replace() keep the model they were
+// prepared with alive.
 
 #ifndef REMPS_LEARNER_REFIT_MODEL_IN_FORCE_H_
 #define REMPS_LEARNER_REFIT_MODEL_IN_FORCE_H_

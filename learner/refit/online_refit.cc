@@ -68,11 +68,10 @@ Result<std::unique_ptr<OnlineRefit>> OnlineRefit::Create(
   settings.every = c.has_every() ? c.every() : 10;
   settings.initial_transitions_set = c.has_initial_transitions();
   settings.initial_transitions = c.initial_transitions();
-  settings.fit = {.epochs = c.has_epochs() ? static_cast<int>(c.epochs()) : 3,
-                  .batch_size =
-                      c.has_batch_size() ? static_cast<int>(c.batch_size()) : 256,
-                  .learning_rate = c.has_learning_rate() ? c.learning_rate()
-                                                         : 1e-3};
+  settings.fit = {
+      .epochs = c.has_epochs() ? static_cast<int>(c.epochs()) : 3,
+      .batch_size = c.has_batch_size() ? static_cast<int>(c.batch_size()) : 256,
+      .learning_rate = c.has_learning_rate() ? c.learning_rate() : 1e-3};
   settings.seed = config.has_seed() ? config.seed() : 1;
   const WindowShape shape{.environment = std::move(environment),
                           .state_dim = model.state_dim(),
@@ -82,9 +81,8 @@ Result<std::unique_ptr<OnlineRefit>> OnlineRefit::Create(
                        .action_dim = shape.action_dim,
                        .configuration_dim = shape.configuration_dim};
   if (!c.initial_data().empty()) {
-    auto loaded = LoadRecordings(
-        std::vector<std::string>(c.initial_data().begin(),
-                                 c.initial_data().end()));
+    auto loaded = LoadRecordings(std::vector<std::string>(
+        c.initial_data().begin(), c.initial_data().end()));
     if (!loaded) {
       return std::unexpected(
           loaded.error().WithContext("model.refit.initial_data"));
@@ -129,10 +127,10 @@ Status OnlineRefit::AddIteration(uint64_t k, std::span<const double> omega,
 ModelDataset OnlineRefit::TrainingSet(ModelDataset older, Rng& rng) const {
   ModelDataset train = std::move(older);
   const size_t available = initial_.size();
-  const size_t wanted = std::min<size_t>(
-      available, settings_.initial_transitions_set
-                     ? settings_.initial_transitions
-                     : train.size());
+  const size_t wanted =
+      std::min<size_t>(available, settings_.initial_transitions_set
+                                      ? settings_.initial_transitions
+                                      : train.size());
   // A partial Fisher–Yates shuffle draws `wanted` rows without replacement.
   std::vector<size_t> rows(available);
   std::iota(rows.begin(), rows.end(), size_t{0});
@@ -168,22 +166,23 @@ void OnlineRefit::Launch(ModelDataset older, ModelDataset held_out,
   options.seed = rng();
   GaussianMlpModel start = model_->current();
   pending_iterations_ = std::move(iterations);
-  running_ = std::async(
-      std::launch::async,
-      [job = std::move(job), train = std::move(train),
-       held_out = std::move(held_out), start = std::move(start),
-       options]() mutable -> Result<Outcome> {
-        const auto began = Clock::now();
-        REMPS_ASSIGN_OR_RETURN(job.before, SummariseOmegaScore(start, held_out));
-        REMPS_ASSIGN_OR_RETURN(
-            RefittedModel fitted,
-            RefitGaussianMlpModel(start, train, held_out, options));
-        REMPS_ASSIGN_OR_RETURN(job.after,
-                               SummariseOmegaScore(fitted.model, held_out));
-        job.fitted.emplace(std::move(fitted));
-        job.fit_s = Since(began);
-        return job;
-      });
+  running_ =
+      std::async(std::launch::async,
+                 [job = std::move(job), train = std::move(train),
+                  held_out = std::move(held_out), start = std::move(start),
+                  options]() mutable -> Result<Outcome> {
+                   const auto began = Clock::now();
+                   REMPS_ASSIGN_OR_RETURN(job.before,
+                                          SummariseOmegaScore(start, held_out));
+                   REMPS_ASSIGN_OR_RETURN(
+                       RefittedModel fitted,
+                       RefitGaussianMlpModel(start, train, held_out, options));
+                   REMPS_ASSIGN_OR_RETURN(
+                       job.after, SummariseOmegaScore(fitted.model, held_out));
+                   job.fitted.emplace(std::move(fitted));
+                   job.fit_s = Since(began);
+                   return job;
+                 });
 }
 
 Status OnlineRefit::AfterCheckpoint(uint64_t completed,
@@ -191,8 +190,8 @@ Status OnlineRefit::AfterCheckpoint(uint64_t completed,
   REMPS_RETURN_IF_ERROR(window_.Prune(pending_iterations_));
   const uint64_t due = completed / settings_.every;
   // The refit is put in force at the step of iteration completed + 1.
-  if (completed + 1 >= total_iterations || running_.valid() ||
-      due <= refits_ || window_.empty()) {
+  if (completed + 1 >= total_iterations || running_.valid() || due <= refits_ ||
+      window_.empty()) {
     return OkStatus();
   }
   Launch(window_.Older(), window_.Newest(), window_.iterations());

@@ -1,7 +1,5 @@
 #include "learner/refit/online_refit.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,6 +8,7 @@
 #include <vector>
 
 #include "common/base/random.h"
+#include "common/base/status_matchers.h"
 #include "common/config/experiment_config.h"
 
 namespace remps {
@@ -24,10 +23,9 @@ TransitionBatch Iteration(uint64_t k, double c0, size_t n) {
   for (size_t i = 0; i < n; ++i) {
     const double s[2] = {rng.Normal(), rng.Normal()};
     const double a = rng.Uniform() < 0.5 ? -1.0 : 1.0, omega = 1.0 + 0.1 * k;
-    const double next[2] = {s[0] + 0.1 * s[1] + 0.3 * a + c0 * omega +
-                                0.05 * rng.Normal(),
-                            s[1] - 0.2 * s[0] - 0.5 * a + 0.4 * omega +
-                                0.2 * rng.Normal()};
+    const double next[2] = {
+        s[0] + 0.1 * s[1] + 0.3 * a + c0 * omega + 0.05 * rng.Normal(),
+        s[1] - 0.2 * s[0] - 0.5 * a + 0.4 * omega + 0.2 * rng.Normal()};
     batch.Append(s, std::vector<double>{a}, next, 0.0, DoneFlag::kRunning, i,
                  0.0);
   }
@@ -42,22 +40,27 @@ GaussianMlpModel StartingModel() {
   Rng rng(5);
   for (int i = 0; i < 4000; ++i) {
     const double s[2] = {rng.Normal(), rng.Normal()};
-    const double a = rng.Uniform() < 0.5 ? -1.0 : 1.0, omega = 2 * rng.Uniform();
+    const double a = rng.Uniform() < 0.5 ? -1.0 : 1.0,
+                 omega = 2 * rng.Uniform();
     const double next[2] = {
         s[0] + 0.1 * s[1] + 0.3 * a + 0.2 * omega + 0.05 * rng.Normal(),
         s[1] - 0.2 * s[0] - 0.5 * a + 0.4 * omega + 0.2 * rng.Normal()};
     data.Append(s, std::vector<double>{a}, next, std::vector<double>{omega});
   }
-  auto fitted = FitGaussianMlpModel(data, {.hidden = {}, .epochs = 5, .seed = 2});
+  auto fitted =
+      FitGaussianMlpModel(data, {.hidden = {}, .epochs = 5, .seed = 2});
   EXPECT_TRUE(fitted.has_value());
   return std::move(fitted->model);
 }
 
 config::ExperimentConfig Config(const std::string& refit) {
   return *ParseExperimentConfig(
-      R"pb(name: "refit" environment { cartpole {} } policy { linear_softmax {} }
+      R"pb(name: "refit"
+           environment { cartpole {} }
+           policy { linear_softmax {} }
            algorithm { remps { projection: PROJECTION_STATE_KERNEL } }
-           seed: 9 model { learned_model_path: "unused.pb" refit { )pb" +
+           seed: 9
+           model { learned_model_path: "unused.pb" refit {)pb" +
           refit + " } }",
       "test");
 }
@@ -94,8 +97,8 @@ class OnlineRefitTest : public ::testing::Test {
                     uint64_t total, state::Checkpoint& checkpoint) {
     for (uint64_t k = from; k < to; ++k) {
       ASSERT_TRUE(refit.BeforeStep(k).has_value());
-      ASSERT_TRUE(refit.AddIteration(k, Omega(k), Iteration(k, 0.5, 600))
-                      .has_value());
+      ASSERT_TRUE(
+          refit.AddIteration(k, Omega(k), Iteration(k, 0.5, 600)).has_value());
       checkpoint.Clear();
       refit.SaveState(checkpoint);
       ASSERT_TRUE(refit.AfterCheckpoint(k + 1, total).has_value());
@@ -107,7 +110,8 @@ class OnlineRefitTest : public ::testing::Test {
 
 TEST_F(OnlineRefitTest, RefitsOnScheduleOnTheWindowAndHoldsOutTheNewest) {
   auto refit = OnlineRefit::Create(
-      Config("every: 2 window_transitions: 1800 epochs: 20 learning_rate: 0.01"),
+      Config(
+          "every: 2 window_transitions: 1800 epochs: 20 learning_rate: 0.01"),
       StartingModel(), "linear", dir_);
   ASSERT_TRUE(refit.has_value()) << refit.error().message();
   state::Checkpoint checkpoint;
@@ -163,21 +167,24 @@ TEST_F(OnlineRefitTest, AResumedRunRefitsExactlyAsAnUninterruptedOne) {
                                .state_dim = 2,
                                .action_dim = 1,
                                .configuration_dim = 1});
-    ASSERT_TRUE(recorder.Add(0, Omega(0), Iteration(100, 0.2, 500)).has_value());
-    ASSERT_TRUE(recorder.Add(1, Omega(5), Iteration(101, 0.2, 500)).has_value());
+    ASSERT_TRUE(
+        recorder.Add(0, Omega(0), Iteration(100, 0.2, 500)).has_value());
+    ASSERT_TRUE(
+        recorder.Add(1, Omega(5), Iteration(101, 0.2, 500)).has_value());
   }
   state::Checkpoint checkpoint;
   {
     fs::create_directories(dir_ / "whole");
-    auto whole = *OnlineRefit::Create(config, StartingModel(), "linear",
-                                      dir_ / "whole");
+    auto whole =
+        *OnlineRefit::Create(config, StartingModel(), "linear", dir_ / "whole");
     Drive(*whole, 0, 8, 8, checkpoint);
   }
-  const std::string whole_model = checkpoint.model_refit().model().SerializeAsString();
+  const std::string whole_model =
+      checkpoint.model_refit().model().SerializeAsString();
   {
     fs::create_directories(dir_ / "parts");
-    auto first = *OnlineRefit::Create(config, StartingModel(), "linear",
-                                      dir_ / "parts");
+    auto first =
+        *OnlineRefit::Create(config, StartingModel(), "linear", dir_ / "parts");
     // Stopped after the checkpoint of 5 iterations, with the refit started
     // after iteration 3 still running (the destructor waits for it and drops
     // it). The checkpoint names its data, and their recordings are kept
@@ -189,9 +196,10 @@ TEST_F(OnlineRefitTest, AResumedRunRefitsExactlyAsAnUninterruptedOne) {
                 checkpoint.model_refit().pending_iterations().end()),
             (std::vector<uint64_t>{1, 2, 3}));
   EXPECT_EQ(checkpoint.model_refit().window_iterations(0), 2u);
-  EXPECT_TRUE(fs::exists(dir_ / "parts" / "model_window" / "iteration-000001.rec"));
-  auto second = *OnlineRefit::Create(config, StartingModel(), "linear",
-                                     dir_ / "parts");
+  EXPECT_TRUE(
+      fs::exists(dir_ / "parts" / "model_window" / "iteration-000001.rec"));
+  auto second =
+      *OnlineRefit::Create(config, StartingModel(), "linear", dir_ / "parts");
   ASSERT_TRUE(second->Restore(checkpoint).has_value());
   ASSERT_TRUE(second->AfterCheckpoint(5, 8).has_value());
   Drive(*second, 5, 8, 8, checkpoint);
@@ -215,16 +223,16 @@ TEST_F(OnlineRefitTest, MissingOrDamagedDataIsRefusedByName) {
   EXPECT_NE(missing.error().message().find("model.refit.initial_data"),
             std::string::npos);
 
-  auto refit = *OnlineRefit::Create(Config("every: 2"), StartingModel(),
-                                    "linear", dir_);
+  auto refit =
+      *OnlineRefit::Create(Config("every: 2"), StartingModel(), "linear", dir_);
   EXPECT_THAT(refit->AddIteration(0, Omega(0), TransitionBatch(3, 1, 4)),
               HasError(ErrorCode::kInvalidArgument));
   state::Checkpoint checkpoint;
   Drive(*refit, 0, 2, 4, checkpoint);
   // A window recording lost between the checkpoint and the resume.
   fs::remove(dir_ / "model_window" / "iteration-000001.rec");
-  auto resumed = *OnlineRefit::Create(Config("every: 2"), StartingModel(),
-                                      "linear", dir_);
+  auto resumed =
+      *OnlineRefit::Create(Config("every: 2"), StartingModel(), "linear", dir_);
   const Status restored = resumed->Restore(checkpoint);
   ASSERT_FALSE(restored.has_value());
   EXPECT_NE(restored.error().message().find("iteration-000001.rec"),

@@ -42,8 +42,7 @@ Status TransitionWindow::Add(uint64_t iteration, std::span<const double> omega,
   std::error_code error;
   fs::create_directories(dir_, error);
   if (error) {
-    return IoError("cannot create '" + dir_.string() + "': " +
-                   error.message());
+    return IoError("cannot create '" + dir_.string() + "': " + error.message());
   }
   const fs::path path = RecordingPath(iteration);
   fs::path temporary = path;
@@ -97,15 +96,14 @@ Status TransitionWindow::Prune(std::span<const uint64_t> also_keep) {
     }
     fs::remove(path, error);
     if (error) {
-      return IoError("cannot remove '" + path.string() + "': " +
-                     error.message());
+      return IoError("cannot remove '" + path.string() +
+                     "': " + error.message());
     }
   }
   return OkStatus();
 }
 
-Result<ModelDataset> TransitionWindow::ReadRecording(
-    uint64_t iteration) const {
+Result<ModelDataset> TransitionWindow::ReadRecording(uint64_t iteration) const {
   const fs::path path = RecordingPath(iteration);
   REMPS_ASSIGN_OR_RETURN(LoadedRecordings loaded,
                          LoadRecordings({path.string()}));

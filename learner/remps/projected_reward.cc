@@ -11,9 +11,9 @@ double ProjectedRewardMean(const TransitionBatch& batch, const Policy& policy,
                            std::span<const double> omega,
                            std::span<const double> projected_omega) {
   const bool configuration_moved =
-      model != nullptr && !std::equal(omega.begin(), omega.end(),
-                                      projected_omega.begin(),
-                                      projected_omega.end());
+      model != nullptr &&
+      !std::equal(omega.begin(), omega.end(), projected_omega.begin(),
+                  projected_omega.end());
   const size_t n = batch.size();
   std::vector<double> log_weights(n);
   std::vector<double> s(batch.state_dim()), a(batch.action_dim()),

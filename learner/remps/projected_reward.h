@@ -3,7 +3,8 @@
 // drawn, (θ, ω), to the projected (θ', ω'), by self-normalised importance
 // sampling with per-transition weights
 //
-//   w_i ∝ π_θ'(a_i|s_i) / μ(a_i|s_i) · P_ω'(s'_i|s_i, a_i) / P_ω(s'_i|s_i, a_i),
+//   w_i ∝ π_θ'(a_i|s_i) / μ(a_i|s_i) · P_ω'(s'_i|s_i, a_i) / P_ω(s'_i|s_i,
+//   a_i),
 //
 // μ the behaviour policy the batch recorded. The state distribution is kept,
 // as the REMPS objective keeps it. Without a model (REPS) or with ω' = ω only

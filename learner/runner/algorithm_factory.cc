@@ -9,12 +9,10 @@
 #include "learner/remps/remps_algorithm.h"
 
 namespace remps {
-namespace {
+namespace {}  // namespace
 
-}  // namespace
-
-Result<GaussianMlpModel> LoadLearnedModel(const config::ExperimentConfig& config,
-                                          const EnvSpec& spec) {
+Result<GaussianMlpModel> LoadLearnedModel(
+    const config::ExperimentConfig& config, const EnvSpec& spec) {
   const std::string& path = config.model().learned_model_path();
   REMPS_ASSIGN_OR_RETURN(GaussianMlpModel model, GaussianMlpModel::Load(path));
   const int state_dim = spec.observation_space.dim();
@@ -214,8 +212,8 @@ MadeAlgorithm MakeGpomdp(const config::ExperimentConfig& config,
                          const EnvSpec& spec, const Policy& policy,
                          std::shared_ptr<const TransitionModel> learned) {
   const auto& g = config.algorithm().gpomdp();
-  REMPS_ASSIGN_OR_RETURN(auto model, ProjectionModel(config, spec, false,
-                                                     std::move(learned)));
+  REMPS_ASSIGN_OR_RETURN(
+      auto model, ProjectionModel(config, spec, false, std::move(learned)));
   const GpomdpOptions options{
       .learning_rate = g.has_learning_rate() ? g.learning_rate() : 1e-2,
       .discount = g.has_discount() ? g.discount() : 1.0,
@@ -235,11 +233,10 @@ MadeAlgorithm MakeSpmi(const config::ExperimentConfig& config,
   REMPS_ASSIGN_OR_RETURN(FiniteCmdpFamily family,
                          MakeFiniteFamily(config.environment()));
   REMPS_ASSIGN_OR_RETURN(
-      auto made,
-      SpmiAlgorithm::Create(
-          {.variant = variant,
-           .discount = sp.has_discount() ? sp.discount() : 0.99},
-          policy.Clone(), std::move(family), spec));
+      auto made, SpmiAlgorithm::Create(
+                     {.variant = variant,
+                      .discount = sp.has_discount() ? sp.discount() : 0.99},
+                     policy.Clone(), std::move(family), spec));
   return std::unique_ptr<Algorithm>(std::move(made));
 }
 

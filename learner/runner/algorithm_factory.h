@@ -26,8 +26,8 @@ Result<std::unique_ptr<Algorithm>> MakeAlgorithm(
 
 // The model of model.learned_model_path; fails, naming the path, if it cannot
 // be read or its dims differ from the environment's.
-Result<GaussianMlpModel> LoadLearnedModel(const config::ExperimentConfig& config,
-                                          const EnvSpec& spec);
+Result<GaussianMlpModel> LoadLearnedModel(
+    const config::ExperimentConfig& config, const EnvSpec& spec);
 
 }  // namespace remps
 

@@ -1,9 +1,6 @@
 #include "learner/runner/runner.h"
 
-#include "common/base/number_list.h"
-
 #include <google/protobuf/text_format.h>
-
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,14 +13,15 @@
 
 #include "checkpoint.pb.h"
 #include "common/base/file_io.h"
+#include "common/base/number_list.h"
 #include "common/config/experiment_config.h"
 #include "common/registry/registry.h"
 #include "learner/refit/online_refit.h"
 #include "learner/runner/algorithm_factory.h"
 #include "learner/runner/checkpoint_io.h"
-#include "learner/sampling/in_process_sampler.h"
 #include "learner/runner/metrics_writer.h"
 #include "learner/runner/transport_stats_writer.h"
+#include "learner/sampling/in_process_sampler.h"
 
 namespace remps {
 namespace {
@@ -101,7 +99,8 @@ Status SummaryFromMetrics(const std::filesystem::path& path,
     return NotFoundError("no '" + path.string() + "' to resume");
   std::vector<std::string> names;
   std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  for (std::string name; std::getline(header, name, ',');)
+    names.push_back(name);
   const auto column = [&](const std::string& name) {
     return std::find(names.begin(), names.end(), name) - names.begin();
   };
@@ -157,8 +156,8 @@ long double DefaultMemoryLimit() {
 
 Status CheckSampleSetFits(const config::ExperimentConfig& config,
                           const EnvSpec& spec) {
-  const long double budget =
-      static_cast<long double>(TransitionBudget(config, spec.max_episode_steps));
+  const long double budget = static_cast<long double>(
+      TransitionBudget(config, spec.max_episode_steps));
   // Per transition: the set's float columns (s, a, s', r, log μ), done and the
   // episode id; as much again for the batches or lanes that fill it; and about
   // eight doubles of the learner's own (rewards, weights, log-probabilities).
@@ -167,13 +166,14 @@ Status CheckSampleSetFits(const config::ExperimentConfig& config,
       1 + 8;
   const long double needed = budget * (2 * columns + 64);
   const bool configured = config.has_memory_limit_mib();
-  const long double limit =
-      configured ? config.memory_limit_mib() * 1024.0L * 1024.0L
-                 : DefaultMemoryLimit();
+  const long double limit = configured
+                                ? config.memory_limit_mib() * 1024.0L * 1024.0L
+                                : DefaultMemoryLimit();
   if (needed <= limit) return OkStatus();
   return OutOfRangeError(
-      "a sample set of " + std::to_string(static_cast<uint64_t>(std::min(
-                               budget, static_cast<long double>(UINT64_MAX)))) +
+      "a sample set of " +
+      std::to_string(static_cast<uint64_t>(
+          std::min(budget, static_cast<long double>(UINT64_MAX)))) +
       " transitions needs about " + Mebibytes(needed) + "; the limit is " +
       Mebibytes(limit) +
       (configured ? " (memory_limit_mib)"
@@ -225,7 +225,8 @@ class ExperimentRun {
   std::unique_ptr<Sampler> sampler_;
   std::optional<state::Checkpoint> resumed_;
   std::optional<MetricsWriter> metrics_;
-  std::optional<TransportStatsWriter> transport_log_;  // opened by the first stats
+  std::optional<TransportStatsWriter>
+      transport_log_;  // opened by the first stats
   std::optional<TransitionBatch> batch_;
   state::RunSummary summary_;
   std::vector<double> theta_, omega_;
@@ -246,9 +247,9 @@ Status ExperimentRun::Build() {
         refit_, OnlineRefit::Create(config_, std::move(model),
                                     env_->spec().name, options_.run_dir));
   }
-  REMPS_ASSIGN_OR_RETURN(
-      algorithm_, MakeAlgorithm(config_, env_->spec(), *policy_,
-                                refit_ ? refit_->model() : nullptr));
+  REMPS_ASSIGN_OR_RETURN(algorithm_,
+                         MakeAlgorithm(config_, env_->spec(), *policy_,
+                                       refit_ ? refit_->model() : nullptr));
   if (options_.make_sampler) {
     REMPS_ASSIGN_OR_RETURN(sampler_,
                            options_.make_sampler(*env_, *policy_, seed_));
@@ -280,10 +281,11 @@ Status ExperimentRun::RestoreOrPrepare() {
     REMPS_RETURN_IF_ERROR(refit_->AfterCheckpoint(first_, iterations_));
   }
   if (first_ >= iterations_) {
-    return FailedPreconditionError(
-        "the run in '" + options_.run_dir.string() + "' has " +
-        std::to_string(first_) + " iterations already; resume it with more "
-        "(--set iterations=N, N > " + std::to_string(first_) + ")");
+    return FailedPreconditionError("the run in '" + options_.run_dir.string() +
+                                   "' has " + std::to_string(first_) +
+                                   " iterations already; resume it with more "
+                                   "(--set iterations=N, N > " +
+                                   std::to_string(first_) + ")");
   }
   total_transitions_ = resumed_->total_transitions();
   earlier_s_ = resumed_->elapsed_s();
@@ -295,11 +297,11 @@ Status ExperimentRun::RestoreOrPrepare() {
 Status ExperimentRun::RunIterations() {
   theta_.assign(policy_->params().begin(), policy_->params().end());
   omega_.assign(env_->configuration().begin(), env_->configuration().end());
-  REMPS_ASSIGN_OR_RETURN(
-      metrics_, MetricsWriter::Open(options_.run_dir / "metrics.csv",
-                                    static_cast<int>(theta_.size()),
-                                    static_cast<int>(omega_.size()),
-                                    resumed_.has_value()));
+  REMPS_ASSIGN_OR_RETURN(metrics_,
+                         MetricsWriter::Open(options_.run_dir / "metrics.csv",
+                                             static_cast<int>(theta_.size()),
+                                             static_cast<int>(omega_.size()),
+                                             resumed_.has_value()));
   const uint64_t budget =
       TransitionBudget(config_, env_->spec().max_episode_steps);
   batch_.emplace(env_->spec().observation_space.dim(),

@@ -1,13 +1,12 @@
 #include "learner/runner/runner.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "common/base/status_matchers.h"
 #include "common/config/experiment_config.h"
 #include "common/model/gaussian_mlp_model.h"
 #include "common/registry/registry.h"
@@ -159,20 +158,20 @@ TEST_F(RunnerTest, AnAdaptiveBoundMovesTheKlWithinItsLimits) {
     }
     return kl;
   };
-  const auto adaptive = kls(
-      "algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY "
-      "adaptive_epsilon { min: 0.002 max: 0.05 } } }",
-      "adaptive");
+  const auto adaptive =
+      kls("algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY "
+          "adaptive_epsilon { min: 0.002 max: 0.05 } } }",
+          "adaptive");
   const auto fixed = kls(
       "algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY } }",
       "fixed");
   // The projected prediction promises what the projected parameters keep, so
   // the bound takes another path from the same start.
-  const auto projected = kls(
-      "algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY "
-      "adaptive_epsilon { min: 0.002 max: 0.05 prediction: "
-      "ADAPTIVE_PREDICTION_PROJECTED } } }",
-      "projected");
+  const auto projected =
+      kls("algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY "
+          "adaptive_epsilon { min: 0.002 max: 0.05 prediction: "
+          "ADAPTIVE_PREDICTION_PROJECTED } } }",
+          "projected");
   ASSERT_EQ(projected.size(), 12u);
   EXPECT_NE(projected, adaptive);
   for (const double kl : projected) {
@@ -204,9 +203,10 @@ TEST(AlgorithmFactoryTest, AnAdaptiveBoundIsRefusedForExactRempsAndBadLimits) {
     auto policy = MakePolicy(config.policy(), (*env)->spec(), 1);
     return MakeAlgorithm(config, (*env)->spec(), **policy);
   };
-  EXPECT_THAT(make("algorithm { remps { exact: true projection: "
-                   "PROJECTION_STATIONARY adaptive_epsilon {} } }"),
-              HasError(ErrorCode::kInvalidArgument, "not algorithm.remps.exact"));
+  EXPECT_THAT(
+      make("algorithm { remps { exact: true projection: "
+           "PROJECTION_STATIONARY adaptive_epsilon {} } }"),
+      HasError(ErrorCode::kInvalidArgument, "not algorithm.remps.exact"));
   EXPECT_THAT(make("algorithm { remps { projection: PROJECTION_STATIONARY "
                    "adaptive_epsilon { min: 0.1 max: 0.01 } } }"),
               HasError(ErrorCode::kInvalidArgument, "max must be >= min"));
@@ -240,7 +240,8 @@ TEST_F(RunnerTest, StateKernelOnTheChainFailsWithTheReason) {
       {.run_dir = dir_});
   ASSERT_FALSE(outcome.has_value());
   EXPECT_EQ(outcome.error().code(), ErrorCode::kNotIdentifiable);
-  EXPECT_NE(outcome.error().message().find("iteration 0 (of 4)"), std::string::npos);
+  EXPECT_NE(outcome.error().message().find("iteration 0 (of 4)"),
+            std::string::npos);
 }
 
 TEST_F(RunnerTest, ALearnedModelReplacesTheExactOneInTheProjection) {
@@ -330,7 +331,8 @@ std::vector<double> OmegaColumn(const std::filesystem::path& metrics) {
   std::getline(in, line);
   std::vector<std::string> names;
   std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  for (std::string name; std::getline(header, name, ',');)
+    names.push_back(name);
   const size_t column =
       std::find(names.begin(), names.end(), "omega_0") - names.begin();
   std::vector<double> omega;
@@ -343,7 +345,8 @@ std::vector<double> OmegaColumn(const std::filesystem::path& metrics) {
   return omega;
 }
 
-TEST_F(RunnerTest, ARefittedModelLearnsWhatTheStartingOneMissedAndResumesExactly) {
+TEST_F(RunnerTest,
+       ARefittedModelLearnsWhatTheStartingOneMissedAndResumesExactly) {
   std::filesystem::create_directories(dir_);
   // The starting model says ω does nothing (as in the test above); the
   // cart-pole's own samples say otherwise.
@@ -391,7 +394,8 @@ TEST_F(RunnerTest, ARefittedModelLearnsWhatTheStartingOneMissedAndResumesExactly
   // resumed run starts it and continues exactly.
   auto first_part = config;
   first_part.set_iterations(4);
-  ASSERT_TRUE(RunExperiment(first_part, {.run_dir = dir_ / "split"}).has_value());
+  ASSERT_TRUE(
+      RunExperiment(first_part, {.run_dir = dir_ / "split"}).has_value());
   EXPECT_EQ(Lines(dir_ / "split" / "model.csv").size(), 2u);
   const auto resumed =
       RunExperiment(config, {.run_dir = dir_ / "split", .resume = true});
@@ -410,7 +414,8 @@ TEST_F(RunnerTest, ARefittedModelLearnsWhatTheStartingOneMissedAndResumesExactly
 }
 
 TEST_F(RunnerTest, ASampleSetThatDoesNotFitIsRefusedBeforeAnythingIsAllocated) {
-  auto config = Config("algorithm { remps { projection: PROJECTION_STATIONARY } }");
+  auto config =
+      Config("algorithm { remps { projection: PROJECTION_STATIONARY } }");
   config.set_transitions_per_iteration(UINT64_MAX);
   EXPECT_THAT(RunExperiment(config, {.run_dir = dir_ / "huge"}),
               HasError(ErrorCode::kOutOfRange, "half this machine's memory"));
@@ -447,14 +452,16 @@ TEST_F(RunnerTest, ResumingKeepsTheWholeHistoryAndRefusesToShrinkARun) {
   // Resuming a complete run, or asking for fewer iterations, changes nothing.
   for (const uint32_t iterations : {4u, 3u}) {
     config.set_iterations(iterations);
-    EXPECT_THAT(RunExperiment(config, {.run_dir = dir_, .resume = true}),
-                HasError(ErrorCode::kFailedPrecondition, "4 iterations already"));
+    EXPECT_THAT(
+        RunExperiment(config, {.run_dir = dir_, .resume = true}),
+        HasError(ErrorCode::kFailedPrecondition, "4 iterations already"));
     EXPECT_EQ(Read(dir_ / "metrics.csv"), metrics);
     EXPECT_EQ(SummaryRecords(dir_), 4u);
   }
   // Extending it keeps every earlier record.
   config.set_iterations(6);
-  ASSERT_TRUE(RunExperiment(config, {.run_dir = dir_, .resume = true}).has_value());
+  ASSERT_TRUE(
+      RunExperiment(config, {.run_dir = dir_, .resume = true}).has_value());
   EXPECT_EQ(SummaryRecords(dir_), 6u);
   std::ifstream rows(dir_ / "metrics.csv");
   size_t lines = 0;
