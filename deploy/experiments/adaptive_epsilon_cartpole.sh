@@ -17,14 +17,13 @@ out=docs/data/cartpole/adaptive_epsilon.csv
 [ -x "$remps" ] || { echo "build first: bash deploy/main.sh" >&2; exit 1; }
 mkdir -p "$runs" "$(dirname "$out")"
 
-# run NAME [--set ...]: one in-process run into $runs/NAME, kept if it completed before.
+# shellcheck source=deploy/experiments/in_process_runs.sh
+source deploy/experiments/in_process_runs.sh
+# run NAME [--set ...]: one run of cartpole_remps.txt, 400 iterations.
 run() {
   local name=$1
   shift
-  if grep -qs 'status: "completed"' "$runs/$name/summary.txt"; then return; fi
-  rm -rf "${runs:?}/$name"
-  "$remps" run deploy/configs/cartpole_remps.txt --actors 0 --out "$runs/$name" \
-    --set iterations=400 "$@" > "$runs/$name.log" 2>&1
+  run_in_process "$name" deploy/configs/cartpole_remps.txt --set iterations=400 "$@"
 }
 
 variants=""

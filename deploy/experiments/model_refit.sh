@@ -27,15 +27,14 @@ grid=1,1.5,2,2.8,4,5.5,7,8,10,12
   { echo "make the model first: bash deploy/experiments/cartpole.sh runs/cartpole model" >&2; exit 1; }
 mkdir -p "$runs" "$data"
 
-# run NAME [--set ...]: one in-process run into $runs/NAME, kept if it completed before.
+# shellcheck source=deploy/experiments/in_process_runs.sh
+source deploy/experiments/in_process_runs.sh
+# run NAME [--set ...]: one run of cartpole_remps_refit.txt at this script's scale.
 run() {
   local name=$1
   shift
-  if grep -qs 'status: "completed"' "$runs/$name/summary.txt"; then return; fi
-  rm -rf "${runs:?}/$name"
-  "$remps" run deploy/configs/cartpole_remps_refit.txt --actors 0 --out "$runs/$name" \
-    --set iterations="$iterations" --set transitions_per_iteration="$transitions" \
-    --set model.refit.window_transitions=50000 "$@" > "$runs/$name.log" 2>&1
+  run_in_process "$name" deploy/configs/cartpole_remps_refit.txt --set iterations="$iterations" \
+    --set transitions_per_iteration="$transitions" --set model.refit.window_transitions=50000 "$@"
 }
 
 for section in $sections; do

@@ -50,6 +50,15 @@ variant() {
     --set transitions_per_iteration="$transitions" "${extra[@]}"
 }
 
+# reward_row SEED METHOD: "seed,method,reward_all,reward_last10,final_omega" of a run
+# (the mean reward per step over all iterations and the last ten, the final setup).
+reward_row() {
+  awk -F, -v s="$1" -v m="$2" 'NR > 1 { all += $6; n++; last[n] = $6
+      o = sprintf("%.2f %.2f %.2f %.2f %.2f %.2f %.2f", $13, $14, $15, $16, $17, $18, $19) }
+    END { for (i = n - 9; i <= n; i++) l += last[i]
+          printf "%s,%s,%.3f,%.3f,%s\n", s, m, all / n, l / 10, o }' "$runs/$2-s$1/metrics.csv"
+}
+
 for section in $sections; do
   case $section in
   model)
@@ -113,11 +122,7 @@ for section in $sections; do
     echo "seed,method,reward_all,reward_last10,final_omega" > "$data/remedies.csv"
     for s in $seeds; do
       for method in reps remps remps-tr remps-bc reps-zero; do
-        awk -F, -v s="$s" -v m="$method" 'NR > 1 { all += $6; n++; last[n] = $6
-            o = sprintf("%.2f %.2f %.2f %.2f %.2f %.2f %.2f", $13, $14, $15, $16, $17, $18, $19) }
-          END { for (i = n - 9; i <= n; i++) l += last[i]
-                printf "%s,%s,%.3f,%.3f,%s\n", s, m, all / n, l / 10, o }' \
-          "$runs/$method-s$s/metrics.csv" >> "$data/remedies.csv"
+        reward_row "$s" "$method" >> "$data/remedies.csv"
       done
     done
     column -s, -t "$data/remedies.csv"
@@ -156,11 +161,7 @@ for section in $sections; do
     for s in $seeds; do
       for method in reps remps remps-refit; do
         [ -f "$runs/$method-s$s/metrics.csv" ] || continue  # plain REMPS: section runs
-        awk -F, -v s="$s" -v m="$method" 'NR > 1 { all += $6; n++; last[n] = $6
-            o = sprintf("%.2f %.2f %.2f %.2f %.2f %.2f %.2f", $13, $14, $15, $16, $17, $18, $19) }
-          END { for (i = n - 9; i <= n; i++) l += last[i]
-                printf "%s,%s,%.3f,%.3f,%s\n", s, m, all / n, l / 10, o }' \
-          "$runs/$method-s$s/metrics.csv" >> "$data/refit.csv"
+        reward_row "$s" "$method" >> "$data/refit.csv"
       done
     done
     # The model's held-out figures per refit, over the seeds.

@@ -244,11 +244,10 @@ TEST_F(RunnerTest, StateKernelOnTheChainFailsWithTheReason) {
             std::string::npos);
 }
 
-TEST_F(RunnerTest, ALearnedModelReplacesTheExactOneInTheProjection) {
-  std::filesystem::create_directories(dir_);
-  // A learned model in which the action moves the cart and ω has no effect at
-  // all, so the projection must leave ω where it is — unlike with the exact
-  // model.
+// A learned cart-pole model in which the action moves the cart and ω has no
+// effect at all: an affine mean with one weight, the mean of the velocity
+// change W(1, action).
+GaussianMlpModel FlatCartPoleModel() {
   auto flat = *GaussianMlpModel::Create(
       {.state_dim = 4,
        .action_dim = 1,
@@ -256,9 +255,17 @@ TEST_F(RunnerTest, ALearnedModelReplacesTheExactOneInTheProjection) {
        .input = model::MODEL_INPUT_STATE_ACTION_CONFIGURATION,
        .hidden = {}});
   std::vector<double> params = flat.network_params();
-  params[1 * 6 + 4] = 1.0;  // mean of the velocity change: W(1, action)
+  params[1 * 6 + 4] = 1.0;
   flat.SetNetworkParams(params);
-  ASSERT_TRUE(flat.Save(dir_ / "flat.pb").has_value());
+  return flat;
+}
+
+TEST_F(RunnerTest, ALearnedModelReplacesTheExactOneInTheProjection) {
+  std::filesystem::create_directories(dir_);
+  // A learned model in which the action moves the cart and ω has no effect at
+  // all, so the projection must leave ω where it is — unlike with the exact
+  // model.
+  ASSERT_TRUE(FlatCartPoleModel().Save(dir_ / "flat.pb").has_value());
   auto config = *ParseExperimentConfig(
       R"pb(
         name: "learned"
@@ -350,16 +357,7 @@ TEST_F(RunnerTest,
   std::filesystem::create_directories(dir_);
   // The starting model says ω does nothing (as in the test above); the
   // cart-pole's own samples say otherwise.
-  auto flat = *GaussianMlpModel::Create(
-      {.state_dim = 4,
-       .action_dim = 1,
-       .configuration_dim = 1,
-       .input = model::MODEL_INPUT_STATE_ACTION_CONFIGURATION,
-       .hidden = {}});
-  std::vector<double> params = flat.network_params();
-  params[1 * 6 + 4] = 1.0;
-  flat.SetNetworkParams(params);
-  ASSERT_TRUE(flat.Save(dir_ / "flat.pb").has_value());
+  ASSERT_TRUE(FlatCartPoleModel().Save(dir_ / "flat.pb").has_value());
   auto config = *ParseExperimentConfig(
       R"pb(
         name: "refit"
