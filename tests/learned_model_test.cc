@@ -104,6 +104,32 @@ TEST_F(LearnedModelTest, CollectFitEvaluateAndRunWithTheModel) {
             std::string::npos);
   EXPECT_NE(Read(root_ / "run" / "summary.txt").find("completed"),
             std::string::npos);
+
+  // The same run refitting its model in the learner process, on the window
+  // and the recorded data, and `remps evaluate` on the model in force.
+  const auto [refitted, refit_status] = Capture(Remps(
+      "run " + config + " --actors 1 --domain " + domain + " --out " +
+      (root_ / "refit").string() + " --set model.learned_model_path=" + model +
+      " --set iterations=4 --set model.refit.every=2 --set model.refit.epochs=1"
+      " --set model.refit.initial_data=" + (root_ / "data").string()));
+  ASSERT_EQ(refit_status, 0) << refitted;
+  EXPECT_EQ(Rows(root_ / "refit" / "model.csv"), 2u);  // header, one refit
+  const std::string window =
+      (root_ / "refit" / "model_window" / "iteration-000003.rec").string();
+  ASSERT_TRUE(fs::exists(window));
+  const auto [in_force, in_force_status] = Capture(Remps(
+      "evaluate " + (root_ / "refit").string() + " " + window + " --exact " +
+      config));
+  ASSERT_EQ(in_force_status, 0) << in_force;
+  EXPECT_NE(in_force.find("mean omega-score d/domega log P per transition"),
+            std::string::npos);
+  EXPECT_NE(in_force.find("(s.e. "), std::string::npos) << in_force;
+  // A run without a refit has no model of its own to evaluate.
+  const auto [no_model, no_model_status] =
+      Capture(Remps("evaluate " + (root_ / "run").string() + " " + window));
+  EXPECT_EQ(no_model_status, 2);
+  EXPECT_NE(no_model.find("does not refit a model"), std::string::npos)
+      << no_model;
 }
 
 }  // namespace

@@ -124,8 +124,8 @@ Result<std::vector<double>> MeanOmegaScore(const TransitionModel& model,
                                            const ModelDataset& data);
 
 // MeanOmegaScore() with the standard error of each mean (the transitions'
-// sample spread over √n; transitions of one episode are correlated, so it is
-// a lower bound on the mean's true uncertainty).
+// sample spread over √n; transitions of one episode are correlated, so it may
+// understate the mean's uncertainty).
 struct OmegaScoreSummary {
   std::vector<double> mean, standard_error;
 };

@@ -23,6 +23,7 @@
 #include "common/registry/registry.h"
 #include "deploy/cli/launcher.h"
 #include "deploy/cli/run_command.h"
+#include "learner/runner/checkpoint_io.h"
 
 namespace remps {
 namespace {
@@ -269,20 +270,45 @@ int FitCommand(const std::vector<std::string>& args) {
   return 0;
 }
 
+namespace {
+
+// A model file, or a run directory whose checkpoint holds a refitted model.
+Result<GaussianMlpModel> LoadEvaluatedModel(const std::string& path) {
+  if (!std::filesystem::is_directory(path)) return GaussianMlpModel::Load(path);
+  REMPS_ASSIGN_OR_RETURN(
+      const state::Checkpoint checkpoint,
+      ReadCheckpoint(std::filesystem::path(path) / "checkpoint.pb"));
+  if (!checkpoint.has_model_refit()) {
+    return InvalidArgumentError(
+        path + ": the run does not refit a model (no model in its checkpoint)");
+  }
+  return GaussianMlpModel::FromProto(checkpoint.model_refit().model());
+}
+
+// " m (s.e. e)" per configuration dimension.
+void PrintScore(const OmegaScoreSummary& score) {
+  for (size_t d = 0; d < score.mean.size(); ++d)
+    std::printf(" %.4f (s.e. %.4f)", score.mean[d], score.standard_error[d]);
+}
+
+}  // namespace
+
 int EvaluateCommand(const std::vector<std::string>& args) {
   CLI::App app("A fitted model's log-likelihood on recordings.",
                "remps evaluate");
   ConfigureApp(app);
   std::string model_path, exact_config;
   std::vector<std::string> data;
-  app.add_option("MODEL", model_path, "a model written by remps fit")
+  app.add_option("MODEL", model_path,
+                 "a model written by remps fit, or the directory of a run that "
+                 "refits its model (the model in force at its checkpoint)")
       ->required();
   app.add_option("DATA", data, "recordings: files, or directories of *.rec")
       ->required();
   app.add_option("--exact", exact_config,
                  "also evaluate this config's exact model");
   if (const auto exit = Parse(app, args)) return *exit;
-  const auto model = GaussianMlpModel::Load(model_path);
+  const auto model = LoadEvaluatedModel(model_path);
   if (!model) return Fail("evaluate", model.error(), 2);
   const auto loaded = LoadRecordings(data);
   if (!loaded) return Fail("evaluate", loaded.error(), 2);
@@ -293,10 +319,10 @@ int EvaluateCommand(const std::vector<std::string>& args) {
       "transitions (held-out at fit time: %.4f)\n",
       model_path.c_str(), *ll, loaded->data.size(),
       model->fit_record().held_out_log_likelihood);
-  const auto score = MeanOmegaScore(*model, loaded->data);
+  const auto score = SummariseOmegaScore(*model, loaded->data);
   if (!score) return Fail("evaluate", score.error(), 2);
   std::printf("model: mean omega-score d/domega log P per transition");
-  for (double v : *score) std::printf(" %.4f", v);
+  PrintScore(*score);
   std::printf(" (0 for an unbiased model)\n");
   if (!exact_config.empty()) {
     const auto config = LoadConfigWithOverrides(exact_config, {});
@@ -307,10 +333,10 @@ int EvaluateCommand(const std::vector<std::string>& args) {
     if (!exact_ll) return Fail("evaluate", exact_ll.error(), 2);
     std::printf("exact model: mean log-likelihood %.4f nats per transition\n",
                 *exact_ll);
-    const auto exact_score = MeanOmegaScore(**exact, loaded->data);
+    const auto exact_score = SummariseOmegaScore(**exact, loaded->data);
     if (!exact_score) return Fail("evaluate", exact_score.error(), 2);
     std::printf("exact model: mean omega-score");
-    for (double v : *exact_score) std::printf(" %.4f", v);
+    PrintScore(*exact_score);
     std::printf("\n");
   }
   return 0;

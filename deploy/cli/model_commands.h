@@ -14,8 +14,10 @@
 //       the recordings (files, or directories of *.rec files) with a progress
 //       line per epoch, and writes it for model.learned_model_path.
 //   remps evaluate MODEL DATA... [--exact CONFIG]
-//       the model's mean log-likelihood per transition on the recordings, and
-//       with --exact that of CONFIG's exact model on the same data.
+//       the model's mean log-likelihood per transition and mean ω-score (with
+//       its standard error) on the recordings, and with --exact those of
+//       CONFIG's exact model on the same data. MODEL may be the directory of a
+//       run that refits its model: the model in force at its checkpoint.
 //
 // Each returns the process exit status: 0, 2 for bad usage or input, 1 for a
 // failure while running, 130 when interrupted.
