@@ -5,7 +5,8 @@
 # each newest iteration without changing it (the learned model as fitted once). Seeds
 # SEEDS (default 1-10), ITERATIONS iterations (default 500) of TRANSITIONS transitions
 # (default 10 000, a fifth of the shipped config's, for compute: docs/results-cartpole.md
-# says why), a window of 50 000 transitions, two runs at a time, in-process. Then per
+# says why), a window of WINDOW transitions (default 50 000), two runs at a time,
+# in-process. Then per
 # run: the mean return and ω over the last 20 iterations, the best ω of the final
 # policy (`remps sweep`, 300 episodes per ω) and the model's ω-score on the last held-out
 # iteration; and per refit the ω-score over the seeds. About 50 minutes on two cores.
@@ -20,6 +21,7 @@ sections=${*:-runs report}
 seeds=${SEEDS:-1 2 3 4 5 6 7 8 9 10}
 iterations=${ITERATIONS:-500}
 transitions=${TRANSITIONS:-10000}
+window=${WINDOW:-50000}
 data=docs/data/cartpole
 grid=1,1.5,2,2.8,4,5.5,7,8,10,12
 [ -x "$remps" ] || { echo "build first: bash deploy/main.sh" >&2; exit 1; }
@@ -34,7 +36,7 @@ run() {
   local name=$1
   shift
   run_in_process "$name" deploy/configs/cartpole_remps_refit.txt --set iterations="$iterations" \
-    --set transitions_per_iteration="$transitions" --set model.refit.window_transitions=50000 "$@"
+    --set transitions_per_iteration="$transitions" --set model.refit.window_transitions="$window" "$@"
 }
 
 for section in $sections; do
