@@ -260,13 +260,10 @@ GaussianMlpModel FlatCartPoleModel() {
   return flat;
 }
 
-TEST_F(RunnerTest, ALearnedModelReplacesTheExactOneInTheProjection) {
-  std::filesystem::create_directories(dir_);
-  // A learned model in which the action moves the cart and ω has no effect at
-  // all, so the projection must leave ω where it is — unlike with the exact
-  // model.
-  ASSERT_TRUE(FlatCartPoleModel().Save(dir_ / "flat.pb").has_value());
-  auto config = *ParseExperimentConfig(
+// REMPS with the state-kernel projection on the cart-pole from ω = 8, with
+// `rest` (budget, iterations, model) appended.
+config::ExperimentConfig CartPoleStateKernelConfig(const std::string& rest) {
+  return *ParseExperimentConfig(
       R"pb(
         name: "learned"
         environment {
@@ -277,10 +274,18 @@ TEST_F(RunnerTest, ALearnedModelReplacesTheExactOneInTheProjection) {
         algorithm {
           remps { epsilon: 0.01 projection: PROJECTION_STATE_KERNEL }
         }
-        transitions_per_iteration: 3000
-        iterations: 2
-      )pb",
+      )pb" + rest,
       "test");
+}
+
+TEST_F(RunnerTest, ALearnedModelReplacesTheExactOneInTheProjection) {
+  std::filesystem::create_directories(dir_);
+  // A learned model in which the action moves the cart and ω has no effect at
+  // all, so the projection must leave ω where it is — unlike with the exact
+  // model.
+  ASSERT_TRUE(FlatCartPoleModel().Save(dir_ / "flat.pb").has_value());
+  auto config = CartPoleStateKernelConfig(
+      "transitions_per_iteration: 3000 iterations: 2");
   const auto exact = RunExperiment(config, {.run_dir = dir_ / "exact"});
   config.mutable_model()->set_learned_model_path((dir_ / "flat.pb").string());
   const auto learned = RunExperiment(config, {.run_dir = dir_ / "learned"});
@@ -358,22 +363,9 @@ TEST_F(RunnerTest,
   // The starting model says ω does nothing (as in the test above); the
   // cart-pole's own samples say otherwise.
   ASSERT_TRUE(FlatCartPoleModel().Save(dir_ / "flat.pb").has_value());
-  auto config = *ParseExperimentConfig(
-      R"pb(
-        name: "refit"
-        environment {
-          cartpole {}
-          initial_omega: 8
-        }
-        policy { linear_softmax {} }
-        algorithm {
-          remps { epsilon: 0.01 projection: PROJECTION_STATE_KERNEL }
-        }
-        model { refit { every: 2 epochs: 5 learning_rate: 0.01 } }
-        transitions_per_iteration: 2000
-        iterations: 6
-      )pb",
-      "test");
+  auto config = CartPoleStateKernelConfig(
+      "model { refit { every: 2 epochs: 5 learning_rate: 0.01 } } "
+      "transitions_per_iteration: 2000 iterations: 6");
   config.mutable_model()->set_learned_model_path((dir_ / "flat.pb").string());
   const auto whole = RunExperiment(config, {.run_dir = dir_ / "whole"});
   ASSERT_TRUE(whole.has_value()) << whole.error().message();
