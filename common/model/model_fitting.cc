@@ -169,6 +169,14 @@ void ModelDataset::Append(std::span<const double> s, std::span<const double> a,
   omegas.insert(omegas.end(), omega.begin(), omega.end());
 }
 
+void ModelDataset::Extend(const ModelDataset& other) {
+  states.insert(states.end(), other.states.begin(), other.states.end());
+  actions.insert(actions.end(), other.actions.begin(), other.actions.end());
+  next_states.insert(next_states.end(), other.next_states.begin(),
+                     other.next_states.end());
+  omegas.insert(omegas.end(), other.omegas.begin(), other.omegas.end());
+}
+
 Status ValidateDataset(const ModelDataset& data) {
   if (data.state_dim <= 0 || data.action_dim <= 0 ||
       data.configuration_dim <= 0) {

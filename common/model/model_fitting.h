@@ -32,6 +32,8 @@ struct ModelDataset {
   }
   void Append(std::span<const double> s, std::span<const double> a,
               std::span<const double> s_next, std::span<const double> omega);
+  // Appends every transition of `other`, whose dims must match.
+  void Extend(const ModelDataset& other);
 };
 
 // Fails, naming the first problem, unless the dims are positive, the arrays

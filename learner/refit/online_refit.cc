@@ -283,14 +283,7 @@ Status OnlineRefit::Restore(const state::Checkpoint& checkpoint) {
   for (size_t i = 0; i + 1 < pending.size(); ++i) {
     REMPS_ASSIGN_OR_RETURN(const ModelDataset part,
                            window_.ReadRecording(pending[i]));
-    older.states.insert(older.states.end(), part.states.begin(),
-                        part.states.end());
-    older.actions.insert(older.actions.end(), part.actions.begin(),
-                         part.actions.end());
-    older.next_states.insert(older.next_states.end(), part.next_states.begin(),
-                             part.next_states.end());
-    older.omegas.insert(older.omegas.end(), part.omegas.begin(),
-                        part.omegas.end());
+    older.Extend(part);
   }
   REMPS_ASSIGN_OR_RETURN(ModelDataset newest,
                          window_.ReadRecording(pending.back()));

@@ -139,14 +139,8 @@ std::vector<uint64_t> TransitionWindow::iterations() const {
 
 ModelDataset TransitionWindow::Older() const {
   ModelDataset out = Empty();
-  for (size_t i = 0; i + 1 < segments_.size(); ++i) {
-    const ModelDataset& d = segments_[i].data;
-    out.states.insert(out.states.end(), d.states.begin(), d.states.end());
-    out.actions.insert(out.actions.end(), d.actions.begin(), d.actions.end());
-    out.next_states.insert(out.next_states.end(), d.next_states.begin(),
-                           d.next_states.end());
-    out.omegas.insert(out.omegas.end(), d.omegas.begin(), d.omegas.end());
-  }
+  for (size_t i = 0; i + 1 < segments_.size(); ++i)
+    out.Extend(segments_[i].data);
   return out;
 }
 
