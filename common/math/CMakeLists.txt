@@ -1,6 +1,6 @@
 remps_library(NAME remps_math
   SRCS log_sum_exp.cc mlp.cc bounded_minimizer.cc adam.cc
-  HDRS log_sum_exp.h mlp.h bounded_minimizer.h adam.h
+  HDRS log_sum_exp.h mlp.h bounded_minimizer.h adam.h sample_columns.h
   DEPS remps::base Eigen3::Eigen
   PRIVATE_DEPS NLopt::nlopt)
 

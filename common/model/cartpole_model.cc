@@ -1,5 +1,6 @@
 #include "common/model/cartpole_model.h"
 
+#include <Eigen/Core>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -51,15 +52,21 @@ double QuadraticLogDensity(const Quadratic& q, double sign, double omega,
   return q.constant - 0.5 * (q.e0 - 2 * force * q.e1 + force * force * q.e2);
 }
 
+// The quadratics stored as four arrays, so that a block evaluates with
+// vector arithmetic.
 class PreparedCartPole final : public PreparedTransitions {
  public:
   PreparedCartPole(const CartPoleParams& params, std::span<const double> states,
-                   std::span<const double> next_states, size_t n) {
-    quadratics_.reserve(n);
+                   std::span<const double> next_states, size_t n)
+      : constant_(n), e0_(n), e1_(n), e2_(n) {
     for (size_t i = 0; i < n; ++i) {
-      quadratics_.push_back(
+      const Quadratic q =
           ForceQuadratic(params, states.subspan(i * kCartPoleStateDim, 4),
-                         next_states.subspan(i * kCartPoleStateDim, 4)));
+                         next_states.subspan(i * kCartPoleStateDim, 4));
+      constant_[i] = q.constant;
+      e0_[i] = q.e0;
+      e1_[i] = q.e1;
+      e2_[i] = q.e2;
     }
   }
 
@@ -67,11 +74,31 @@ class PreparedCartPole final : public PreparedTransitions {
                             std::span<const double> omega,
                             std::span<double> grad_omega) const override {
     const double sign = CartPoleForceSign(static_cast<int>(a[0]));
-    return QuadraticLogDensity(quadratics_[i], sign, omega[0], grad_omega);
+    return QuadraticLogDensity({constant_[i], e0_[i], e1_[i], e2_[i]}, sign,
+                               omega[0], grad_omega);
+  }
+
+  void LogDensityGradientBlock(size_t first, const SampleColumns& actions,
+                               std::span<const double> omega,
+                               std::span<double> log_density,
+                               std::span<double> grad_omega) const override {
+    using Array = Eigen::Map<const Eigen::ArrayXd>;
+    const Eigen::Index n = static_cast<Eigen::Index>(log_density.size());
+    const Array constant(constant_.data() + first, n),
+        e0(e0_.data() + first, n), e1(e1_.data() + first, n),
+        e2(e2_.data() + first, n);
+    // CartPoleForceSign: action 1 pushes right (+1), every other left (−1).
+    const Eigen::ArrayXd sign =
+        (Array(actions.column(0), n) == 1.0)
+            .select(1.0, Eigen::ArrayXd::Constant(n, -1.0));
+    const Eigen::ArrayXd force = sign * omega[0];
+    Eigen::Map<Eigen::ArrayXd>(grad_omega.data(), n) = sign * (e1 - force * e2);
+    Eigen::Map<Eigen::ArrayXd>(log_density.data(), n) =
+        constant - 0.5 * (e0 - 2 * force * e1 + force * force * e2);
   }
 
  private:
-  std::vector<Quadratic> quadratics_;
+  std::vector<double> constant_, e0_, e1_, e2_;
 };
 
 }  // namespace

@@ -1,6 +1,23 @@
 #include "common/model/transition_model.h"
 
+#include <vector>
+
 namespace remps {
+
+void PreparedTransitions::LogDensityGradientBlock(
+    size_t first, const SampleColumns& actions, std::span<const double> omega,
+    std::span<double> log_density, std::span<double> grad_omega) const {
+  const size_t n = log_density.size();
+  if (n == 0) return;
+  const size_t dw = grad_omega.size() / n;
+  std::vector<double> one(dw), action(actions.dim);
+  for (size_t j = 0; j < n; ++j) {
+    for (int k = 0; k < actions.dim; ++k) action[k] = actions(j, k);
+    log_density[j] = LogDensityGradient(first + j, action, omega, one);
+    for (size_t k = 0; k < dw; ++k) grad_omega[k * n + j] = one[k];
+  }
+}
+
 namespace {
 
 // No precomputation: each evaluation calls the model with the sample's spans.

@@ -15,6 +15,8 @@
 #include <memory>
 #include <span>
 
+#include "common/math/sample_columns.h"
+
 namespace remps {
 
 // A sample set bound to a model, with the per-sample quantities that do not
@@ -30,6 +32,19 @@ class PreparedTransitions {
   virtual double LogDensityGradient(size_t i, std::span<const double> a,
                                     std::span<const double> omega,
                                     std::span<double> grad_omega) const = 0;
+
+  // Samples first … first + n − 1, with n = log_density.size(), sample
+  // first + j under the action of column row j (common/math/sample_columns.h):
+  // log P_ω into
+  // log_density[j] and ∂/∂ω_k into grad_omega[k·n + j] (component-major, so
+  // that a loop over samples is contiguous). The default calls
+  // LogDensityGradient() per sample; models with a vectorised form override
+  // it, and their results equal the per-sample ones to rounding.
+  virtual void LogDensityGradientBlock(size_t first,
+                                       const SampleColumns& actions,
+                                       std::span<const double> omega,
+                                       std::span<double> log_density,
+                                       std::span<double> grad_omega) const;
 };
 
 class TransitionModel {

@@ -1,5 +1,6 @@
 #include "common/policy/linear_softmax_policy.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -36,6 +37,7 @@ ParameterBounds LinearSoftmaxPolicy::bounds() const {
 
 Status LinearSoftmaxPolicy::SetParams(std::span<const double> theta) {
   REMPS_RETURN_IF_ERROR(ValidateParams(theta, bounds()));
+  probabilities_of_ = nullptr;
   std::copy(theta.begin(), theta.end(), theta_.begin());
   return OkStatus();
 }
@@ -130,6 +132,97 @@ void LinearSoftmaxPolicy::AccumulateScore(std::span<const double> state,
     for (int i = 0; i < state_dim_; ++i) block[i] += c * state[i];
     block[state_dim_] += c;
   }
+}
+
+namespace {
+
+// n × actions, column a holding action a's values (the action-major layout).
+using ColumnsMap = Eigen::Map<Eigen::ArrayXXd>;
+using ConstColumnsMap = Eigen::Map<const Eigen::ArrayXXd>;
+
+}  // namespace
+
+void LinearSoftmaxPolicy::AllActionLogProbsBlock(
+    const SampleColumns& states, std::span<double> log_probs) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(states.n);
+  if (n == 0) return;
+  const auto s = states.matrix();
+  ColumnsMap logits(log_probs.data(), n, num_actions_);
+  const int stride = state_dim_ + 1;
+  for (int a = 0; a < num_actions_; ++a) {
+    const Eigen::Map<const Eigen::VectorXd> w(theta_.data() + a * stride,
+                                              state_dim_);
+    logits.col(a).matrix().noalias() = s * w;
+    logits.col(a) += theta_[a * stride + state_dim_];
+  }
+  block_probabilities_.resize(static_cast<size_t>(n * num_actions_));
+  probabilities_of_ = states.data;
+  probabilities_n_ = states.n;
+  ColumnsMap p(block_probabilities_.data(), n, num_actions_);
+  if (num_actions_ == 2) {
+    // One exp and one log per sample.
+    Eigen::ArrayXd lse(n);
+    const size_t size = states.n;
+    PairSoftmax({logits.col(0).data(), size}, {logits.col(1).data(), size},
+                {lse.data(), size}, {p.col(0).data(), size},
+                {p.col(1).data(), size});
+    logits.colwise() -= lse;
+    return;
+  }
+  // log π = logit − (max + log Σ_a e^{logit − max}).
+  Eigen::ArrayXd max = logits.col(0);
+  for (int a = 1; a < num_actions_; ++a) max = max.max(logits.col(a));
+  for (int a = 0; a < num_actions_; ++a) p.col(a) = (logits.col(a) - max).exp();
+  const Eigen::ArrayXd sum = p.rowwise().sum();
+  p.colwise() /= sum;
+  logits.colwise() -= max + sum.log();
+}
+
+void LinearSoftmaxPolicy::AccumulateScoreBlock(
+    const SampleColumns& states, std::span<const double> log_probs,
+    std::span<const double> coefficients, std::span<double> grad) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(states.n);
+  if (n == 0) return;
+  const ConstColumnsMap logp(log_probs.data(), n, num_actions_);
+  const ConstColumnsMap c(coefficients.data(), n, num_actions_);
+  // Σ_a c_a ∇ log π(a|s) = (c − (Σ_a c_a) π) ⊗ (s, 1), with π kept from
+  // AllActionLogProbsBlock() on these states, or else e^{log π}.
+  const Eigen::ArrayXd total = c.rowwise().sum();
+  block_scores_.resize(static_cast<size_t>(n * num_actions_));
+  ColumnsMap d(block_scores_.data(), n, num_actions_);
+  if (probabilities_of_ == states.data && probabilities_n_ == states.n) {
+    d = c - ConstColumnsMap(block_probabilities_.data(), n, num_actions_)
+                    .colwise() *
+                total;
+  } else {
+    d = c - logp.exp().colwise() * total;
+  }
+  const auto s = states.matrix();
+  const int stride = state_dim_ + 1;
+  for (int b = 0; b < num_actions_; ++b) {
+    Eigen::Map<Eigen::VectorXd> g(grad.data() + b * stride, state_dim_);
+    g.noalias() += s.transpose() * d.col(b).matrix();
+    grad[b * stride + state_dim_] += d.col(b).sum();
+  }
+}
+
+void LinearSoftmaxPolicy::LogProbGradientBlock(
+    const SampleColumns& states, const SampleColumns& actions,
+    std::span<const double> coefficients, std::span<double> log_probs,
+    std::span<double> grad) const {
+  const size_t n = states.n;
+  if (n == 0) return;
+  block_log_probs_.resize(n * num_actions_);
+  AllActionLogProbsBlock(states, block_log_probs_);
+  // ∇ log π(a_j|s_j) is the mixture score with coefficient c_j on the chosen
+  // action only.
+  block_coefficients_.assign(n * num_actions_, 0.0);
+  for (size_t j = 0; j < n; ++j) {
+    const size_t a = static_cast<size_t>(actions(j, 0));
+    log_probs[j] = block_log_probs_[a * n + j];
+    block_coefficients_[a * n + j] = coefficients[j];
+  }
+  AccumulateScoreBlock(states, block_log_probs_, block_coefficients_, grad);
 }
 
 std::unique_ptr<Policy> LinearSoftmaxPolicy::Clone() const {

@@ -41,6 +41,20 @@ class LinearSoftmaxPolicy final : public Policy {
                        std::span<const double> log_probs,
                        std::span<const double> coefficients,
                        std::span<double> grad) const override;
+  // Vectorised over the block: logits by one matrix-vector product per
+  // action, Eigen's exp/log for the softmax (one of each per sample with two
+  // actions).
+  void LogProbGradientBlock(const SampleColumns& states,
+                            const SampleColumns& actions,
+                            std::span<const double> coefficients,
+                            std::span<double> log_probs,
+                            std::span<double> grad) const override;
+  void AllActionLogProbsBlock(const SampleColumns& states,
+                              std::span<double> log_probs) const override;
+  void AccumulateScoreBlock(const SampleColumns& states,
+                            std::span<const double> log_probs,
+                            std::span<const double> coefficients,
+                            std::span<double> grad) const override;
   std::unique_ptr<Policy> Clone() const override;
 
   // Writes π(·|s) into probabilities (num_actions values) and returns log Σ
@@ -56,6 +70,15 @@ class LinearSoftmaxPolicy final : public Policy {
   std::vector<double> theta_;
   mutable std::vector<double> logits_;
   mutable std::vector<double> probabilities_;
+  // Block scratch, n × actions each.
+  mutable std::vector<double> block_log_probs_, block_coefficients_,
+      block_scores_;
+  // π of the last AllActionLogProbsBlock() and the states it was for, which
+  // AccumulateScoreBlock() on the same states reuses instead of
+  // exponentiating the log-probabilities again. SetParams() forgets it.
+  mutable std::vector<double> block_probabilities_;
+  mutable const double* probabilities_of_ = nullptr;
+  mutable size_t probabilities_n_ = 0;
 };
 
 }  // namespace remps

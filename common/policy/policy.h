@@ -18,6 +18,7 @@
 #include "common/base/random.h"
 #include "common/base/status.h"
 #include "common/cmdp/space.h"
+#include "common/math/sample_columns.h"
 
 namespace remps {
 
@@ -65,6 +66,31 @@ class Policy {
                                std::span<const double> log_probs,
                                std::span<const double> coefficients,
                                std::span<double> grad) const;
+
+  // ---- Batched evaluation over a block of n samples, for the projections.
+  // States and actions come as columns (common/math/sample_columns.h).
+  // Per-action values are action-major: entry a·n + j belongs to action a of
+  // sample j, so that a loop over samples is contiguous. The defaults call the
+  // per-sample methods above; families with a vectorised form override them,
+  // and their results equal the per-sample ones to rounding.
+
+  // log π(a_j|s_j) into log_probs[j] (n values), and
+  // grad += Σ_j coefficients[j] ∇θ log π(a_j|s_j). Samples whose coefficient
+  // is 0 add nothing to grad.
+  virtual void LogProbGradientBlock(const SampleColumns& states,
+                                    const SampleColumns& actions,
+                                    std::span<const double> coefficients,
+                                    std::span<double> log_probs,
+                                    std::span<double> grad) const;
+  // For discrete actions: log π(a|s_j) for every a into log_probs[a·n + j].
+  virtual void AllActionLogProbsBlock(const SampleColumns& states,
+                                      std::span<double> log_probs) const;
+  // grad += Σ_j Σ_a coefficients[a·n + j] ∇θ log π(a|s_j), given the
+  // log_probs of AllActionLogProbsBlock() on the same states.
+  virtual void AccumulateScoreBlock(const SampleColumns& states,
+                                    std::span<const double> log_probs,
+                                    std::span<const double> coefficients,
+                                    std::span<double> grad) const;
 
   virtual std::unique_ptr<Policy> Clone() const = 0;
 };

@@ -38,6 +38,8 @@ struct IterationResult {
   double ess = NAN;
   double optimisation_s = 0;  // dual (or gradient estimate)
   double projection_s = 0;    // projection (or parameter update)
+  // Objective evaluations of the projection (0 where there is none).
+  int projection_evaluations = 0;
   std::string description;
 };
 

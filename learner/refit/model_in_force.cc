@@ -15,6 +15,13 @@ class PinnedPrepared final : public PreparedTransitions {
                             std::span<double> grad_omega) const override {
     return prepared_->LogDensityGradient(i, a, omega, grad_omega);
   }
+  void LogDensityGradientBlock(size_t first, const SampleColumns& actions,
+                               std::span<const double> omega,
+                               std::span<double> log_density,
+                               std::span<double> grad_omega) const override {
+    prepared_->LogDensityGradientBlock(first, actions, omega, log_density,
+                                       grad_omega);
+  }
 
  private:
   std::shared_ptr<const GaussianMlpModel> model_;

@@ -35,7 +35,7 @@ class TiltedModel final : public TransitionModel {
 // to s' = 0 with reward 1, action 1 to s' = 1 with reward 3.
 TransitionBatch TwoTransitions() {
   TransitionBatch batch(1, 1, 2);
-  const double s[1] = {0};
+  const std::vector<double> s{0.0};
   batch.Append(s, std::vector<double>{0}, std::vector<double>{0}, 1.0,
                DoneFlag::kRunning, 0, std::log(0.5));
   batch.Append(s, std::vector<double>{1}, std::vector<double>{1}, 3.0,

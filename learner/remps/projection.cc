@@ -12,6 +12,7 @@
 #include "common/cmdp/finite_cmdp.h"
 #include "common/math/bounded_minimizer.h"
 #include "common/math/log_sum_exp.h"
+#include "learner/remps/batched_terms.h"
 #include "learner/remps/identifiability.h"
 
 namespace remps {
@@ -156,30 +157,80 @@ using SampleTerm =
     std::function<double(Workspace& w, size_t i, std::span<const double> omega,
                          double scale, std::span<double> accumulator)>;
 
+// ℓ_j of one block into `values`, Σ_j coefficients[j] ∇ℓ_j into `accumulator`
+// (batched_terms.h).
+using BlockTerm = std::function<void(
+    const Policy& policy, BlockWorkspace& w, BlockRange block,
+    std::span<const double> omega, std::span<const double> coefficients,
+    std::span<double> values, std::span<double> accumulator)>;
+
+// A projection's term in both forms: the batched one evaluates the objective,
+// the per-sample one is its reference and gives the per-sample gradients that
+// the Fisher scale squares.
+struct Terms {
+  SampleTerm per_sample;
+  BlockTerm block;
+};
+
+struct Partial {
+  double loss = 0;
+  std::vector<double> grad;
+};
+
+Partial PerSampleLoss(const ProjectionInput& in, const Layout& layout,
+                      int num_actions, const SampleTerm& term,
+                      std::span<const double> theta,
+                      std::span<const double> omega, size_t begin, size_t end) {
+  Workspace w = MakeWorkspace(in, num_actions, layout);
+  if (!theta.empty()) REMPS_CHECK(w.policy->SetParams(theta).has_value());
+  Partial partial{0, std::vector<double>(layout.size(), 0.0)};
+  for (size_t i = begin; i < end; ++i) {
+    const double weight = in.samples->weight(i);
+    if (weight == 0) continue;
+    partial.loss -= weight * term(w, i, omega, -weight, partial.grad);
+  }
+  return partial;
+}
+
+Partial BlockedLoss(const ProjectionInput& in, const Layout& layout,
+                    int num_actions, const BlockTerm& term,
+                    std::span<const double> theta,
+                    std::span<const double> omega, size_t begin, size_t end) {
+  std::unique_ptr<Policy> policy = in.policy->Clone();
+  if (!theta.empty()) REMPS_CHECK(policy->SetParams(theta).has_value());
+  BlockWorkspace w = MakeBlockWorkspace(num_actions, layout.num_omega);
+  std::vector<double> coefficients(kProjectionBlockSize),
+      values(kProjectionBlockSize);
+  Partial partial{0, std::vector<double>(layout.size(), 0.0)};
+  for (size_t first = begin; first < end; first += kProjectionBlockSize) {
+    const size_t n = std::min(kProjectionBlockSize, end - first);
+    for (size_t j = 0; j < n; ++j)
+      coefficients[j] = -in.samples->weight(first + j);
+    term(*policy, w, {first, n}, omega, {coefficients.data(), n},
+         {values.data(), n}, partial.grad);
+    for (size_t j = 0; j < n; ++j) {
+      if (coefficients[j] != 0) partial.loss += coefficients[j] * values[j];
+    }
+  }
+  return partial;
+}
+
 // The loss −Σ w_i ℓ_i + l2 |θ|² and its gradient, over all threads.
 double EvaluateLoss(const ProjectionInput& in, const Layout& layout,
-                    int num_actions, const SampleTerm& term,
+                    int num_actions, const Terms& terms,
                     std::span<const double> z, std::span<double> grad) {
   const std::span<const double> theta = ThetaPart(layout, z);
   const std::vector<double> omega = OmegaPart(in, layout, z);
-  struct Partial {
-    double loss = 0;
-    std::vector<double> grad;
-  };
   std::vector<Partial> partials(std::max(1, in.num_threads));
   ParallelFor(static_cast<int>(partials.size()), in.samples->size(),
               [&](size_t chunk, size_t begin, size_t end) {
-                Workspace w = MakeWorkspace(in, num_actions, layout);
-                if (!theta.empty())
-                  REMPS_CHECK(w.policy->SetParams(theta).has_value());
-                std::vector<double> grad_sum(layout.size(), 0.0);
-                double loss_sum = 0;
-                for (size_t i = begin; i < end; ++i) {
-                  const double weight = in.samples->weight(i);
-                  if (weight == 0) continue;
-                  loss_sum -= weight * term(w, i, omega, -weight, grad_sum);
-                }
-                partials[chunk] = {loss_sum, std::move(grad_sum)};
+                partials[chunk] =
+                    in.evaluation == Evaluation::kPerSample
+                        ? PerSampleLoss(in, layout, num_actions,
+                                        terms.per_sample, theta, omega, begin,
+                                        end)
+                        : BlockedLoss(in, layout, num_actions, terms.block,
+                                      theta, omega, begin, end);
               });
   double loss = 0;
   if (!grad.empty()) std::fill(grad.begin(), grad.end(), 0.0);
@@ -207,8 +258,9 @@ double L2Term(const ProjectionInput& in, const Layout& layout,
 // √ of the diagonal of the weighted Fisher information Σ w_i (∇ℓ_i)² at z: the
 // curvature scale of the log-likelihood, used to precondition the search.
 std::vector<double> FisherScale(const ProjectionInput& in, const Layout& layout,
-                                int num_actions, const SampleTerm& term,
+                                int num_actions, const Terms& terms,
                                 std::span<const double> z) {
+  const SampleTerm& term = terms.per_sample;
   const std::span<const double> theta = ThetaPart(layout, z);
   const std::vector<double> omega = OmegaPart(in, layout, z);
   std::vector<std::vector<double>> partials(std::max(1, in.num_threads));
@@ -238,26 +290,29 @@ std::vector<double> FisherScale(const ProjectionInput& in, const Layout& layout,
   return scale;
 }
 
-// Minimises the loss of `term` over the coordinates of `layout`.
+// Minimises the loss of `terms` over the coordinates of `layout`, with
+// `scale` (FisherScale() at the start) computed here unless given.
 Result<ProjectionResult> Solve(const ProjectionInput& in, const Layout& layout,
-                               int num_actions, const SampleTerm& term) {
+                               int num_actions, const Terms& terms,
+                               std::vector<double> scale = {}) {
   StartPoint start = MakeStart(in, layout);
   const Objective objective = [&](std::span<const double> z,
                                   std::span<double> grad) {
-    return EvaluateLoss(in, layout, num_actions, term, z, grad);
+    return EvaluateLoss(in, layout, num_actions, terms, z, grad);
   };
+  if (scale.empty())
+    scale = FisherScale(in, layout, num_actions, terms, start.z);
   ProjectionResult result;
   result.initial_objective =
       -(objective(start.z, {}) - L2Term(in, layout, start.z));
   REMPS_ASSIGN_OR_RETURN(
       const MinimizerResult minimum,
-      MinimizeBounded(
-          objective, start.z, start.low, start.high,
-          {.relative_x_tolerance = 1e-8,
-           .relative_f_tolerance = 1e-12,
-           .max_evaluations = in.max_evaluations,
-           .sigmoid_for_finite_bounds = true,
-           .scale = FisherScale(in, layout, num_actions, term, start.z)}));
+      MinimizeBounded(objective, start.z, start.low, start.high,
+                      {.relative_x_tolerance = 1e-8,
+                       .relative_f_tolerance = 1e-12,
+                       .max_evaluations = in.max_evaluations,
+                       .sigmoid_for_finite_bounds = true,
+                       .scale = std::move(scale)}));
   result.final_objective = -(minimum.value - L2Term(in, layout, minimum.x));
   result.evaluations = minimum.evaluations;
   result.description = minimum.description;
@@ -350,15 +405,17 @@ int NumericalRank(const Eigen::MatrixXd& fisher) {
 // of the joint policy × model likelihood at (θ, ω): a lower kernel rank means
 // the state kernel loses directions of (θ, ω) that the samples do determine.
 // For continuous states, where the structural test of identifiability.h does
-// not apply.
-Status CheckKernelIdentifiable(const ProjectionInput& in,
-                               const PreparedTransitions& model,
-                               int num_actions, std::span<const double> theta,
-                               std::span<const double> omega_at) {
+// not apply. Returns the √ of the kernel information's diagonal, which is
+// FisherScale() at that point (so the projection need not compute it again),
+// or nothing where there are too many parameters for the test.
+Result<std::vector<double>> CheckKernelIdentifiable(
+    const ProjectionInput& in, const PreparedTransitions& model,
+    int num_actions, std::span<const double> theta,
+    std::span<const double> omega_at) {
   const Layout layout{in.policy->num_params(), in.model->configuration_dim(),
                       Part::kBoth};
   const int p = layout.size();
-  if (p > kMaxParamsForIdentifiabilityCheck) return OkStatus();
+  if (p > kMaxParamsForIdentifiabilityCheck) return std::vector<double>();
   REMPS_RETURN_IF_ERROR(ValidateParams(theta, in.policy->bounds()));
   const std::vector<double> omega(omega_at.begin(), omega_at.end());
   const WeightedSamples& s = *in.samples;
@@ -403,7 +460,9 @@ Status CheckKernelIdentifiable(const ProjectionInput& in,
   const int kernel_rank = NumericalRank(kernel),
             joint_rank = NumericalRank(joint);
   if (kernel_rank < joint_rank) return NotIdentifiable(kernel_rank, joint_rank);
-  return OkStatus();
+  std::vector<double> scale(p);
+  for (int k = 0; k < p; ++k) scale[k] = std::sqrt(kernel(k, k));
+  return scale;
 }
 
 Result<int> FiniteActionCount(const EnvSpec& spec, const char* projection) {
@@ -415,17 +474,55 @@ Result<int> FiniteActionCount(const EnvSpec& spec, const char* projection) {
   return spec.action_space.num_values();
 }
 
+// The terms of each projection, bound to their sample set and (for terms with
+// a model) the prepared model.
+Terms PolicyTerms(const WeightedSamples& s) {
+  return {[&s](Workspace& w, size_t i, std::span<const double>, double scale,
+               std::span<double> g) { return PolicyTerm(s, w, i, scale, g); },
+          [&s](const Policy& policy, BlockWorkspace&, BlockRange block,
+               std::span<const double>, std::span<const double> coefficients,
+               std::span<double> values, std::span<double> g) {
+            PolicyBlock(s, policy, block, coefficients, values, g);
+          }};
+}
+
+Terms ModelTerms(const WeightedSamples& s, const PreparedTransitions& model) {
+  return {[&s, &model](Workspace& w, size_t i, std::span<const double> omega,
+                       double scale, std::span<double> g) {
+            return ModelTerm(s, model, i, omega, scale, g, w);
+          },
+          [&s, &model](const Policy&, BlockWorkspace& w, BlockRange block,
+                       std::span<const double> omega,
+                       std::span<const double> coefficients,
+                       std::span<double> values, std::span<double> g) {
+            ModelBlock(s, model, block, omega, coefficients, w, values, g);
+          }};
+}
+
+Terms KernelTerms(const WeightedSamples& s, const PreparedTransitions& model,
+                  int num_actions) {
+  return {
+      [&s, &model, num_actions](Workspace& w, size_t i,
+                                std::span<const double> omega, double scale,
+                                std::span<double> g) {
+        return KernelTerm(s, model, num_actions, w, i, omega, scale, g);
+      },
+      [&s, &model, num_actions](const Policy& policy, BlockWorkspace& w,
+                                BlockRange block, std::span<const double> omega,
+                                std::span<const double> coefficients,
+                                std::span<double> values, std::span<double> g) {
+        KernelBlock(s, model, policy, num_actions, block, omega, coefficients,
+                    w, values, g);
+      }};
+}
+
 }  // namespace
 
 Result<ProjectionResult> ProjectPolicyOnly(const ProjectionInput& in) {
   REMPS_RETURN_IF_ERROR(ValidateInput(in, /*needs_model=*/false));
   const Layout layout{in.policy->num_params(),
                       in.spec->configuration_space.dim(), Part::kPolicy};
-  const WeightedSamples& s = *in.samples;
-  return Solve(
-      in, layout, 1,
-      [&s](Workspace& w, size_t i, std::span<const double>, double scale,
-           std::span<double> g) { return PolicyTerm(s, w, i, scale, g); });
+  return Solve(in, layout, 1, PolicyTerms(*in.samples));
 }
 
 Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& in) {
@@ -436,22 +533,15 @@ Result<ProjectionResult> ProjectDisjoint(const ProjectionInput& in) {
   const WeightedSamples& s = *in.samples;
   const std::unique_ptr<PreparedTransitions> prepared =
       in.model->Prepare(s.states(), s.next_states(), s.size());
-  const PreparedTransitions& model = *prepared;
-  const auto model_term = [&model](const WeightedSamples& samples) {
-    return [&samples, &model](Workspace& w, size_t i,
-                              std::span<const double> omega, double scale,
-                              std::span<double> g) {
-      return ModelTerm(samples, model, i, omega, scale, g, w);
-    };
-  };
   REMPS_ASSIGN_OR_RETURN(ProjectionResult configuration,
-                         Solve(in, layout, 1, model_term(s)));
+                         Solve(in, layout, 1, ModelTerms(s, *prepared)));
   if (in.configuration_bias_correction) {
     const WeightedSamples uniform = s.WithUniformWeights();
     ProjectionInput unweighted = in;
     unweighted.samples = &uniform;
-    REMPS_ASSIGN_OR_RETURN(const ProjectionResult reference,
-                           Solve(unweighted, layout, 1, model_term(uniform)));
+    REMPS_ASSIGN_OR_RETURN(
+        const ProjectionResult reference,
+        Solve(unweighted, layout, 1, ModelTerms(uniform, *prepared)));
     const ConfigurationSpace& space = in.spec->configuration_space;
     for (size_t k = 0; k < configuration.omega.size(); ++k) {
       configuration.omega[k] =
@@ -486,20 +576,46 @@ Result<ProjectionResult> ProjectStateKernel(const ProjectionInput& in) {
   const WeightedSamples& s = *in.samples;
   const std::unique_ptr<PreparedTransitions> prepared =
       in.model->Prepare(s.states(), s.next_states(), s.size());
-  const PreparedTransitions& model = *prepared;
+  std::vector<double> scale;
   if (!in.spec->observation_space.is_finite()) {
-    REMPS_RETURN_IF_ERROR(CheckKernelIdentifiable(
-        in, model, num_actions, in.policy->params(), in.omega));
+    // At the start point the projection will use, so that the information's
+    // diagonal is its Fisher scale.
+    const StartPoint start = MakeStart(in, layout);
+    REMPS_ASSIGN_OR_RETURN(
+        scale, CheckKernelIdentifiable(in, *prepared, num_actions,
+                                       ThetaPart(layout, start.z),
+                                       OmegaPart(in, layout, start.z)));
   }
-  REMPS_ASSIGN_OR_RETURN(
-      ProjectionResult result,
-      Solve(in, layout, num_actions,
-            [&s, &model, num_actions](Workspace& w, size_t i,
-                                      std::span<const double> omega,
-                                      double scale, std::span<double> g) {
-              return KernelTerm(s, model, num_actions, w, i, omega, scale, g);
-            }));
-  return result;
+  return Solve(in, layout, num_actions, KernelTerms(s, *prepared, num_actions),
+               std::move(scale));
+}
+
+Result<double> ProjectionLoss(const ProjectionInput& in, ProjectionTerm term,
+                              std::span<const double> z,
+                              std::span<double> grad) {
+  REMPS_RETURN_IF_ERROR(ValidateInput(in, term != ProjectionTerm::kPolicy));
+  const WeightedSamples& s = *in.samples;
+  const int num_omega = in.spec->configuration_space.dim();
+  const Part part = term == ProjectionTerm::kPolicy  ? Part::kPolicy
+                    : term == ProjectionTerm::kModel ? Part::kModel
+                                                     : Part::kBoth;
+  const Layout layout{in.policy->num_params(), num_omega, part};
+  if (static_cast<int>(z.size()) != layout.size() ||
+      (!grad.empty() && grad.size() != z.size())) {
+    return InvalidArgumentError("projection loss: z has " +
+                                std::to_string(z.size()) + " values, not " +
+                                std::to_string(layout.size()));
+  }
+  if (term == ProjectionTerm::kPolicy)
+    return EvaluateLoss(in, layout, 1, PolicyTerms(s), z, grad);
+  const std::unique_ptr<PreparedTransitions> prepared =
+      in.model->Prepare(s.states(), s.next_states(), s.size());
+  if (term == ProjectionTerm::kModel)
+    return EvaluateLoss(in, layout, 1, ModelTerms(s, *prepared), z, grad);
+  REMPS_ASSIGN_OR_RETURN(const int num_actions,
+                         FiniteActionCount(*in.spec, "state-kernel"));
+  return EvaluateLoss(in, layout, num_actions,
+                      KernelTerms(s, *prepared, num_actions), z, grad);
 }
 
 }  // namespace remps

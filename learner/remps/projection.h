@@ -34,6 +34,12 @@
 
 namespace remps {
 
+// How the objective is evaluated: over blocks of samples through the
+// batched policy and model methods (the default), or sample by sample through
+// the per-sample ones, which is the reference the batched path is tested
+// against.
+enum class Evaluation { kBatched, kPerSample };
+
 struct ProjectionInput {
   const WeightedSamples* samples = nullptr;
   const Policy* policy = nullptr;  // at the current θ (the warm start)
@@ -49,6 +55,7 @@ struct ProjectionInput {
   bool configuration_bias_correction = false;
   int num_threads = 1;
   int max_evaluations = 200;
+  Evaluation evaluation = Evaluation::kBatched;
 };
 
 struct ProjectionResult {
@@ -68,6 +75,17 @@ Result<ProjectionResult> ProjectStationary(const ProjectionInput& input);
 // with its gradient; exposed so that tests can check the gradient against
 // finite differences.
 Result<double> StationaryLoss(const ProjectionInput& input,
+                              std::span<const double> z,
+                              std::span<double> grad);
+
+// The terms whose weighted log-likelihood a projection maximises: the state
+// kernel over z = (θ, ω), the policy over z = θ, the model over z = ω.
+enum class ProjectionTerm { kStateKernel, kPolicy, kModel };
+
+// −Σ w_i ℓ_i (+ the L2 term for θ) at z, with its gradient, evaluated as
+// input.evaluation says: the loss those projections minimise, exposed so that
+// tests can check the batched path against the per-sample one.
+Result<double> ProjectionLoss(const ProjectionInput& input, ProjectionTerm term,
                               std::span<const double> z,
                               std::span<double> grad);
 

@@ -45,7 +45,8 @@ Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
   }
   const TransitionBatch& batch = *context.samples;
   REMPS_RETURN_IF_ERROR(policy_->SetParams(context.theta));
-  std::vector<double> rewards(batch.size());
+  std::vector<double>& rewards = rewards_;
+  rewards.resize(batch.size());
   double reward_sum = 0;
   for (size_t i = 0; i < batch.size(); ++i) {
     rewards[i] = batch.reward(i);
@@ -67,8 +68,8 @@ Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
   RecordDual(dual, result);
 
   const auto projection_start = std::chrono::steady_clock::now();
-  REMPS_ASSIGN_OR_RETURN(const WeightedSamples samples,
-                         WeightedSamples::Create(batch, dual.weights));
+  REMPS_RETURN_IF_ERROR(samples_.Assign(batch, dual.weights));
+  const WeightedSamples& samples = samples_;
   const ProjectionInput input{
       .samples = &samples,
       .policy = policy_.get(),
@@ -96,6 +97,7 @@ Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
     return std::unexpected(
         projected.error().WithContext(name() + " projection"));
   result.projection_s = SecondsSince(projection_start);
+  result.projection_evaluations = projected->evaluations;
   if (adaptive_) {
     double promise = dual.primal;
     if (adaptive_->projected_prediction()) {
@@ -107,7 +109,8 @@ Result<IterationResult> RempsAlgorithm::Step(const IterationContext& context) {
   }
   result.theta = std::move(projected->theta);
   result.omega = std::move(projected->omega);
-  result.description = "dual: " + dual.description + "; projection: " + projected->description;
+  result.description =
+      "dual: " + dual.description + "; projection: " + projected->description;
   if (std::isfinite(dual.x) && dual.x > 0) last_dual_x_ = dual.x;
   return result;
 }

@@ -16,6 +16,7 @@
 #include "learner/algorithm/algorithm.h"
 #include "learner/remps/adaptive_epsilon.h"
 #include "learner/remps/dual.h"
+#include "learner/remps/sample_set.h"
 
 namespace remps {
 
@@ -56,6 +57,9 @@ class RempsAlgorithm final : public Algorithm {
   EnvSpec spec_;
   double last_dual_x_ = 0;  // warm start of the dual
   std::optional<AdaptiveEpsilon> adaptive_;
+  // Per-iteration buffers, kept so that their pages are reused.
+  std::vector<double> rewards_;
+  WeightedSamples samples_;
 };
 
 }  // namespace remps

@@ -65,12 +65,18 @@ void BM_CartPoleRempsIteration(benchmark::State& state) {
                         .num_threads = static_cast<int>(state.range(0))},
                        *LinearSoftmaxPolicy::Create(4, 2), model, env->spec());
   const std::vector<double> theta(10, 0.0), omega{8.0};
+  double evaluations = 0;
   for (auto _ : state) {
     auto result =
         remps.Step({.samples = &batch, .theta = theta, .omega = omega});
-    if (!result) state.SkipWithError(result.error().message().c_str());
+    if (!result) {
+      state.SkipWithError(result.error().message().c_str());
+      return;
+    }
+    evaluations = result->projection_evaluations;
     benchmark::DoNotOptimize(result);
   }
+  state.counters["evaluations"] = evaluations;
 }
 BENCHMARK(BM_CartPoleRempsIteration)
     ->ArgName("threads")

@@ -7,6 +7,14 @@ namespace remps {
 
 Result<WeightedSamples> WeightedSamples::Create(
     const TransitionBatch& batch, std::span<const double> weights) {
+  WeightedSamples samples;
+  REMPS_RETURN_IF_ERROR(samples.Assign(batch, weights));
+  return samples;
+}
+
+Status WeightedSamples::Assign(const TransitionBatch& batch,
+                               std::span<const double> weights) {
+  weights_.clear();
   if (weights.size() != batch.size()) {
     return InvalidArgumentError(
         "projection: " + std::to_string(weights.size()) + " weights for " +
@@ -22,25 +30,28 @@ Result<WeightedSamples> WeightedSamples::Create(
   }
   if (!(total > 0))
     return InvalidArgumentError("projection: all weights are zero");
-  WeightedSamples samples;
-  samples.state_dim_ = batch.state_dim();
-  samples.action_dim_ = batch.action_dim();
+  state_dim_ = batch.state_dim();
+  action_dim_ = batch.action_dim();
   const size_t n = batch.size();
-  samples.states_.resize(n * batch.state_dim());
-  samples.next_states_.resize(n * batch.state_dim());
-  samples.actions_.resize(n * batch.action_dim());
-  samples.weights_.resize(n);
+  states_.resize(n * batch.state_dim());
+  next_states_.resize(n * batch.state_dim());
+  actions_.resize(n * batch.action_dim());
+  state_columns_.resize(n * batch.state_dim());
+  action_columns_.resize(n * batch.action_dim());
+  weights_.resize(n);
   for (size_t i = 0; i < n; ++i) {
     for (int k = 0; k < batch.state_dim(); ++k) {
-      samples.states_[i * batch.state_dim() + k] = batch.state(i)[k];
-      samples.next_states_[i * batch.state_dim() + k] = batch.next_state(i)[k];
+      states_[i * batch.state_dim() + k] = batch.state(i)[k];
+      state_columns_[k * n + i] = batch.state(i)[k];
+      next_states_[i * batch.state_dim() + k] = batch.next_state(i)[k];
     }
     for (int k = 0; k < batch.action_dim(); ++k) {
-      samples.actions_[i * batch.action_dim() + k] = batch.action(i)[k];
+      actions_[i * batch.action_dim() + k] = batch.action(i)[k];
+      action_columns_[k * n + i] = batch.action(i)[k];
     }
-    samples.weights_[i] = weights[i] / total;
+    weights_[i] = weights[i] / total;
   }
-  return samples;
+  return OkStatus();
 }
 
 WeightedSamples WeightedSamples::WithUniformWeights() const {

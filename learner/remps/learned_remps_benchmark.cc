@@ -1,0 +1,131 @@
+// One REMPS iteration (dual + projection) with a learned Gaussian MLP model, at
+// the shipped configs' settings, on one thread:
+//   cart-pole: 50 000 transitions, uniform linear softmax, ω = 8, ε = 1e-3,
+//              state-kernel projection, a 16-unit model over (s, F = ±ω)
+//              (cartpole_remps_learned.txt);
+//   racing:    20 000 transitions on the technical track, a 32-unit Gaussian
+//              policy, ω = 0.5, ε = 0.01, disjoint projection, a 32-unit model
+//              over (s, a, ω) (racing_remps.txt).
+// The models are fitted here, briefly, on uniform-ω data: the benchmark times
+// the projection's arithmetic, which does not depend on how good a model is.
+// Counters: the objective evaluations per projection. Reported in
+// docs/performance.md.
+
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <vector>
+
+#include "common/base/check.h"
+#include "common/cmdp/cartpole.h"
+#include "common/model/model_fitting.h"
+#include "common/policy/gaussian_policy.h"
+#include "common/policy/linear_softmax_policy.h"
+#include "common/racing/racing_cmdp.h"
+#include "common/record/recorded_dataset.h"
+#include "common/rollout/rollout.h"
+#include "learner/remps/remps_algorithm.h"
+
+namespace remps {
+namespace {
+
+TransitionBatch Collect(const ConfMdp& env, const Policy& policy, int state_dim,
+                        int action_dim, size_t n, uint64_t seed) {
+  auto worker = *RolloutWorker::Create(env.Clone(), policy.Clone());
+  TransitionBatch batch(state_dim, action_dim, n);
+  REMPS_CHECK(worker.FillBatch(seed, 0, batch).has_value());
+  return batch;
+}
+
+// Transitions under `num_omegas` configurations spread over [low, high]^d.
+ModelDataset SpreadData(ConfMdp& env, const Policy& policy, int state_dim,
+                        int action_dim, std::span<const double> low,
+                        std::span<const double> high, int num_omegas,
+                        size_t per_omega) {
+  ModelDataset data{.state_dim = state_dim,
+                    .action_dim = action_dim,
+                    .configuration_dim = static_cast<int>(low.size())};
+  Rng rng(7);
+  for (int k = 0; k < num_omegas; ++k) {
+    std::vector<double> omega(low.size());
+    for (size_t j = 0; j < omega.size(); ++j)
+      omega[j] = low[j] + (high[j] - low[j]) * rng.Uniform();
+    REMPS_CHECK(env.Configure(omega).has_value());
+    AppendBatch(Collect(env, policy, state_dim, action_dim, per_omega, k + 1),
+                omega, data);
+  }
+  return data;
+}
+
+void RunIterations(benchmark::State& state, RempsAlgorithm& algorithm,
+                   const TransitionBatch& batch, std::vector<double> theta,
+                   std::vector<double> omega) {
+  double evaluations = 0;
+  for (auto _ : state) {
+    auto result =
+        algorithm.Step({.samples = &batch, .theta = theta, .omega = omega});
+    if (!result) {
+      state.SkipWithError(result.error().message().c_str());
+      return;
+    }
+    evaluations = result->projection_evaluations;
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["evaluations"] = evaluations;
+  state.counters["transitions"] = static_cast<double>(batch.size());
+}
+
+void BM_CartPoleLearnedRempsIteration(benchmark::State& state) {
+  auto env = *CartPoleCmdp::Create({});
+  const auto policy = *LinearSoftmaxPolicy::Create(4, 2);
+  const std::vector<double> low{0.5}, high{15};
+  const auto fitted = FitGaussianMlpModel(
+      SpreadData(*env, *policy, 4, 1, low, high, 10, 5'000),
+      {.input = model::MODEL_INPUT_STATE_FORCE, .hidden = {16}, .epochs = 3});
+  REMPS_CHECK(fitted.has_value());
+  REMPS_CHECK(env->Configure(std::vector<double>{8.0}).has_value());
+  const TransitionBatch batch = Collect(*env, *policy, 4, 1, 50'000, 1);
+  RempsAlgorithm remps({.epsilon = 1e-3,
+                        .dual_regularisation = 1e-4,
+                        .projection = Projection::kStateKernel},
+                       policy->Clone(),
+                       std::make_shared<GaussianMlpModel>(fitted->model),
+                       env->spec());
+  RunIterations(state, remps, batch, std::vector<double>(10, 0.0), {8.0});
+}
+BENCHMARK(BM_CartPoleLearnedRempsIteration)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_RacingLearnedRempsIteration(benchmark::State& state) {
+  auto track = LoadTrack("technical");
+  REMPS_CHECK(track.has_value());
+  auto env = *RacingCmdp::Create(
+      std::make_shared<const Track>(std::move(*track)), RacingParams{});
+  const auto policy = *GaussianPolicy::Create(kRacingStateDim, kRacingActionDim,
+                                              {.hidden_widths = {32},
+                                               .initial_log_std = -0.5,
+                                               .initial_weight_scale = 1.0,
+                                               .init_seed = 1});
+  const std::vector<double> low(kRacingSetupDim, 0.0),
+      high(kRacingSetupDim, 1.0), omega(kRacingSetupDim, 0.5);
+  const auto fitted =
+      FitGaussianMlpModel(SpreadData(*env, *policy, kRacingStateDim,
+                                     kRacingActionDim, low, high, 10, 2'000),
+                          {.hidden = {32}, .epochs = 3});
+  REMPS_CHECK(fitted.has_value());
+  REMPS_CHECK(env->Configure(omega).has_value());
+  const TransitionBatch batch =
+      Collect(*env, *policy, kRacingStateDim, kRacingActionDim, 20'000, 1);
+  RempsAlgorithm remps(
+      {.epsilon = 0.01, .projection = Projection::kDisjoint}, policy->Clone(),
+      std::make_shared<GaussianMlpModel>(fitted->model), env->spec());
+  const auto theta = policy->params();
+  RunIterations(state, remps, batch, {theta.begin(), theta.end()}, omega);
+}
+BENCHMARK(BM_RacingLearnedRempsIteration)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace remps
