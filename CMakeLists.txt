@@ -26,6 +26,10 @@ include(RempsHelpers)
 include(RempsArch)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Parallelism is explicit (common/base/parallel.h: a fixed split of the samples,
+# reduced in a fixed order). Eigen would otherwise spread a large matrix product
+# over OpenMP's threads on its own, inside a projection that was given one.
+add_compile_definitions(EIGEN_DONT_PARALLELIZE)
 find_package(NLopt REQUIRED)
 find_package(Protobuf REQUIRED)
 find_package(spdlog REQUIRED)

@@ -40,8 +40,10 @@ else()
   message(STATUS "remps: building for the compiler's default instruction set")
 endif()
 
-# g++ 12 reports false -Warray-bounds errors inside Eigen's AVX loads of
-# fixed-size vectors (GCC PR 106247), so that warning is off where AVX is on.
+# With AVX, g++ 12 reports false -Warray-bounds errors inside Eigen's loads of
+# fixed-size vectors (GCC PR 106247) and false -Wmaybe-uninitialized ones where
+# it vectorises copies out of initialised arrays (GCC PR 105593), so those two
+# warnings are off where AVX is on.
 if(REMPS_RESOLVED_ARCH MATCHES "v3|v4|native|haswell|avx")
-  list(APPEND REMPS_WARNINGS -Wno-array-bounds)
+  list(APPEND REMPS_WARNINGS -Wno-array-bounds -Wno-maybe-uninitialized)
 endif()

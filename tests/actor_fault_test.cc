@@ -165,10 +165,10 @@ TEST(ActorFaultTest, ARestartedActorRejoinsTheRun) {
                                actors.size() > 2000 ? actors.size() - 2000 : 0);
   // Its batches were taken: nothing was rejected (as an impersonation or a
   // repeated sequence number).
-  const std::string status = Read(run / "status.csv");
-  const std::string last =
-      status.substr(status.rfind('\n', status.size() - 2) + 1);
-  EXPECT_EQ(last.substr(last.rfind(',') + 1), "0\n") << last;
+  const std::vector<std::string> rejected =
+      Column(run / "status.csv", "rejected_batches");
+  ASSERT_FALSE(rejected.empty());
+  EXPECT_EQ(rejected.back(), "0") << Read(run / "status.csv");
   std::filesystem::remove_all(root);
 }
 

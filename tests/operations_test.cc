@@ -82,6 +82,12 @@ TEST_F(OperationsTest, MonitorShowsEveryProcessOfALiveRun) {
   EXPECT_GE(Rows(run / "status.csv") - 1, iterations);
   EXPECT_NE(Read(run / "status.csv").find("ingest_per_second"),
             std::string::npos);
+  // Each projection says how many times it evaluated its objective.
+  const std::vector<std::string> evaluations =
+      Column(run / "status.csv", "projection_evaluations");
+  ASSERT_GE(evaluations.size(), iterations);
+  for (const std::string& count : evaluations)
+    EXPECT_GE(std::stoi(count), 1) << "projection_evaluations " << count;
   // Every actor from the second iteration on (the first may start with one).
   EXPECT_GE(Rows(run / "actors.csv") - 1, 2 * (iterations - 1));
 }

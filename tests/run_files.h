@@ -66,6 +66,34 @@ inline std::string MetricsWithoutTimes(const std::filesystem::path& path) {
   return out;
 }
 
+// The cells of the column named `name` of a CSV file with a header row, one
+// per row (empty if there is no such column).
+inline std::vector<std::string> Column(const std::filesystem::path& path,
+                                       const std::string& name) {
+  std::ifstream in(path);
+  std::vector<std::string> cells;
+  std::string line;
+  if (!std::getline(in, line)) return cells;
+  std::stringstream header(line);
+  size_t index = 0;
+  bool found = false;
+  for (std::string cell; std::getline(header, cell, ','); ++index) {
+    if (cell == name) {
+      found = true;
+      break;
+    }
+  }
+  if (!found) return cells;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (size_t c = 0; c <= index && std::getline(row, cell, ','); ++c) {
+    }
+    cells.push_back(cell);
+  }
+  return cells;
+}
+
 // The number of lines of a file (header included, for metrics.csv).
 inline size_t Rows(const std::filesystem::path& file) {
   const std::string text = Read(file);

@@ -41,11 +41,11 @@ struct MinimizerOptions {
 
 // Why the search stopped (every one a success: failures are errors).
 enum class StopReason {
-  kStartStationary,    // x0 was already stationary
-  kConverged,          // a tolerance was met (or NLopt said success)
-  kRoundOff,           // progress stopped at round-off; x is the best point
-  kEvaluationLimit,    // max_evaluations reached
-  kOther,              // another NLopt stop (stop value, time limit)
+  kStartStationary,  // x0 was already stationary
+  kConverged,        // a tolerance was met (or NLopt said success)
+  kRoundOff,         // progress stopped at round-off; x is the best point
+  kEvaluationLimit,  // max_evaluations reached
+  kOther,            // another NLopt stop (stop value, time limit)
 };
 
 struct MinimizerResult {

@@ -187,6 +187,49 @@ void Mlp::ForwardBatch(const Eigen::MatrixXd& x, Eigen::MatrixXd& y,
   }
 }
 
+void Mlp::ForwardBatchFromFirstPreActivation(const Eigen::MatrixXd& z,
+                                             Eigen::MatrixXd& y,
+                                             MlpBatchWorkspace& ws) const {
+  REMPS_DCHECK(z.rows() == first_width());
+  ws.activations.resize(num_layers());
+  ws.deltas.resize(num_layers());
+  if (num_layers() == 1) {
+    y = z;
+    return;
+  }
+  ws.activations[1] = FastTanh(z.array());
+  for (int l = 1; l < num_layers(); ++l) {
+    const int in = widths_[l], out = widths_[l + 1];
+    Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
+                                       in);
+    Eigen::Map<const Eigen::VectorXd> b(params_.data() + BiasOffset(l), out);
+    Eigen::MatrixXd& target = l + 1 == num_layers() ? y : ws.activations[l + 1];
+    target.noalias() = w * ws.activations[l];
+    target.colwise() += b;
+    if (l + 1 < num_layers()) target = FastTanh(target.array());
+  }
+}
+
+void Mlp::FirstPreActivationGradientBatch(const Eigen::MatrixXd& dy,
+                                          MlpBatchWorkspace& ws,
+                                          Eigen::MatrixXd& dz) const {
+  REMPS_DCHECK(dy.rows() == output_dim());
+  const int last = num_layers() - 1;
+  if (last == 0) {
+    dz = dy;
+    return;
+  }
+  ws.deltas[last] = dy;
+  for (int l = last; l > 0; --l) {
+    const int in = widths_[l], out = widths_[l + 1];
+    Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
+                                       in);
+    Eigen::MatrixXd& delta = l == 1 ? dz : ws.deltas[l - 1];
+    delta.noalias() = w.transpose() * ws.deltas[l];
+    delta.array() *= 1.0 - ws.activations[l].array().square();
+  }
+}
+
 void Mlp::BackwardBatch(const Eigen::MatrixXd& dy, MlpBatchWorkspace& ws,
                         std::span<double> grad) const {
   REMPS_DCHECK(dy.rows() == output_dim());
@@ -198,7 +241,11 @@ void Mlp::BackwardBatch(const Eigen::MatrixXd& dy, MlpBatchWorkspace& ws,
     Eigen::Map<RowMajorMatrix> gw(grad.data() + WeightOffset(l), out, in);
     Eigen::Map<Eigen::VectorXd> gb(grad.data() + BiasOffset(l), out);
     gw.noalias() += ws.deltas[l] * ws.activations[l].transpose();
-    gb += ws.deltas[l].rowwise().sum();
+    // Summed into an Eigen-owned (aligned) vector first: evaluated straight
+    // into `grad`, the sum's split between vector and scalar code, and so
+    // its rounding, would follow where the caller's buffer happens to start.
+    const Eigen::VectorXd bias_gradient = ws.deltas[l].rowwise().sum();
+    gb += bias_gradient;
     if (l > 0) {
       Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
                                          in);

@@ -96,6 +96,16 @@ class Mlp {
   // Y = f(X) column by column (X: input_dim × n; Y resized to output_dim × n).
   void ForwardBatch(const Eigen::MatrixXd& x, Eigen::MatrixXd& y,
                     MlpBatchWorkspace& ws) const;
+  // The batched ForwardFromFirstPreActivation(): Y = f given Z = W₀X + b₀
+  // (first_width() × n), keeping the activations in `ws`.
+  void ForwardBatchFromFirstPreActivation(const Eigen::MatrixXd& z,
+                                          Eigen::MatrixXd& y,
+                                          MlpBatchWorkspace& ws) const;
+  // (∂y/∂z)ᵀ dY column by column (dZ: first_width() × n), for the Z of the
+  // last ForwardBatchFromFirstPreActivation on `ws`.
+  void FirstPreActivationGradientBatch(const Eigen::MatrixXd& dy,
+                                       MlpBatchWorkspace& ws,
+                                       Eigen::MatrixXd& dz) const;
   // Adds Σ_j (∂y_j/∂θ)ᵀ dY_j to `grad`, for the X of the last ForwardBatch on
   // `ws`. dY: output_dim × n.
   void BackwardBatch(const Eigen::MatrixXd& dy, MlpBatchWorkspace& ws,

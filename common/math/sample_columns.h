@@ -8,8 +8,15 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <vector>
 
 namespace remps {
+
+// Storage for the arrays that batched evaluations read: aligned to Eigen's
+// packet size, so that a vectorised reduction over a block starts at the same
+// alignment in every process, and so sums in the same order (malloc's 16-byte
+// alignment would let the order of an AVX sum depend on the heap).
+using AlignedVector = std::vector<double, Eigen::aligned_allocator<double>>;
 
 struct SampleColumns {
   const double* data = nullptr;

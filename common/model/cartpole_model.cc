@@ -98,7 +98,7 @@ class PreparedCartPole final : public PreparedTransitions {
   }
 
  private:
-  std::vector<double> constant_, e0_, e1_, e2_;
+  AlignedVector constant_, e0_, e1_, e2_;
 };
 
 }  // namespace

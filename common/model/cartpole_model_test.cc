@@ -179,6 +179,36 @@ TEST(CartPoleModelTest, PreparedEvaluationEqualsTheDirectOne) {
   }
 }
 
+TEST(CartPoleModelTest, BlockEvaluationEqualsThePerSampleOne) {
+  const auto model = *CartPoleTransitionModel::Create({});
+  Rng rng(32);
+  const size_t n = 45, first = 5, total = n + 7;
+  std::vector<double> states(4 * total), next(4 * total), actions(n);
+  for (size_t i = 0; i < total; ++i) {
+    CartPoleState s;
+    for (double& x : s) x = 0.1 * rng.Normal();
+    const CartPoleState s2 = CartPoleDeterministicStep(s, 7.0);
+    for (int k = 0; k < 4; ++k) {
+      states[4 * i + k] = s[k];
+      next[4 * i + k] = s2[k] + 1e-3 * rng.Normal();
+    }
+  }
+  for (double& a : actions) a = rng.Uniform() < 0.5 ? 0.0 : 1.0;
+  const auto prepared = model.Prepare(states, next, total);
+  const std::vector<double> omega{6.5};
+  const SampleColumns columns{actions.data(), n, n, 1};
+  std::vector<double> ll(n), grad(n), ll_reference(n), grad_reference(n);
+  prepared->LogDensityGradientBlock(first, columns, omega, ll, grad);
+  prepared->PreparedTransitions::LogDensityGradientBlock(
+      first, columns, omega, ll_reference, grad_reference);
+  for (size_t j = 0; j < n; ++j) {
+    EXPECT_NEAR(ll[j], ll_reference[j],
+                1e-12 * std::max(1.0, std::abs(ll_reference[j])));
+    EXPECT_NEAR(grad[j], grad_reference[j],
+                1e-12 * std::max(1.0, std::abs(grad_reference[j])));
+  }
+}
+
 TEST(CartPoleModelTest, RejectsAModelWithoutStateNoise) {
   const auto model = CartPoleTransitionModel::Create({.state_noise_std = 0});
   ASSERT_FALSE(model.has_value());

@@ -49,6 +49,39 @@ Scratch& ThreadScratch() {
   return scratch;
 }
 
+// Per-thread scratch of one block evaluation: matrices with a column per
+// sample.
+struct BlockScratch {
+  MlpBatchWorkspace mean_ws, log_variance_ws;
+  Eigen::MatrixXd features, z_mean, z_log_variance, y_mean, y_log_variance;
+  Eigen::MatrixXd dy_mean, dy_log_variance, dz_mean, dz_log_variance;
+  Eigen::MatrixXd feature_gradient;
+  Eigen::ArrayXd sign;
+};
+
+BlockScratch& ThreadBlockScratch() {
+  thread_local BlockScratch scratch;
+  return scratch;
+}
+
+// Softplus(x) = log(1 + e^x) and its derivative σ(x) over a block, from one
+// exp and one log per entry (Eigen's vectorised ones; log(1 + e) for e ≤ 1
+// errs by at most an ulp of 1 against log1p).
+void SoftplusBlock(const Eigen::ArrayXXd& x, Eigen::ArrayXXd& value,
+                   Eigen::ArrayXXd& sigmoid) {
+  const Eigen::ArrayXXd e = (-x.abs()).exp();
+  value = x.max(0.0) + (1.0 + e).log();
+  const Eigen::ArrayXXd inverse = 1.0 / (1.0 + e);
+  sigmoid.resize(x.rows(), x.cols());
+  const Eigen::Index size = x.size();
+  const double* __restrict px = x.data();
+  const double* __restrict pe = e.data();
+  const double* __restrict pi = inverse.data();
+  double* __restrict ps = sigmoid.data();
+  for (Eigen::Index k = 0; k < size; ++k)
+    ps[k] = px[k] >= 0 ? pi[k] : pe[k] * pi[k];
+}
+
 Result<Mlp> MlpFromProto(const model::MlpProto& proto, int input_dim,
                          int output_dim, const std::string& name) {
   if (proto.widths_size() < 2 ||
@@ -328,10 +361,107 @@ class PreparedGaussianMlp final : public PreparedTransitions {
         {target_.data() + i * sd, sd}, a, omega, grad_omega);
   }
 
+  // FromStatePart() for a block, with a matrix column per sample: the
+  // networks by matrix products, the clip and the density on whole arrays.
+  void LogDensityGradientBlock(size_t first, const SampleColumns& actions,
+                               std::span<const double> omega,
+                               std::span<double> log_density,
+                               std::span<double> grad_omega) const override;
+
  private:
   const GaussianMlpModel& model_;
-  std::vector<double> base_mean_, base_log_variance_, target_;
+  AlignedVector base_mean_, base_log_variance_, target_;
 };
+
+void PreparedGaussianMlp::LogDensityGradientBlock(
+    size_t first, const SampleColumns& actions, std::span<const double> omega,
+    std::span<double> log_density, std::span<double> grad_omega) const {
+  using RowMajorMatrix =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  using Strided = Eigen::Map<const RowMajorMatrix, 0, Eigen::OuterStride<>>;
+  const GaussianMlpModel& m = model_;
+  const Eigen::Index n = static_cast<Eigen::Index>(log_density.size());
+  if (n == 0) return;
+  const int sd = m.state_dim(), in = m.input_dim(), h = m.mean_.first_width();
+  const int nf = in - sd;
+  const bool force_input = m.shape_.input == model::MODEL_INPUT_STATE_FORCE;
+  BlockScratch& b = ThreadBlockScratch();
+  // The standardised (a, ω) features, one column per sample.
+  b.features.resize(nf, n);
+  if (force_input) {
+    b.sign.resize(n);
+    for (Eigen::Index j = 0; j < n; ++j)
+      b.sign[j] = actions(static_cast<size_t>(j), 0) > 0.5 ? 1.0 : -1.0;
+    b.features.row(0) =
+        ((b.sign * omega[0] - m.input_mean_[sd]) / m.input_std_[sd])
+            .matrix()
+            .transpose();
+  } else {
+    const int ad = m.action_dim();
+    for (int k = 0; k < ad; ++k) {
+      b.features.row(k) =
+          ((Eigen::Map<const Eigen::ArrayXd>(actions.column(k), n) -
+            m.input_mean_[sd + k]) /
+           m.input_std_[sd + k])
+              .matrix()
+              .transpose();
+    }
+    for (size_t k = 0; k < omega.size(); ++k) {
+      const int f = ad + static_cast<int>(k);
+      b.features.row(f).setConstant((omega[k] - m.input_mean_[sd + f]) /
+                                    m.input_std_[sd + f]);
+    }
+  }
+  // First layers: the prepared state part plus the features' columns of W₀.
+  const Strided wm(m.mean_.weights(0).data() + sd, h, nf,
+                   Eigen::OuterStride<>(in));
+  const Strided wr(m.log_variance_.weights(0).data() + sd, h, nf,
+                   Eigen::OuterStride<>(in));
+  b.z_mean.noalias() = wm * b.features;
+  b.z_mean +=
+      Eigen::Map<const Eigen::MatrixXd>(base_mean_.data() + first * h, h, n);
+  b.z_log_variance.noalias() = wr * b.features;
+  b.z_log_variance += Eigen::Map<const Eigen::MatrixXd>(
+      base_log_variance_.data() + first * h, h, n);
+  m.mean_.ForwardBatchFromFirstPreActivation(b.z_mean, b.y_mean, b.mean_ws);
+  m.log_variance_.ForwardBatchFromFirstPreActivation(
+      b.z_log_variance, b.y_log_variance, b.log_variance_ws);
+  // ClipLogVariance, entry by entry as arrays: l = lo + softplus(upper − lo)
+  // with upper = hi − softplus(hi − raw); dl/draw = σ(hi − raw) σ(upper − lo).
+  const double hi = m.shape_.max_log_variance, lo = m.shape_.min_log_variance;
+  Eigen::ArrayXXd inner, d_inner, outer, d_outer;
+  SoftplusBlock(hi - b.y_log_variance.array(), inner, d_inner);
+  SoftplusBlock(hi - inner - lo, outer, d_outer);
+  const Eigen::ArrayXXd l = lo + outer;
+  const Eigen::ArrayXXd precision = (-l).exp();
+  const Eigen::ArrayXXd e =
+      Eigen::Map<const Eigen::MatrixXd>(target_.data() + first * sd, sd, n)
+          .array() -
+      b.y_mean.array();
+  const Eigen::ArrayXXd e2p = e * e * precision;
+  Eigen::Map<Eigen::ArrayXd>(log_density.data(), n) =
+      -m.log_std_sum_ - 0.5 * ((kLog2Pi + l + e2p).colwise().sum()).transpose();
+  b.dy_mean = (e * precision).matrix();
+  b.dy_log_variance = ((-0.5 + 0.5 * e2p) * d_inner * d_outer).matrix();
+  m.mean_.FirstPreActivationGradientBatch(b.dy_mean, b.mean_ws, b.dz_mean);
+  m.log_variance_.FirstPreActivationGradientBatch(
+      b.dy_log_variance, b.log_variance_ws, b.dz_log_variance);
+  // ∂ log P / ∂(raw feature k), then through the features' dependence on ω.
+  b.feature_gradient.noalias() = wm.transpose() * b.dz_mean;
+  b.feature_gradient.noalias() += wr.transpose() * b.dz_log_variance;
+  if (force_input) {
+    Eigen::Map<Eigen::ArrayXd>(grad_omega.data(), n) =
+        b.feature_gradient.row(0).transpose().array() * b.sign /
+        m.input_std_[sd];
+    return;
+  }
+  const int ad = m.action_dim();
+  for (size_t k = 0; k < omega.size(); ++k) {
+    const int f = ad + static_cast<int>(k);
+    Eigen::Map<Eigen::ArrayXd>(grad_omega.data() + k * n, n) =
+        b.feature_gradient.row(f).transpose().array() / m.input_std_[sd + f];
+  }
+}
 
 void GaussianMlpModel::StatePart(std::span<const double> s,
                                  std::span<const double> s_next,

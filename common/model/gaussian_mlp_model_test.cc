@@ -225,6 +225,37 @@ TEST(GaussianMlpModelTest, OmegaGradientMatchesFiniteDifferences) {
   }
 }
 
+// A block of samples through LogDensityGradientBlock() against the
+// per-sample default, for both inputs, two hidden layers, and two actions
+// (one with an action outside {0, 1} for the force input).
+TEST(GaussianMlpModelTest, BlockEvaluationEqualsThePerSampleOne) {
+  for (const auto input : {model::MODEL_INPUT_STATE_FORCE,
+                           model::MODEL_INPUT_STATE_ACTION_CONFIGURATION}) {
+    const GaussianMlpModel model = RandomModel(input, 1, 8);
+    Rng rng(12);
+    const size_t n = 41, first = 3, total = n + 5;
+    std::vector<double> states(3 * total), next(3 * total), actions(n);
+    for (double& x : states) x = rng.Normal();
+    for (double& x : next) x = rng.Normal();
+    for (double& a : actions) a = std::floor(3 * rng.Uniform());
+    const auto prepared = model.Prepare(states, next, total);
+    const std::vector<double> omega{0.7};
+    const SampleColumns columns{actions.data(), n, n, 1};
+    std::vector<double> ll(n), grad(n), ll_reference(n), grad_reference(n);
+    prepared->LogDensityGradientBlock(first, columns, omega, ll, grad);
+    prepared->PreparedTransitions::LogDensityGradientBlock(
+        first, columns, omega, ll_reference, grad_reference);
+    for (size_t j = 0; j < n; ++j) {
+      EXPECT_NEAR(ll[j], ll_reference[j],
+                  1e-12 * std::max(1.0, std::abs(ll_reference[j])))
+          << "input " << input << ", sample " << j;
+      EXPECT_NEAR(grad[j], grad_reference[j],
+                  1e-12 * std::max(1.0, std::abs(grad_reference[j])))
+          << "input " << input << ", sample " << j;
+    }
+  }
+}
+
 TEST(ModelFittingTest, ObjectiveGradientMatchesFiniteDifferences) {
   GaussianMlpModel model =
       RandomModel(model::MODEL_INPUT_STATE_ACTION_CONFIGURATION, 1, 8);

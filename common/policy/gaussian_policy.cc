@@ -100,6 +100,35 @@ double GaussianPolicy::LogProbGradient(std::span<const double> state,
   return log_prob;
 }
 
+void GaussianPolicy::LogProbGradientBlock(const SampleColumns& states,
+                                          const SampleColumns& actions,
+                                          std::span<const double> coefficients,
+                                          std::span<double> log_probs,
+                                          std::span<double> grad) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(states.n);
+  if (n == 0) return;
+  const int ad = action_dim(), mean_params = mean_.num_params();
+  block_x_ = states.matrix().transpose();
+  mean_.ForwardBatch(block_x_, block_mean_, block_ws_);
+  const auto ls = log_std();
+  const Eigen::Map<const Eigen::ArrayXd> c(coefficients.data(), n);
+  Eigen::Map<Eigen::ArrayXd> log_prob(log_probs.data(), n);
+  log_prob.setConstant(-0.5 * ad * std::log(2 * std::numbers::pi));
+  block_d_mean_.resize(ad, n);
+  for (int k = 0; k < ad; ++k) {
+    const Eigen::ArrayXd diff =
+        Eigen::Map<const Eigen::ArrayXd>(actions.column(k), n) -
+        block_mean_.row(k).transpose().array();
+    const Eigen::ArrayXd z = diff * std::exp(-ls[k]);
+    log_prob += -0.5 * z * z - ls[k];
+    // ∂/∂m_k = diff/σ², ∂/∂log σ_k = z² − 1, each weighted by c_j.
+    block_d_mean_.row(k) =
+        (c * diff * std::exp(-2 * ls[k])).matrix().transpose();
+    grad[mean_params + k] += (c * (z * z - 1)).sum();
+  }
+  mean_.BackwardBatch(block_d_mean_, block_ws_, grad.first(mean_params));
+}
+
 std::unique_ptr<Policy> GaussianPolicy::Clone() const {
   return std::unique_ptr<Policy>(new GaussianPolicy(*this));
 }

@@ -43,6 +43,12 @@ class GaussianPolicy final : public Policy {
   double LogProbGradient(std::span<const double> state,
                          std::span<const double> action,
                          std::span<double> grad) const override;
+  // The mean network on the whole block by matrix products.
+  void LogProbGradientBlock(const SampleColumns& states,
+                            const SampleColumns& actions,
+                            std::span<const double> coefficients,
+                            std::span<double> log_probs,
+                            std::span<double> grad) const override;
   std::unique_ptr<Policy> Clone() const override;
 
  private:
@@ -56,6 +62,9 @@ class GaussianPolicy final : public Policy {
   std::vector<double> theta_;
   mutable std::vector<double> mean_out_;
   mutable std::vector<double> d_mean_;
+  // Block scratch: inputs and outputs with a column per sample.
+  mutable MlpBatchWorkspace block_ws_;
+  mutable Eigen::MatrixXd block_x_, block_mean_, block_d_mean_;
 };
 
 }  // namespace remps

@@ -178,15 +178,15 @@ void LinearSoftmaxPolicy::AllActionLogProbsBlock(
   logits.colwise() -= max + sum.log();
 }
 
-void LinearSoftmaxPolicy::AccumulateScoreBlock(
+// d = c − (Σ_a c_a) π, n × actions: the mixture score's coefficient on each
+// action's logit (π kept from AllActionLogProbsBlock() on these states, or
+// else e^{log π}).
+void LinearSoftmaxPolicy::LogitCoefficients(
     const SampleColumns& states, std::span<const double> log_probs,
-    std::span<const double> coefficients, std::span<double> grad) const {
+    std::span<const double> coefficients) const {
   const Eigen::Index n = static_cast<Eigen::Index>(states.n);
-  if (n == 0) return;
   const ConstColumnsMap logp(log_probs.data(), n, num_actions_);
   const ConstColumnsMap c(coefficients.data(), n, num_actions_);
-  // Σ_a c_a ∇ log π(a|s) = (c − (Σ_a c_a) π) ⊗ (s, 1), with π kept from
-  // AllActionLogProbsBlock() on these states, or else e^{log π}.
   const Eigen::ArrayXd total = c.rowwise().sum();
   block_scores_.resize(static_cast<size_t>(n * num_actions_));
   ColumnsMap d(block_scores_.data(), n, num_actions_);
@@ -197,12 +197,42 @@ void LinearSoftmaxPolicy::AccumulateScoreBlock(
   } else {
     d = c - logp.exp().colwise() * total;
   }
+}
+
+void LinearSoftmaxPolicy::AccumulateScoreBlock(
+    const SampleColumns& states, std::span<const double> log_probs,
+    std::span<const double> coefficients, std::span<double> grad) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(states.n);
+  if (n == 0) return;
+  // Σ_a c_a ∇ log π(a|s) = (c − (Σ_a c_a) π) ⊗ (s, 1).
+  LogitCoefficients(states, log_probs, coefficients);
+  const ConstColumnsMap d(block_scores_.data(), n, num_actions_);
   const auto s = states.matrix();
   const int stride = state_dim_ + 1;
   for (int b = 0; b < num_actions_; ++b) {
     Eigen::Map<Eigen::VectorXd> g(grad.data() + b * stride, state_dim_);
     g.noalias() += s.transpose() * d.col(b).matrix();
-    grad[b * stride + state_dim_] += d.col(b).sum();
+    const double bias = d.col(b).sum();
+    grad[b * stride + state_dim_] += bias;
+  }
+}
+
+void LinearSoftmaxPolicy::ScoreRowsBlock(const SampleColumns& states,
+                                         std::span<const double> log_probs,
+                                         std::span<const double> coefficients,
+                                         std::span<double> scores) const {
+  const Eigen::Index n = static_cast<Eigen::Index>(states.n);
+  if (n == 0) return;
+  LogitCoefficients(states, log_probs, coefficients);
+  const ConstColumnsMap d(block_scores_.data(), n, num_actions_);
+  ColumnsMap out(scores.data(), n, num_params());
+  const int stride = state_dim_ + 1;
+  for (int b = 0; b < num_actions_; ++b) {
+    for (int i = 0; i < state_dim_; ++i) {
+      out.col(b * stride + i) =
+          d.col(b) * Eigen::Map<const Eigen::ArrayXd>(states.column(i), n);
+    }
+    out.col(b * stride + state_dim_) = d.col(b);
   }
 }
 

@@ -55,6 +55,10 @@ class LinearSoftmaxPolicy final : public Policy {
                             std::span<const double> log_probs,
                             std::span<const double> coefficients,
                             std::span<double> grad) const override;
+  void ScoreRowsBlock(const SampleColumns& states,
+                      std::span<const double> log_probs,
+                      std::span<const double> coefficients,
+                      std::span<double> scores) const override;
   std::unique_ptr<Policy> Clone() const override;
 
   // Writes π(·|s) into probabilities (num_actions values) and returns log Σ
@@ -64,6 +68,10 @@ class LinearSoftmaxPolicy final : public Policy {
 
  private:
   LinearSoftmaxPolicy(int state_dim, int num_actions);
+  // Writes c − (Σ_a c_a) π into block_scores_ (n × actions).
+  void LogitCoefficients(const SampleColumns& states,
+                         std::span<const double> log_probs,
+                         std::span<const double> coefficients) const;
 
   int state_dim_;
   int num_actions_;
@@ -71,12 +79,11 @@ class LinearSoftmaxPolicy final : public Policy {
   mutable std::vector<double> logits_;
   mutable std::vector<double> probabilities_;
   // Block scratch, n × actions each.
-  mutable std::vector<double> block_log_probs_, block_coefficients_,
-      block_scores_;
+  mutable AlignedVector block_log_probs_, block_coefficients_, block_scores_;
   // π of the last AllActionLogProbsBlock() and the states it was for, which
   // AccumulateScoreBlock() on the same states reuses instead of
   // exponentiating the log-probabilities again. SetParams() forgets it.
-  mutable std::vector<double> block_probabilities_;
+  mutable AlignedVector block_probabilities_;
   mutable const double* probabilities_of_ = nullptr;
   mutable size_t probabilities_n_ = 0;
 };

@@ -90,6 +90,28 @@ void Policy::AccumulateScoreBlock(const SampleColumns& states,
   }
 }
 
+void Policy::ScoreRowsBlock(const SampleColumns& states,
+                            std::span<const double> log_probs,
+                            std::span<const double> coefficients,
+                            std::span<double> scores) const {
+  const size_t n = states.n;
+  if (n == 0) return;
+  const size_t num_actions = log_probs.size() / n;
+  const size_t p = scores.size() / n;
+  std::vector<double> one_log_probs(num_actions), one_coefficients(num_actions),
+      state, row(p);
+  for (size_t j = 0; j < n; ++j) {
+    for (size_t a = 0; a < num_actions; ++a) {
+      one_log_probs[a] = log_probs[a * n + j];
+      one_coefficients[a] = coefficients[a * n + j];
+    }
+    Gather(states, j, state);
+    std::fill(row.begin(), row.end(), 0.0);
+    AccumulateScore(state, one_log_probs, one_coefficients, row);
+    for (size_t k = 0; k < p; ++k) scores[k * n + j] = row[k];
+  }
+}
+
 Status ValidateParams(std::span<const double> theta,
                       const ParameterBounds& bounds) {
   if (theta.size() != bounds.low.size()) {

@@ -91,6 +91,13 @@ class Policy {
                                     std::span<const double> log_probs,
                                     std::span<const double> coefficients,
                                     std::span<double> grad) const;
+  // The same mixture scores sample by sample, unsummed: row j of `scores`
+  // (n × num_params, column-major: entry k·n + j) is
+  // Σ_a coefficients[a·n + j] ∇θ log π(a|s_j). For information matrices.
+  virtual void ScoreRowsBlock(const SampleColumns& states,
+                              std::span<const double> log_probs,
+                              std::span<const double> coefficients,
+                              std::span<double> scores) const;
 
   virtual std::unique_ptr<Policy> Clone() const = 0;
 };

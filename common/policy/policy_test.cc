@@ -4,9 +4,8 @@
 #include <memory>
 #include <vector>
 
-#include "common/policy/chain_policy.h"
-
 #include "common/base/status_matchers.h"
+#include "common/policy/chain_policy.h"
 #include "common/policy/gaussian_policy.h"
 #include "common/policy/linear_softmax_policy.h"
 
@@ -48,8 +47,7 @@ TEST(ChainPolicyTest, ProbabilitiesGradientAndBounds) {
               HasError(ErrorCode::kOutOfRange));
   EXPECT_THAT(policy->SetParams(std::vector<double>{NAN}),
               HasError(ErrorCode::kInvalidArgument));
-  EXPECT_THAT(ChainPolicy::Create(2, -0.1),
-              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(ChainPolicy::Create(2, -0.1), HasError(ErrorCode::kOutOfRange));
   EXPECT_EQ(policy->params()[0], 0.3);
 }
 
@@ -178,10 +176,115 @@ TEST(GaussianPolicyTest, RejectsOutOfRangeLogStd) {
   auto policy = RandomGaussian({});
   std::vector<double> theta(policy->params().begin(), policy->params().end());
   theta.back() = 50;
-  EXPECT_THAT(policy->SetParams(theta),
-              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(policy->SetParams(theta), HasError(ErrorCode::kOutOfRange));
   EXPECT_THAT(GaussianPolicy::Create(3, 1, {.initial_log_std = -100}),
               HasError(ErrorCode::kOutOfRange));
+}
+
+// ---- Batched methods: each override against Policy's per-sample default.
+
+// A block of n random states (and actions), stored as columns with a stride
+// larger than n, as the projections pass them.
+struct Block {
+  std::vector<double> states, actions;
+  size_t n, stride;
+  int state_dim, action_dim;
+  SampleColumns State() const { return {states.data(), n, stride, state_dim}; }
+  SampleColumns Action() const {
+    return {actions.data(), n, stride, action_dim};
+  }
+};
+
+Block RandomBlock(size_t n, int state_dim, int action_dim, int num_actions) {
+  Rng rng(4);
+  Block b{std::vector<double>((n + 3) * state_dim),
+          std::vector<double>((n + 3) * action_dim),
+          n,
+          n + 3,
+          state_dim,
+          action_dim};
+  for (double& s : b.states) s = rng.Normal();
+  for (double& a : b.actions)
+    a = num_actions > 0 ? std::floor(rng.Uniform() * num_actions)
+                        : rng.Normal();
+  return b;
+}
+
+void ExpectNear(const std::vector<double>& batched,
+                const std::vector<double>& reference, const char* what) {
+  ASSERT_EQ(batched.size(), reference.size()) << what;
+  for (size_t k = 0; k < reference.size(); ++k) {
+    EXPECT_NEAR(batched[k], reference[k],
+                1e-12 * std::max(1.0, std::abs(reference[k])))
+        << what << " " << k;
+  }
+}
+
+TEST(LinearSoftmaxPolicyTest, BlockMethodsEqualThePerSampleOnes) {
+  for (int num_actions : {2, 3}) {
+    auto policy = *LinearSoftmaxPolicy::Create(4, num_actions);
+    Rng rng(2);
+    std::vector<double> theta(policy->num_params());
+    for (double& t : theta) t = rng.Normal();
+    ASSERT_TRUE(policy->SetParams(theta).has_value());
+    const size_t n = 37;
+    const Block b = RandomBlock(n, 4, 1, num_actions);
+    std::vector<double> coefficients(n * num_actions), row_coefficients(n);
+    for (double& c : coefficients) c = rng.Normal();
+    for (double& c : row_coefficients) c = rng.Normal();
+    row_coefficients[5] = 0;
+
+    std::vector<double> log_probs(n * num_actions), reference(n * num_actions);
+    policy->AllActionLogProbsBlock(b.State(), log_probs);
+    policy->Policy::AllActionLogProbsBlock(b.State(), reference);
+    ExpectNear(log_probs, reference, "log pi");
+
+    std::vector<double> grad(policy->num_params(), 0.5), grad_reference = grad;
+    policy->AccumulateScoreBlock(b.State(), log_probs, coefficients, grad);
+    policy->Policy::AccumulateScoreBlock(b.State(), reference, coefficients,
+                                         grad_reference);
+    ExpectNear(grad, grad_reference, "mixture score");
+
+    std::vector<double> rows(n * policy->num_params()),
+        rows_reference(rows.size());
+    policy->ScoreRowsBlock(b.State(), log_probs, coefficients, rows);
+    policy->Policy::ScoreRowsBlock(b.State(), reference, coefficients,
+                                   rows_reference);
+    ExpectNear(rows, rows_reference, "score rows");
+
+    std::vector<double> chosen(n), chosen_reference(n);
+    grad.assign(policy->num_params(), 0.0);
+    grad_reference = grad;
+    policy->LogProbGradientBlock(b.State(), b.Action(), row_coefficients,
+                                 chosen, grad);
+    policy->Policy::LogProbGradientBlock(b.State(), b.Action(),
+                                         row_coefficients, chosen_reference,
+                                         grad_reference);
+    ExpectNear(chosen, chosen_reference, "log pi of the taken action");
+    ExpectNear(grad, grad_reference, "score of the taken action");
+  }
+}
+
+TEST(GaussianPolicyTest, BlockGradientEqualsThePerSampleOne) {
+  auto policy = *GaussianPolicy::Create(5, 2,
+                                        {.hidden_widths = {8},
+                                         .initial_log_std = -0.3,
+                                         .initial_weight_scale = 1.0,
+                                         .init_seed = 3});
+  const size_t n = 29;
+  const Block b = RandomBlock(n, 5, 2, 0);
+  Rng rng(6);
+  std::vector<double> coefficients(n);
+  for (double& c : coefficients) c = rng.Normal();
+  coefficients[3] = 0;
+  std::vector<double> log_probs(n), reference(n),
+      grad(policy->num_params(), 0.25), grad_reference = grad;
+  policy->LogProbGradientBlock(b.State(), b.Action(), coefficients, log_probs,
+                               grad);
+  policy->Policy::LogProbGradientBlock(b.State(), b.Action(), coefficients,
+                                       reference, grad_reference);
+  ExpectNear(log_probs, reference, "log pi");
+  ExpectNear(grad, grad_reference, "score");
 }
 
 }  // namespace

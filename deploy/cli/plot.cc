@@ -52,6 +52,7 @@ constexpr Label kLabels[] = {
     {"collection_s", "collection time per iteration (s)"},
     {"optimisation_s", "optimisation time per iteration (s)"},
     {"projection_s", "projection time per iteration (s)"},
+    {"projection_evaluations", "objective evaluations per projection"},
     {"publication_s", "publication time per iteration (s)"},
     {"wall_s", "wall time per iteration (s)"},
     {"ingest_per_second", "learner ingest while collecting (transitions/s)"},

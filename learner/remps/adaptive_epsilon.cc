@@ -19,8 +19,7 @@ Status ValidateAdaptiveEpsilon(const AdaptiveEpsilonOptions& o) {
                                 std::to_string(value));
   };
   if (!(Finite(o.min) && o.min > 0)) return bad("min", "> 0", o.min);
-  if (!(Finite(o.max) && o.max >= o.min))
-    return bad("max", ">= min", o.max);
+  if (!(Finite(o.max) && o.max >= o.min)) return bad("max", ">= min", o.max);
   if (!(o.shrink > 0 && o.shrink < 1))
     return bad("shrink", "in (0, 1)", o.shrink);
   if (!(Finite(o.grow) && o.grow > 1)) return bad("grow", "> 1", o.grow);

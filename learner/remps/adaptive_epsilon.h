@@ -5,7 +5,8 @@
 //   predicted_k = promise_k − r̄_k       (the promised mean reward per
 //                                        transition, minus the sampled one)
 //   realised_k  = r̄_{k+1} − r̄_k         (the next iteration's sampled mean
-//                                        reward per transition, minus this one's)
+//                                        reward per transition, minus this
+//                                        one's)
 //   ρ = realised_k / predicted_k
 //
 // The promise is the dual's primal (the expected reward under the reweighted

@@ -14,8 +14,7 @@ constexpr AdaptiveEpsilonOptions kOptions{.min = 1e-3,
 
 // One step that promised `predicted` over a mean reward of 1 and delivered
 // `realised`; the bound the next step gets.
-double AfterOneStep(AdaptiveEpsilon& bound, double predicted,
-                    double realised) {
+double AfterOneStep(AdaptiveEpsilon& bound, double predicted, double realised) {
   bound.Before(1.0);
   bound.After(1.0 + predicted, 1.0);
   return bound.Before(1.0 + realised);

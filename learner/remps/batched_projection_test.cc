@@ -230,6 +230,74 @@ TEST(BatchedProjectionTest, RacingTermsEqualThePerSampleOnes) {
   ExpectBatchedEqualsPerSample(input, ProjectionTerm::kModel, other_omega);
 }
 
+// Eigen splits a vectorised reduction between vector and scalar code by where
+// its data starts, so buffers whose alignment followed the heap would round
+// differently from one run to the next. Evaluating again with the heap in
+// other states must give the same bits: a resumed or distributed run repeats
+// an in-process one exactly.
+TEST(BatchedProjectionTest, ARacingPolicyGradientRepeatsBitForBit) {
+  auto track = LoadTrack("technical");
+  ASSERT_TRUE(track.has_value()) << track.error().message();
+  auto env = *RacingCmdp::Create(
+      std::make_shared<const Track>(std::move(*track)), RacingParams{});
+  const std::vector<double> omega(kRacingSetupDim, 0.5);
+  ASSERT_TRUE(env->Configure(omega).has_value());
+  const auto policy = *GaussianPolicy::Create(kRacingStateDim, kRacingActionDim,
+                                              {.hidden_widths = {32},
+                                               .initial_log_std = -0.5,
+                                               .initial_weight_scale = 1.0,
+                                               .init_seed = 1});
+  const TransitionBatch batch = Collect(*env, *policy, 3'000, 3);
+  const auto samples = *WeightedSamples::Create(batch, UnevenWeights(3'000));
+  const EnvSpec spec = env->spec();
+  const ProjectionInput input{.samples = &samples,
+                              .policy = policy.get(),
+                              .omega = omega,
+                              .spec = &spec};
+  const std::vector<double> theta(policy->params().begin(),
+                                  policy->params().end());
+  std::vector<Evaluated> results;
+  std::vector<std::unique_ptr<char[]>> shifts;
+  for (int repeat = 0; repeat < 8; ++repeat) {
+    shifts.emplace_back(new char[8 + 8 * repeat]);  // moves later buffers
+    results.push_back(
+        Evaluate(input, Evaluation::kBatched, ProjectionTerm::kPolicy, theta));
+  }
+  for (size_t k = 1; k < results.size(); ++k) {
+    EXPECT_EQ(results[k].loss, results[0].loss) << "repeat " << k;
+    EXPECT_EQ(results[k].grad, results[0].grad) << "repeat " << k;
+  }
+}
+
+TEST(BatchedProjectionTest, CartPoleKernelGradientsRepeatBitForBit) {
+  CartPoleSamples f;
+  const auto exact = *CartPoleTransitionModel::Create({});
+  const GaussianMlpModel learned =
+      RandomModel({.state_dim = 4,
+                   .action_dim = 1,
+                   .configuration_dim = 1,
+                   .input = model::MODEL_INPUT_STATE_FORCE,
+                   .hidden = {16}},
+                  3);
+  const EnvSpec spec = f.env->spec();
+  const std::vector<double> z = Concat(kOtherTheta, std::vector{6.5});
+  for (const TransitionModel* model :
+       {static_cast<const TransitionModel*>(&exact),
+        static_cast<const TransitionModel*>(&learned)}) {
+    std::vector<Evaluated> results;
+    std::vector<std::unique_ptr<char[]>> shifts;
+    for (int repeat = 0; repeat < 8; ++repeat) {
+      shifts.emplace_back(new char[8 + 8 * repeat]);
+      results.push_back(Evaluate(f.Input(*model, spec), Evaluation::kBatched,
+                                 ProjectionTerm::kStateKernel, z));
+    }
+    for (size_t k = 1; k < results.size(); ++k) {
+      EXPECT_EQ(results[k].loss, results[0].loss) << "repeat " << k;
+      EXPECT_EQ(results[k].grad, results[0].grad) << "repeat " << k;
+    }
+  }
+}
+
 TEST(BatchedProjectionTest,
      AStateKernelProjectionLandsWhereThePerSampleOneDoes) {
   CartPoleSamples f;

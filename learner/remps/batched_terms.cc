@@ -114,6 +114,68 @@ void KernelBlock(const WeightedSamples& samples,
                               accumulator.first(nt));
 }
 
+void KernelGradientRows(const WeightedSamples& samples,
+                        const PreparedTransitions& model, const Policy& policy,
+                        int num_actions, BlockRange block,
+                        std::span<const double> omega, BlockWorkspace& w,
+                        Eigen::MatrixXd& kernel, Eigen::MatrixXd& joint) {
+  const size_t n = block.n;
+  const size_t dw = omega.size(), na = static_cast<size_t>(num_actions);
+  const Eigen::Index rows = static_cast<Eigen::Index>(n);
+  const int nt = policy.num_params();
+  const SampleColumns states = samples.StateColumns(block.first, n);
+  // ℓ and the responsibilities with unit coefficients (KernelBlock's first
+  // half).
+  AlignedVector ones(n, 1.0), values(n);
+  const std::span<double> log_pi(w.log_pi.data(), na * n);
+  policy.AllActionLogProbsBlock(states, log_pi);
+  for (size_t a = 0; a < na; ++a) {
+    const SampleColumns action{w.actions.data() + a * kProjectionBlockSize, n,
+                               n, 1};
+    model.LogDensityGradientBlock(block.first, action, omega,
+                                  {w.log_p.data() + a * n, n},
+                                  {w.grad_omega.data() + a * dw * n, dw * n});
+  }
+  ColumnsMap t(w.log_p.data(), rows, na);
+  t += ColumnsMap(w.log_pi.data(), rows, na);
+  ColumnsMap rho(w.responsibility.data(), rows, na);
+  const ConstArrayMap c(ones.data(), rows);
+  if (na == 2) {
+    PairSoftmax({w.log_p.data(), n}, {w.log_p.data() + n, n}, values,
+                {w.responsibility.data(), n}, {w.responsibility.data() + n, n});
+  } else {
+    GeneralKernelSoftmax(t, c, values, rho);
+  }
+  kernel.resize(rows, nt + static_cast<Eigen::Index>(dw));
+  joint.resize(rows, nt + static_cast<Eigen::Index>(dw));
+  policy.ScoreRowsBlock(states, log_pi, {w.responsibility.data(), na * n},
+                        {kernel.data(), n * nt});
+  // The taken action's one-hot coefficients, and its model gradient.
+  const SampleColumns taken = samples.ActionColumns(block.first, n);
+  AlignedVector one_hot(na * n, 0.0);
+  for (size_t j = 0; j < n; ++j)
+    one_hot[static_cast<size_t>(taken(j, 0)) * n + j] = 1.0;
+  policy.ScoreRowsBlock(states, log_pi, one_hot, {joint.data(), n * nt});
+  for (size_t j = 0; j < n; ++j) {
+    if (!std::isfinite(values[j]))
+      kernel.row(static_cast<Eigen::Index>(j)).setZero();
+  }
+  for (size_t k = 0; k < dw; ++k) {
+    auto kernel_column = kernel.col(nt + static_cast<Eigen::Index>(k)).array();
+    kernel_column.setZero();
+    for (size_t a = 0; a < na; ++a) {
+      kernel_column +=
+          rho.col(a) *
+          ConstArrayMap(w.grad_omega.data() + a * dw * n + k * n, rows);
+    }
+    for (size_t j = 0; j < n; ++j) {
+      const size_t a = static_cast<size_t>(taken(j, 0));
+      joint(static_cast<Eigen::Index>(j), nt + static_cast<Eigen::Index>(k)) =
+          w.grad_omega[a * dw * n + k * n + j];
+    }
+  }
+}
+
 void PolicyBlock(const WeightedSamples& samples, const Policy& policy,
                  BlockRange block, std::span<const double> coefficients,
                  std::span<double> values, std::span<double> accumulator) {

@@ -18,6 +18,7 @@
 #ifndef REMPS_LEARNER_REMPS_BATCHED_TERMS_H_
 #define REMPS_LEARNER_REMPS_BATCHED_TERMS_H_
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -28,16 +29,18 @@
 
 namespace remps {
 
-// Samples per block: the buffers of one block stay in the L1/L2 cache.
-inline constexpr size_t kProjectionBlockSize = 256;
+// Samples per block: large enough that the MLPs' matrix products amortise
+// their packing (2048 ran the racing projection 2.1× faster than 256), small
+// enough that a block's buffers stay in the L2 cache.
+inline constexpr size_t kProjectionBlockSize = 2048;
 
 // Scratch of one thread's blocks.
 struct BlockWorkspace {
-  std::vector<double> log_pi;          // num_actions × block (action-major)
-  std::vector<double> log_p;           // num_actions × block
-  std::vector<double> grad_omega;      // num_actions × dω × block
-  std::vector<double> actions;         // num_actions × block: action a
-  std::vector<double> responsibility;  // num_actions × block
+  AlignedVector log_pi;          // num_actions × block (action-major)
+  AlignedVector log_p;           // num_actions × block
+  AlignedVector grad_omega;      // num_actions × dω × block
+  AlignedVector actions;         // num_actions × block: action a
+  AlignedVector responsibility;  // num_actions × block
 };
 
 BlockWorkspace MakeBlockWorkspace(int num_actions, int num_omega);
@@ -52,6 +55,17 @@ void KernelBlock(const WeightedSamples& samples,
                  std::span<const double> omega,
                  std::span<const double> coefficients, BlockWorkspace& w,
                  std::span<double> values, std::span<double> accumulator);
+
+// Per-sample gradients of one block, for the identifiability test's
+// information matrices: row j of `kernel` (n × (θ, ω)) is ∇ℓ_j of the kernel
+// term, row j of `joint` is (∇θ log π(a_j|s_j), ∇ω log P(s'_j|s_j, a_j)).
+// A kernel term that is not finite has a zero row, as in the per-sample
+// terms.
+void KernelGradientRows(const WeightedSamples& samples,
+                        const PreparedTransitions& model, const Policy& policy,
+                        int num_actions, BlockRange block,
+                        std::span<const double> omega, BlockWorkspace& w,
+                        Eigen::MatrixXd& kernel, Eigen::MatrixXd& joint);
 
 void PolicyBlock(const WeightedSamples& samples, const Policy& policy,
                  BlockRange block, std::span<const double> coefficients,

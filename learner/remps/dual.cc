@@ -62,7 +62,7 @@ double ScaledDual(const Problem& p, double u, std::vector<double>& q,
 }
 
 void FillDualStats(std::span<const double> rewards,
-                     std::span<const double> log_base, DualSolution& s) {
+                   std::span<const double> log_base, DualSolution& s) {
   s.primal = s.baseline_mean = s.kl = 0;
   double sum_sq = 0;
   for (size_t i = 0; i < rewards.size(); ++i) {
@@ -118,8 +118,8 @@ Status ValidateInput(std::span<const double> rewards,
 std::vector<double> LogBase(size_t n, std::span<const double> base) {
   std::vector<double> log_base(n);
   for (size_t i = 0; i < n; ++i) {
-    log_base[i] = base.empty() ? -std::log(static_cast<double>(n))
-                               : std::log(base[i]);
+    log_base[i] =
+        base.empty() ? -std::log(static_cast<double>(n)) : std::log(base[i]);
   }
   return log_base;
 }
@@ -235,8 +235,8 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
   }
   const double max_reachable_kl = -std::log(best_mass);
   if (options.epsilon >= max_reachable_kl && options.regularisation == 0) {
-    return GreedySolution(rewards, log_base, r_max, best_mass,
-                          max_reachable_kl, std::move(solution));
+    return GreedySolution(rewards, log_base, r_max, best_mass, max_reachable_kl,
+                          std::move(solution));
   }
   const Problem problem{scaled, log_base, options.epsilon, range,
                         options.regularisation};

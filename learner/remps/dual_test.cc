@@ -1,7 +1,5 @@
 #include "learner/remps/dual.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <vector>
 
 #include "common/base/random.h"
+#include "common/base/status_matchers.h"
 
 namespace remps {
 namespace {
@@ -122,8 +121,7 @@ TEST(DualTest, RegularisationMovesEtaTowardOne) {
 
 TEST(DualTest, BadInputIsAnError) {
   const std::vector<double> r = {1, 2, 3};
-  EXPECT_THAT(SolveDual({}, {}, {}),
-              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(SolveDual({}, {}, {}), HasError(ErrorCode::kInvalidArgument));
   EXPECT_THAT(SolveDual(r, {}, {.epsilon = 0}),
               HasError(ErrorCode::kInvalidArgument));
   EXPECT_THAT(SolveDual(r, {}, {.epsilon = NAN}),

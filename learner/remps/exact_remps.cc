@@ -2,8 +2,8 @@
 
 #include <chrono>
 
-#include "learner/remps/dual.h"
 #include "learner/algorithm/finite_tools.h"
+#include "learner/remps/dual.h"
 #include "learner/remps/projection.h"
 #include "learner/remps/remps_algorithm.h"
 #include "learner/remps/sample_set.h"
@@ -57,7 +57,8 @@ Result<IterationResult> ExactRempsAlgorithm::Step(
                             .count();
   result.theta = projected.theta;
   result.omega = projected.omega;
-  result.description = "dual: " + dual.description + "; projection: " + projected.description;
+  result.description =
+      "dual: " + dual.description + "; projection: " + projected.description;
   return result;
 }
 

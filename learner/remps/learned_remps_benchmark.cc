@@ -13,6 +13,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -24,6 +25,8 @@
 #include "common/racing/racing_cmdp.h"
 #include "common/record/recorded_dataset.h"
 #include "common/rollout/rollout.h"
+#include "learner/remps/dual.h"
+#include "learner/remps/projection.h"
 #include "learner/remps/remps_algorithm.h"
 
 namespace remps {
@@ -124,6 +127,62 @@ void BM_RacingLearnedRempsIteration(benchmark::State& state) {
   RunIterations(state, remps, batch, {theta.begin(), theta.end()}, omega);
 }
 BENCHMARK(BM_RacingLearnedRempsIteration)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The racing policy projection alone, stopped after at most N evaluations of
+// L-BFGS: what the cap costs in the objective (the weighted mean
+// log-likelihood it reaches) and how far θ stops from where 1000 evaluations
+// take it.
+void BM_RacingPolicyProjectionCap(benchmark::State& state) {
+  auto track = LoadTrack("technical");
+  REMPS_CHECK(track.has_value());
+  auto env = *RacingCmdp::Create(
+      std::make_shared<const Track>(std::move(*track)), RacingParams{});
+  const auto policy = *GaussianPolicy::Create(kRacingStateDim, kRacingActionDim,
+                                              {.hidden_widths = {32},
+                                               .initial_log_std = -0.5,
+                                               .initial_weight_scale = 1.0,
+                                               .init_seed = 1});
+  const std::vector<double> omega(kRacingSetupDim, 0.5);
+  REMPS_CHECK(env->Configure(omega).has_value());
+  const TransitionBatch batch =
+      Collect(*env, *policy, kRacingStateDim, kRacingActionDim, 20'000, 1);
+  std::vector<double> rewards(batch.size());
+  for (size_t i = 0; i < batch.size(); ++i) rewards[i] = batch.reward(i);
+  const auto dual = SolveDual(rewards, {}, {.epsilon = 0.01});
+  REMPS_CHECK(dual.has_value());
+  const auto samples = *WeightedSamples::Create(batch, dual->weights);
+  const EnvSpec spec = env->spec();
+  ProjectionInput input{.samples = &samples,
+                        .policy = policy.get(),
+                        .omega = omega,
+                        .spec = &spec,
+                        .max_evaluations = 1000};
+  const auto reference = ProjectPolicyOnly(input);
+  REMPS_CHECK(reference.has_value());
+  input.max_evaluations = static_cast<int>(state.range(0));
+  Result<ProjectionResult> result;
+  for (auto _ : state) {
+    result = ProjectPolicyOnly(input);
+    REMPS_CHECK(result.has_value());
+  }
+  double distance = 0, size = 0;
+  for (size_t k = 0; k < result->theta.size(); ++k) {
+    distance += std::pow(result->theta[k] - reference->theta[k], 2);
+    size += std::pow(reference->theta[k] - policy->params()[k], 2);
+  }
+  state.counters["evaluations"] = result->evaluations;
+  state.counters["objective"] = result->final_objective;
+  state.counters["objective_1000"] = reference->final_objective;
+  state.counters["step_left"] = std::sqrt(distance / size);
+}
+BENCHMARK(BM_RacingPolicyProjectionCap)
+    ->ArgName("max_evaluations")
+    ->Arg(25)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -172,9 +172,14 @@ struct Terms {
   BlockTerm block;
 };
 
+// One thread's share of the loss and its gradient. The gradient is aligned
+// storage: the policies and models add matrix reductions into it, and Eigen
+// splits those between vector and scalar code by the destination's
+// alignment, so a heap-dependent alignment would change the sums' rounding
+// from one run to the next.
 struct Partial {
   double loss = 0;
-  std::vector<double> grad;
+  AlignedVector grad;
 };
 
 Partial PerSampleLoss(const ProjectionInput& in, const Layout& layout,
@@ -183,7 +188,7 @@ Partial PerSampleLoss(const ProjectionInput& in, const Layout& layout,
                       std::span<const double> omega, size_t begin, size_t end) {
   Workspace w = MakeWorkspace(in, num_actions, layout);
   if (!theta.empty()) REMPS_CHECK(w.policy->SetParams(theta).has_value());
-  Partial partial{0, std::vector<double>(layout.size(), 0.0)};
+  Partial partial{0, AlignedVector(layout.size(), 0.0)};
   for (size_t i = begin; i < end; ++i) {
     const double weight = in.samples->weight(i);
     if (weight == 0) continue;
@@ -199,9 +204,9 @@ Partial BlockedLoss(const ProjectionInput& in, const Layout& layout,
   std::unique_ptr<Policy> policy = in.policy->Clone();
   if (!theta.empty()) REMPS_CHECK(policy->SetParams(theta).has_value());
   BlockWorkspace w = MakeBlockWorkspace(num_actions, layout.num_omega);
-  std::vector<double> coefficients(kProjectionBlockSize),
+  AlignedVector coefficients(kProjectionBlockSize),
       values(kProjectionBlockSize);
-  Partial partial{0, std::vector<double>(layout.size(), 0.0)};
+  Partial partial{0, AlignedVector(layout.size(), 0.0)};
   for (size_t first = begin; first < end; first += kProjectionBlockSize) {
     const size_t n = std::min(kProjectionBlockSize, end - first);
     for (size_t j = 0; j < n; ++j)
@@ -423,33 +428,71 @@ Result<std::vector<double>> CheckKernelIdentifiable(
     Eigen::MatrixXd kernel, joint;
   };
   std::vector<Partial> partials(std::max(1, in.num_threads));
-  ParallelFor(
-      static_cast<int>(partials.size()), s.size(),
-      [&](size_t chunk, size_t begin, size_t end) {
-        Workspace w = MakeWorkspace(in, num_actions, layout);
-        REMPS_CHECK(w.policy->SetParams(theta).has_value());
-        Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(p, p), joint = kernel;
-        Eigen::VectorXd g_kernel(p), g_joint(p);
-        for (size_t i = begin; i < end; ++i) {
-          if (s.weight(i) == 0) continue;
-          g_kernel.setZero();
-          g_joint.setZero();
-          KernelTerm(s, model, num_actions, w, i, omega, 1.0,
-                     std::span<double>(g_kernel.data(), p));
-          PolicyTerm(s, w, i, 1.0,
-                     std::span<double>(g_joint.data(), layout.num_theta));
-          ModelTerm(s, model, i, omega, 1.0,
-                    std::span<double>(g_joint.data() + layout.num_theta,
-                                      layout.num_omega),
-                    w);
-          if (!g_kernel.allFinite() || !g_joint.allFinite()) continue;
-          kernel.selfadjointView<Eigen::Lower>().rankUpdate(g_kernel,
-                                                            s.weight(i));
-          joint.selfadjointView<Eigen::Lower>().rankUpdate(g_joint,
-                                                           s.weight(i));
+  // Batched: the information is Gᵀ W G over blocks of per-sample gradient
+  // rows G, a symmetric rank-n update.
+  const auto blocked = [&](size_t chunk, size_t begin, size_t end) {
+    std::unique_ptr<Policy> policy = in.policy->Clone();
+    REMPS_CHECK(policy->SetParams(theta).has_value());
+    BlockWorkspace w = MakeBlockWorkspace(num_actions, layout.num_omega);
+    Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(p, p), joint = kernel;
+    Eigen::MatrixXd g_kernel, g_joint;
+    for (size_t first = begin; first < end; first += kProjectionBlockSize) {
+      const size_t n = std::min(kProjectionBlockSize, end - first);
+      KernelGradientRows(s, model, *policy, num_actions, {first, n}, omega, w,
+                         g_kernel, g_joint);
+      for (size_t j = 0; j < n; ++j) {
+        const Eigen::Index row = static_cast<Eigen::Index>(j);
+        const double weight = s.weight(first + j);
+        // As the per-sample test: samples of weight 0 or with a non-finite
+        // gradient count for nothing.
+        const double root = weight > 0 && g_kernel.row(row).allFinite() &&
+                                    g_joint.row(row).allFinite()
+                                ? std::sqrt(weight)
+                                : 0.0;
+        if (root == 0) {
+          g_kernel.row(row).setZero();
+          g_joint.row(row).setZero();
+        } else {
+          g_kernel.row(row) *= root;
+          g_joint.row(row) *= root;
         }
-        partials[chunk] = {std::move(kernel), std::move(joint)};
-      });
+      }
+      kernel.selfadjointView<Eigen::Lower>().rankUpdate(g_kernel.transpose());
+      joint.selfadjointView<Eigen::Lower>().rankUpdate(g_joint.transpose());
+    }
+    partials[chunk] = {std::move(kernel), std::move(joint)};
+  };
+  if (in.evaluation == Evaluation::kBatched) {
+    ParallelFor(static_cast<int>(partials.size()), s.size(), blocked);
+  } else {
+    ParallelFor(
+        static_cast<int>(partials.size()), s.size(),
+        [&](size_t chunk, size_t begin, size_t end) {
+          Workspace w = MakeWorkspace(in, num_actions, layout);
+          REMPS_CHECK(w.policy->SetParams(theta).has_value());
+          Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(p, p), joint = kernel;
+          Eigen::VectorXd g_kernel(p), g_joint(p);
+          for (size_t i = begin; i < end; ++i) {
+            if (s.weight(i) == 0) continue;
+            g_kernel.setZero();
+            g_joint.setZero();
+            KernelTerm(s, model, num_actions, w, i, omega, 1.0,
+                       std::span<double>(g_kernel.data(), p));
+            PolicyTerm(s, w, i, 1.0,
+                       std::span<double>(g_joint.data(), layout.num_theta));
+            ModelTerm(s, model, i, omega, 1.0,
+                      std::span<double>(g_joint.data() + layout.num_theta,
+                                        layout.num_omega),
+                      w);
+            if (!g_kernel.allFinite() || !g_joint.allFinite()) continue;
+            kernel.selfadjointView<Eigen::Lower>().rankUpdate(g_kernel,
+                                                              s.weight(i));
+            joint.selfadjointView<Eigen::Lower>().rankUpdate(g_joint,
+                                                             s.weight(i));
+          }
+          partials[chunk] = {std::move(kernel), std::move(joint)};
+        });
+  }
   Eigen::MatrixXd kernel = Eigen::MatrixXd::Zero(p, p), joint = kernel;
   for (const Partial& partial : partials) {
     kernel += partial.kernel;

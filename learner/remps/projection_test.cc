@@ -1,12 +1,11 @@
 #include "learner/remps/projection.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
+#include "common/base/status_matchers.h"
 #include "common/cmdp/cartpole.h"
 #include "common/cmdp/chain.h"
 #include "common/model/cartpole_model.h"
@@ -260,7 +259,8 @@ TEST(ProjectionTest, BadInputIsAnError) {
               HasError(ErrorCode::kInvalidArgument));
   EXPECT_THAT(WeightedSamples::Create(f.batch, std::vector<double>(3, 1.0)),
               HasError(ErrorCode::kInvalidArgument));
-  EXPECT_THAT(WeightedSamples::Create(f.batch, std::vector<double>(f.batch.size(), 0.0)),
+  EXPECT_THAT(WeightedSamples::Create(f.batch,
+                                      std::vector<double>(f.batch.size(), 0.0)),
               HasError(ErrorCode::kInvalidArgument));
   const auto samples = *WeightedSamples::Create(f.batch, f.uniform);
   ProjectionInput input{.samples = &samples,
@@ -271,8 +271,7 @@ TEST(ProjectionTest, BadInputIsAnError) {
   EXPECT_FALSE(ProjectDisjoint(input).has_value());  // ω outside [0, 1]
   input.omega = {0.5};
   input.num_threads = 0;
-  EXPECT_THAT(ProjectDisjoint(input),
-              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(ProjectDisjoint(input), HasError(ErrorCode::kInvalidArgument));
   CartPoleFixture c;
   input.spec = &c.env->spec();
   EXPECT_FALSE(

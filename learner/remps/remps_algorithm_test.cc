@@ -1,12 +1,11 @@
 #include "learner/remps/remps_algorithm.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
+#include "common/base/status_matchers.h"
 #include "common/cmdp/chain.h"
 #include "common/model/chain_model.h"
 #include "common/policy/chain_policy.h"
@@ -79,8 +78,9 @@ TEST(RempsAlgorithmTest, DegenerateOrNonFiniteInputIsAnError) {
   EXPECT_NE(result.error().message().find("not finite"), std::string::npos);
   const std::vector<double> bad_theta{1.5};
   const TransitionBatch batch = ChainBatch(100);
-  EXPECT_THAT(remps.Step({.samples = &batch, .theta = bad_theta, .omega = omega}),
-              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(
+      remps.Step({.samples = &batch, .theta = bad_theta, .omega = omega}),
+      HasError(ErrorCode::kOutOfRange));
 }
 
 }  // namespace

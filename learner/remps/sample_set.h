@@ -60,8 +60,8 @@ class WeightedSamples {
 
  private:
   int state_dim_ = 0, action_dim_ = 0;
-  std::vector<double> states_, actions_, next_states_, weights_;
-  std::vector<double> state_columns_, action_columns_;
+  AlignedVector states_, actions_, next_states_, weights_;
+  AlignedVector state_columns_, action_columns_;
 };
 
 }  // namespace remps

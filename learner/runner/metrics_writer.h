@@ -34,6 +34,7 @@ struct MetricsRow {
   double primal = NAN, eta = NAN, kl = NAN, ess = NAN;
   std::vector<double> theta, omega;
   double collection_s = 0, optimisation_s = 0, projection_s = 0, wall_s = 0;
+  int projection_evaluations = 0;  // status.csv only
 };
 
 // Theta columns are listed one by one up to this many parameters.

@@ -337,6 +337,7 @@ Status ExperimentRun::RunIteration(uint64_t k) {
   row.ess = step->ess;
   row.optimisation_s = step->optimisation_s;
   row.projection_s = step->projection_s;
+  row.projection_evaluations = step->projection_evaluations;
   row.wall_s = Since(iteration_start);
   REMPS_RETURN_IF_ERROR(RecordIteration(row, stats));
   if (refit_) REMPS_RETURN_IF_ERROR(refit_->AddIteration(k, omega_, *batch_));
@@ -371,18 +372,20 @@ Result<SampleStats> ExperimentRun::CollectSamples(uint64_t k, MetricsRow& row) {
 Status ExperimentRun::RecordIteration(const MetricsRow& row,
                                       const SampleStats& stats) {
   REMPS_RETURN_IF_ERROR(metrics_->Write(row));
-  const IterationStats times{.iteration = row.iteration,
-                             .collection_s = row.collection_s,
-                             .optimisation_s = row.optimisation_s,
-                             .projection_s = row.projection_s,
-                             .wall_s = row.wall_s,
-                             .return_mean = row.return_mean,
-                             .reward_mean = row.reward_mean,
-                             .j_exact = row.j_exact.value_or(NAN),
-                             .eta = row.eta,
-                             .kl = row.kl,
-                             .ess = row.ess,
-                             .primal = row.primal};
+  const IterationStats times{
+      .iteration = row.iteration,
+      .collection_s = row.collection_s,
+      .optimisation_s = row.optimisation_s,
+      .projection_s = row.projection_s,
+      .wall_s = row.wall_s,
+      .projection_evaluations = row.projection_evaluations,
+      .return_mean = row.return_mean,
+      .reward_mean = row.reward_mean,
+      .j_exact = row.j_exact.value_or(NAN),
+      .eta = row.eta,
+      .kl = row.kl,
+      .ess = row.ess,
+      .primal = row.primal};
   if (stats.transport) {
     if (!transport_log_) {
       REMPS_ASSIGN_OR_RETURN(

@@ -7,7 +7,8 @@ namespace {
 
 constexpr char kStatusHeader[] =
     "iteration,collection_s,optimisation_s,projection_s,publication_s,wall_s,"
-    "ingest_per_second,live_actors,late_batches,rejected_batches";
+    "ingest_per_second,live_actors,late_batches,rejected_batches,"
+    "projection_evaluations";
 constexpr char kActorsHeader[] =
     "iteration,actor_id,live,transitions,episodes,transitions_per_second,"
     "idle_share,policy_version,configuration_version,last_seen_s";
@@ -23,8 +24,8 @@ Result<std::ofstream> OpenCsv(const std::filesystem::path& path,
 
 }  // namespace
 
-Result<TransportStatsWriter> TransportStatsWriter::Open(const std::filesystem::path& run_dir,
-                                        bool append) {
+Result<TransportStatsWriter> TransportStatsWriter::Open(
+    const std::filesystem::path& run_dir, bool append) {
   REMPS_ASSIGN_OR_RETURN(std::ofstream status, OpenCsv(run_dir / "status.csv",
                                                        kStatusHeader, append));
   REMPS_ASSIGN_OR_RETURN(std::ofstream actors, OpenCsv(run_dir / "actors.csv",
@@ -32,12 +33,13 @@ Result<TransportStatsWriter> TransportStatsWriter::Open(const std::filesystem::p
   return TransportStatsWriter(std::move(status), std::move(actors));
 }
 
-Status TransportStatsWriter::Write(const IterationStats& t, const TransportStats& f) {
+Status TransportStatsWriter::Write(const IterationStats& t,
+                                   const TransportStats& f) {
   status_ << fmt::format(
-                 "{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.0f},{},{},{}\n",
+                 "{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.0f},{},{},{},{}\n",
                  t.iteration, t.collection_s, t.optimisation_s, t.projection_s,
                  f.publication_s, t.wall_s, f.ingest_per_second, f.live_actors,
-                 f.late_batches, f.rejected_batches)
+                 f.late_batches, f.rejected_batches, t.projection_evaluations)
           << std::flush;
   for (const ActorStats& a : f.actors) {
     actors_ << fmt::format(

@@ -2,7 +2,7 @@
 // run directory next to metrics.csv (flushed row by row):
 //   status.csv  iteration, collection_s, optimisation_s, projection_s,
 //               publication_s, wall_s, ingest_per_second, live_actors,
-//               late_batches, rejected_batches
+//               late_batches, rejected_batches, projection_evaluations
 //   actors.csv  iteration, actor_id, live, transitions, episodes,
 //               transitions_per_second, idle_share, policy_version,
 //               configuration_version, last_seen_s
@@ -24,7 +24,7 @@ class TransportStatsWriter {
  public:
   // Creates (or, with `append`, continues) both files in `run_dir`.
   static Result<TransportStatsWriter> Open(const std::filesystem::path& run_dir,
-                                   bool append);
+                                           bool append);
 
   Status Write(const IterationStats& times, const TransportStats& stats);
 

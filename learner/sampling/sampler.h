@@ -67,6 +67,7 @@ struct SampleStats {
 struct IterationStats {
   uint64_t iteration = 0;
   double collection_s = 0, optimisation_s = 0, projection_s = 0, wall_s = 0;
+  int projection_evaluations = 0;  // of the projection's objective
   // The learning curve (metrics.csv's figures; NaN where not known).
   double return_mean = NAN, reward_mean = NAN, j_exact = NAN, eta = NAN,
          kl = NAN, ess = NAN, primal = NAN;
