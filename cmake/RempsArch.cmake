@@ -1,12 +1,13 @@
 # The instruction set the build targets (REMPS_ARCH, a -march value).
 #
-# "host", the default, picks x86-64-v3 (AVX2 and FMA) where the building machine
-# runs it and the x86-64 baseline elsewhere. The projections' batched arithmetic
-# is bound by exp and log, which Eigen vectorises 3.3× faster with AVX2 and FMA
-# than with the baseline's SSE2 (docs/performance.md). A build for other
+# "host", the default, picks the highest of x86-64-v4 (AVX-512), x86-64-v3 (AVX2
+# and FMA) and the x86-64 baseline that the building machine runs. The
+# projections' batched arithmetic is bound by exp and log, which Eigen
+# vectorises 3.3× faster with AVX2 and FMA than with the baseline's SSE2, and
+# twice as fast again with AVX-512 (docs/performance.md). A build for other
 # machines (a package) names the oldest one it must run on:
 #   cmake -DREMPS_ARCH=x86-64 …     every x86-64 CPU
-#   cmake -DREMPS_ARCH=x86-64-v3 …  Haswell (2013) and later
+#   cmake -DREMPS_ARCH=x86-64-v3 …  Haswell (2013), Zen (2017) and later
 # Results differ between instruction sets in the last bits (FMA rounds once),
 # not otherwise.
 
@@ -14,17 +15,31 @@ include_guard(GLOBAL)
 include(CheckCXXSourceRuns)
 
 set(REMPS_ARCH "host" CACHE STRING
-    "-march for the build: host (x86-64-v3 where the build machine has it), or a -march value")
+    "-march for the build: host (the build machine's x86-64 level), or a -march value")
 
-if(REMPS_ARCH STREQUAL "host")
-  set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
-  check_cxx_source_runs([=[
+# Runs a program built for -march=${level} that checks the CPU for ${features}
+# (a list of __builtin_cpu_supports names); sets ${result}.
+function(remps_host_runs level features result)
+  set(checks "")
+  foreach(feature ${features})
+    string(APPEND checks " && __builtin_cpu_supports(\"${feature}\")")
+  endforeach()
+  set(CMAKE_REQUIRED_FLAGS "-march=${level}")
+  check_cxx_source_runs("
     int main() {
       __builtin_cpu_init();
-      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? 0 : 1;
-    }]=] REMPS_HOST_HAS_X86_64_V3)
-  unset(CMAKE_REQUIRED_FLAGS)
-  if(REMPS_HOST_HAS_X86_64_V3)
+      return (1 ${checks}) ? 0 : 1;
+    }" ${result})
+  set(${result} ${${result}} PARENT_SCOPE)
+endfunction()
+
+if(REMPS_ARCH STREQUAL "host")
+  remps_host_runs(x86-64-v4 "avx512f;avx512bw;avx512cd;avx512dq;avx512vl"
+                  REMPS_HOST_HAS_X86_64_V4)
+  remps_host_runs(x86-64-v3 "avx2;fma;bmi2" REMPS_HOST_HAS_X86_64_V3)
+  if(REMPS_HOST_HAS_X86_64_V4)
+    set(REMPS_RESOLVED_ARCH x86-64-v4)
+  elseif(REMPS_HOST_HAS_X86_64_V3)
     set(REMPS_RESOLVED_ARCH x86-64-v3)
   else()
     set(REMPS_RESOLVED_ARCH "")

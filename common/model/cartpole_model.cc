@@ -82,19 +82,24 @@ class PreparedCartPole final : public PreparedTransitions {
                                std::span<const double> omega,
                                std::span<double> log_density,
                                std::span<double> grad_omega) const override {
-    using Array = Eigen::Map<const Eigen::ArrayXd>;
-    const Eigen::Index n = static_cast<Eigen::Index>(log_density.size());
-    const Array constant(constant_.data() + first, n),
-        e0(e0_.data() + first, n), e1(e1_.data() + first, n),
-        e2(e2_.data() + first, n);
+    const size_t n = log_density.size();
     // CartPoleForceSign: action 1 pushes right (+1), every other left (−1).
-    const Eigen::ArrayXd sign =
-        (Array(actions.column(0), n) == 1.0)
-            .select(1.0, Eigen::ArrayXd::Constant(n, -1.0));
-    const Eigen::ArrayXd force = sign * omega[0];
-    Eigen::Map<Eigen::ArrayXd>(grad_omega.data(), n) = sign * (e1 - force * e2);
-    Eigen::Map<Eigen::ArrayXd>(log_density.data(), n) =
-        constant - 0.5 * (e0 - 2 * force * e1 + force * force * e2);
+    // A plain loop, which the compiler vectorises (Eigen 3.4's select()
+    // would run scalar).
+    const double* __restrict a = actions.column(0);
+    const double* __restrict c = constant_.data() + first;
+    const double* __restrict q0 = e0_.data() + first;
+    const double* __restrict q1 = e1_.data() + first;
+    const double* __restrict q2 = e2_.data() + first;
+    double* __restrict out = log_density.data();
+    double* __restrict grad = grad_omega.data();
+    const double w = omega[0];
+    for (size_t j = 0; j < n; ++j) {
+      const double sign = a[j] == 1.0 ? 1.0 : -1.0;
+      const double force = sign * w;
+      grad[j] = sign * (q1[j] - force * q2[j]);
+      out[j] = c[j] - 0.5 * (q0[j] - 2 * force * q1[j] + force * force * q2[j]);
+    }
   }
 
  private:

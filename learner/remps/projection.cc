@@ -213,9 +213,13 @@ Partial BlockedLoss(const ProjectionInput& in, const Layout& layout,
       coefficients[j] = -in.samples->weight(first + j);
     term(*policy, w, {first, n}, omega, {coefficients.data(), n},
          {values.data(), n}, partial.grad);
+    // In a local, not partial.loss, which the compiler would keep in memory
+    // (a store and a load per sample).
+    double loss = partial.loss;
     for (size_t j = 0; j < n; ++j) {
-      if (coefficients[j] != 0) partial.loss += coefficients[j] * values[j];
+      if (coefficients[j] != 0) loss += coefficients[j] * values[j];
     }
+    partial.loss = loss;
   }
   return partial;
 }
@@ -440,23 +444,28 @@ Result<std::vector<double>> CheckKernelIdentifiable(
       const size_t n = std::min(kProjectionBlockSize, end - first);
       KernelGradientRows(s, model, *policy, num_actions, {first, n}, omega, w,
                          g_kernel, g_joint);
+      // As the per-sample test: samples of weight 0 or with a non-finite
+      // gradient count for nothing. A row with an inf or a NaN has a
+      // non-finite sum.
+      const Eigen::ArrayXd row_sums =
+          g_kernel.rowwise().sum().array() + g_joint.rowwise().sum().array();
+      Eigen::ArrayXd root(static_cast<Eigen::Index>(n));
+      bool all_counted = true;
       for (size_t j = 0; j < n; ++j) {
-        const Eigen::Index row = static_cast<Eigen::Index>(j);
         const double weight = s.weight(first + j);
-        // As the per-sample test: samples of weight 0 or with a non-finite
-        // gradient count for nothing.
-        const double root = weight > 0 && g_kernel.row(row).allFinite() &&
-                                    g_joint.row(row).allFinite()
-                                ? std::sqrt(weight)
-                                : 0.0;
-        if (root == 0) {
-          g_kernel.row(row).setZero();
-          g_joint.row(row).setZero();
-        } else {
-          g_kernel.row(row) *= root;
-          g_joint.row(row) *= root;
+        const bool counted = weight > 0 && std::isfinite(row_sums[j]);
+        root[j] = counted ? std::sqrt(weight) : 0.0;
+        all_counted = all_counted && std::isfinite(row_sums[j]);
+      }
+      if (!all_counted) {  // 0 · inf would still be NaN
+        for (size_t j = 0; j < n; ++j) {
+          if (root[j] != 0) continue;
+          g_kernel.row(static_cast<Eigen::Index>(j)).setZero();
+          g_joint.row(static_cast<Eigen::Index>(j)).setZero();
         }
       }
+      g_kernel.array().colwise() *= root;
+      g_joint.array().colwise() *= root;
       kernel.selfadjointView<Eigen::Lower>().rankUpdate(g_kernel.transpose());
       joint.selfadjointView<Eigen::Lower>().rankUpdate(g_joint.transpose());
     }
