@@ -175,16 +175,7 @@ void Mlp::ForwardBatch(const Eigen::MatrixXd& x, Eigen::MatrixXd& y,
   ws.activations.resize(num_layers());
   ws.deltas.resize(num_layers());
   ws.activations[0] = x;
-  for (int l = 0; l < num_layers(); ++l) {
-    const int in = widths_[l], out = widths_[l + 1];
-    Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
-                                       in);
-    Eigen::Map<const Eigen::VectorXd> b(params_.data() + BiasOffset(l), out);
-    Eigen::MatrixXd& target = l + 1 == num_layers() ? y : ws.activations[l + 1];
-    target.noalias() = w * ws.activations[l];
-    target.colwise() += b;
-    if (l + 1 < num_layers()) target = FastTanh(target.array());
-  }
+  ForwardBatchLayers(0, y, ws);
 }
 
 void Mlp::ForwardBatchFromFirstPreActivation(const Eigen::MatrixXd& z,
@@ -198,7 +189,12 @@ void Mlp::ForwardBatchFromFirstPreActivation(const Eigen::MatrixXd& z,
     return;
   }
   ws.activations[1] = FastTanh(z.array());
-  for (int l = 1; l < num_layers(); ++l) {
+  ForwardBatchLayers(1, y, ws);
+}
+
+void Mlp::ForwardBatchLayers(int first, Eigen::MatrixXd& y,
+                             MlpBatchWorkspace& ws) const {
+  for (int l = first; l < num_layers(); ++l) {
     const int in = widths_[l], out = widths_[l + 1];
     Eigen::Map<const RowMajorMatrix> w(params_.data() + WeightOffset(l), out,
                                        in);

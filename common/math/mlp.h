@@ -125,6 +125,9 @@ class Mlp {
   // Runs layers `first` … of the network on ws.activations[first], the
   // rest of a forward pass.
   void ForwardLayers(int first, std::span<double> y, MlpWorkspace& ws) const;
+  // The same for a batch, from ws.activations[first].
+  void ForwardBatchLayers(int first, Eigen::MatrixXd& y,
+                          MlpBatchWorkspace& ws) const;
   void Reserve(MlpWorkspace& ws) const;
 
   // The workspace of Forward()/Backward() without one: ws_.activations[l] is

@@ -195,19 +195,32 @@ TEST(BatchedProjectionTest, CartPoleLearnedModelTermsEqualThePerSampleOnes) {
   }
 }
 
+// The racing task on the shipped technical track at ω = 0.5, with
+// racing_remps.txt's 32-unit policy at its start.
+struct RacingTask {
+  std::unique_ptr<RacingCmdp> env;
+  std::vector<double> omega = std::vector<double>(kRacingSetupDim, 0.5);
+  std::unique_ptr<GaussianPolicy> policy =
+      *GaussianPolicy::Create(kRacingStateDim, kRacingActionDim,
+                              {.hidden_widths = {32},
+                               .initial_log_std = -0.5,
+                               .initial_weight_scale = 1.0,
+                               .init_seed = 1});
+  RacingTask() {
+    auto track = LoadTrack("technical");
+    EXPECT_TRUE(track.has_value()) << track.error().message();
+    env = *RacingCmdp::Create(std::make_shared<const Track>(std::move(*track)),
+                              RacingParams{});
+    EXPECT_TRUE(env->Configure(omega).has_value());
+  }
+};
+
 TEST(BatchedProjectionTest, RacingTermsEqualThePerSampleOnes) {
-  auto track = LoadTrack("technical");
-  ASSERT_TRUE(track.has_value()) << track.error().message();
-  auto env = *RacingCmdp::Create(
-      std::make_shared<const Track>(std::move(*track)), RacingParams{});
-  const std::vector<double> omega(kRacingSetupDim, 0.5);
-  ASSERT_TRUE(env->Configure(omega).has_value());
-  const auto policy = *GaussianPolicy::Create(kRacingStateDim, kRacingActionDim,
-                                              {.hidden_widths = {32},
-                                               .initial_log_std = -0.5,
-                                               .initial_weight_scale = 1.0,
-                                               .init_seed = 1});
-  const TransitionBatch batch = Collect(*env, *policy, 1'500 + 11, 3);
+  const RacingTask task;
+  const ConfMdp& env = *task.env;
+  const std::vector<double>& omega = task.omega;
+  const auto& policy = task.policy;
+  const TransitionBatch batch = Collect(env, *policy, 1'500 + 11, 3);
   const auto samples = *WeightedSamples::Create(batch, UnevenWeights(1'511));
   const GaussianMlpModel model =
       RandomModel({.state_dim = kRacingStateDim,
@@ -215,7 +228,7 @@ TEST(BatchedProjectionTest, RacingTermsEqualThePerSampleOnes) {
                    .configuration_dim = kRacingSetupDim,
                    .hidden = {32}},
                   5);
-  const EnvSpec spec = env->spec();
+  const EnvSpec spec = env.spec();
   const ProjectionInput input{.samples = &samples,
                               .policy = policy.get(),
                               .model = &model,
@@ -236,20 +249,13 @@ TEST(BatchedProjectionTest, RacingTermsEqualThePerSampleOnes) {
 // other states must give the same bits: a resumed or distributed run repeats
 // an in-process one exactly.
 TEST(BatchedProjectionTest, ARacingPolicyGradientRepeatsBitForBit) {
-  auto track = LoadTrack("technical");
-  ASSERT_TRUE(track.has_value()) << track.error().message();
-  auto env = *RacingCmdp::Create(
-      std::make_shared<const Track>(std::move(*track)), RacingParams{});
-  const std::vector<double> omega(kRacingSetupDim, 0.5);
-  ASSERT_TRUE(env->Configure(omega).has_value());
-  const auto policy = *GaussianPolicy::Create(kRacingStateDim, kRacingActionDim,
-                                              {.hidden_widths = {32},
-                                               .initial_log_std = -0.5,
-                                               .initial_weight_scale = 1.0,
-                                               .init_seed = 1});
-  const TransitionBatch batch = Collect(*env, *policy, 3'000, 3);
+  const RacingTask task;
+  const ConfMdp& env = *task.env;
+  const std::vector<double>& omega = task.omega;
+  const auto& policy = task.policy;
+  const TransitionBatch batch = Collect(env, *policy, 3'000, 3);
   const auto samples = *WeightedSamples::Create(batch, UnevenWeights(3'000));
-  const EnvSpec spec = env->spec();
+  const EnvSpec spec = env.spec();
   const ProjectionInput input{.samples = &samples,
                               .policy = policy.get(),
                               .omega = omega,

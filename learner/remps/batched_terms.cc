@@ -74,17 +74,19 @@ BlockWorkspace MakeBlockWorkspace(int num_actions, int num_omega) {
   return w;
 }
 
-void KernelBlock(const WeightedSamples& samples,
-                 const PreparedTransitions& model, const Policy& policy,
-                 int num_actions, BlockRange block,
-                 std::span<const double> omega,
-                 std::span<const double> coefficients, BlockWorkspace& w,
-                 std::span<double> values, std::span<double> accumulator) {
-  const size_t n = block.n;
-  const size_t dw = omega.size(), na = static_cast<size_t>(num_actions);
-  const SampleColumns states = samples.StateColumns(block.first, n);
-  const std::span<double> log_pi(w.log_pi.data(), na * n);
-  policy.AllActionLogProbsBlock(states, log_pi);
+// The kernel term's first half, shared by its value and its gradient rows:
+// log π of every action into w.log_pi, log P and ∂ω log P of every action into
+// w.log_p and w.grad_omega, ℓ_j = log Σ_a e^{t_ja} with t = log π + log P into
+// values, and c_j ρ_ja = c_j e^{t_ja − ℓ_j} into w.responsibility.
+void KernelResponsibilities(const WeightedSamples& samples,
+                            const PreparedTransitions& model,
+                            const Policy& policy, size_t na, BlockRange block,
+                            std::span<const double> omega,
+                            std::span<const double> coefficients,
+                            BlockWorkspace& w, std::span<double> values) {
+  const size_t n = block.n, dw = omega.size();
+  policy.AllActionLogProbsBlock(samples.StateColumns(block.first, n),
+                                {w.log_pi.data(), na * n});
   for (size_t a = 0; a < na; ++a) {
     const SampleColumns action{w.actions.data() + a * kProjectionBlockSize, n,
                                n, 1};
@@ -92,7 +94,6 @@ void KernelBlock(const WeightedSamples& samples,
                                   {w.log_p.data() + a * n, n},
                                   {w.grad_omega.data() + a * dw * n, dw * n});
   }
-  // t_a = log π(a|s) + log P(s'|s, a); ℓ = log Σ_a e^{t_a}; ρ_a = e^{t_a − ℓ}.
   ColumnsMap t(w.log_p.data(), n, na);
   t += ColumnsMap(w.log_pi.data(), n, na);
   ColumnsMap rho(w.responsibility.data(), n, na);
@@ -104,14 +105,28 @@ void KernelBlock(const WeightedSamples& samples,
   } else {
     GeneralKernelSoftmax(t, c, values.first(n), rho);
   }
+}
+
+void KernelBlock(const WeightedSamples& samples,
+                 const PreparedTransitions& model, const Policy& policy,
+                 int num_actions, BlockRange block,
+                 std::span<const double> omega,
+                 std::span<const double> coefficients, BlockWorkspace& w,
+                 std::span<double> values, std::span<double> accumulator) {
+  const size_t n = block.n;
+  const size_t dw = omega.size(), na = static_cast<size_t>(num_actions);
+  KernelResponsibilities(samples, model, policy, na, block, omega, coefficients,
+                         w, values);
+  const ColumnsMap rho(w.responsibility.data(), n, na);
   const size_t nt = accumulator.size() - dw;
   for (size_t a = 0; a < na; ++a) {
     AddWeightedGradient(ConstArrayMap(rho.col(a).data(), n),
                         {w.grad_omega.data() + a * dw * n, dw * n},
                         accumulator.subspan(nt));
   }
-  policy.AccumulateScoreBlock(states, log_pi, {w.responsibility.data(), na * n},
-                              accumulator.first(nt));
+  policy.AccumulateScoreBlock(
+      samples.StateColumns(block.first, n), {w.log_pi.data(), na * n},
+      {w.responsibility.data(), na * n}, accumulator.first(nt));
 }
 
 void KernelGradientRows(const WeightedSamples& samples,
@@ -124,28 +139,13 @@ void KernelGradientRows(const WeightedSamples& samples,
   const Eigen::Index rows = static_cast<Eigen::Index>(n);
   const int nt = policy.num_params();
   const SampleColumns states = samples.StateColumns(block.first, n);
-  // ℓ and the responsibilities with unit coefficients (KernelBlock's first
-  // half).
-  AlignedVector ones(n, 1.0), values(n);
-  const std::span<double> log_pi(w.log_pi.data(), na * n);
-  policy.AllActionLogProbsBlock(states, log_pi);
-  for (size_t a = 0; a < na; ++a) {
-    const SampleColumns action{w.actions.data() + a * kProjectionBlockSize, n,
-                               n, 1};
-    model.LogDensityGradientBlock(block.first, action, omega,
-                                  {w.log_p.data() + a * n, n},
-                                  {w.grad_omega.data() + a * dw * n, dw * n});
-  }
-  ColumnsMap t(w.log_p.data(), rows, na);
-  t += ColumnsMap(w.log_pi.data(), rows, na);
-  ColumnsMap rho(w.responsibility.data(), rows, na);
-  const ConstArrayMap c(ones.data(), rows);
-  if (na == 2) {
-    PairSoftmax({w.log_p.data(), n}, {w.log_p.data() + n, n}, values,
-                {w.responsibility.data(), n}, {w.responsibility.data() + n, n});
-  } else {
-    GeneralKernelSoftmax(t, c, values, rho);
-  }
+  // ℓ and the responsibilities with unit coefficients.
+  const AlignedVector ones(n, 1.0);
+  AlignedVector values(n);
+  KernelResponsibilities(samples, model, policy, na, block, omega, ones, w,
+                         values);
+  const std::span<const double> log_pi(w.log_pi.data(), na * n);
+  const ColumnsMap rho(w.responsibility.data(), rows, na);
   kernel.resize(rows, nt + static_cast<Eigen::Index>(dw));
   joint.resize(rows, nt + static_cast<Eigen::Index>(dw));
   policy.ScoreRowsBlock(states, log_pi, {w.responsibility.data(), na * n},

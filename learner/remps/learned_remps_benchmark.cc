@@ -100,16 +100,26 @@ BENCHMARK(BM_CartPoleLearnedRempsIteration)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-void BM_RacingLearnedRempsIteration(benchmark::State& state) {
+// The racing task on the shipped technical track, and racing_remps.txt's
+// 32-unit policy at its start.
+std::unique_ptr<RacingCmdp> TechnicalTrack() {
   auto track = LoadTrack("technical");
   REMPS_CHECK(track.has_value());
-  auto env = *RacingCmdp::Create(
-      std::make_shared<const Track>(std::move(*track)), RacingParams{});
-  const auto policy = *GaussianPolicy::Create(kRacingStateDim, kRacingActionDim,
-                                              {.hidden_widths = {32},
-                                               .initial_log_std = -0.5,
-                                               .initial_weight_scale = 1.0,
-                                               .init_seed = 1});
+  return *RacingCmdp::Create(std::make_shared<const Track>(std::move(*track)),
+                             RacingParams{});
+}
+
+std::unique_ptr<GaussianPolicy> ShippedRacingPolicy() {
+  return *GaussianPolicy::Create(kRacingStateDim, kRacingActionDim,
+                                 {.hidden_widths = {32},
+                                  .initial_log_std = -0.5,
+                                  .initial_weight_scale = 1.0,
+                                  .init_seed = 1});
+}
+
+void BM_RacingLearnedRempsIteration(benchmark::State& state) {
+  auto env = TechnicalTrack();
+  const auto policy = ShippedRacingPolicy();
   const std::vector<double> low(kRacingSetupDim, 0.0),
       high(kRacingSetupDim, 1.0), omega(kRacingSetupDim, 0.5);
   const auto fitted =
@@ -135,15 +145,8 @@ BENCHMARK(BM_RacingLearnedRempsIteration)
 // log-likelihood it reaches) and how far θ stops from where 1000 evaluations
 // take it.
 void BM_RacingPolicyProjectionCap(benchmark::State& state) {
-  auto track = LoadTrack("technical");
-  REMPS_CHECK(track.has_value());
-  auto env = *RacingCmdp::Create(
-      std::make_shared<const Track>(std::move(*track)), RacingParams{});
-  const auto policy = *GaussianPolicy::Create(kRacingStateDim, kRacingActionDim,
-                                              {.hidden_widths = {32},
-                                               .initial_log_std = -0.5,
-                                               .initial_weight_scale = 1.0,
-                                               .init_seed = 1});
+  auto env = TechnicalTrack();
+  const auto policy = ShippedRacingPolicy();
   const std::vector<double> omega(kRacingSetupDim, 0.5);
   REMPS_CHECK(env->Configure(omega).has_value());
   const TransitionBatch batch =
