@@ -33,13 +33,13 @@ class PreparedTransitions {
                                     std::span<const double> omega,
                                     std::span<double> grad_omega) const = 0;
 
-  // Samples first … first + n − 1, with n = log_density.size(), sample
-  // first + j under the action of column row j (common/math/sample_columns.h):
-  // log P_ω into
-  // log_density[j] and ∂/∂ω_k into grad_omega[k·n + j] (component-major, so
-  // that a loop over samples is contiguous). The default calls
-  // LogDensityGradient() per sample; models with a vectorised form override
-  // it, and their results equal the per-sample ones to rounding.
+  // A block: samples first … first + n − 1 with n = log_density.size(),
+  // sample first + j under action j of `actions` (common/math/
+  // sample_columns.h). Writes log P_ω into log_density[j] and ∂/∂ω_k into
+  // grad_omega[k·n + j] (component-major, so that a loop over samples is
+  // contiguous). The default calls LogDensityGradient() per sample; models
+  // with a vectorised form override it, and their results equal the
+  // per-sample ones to rounding.
   virtual void LogDensityGradientBlock(size_t first,
                                        const SampleColumns& actions,
                                        std::span<const double> omega,

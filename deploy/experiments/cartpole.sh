@@ -4,7 +4,7 @@
 # learned one — then the tables and figures.
 #   bash deploy/experiments/cartpole.sh [RUNS_DIR [SECTION...]]
 # RUNS_DIR defaults to runs/cartpole; SECTIONs (default all, in this order): model,
-# exact, gpomdp, learned, report. A run that already completed in RUNS_DIR is kept,
+# exact, gpomdp, learned, report, seeds (per-seed final values). A run that already completed in RUNS_DIR is kept,
 # so an interrupted reproduction continues where it stopped. Set SEEDS (default
 # "1 2 3 4 5") and LEARNED_ITERATIONS (default 500) to change the scale. On the
 # 2-core machine of docs/performance.md: model 15 s, exact ~45 min, gpomdp ~15 min,
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/../.."
 remps=${REMPS:-build/bin/remps}  # REMPS: another build of the binaries
 runs=${1:-runs/cartpole}
 shift || true
-sections=${*:-model exact gpomdp learned report}
+sections=${*:-model exact gpomdp learned report seeds}
 seeds=${SEEDS:-1 2 3 4 5}
 learned_iterations=${LEARNED_ITERATIONS:-500}
 model_dir=runs/cartpole-model
@@ -81,6 +81,24 @@ for section in $sections; do
       --group REMPS "$runs"/remps-learned-s* --group "G(PO)MDP" "$runs"/gpomdp-learned-s*
     column -s, -t "$data/final.csv"
     ;;
-  *) echo "unknown section '$section' (model, exact, gpomdp, learned, report)" >&2; exit 2 ;;
+  seeds)
+    # Per seed of each method that has completed runs: the final ω, return and episode
+    # length, and the first iteration whose return reached 1600.
+    for method in remps-exact gpomdp-exact remps-learned gpomdp-learned; do
+      ls -d "$runs/$method"-s* > /dev/null 2>&1 || continue
+      out="$data/${method}_seeds.csv"
+      echo "seed,final_omega,final_return,final_length,first_iteration_return_1600" > "$out"
+      for dir in "$runs/$method"-s*; do
+        grep -qs 'status: "completed"' "$dir/summary.txt" || continue
+        awk -F, -v seed="${dir##*-s}" '
+          NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+          { omega = $col["omega_0"]; ret = $col["return_mean"]; len = $col["length_mean"] }
+          first == "" && ret != "" && ret != "nan" && ret + 0 >= 1600 { first = $col["iteration"] }
+          END { print seed "," omega "," ret "," len "," first }' "$dir/metrics.csv"
+      done | sort -t, -k1,1n >> "$out"
+      echo "$out: $(($(wc -l < "$out") - 1)) seeds"
+    done
+    ;;
+  *) echo "unknown section '$section' (model, exact, gpomdp, learned, report, seeds)" >&2; exit 2 ;;
   esac
 done
