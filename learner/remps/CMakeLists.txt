@@ -8,9 +8,9 @@ remps_test(NAME remps_core_test
   DEPS remps::learner::remps remps::racing)
 
 remps_benchmark(NAME remps_benchmark
-  SRCS remps_benchmark.cc
+  SRCS remps_benchmark.cc iteration_benchmark.h
   DEPS remps::learner::remps)
 
 remps_benchmark(NAME learned_remps_benchmark
-  SRCS learned_remps_benchmark.cc
+  SRCS learned_remps_benchmark.cc iteration_benchmark.h
   DEPS remps::learner::remps remps::racing remps::record)

@@ -26,6 +26,7 @@
 #include "common/record/recorded_dataset.h"
 #include "common/rollout/rollout.h"
 #include "learner/remps/dual.h"
+#include "learner/remps/iteration_benchmark.h"
 #include "learner/remps/projection.h"
 #include "learner/remps/remps_algorithm.h"
 
@@ -58,24 +59,6 @@ ModelDataset SpreadData(ConfMdp& env, const Policy& policy, int state_dim,
                 omega, data);
   }
   return data;
-}
-
-void RunIterations(benchmark::State& state, RempsAlgorithm& algorithm,
-                   const TransitionBatch& batch, std::vector<double> theta,
-                   std::vector<double> omega) {
-  double evaluations = 0;
-  for (auto _ : state) {
-    auto result =
-        algorithm.Step({.samples = &batch, .theta = theta, .omega = omega});
-    if (!result) {
-      state.SkipWithError(result.error().message().c_str());
-      return;
-    }
-    evaluations = result->projection_evaluations;
-    benchmark::DoNotOptimize(result);
-  }
-  state.counters["evaluations"] = evaluations;
-  state.counters["transitions"] = static_cast<double>(batch.size());
 }
 
 void BM_CartPoleLearnedRempsIteration(benchmark::State& state) {

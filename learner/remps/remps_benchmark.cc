@@ -19,6 +19,7 @@
 #include "common/policy/linear_softmax_policy.h"
 #include "common/rollout/rollout.h"
 #include "learner/remps/dual.h"
+#include "learner/remps/iteration_benchmark.h"
 #include "learner/remps/remps_algorithm.h"
 
 namespace remps {
@@ -64,19 +65,7 @@ void BM_CartPoleRempsIteration(benchmark::State& state) {
                         .projection = Projection::kStateKernel,
                         .num_threads = static_cast<int>(state.range(0))},
                        *LinearSoftmaxPolicy::Create(4, 2), model, env->spec());
-  const std::vector<double> theta(10, 0.0), omega{8.0};
-  double evaluations = 0;
-  for (auto _ : state) {
-    auto result =
-        remps.Step({.samples = &batch, .theta = theta, .omega = omega});
-    if (!result) {
-      state.SkipWithError(result.error().message().c_str());
-      return;
-    }
-    evaluations = result->projection_evaluations;
-    benchmark::DoNotOptimize(result);
-  }
-  state.counters["evaluations"] = evaluations;
+  RunIterations(state, remps, batch, std::vector<double>(10, 0.0), {8.0});
 }
 BENCHMARK(BM_CartPoleRempsIteration)
     ->ArgName("threads")
