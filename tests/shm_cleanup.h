@@ -13,8 +13,9 @@
 
 namespace remps {
 
-// Removes the /dev/shm files of Fast DDS (segments, and the port mutexes
-// "sem.fastrtps_*") that no running process maps and that did not exist before:
+// Removes the /dev/shm files of Fast DDS (segments, the port mutexes
+// "sem.fastrtps_*", the data-sharing pools "fast_datasharing_*") that no
+// running process maps and that did not exist before:
 // what a SIGKILLed participant leaves behind.
 inline void RemoveOrphanedSegments(const std::set<std::string>& before) {
   std::set<std::string> mapped;
@@ -27,8 +28,9 @@ inline void RemoveOrphanedSegments(const std::set<std::string>& before) {
   }
   for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
     const std::string name = entry.path().filename().string();
-    const bool fast_dds =
-        name.rfind("fastrtps_", 0) == 0 || name.rfind("sem.fastrtps_", 0) == 0;
+    const bool fast_dds = name.rfind("fastrtps_", 0) == 0 ||
+                          name.rfind("sem.fastrtps_", 0) == 0 ||
+                          name.rfind("fast_datasharing_", 0) == 0;
     if (fast_dds && !before.count(name) && !mapped.count(name) &&
         !mapped.count(name.substr(0, name.size() - 3))) {
       std::filesystem::remove(entry.path());

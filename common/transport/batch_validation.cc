@@ -1,7 +1,9 @@
 #include "common/transport/batch_validation.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 namespace remps {
@@ -11,11 +13,25 @@ BatchVerdict Reject(BatchRejection kind, std::string reason) {
   return {.accepted = false, .rejection = kind, .reason = std::move(reason)};
 }
 
+// Branch-free over the whole column, so that it vectorises (an early exit
+// per value does not): a float is finite unless its exponent bits are all
+// set.
 bool AllFinite(std::span<const float> values) {
-  for (float v : values) {
-    if (!std::isfinite(v)) return false;
+  uint32_t non_finite = 0;
+  for (const float v : values) {
+    non_finite |= (std::bit_cast<uint32_t>(v) & 0x7f800000u) == 0x7f800000u;
   }
-  return true;
+  return non_finite == 0;
+}
+
+// Whether every value is a valid discrete action in [0, n): whole and in
+// range (NaN fails both comparisons). Branch-free, as above.
+bool AllDiscreteActions(std::span<const float> actions, float n) {
+  uint32_t invalid = 0;
+  for (const float a : actions) {
+    invalid |= !(a >= 0.0f) | !(a < n) | (a != std::floor(a));
+  }
+  return invalid == 0;
 }
 
 // The first transition whose action is not in `space` (box actions are not
@@ -26,6 +42,7 @@ std::optional<size_t> FirstActionOutOfRange(const TransitionBatch& b,
   if (space.kind() == Space::Kind::kDiscrete) {
     const float n = static_cast<float>(space.num_values());
     const std::span<const float> actions = b.columns().actions;
+    if (AllDiscreteActions(actions, n)) return std::nullopt;
     for (size_t i = 0; i < actions.size(); ++i) {
       const float a = actions[i];
       if (!(a >= 0 && a < n && a == std::floor(a))) return i;
@@ -130,7 +147,13 @@ Check CheckValues(const TransitionBatch& b, const Space& action_space,
     return Reject(BatchRejection::kNonFinite,
                   who + " transition " + std::to_string(i) + " is not finite");
   }
-  for (size_t i = 0; i < b.size(); ++i) {
+  uint8_t largest_done = 0;  // one vectorised pass; the loop names the first
+  for (const uint8_t done : columns.done)
+    largest_done = std::max(largest_done, done);
+  for (size_t i = 0;
+       largest_done > static_cast<uint8_t>(DoneFlag::kBudgetCut) &&
+       i < b.size();
+       ++i) {
     if (columns.done[i] > static_cast<uint8_t>(DoneFlag::kBudgetCut)) {
       return Reject(BatchRejection::kWrongDimensions,
                     who + " transition " + std::to_string(i) +

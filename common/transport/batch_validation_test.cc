@@ -96,6 +96,73 @@ TEST_F(BatchValidationTest, RejectsEachKindOfBadBatch) {
   EXPECT_TRUE(sequences_.empty());  // nothing rejected was remembered
 }
 
+// The column checks run over whole columns at once; each fault, in any column
+// and at any row, is still found and named by its row.
+TEST_F(BatchValidationTest, FindsEachFaultInAnyColumnAtItsRow) {
+  constexpr size_t kRows = 300;  // three whole episodes of 100
+  expected_.max_transitions = kRows;
+  auto batch = [&] {
+    BatchMessage m{.run_id = "run",
+                   .policy_version = 5,
+                   .configuration_version = 5,
+                   .sequence_number = 100,
+                   .batch = TransitionBatch(4, 1, kRows)};
+    const std::vector<double> s{0.1, 0, 0.02, 0};
+    for (size_t i = 0; i < kRows; ++i)
+      m.batch.Append(
+          s, std::vector<double>{double(i % 2)}, s, 1,
+          (i + 1) % 100 != 0 ? DoneFlag::kRunning : DoneFlag::kTerminal,
+          i / 100, -0.69);
+    return m;
+  };
+  auto columns = [](BatchMessage& m) {
+    TransitionBatch::OwnedColumns c = std::move(m.batch).ReleaseColumns();
+    return c;
+  };
+  auto rebuilt = [](BatchMessage m, TransitionBatch::OwnedColumns c) {
+    m.batch = *TransitionBatch::FromColumns(4, 1, std::move(c));
+    return m;
+  };
+  struct Fault {
+    const char* name;
+    void (*apply)(TransitionBatch::OwnedColumns&, size_t row);
+    BatchRejection kind;
+  };
+  const Fault faults[] = {
+      {"NaN state", [](auto& c, size_t i) { c.states[4 * i + 3] = NAN; },
+       BatchRejection::kNonFinite},
+      {"infinite s'",
+       [](auto& c, size_t i) { c.next_states[4 * i] = -INFINITY; },
+       BatchRejection::kNonFinite},
+      {"infinite reward", [](auto& c, size_t i) { c.rewards[i] = INFINITY; },
+       BatchRejection::kNonFinite},
+      {"NaN log-probability", [](auto& c, size_t i) { c.log_probs[i] = NAN; },
+       BatchRejection::kNonFinite},
+      {"NaN action", [](auto& c, size_t i) { c.actions[i] = NAN; },
+       BatchRejection::kNonFinite},
+      {"fractional action", [](auto& c, size_t i) { c.actions[i] = 0.5f; },
+       BatchRejection::kActionOutOfRange},
+      {"negative action", [](auto& c, size_t i) { c.actions[i] = -1; },
+       BatchRejection::kActionOutOfRange},
+      {"unknown done flag", [](auto& c, size_t i) { c.done[i] = 9; },
+       BatchRejection::kWrongDimensions},
+  };
+  for (const Fault& fault : faults) {
+    for (const size_t row : {size_t{0}, size_t{137}, kRows - 1}) {
+      BatchMessage m = batch();
+      TransitionBatch::OwnedColumns c = columns(m);
+      fault.apply(c, row);
+      const BatchVerdict verdict = Check(rebuilt(std::move(m), std::move(c)));
+      EXPECT_FALSE(verdict.accepted) << fault.name << " at " << row;
+      EXPECT_EQ(verdict.rejection, fault.kind) << fault.name << " at " << row;
+      EXPECT_NE(verdict.reason.find("transition " + std::to_string(row)),
+                std::string::npos)
+          << fault.name << ": " << verdict.reason;
+    }
+  }
+  EXPECT_TRUE(Check(batch()).accepted);
+}
+
 TEST_F(BatchValidationTest, RejectsEpisodesThatAreNotWhole) {
   const std::vector<double> s{0, 0, 0, 0}, a{1};
   BatchMessage unfinished{.run_id = "run",

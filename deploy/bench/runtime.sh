@@ -39,7 +39,7 @@ rows() { if [ -f "$1" ]; then wc -l < "$1"; else echo 0; fi; }
 remove_orphans() {
   local mapped
   mapped=$(cat /proc/[0-9]*/maps 2> /dev/null | grep -o '/dev/shm/[^ ]*' | sort -u || true)
-  find /dev/shm -maxdepth 1 -newer "$1" \( -name 'fastrtps_*' -o -name 'sem.fastrtps_*' \) |
+  find /dev/shm -maxdepth 1 -newer "$1" \( -name 'fastrtps_*' -o -name 'sem.fastrtps_*' -o -name 'fast_datasharing_*' \) |
     while read -r f; do grep -qxF "$f" <<< "$mapped" || rm -f "$f"; done
 }
 

@@ -114,6 +114,51 @@
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
     </qos>
   </data_reader>
+  <!-- Transition blocks (one machine, no security; dds_bus.h): the same guarantees
+       as remps_stream, delivered by data-sharing. The writer's pool is preallocated
+       in shared memory: max_samples + extra_samples blocks of 456 KiB (9 MiB per
+       actor); the extra samples let the writer go on while the learner still
+       reads the blocks it took last. The reader keeps references into the writers'
+       pools, so its own history is not preallocated. -->
+  <data_writer profile_name="remps_blocks">
+    <topic>
+      <historyQos><kind>KEEP_ALL</kind></historyQos>
+      <resourceLimitsQos>
+        <max_samples>16</max_samples>
+        <max_instances>1</max_instances>
+        <max_samples_per_instance>16</max_samples_per_instance>
+        <allocated_samples>16</allocated_samples>
+        <extra_samples>4</extra_samples>
+      </resourceLimitsQos>
+    </topic>
+    <qos>
+      <reliability>
+        <kind>RELIABLE</kind>
+        <max_blocking_time><sec>1</sec></max_blocking_time>
+      </reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+    </qos>
+    <times><heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod></times>
+    <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+  </data_writer>
+  <data_reader profile_name="remps_blocks">
+    <topic>
+      <historyQos><kind>KEEP_ALL</kind></historyQos>
+      <resourceLimitsQos>
+        <max_samples>4096</max_samples>
+        <max_instances>1</max_instances>
+        <max_samples_per_instance>4096</max_samples_per_instance>
+        <allocated_samples>4</allocated_samples>
+      </resourceLimitsQos>
+    </topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_reader>
   <!-- Work assignments and status: reliable but never blocking the writer. A dead
        reader (a killed actor) stays matched until its lease expires; with KEEP_ALL its
        missing acknowledgments would fill the writer's history and block the learner. -->

@@ -2,8 +2,8 @@
 # dds_bus.h, which names no Fast DDS type, so Fast DDS and the generated wire
 # types stay private; the wire-level tests and benchmark here name them.
 remps_library(NAME remps_transport_dds
-  SRCS conversions.cc dds_participant.cc dds_bus.cc
-  HDRS conversions.h dds_participant.h remps_bus.h dds_bus.h
+  SRCS conversions.cc dds_participant.cc dds_bus.cc transition_blocks.cc
+  HDRS conversions.h dds_participant.h remps_bus.h dds_bus.h transition_blocks.h
   DEPS remps::transport
   PRIVATE_DEPS remps::idl::dds fastrtps fastcdr)
 
@@ -18,7 +18,7 @@ function(remps_dds_paths target)
 endfunction()
 
 remps_test(NAME transport_dds_test
-  SRCS conversions_test.cc dds_loopback_test.cc
+  SRCS conversions_test.cc dds_loopback_test.cc transition_blocks_test.cc
   DEPS remps::transport::dds remps::idl::dds)
 remps_dds_paths(transport_dds_test)
 

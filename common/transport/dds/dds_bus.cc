@@ -1,6 +1,8 @@
 #include "common/transport/dds/dds_bus.h"
 
+#include <atomic>
 #include <cstdlib>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -9,6 +11,7 @@
 #include "common/transport/dds/conversions.h"
 #include "common/transport/dds/dds_participant.h"
 #include "common/transport/dds/remps_bus.h"
+#include "common/transport/dds/transition_blocks.h"
 #include "remps_topicsPubSubTypes.h"
 
 namespace remps {
@@ -69,18 +72,69 @@ class DdsSubscriber final : public Subscriber<M> {
   Wire sample_;
 };
 
-// The learner's ingest path: each take moves the sample's arrays into the
-// message instead of copying them, and the arrays of recycled batches carry
-// the next samples.
+// An actor's batches on the block wire: each block is written in place into
+// the writer's pool (a loan), so nothing is serialised.
+class DdsBlockPublisher final : public Publisher<BatchMessage> {
+ public:
+  explicit DdsBlockPublisher(
+      std::unique_ptr<DdsWriter<wire::TransitionBlock>> writer)
+      : writer_(std::move(writer)) {}
+  // A failure after some blocks leaves the batch unfinished at the learner;
+  // publishing it again starts it again from its first block.
+  Status Publish(const BatchMessage& message) override {
+    REMPS_ASSIGN_OR_RETURN(std::vector<BlockRange> ranges, PlanBlocks(message));
+    const auto parts = static_cast<uint32_t>(ranges.size());
+    for (uint32_t part = 0; part < parts; ++part) {
+      REMPS_ASSIGN_OR_RETURN(wire::TransitionBlock * block, writer_->Loan());
+      EncodeBlock(message, ranges[part], part, parts, *block);
+      REMPS_RETURN_IF_ERROR(writer_->WriteLoan(block));
+    }
+    return OkStatus();
+  }
+  bool Reaches(const ParticipantId& participant) const override {
+    return writer_->Reaches(participant);
+  }
+  Status WaitForAcknowledgments(std::chrono::milliseconds timeout) override {
+    return writer_->WaitForAcknowledgments(timeout);
+  }
+
+ private:
+  std::unique_ptr<DdsWriter<wire::TransitionBlock>> writer_;
+};
+
+// The learner's ingest path. Batches arrive on the sequence wire (each take
+// moves the sample's arrays into the message instead of copying them, and the
+// arrays of recycled batches carry the next samples) and, where the bus has
+// it, on the block wire (each block is read on loan where the actor wrote it
+// and copied once, into the batch).
 class DdsBatchSubscriber final : public Subscriber<BatchMessage> {
  public:
-  explicit DdsBatchSubscriber(
-      std::unique_ptr<DdsReader<wire::TransitionBatch>> reader)
-      : reader_(std::move(reader)) {}
+  DdsBatchSubscriber(std::unique_ptr<DdsReader<wire::TransitionBatch>> reader,
+                     std::unique_ptr<DdsReader<wire::TransitionBlock>> blocks)
+      : reader_(std::move(reader)), blocks_(std::move(blocks)) {
+    if (blocks_ != nullptr) {
+      wait_set_.attach_condition(reader_->data_condition());
+      wait_set_.attach_condition(blocks_->data_condition());
+    }
+  }
+  ~DdsBatchSubscriber() override {
+    if (blocks_ != nullptr) {
+      wait_set_.detach_condition(reader_->data_condition());
+      wait_set_.detach_condition(blocks_->data_condition());
+    }
+  }
   bool WaitForData(std::chrono::milliseconds timeout) override {
-    return reader_->WaitForData(timeout);
+    if (blocks_ == nullptr) return reader_->WaitForData(timeout);
+    dds::ConditionSeq active;
+    return wait_set_.wait(active,
+                          eprosima::fastrtps::Duration_t(
+                              static_cast<double>(timeout.count()) / 1000.0)) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   }
   std::optional<Delivery<BatchMessage>> Take() override {
+    if (blocks_ != nullptr) {
+      if (auto delivery = TakeBlocks()) return delivery;
+    }
     // A sample whose arrays were taken over gets a spent batch's memory.
     if (sample_.s().capacity() == 0 && !spare_.empty()) {
       LendStorage(spare_.back(), sample_);
@@ -94,20 +148,62 @@ class DdsBatchSubscriber final : public Subscriber<BatchMessage> {
         .sender = ParticipantOf(writer)};
   }
   void Recycle(BatchMessage&& spent) override {
-    spare_.push_back(std::move(spent.batch).ReleaseColumns());
+    if (blocks_ != nullptr) {
+      assembler_.Recycle(std::move(spent.batch).ReleaseColumns());
+    } else {
+      spare_.push_back(std::move(spent.batch).ReleaseColumns());
+    }
   }
 
  private:
+  // The next batch the waiting blocks complete, if any.
+  std::optional<Delivery<BatchMessage>> TakeBlocks() {
+    std::optional<Delivery<BatchMessage>> delivery;
+    while (!delivery &&
+           blocks_->TakeLoaned([&](const wire::TransitionBlock& block,
+                                   const BlockAssembler::WriterId& writer) {
+             const uint64_t sequence = block.sequence_number();
+             const uint32_t part = block.part();
+             std::optional<Result<BatchMessage>> done =
+                 assembler_.Add(block, writer);
+             // The writer may reuse a sample once it was taken; one reused
+             // while it was copied has another batch's header by now (the
+             // writer writes the header first, EncodeBlock).
+             std::atomic_thread_fence(std::memory_order_acquire);
+             if (Volatile(block.sequence_number()) != sequence ||
+                 Volatile(block.part()) != part) {
+               assembler_.Drop(writer);
+               done = Result<BatchMessage>(MakeError(
+                   ErrorCode::kInvalidArgument,
+                   "a transition block was overwritten while it was read"));
+             }
+             if (done) {
+               delivery =
+                   Delivery<BatchMessage>{.message = std::move(*done),
+                                          .sender = ParticipantOf(writer)};
+             }
+           })) {
+    }
+    return delivery;
+  }
+  template <typename T>
+  static T Volatile(const T& value) {
+    return *static_cast<const volatile T*>(&value);
+  }
+
   std::unique_ptr<DdsReader<wire::TransitionBatch>> reader_;
+  std::unique_ptr<DdsReader<wire::TransitionBlock>> blocks_;  // may be null
+  dds::WaitSet wait_set_;
   wire::TransitionBatch sample_;
   std::vector<TransitionBatch::OwnedColumns> spare_;
   std::vector<uint64_t> spare_ids_;
+  BlockAssembler assembler_;
 };
 
 class DdsBus final : public Bus {
  public:
-  explicit DdsBus(std::unique_ptr<DdsParticipant> participant)
-      : participant_(std::move(participant)) {}
+  DdsBus(std::unique_ptr<DdsParticipant> participant, bool block_batches)
+      : participant_(std::move(participant)), block_batches_(block_batches) {}
   ParticipantId id() const override { return participant_->id(); }
   uint64_t refused_participants() const override {
     return participant_->refused_participants();
@@ -146,15 +242,29 @@ class DdsBus final : public Bus {
         topics::kAssignments, topics::kCommandProfile);
   }
   PublisherOf<BatchMessage> PublishBatches() override {
-    return Pub<BatchMessage, wire::TransitionBatchPubSubType>(
-        topics::kTransitions, topics::kStreamProfile);
+    if (!block_batches_) {
+      return Pub<BatchMessage, wire::TransitionBatchPubSubType>(
+          topics::kTransitions, topics::kStreamProfile);
+    }
+    REMPS_ASSIGN_OR_RETURN(
+        auto writer,
+        participant_->CreateWriter<wire::TransitionBlockPubSubType>(
+            topics::kTransitionBlocks, topics::kBlockProfile));
+    return std::make_unique<DdsBlockPublisher>(std::move(writer));
   }
   SubscriberOf<BatchMessage> SubscribeBatches() override {
     REMPS_ASSIGN_OR_RETURN(
         auto reader,
         participant_->CreateReader<wire::TransitionBatchPubSubType>(
             topics::kTransitions, topics::kStreamProfile));
-    return std::make_unique<DdsBatchSubscriber>(std::move(reader));
+    std::unique_ptr<DdsReader<wire::TransitionBlock>> blocks;
+    if (block_batches_) {
+      REMPS_ASSIGN_OR_RETURN(
+          blocks, participant_->CreateReader<wire::TransitionBlockPubSubType>(
+                      topics::kTransitionBlocks, topics::kBlockProfile));
+    }
+    return std::make_unique<DdsBatchSubscriber>(std::move(reader),
+                                                std::move(blocks));
   }
   PublisherOf<ProcessReport> PublishReports() override {
     return Pub<ProcessReport, wire::ProcessReportPubSubType>(
@@ -180,9 +290,15 @@ class DdsBus final : public Bus {
   }
 
   std::unique_ptr<DdsParticipant> participant_;
+  bool block_batches_;  // actors publish blocks; the learner reads both wires
 };
 
 }  // namespace
+
+bool UsesBlockWire(const DdsBusOptions& options) {
+  return options.block_batches && options.security_dir.empty() &&
+         options.participant_profile == kSharedMemoryProfile;
+}
 
 std::chrono::milliseconds SecuredJoinOffset(const std::string& identity) {
   using std::chrono::milliseconds;
@@ -210,7 +326,8 @@ Result<std::unique_ptr<Bus>> ConnectDdsBus(const DdsBusOptions& options) {
               : std::optional<SecurityIdentity>(SecurityIdentity{
                     .dir = options.security_dir, .identity = options.identity}),
           options.peers));
-  return std::make_unique<DdsBus>(std::move(participant));
+  return std::make_unique<DdsBus>(std::move(participant),
+                                  UsesBlockWire(options));
 }
 
 }  // namespace remps

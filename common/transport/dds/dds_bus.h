@@ -37,6 +37,9 @@ struct DdsBusOptions {
   // IP:PORT of a discovery server to be a client of (sets
   // ROS_DISCOVERY_SERVER for this process); empty: the environment's.
   std::string discovery_server;
+  // false: batches travel on the sequence wire only, even where the block
+  // wire could carry them (a baseline; peers that do not share /dev/shm).
+  bool block_batches = true;
 };
 
 // How long a secured participant of `identity` waits before it joins: the
@@ -49,6 +52,14 @@ struct DdsBusOptions {
 // started at once — by `remps run`, srun or a script — out of each other's
 // handshakes, whoever starts them.
 std::chrono::milliseconds SecuredJoinOffset(const std::string& identity);
+
+// Whether actors on this bus send their batches as blocks by data-sharing
+// (idl/remps_topics.idl, TransitionBlock): on one machine (the remps_shm
+// profile) without security, which rules data-sharing out, unless
+// `block_batches` is off. The learner of
+// such a bus reads batches on both wires. Everywhere else batches travel as
+// TransitionBatch only.
+bool UsesBlockWire(const DdsBusOptions& options);
 
 // Joins the domain (a secured participant after its join offset); fails
 // naming the profile file, profile or domain.

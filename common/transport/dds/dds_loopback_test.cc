@@ -11,10 +11,11 @@
 #include <chrono>
 #include <thread>
 
-#include "common/transport/dds/conversions.h"
-
 #include "common/base/status_matchers.h"
+#include "common/transport/dds/conversions.h"
+#include "common/transport/dds/dds_bus.h"
 #include "common/transport/dds/dds_participant.h"
+#include "common/transport/dds/remps_bus.h"
 #include "remps_topicsPubSubTypes.h"
 #include "tests/test_domain.h"
 
@@ -90,6 +91,114 @@ TEST(DdsLoopbackTest, BatchesArriveInOrderAndIntact) {
   }
   reader->reset();
   writer->reset();
+}
+
+// `episodes` cart-pole-shaped episodes of 50 transitions (s' the next s
+// within an episode), sequence number `sequence`.
+BatchMessage Episodes(uint64_t sequence, size_t episodes) {
+  BatchMessage m{.run_id = "loop",
+                 .actor_id = 2,
+                 .policy_version = 4,
+                 .configuration_version = 4,
+                 .sequence_number = sequence,
+                 .batch = TransitionBatch(4, 1, episodes * 50)};
+  for (size_t e = 0; e < episodes; ++e) {
+    for (int t = 0; t < 50; ++t) {
+      const std::vector<double> s{0.1 * t, double(e), double(sequence), 0},
+          next{0.1 * (t + 1), double(e), double(sequence), 0};
+      m.batch.Append(s, std::vector<double>{double(t % 2)}, next, 1,
+                     t == 49 ? DoneFlag::kTerminal : DoneFlag::kRunning, e,
+                     -0.69);
+    }
+  }
+  return m;
+}
+
+// On one machine without security the actors' batches travel as blocks by
+// data-sharing; the learner's subscriber reads them, a batch of several
+// blocks included, and the sequence wire beside them.
+TEST(DdsLoopbackTest, BatchesArriveOverTheBusOnBothWires) {
+  const DdsBusOptions options{.domain_id = TestDomain(),
+                              .profiles = REMPS_DDS_PROFILES};
+  ASSERT_TRUE(UsesBlockWire(options));
+  EXPECT_FALSE(UsesBlockWire({.participant_profile = "remps_udp"}));
+  EXPECT_FALSE(UsesBlockWire({.security_dir = "/some/dir"}));
+  auto actor = ConnectDdsBus(options);
+  auto learner = ConnectDdsBus(options);
+  ASSERT_TRUE(actor.has_value()) << actor.error().message();
+  ASSERT_TRUE(learner.has_value()) << learner.error().message();
+  auto batches = (*learner)->SubscribeBatches();
+  auto blocks = (*actor)->PublishBatches();
+  ASSERT_TRUE(batches.has_value()) << batches.error().message();
+  ASSERT_TRUE(blocks.has_value()) << blocks.error().message();
+  auto other = DdsParticipant::Create(TestDomain(), REMPS_DDS_PROFILES,
+                                      topics::kParticipantProfile);
+  ASSERT_TRUE(other.has_value());
+  auto sequences = (*other)->CreateWriter<wire::TransitionBatchPubSubType>(
+      topics::kTransitions, topics::kStreamProfile);
+  ASSERT_TRUE(sequences.has_value());
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        return (*actor)->id() != ParticipantId{} &&
+               (*blocks)->Reaches((*learner)->id()) &&
+               (*sequences)->matched_readers() == 1;
+      },
+      10s));
+
+  // 2 episodes; 400 episodes (20 000 transitions: three blocks); 3 episodes.
+  const std::vector<BatchMessage> sent = {Episodes(0, 2), Episodes(1, 400),
+                                          Episodes(2, 3)};
+  for (const BatchMessage& m : sent) ASSERT_TRUE((*blocks)->Publish(m));
+  wire::TransitionBatch on_wire;
+  BatchMessage from_other = Episodes(7, 1);
+  from_other.actor_id = 9;
+  ToWire(from_other, on_wire);
+  ASSERT_TRUE((*sequences)->Write(on_wire));
+
+  std::vector<BatchMessage> received;
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (received.size() < sent.size() + 1 &&
+         std::chrono::steady_clock::now() < deadline) {
+    (*batches)->WaitForData(100ms);
+    while (auto delivery = (*batches)->Take()) {
+      ASSERT_TRUE(delivery->message.has_value())
+          << delivery->message.error().message();
+      received.push_back(std::move(*delivery->message));
+    }
+  }
+  ASSERT_EQ(received.size(), sent.size() + 1);
+  std::sort(received.begin(), received.end(), [](const auto& x, const auto& y) {
+    return x.sequence_number < y.sequence_number;
+  });
+  for (size_t k = 0; k <= sent.size(); ++k) {
+    const BatchMessage& expected = k < sent.size() ? sent[k] : from_other;
+    const BatchMessage& got = received[k];
+    EXPECT_EQ(got.actor_id, expected.actor_id);
+    EXPECT_EQ(got.sequence_number, expected.sequence_number);
+    ASSERT_EQ(got.batch.size(), expected.batch.size());
+    const TransitionColumns x = got.batch.columns(),
+                            y = expected.batch.columns();
+    EXPECT_TRUE(std::equal(x.states.begin(), x.states.end(), y.states.begin()));
+    EXPECT_TRUE(std::equal(x.next_states.begin(), x.next_states.end(),
+                           y.next_states.begin()));
+    EXPECT_TRUE(std::equal(x.done.begin(), x.done.end(), y.done.begin()));
+    EXPECT_TRUE(std::equal(x.episode_ids.begin(), x.episode_ids.end(),
+                           y.episode_ids.begin()));
+  }
+  // A spent batch's memory carries the next one.
+  (*batches)->Recycle(std::move(received[0]));
+  ASSERT_TRUE((*blocks)->Publish(Episodes(3, 2)));
+  std::optional<Delivery<BatchMessage>> again;
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        (*batches)->WaitForData(10ms);
+        again = (*batches)->Take();
+        return again.has_value();
+      },
+      10s));
+  ASSERT_TRUE(again->message.has_value());
+  EXPECT_EQ(again->message->sequence_number, 3u);
+  sequences->reset();
 }
 
 TEST(DdsLoopbackTest, ALateReaderGetsOnlyTheLatestParameters) {
@@ -172,8 +281,9 @@ TEST(DdsLoopbackTest, AWriterKnowsWhichParticipantsItReaches) {
 }
 
 TEST(DdsParticipantTest, BadProfileFileOrDomainIsAnError) {
-  EXPECT_THAT(DdsParticipant::Create(5, "/nonexistent/profiles.xml", "remps_shm"),
-              HasError(ErrorCode::kNotFound));
+  EXPECT_THAT(
+      DdsParticipant::Create(5, "/nonexistent/profiles.xml", "remps_shm"),
+      HasError(ErrorCode::kNotFound));
   EXPECT_THAT(DdsParticipant::Create(500, REMPS_DDS_PROFILES, "remps_shm"),
               HasError(ErrorCode::kOutOfRange));
 }

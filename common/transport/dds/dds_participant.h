@@ -14,6 +14,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -72,6 +73,28 @@ class DdsWriter {
                            "' timed out or failed");
     }
     return OkStatus();
+  }
+
+  // A sample of the writer's own pool (plain types only), to be filled in
+  // place and passed to WriteLoan: with data-sharing the readers read it
+  // where it is. Fails (kUnavailable) if no sample is free.
+  Result<T*> Loan() {
+    void* sample = nullptr;
+    if (writer_->loan_sample(sample) != ReturnCode::RETCODE_OK) {
+      return MakeError(ErrorCode::kUnavailable,
+                       "no free sample to loan on '" +
+                           writer_->get_topic()->get_name() + "'");
+    }
+    return static_cast<T*>(sample);
+  }
+  // Writes a sample from Loan(); the loan ends either way.
+  Status WriteLoan(T* sample) {
+    if (writer_->write(sample)) return OkStatus();
+    void* loaned = sample;
+    writer_->discard_loan(loaned);
+    return MakeError(ErrorCode::kUnavailable,
+                     "dds write on '" + writer_->get_topic()->get_name() +
+                         "' timed out or failed");
   }
 
   int matched_readers() const {
@@ -141,6 +164,35 @@ class DdsReader {
       return true;
     }
     return false;
+  }
+
+  // Takes the next valid sample on loan — with data-sharing, where the writer
+  // wrote it — and calls consume(sample, writer GUID) before the loan is
+  // returned: `sample` is valid only during the call. False if there is none.
+  template <typename Consume>
+  bool TakeLoaned(Consume&& consume) {
+    dds::LoanableSequence<T> data;
+    dds::SampleInfoSeq infos;
+    while (reader_->take(data, infos, 1) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      const bool valid = infos.length() > 0 && infos[0].valid_data;
+      if (valid) {
+        std::array<uint8_t, 16> writer{};
+        for (size_t k = 0; k < writer.size(); ++k)
+          writer[k] = infos[0].publication_handle.value[k];
+        consume(static_cast<const T&>(data[0]), writer);
+      }
+      reader_->return_loan(data, infos);
+      if (valid) return true;
+    }
+    return false;
+  }
+
+  // The reader's status condition, for waiting on several readers at once.
+  dds::StatusCondition& data_condition() {
+    dds::StatusCondition& condition = reader_->get_statuscondition();
+    condition.set_enabled_statuses(dds::StatusMask::data_available());
+    return condition;
   }
 
   int matched_writers() const {

@@ -1,18 +1,23 @@
 // What the transport costs the learner: cart-pole transition batches from N
-// writer participants (the actors' side: conversion to the wire type and a
-// write) to one reader (the learner's side: take, conversion back, validation)
-// over the shared-memory profile, as fast as the writers can push them. Every
-// participant lives in this process, but intraprocess delivery is off in the
-// profile, so every sample is serialised and crosses shared memory.
+// writer participants in a child process (the actors' side: the publish) to
+// one reader in this one (the learner's side: take, conversion back,
+// validation) over the shared-memory profile, on the sequence wire or the
+// block wire (data-sharing), as fast as the writers can push them.
 // Reported in docs/performance.md.
 
 #include <benchmark/benchmark.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <functional>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -34,7 +39,9 @@ using namespace std::chrono_literals;
 
 constexpr size_t kTransitionsPerIteration = 100'000;
 
-uint32_t BenchDomain() { return 150 + static_cast<uint32_t>(::getpid()) % 50; }
+// The benchmark process's domain; its writers' process gets it passed down.
+uint32_t bench_domain = 150 + static_cast<uint32_t>(::getpid()) % 50;
+uint32_t BenchDomain() { return bench_domain; }
 
 // A real cart-pole batch of about `transitions` transitions, in whole
 // episodes, from the thesis's uniform start policy.
@@ -80,42 +87,137 @@ void BM_BatchFromWireAndValidate(benchmark::State& state) {
 }
 BENCHMARK(BM_BatchFromWireAndValidate);
 
-// Sends bursts of `share` transitions in batches of about `batch_size`, one
-// burst per increment of `generation`, until `stop`: an actor's part of an
-// iteration.
-// `ready` counts the writers matched with the reader: a burst written before
-// matching would not reach it.
-void WriteBursts(uint32_t actor_id, size_t batch_size, size_t share,
-                 const std::atomic<uint64_t>& generation,
-                 const std::atomic<bool>& stop, std::atomic<int>& ready) {
-  auto bus = DdsParticipant::Create(BenchDomain(), REMPS_DDS_PROFILES,
-                                    topics::kParticipantProfile);
-  if (!bus) return;
-  auto writer = (*bus)->CreateWriter<wire::TransitionBatchPubSubType>(
-      topics::kTransitions, topics::kStreamProfile);
-  if (!writer) return;
-  const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while ((*writer)->matched_readers() == 0 &&
-         std::chrono::steady_clock::now() < deadline && !stop)
-    std::this_thread::sleep_for(5ms);  // polling a matching status, bounded
-  if ((*writer)->matched_readers() == 0) return;
-  ++ready;
-  BatchMessage message = CartPoleBatch(actor_id, batch_size);
-  wire::TransitionBatch sample;
-  uint64_t done = 0;
-  while (!stop) {
-    if (generation.load() == done) {
-      generation.wait(done);
-      continue;
-    }
-    done = generation.load();
-    for (size_t sent = 0; sent < share && !stop; sent += message.batch.size()) {
-      ToWire(message, sample);
-      while (!stop && !(*writer)->Write(sample)) {
+// The writers live in a child process, as actors do: the reader's process
+// then holds only the learner's side, and its CPU time (getrusage, every
+// thread: the DDS receive and data-sharing threads included) is the
+// learner's cost of ingest. Parent and child talk over two pipes: the parent
+// sends its participant id, the child answers once every writer reaches it,
+// then each byte the parent sends is one burst; end of file stops the child.
+constexpr char kWritersChild[] = "--writers-child";
+
+struct WriterProcess {
+  pid_t pid = -1;
+  int to_child = -1;
+  int from_child = -1;
+};
+
+// In the child: `writers` threads, each with its own bus, each sending
+// bursts of `share` transitions in batches of about `batch_size`.
+[[noreturn]] void RunWriters(int writers, size_t batch_size, bool blocks,
+                             int commands, int answers) {
+  ParticipantId learner{};
+  if (::read(commands, learner.data(), learner.size()) !=
+      static_cast<ssize_t>(learner.size()))
+    ::_exit(2);
+  std::atomic<uint64_t> generation = 0;
+  std::atomic<bool> stop = false;
+  std::atomic<int> ready = 0, failed = 0;
+  std::vector<std::thread> threads;
+  for (int w = 0; w < writers; ++w) {
+    threads.emplace_back([&, w] {
+      auto bus = ConnectDdsBus({.domain_id = BenchDomain(),
+                                .profiles = REMPS_DDS_PROFILES,
+                                .block_batches = blocks});
+      if (!bus) return void(++failed);
+      auto publisher = (*bus)->PublishBatches();
+      if (!publisher) return void(++failed);
+      const auto deadline = std::chrono::steady_clock::now() + 15s;
+      while (!(*publisher)->Reaches(learner) &&
+             std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(5ms);  // polling the match, bounded
+      if (!(*publisher)->Reaches(learner)) return void(++failed);
+      BatchMessage message =
+          CartPoleBatch(static_cast<uint32_t>(w), batch_size);
+      ++ready;
+      const size_t share = kTransitionsPerIteration / writers;
+      uint64_t done = 0;
+      while (!stop) {
+        if (generation.load() == done) {
+          generation.wait(done);
+          continue;
+        }
+        done = generation.load();
+        for (size_t sent = 0; sent < share && !stop;
+             sent += message.batch.size()) {
+          while (!stop && !(*publisher)->Publish(message)) {
+          }
+          ++message.sequence_number;
+        }
       }
-      ++message.sequence_number;
-    }
+    });
   }
+  while (ready.load() + failed.load() < writers)
+    std::this_thread::sleep_for(5ms);  // the threads bound their own waits
+  const char answer = failed.load() == 0 ? 'y' : 'n';
+  (void)::write(answers, &answer, 1);
+  char burst;
+  while (::read(commands, &burst, 1) == 1) {
+    generation.fetch_add(1);
+    generation.notify_all();
+  }
+  stop = true;
+  generation.fetch_add(1);
+  generation.notify_all();
+  for (std::thread& t : threads) t.join();
+  ::_exit(0);
+}
+
+std::optional<WriterProcess> StartWriters(int writers, size_t batch_size,
+                                          bool blocks) {
+  int down[2], up[2];
+  if (::pipe(down) != 0) return std::nullopt;
+  if (::pipe(up) != 0) return std::nullopt;
+  const pid_t pid = ::fork();
+  if (pid < 0) return std::nullopt;
+  if (pid == 0) {
+    // A fresh image: Fast DDS's threads of this process do not survive a
+    // fork, its singletons would.
+    ::close(down[1]);
+    ::close(up[0]);
+    const std::string args[] = {
+        std::to_string(BenchDomain()), std::to_string(writers),
+        std::to_string(batch_size),    blocks ? "1" : "0",
+        std::to_string(down[0]),       std::to_string(up[1])};
+    ::execl("/proc/self/exe", "transport_benchmark", kWritersChild,
+            args[0].c_str(), args[1].c_str(), args[2].c_str(), args[3].c_str(),
+            args[4].c_str(), args[5].c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::close(down[0]);
+  ::close(up[1]);
+  return WriterProcess{.pid = pid, .to_child = down[1], .from_child = up[0]};
+}
+
+// Closes the child's command pipe and reaps it; kills it if it has not
+// exited within 10 s.
+void StopWriters(WriterProcess& child) {
+  ::close(child.to_child);
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  int status = 0;
+  while (::waitpid(child.pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(child.pid, SIGKILL);
+      ::waitpid(child.pid, &status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(5ms);  // polling the child's exit, bounded
+  }
+  ::close(child.from_child);
+}
+
+// Whether the child answered 'y' within 20 s.
+bool WritersReady(const WriterProcess& child) {
+  pollfd fd{.fd = child.from_child, .events = POLLIN};
+  char answer = 0;
+  return ::poll(&fd, 1, 20'000) == 1 &&
+         ::read(child.from_child, &answer, 1) == 1 && answer == 'y';
+}
+
+double ProcessCpuSeconds() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 // Takes what arrived: the number of transitions accepted, 0 for a rejected
@@ -125,33 +227,15 @@ using TakeOne = std::function<std::optional<size_t>()>;
 // One iteration = one burst: each of `writers` writers sends its share of
 // 100 000 cart-pole transitions and the reader takes, converts and validates
 // all of them — the learner's side of collecting one iteration, with the
-// simulation left out. `wait` blocks (bounded) for data.
-void RunIngest(benchmark::State& state, const TakeOne& take,
+// simulation left out. `wait` blocks (bounded) for data. Reports the reader
+// process's CPU per transition (`learner_ns`).
+void RunIngest(benchmark::State& state, WriterProcess& child,
+               const ParticipantId& reader_id, const TakeOne& take,
                const std::function<void()>& wait) {
-  const int writers = static_cast<int>(state.range(0));
-  const size_t batch_size = static_cast<size_t>(state.range(1));
-  std::atomic<bool> stop = false;
-  std::atomic<uint64_t> generation = 0;
-  std::atomic<int> ready = 0;
-  std::vector<std::thread> threads;
-  for (int w = 0; w < writers; ++w) {
-    threads.emplace_back(WriteBursts, static_cast<uint32_t>(w), batch_size,
-                         kTransitionsPerIteration / writers,
-                         std::cref(generation), std::cref(stop),
-                         std::ref(ready));
-  }
-  const auto finish = [&] {
-    stop = true;
-    generation.fetch_add(1);
-    generation.notify_all();
-    for (std::thread& t : threads) t.join();
-  };
-  const auto matched_by = std::chrono::steady_clock::now() + 15s;
-  while (ready.load() < writers && std::chrono::steady_clock::now() < matched_by)
-    std::this_thread::sleep_for(5ms);  // polling the writers' count, bounded
-  if (ready.load() < writers) {
-    finish();
-    state.SkipWithError("the writers did not match the reader within 15 s");
+  (void)::write(child.to_child, reader_id.data(), reader_id.size());
+  if (!WritersReady(child)) {
+    StopWriters(child);
+    state.SkipWithError("the writers did not reach the reader within 20 s");
     return;
   }
   size_t rejected = 0, carried = 0;
@@ -174,32 +258,41 @@ void RunIngest(benchmark::State& state, const TakeOne& take,
     carried = received - needed;
     return true;
   };
-  // A first, untimed burst covers discovery and matching.
-  generation.fetch_add(1);
-  generation.notify_all();
+  const char burst = 'b';
+  // A first, untimed burst warms both ends up.
+  (void)::write(child.to_child, &burst, 1);
   if (!receive(kTransitionsPerIteration)) {
-    finish();
+    StopWriters(child);
     state.SkipWithError("no batch arrived for 10 s");
     return;
   }
+  const double cpu_before = ProcessCpuSeconds();
   for (auto _ : state) {
-    generation.fetch_add(1);
-    generation.notify_all();
+    (void)::write(child.to_child, &burst, 1);
     if (!receive(kTransitionsPerIteration)) {
       state.SkipWithError("no batch arrived for 10 s");
       break;
     }
   }
-  finish();
+  const double cpu = ProcessCpuSeconds() - cpu_before;
+  StopWriters(child);
+  const double transitions =
+      static_cast<double>(state.iterations()) * kTransitionsPerIteration;
   state.SetItemsProcessed(state.iterations() * kTransitionsPerIteration);
   state.counters["rejected"] = static_cast<double>(rejected);
+  state.counters["learner_ns"] = transitions > 0 ? 1e9 * cpu / transitions : 0;
 }
 
-// The reader is a bare DDS reader: take, FromWire, ValidateBatch.
+// The reader is a bare DDS reader of the sequence wire: take, FromWire,
+// ValidateBatch.
 void BM_IngestOverSharedMemory(benchmark::State& state) {
-  auto participant = DdsParticipant::Create(
-      BenchDomain(), REMPS_DDS_PROFILES, topics::kParticipantProfile);
+  auto child = StartWriters(static_cast<int>(state.range(0)),
+                            static_cast<size_t>(state.range(1)), false);
+  if (!child) return state.SkipWithError("cannot start the writers' process");
+  auto participant = DdsParticipant::Create(BenchDomain(), REMPS_DDS_PROFILES,
+                                            topics::kParticipantProfile);
   if (!participant) {
+    StopWriters(*child);
     state.SkipWithError(participant.error().message().c_str());
     return;
   }
@@ -207,6 +300,7 @@ void BM_IngestOverSharedMemory(benchmark::State& state) {
                     ->CreateReader<wire::TransitionBatchPubSubType>(
                         topics::kTransitions, topics::kStreamProfile);
   if (!reader) {
+    StopWriters(*child);
     state.SkipWithError(reader.error().message().c_str());
     return;
   }
@@ -216,7 +310,7 @@ void BM_IngestOverSharedMemory(benchmark::State& state) {
   std::map<uint32_t, uint64_t> last_sequence;
   wire::TransitionBatch sample;
   RunIngest(
-      state,
+      state, *child, (*participant)->id(),
       [&]() -> std::optional<size_t> {
         if (!(*reader)->Take(sample)) return std::nullopt;
         auto message = FromWire(sample);
@@ -229,17 +323,22 @@ void BM_IngestOverSharedMemory(benchmark::State& state) {
       [&] { (*reader)->WaitForData(100ms); });
 }
 
-// The learner's path: the bus's batch subscriber (its arrays moved, not
-// copied, and recycled), ValidateBatch.
+// The learner's path: the bus's batch subscriber, ValidateBatch, the batch
+// recycled. Argument 2: 1 = the block wire (data-sharing), 0 = the sequence
+// wire.
 void BM_IngestOverTheBus(benchmark::State& state) {
+  const bool blocks = state.range(2) != 0;
+  auto child = StartWriters(static_cast<int>(state.range(0)),
+                            static_cast<size_t>(state.range(1)), blocks);
+  if (!child) return state.SkipWithError("cannot start the writers' process");
   auto bus = ConnectDdsBus({.domain_id = BenchDomain(),
-                            .profiles = REMPS_DDS_PROFILES});
-  if (!bus) {
-    state.SkipWithError(bus.error().message().c_str());
-    return;
-  }
-  auto batches = (*bus)->SubscribeBatches();
+                            .profiles = REMPS_DDS_PROFILES,
+                            .block_batches = blocks});
+  auto batches =
+      bus ? (*bus)->SubscribeBatches()
+          : Bus::SubscriberOf<BatchMessage>(std::unexpected(bus.error()));
   if (!batches) {
+    StopWriters(*child);
     state.SkipWithError(batches.error().message().c_str());
     return;
   }
@@ -248,7 +347,7 @@ void BM_IngestOverTheBus(benchmark::State& state) {
       .run_id = "bench", .max_transitions = 1u << 20, .spec = &spec};
   std::map<uint32_t, uint64_t> last_sequence;
   RunIngest(
-      state,
+      state, *child, (*bus)->id(),
       [&]() -> std::optional<size_t> {
         auto delivery = (*batches)->Take();
         if (!delivery) return std::nullopt;
@@ -265,10 +364,13 @@ void BM_IngestOverTheBus(benchmark::State& state) {
       [&] { (*batches)->WaitForData(100ms); });
 }
 BENCHMARK(BM_IngestOverTheBus)
-    ->ArgNames({"writers", "batch"})
-    ->Args({1, 2000})
-    ->Args({2, 2000})
-    ->Args({2, 10000})
+    ->ArgNames({"writers", "batch", "blocks"})
+    ->Args({1, 2000, 0})
+    ->Args({1, 2000, 1})
+    ->Args({2, 2000, 0})
+    ->Args({2, 2000, 1})
+    ->Args({2, 8000, 0})
+    ->Args({2, 8000, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -276,9 +378,24 @@ BENCHMARK(BM_IngestOverSharedMemory)
     ->ArgNames({"writers", "batch"})
     ->Args({1, 2000})
     ->Args({2, 2000})
-    ->Args({2, 10000})
+    ->Args({2, 8000})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
 }  // namespace
 }  // namespace remps
+
+// The benchmarks, or the writers' process of the ingest benchmarks
+// (`--writers-child DOMAIN WRITERS BATCH BLOCKS COMMAND_FD ANSWER_FD`).
+int main(int argc, char** argv) {
+  if (argc == 8 && std::string(argv[1]) == remps::kWritersChild) {
+    remps::bench_domain = static_cast<uint32_t>(std::atoi(argv[2]));
+    remps::RunWriters(
+        std::atoi(argv[3]), static_cast<size_t>(std::atoll(argv[4])),
+        std::string(argv[5]) == "1", std::atoi(argv[6]), std::atoi(argv[7]));
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
