@@ -37,10 +37,11 @@ std::string Describe(const wire::TransitionBlock& b) {
 // error if the counts disagree with the values sent.
 Result<size_t> CheckRows(const wire::TransitionBlock& b) {
   const size_t n = b.num_transitions(), sd = b.state_dim();
+  const auto& done = b.done();  // an out-of-line accessor: called once
   size_t explicit_rows = 0;
   for (size_t i = 0; i < n; ++i)
-    explicit_rows += (b.done()[i] & kExplicitNextState) != 0;
-  if ((b.done()[n - 1] & kExplicitNextState) == 0) {
+    explicit_rows += (done[i] & kExplicitNextState) != 0;
+  if ((done[n - 1] & kExplicitNextState) == 0) {
     return InvalidArgumentError(Describe(b) +
                                 ": its last row has no next state");
   }
@@ -86,10 +87,13 @@ bool SameBatch(const BatchMessage& header, int state_dim, int action_dim,
 }
 
 // Appends a checked block's rows to `c`; s' of a row not marked explicit is
-// the next row's s.
+// the next row's s. Whole-column copies only (no zero-filled growth): s' is
+// the states shifted by a row, then the explicit rows written over it.
 void AppendRows(const wire::TransitionBlock& b,
                 TransitionBatch::OwnedColumns& c) {
-  const size_t n = b.num_transitions(), sd = b.state_dim(), ad = b.action_dim();
+  const size_t n = b.num_transitions(), sd = b.state_dim(),
+               ad = b.action_dim();
+  const auto& done = b.done();
   const float* v = b.values().data();
   const float* states = v;
   Append(c.states, states, n * sd);
@@ -102,20 +106,19 @@ void AppendRows(const wire::TransitionBlock& b,
   v += n;
   const float* explicit_next = v;
   const size_t first = c.next_states.size();
-  c.next_states.resize(first + n * sd);
+  Append(c.next_states, states + sd, (n - 1) * sd);
+  Append(c.next_states, explicit_next, sd);  // placeholder for the last row
   float* next = c.next_states.data() + first;
-  const size_t first_done = c.done.size();
-  c.done.resize(first_done + n);
   for (size_t i = 0; i < n; ++i) {
-    const uint8_t flag = b.done()[i];
-    c.done[first_done + i] = flag & static_cast<uint8_t>(~kExplicitNextState);
-    const float* from = states + (i + 1) * sd;
-    if (flag & kExplicitNextState) {
-      from = explicit_next;
+    if (done[i] & kExplicitNextState) {
+      std::memcpy(next + i * sd, explicit_next, sd * sizeof(float));
       explicit_next += sd;
     }
-    std::memcpy(next + i * sd, from, sd * sizeof(float));
   }
+  const size_t first_done = c.done.size();
+  Append(c.done, done.data(), n);
+  for (size_t i = first_done; i < c.done.size(); ++i)
+    c.done[i] &= static_cast<uint8_t>(~kExplicitNextState);
   Append(c.episode_ids,
          reinterpret_cast<const uint64_t*>(b.episode_id().data()), n);
 }

@@ -213,11 +213,15 @@ bool WritersReady(const WriterProcess& child) {
          ::read(child.from_child, &answer, 1) == 1 && answer == 'y';
 }
 
-double ProcessCpuSeconds() {
+// This process's CPU seconds so far: in user space and in the kernel.
+struct CpuSeconds {
+  double user = 0, system = 0;
+};
+CpuSeconds ProcessCpuSeconds() {
   rusage usage{};
   ::getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
-         1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  return {.user = usage.ru_utime.tv_sec + 1e-6 * usage.ru_utime.tv_usec,
+          .system = usage.ru_stime.tv_sec + 1e-6 * usage.ru_stime.tv_usec};
 }
 
 // Takes what arrived: the number of transitions accepted, 0 for a rejected
@@ -228,7 +232,8 @@ using TakeOne = std::function<std::optional<size_t>()>;
 // 100 000 cart-pole transitions and the reader takes, converts and validates
 // all of them — the learner's side of collecting one iteration, with the
 // simulation left out. `wait` blocks (bounded) for data. Reports the reader
-// process's CPU per transition (`learner_ns`).
+// process's CPU per transition (`learner_ns`, of which `kernel_ns` in the
+// kernel).
 void RunIngest(benchmark::State& state, WriterProcess& child,
                const ParticipantId& reader_id, const TakeOne& take,
                const std::function<void()>& wait) {
@@ -266,7 +271,7 @@ void RunIngest(benchmark::State& state, WriterProcess& child,
     state.SkipWithError("no batch arrived for 10 s");
     return;
   }
-  const double cpu_before = ProcessCpuSeconds();
+  const CpuSeconds cpu_before = ProcessCpuSeconds();
   for (auto _ : state) {
     (void)::write(child.to_child, &burst, 1);
     if (!receive(kTransitionsPerIteration)) {
@@ -274,13 +279,19 @@ void RunIngest(benchmark::State& state, WriterProcess& child,
       break;
     }
   }
-  const double cpu = ProcessCpuSeconds() - cpu_before;
+  const CpuSeconds cpu_after = ProcessCpuSeconds();
   StopWriters(child);
   const double transitions =
       static_cast<double>(state.iterations()) * kTransitionsPerIteration;
   state.SetItemsProcessed(state.iterations() * kTransitionsPerIteration);
   state.counters["rejected"] = static_cast<double>(rejected);
-  state.counters["learner_ns"] = transitions > 0 ? 1e9 * cpu / transitions : 0;
+  // The learner's CPU per transition; of it, the kernel's share (on a
+  // virtual machine mostly the wake-ups of the threads that wait for data).
+  const double user = cpu_after.user - cpu_before.user,
+               system = cpu_after.system - cpu_before.system;
+  state.counters["learner_ns"] =
+      transitions > 0 ? 1e9 * (user + system) / transitions : 0;
+  state.counters["kernel_ns"] = transitions > 0 ? 1e9 * system / transitions : 0;
 }
 
 // The reader is a bare DDS reader of the sequence wire: take, FromWire,
