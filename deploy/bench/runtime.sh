@@ -9,10 +9,13 @@
 #   deploy/bench/runtime.sh [OUT_DIR [SECTION...]]   (about 20 minutes for all)
 # OUT_DIR defaults to runs/bench-runtime; SECTIONs are overhead, scaling,
 # scaling-racing (the same on the racing task, whose steps cost about 50 times more;
-# about 12 minutes), idle, kill and memory (default: all).
+# about 12 minutes), idle, kill and memory (default: all). REMPS: another build's
+# remps binary, for side-by-side figures; REPS: repetitions of the overhead and
+# scaling sections (default 3).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-remps=build/bin/remps
+remps=${REMPS:-build/bin/remps}
+reps=$(seq "${REPS:-3}")
 out=${1:-runs/bench-runtime}
 sections=("${@:2}")
 want() { [ ${#sections[@]} -eq 0 ] || [[ " ${sections[*]} " == *" $1 "* ]]; }
@@ -44,8 +47,8 @@ remove_orphans() {
 }
 
 if want overhead; then
-echo "== wall time per iteration, iterations 2-20, 3 repetitions, alternating"
-for r in 1 2 3; do
+echo "== wall time per iteration, iterations 2-20, ${REPS:-3} repetitions, alternating"
+for r in $reps; do
   "$remps" run "$config" --set iterations=20 --actors 0 --out "$out/inproc-$r" > /dev/null
   "$remps" run "$config" --set iterations=20 --actors 2 --domain $domain \
     --out "$out/dds-$r" > /dev/null
@@ -71,9 +74,9 @@ collection_run() {
 }
 
 if want scaling; then
-echo "== collection rate, 1 000 000 transitions per iteration, iterations 2-5, 3 repetitions"
+echo "== collection rate, 1 000 000 transitions per iteration, iterations 2-5, ${REPS:-3} repetitions"
 echo "   (N actors, and tN: the in-process sampler with N threads, no transport)"
-for r in 1 2 3; do
+for r in $reps; do
   for n in 1 2 t1 t2; do
     ms=$(collection_run "$config" 1000000 5 $n "$out/scaling-$n-$r")
     printf 'rep %d, %-2s: collection %.1f ms -> %.2f M transitions/s\n' $r $n "$ms" \
@@ -83,8 +86,8 @@ done
 fi
 
 if want scaling-racing; then
-echo "== collection rate, racing (REPS, 120 000 transitions per iteration), iterations 2-3, 3 repetitions"
-for r in 1 2 3; do
+echo "== collection rate, racing (REPS, 120 000 transitions per iteration), iterations 2-3, ${REPS:-3} repetitions"
+for r in $reps; do
   for n in 1 2 t1 t2; do
     ms=$(collection_run deploy/configs/racing_reps.txt 120000 3 $n "$out/racing-$n-$r")
     printf 'rep %d, %-2s: collection %.1f ms -> %.0f k transitions/s\n' $r $n "$ms" \
@@ -95,7 +98,7 @@ fi
 
 if want idle; then
 echo "== an actor waiting for work, 10 s"
-build/bin/remps-actor --config "$config" --run-id idle --actor-id 0 --domain $domain \
+"$(dirname "$remps")"/remps-actor --config "$config" --run-id idle --actor-id 0 --domain $domain \
   --profiles deploy/dds/profiles.xml 2> /dev/null &
 idle=$!
 # Let it start (participant creation costs CPU once), then measure.

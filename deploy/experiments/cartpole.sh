@@ -57,10 +57,13 @@ for section in $sections; do
     done
     ;;
   learned)
+    # The learner's projection on 2 threads (sampler_threads sets the learner's
+    # threads too; the actors are idle while it projects): 0.22 s an iteration
+    # instead of 0.33 s, results equal up to rounding.
     echo "cartpole: REMPS, learned model, $learned_iterations iterations of 50 000 transitions"
     for s in $seeds; do
       run "remps-learned-s$s" deploy/configs/cartpole_remps_learned.txt --set seed=$s \
-        --set iterations="$learned_iterations"
+        --set iterations="$learned_iterations" --set sampler_threads=2
     done
     ;;
   report)
