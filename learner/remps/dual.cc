@@ -1,10 +1,12 @@
 #include "learner/remps/dual.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "common/math/bounded_minimizer.h"
+#include "common/math/sample_columns.h"
 
 namespace remps {
 namespace {
@@ -15,39 +17,45 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // below the best.
 constexpr double kMaxScaledX = 1e9;
 
+// The per-sample work runs on Eigen's arrays (vectorised exp and log). Every
+// array that a vectorised sum reads is aligned storage: Eigen splits a sum
+// between vector and scalar code by where the data starts, so unaligned
+// arrays would make the result depend on the heap.
+using Array = Eigen::Map<Eigen::ArrayXd, Eigen::AlignedMax>;
+using ConstArray = Eigen::Map<const Eigen::ArrayXd, Eigen::AlignedMax>;
+ConstArray View(const AlignedVector& v) {
+  return ConstArray(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+Array View(AlignedVector& v) {
+  return Array(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
 struct Problem {
-  std::span<const double> scaled;    // (r − max) / range, in [−1, 0]
-  std::span<const double> log_base;  // log p_i
+  const AlignedVector& scaled;    // (r − max) / range, in [−1, 0]
+  const AlignedVector& log_base;  // log p_i
   double epsilon;
   double range;
   double regularisation;
 };
 
 // Weights q ∝ p exp(x̃ r̃) and h(x̃) = log Σ p exp(x̃ r̃); returns h and writes q.
-double Reweight(const Problem& p, double scaled_x, std::vector<double>& q) {
-  const size_t n = p.scaled.size();
-  double max_log = -kInf;
-  for (size_t i = 0; i < n; ++i) {
-    q[i] = p.log_base[i] + scaled_x * p.scaled[i];
-    max_log = std::max(max_log, q[i]);
-  }
-  double total = 0;
-  for (size_t i = 0; i < n; ++i) {
-    q[i] = std::exp(q[i] - max_log);
-    total += q[i];
-  }
-  for (size_t i = 0; i < n; ++i) q[i] /= total;
+double Reweight(const Problem& p, double scaled_x, AlignedVector& q) {
+  Array weights = View(q);
+  weights = View(p.log_base) + scaled_x * View(p.scaled);
+  const double max_log = weights.maxCoeff();
+  weights = (weights - max_log).exp();
+  const double total = weights.sum();
+  weights /= total;
   return max_log + std::log(total);
 }
 
 // The dual in scaled units as a function of u = log x̃, g̃(x̃) = (ε + h(x̃)) / x̃,
 // with the regularisation λ (η² + η⁻²)/range, η = range / x̃. dg̃/du = x̃ dg̃/dx̃.
-double ScaledDual(const Problem& p, double u, std::vector<double>& q,
-                  double* d_du) {
+double ScaledDual(const Problem& p, double u, AlignedVector& q, double* d_du) {
   const double x = std::exp(u);
   const double h = Reweight(p, x, q);
-  double mean_scaled = 0;  // h'(x̃) = E_q[r̃]
-  for (size_t i = 0; i < q.size(); ++i) mean_scaled += q[i] * p.scaled[i];
+  // h'(x̃) = E_q[r̃]
+  const double mean_scaled = (View(q) * View(p.scaled)).sum();
   double value = (p.epsilon + h) / x;
   double d_dx = -(p.epsilon + h) / (x * x) + mean_scaled / x;
   if (p.regularisation > 0) {
@@ -61,19 +69,14 @@ double ScaledDual(const Problem& p, double u, std::vector<double>& q,
   return value;
 }
 
-void FillDualStats(std::span<const double> rewards,
-                   std::span<const double> log_base, DualSolution& s) {
-  s.primal = s.baseline_mean = s.kl = 0;
-  double sum_sq = 0;
-  for (size_t i = 0; i < rewards.size(); ++i) {
-    const double q = s.weights[i];
-    s.primal += q * rewards[i];
-    s.baseline_mean += std::exp(log_base[i]) * rewards[i];
-    if (q > 0) s.kl += q * (std::log(q) - log_base[i]);
-    sum_sq += q * q;
-  }
-  s.kl = std::max(s.kl, 0.0);
-  s.effective_sample_size = 1 / sum_sq;
+// The statistics of `s.weights`, which equal `q` (aligned, for the sums).
+void FillDualStats(const AlignedVector& rewards, const AlignedVector& log_base,
+                   const AlignedVector& q, DualSolution& s) {
+  const ConstArray w = View(q), r = View(rewards), lb = View(log_base);
+  s.primal = (w * r).sum();
+  s.baseline_mean = (lb.exp() * r).sum();
+  s.kl = std::max((w > 0).select(w * (w.log() - lb), 0.0).sum(), 0.0);
+  s.effective_sample_size = 1 / w.square().sum();
 }
 
 Status ValidateInput(std::span<const double> rewards,
@@ -115,11 +118,12 @@ Status ValidateInput(std::span<const double> rewards,
 }
 
 // log p_i: the given base probabilities, or uniform.
-std::vector<double> LogBase(size_t n, std::span<const double> base) {
-  std::vector<double> log_base(n);
-  for (size_t i = 0; i < n; ++i) {
-    log_base[i] =
-        base.empty() ? -std::log(static_cast<double>(n)) : std::log(base[i]);
+AlignedVector LogBase(size_t n, std::span<const double> base) {
+  AlignedVector log_base(n, -std::log(static_cast<double>(n)));
+  if (!base.empty()) {
+    View(log_base) = Eigen::Map<const Eigen::ArrayXd>(
+                         base.data(), static_cast<Eigen::Index>(n))
+                         .log();
   }
   return log_base;
 }
@@ -130,47 +134,44 @@ std::vector<double> LogBase(size_t n, std::span<const double> base) {
 // iteration, which costs the warm-started dual more than its arithmetic.
 
 // Constant rewards: nothing to prefer, the weights stay at the base.
-DualSolution ConstantRewardSolution(std::span<const double> rewards,
-                                    const std::vector<double>& log_base,
-                                    double r_max, DualSolution solution) {
-  for (size_t i = 0; i < rewards.size(); ++i)
-    solution.weights[i] = std::exp(log_base[i]);
+DualSolution ConstantRewardSolution(const AlignedVector& rewards,
+                                    const AlignedVector& log_base, double r_max,
+                                    AlignedVector& q, DualSolution solution) {
+  View(q) = View(log_base).exp();
+  std::copy(q.begin(), q.end(), solution.weights.begin());
   solution.eta = kInf;
   solution.x = 0;
   solution.description =
       "constant rewards: weights left at the sampling distribution";
-  FillDualStats(rewards, log_base, solution);
+  FillDualStats(rewards, log_base, q, solution);
   solution.dual_value = r_max;
   return solution;
 }
 
 // ε beyond the largest reachable KL: the constraint cannot bind, the optimum
 // is η → 0 with all weight on the best samples.
-DualSolution GreedySolution(std::span<const double> rewards,
-                            const std::vector<double>& log_base, double r_max,
+DualSolution GreedySolution(const AlignedVector& rewards,
+                            const AlignedVector& log_base, double r_max,
                             double best_mass, double max_reachable_kl,
-                            DualSolution solution) {
-  for (size_t i = 0; i < rewards.size(); ++i) {
-    solution.weights[i] =
-        rewards[i] == r_max ? std::exp(log_base[i]) / best_mass : 0;
-  }
+                            AlignedVector& q, DualSolution solution) {
+  for (size_t i = 0; i < rewards.size(); ++i)
+    q[i] = rewards[i] == r_max ? std::exp(log_base[i]) / best_mass : 0;
+  std::copy(q.begin(), q.end(), solution.weights.begin());
   solution.eta = 0;
   solution.x = kInf;
   solution.description = "epsilon exceeds the largest reachable KL (" +
                          std::to_string(max_reachable_kl) +
                          "): all weight on the best samples";
-  FillDualStats(rewards, log_base, solution);
+  FillDualStats(rewards, log_base, q, solution);
   solution.dual_value = r_max;
   return solution;
 }
 
 // Minimises the scaled dual over u = log x in [log min_x, log kMaxScaledX].
 Result<DualSolution> MinimiseDual(const Problem& problem,
-                                  std::span<const double> rewards,
-                                  const std::vector<double>& log_base,
-                                  double r_max, const DualOptions& options,
-                                  DualSolution solution,
-                                  std::vector<double>& q) {
+                                  const AlignedVector& rewards, double r_max,
+                                  const DualOptions& options,
+                                  DualSolution solution, AlignedVector& q) {
   const double range = problem.range;
   const double low_u = std::log(std::max(options.min_x * range, 1e-300));
   const double high_u = std::log(kMaxScaledX);
@@ -192,7 +193,8 @@ Result<DualSolution> MinimiseDual(const Problem& problem,
                        .relative_f_tolerance = 1e-15,
                        .max_evaluations = 200}));
   const double scaled_x = std::exp(minimum.x[0]);
-  Reweight(problem, scaled_x, solution.weights);
+  Reweight(problem, scaled_x, q);
+  std::copy(q.begin(), q.end(), solution.weights.begin());
   solution.x = scaled_x / range;
   solution.eta = range / scaled_x;
   solution.evaluations = minimum.evaluations;
@@ -201,19 +203,21 @@ Result<DualSolution> MinimiseDual(const Problem& problem,
     solution.description += " (at the lower bound of 1/eta)";
   if (minimum.x[0] >= high_u)
     solution.description += " (at the upper bound of 1/eta)";
-  FillDualStats(rewards, log_base, solution);
+  FillDualStats(rewards, problem.log_base, q, solution);
   solution.dual_value = minimum.value * range + r_max;
   return solution;
 }
 
 }  // namespace
 
-Result<DualSolution> SolveDual(std::span<const double> rewards,
+Result<DualSolution> SolveDual(std::span<const double> reward_span,
                                std::span<const double> base_probabilities,
                                const DualOptions& options) {
-  REMPS_RETURN_IF_ERROR(ValidateInput(rewards, base_probabilities, options));
-  const size_t n = rewards.size();
-  const std::vector<double> log_base = LogBase(n, base_probabilities);
+  REMPS_RETURN_IF_ERROR(
+      ValidateInput(reward_span, base_probabilities, options));
+  const size_t n = reward_span.size();
+  const AlignedVector rewards(reward_span.begin(), reward_span.end());
+  const AlignedVector log_base = LogBase(n, base_probabilities);
   // Only samples with positive base probability take part in the range.
   double r_max = -kInf, r_min = kInf;
   for (size_t i = 0; i < n; ++i) {
@@ -223,26 +227,24 @@ Result<DualSolution> SolveDual(std::span<const double> rewards,
   }
   DualSolution solution;
   solution.weights.resize(n);
+  AlignedVector q(n);
   const double range = r_max - r_min;
   if (!(range > 0))
-    return ConstantRewardSolution(rewards, log_base, r_max,
+    return ConstantRewardSolution(rewards, log_base, r_max, q,
                                   std::move(solution));
-  std::vector<double> scaled(n);
+  AlignedVector scaled(n);
+  View(scaled) = (View(rewards) - r_max) / range;
   double best_mass = 0;  // p-mass of the samples at the maximum reward
-  for (size_t i = 0; i < n; ++i) {
-    scaled[i] = (rewards[i] - r_max) / range;
+  for (size_t i = 0; i < n; ++i)
     if (rewards[i] == r_max) best_mass += std::exp(log_base[i]);
-  }
   const double max_reachable_kl = -std::log(best_mass);
   if (options.epsilon >= max_reachable_kl && options.regularisation == 0) {
     return GreedySolution(rewards, log_base, r_max, best_mass, max_reachable_kl,
-                          std::move(solution));
+                          q, std::move(solution));
   }
   const Problem problem{scaled, log_base, options.epsilon, range,
                         options.regularisation};
-  std::vector<double> q(n);
-  return MinimiseDual(problem, rewards, log_base, r_max, options,
-                      std::move(solution), q);
+  return MinimiseDual(problem, rewards, r_max, options, std::move(solution), q);
 }
 
 }  // namespace remps
