@@ -13,12 +13,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <thread>
 
 #include "common/transport/dds/conversions.h"
 #include "common/transport/dds/dds_participant.h"
 #include "common/transport/dds/remps_bus.h"
+#include "common/transport/dds/transition_blocks.h"
 #include "remps_topicsPubSubTypes.h"
 #include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
@@ -31,9 +33,10 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
 // One malformed batch of the given kind, at the version the learner is at,
-// under an actor id no actor of the run holds (but for the impersonation).
-wire::TransitionBatch Rogue(int kind, const std::string& run_id,
-                            uint64_t version, uint64_t sequence) {
+// under an actor id no actor of the run holds (but for the impersonation);
+// kinds 7 and 8 are malformed on the wire only (Rogue, RogueBlock).
+BatchMessage RogueMessage(int kind, const std::string& run_id, uint64_t version,
+                          uint64_t sequence) {
   BatchMessage m{.run_id = run_id,
                  .actor_id = 40,
                  .policy_version = version,
@@ -72,11 +75,26 @@ wire::TransitionBatch Rogue(int kind, const std::string& run_id,
   }
   for (int i = 0; i < 4; ++i)
     m.batch.Append(s0, a, s1, reward, DoneFlag::kRunning, 0, -0.7);
+  return m;
+}
+
+wire::TransitionBatch Rogue(int kind, const std::string& run_id,
+                            uint64_t version, uint64_t sequence) {
   wire::TransitionBatch sample;
-  ToWire(m, sample);
+  ToWire(RogueMessage(kind, run_id, version, sequence), sample);
   if (kind == 7) sample.state_dim(3);  // arrays do not match the header
   if (kind == 8) sample.num_transitions(1u << 30);  // absurd size
   return sample;
+}
+
+// The same on the block wire: kind 8 is a block header beyond a block's
+// arrays, kind 7 a block whose values do not match its rows.
+void RogueBlock(int kind, const std::string& run_id, uint64_t version,
+                uint64_t sequence, wire::TransitionBlock& block) {
+  const BatchMessage m = RogueMessage(kind, run_id, version, sequence);
+  EncodeBlock(m, {0, m.batch.size()}, 0, 1, block);
+  if (kind == 7) block.num_values(block.num_values() + 1);
+  if (kind == 8) block.num_transitions(1u << 30);
 }
 
 TEST(RogueBatchTest, RogueBatchesAreRejectedCountedAndNeverUsed) {
@@ -122,7 +140,13 @@ TEST(RogueBatchTest, RogueBatchesAreRejectedCountedAndNeverUsed) {
         topics::kParameters, topics::kLatestProfile);
     auto batches = (*rogue)->CreateWriter<wire::TransitionBatchPubSubType>(
         topics::kTransitions, topics::kStreamProfile);
-    ASSERT_TRUE(parameters.has_value() && batches.has_value());
+    // The run is on one machine without security: its actors send blocks,
+    // and its learner reads both wires.
+    auto blocks = (*rogue)->CreateWriter<wire::TransitionBlockPubSubType>(
+        topics::kTransitionBlocks, topics::kBlockProfile);
+    ASSERT_TRUE(parameters.has_value() && batches.has_value() &&
+                blocks.has_value());
+    auto block = std::make_unique<wire::TransitionBlock>();
     const auto deadline = Clock::now() + 120s;
     std::string run_id;
     uint64_t version = 0, sent = 0;
@@ -138,8 +162,16 @@ TEST(RogueBatchTest, RogueBatchesAreRejectedCountedAndNeverUsed) {
         (*parameters)->WaitForData(20ms);
         continue;
       }
-      (void)(*batches)->Write(
-          Rogue(static_cast<int>(sent % 9), run_id, version, sent));
+      // Absurd sizes come on the block wire only, so their count shows that
+      // the learner counts what it refuses there; the other kinds come on
+      // both wires in turn.
+      const int kind = static_cast<int>(sent % 9);
+      if (kind == 8 || (sent / 9) % 2 == 1) {
+        RogueBlock(kind, run_id, version, sent, *block);
+        (void)(*blocks)->Write(*block);
+      } else {
+        (void)(*batches)->Write(Rogue(kind, run_id, version, sent));
+      }
       ++sent;
       std::this_thread::sleep_for(
           2ms);  // pacing the flood, not synchronisation
