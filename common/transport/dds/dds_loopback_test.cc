@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <set>
+#include <string>
 #include <thread>
 
 #include "common/base/status_matchers.h"
@@ -17,6 +19,7 @@
 #include "common/transport/dds/dds_participant.h"
 #include "common/transport/dds/remps_bus.h"
 #include "remps_topicsPubSubTypes.h"
+#include "tests/shm_cleanup.h"
 #include "tests/test_domain.h"
 
 namespace remps {
@@ -123,6 +126,7 @@ TEST(DdsLoopbackTest, BatchesArriveOverTheBusOnBothWires) {
   ASSERT_TRUE(UsesBlockWire(options));
   EXPECT_FALSE(UsesBlockWire({.participant_profile = "remps_udp"}));
   EXPECT_FALSE(UsesBlockWire({.security_dir = "/some/dir"}));
+  const std::set<std::string> before = SegmentsNow();
   auto actor = ConnectDdsBus(options);
   auto learner = ConnectDdsBus(options);
   ASSERT_TRUE(actor.has_value()) << actor.error().message();
@@ -131,6 +135,14 @@ TEST(DdsLoopbackTest, BatchesArriveOverTheBusOnBothWires) {
   auto blocks = (*actor)->PublishBatches();
   ASSERT_TRUE(batches.has_value()) << batches.error().message();
   ASSERT_TRUE(blocks.has_value()) << blocks.error().message();
+  // Data-sharing is in force: the block writer's pool is a file of its own,
+  // named by the writer's GUID, whose entity kind 3 is a writer of an
+  // unkeyed topic (a data-sharing reader has a file too, kind 4).
+  const std::set<std::string> after = SegmentsNow();
+  EXPECT_TRUE(std::any_of(after.begin(), after.end(), [&](const auto& name) {
+    return name.rfind("fast_datasharing_", 0) == 0 && name.ends_with(".3") &&
+           !before.count(name);
+  }));
   auto other = DdsParticipant::Create(TestDomain(), REMPS_DDS_PROFILES,
                                       topics::kParticipantProfile);
   ASSERT_TRUE(other.has_value());
