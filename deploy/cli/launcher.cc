@@ -260,8 +260,13 @@ int SuperviseUntilTheLearnerEnds(Processes& p) {
       return 1;
     }
     if (done > 0) {
-      std::fprintf(stderr, "remps run: %s %s before the run ended\n",
-                   RoleOf(p, done).c_str(), Describe(status).c_str());
+      // A role that exits cleanly has heard the run's end (the learner's last
+      // word) and left before the learner finished writing: not worth a line.
+      const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+      if (!clean) {
+        std::fprintf(stderr, "remps run: %s %s before the run ended\n",
+                     RoleOf(p, done).c_str(), Describe(status).c_str());
+      }
       if (done == p.configurator) p.configurator = 0;
       if (done == p.monitor) p.monitor = 0;
       std::erase(p.actors, done);
