@@ -64,27 +64,6 @@ BlockScratch& ThreadBlockScratch() {
   return scratch;
 }
 
-// z = base + W f: the first layer's pre-activations of a block from the
-// prepared state part `base` (h × n) and the features f (k × n). With one
-// feature (the force input) it is an outer product, computed as one; a
-// matrix product with an inner dimension of 1 would first zero-fill z and
-// pack f, which cost more than the product. Both ways round the same.
-template <typename WeightsMap>
-void FirstLayer(const WeightsMap& w, const Eigen::MatrixXd& features,
-                const double* base, Eigen::MatrixXd& z) {
-  const Eigen::Index h = w.rows(), n = features.cols();
-  const Eigen::Map<const Eigen::MatrixXd> state_part(base, h, n);
-  if (w.cols() != 1) {
-    z.noalias() = w * features;
-    z += state_part;
-    return;
-  }
-  const Eigen::VectorXd column = w.col(0);
-  z.resize(h, n);
-  for (Eigen::Index j = 0; j < n; ++j)
-    z.col(j) = state_part.col(j) + column * features(0, j);
-}
-
 // Softplus(x) = log(1 + e^x) and its derivative σ(x) over a block, from one
 // exp and one log per entry (Eigen's vectorised ones; log(1 + e) for e ≤ 1
 // errs by at most an ulp of 1 against log1p).
@@ -438,9 +417,12 @@ void PreparedGaussianMlp::LogDensityGradientBlock(
                    Eigen::OuterStride<>(in));
   const Strided wr(m.log_variance_.weights(0).data() + sd, h, nf,
                    Eigen::OuterStride<>(in));
-  FirstLayer(wm, b.features, base_mean_.data() + first * h, b.z_mean);
-  FirstLayer(wr, b.features, base_log_variance_.data() + first * h,
-             b.z_log_variance);
+  b.z_mean.noalias() = wm * b.features;
+  b.z_mean +=
+      Eigen::Map<const Eigen::MatrixXd>(base_mean_.data() + first * h, h, n);
+  b.z_log_variance.noalias() = wr * b.features;
+  b.z_log_variance += Eigen::Map<const Eigen::MatrixXd>(
+      base_log_variance_.data() + first * h, h, n);
   m.mean_.ForwardBatchFromFirstPreActivation(b.z_mean, b.y_mean, b.mean_ws);
   m.log_variance_.ForwardBatchFromFirstPreActivation(
       b.z_log_variance, b.y_log_variance, b.log_variance_ws);
