@@ -44,6 +44,11 @@ double Reweight(const Problem& p, double scaled_x, AlignedVector& q) {
   weights = View(p.log_base) + scaled_x * View(p.scaled);
   const double max_log = weights.maxCoeff();
   weights = (weights - max_log).exp();
+  // Eigen's exp clamps its argument near −709, so the samples far below the
+  // best come out subnormal instead of 0; every later product with them would
+  // take the processor's slow path for subnormals. Below the smallest normal
+  // double a weight is 0 (std::exp would give 0 from −745 on).
+  for (double& w : q) w = w < std::numeric_limits<double>::min() ? 0.0 : w;
   const double total = weights.sum();
   weights /= total;
   return max_log + std::log(total);
