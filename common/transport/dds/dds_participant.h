@@ -156,11 +156,7 @@ class DdsReader {
     while (reader_->take_next_sample(&out, &info) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      if (writer != nullptr) {
-        for (size_t k = 0; k < writer->size(); ++k) {
-          (*writer)[k] = info.publication_handle.value[k];
-        }
-      }
+      if (writer != nullptr) *writer = WriterOf(info);
       return true;
     }
     return false;
@@ -176,12 +172,7 @@ class DdsReader {
     while (reader_->take(data, infos, 1) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       const bool valid = infos.length() > 0 && infos[0].valid_data;
-      if (valid) {
-        std::array<uint8_t, 16> writer{};
-        for (size_t k = 0; k < writer.size(); ++k)
-          writer[k] = infos[0].publication_handle.value[k];
-        consume(static_cast<const T&>(data[0]), writer);
-      }
+      if (valid) consume(static_cast<const T&>(data[0]), WriterOf(infos[0]));
       reader_->return_loan(data, infos);
       if (valid) return true;
     }
@@ -204,6 +195,14 @@ class DdsReader {
   }
 
  private:
+  // The identity (GUID) of the writer that published a sample.
+  static std::array<uint8_t, 16> WriterOf(const dds::SampleInfo& info) {
+    std::array<uint8_t, 16> writer{};
+    for (size_t k = 0; k < writer.size(); ++k)
+      writer[k] = info.publication_handle.value[k];
+    return writer;
+  }
+
   dds::Subscriber* subscriber_;
   dds::DataReader* reader_;
 };

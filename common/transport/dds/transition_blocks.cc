@@ -10,10 +10,6 @@
 namespace remps {
 namespace {
 
-constexpr size_t kRows = kBlockRows;
-constexpr size_t kValues = kBlockValues;
-constexpr size_t kRunIdCapacity = kBlockRunId;
-
 // Whether transition t's s' equals transition t + 1's s, bit for bit: only
 // then is it left out of the block.
 bool NextStateFollows(const TransitionColumns& c, size_t t, size_t sd) {
@@ -33,9 +29,9 @@ std::string Describe(const wire::TransitionBlock& b) {
          std::to_string(b.actor_id());
 }
 
-// The explicit s' rows of a block whose header passed CheckHeader, or an
-// error if the counts disagree with the values sent.
-Result<size_t> CheckRows(const wire::TransitionBlock& b) {
+// Whether the rows of a block whose header passed CheckHeader agree with the
+// values sent: the last row has its s', and the marked rows' s' fill the rest.
+Status CheckRows(const wire::TransitionBlock& b) {
   const size_t n = b.num_transitions(), sd = b.state_dim();
   const auto& done = b.done();  // an out-of-line accessor: called once
   size_t explicit_rows = 0;
@@ -53,16 +49,16 @@ Result<size_t> CheckRows(const wire::TransitionBlock& b) {
         Describe(b) + ": " + std::to_string(b.num_values()) +
         " values where its rows need " + std::to_string(expected));
   }
-  return explicit_rows;
+  return OkStatus();
 }
 
 Status CheckHeader(const wire::TransitionBlock& b) {
   const uint64_t n = b.num_transitions(), sd = b.state_dim(),
                  ad = b.action_dim();
-  if (n == 0 || n > kRows || sd == 0 || sd > kMaxWireDim || ad == 0 ||
+  if (n == 0 || n > kBlockRows || sd == 0 || sd > kMaxWireDim || ad == 0 ||
       ad > kMaxWireDim || b.parts() == 0 || b.parts() > kMaxWireTransitions ||
-      b.part() >= b.parts() || b.run_id_length() > kRunIdCapacity ||
-      b.num_values() > kValues) {
+      b.part() >= b.parts() || b.run_id_length() > kBlockRunId ||
+      b.num_values() > kBlockValues) {
     return OutOfRangeError("transition block header is absurd: " + Describe(b) +
                            ", " + std::to_string(n) +
                            " transitions of state dim " + std::to_string(sd) +
@@ -91,8 +87,7 @@ bool SameBatch(const BatchMessage& header, int state_dim, int action_dim,
 // the states shifted by a row, then the explicit rows written over it.
 void AppendRows(const wire::TransitionBlock& b,
                 TransitionBatch::OwnedColumns& c) {
-  const size_t n = b.num_transitions(), sd = b.state_dim(),
-               ad = b.action_dim();
+  const size_t n = b.num_transitions(), sd = b.state_dim(), ad = b.action_dim();
   const auto& done = b.done();
   const float* v = b.values().data();
   const float* states = v;
@@ -119,22 +114,24 @@ void AppendRows(const wire::TransitionBlock& b,
   Append(c.done, done.data(), n);
   for (size_t i = first_done; i < c.done.size(); ++i)
     c.done[i] &= static_cast<uint8_t>(~kExplicitNextState);
-  Append(c.episode_ids,
-         reinterpret_cast<const uint64_t*>(b.episode_id().data()), n);
+  // The wire's ids are unsigned long long, the batch's uint64_t: the same
+  // width, distinct types, so they are converted rather than aliased.
+  c.episode_ids.insert(c.episode_ids.end(), b.episode_id().begin(),
+                       b.episode_id().begin() + n);
 }
 
 }  // namespace
 
 Result<std::vector<BlockRange>> PlanBlocks(const BatchMessage& message) {
-  if (message.run_id.size() > kRunIdCapacity) {
+  if (message.run_id.size() > kBlockRunId) {
     return InvalidArgumentError("run id '" + message.run_id +
                                 "' is longer than a transition block's " +
-                                std::to_string(kRunIdCapacity) + " characters");
+                                std::to_string(kBlockRunId) + " characters");
   }
   const TransitionColumns c = message.batch.columns();
   const size_t sd = message.batch.state_dim(), ad = message.batch.action_dim();
   const size_t row = sd + ad + 2;  // s, a, reward, log-probability
-  if (row + sd > kValues) {
+  if (row + sd > kBlockValues) {
     return OutOfRangeError("a transition of state dim " + std::to_string(sd) +
                            " and action dim " + std::to_string(ad) +
                            " does not fit a transition block");
@@ -144,11 +141,11 @@ Result<std::vector<BlockRange>> PlanBlocks(const BatchMessage& message) {
     // Rows [begin, begin + rows), `explicit_rows` of all but the last with
     // their s' sent; the last always has it.
     size_t rows = 1, explicit_rows = 0;
-    while (begin + rows < c.size && rows < kRows) {
+    while (begin + rows < c.size && rows < kBlockRows) {
       const size_t last = begin + rows - 1;
       const size_t with_next =
           explicit_rows + (NextStateFollows(c, last, sd) ? 0 : 1);
-      if ((rows + 1) * row + (with_next + 1) * sd > kValues) break;
+      if ((rows + 1) * row + (with_next + 1) * sd > kBlockValues) break;
       explicit_rows = with_next;
       ++rows;
     }
@@ -223,15 +220,11 @@ std::optional<Result<BatchMessage>> BlockAssembler::Add(
     return Result<BatchMessage>(std::unexpected(status.error()));
   };
   if (Status header = CheckHeader(block); !header) return fail(header);
-  if (Result<size_t> rows = CheckRows(block); !rows)
-    return fail(std::unexpected(rows.error()));
+  if (Status rows = CheckRows(block); !rows) return fail(rows);
 
   auto it = partial_.find(writer);
   if (block.part() == 0) {
-    if (it != partial_.end()) {
-      Recycle(std::move(it->second.columns));
-      partial_.erase(it);
-    }
+    Drop(writer);
     Partial fresh{
         .header = {.run_id = std::string(block.run_id().data(),
                                          block.run_id_length()),
