@@ -45,9 +45,8 @@ double Reweight(const Problem& p, double scaled_x, AlignedVector& q) {
   const double max_log = weights.maxCoeff();
   weights = (weights - max_log).exp();
   // Eigen's exp clamps its argument near −709, so the samples far below the
-  // best come out subnormal instead of 0; every later product with them would
-  // take the processor's slow path for subnormals. Below the smallest normal
-  // double a weight is 0 (std::exp would give 0 from −745 on).
+  // best would come out subnormal where std::exp gives 0 (from −745 on):
+  // below the smallest normal double a weight is 0.
   for (double& w : q) w = w < std::numeric_limits<double>::min() ? 0.0 : w;
   const double total = weights.sum();
   weights /= total;
@@ -74,9 +73,10 @@ double ScaledDual(const Problem& p, double u, AlignedVector& q, double* d_du) {
   return value;
 }
 
-// The statistics of `s.weights`, which equal `q` (aligned, for the sums).
-void FillDualStats(const AlignedVector& rewards, const AlignedVector& log_base,
-                   const AlignedVector& q, DualSolution& s) {
+// Sets s.weights to `q` and fills their statistics, summed over `q` (aligned).
+void SetWeights(const AlignedVector& rewards, const AlignedVector& log_base,
+                const AlignedVector& q, DualSolution& s) {
+  std::copy(q.begin(), q.end(), s.weights.begin());
   const ConstArray w = View(q), r = View(rewards), lb = View(log_base);
   s.primal = (w * r).sum();
   s.baseline_mean = (lb.exp() * r).sum();
@@ -143,12 +143,11 @@ DualSolution ConstantRewardSolution(const AlignedVector& rewards,
                                     const AlignedVector& log_base, double r_max,
                                     AlignedVector& q, DualSolution solution) {
   View(q) = View(log_base).exp();
-  std::copy(q.begin(), q.end(), solution.weights.begin());
   solution.eta = kInf;
   solution.x = 0;
   solution.description =
       "constant rewards: weights left at the sampling distribution";
-  FillDualStats(rewards, log_base, q, solution);
+  SetWeights(rewards, log_base, q, solution);
   solution.dual_value = r_max;
   return solution;
 }
@@ -161,13 +160,12 @@ DualSolution GreedySolution(const AlignedVector& rewards,
                             AlignedVector& q, DualSolution solution) {
   for (size_t i = 0; i < rewards.size(); ++i)
     q[i] = rewards[i] == r_max ? std::exp(log_base[i]) / best_mass : 0;
-  std::copy(q.begin(), q.end(), solution.weights.begin());
   solution.eta = 0;
   solution.x = kInf;
   solution.description = "epsilon exceeds the largest reachable KL (" +
                          std::to_string(max_reachable_kl) +
                          "): all weight on the best samples";
-  FillDualStats(rewards, log_base, q, solution);
+  SetWeights(rewards, log_base, q, solution);
   solution.dual_value = r_max;
   return solution;
 }
@@ -199,7 +197,6 @@ Result<DualSolution> MinimiseDual(const Problem& problem,
                        .max_evaluations = 200}));
   const double scaled_x = std::exp(minimum.x[0]);
   Reweight(problem, scaled_x, q);
-  std::copy(q.begin(), q.end(), solution.weights.begin());
   solution.x = scaled_x / range;
   solution.eta = range / scaled_x;
   solution.evaluations = minimum.evaluations;
@@ -208,7 +205,7 @@ Result<DualSolution> MinimiseDual(const Problem& problem,
     solution.description += " (at the lower bound of 1/eta)";
   if (minimum.x[0] >= high_u)
     solution.description += " (at the upper bound of 1/eta)";
-  FillDualStats(rewards, problem.log_base, q, solution);
+  SetWeights(rewards, problem.log_base, q, solution);
   solution.dual_value = minimum.value * range + r_max;
   return solution;
 }
