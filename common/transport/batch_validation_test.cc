@@ -115,14 +115,6 @@ TEST_F(BatchValidationTest, FindsEachFaultInAnyColumnAtItsRow) {
           i / 100, -0.69);
     return m;
   };
-  auto columns = [](BatchMessage& m) {
-    TransitionBatch::OwnedColumns c = std::move(m.batch).ReleaseColumns();
-    return c;
-  };
-  auto rebuilt = [](BatchMessage m, TransitionBatch::OwnedColumns c) {
-    m.batch = *TransitionBatch::FromColumns(4, 1, std::move(c));
-    return m;
-  };
   struct Fault {
     const char* name;
     void (*apply)(TransitionBatch::OwnedColumns&, size_t row);
@@ -150,9 +142,10 @@ TEST_F(BatchValidationTest, FindsEachFaultInAnyColumnAtItsRow) {
   for (const Fault& fault : faults) {
     for (const size_t row : {size_t{0}, size_t{137}, kRows - 1}) {
       BatchMessage m = batch();
-      TransitionBatch::OwnedColumns c = columns(m);
+      TransitionBatch::OwnedColumns c = std::move(m.batch).ReleaseColumns();
       fault.apply(c, row);
-      const BatchVerdict verdict = Check(rebuilt(std::move(m), std::move(c)));
+      m.batch = *TransitionBatch::FromColumns(4, 1, std::move(c));
+      const BatchVerdict verdict = Check(m);
       EXPECT_FALSE(verdict.accepted) << fault.name << " at " << row;
       EXPECT_EQ(verdict.rejection, fault.kind) << fault.name << " at " << row;
       EXPECT_NE(verdict.reason.find("transition " + std::to_string(row)),
