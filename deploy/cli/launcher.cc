@@ -16,6 +16,7 @@
 #include "common/base/data_dir.h"
 #include "common/base/file_io.h"
 #include "common/base/process.h"
+#include "common/transport/dds/shared_memory_files.h"
 #include "learner/runner/checkpoint_io.h"
 
 namespace remps {
@@ -305,7 +306,11 @@ int LaunchDistributedRun(const LaunchOptions& options) {
               options.config.name().c_str(), options.domain_id, options.actors,
               run_id.c_str(), options.run_dir.c_str());
   std::fflush(stdout);
-  return SuperviseUntilTheLearnerEnds(processes);
+  const int status = SuperviseUntilTheLearnerEnds(processes);
+  // Every process of the run is reaped: remove the port files Fast DDS left
+  // (a role stopped by SIGKILL, or a port reopened while the run shut down).
+  RemoveUnusedDomainPorts(options.domain_id);
+  return status;
 }
 
 }  // namespace remps

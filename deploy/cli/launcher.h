@@ -3,7 +3,9 @@
 // directory of the running `remps` executable) on one DDS domain with the
 // shared-memory profile, relays the learner's progress, and when the learner
 // ends — or on SIGINT/SIGTERM — stops every process it started (SIGTERM, then
-// SIGKILL after 10 s) and reaps them.
+// SIGKILL after 10 s) and reaps them. Then it removes the Fast DDS port files
+// of its domain in /dev/shm that no process has mapped
+// (common/transport/dds/shared_memory_files.h).
 
 #ifndef REMPS_DEPLOY_CLI_LAUNCHER_H_
 #define REMPS_DEPLOY_CLI_LAUNCHER_H_
