@@ -90,3 +90,20 @@ function(remps_process_test)
     add_dependencies(${ARG_NAME} remps remps-learner remps-actor remps-configurator)
   endif()
 endfunction()
+
+# remps_environment(NAME name SRCS ... [HDRS ...] [DEPS ...] [PRIVATE_DEPS ...])
+# A registered environment (common/environments/<name>/): the library
+# remps_environment_<name>, whose sources register it with
+# REMPS_REGISTER_ENVIRONMENT (common/environment_registry). Every program that
+# links remps::environments gets the whole library, so its registration runs
+# although nothing names its symbols.
+function(remps_environment)
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;HDRS;DEPS;PRIVATE_DEPS" ${ARGN})
+  set(target remps_environment_${ARG_NAME})
+  add_library(${target} STATIC ${ARG_SRCS} ${ARG_HDRS})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target} PUBLIC remps::environment::registry ${ARG_DEPS}
+                        PRIVATE ${ARG_PRIVATE_DEPS})
+  target_compile_options(${target} PRIVATE ${REMPS_WARNINGS})
+  set_property(GLOBAL APPEND PROPERTY REMPS_ENVIRONMENT_TARGETS ${target})
+endfunction()

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "common/environment_registry/environment_registry.h"
+
 namespace remps {
 namespace {
 
@@ -80,78 +82,10 @@ Status RequireNonNegative(double value, const std::string& path) {
   return OkStatus();
 }
 
+// The registration of the environment checks its own config
+// (common/environment_registry).
 Status ValidateEnvironment(const config::EnvironmentConfig& env) {
-  switch (env.kind_case()) {
-    case config::EnvironmentConfig::kChain: {
-      const auto& chain = env.chain();
-      if (chain.has_slip_ratio_k() &&
-          !(chain.slip_ratio_k() >= 0 && chain.slip_ratio_k() <= 1)) {
-        return OutOfRangeError(
-            "environment.chain.slip_ratio_k must be in [0, 1], got " +
-            std::to_string(chain.slip_ratio_k()));
-      }
-      if (chain.has_episode_length() && chain.episode_length() == 0) {
-        return OutOfRangeError(
-            "environment.chain.episode_length must be positive");
-      }
-      return OkStatus();
-    }
-    case config::EnvironmentConfig::kCartpole: {
-      const auto& cp = env.cartpole();
-      if (cp.has_action_noise_std()) {
-        REMPS_RETURN_IF_ERROR(RequireNonNegative(
-            cp.action_noise_std(), "environment.cartpole.action_noise_std"));
-      }
-      if (cp.has_state_noise_std()) {
-        REMPS_RETURN_IF_ERROR(RequireNonNegative(
-            cp.state_noise_std(), "environment.cartpole.state_noise_std"));
-      }
-      if (cp.has_max_steps() && cp.max_steps() == 0) {
-        return OutOfRangeError(
-            "environment.cartpole.max_steps must be positive");
-      }
-      return OkStatus();
-    }
-    case config::EnvironmentConfig::kRacing: {
-      const auto& racing = env.racing();
-      if (racing.has_max_steps() &&
-          (racing.max_steps() == 0 || racing.max_steps() > 1'000'000)) {
-        return OutOfRangeError(
-            "environment.racing.max_steps must be in [1, 1000000]");
-      }
-      if (racing.has_start_offset_std()) {
-        REMPS_RETURN_IF_ERROR(RequireNonNegative(
-            racing.start_offset_std(), "environment.racing.start_offset_std"));
-      }
-      if (racing.has_start_heading_std()) {
-        REMPS_RETURN_IF_ERROR(
-            RequireNonNegative(racing.start_heading_std(),
-                               "environment.racing.start_heading_std"));
-      }
-      return OkStatus();
-    }
-    case config::EnvironmentConfig::kScr: {
-      const auto& scr = env.scr();
-      if (scr.has_port() && (scr.port() == 0 || scr.port() > 65535)) {
-        return OutOfRangeError("environment.scr.port must be in [1, 65535]");
-      }
-      if (scr.has_timeout_ms() &&
-          (scr.timeout_ms() == 0 || scr.timeout_ms() > 60'000)) {
-        return OutOfRangeError(
-            "environment.scr.timeout_ms must be in [1, 60000]");
-      }
-      if (scr.has_max_steps() &&
-          (scr.max_steps() == 0 || scr.max_steps() > 1'000'000)) {
-        return OutOfRangeError(
-            "environment.scr.max_steps must be in [1, 1000000]");
-      }
-      return OkStatus();
-    }
-    case config::EnvironmentConfig::KIND_NOT_SET:
-      return InvalidArgumentError(
-          "environment: choose one of 'chain { ... }', 'cartpole { ... }', "
-          "'racing { ... }' or 'scr { ... }'");
-  }
+  REMPS_RETURN_IF_ERROR(ResolveEnvironment(env));
   return OkStatus();
 }
 

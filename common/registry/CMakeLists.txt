@@ -1,7 +1,8 @@
 remps_library(NAME remps_registry
   SRCS registry.cc
   HDRS registry.h
-  DEPS remps::cmdp remps::model remps::policy remps::racing remps::scr remps::idl::proto)
+  DEPS remps::environment::registry remps::environments remps::policy
+       remps::idl::proto)
 
 remps_test(NAME registry_test
   SRCS registry_test.cc

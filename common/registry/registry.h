@@ -1,6 +1,9 @@
 // Builds environments, exact models and policies from their config messages
-// (idl/experiment.proto), applying the documented defaults in one place. Every
-// factory returns an error, never a half-built object, for input that
+// (idl/experiment.proto), applying the documented defaults in one place. The
+// environments are those registered by name
+// (common/environment_registry/environment_registry.h); every program that
+// links this library has all of common/environments/. Every factory returns
+// an error, never a half-built object, for input that
 // ValidateExperimentConfig() would reject.
 
 #ifndef REMPS_COMMON_REGISTRY_REGISTRY_H_
@@ -10,27 +13,25 @@
 #include <optional>
 #include <vector>
 
-#include "common/cmdp/cartpole.h"
-#include "common/cmdp/chain.h"
 #include "common/cmdp/conf_mdp.h"
 #include "common/cmdp/finite_cmdp.h"
+#include "common/environment_registry/environment_registry.h"
+#include "common/environments/cartpole/cartpole_environment.h"
+#include "common/environments/chain/chain_environment.h"
+#include "common/environments/scr/scr_environment_registration.h"
 #include "common/model/transition_model.h"
 #include "common/policy/policy.h"
-#include "common/scr/scr_environment.h"
 #include "experiment.pb.h"
 
 namespace remps {
-
-ChainParams ToChainParams(const config::ChainConfig& chain);
-CartPoleParams ToCartPoleParams(const config::CartPoleConfig& cartpole);
-ScrOptions ToScrOptions(const config::ScrConfig& scr);
 
 // The environment, configured with environment.initial_omega (or its default
 // ω).
 Result<std::unique_ptr<ConfMdp>> MakeEnvironment(
     const config::EnvironmentConfig& env);
 
-// The environment's exact transition model (chain, cart-pole).
+// The environment's exact transition model, where its registration has one
+// (chain, cart-pole).
 Result<std::unique_ptr<TransitionModel>> MakeExactModel(
     const config::EnvironmentConfig& env);
 
@@ -42,8 +43,8 @@ Result<FiniteCmdpFamily> MakeFiniteFamily(const config::EnvironmentConfig& env);
 Result<std::unique_ptr<Policy>> MakePolicy(const config::PolicyConfig& policy,
                                            const EnvSpec& spec, uint64_t seed);
 
-// The exact average reward J(θ, ω) where it is known in closed form (the
-// chain); nullopt elsewhere.
+// The exact average reward J(θ, ω) where the registration knows it (the
+// chain); nullopt elsewhere, and for an invalid config.
 std::optional<double> ExactAverageReward(const config::EnvironmentConfig& env,
                                          std::span<const double> theta,
                                          std::span<const double> omega);
