@@ -11,6 +11,7 @@
 #include "common/cli/command_line.h"
 #include "deploy/cli/aggregate.h"
 #include "deploy/cli/demo.h"
+#include "deploy/cli/environments_command.h"
 #include "deploy/cli/model_commands.h"
 #include "deploy/cli/monitor_command.h"
 #include "deploy/cli/plot.h"
@@ -48,6 +49,9 @@ constexpr Command kCommands[] = {
      PlotCommand},
     {"aggregate", "per-iteration mean and 95% interval of a column (CSV)",
      AggregateCommand},
+    {"environments",
+     "the registered environments, their parameters and options",
+     EnvironmentsCommand},
     {"collect", "record transitions for model fitting", CollectCommand},
     {"fit", "fit a diagonal Gaussian MLP transition model to recordings",
      FitCommand},
