@@ -36,6 +36,17 @@ find_package(spdlog REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
+# The Python API (deploy/python) and environments written in Python
+# (common/python_host) are for Debian's Python, whatever `python3` PATH finds.
+set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
+    "the Python the remps module is built for and environments run in")
+find_package(Python 3.11 REQUIRED COMPONENTS Interpreter Development)
+find_package(pybind11 2.10 REQUIRED CONFIG)
+# The static libraries are linked into the Python module as well as into the
+# executables, so every object is position-independent; without semantic
+# interposition the compiler still inlines and calls directly as for -fPIE.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 # OpenMP (libgomp, part of g++) runs ParallelFor on a persistent thread team.
 find_package(OpenMP REQUIRED)
 

@@ -136,8 +136,11 @@ Status ActorRole::RunNextAssignment() {
         PublishWithRetry(*batches_, batch_, "a batch", [] { return false; }));
     transitions_ += batch_.batch.size();
     episodes_ += assignment.episode_ids.size();
+    failure_.clear();
   } else {
     spdlog::warn("assignment failed: {}", ran.error().message());
+    failure_ = ran.error().message();
+    failed_iteration_ = assignment.iteration;
   }
   busy_s_ += Seconds(clock_.Now() - work_start);
   UpdateReport(pending_.empty() ? "ready" : "simulating");
@@ -153,7 +156,13 @@ void ActorRole::UpdateReport(const char* state) {
   report_.episodes = episodes_;
   report_.transitions_per_second = busy_s_ > 0 ? transitions_ / busy_s_ : 0;
   report_.idle_share = elapsed > 0 ? 1 - busy_s_ / elapsed : 1;
-  report_.message = state;
+  // A failure stays in the reports until an assignment succeeds.
+  if (failure_.empty()) {
+    report_.message = state;
+  } else {
+    report_.message = std::string(kActorFailurePrefix) + failure_;
+    report_.iteration = failed_iteration_;
+  }
 }
 
 ProcessReport ActorRole::Report() const {

@@ -97,6 +97,11 @@ class ActorRole {
   Clock::TimePoint start_;
   uint64_t transitions_ = 0, episodes_ = 0;
   double busy_s_ = 0;
+  // Why the last assignment failed (empty once one succeeds), and its
+  // iteration: the reports carry it, so the learner can tell when every
+  // actor fails.
+  std::string failure_;
+  uint64_t failed_iteration_ = 0;
   mutable std::mutex report_mutex_;
   ProcessReport report_;  // guarded by report_mutex_
 };

@@ -51,11 +51,13 @@ function(remps_test)
 endfunction()
 
 # remps_binary(NAME name SRCS ... [DEPS ...])
-# An executable installed into build/bin.
+# An executable installed into build/bin. Each one hosts environments written
+# in Python (common/python_host, linked whole so that it installs itself).
 function(remps_binary)
   cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SRCS})
-  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS}
+                        "$<LINK_LIBRARY:WHOLE_ARCHIVE,remps_python_host>")
   target_compile_options(${ARG_NAME} PRIVATE ${REMPS_WARNINGS})
   set_target_properties(${ARG_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                ${PROJECT_BINARY_DIR}/bin)

@@ -1,5 +1,6 @@
 add_subdirectory(monitoring)
 add_subdirectory(cli)
+add_subdirectory(python)
 
 if(REMPS_BUILD_TESTS)
   add_test(NAME TransportBoundary.TheTreeKeepsFastDdsInsideItsAdapter

@@ -19,6 +19,7 @@ packages=(
   curl                                      # the monitoring test queries Prometheus's HTTP API
   libfmt-dev                                # formatting (spdlog uses it too)
   libboost-dev                              # ziggurat normal sampler (Boost.Random, header-only)
+  pybind11-dev python3-dev python3-numpy    # the Python API and environments written in Python
   libgtest-dev libgmock-dev libbenchmark-dev # tests and benchmarks
   gnuplot-nox                               # figures of the results docs
   fastdds-tools                             # fast-discovery-server, for several machines

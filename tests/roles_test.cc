@@ -13,6 +13,7 @@
 #include "actor/actor_role.h"
 #include "common/base/status_matchers.h"
 #include "common/config/experiment_config.h"
+#include "common/environment_registry/environment_registry.h"
 #include "common/registry/registry.h"
 #include "common/transport/in_process_bus.h"
 #include "configurator/configurator_role.h"
@@ -72,8 +73,10 @@ void ExpectSameSamples(const TransitionBatch& a, const TransitionBatch& b) {
 // A learner, a configurator and actors on one in-process network.
 class Roles : public ::testing::Test {
  protected:
+  virtual config::ExperimentConfig Config() { return CartPoleConfig(); }
+
   void SetUp() override {
-    config_ = CartPoleConfig();
+    config_ = Config();
     env_ = *MakeEnvironment(config_.environment());
     dir_ = std::filesystem::temp_directory_path() /
            ("remps_roles_test_" + std::to_string(::getpid()) + "_" +
@@ -279,7 +282,8 @@ TEST_F(Roles, ActorsStartedWithoutAnIdAreGrantedFreeOnes) {
   auto first = network_.Connect(), second = network_.Connect();
   auto first_grants = *first->SubscribeAssignments();
   auto second_grants = *second->SubscribeAssignments();
-  auto first_asks = *first->PublishReports(), second_asks = *second->PublishReports();
+  auto first_asks = *first->PublishReports(),
+       second_asks = *second->PublishReports();
   const ProcessReport ask{.run_id = kRun,
                           .role = ProcessReport::Role::kActor,
                           .process_id = kUnassignedActorId};
@@ -484,6 +488,99 @@ TEST_F(Roles, NoBatchForTheProgressTimeoutEndsTheIteration) {
   EXPECT_NE(stats.error().message().find("no batches for 60000 ms"),
             std::string::npos)
       << stats.error().message();
+}
+
+// An environment that fails at its third step wherever it runs (as a Python
+// environment with a bug does), registered the way every environment is.
+class BrokenWalk final : public ConfMdp {
+ public:
+  BrokenWalk()
+      : spec_{.name = "broken-walk",
+              .observation_space = Space::Box({-1e9}, {1e9}),
+              .action_space = Space::Discrete(2),
+              .configuration_space = {.names = {"w"},
+                                      .low = {0.0},
+                                      .high = {1.0},
+                                      .default_value = {0.5}},
+              .max_episode_steps = 10} {}
+  const EnvSpec& spec() const override { return spec_; }
+  Status Configure(std::span<const double> omega) override {
+    REMPS_RETURN_IF_ERROR(spec_.configuration_space.Validate(omega));
+    omega_ = omega[0];
+    return OkStatus();
+  }
+  std::span<const double> configuration() const override {
+    return {&omega_, 1};
+  }
+  void Reset(Rng&, std::span<double> observation) override {
+    steps_ = 0;
+    running_ = true;
+    observation[0] = 0;
+  }
+  StepOutcome Step(std::span<const double>, Rng&,
+                   std::span<double> observation) override {
+    observation[0] = ++steps_;
+    if (steps_ < 3) return {.reward = 1};
+    running_ = false;
+    return {.kind = StepKind::kTerminal};
+  }
+  bool episode_running() const override { return running_; }
+  std::unique_ptr<ConfMdp> Clone() const override {
+    return std::make_unique<BrokenWalk>(*this);
+  }
+  Status status() const override {
+    return steps_ >= 3 ? FailedPreconditionError("the walk broke at step 3")
+                       : OkStatus();
+  }
+
+ private:
+  EnvSpec spec_;
+  double omega_ = 0.5;
+  int steps_ = 0;
+  bool running_ = false;
+};
+
+REMPS_REGISTER_ENVIRONMENT((EnvironmentRegistration{
+    .name = "broken-walk",
+    .summary = "fails at its third step (roles_test)",
+    .make =
+        [](const EnvironmentArguments&) -> Result<std::unique_ptr<ConfMdp>> {
+      return std::make_unique<BrokenWalk>();
+    }}));
+
+class RolesWithABrokenEnvironment : public Roles {
+ protected:
+  config::ExperimentConfig Config() override {
+    auto config = ParseExperimentConfig(
+        R"pb(
+          name: "broken"
+          environment { registered { name: "broken-walk" } }
+          policy { linear_softmax {} }
+          algorithm { reps {} }
+        )pb",
+        "test");
+    EXPECT_TRUE(config.has_value()) << config.error().message();
+    return *config;
+  }
+};
+
+TEST_F(RolesWithABrokenEnvironment, TheRunStopsWhenEveryActorFailsItsWork) {
+  StartConfigurator();
+  AddActor(0);
+  AddActor(1);
+  // Well within the 60 s without batches after which the iteration would
+  // end anyway (10 ms a round).
+  const auto start = clock_.Now();
+  const auto stats = Collect(0, {0.5});
+  ASSERT_FALSE(stats.has_value());
+  EXPECT_EQ(stats.error().code(), ErrorCode::kFailedPrecondition);
+  EXPECT_NE(stats.error().message().find(
+                "every actor failed its work in iteration 0; actor 0: "),
+            std::string::npos)
+      << stats.error().message();
+  EXPECT_NE(stats.error().message().find("the walk broke at step 3"),
+            std::string::npos);
+  EXPECT_LT(clock_.Now() - start, 10s);
 }
 
 // A sampler that waits for two actors before its first iteration.

@@ -48,6 +48,14 @@ Status CheckParameters(const EnvironmentRegistration& registration,
     const auto spec = std::find_if(
         registration.parameters.begin(), registration.parameters.end(),
         [&](const ParameterSpec& p) { return p.name == name; });
+    if (spec == registration.parameters.end() && registration.open_parameters) {
+      if (!std::isfinite(value)) {
+        return OutOfRangeError(path + "[" + name + "] must be finite, got " +
+                               NumberText(value));
+      }
+      arguments.params[name] = value;
+      continue;
+    }
     if (spec == registration.parameters.end()) {
       return InvalidArgumentError(
           path + ": '" + registration.name + "' has no parameter '" + name +

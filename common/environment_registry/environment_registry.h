@@ -49,6 +49,10 @@ struct OptionSpec {
   std::string default_value;  // empty and `required`: must be given
   bool required = false;
   std::string meaning;
+  // A file or directory: where the value names one (it contains a '/' or
+  // ends in ".py"), a relative one is made absolute against the directory
+  // `remps run` starts in, since the roles may run elsewhere.
+  bool path = false;
 };
 
 // What `make` and the other hooks receive: the whole environment config, and
@@ -73,6 +77,10 @@ struct EnvironmentRegistration {
   std::string summary;  // one line
   std::vector<ParameterSpec> parameters;
   std::vector<OptionSpec> options;
+  // True: any finite numeric parameter is accepted and passed on, besides the
+  // declared ones (an environment whose parameters are defined elsewhere: one
+  // written in Python takes them as keyword arguments).
+  bool open_parameters = false;
   // Further checks of the config, after the declared ones (the typed kinds
   // check their message here); errors name the config path. Optional.
   std::function<Status(const EnvironmentArguments&)> validate;

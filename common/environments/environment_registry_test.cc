@@ -26,7 +26,8 @@ config::EnvironmentConfig Registered(
 
 TEST(EnvironmentRegistryTest, EveryEnvironmentOfTheTreeIsRegistered) {
   const std::vector<std::string> names = RegisteredEnvironmentNames();
-  for (const char* name : {"cartpole", "chain", "queue", "racing", "scr"}) {
+  for (const char* name :
+       {"cartpole", "chain", "python", "queue", "racing", "scr"}) {
     EXPECT_NE(FindRegisteredEnvironment(name), nullptr) << name;
   }
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
@@ -87,7 +88,7 @@ TEST(EnvironmentRegistryTest, AnUnknownNameListsTheRegisteredOnes) {
   const auto made = MakeEnvironment(Registered("mountain_car"));
   ASSERT_FALSE(made);
   EXPECT_THAT(made.error().message(),
-              HasSubstr("registered: 'cartpole', 'chain', 'queue', 'racing'"));
+              HasSubstr("registered: 'cartpole', 'chain', 'python', 'queue'"));
 }
 
 TEST(EnvironmentRegistryTest, ARegisteredEnvironmentIsMadeAndConfigured) {

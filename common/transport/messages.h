@@ -78,6 +78,10 @@ struct AssignmentMessage {
 // the learner grants it one.
 inline constexpr uint32_t kUnassignedActorId = 0xffffffffu;
 
+// How an actor's report.message starts while its last assignment failed (the
+// reason follows; report.iteration is that assignment's iteration).
+inline constexpr char kActorFailurePrefix[] = "failed: ";
+
 // What a process says about itself, periodically (its heartbeat): actors
 // "ready for work at this version" and their rates, the learner its iteration's
 // time split, the configurator its last decision.

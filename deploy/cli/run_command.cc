@@ -55,6 +55,19 @@ Result<config::ExperimentConfig> LoadConfigWithOverrides(
     env.mutable_racing()->set_track(
         std::filesystem::absolute(env.racing().track()).string());
   }
+  if (env.has_registered()) {
+    const EnvironmentRegistration* registration =
+        FindRegisteredEnvironment(env.registered().name());
+    auto& options = *env.mutable_registered()->mutable_options();
+    for (const OptionSpec& option : registration->options) {
+      auto value = options.find(option.name);
+      if (!option.path || value == options.end()) continue;
+      const std::string& v = value->second;
+      if (v.find('/') != std::string::npos || v.ends_with(".py")) {
+        value->second = std::filesystem::absolute(v).string();
+      }
+    }
+  }
   if (!config.model().learned_model_path().empty()) {
     config.mutable_model()->set_learned_model_path(
         std::filesystem::absolute(config.model().learned_model_path())

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cstring>
 #include <set>
 
 namespace remps {
@@ -239,16 +240,52 @@ Result<bool> DistributedSampler::CollectPass(Clock::TimePoint now) {
   AssembleReceivedPrefix();
   ReassignLostAssignments(now);
   ReassignSilentActors(now);
+  if (const auto failure = EveryLiveActorFailed(now)) {
+    return MakeError(ErrorCode::kFailedPrecondition,
+                     "every actor failed its work in iteration " +
+                         std::to_string(it.number) + "; " + *failure);
+  }
   REMPS_RETURN_IF_ERROR(AssignWork(now));
   if (Complete()) return true;
   if (now - it.last_progress > options_.progress_timeout) {
+    const auto failure = AnActorsFailure();
     return MakeError(
         ErrorCode::kDeadlineExceeded,
         "no batches for " + std::to_string(options_.progress_timeout.count()) +
             " ms in iteration " + std::to_string(it.number) + " (" +
-            std::to_string(last_seen_.size()) + " actors seen)");
+            std::to_string(last_seen_.size()) + " actors seen)" +
+            (failure ? "; " + *failure : std::string()));
   }
   return false;
+}
+
+std::optional<std::string> DistributedSampler::FailureOf(uint32_t actor) const {
+  const auto report = actor_report_.find(actor);
+  if (report == actor_report_.end() ||
+      !report->second.message.starts_with(kActorFailurePrefix)) {
+    return std::nullopt;
+  }
+  return "actor " + std::to_string(actor) + ": " +
+         report->second.message.substr(std::strlen(kActorFailurePrefix));
+}
+
+std::optional<std::string> DistributedSampler::EveryLiveActorFailed(
+    Clock::TimePoint now) const {
+  std::optional<std::string> first;
+  for (const auto& [actor, report] : actor_report_) {
+    if (!Live(actor, now)) continue;
+    const auto failure = FailureOf(actor);
+    if (!failure || report.iteration != it_->number) return std::nullopt;
+    if (!first) first = failure;
+  }
+  return first;
+}
+
+std::optional<std::string> DistributedSampler::AnActorsFailure() const {
+  for (const auto& [actor, report] : actor_report_) {
+    if (auto failure = FailureOf(actor)) return failure;
+  }
+  return std::nullopt;
 }
 
 void DistributedSampler::WaitForTraffic() {
@@ -559,7 +596,8 @@ void DistributedSampler::GrantId(const ParticipantId& sender) {
   auto granted = granted_.find(sender);
   if (granted == granted_.end()) {
     std::set<uint32_t> taken;
-    for (const auto& [actor, participant] : participant_of_) taken.insert(actor);
+    for (const auto& [actor, participant] : participant_of_)
+      taken.insert(actor);
     for (const auto& [actor, contender] : contender_of_) taken.insert(actor);
     for (const auto& [participant, actor] : granted_) taken.insert(actor);
     uint32_t id = 0;

@@ -144,6 +144,14 @@ class DistributedSampler final : public Sampler {
   void AssembleReceivedPrefix();
   void ReassignLostAssignments(Clock::TimePoint now);
   void ReassignSilentActors(Clock::TimePoint now);
+  // "actor K: why" when actor's latest report says its last assignment
+  // failed.
+  std::optional<std::string> FailureOf(uint32_t actor) const;
+  // The first live actor's failure when every live actor's last assignment,
+  // one of this iteration's, failed (an environment that fails wherever it
+  // runs): the run stops with it instead of reassigning the work for ever.
+  std::optional<std::string> EveryLiveActorFailed(Clock::TimePoint now) const;
+  std::optional<std::string> AnActorsFailure() const;
   // Withdraws the unfinished work of `actor` for others to redo; `why` goes
   // to the log.
   void RedoWorkOf(uint32_t actor, const std::string& why);
