@@ -132,6 +132,10 @@ std::string MonitorView::Render(Clock::time_point now,
                     std::isnan(e2e) ? std::string("?") : Human(e2e), a.episodes,
                     fmt::format("{} {}", a.policy_version, PolicyLag(a, now)),
                     a.configuration_version, 100 * a.idle_share, age(seen));
+    // An actor whose last assignment failed says why (until one succeeds).
+    if (a.message.starts_with(kActorFailurePrefix)) {
+      out += fmt::format("{:>6} {}\n", "", a.message);
+    }
   }
   if (actors_.empty()) out += "  no actor heard of\n";
   return out;

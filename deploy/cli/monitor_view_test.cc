@@ -68,6 +68,22 @@ TEST(MonitorViewTest, ShowsEveryProcessWithItsStats) {
   EXPECT_EQ(text.find("SILENT"), std::string::npos) << text;
 }
 
+TEST(MonitorViewTest, AnActorWhoseWorkFailedSaysWhyUnderItsRow) {
+  MonitorView view;
+  const auto t0 = MonitorView::Clock::now();
+  ProcessReport failing = Actor(0, 1e6);
+  failing.message = std::string(kActorFailurePrefix) + "episode 4: it broke";
+  view.Update(failing, t0);
+  view.Update(Actor(1, 1e6), t0);
+  const std::string text = view.Render(t0);
+  EXPECT_NE(text.find("failed: episode 4: it broke"), std::string::npos)
+      << text;
+  ProcessReport recovered = Actor(0, 1e6);
+  recovered.message = "ready";
+  view.Update(recovered, t0);
+  EXPECT_EQ(view.Render(t0).find("failed:"), std::string::npos);
+}
+
 TEST(MonitorViewTest, MarksSilentProcessesAndIgnoresOtherRuns) {
   MonitorView view("r");
   const auto t0 = MonitorView::Clock::now();
