@@ -9,6 +9,7 @@ cd "$(dirname "$0")/.."
 bash deploy/install_deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
+bash deploy/python/register.sh build
 build/bin/remps demo "$@"
 out="runs/main-$(date +%Y%m%d-%H%M%S)"
 exec build/bin/remps run deploy/configs/chain_remps.txt --actors 2 \

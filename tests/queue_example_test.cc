@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "tests/run_files.h"
@@ -104,6 +105,24 @@ TEST_F(QueueExampleTest, RunsThroughEveryCommandByItsRegisteredName) {
     EXPECT_GE(std::stod(w), 0.2);
     EXPECT_LE(std::stod(w), 1.5);
   }
+
+  // `remps sweep` plays the final policy under other service rates; a faster
+  // server leaves less work waiting, so the return grows with ω.
+  const auto [swept, sweep_status] =
+      Capture("timeout 120 " + std::string(REMPS_BIN_DIR) + "/remps sweep " +
+              (root_ / "in-process").string() +
+              " --omega 0.2,1.5 --episodes 50 2>/dev/null");
+  ASSERT_EQ(sweep_status, 0) << swept;
+  std::istringstream rows(swept);
+  std::string header, slow, fast;
+  std::getline(rows, header);
+  std::getline(rows, slow);
+  std::getline(rows, fast);
+  EXPECT_EQ(header, "omega_0,episodes,return_mean,return_ci95,length_mean");
+  const auto return_of = [](const std::string& row) {
+    return std::stod(row.substr(row.find(',', row.find(',') + 1) + 1));
+  };
+  EXPECT_LT(return_of(slow), return_of(fast)) << swept;
 }
 
 TEST_F(QueueExampleTest, AMistypedParameterIsRefusedBeforeAnythingStarts) {
