@@ -33,6 +33,8 @@ add_compile_definitions(EIGEN_DONT_PARALLELIZE)
 find_package(NLopt REQUIRED)
 find_package(Protobuf REQUIRED)
 find_package(spdlog REQUIRED)
+# TORCS's XML files (common/torcs).
+find_package(tinyxml2 REQUIRED CONFIG)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_program(FASTDDSGEN fastddsgen REQUIRED)

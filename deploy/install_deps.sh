@@ -26,6 +26,7 @@ packages=(
   iproute2                                  # ip netns: the several-machines test
   bc                                        # arithmetic of deploy/bench/runtime.sh
   slurm-wlm munge                           # the Slurm launch and its test on a one-node cluster
+  torcs libtinyxml2-dev                     # real TORCS (about 530 MB with its data) and its XML files
 )
 
 missing=()

@@ -3,16 +3,17 @@
 remps_library(NAME remps_deploy_cli
   SRCS demo.cc run_command.cc launcher.cc aggregate.cc plot.cc monitor_view.cc
        throughput_verdict.cc csv_table.cc finished_run_view.cc
-       security_command.cc environments_command.cc
+       security_command.cc environments_command.cc torcs_sweep_command.cc
        monitor_command.cc model_commands.cc
        sweep_command.cc racing_sweep_command.cc scr_server_command.cc
   HDRS demo.h run_command.h launcher.h aggregate.h plot.h monitor_view.h
        throughput_verdict.h csv_table.h finished_run_view.h
        security_command.h human_number.h environments_command.h
+       torcs_sweep_command.h
        monitor_command.h model_commands.h
        sweep_command.h racing_sweep_command.h scr_server_command.h
   DEPS remps::config remps::registry remps::rollout remps::learner::runner remps::model
-       remps::record remps::racing remps::scr remps::configurator
+       remps::record remps::racing remps::scr remps::torcs remps::configurator
        remps::transport remps::transport::dds remps::cli remps::deploy::monitoring
        spdlog::spdlog)
 

@@ -20,6 +20,7 @@
 #include "deploy/cli/scr_server_command.h"
 #include "deploy/cli/security_command.h"
 #include "deploy/cli/sweep_command.h"
+#include "deploy/cli/torcs_sweep_command.h"
 
 namespace remps {
 namespace {
@@ -61,6 +62,9 @@ constexpr Command kCommands[] = {
      SweepCommand},
     {"racing-sweep", "lap times of a reference driver as the car setup changes",
      RacingSweepCommand},
+    {"torcs-sweep",
+     "lap times of real TORCS with a built-in robot as the setup changes",
+     TorcsSweepCommand},
     {"scr-server",
      "the racing simulator behind TORCS's SCR protocol on "
      "loopback",
