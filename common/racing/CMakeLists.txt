@@ -1,10 +1,12 @@
 remps_library(NAME remps_racing
-  SRCS track.cc vehicle.cc racing_cmdp.cc driver.cc
-  HDRS track.h vehicle.h racing_cmdp.h driver.h
-  DEPS remps::cmdp)
+  SRCS track.cc torcs_track.cc vehicle.cc racing_cmdp.cc driver.cc
+  HDRS track.h torcs_track.h vehicle.h racing_cmdp.h driver.h
+  DEPS remps::cmdp
+  PRIVATE_DEPS tinyxml2::tinyxml2)
 
 remps_test(NAME racing_test
-  SRCS track_test.cc vehicle_test.cc racing_cmdp_test.cc driver_test.cc
+  SRCS track_test.cc torcs_track_test.cc vehicle_test.cc racing_cmdp_test.cc
+       driver_test.cc
   DEPS remps::racing)
 
 remps_benchmark(NAME racing_benchmark

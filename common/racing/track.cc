@@ -1,7 +1,5 @@
 #include "common/racing/track.h"
 
-#include "common/base/data_dir.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,7 +8,9 @@
 #include <numbers>
 #include <sstream>
 
+#include "common/base/data_dir.h"
 #include "common/base/file_io.h"
+#include "common/racing/torcs_track.h"
 
 namespace remps {
 namespace {
@@ -394,6 +394,10 @@ bool NamesTrackFile(const std::string& name_or_path) {
 }
 
 Result<Track> LoadTrack(const std::string& name_or_path) {
+  if (name_or_path.starts_with("torcs:")) {
+    return LoadTorcsTrack(InstalledTorcsTrack(name_or_path.substr(6)));
+  }
+  if (name_or_path.ends_with(".xml")) return LoadTorcsTrack(name_or_path);
   return NamesTrackFile(name_or_path) ? Track::Load(name_or_path)
                                       : ShippedTrack(name_or_path);
 }

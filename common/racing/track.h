@@ -103,7 +103,9 @@ Result<Track> ShippedTrack(const std::string& name);
 // has a directory or an extension.
 bool NamesTrackFile(const std::string& name_or_path);
 
-// A shipped track by name, or a track file (NamesTrackFile()).
+// A shipped track by name, a track file (NamesTrackFile()), a TORCS track
+// file (ending in .xml) or an installed TORCS track ("torcs:NAME",
+// common/racing/torcs_track.h).
 Result<Track> LoadTrack(const std::string& name_or_path);
 
 }  // namespace remps

@@ -1,0 +1,166 @@
+#include "common/racing/torcs_track.h"
+
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+namespace remps {
+namespace {
+
+using tinyxml2::XMLElement;
+
+XMLElement* Child(XMLElement* parent, const char* tag,
+                  const std::string& name) {
+  for (XMLElement* e = parent->FirstChildElement(tag); e != nullptr;
+       e = e->NextSiblingElement(tag)) {
+    const char* n = e->Attribute("name");
+    if (n != nullptr && name == n) return e;
+  }
+  return nullptr;
+}
+
+// The file's text with what tinyxml2 cannot read removed: the DOCTYPE with
+// its internal subset of entity declarations, and references to those
+// entities (shared surface definitions, which are not read here).
+std::string Readable(std::string text) {
+  const size_t doctype = text.find("<!DOCTYPE");
+  if (doctype != std::string::npos) {
+    const size_t subset = text.find('[', doctype);
+    const size_t close = text.find('>', doctype);
+    size_t end = close;
+    if (subset != std::string::npos && subset < close) {
+      end = text.find("]>", subset);
+      if (end != std::string::npos) ++end;
+    }
+    if (end != std::string::npos) text.erase(doctype, end + 1 - doctype);
+  }
+  for (size_t at = text.find('&'); at != std::string::npos;
+       at = text.find('&', at)) {
+    const size_t semicolon = text.find(';', at);
+    const std::string entity = semicolon == std::string::npos
+                                   ? ""
+                                   : text.substr(at, semicolon - at + 1);
+    const bool predefined = entity == "&amp;" || entity == "&lt;" ||
+                            entity == "&gt;" || entity == "&quot;" ||
+                            entity == "&apos;" || entity.rfind("&#", 0) == 0;
+    if (!predefined && !entity.empty() &&
+        entity.find_first_of(" <>\n") == std::string::npos) {
+      text.erase(at, entity.size());
+    } else {
+      ++at;
+    }
+  }
+  return text;
+}
+
+// A number attribute <attnum name=…> of `section` in SI units (m, rad), as
+// TORCS converts it; nullopt if absent.
+Result<std::optional<double>> Si(XMLElement* section, const std::string& name,
+                                 const std::string& where) {
+  XMLElement* e = Child(section, "attnum", name);
+  if (e == nullptr) return std::optional<double>();
+  const char* text = e->Attribute("val");
+  char* end = nullptr;
+  const double value = text ? std::strtod(text, &end) : NAN;
+  if (text == nullptr || end == text || !std::isfinite(value)) {
+    return InvalidArgumentError(where + ": '" + name + "' is not a number");
+  }
+  const std::string unit = e->Attribute("unit") ? e->Attribute("unit") : "";
+  if (unit.empty() || unit == "m" || unit == "rad") return std::optional(value);
+  if (unit == "deg") return std::optional(value * std::numbers::pi / 180);
+  if (unit == "ft") return std::optional(value * 0.3048);
+  if (unit == "km") return std::optional(value * 1000);
+  if (unit == "cm") return std::optional(value / 100);
+  return InvalidArgumentError(where + ": '" + name + "' has the unit '" + unit +
+                              "', which is not read");
+}
+
+}  // namespace
+
+Result<std::string> TorcsTrackText(const std::filesystem::path& xml) {
+  std::ifstream in(xml, std::ios::binary);
+  if (!in) return IoError("cannot read " + xml.string());
+  const std::string text = Readable(std::string(
+      (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+    return InvalidArgumentError(xml.string() + ": " + doc.ErrorStr());
+  }
+  XMLElement* root = doc.FirstChildElement("params");
+  XMLElement* main = root ? Child(root, "section", "Main Track") : nullptr;
+  XMLElement* segments =
+      main ? Child(main, "section", "Track Segments") : nullptr;
+  if (segments == nullptr) {
+    return InvalidArgumentError(xml.string() +
+                                ": no 'Main Track/Track Segments' section");
+  }
+  REMPS_ASSIGN_OR_RETURN(const auto width,
+                         Si(main, "width", xml.string() + ": Main Track"));
+  if (!width || *width <= 0) {
+    return InvalidArgumentError(xml.string() + ": Main Track has no width");
+  }
+  std::string name = xml.stem().string();
+  if (XMLElement* header = Child(root, "section", "Header")) {
+    if (XMLElement* n = Child(header, "attstr", "name")) {
+      if (n->Attribute("val")) name = n->Attribute("val");
+    }
+  }
+  std::ostringstream out;
+  out.precision(12);
+  out << "name " << name << "\nwidth " << *width << "\n";
+  int count = 0;
+  for (XMLElement* s = segments->FirstChildElement("section"); s != nullptr;
+       s = s->NextSiblingElement("section"), ++count) {
+    const std::string where =
+        xml.string() + ": segment '" +
+        (s->Attribute("name") ? s->Attribute("name") : "") + "'";
+    XMLElement* type = Child(s, "attstr", "type");
+    const std::string kind =
+        type && type->Attribute("val") ? type->Attribute("val") : "";
+    if (kind == "str") {
+      REMPS_ASSIGN_OR_RETURN(const auto length, Si(s, "lg", where));
+      if (!length || *length <= 0) {
+        return InvalidArgumentError(where + ": a straight needs a length");
+      }
+      out << "straight " << *length << "\n";
+    } else if (kind == "lft" || kind == "rgt") {
+      REMPS_ASSIGN_OR_RETURN(const auto radius, Si(s, "radius", where));
+      REMPS_ASSIGN_OR_RETURN(const auto end_radius, Si(s, "end radius", where));
+      REMPS_ASSIGN_OR_RETURN(const auto arc, Si(s, "arc", where));
+      if (!radius || !arc || *radius <= 0 || *arc <= 0) {
+        return InvalidArgumentError(where +
+                                    ": a turn needs a radius and an arc");
+      }
+      const double mean = end_radius ? (*radius + *end_radius) / 2 : *radius;
+      out << "arc " << mean << " " << *arc * 180 / std::numbers::pi << " "
+          << (kind == "lft" ? "left" : "right") << "\n";
+    } else {
+      return InvalidArgumentError(where + ": unknown segment type '" + kind +
+                                  "' (str, lft or rgt)");
+    }
+  }
+  if (count == 0) return InvalidArgumentError(xml.string() + ": no segments");
+  return out.str();
+}
+
+Result<Track> LoadTorcsTrack(const std::filesystem::path& xml) {
+  REMPS_ASSIGN_OR_RETURN(const std::string text, TorcsTrackText(xml));
+  return Track::Parse(text, xml.string());
+}
+
+std::filesystem::path InstalledTorcsTrack(const std::string& spec) {
+  std::string category = "road", name = spec;
+  if (const size_t slash = spec.find('/'); slash != std::string::npos) {
+    category = spec.substr(0, slash);
+    name = spec.substr(slash + 1);
+  }
+  return std::filesystem::path("/usr/share/games/torcs/tracks") / category /
+         name / (name + ".xml");
+}
+
+}  // namespace remps

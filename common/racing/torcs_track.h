@@ -1,0 +1,41 @@
+// TORCS's track files (tracks/CATEGORY/NAME/NAME.xml of Debian's torcs-data)
+// as tracks of the racing simulator, so that the simulator and real TORCS can
+// race the same tracks.
+//
+// What is read: the main track's width and its segments in order — straights
+// (`str`, length `lg`) and turns (`lft`, `rgt`: `radius` and `arc`), in the
+// units the file gives (m, ft or km; deg or rad, radians without a unit, as
+// TORCS reads them). A turn whose radius changes along it (`end radius`, a
+// spiral) becomes an arc of the mean radius with the same angle. What is
+// ignored: elevation (`z start`/`z end`, profiles), banking, per-segment width
+// changes, sides, borders, barriers, surfaces (grip is the simulator's own)
+// and pits. The result must close its loop as the simulator's own tracks do
+// (within 0.5 m and 0.5°); a track whose spirals keep it from closing once
+// they are arcs is refused, saying by how much it misses.
+
+#ifndef REMPS_COMMON_RACING_TORCS_TRACK_H_
+#define REMPS_COMMON_RACING_TORCS_TRACK_H_
+
+#include <filesystem>
+#include <string>
+
+#include "common/base/status.h"
+#include "common/racing/track.h"
+
+namespace remps {
+
+// The simulator's track text (track.h's format) for a TORCS track file; fails
+// naming the file and the segment that cannot be read.
+Result<std::string> TorcsTrackText(const std::filesystem::path& xml);
+
+// TorcsTrackText() parsed.
+Result<Track> LoadTorcsTrack(const std::filesystem::path& xml);
+
+// The file of an installed TORCS road track: "torcs:NAME" names
+// /usr/share/games/torcs/tracks/road/NAME/NAME.xml, "torcs:CATEGORY/NAME"
+// another category.
+std::filesystem::path InstalledTorcsTrack(const std::string& spec);
+
+}  // namespace remps
+
+#endif  // REMPS_COMMON_RACING_TORCS_TRACK_H_
