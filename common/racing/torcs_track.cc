@@ -8,6 +8,8 @@
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace remps {
 namespace {
@@ -80,6 +82,54 @@ Result<std::optional<double>> Si(XMLElement* section, const std::string& name,
                               "', which is not read");
 }
 
+// How many pieces TORCS builds a segment of (its elevation profile's steps,
+// which also shape a spiral): `profil steps`, or one per `profil steps
+// length` of the segment (or of the main track) plus one; one for a linear
+// profile.
+Result<int> ProfileSteps(XMLElement* segment, double global_step_length,
+                         double radius, double end_radius, double arc,
+                         const std::string& where) {
+  XMLElement* profile = Child(segment, "attstr", "profil");
+  if (profile && profile->Attribute("val") &&
+      std::string(profile->Attribute("val")) != "spline") {
+    return 1;
+  }
+  REMPS_ASSIGN_OR_RETURN(const auto steps, Si(segment, "profil steps", where));
+  if (steps && *steps > 1) return static_cast<int>(*steps);
+  REMPS_ASSIGN_OR_RETURN(const auto step_length,
+                         Si(segment, "profil steps length", where));
+  const double lg = step_length.value_or(global_step_length);
+  if (lg <= 0) return 1;
+  const double length = (radius + end_radius) / 2 * arc;
+  return static_cast<int>(length / lg) + 1;
+}
+
+// The circular pieces (radius, angle in radians) TORCS makes of a turn whose
+// radius goes from `radius` to `end_radius` over `steps` pieces: the radius
+// steps evenly and the pieces share one length, scaled so that they turn by
+// `arc` in all (with one piece, TORCS turns by the mean radius's length over
+// the start radius instead, and so does this).
+std::vector<std::pair<double, double>> TurnSteps(double radius,
+                                                 double end_radius, double arc,
+                                                 int steps) {
+  if (end_radius == radius) return {{radius, arc}};
+  const double length = (radius + end_radius) / 2 * arc;
+  double piece = length / steps;
+  const double dradius =
+      steps > 1 ? (end_radius - radius) / (steps - 1) : end_radius - radius;
+  if (steps > 1) {
+    double turned = 0;
+    for (int k = 0; k < steps; ++k) turned += piece / (radius + k * dradius);
+    piece *= arc / turned;
+  }
+  std::vector<std::pair<double, double>> pieces;
+  for (int k = 0; k < steps; ++k) {
+    const double r = radius + k * dradius;
+    pieces.emplace_back(r, piece / r);
+  }
+  return pieces;
+}
+
 }  // namespace
 
 Result<std::string> TorcsTrackText(const std::filesystem::path& xml) {
@@ -104,6 +154,10 @@ Result<std::string> TorcsTrackText(const std::filesystem::path& xml) {
   if (!width || *width <= 0) {
     return InvalidArgumentError(xml.string() + ": Main Track has no width");
   }
+  REMPS_ASSIGN_OR_RETURN(
+      const auto global_steps,
+      Si(main, "profil steps length", xml.string() + ": Main Track"));
+  const double global_step_length = global_steps.value_or(0);
   std::string name = xml.stem().string();
   if (XMLElement* header = Child(root, "section", "Header")) {
     if (XMLElement* n = Child(header, "attstr", "name")) {
@@ -136,9 +190,15 @@ Result<std::string> TorcsTrackText(const std::filesystem::path& xml) {
         return InvalidArgumentError(where +
                                     ": a turn needs a radius and an arc");
       }
-      const double mean = end_radius ? (*radius + *end_radius) / 2 : *radius;
-      out << "arc " << mean << " " << *arc * 180 / std::numbers::pi << " "
-          << (kind == "lft" ? "left" : "right") << "\n";
+      REMPS_ASSIGN_OR_RETURN(
+          const int steps,
+          ProfileSteps(s, global_step_length, *radius,
+                       end_radius.value_or(*radius), *arc, where));
+      for (const auto& [r, angle] :
+           TurnSteps(*radius, end_radius.value_or(*radius), *arc, steps)) {
+        out << "arc " << r << " " << angle * 180 / std::numbers::pi << " "
+            << (kind == "lft" ? "left" : "right") << "\n";
+      }
     } else {
       return InvalidArgumentError(where + ": unknown segment type '" + kind +
                                   "' (str, lft or rgt)");

@@ -3,15 +3,17 @@
 // race the same tracks.
 //
 // What is read: the main track's width and its segments in order — straights
-// (`str`, length `lg`) and turns (`lft`, `rgt`: `radius` and `arc`), in the
-// units the file gives (m, ft or km; deg or rad, radians without a unit, as
-// TORCS reads them). A turn whose radius changes along it (`end radius`, a
-// spiral) becomes an arc of the mean radius with the same angle. What is
-// ignored: elevation (`z start`/`z end`, profiles), banking, per-segment width
-// changes, sides, borders, barriers, surfaces (grip is the simulator's own)
-// and pits. The result must close its loop as the simulator's own tracks do
-// (within 0.5 m and 0.5°); a track whose spirals keep it from closing once
-// they are arcs is refused, saying by how much it misses.
+// (`str`, length `lg`) and turns (`lft`, `rgt`: `radius`, `arc`, `end
+// radius`), in the units the file gives (m, ft, km, cm; deg or rad, radians
+// without a unit, as TORCS reads them). A turn whose radius changes along it
+// (a spiral) is built as TORCS builds it: in its profile's steps (`profil
+// steps`, or one per `profil steps length` plus one), circular pieces of one
+// length whose radius steps evenly from `radius` to `end radius`, scaled to
+// turn by `arc` in all. The tracks then have TORCS's own lap length (forza
+// 5784 m). What is ignored: elevation (`z start`/`z end`, profiles), banking,
+// per-segment width changes, sides, borders, barriers, surfaces (grip is the
+// simulator's own) and pits. The result must close its loop as the
+// simulator's own tracks do (within 0.5 m and 0.5°).
 
 #ifndef REMPS_COMMON_RACING_TORCS_TRACK_H_
 #define REMPS_COMMON_RACING_TORCS_TRACK_H_

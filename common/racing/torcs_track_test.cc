@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <sstream>
 
 namespace remps {
 namespace {
@@ -86,11 +87,29 @@ TEST_F(TorcsTrackTest, UnitsAreTorcsOwn) {
   EXPECT_THAT(*text, HasSubstr("straight 30.48\narc 30 90 right\n"));
 }
 
-TEST_F(TorcsTrackTest, ASpiralBecomesAnArcOfItsMeanRadius) {
-  const auto text = TorcsTrackText(Write(
-      Turn("lft", "20", "45", "<attnum name=\"end radius\" val=\"40\"/>")));
+TEST_F(TorcsTrackTest, ASpiralIsBuiltInPiecesAsTorcsBuildsIt) {
+  // Three pieces (profil steps): radii 20, 30, 40 of one length, turning by
+  // the 45° in all.
+  const auto text =
+      TorcsTrackText(Write(Turn("lft", "20", "45",
+                                "<attnum name=\"end radius\" val=\"40\"/>"
+                                "<attnum name=\"profil steps\" val=\"3\"/>")));
   ASSERT_TRUE(text) << text.error().message();
-  EXPECT_THAT(*text, HasSubstr("arc 30 45 left"));
+  // Length (20 + 40) / 2 · π/4 in 3 pieces of one length L, with L/20 +
+  // L/30 + L/40 = π/4.
+  const double piece = (M_PI / 4) / (1.0 / 20 + 1.0 / 30 + 1.0 / 40);
+  std::ostringstream expected;
+  expected.precision(12);
+  for (const double r : {20.0, 30.0, 40.0}) {
+    expected << "arc " << r << " " << piece / r * 180 / M_PI << " left\n";
+  }
+  EXPECT_THAT(*text, HasSubstr(expected.str()));
+  // In one piece TORCS turns by the mean radius's length over the start
+  // radius: 30 · π/4 / 20 = 67.5°.
+  const auto one = TorcsTrackText(Write(
+      Turn("rgt", "20", "45", "<attnum name=\"end radius\" val=\"40\"/>")));
+  ASSERT_TRUE(one) << one.error().message();
+  EXPECT_THAT(*one, HasSubstr("arc 20 67.5 right"));
 }
 
 TEST_F(TorcsTrackTest, WhatCannotBeReadIsNamed) {
@@ -114,17 +133,19 @@ TEST_F(TorcsTrackTest, WhatCannotBeReadIsNamed) {
   EXPECT_THAT(open.error().message(), HasSubstr("do not close the loop"));
 }
 
-TEST_F(TorcsTrackTest, InstalledTracksWithoutSpiralsLoad) {
-  for (const char* name :
-       {"e-track-1", "e-track-6", "alpine-2", "ole-road-1"}) {
+TEST_F(TorcsTrackTest, InstalledTracksAreAsLongAsTorcsDrivesThem) {
+  // The lap distance TORCS 1.3.7 (Debian's torcs) prints after one lap of
+  // each ("Leader Distance: … [km]", three decimals), spirals included.
+  const std::vector<std::pair<const char*, double>> torcs_km = {
+      {"forza", 5.784},      {"alpine-1", 6.356}, {"ruudskogen", 3.274},
+      {"brondehach", 3.919}, {"wheel-2", 6.205},  {"e-track-1", 3.244},
+      {"e-track-6", 4.441},  {"alpine-2", 3.774}, {"ole-road-1", 6.283}};
+  for (const auto& [name, km] : torcs_km) {
     const auto track = LoadTrack(std::string("torcs:") + name);
     ASSERT_TRUE(track) << name << ": " << track.error().message();
-    EXPECT_GT(track->length(), 1000) << name;
+    EXPECT_NEAR(track->length() / 1000, km, 0.0005) << name;
   }
-  // Forza's spirals, as arcs, miss the start by tens of metres.
-  const auto forza = LoadTrack("torcs:forza");
-  ASSERT_FALSE(forza);
-  EXPECT_THAT(forza.error().message(), HasSubstr("do not close the loop"));
+  EXPECT_FALSE(LoadTrack("torcs:no-such-track"));
 }
 
 }  // namespace
