@@ -1,0 +1,115 @@
+"""Tables comparing the racing simulator with real TORCS (torcs_reference.sh).
+
+    python3 deploy/experiments/torcs_reference.py DATA_DIR TRACK...
+
+Per track: for each setup parameter the lap time at 0 and at 1 (the others at
+0.5) on each side and whether the two move the same way; over the random
+setups the Spearman rank correlation of the lap times (setups both sides
+completed), and the best setup each side finds with its rank on the other.
+"""
+
+import csv
+import os
+import sys
+
+import numpy as np
+
+NAMES = ["rear_wing", "front_wing", "brake_repartition", "front_antiroll_bar",
+         "rear_antiroll_bar", "front_brake_disk", "rear_brake_disk"]
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def number(text):
+    return float(text) if text not in ("", None) else np.nan
+
+
+def ranks(x):
+    order = np.argsort(x, kind="stable")
+    r = np.empty(len(x))
+    r[order] = np.arange(1, len(x) + 1)
+    # Ties share their mean rank.
+    for value in np.unique(x):
+        tied = x == value
+        r[tied] = r[tied].mean()
+    return r
+
+
+def spearman(a, b):
+    ra, rb = ranks(a), ranks(b)
+    ra -= ra.mean()
+    rb -= rb.mean()
+    return float((ra * rb).sum() / np.sqrt((ra * ra).sum() * (rb * rb).sum()))
+
+
+def sweep_table(track, data):
+    torcs_rows = rows(os.path.join(data, f"{track}_torcs_sweep.csv"))
+    torcs = {(int(r["parameter"]), float(r["value"])): number(r["time_s"])
+             for r in torcs_rows}
+    crashes = [(int(r["parameter"]), float(r["value"])) for r in torcs_rows
+               if r["error"]]
+    sim = {(int(r["parameter"]), float(r["value"])): number(r["lap_time_s"])
+           for r in rows(os.path.join(data, f"{track}_sim_sweep.csv"))}
+    print(f"\n**{track}: one parameter at a time** (lap time in s at ω_k = 0, "
+          f"0.5, 1; the others at 0.5; — : lap not completed)\n")
+    print("| parameter | TORCS 0 / 0.5 / 1 | simulator 0 / 0.5 / 1 | "
+          "TORCS Δ(1−0) | simulator Δ(1−0) | same direction |")
+    print("|---|---|---|---|---|---|")
+    agree = 0
+    counted = 0
+    for k, name in enumerate(NAMES):
+        t = [torcs.get((k, v), np.nan) for v in (0.0, 0.5, 1.0)]
+        s = [sim.get((k, v), np.nan) for v in (0.0, 0.5, 1.0)]
+        fmt = lambda xs: " / ".join("—" if np.isnan(x) else f"{x:.2f}" for x in xs)
+        dt, ds = t[2] - t[0], s[2] - s[0]
+        same = ""
+        if not (np.isnan(dt) or np.isnan(ds)):
+            counted += 1
+            same = "yes" if np.sign(dt) == np.sign(ds) else "no"
+            agree += same == "yes"
+        show = lambda d: "—" if np.isnan(d) else f"{d:+.2f}"
+        print(f"| {name} | {fmt(t)} | {fmt(s)} | {show(dt)} | {show(ds)} | "
+              f"{same or '—'} |")
+    print(f"\nSame direction on {agree} of {counted} parameters that both sides "
+          f"completed at 0 and at 1." +
+          (f" TORCS crashed (segmentation fault) at {crashes}."
+           if crashes else ""))
+
+
+def random_table(track, data):
+    torcs = rows(os.path.join(data, f"{track}_torcs_random.csv"))
+    sim = rows(os.path.join(data, f"{track}_sim_random.csv"))
+    t = np.array([number(r["time_s"]) for r in torcs])
+    s = np.array([number(r["lap_time_s"]) for r in sim])
+    both = ~np.isnan(t) & ~np.isnan(s)
+    crashed = sum(1 for r in torcs if r["error"])
+    print(f"\n**{track}: {len(t)} random setups** — TORCS completed "
+          f"{int((~np.isnan(t)).sum())} (crashed on {crashed}), the simulator "
+          f"{int((~np.isnan(s)).sum())}, both {int(both.sum())}.")
+    if both.sum() >= 3:
+        rho = spearman(t[both], s[both])
+        print(f"Spearman rank correlation of the lap times over those: "
+              f"**{rho:+.2f}**.")
+        idx = np.flatnonzero(both)
+        bt, bs = idx[np.argmin(t[both])], idx[np.argmin(s[both])]
+        rank_in = lambda x, i: int((x[both] < x[i]).sum()) + 1
+        omega = lambda i: "(" + ", ".join(f"{float(torcs[i][f'omega_{k}']):.2f}"
+                                          for k in range(7)) + ")"
+        print(f"TORCS's best: setup {bt} {omega(bt)}, {t[bt]:.2f} s; the "
+              f"simulator ranks it {rank_in(s, bt)} of {both.sum()}. The "
+              f"simulator's best: setup {bs} {omega(bs)}, {s[bs]:.2f} s; TORCS "
+              f"ranks it {rank_in(t, bs)} of {both.sum()}.")
+
+
+def main():
+    data, tracks = sys.argv[1], sys.argv[2:]
+    for track in tracks:
+        sweep_table(track, data)
+        random_table(track, data)
+
+
+if __name__ == "__main__":
+    main()
