@@ -50,4 +50,20 @@ Result<std::vector<double>> ParseNumberList(std::string_view text,
   return values;
 }
 
+Result<std::vector<double>> ParseUnitIntervalList(std::string_view what,
+                                                  std::string_view text) {
+  auto values = ParseNumberList(text);
+  if (!values) {
+    return InvalidArgumentError(std::string(what) + ": " +
+                                values.error().message());
+  }
+  for (const double value : *values) {
+    if (!(value >= 0 && value <= 1)) {
+      return InvalidArgumentError(std::string(what) + ": " +
+                                  std::to_string(value) + " is not in [0, 1]");
+    }
+  }
+  return values;
+}
+
 }  // namespace remps

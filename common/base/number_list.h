@@ -27,6 +27,11 @@ std::optional<double> ParseFiniteNumber(std::string_view text);
 Result<std::vector<double>> ParseNumberList(std::string_view text,
                                             char separator = ',');
 
+// ParseNumberList() of numbers in [0, 1] (setups, configurations); errors
+// start with `what` (a flag's name) and name the value outside.
+Result<std::vector<double>> ParseUnitIntervalList(std::string_view what,
+                                                  std::string_view text);
+
 }  // namespace remps
 
 #endif  // REMPS_COMMON_BASE_NUMBER_LIST_H_

@@ -119,6 +119,14 @@ bool RegisteredTwice(const std::string& name) {
 
 }  // namespace
 
+Status RequireFiniteNonNegative(double value, const std::string& path) {
+  if (!(std::isfinite(value) && value >= 0)) {
+    return OutOfRangeError(path + " must be finite and >= 0, got " +
+                           std::to_string(value));
+  }
+  return OkStatus();
+}
+
 bool RegisterEnvironment(EnvironmentRegistration registration) {
   Registry& registry = TheRegistry();
   std::lock_guard<std::mutex> lock(registry.mutex);

@@ -109,6 +109,10 @@ struct EnvironmentRegistration {
 // name is kept as an error that every lookup of that name reports.
 bool RegisterEnvironment(EnvironmentRegistration registration);
 
+// For validate(): OkStatus if `value` is finite and >= 0, else an error
+// naming `path` (a config field) and the value.
+Status RequireFiniteNonNegative(double value, const std::string& path);
+
 // The registered names, sorted.
 std::vector<std::string> RegisteredEnvironmentNames();
 

@@ -62,9 +62,14 @@ std::vector<double> DriverAction(const RacingCmdp& env,
 }
 
 Result<LapResult> BestLap(const Track& track, std::span<const double> omega,
-                          int max_steps) {
+                          int max_steps, double grip_step) {
+  if (!(grip_step >= 0.001 && grip_step <= 1.8)) {
+    return InvalidArgumentError("the grip step must be in [0.001, 1.8] g");
+  }
   LapResult best;
-  for (double grip = 0.6; grip <= 2.4; grip += 0.1) {
+  const int levels = static_cast<int>(std::floor(1.8 / grip_step + 1e-9)) + 1;
+  for (int level = 0; level < levels; ++level) {
+    const double grip = 0.6 + level * grip_step;
     REMPS_ASSIGN_OR_RETURN(
         auto env, RacingCmdp::Create(std::make_shared<const Track>(track),
                                      {.max_steps = max_steps,

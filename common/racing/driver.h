@@ -38,8 +38,10 @@ struct LapResult {
 // The best standing-start lap of the driver over a range of aggression levels
 // under configuration `omega`; not completed if no level finishes a lap within
 // the episode's step limit. Deterministic (no start noise).
+// The levels tried are 0.6 g, 0.6 g + grip_step, … up to 2.4 g; a finer step
+// finds the best level more closely (and costs proportionally more laps).
 Result<LapResult> BestLap(const Track& track, std::span<const double> omega,
-                          int max_steps = 20000);
+                          int max_steps = 20000, double grip_step = 0.1);
 
 }  // namespace remps
 

@@ -1,8 +1,8 @@
 #include "common/racing/driver.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
+
+#include "common/base/status_matchers.h"
 
 namespace remps {
 namespace {
@@ -31,6 +31,22 @@ TEST(DriverTest, ABrakeBalanceFarToTheRearSpinsTheCar) {
   ASSERT_TRUE(rear_biased.has_value());
   EXPECT_FALSE(rear_biased->completed);
   EXPECT_THAT(BestLap(track, std::vector<double>(3, 0.5)),
+              HasError(ErrorCode::kInvalidArgument));
+}
+
+TEST(DriverTest, TheGripStepSetsTheLevelsTried) {
+  const Track track = *ShippedTrack("technical");
+  const std::vector<double> mid(kRacingSetupDim, 0.5);
+  // A step of 1.8 g tries only the two ends, 0.6 g and 2.4 g.
+  const auto two = BestLap(track, mid, 20000, 1.8);
+  ASSERT_TRUE(two.has_value()) << two.error().message();
+  ASSERT_TRUE(two->completed);
+  EXPECT_TRUE(two->grip == 0.6 || two->grip == 2.4) << two->grip;
+  // A finer step finds a level between the coarse ones.
+  const auto fine = BestLap(track, mid, 20000, 0.05);
+  ASSERT_TRUE(fine.has_value() && fine->completed);
+  EXPECT_LE(fine->lap_time_s, two->lap_time_s);
+  EXPECT_THAT(BestLap(track, mid, 20000, 0),
               HasError(ErrorCode::kInvalidArgument));
 }
 

@@ -11,21 +11,6 @@
 namespace remps {
 namespace {
 
-Result<std::vector<double>> ParseValues(const std::string& flag,
-                                        const std::string& text) {
-  auto values = ParseNumberList(text);
-  if (!values) {
-    return InvalidArgumentError(flag + ": " + values.error().message());
-  }
-  for (const double value : *values) {
-    if (!(value >= 0 && value <= 1)) {
-      return InvalidArgumentError(flag + ": " + std::to_string(value) +
-                                  " is not in [0, 1]");
-    }
-  }
-  return values;
-}
-
 int Fail(const std::string& message) {
   std::fprintf(stderr, "remps racing-sweep: %s\n", message.c_str());
   return 2;
@@ -47,14 +32,18 @@ int RacingSweepCommand(const std::vector<std::string>& args) {
   app.add_option("--values", values_text, "the values it takes, in [0, 1]");
   app.add_option("--omega", omega_text,
                  "the other parameters' values: 7 numbers (default 0.5 each)");
+  double grip_step = 0.1;
+  app.add_option("--grip-step", grip_step,
+                 "the step between the driver's grip levels, g")
+      ->check(CLI::Range(0.001, 1.8));
   if (const auto exit = Parse(app, args)) return *exit;
   const auto track = LoadTrack(track_name);
   if (!track) return Fail(track.error().message());
-  const auto values = ParseValues("--values", values_text);
+  const auto values = ParseUnitIntervalList("--values", values_text);
   if (!values) return Fail(values.error().message());
   std::vector<double> base(kRacingSetupDim, 0.5);
   if (!omega_text.empty()) {
-    const auto omega = ParseValues("--omega", omega_text);
+    const auto omega = ParseUnitIntervalList("--omega", omega_text);
     if (!omega) return Fail(omega.error().message());
     if (omega->size() != kRacingSetupDim) return Fail("--omega needs 7 values");
     base = *omega;
@@ -75,7 +64,7 @@ int RacingSweepCommand(const std::vector<std::string>& args) {
     for (const double value : *values) {
       std::vector<double> omega = base;
       omega[k] = value;
-      const auto lap = BestLap(*track, omega);
+      const auto lap = BestLap(*track, omega, 20000, grip_step);
       if (!lap) {
         std::fprintf(stderr, "remps racing-sweep: %s\n",
                      lap.error().message().c_str());
@@ -84,7 +73,7 @@ int RacingSweepCommand(const std::vector<std::string>& args) {
       std::printf("%d,%s,%.3g,%d,", k, names[k].c_str(), value,
                   lap->completed ? 1 : 0);
       if (lap->completed) {
-        std::printf("%.2f,%.1f\n", lap->lap_time_s, lap->grip);
+        std::printf("%.2f,%.3g\n", lap->lap_time_s, lap->grip);
       } else {
         std::printf(",\n");
       }

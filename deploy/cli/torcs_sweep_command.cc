@@ -18,21 +18,6 @@ int Fail(const std::string& message) {
   return kExitUsage;
 }
 
-Result<std::vector<double>> UnitValues(const std::string& flag,
-                                       const std::string& text) {
-  auto values = ParseNumberList(text);
-  if (!values) {
-    return InvalidArgumentError(flag + ": " + values.error().message());
-  }
-  for (const double value : *values) {
-    if (!(value >= 0 && value <= 1)) {
-      return InvalidArgumentError(flag + ": " + std::to_string(value) +
-                                  " is not in [0, 1]");
-    }
-  }
-  return values;
-}
-
 struct Job {
   std::string kind;  // "sweep" or "random"
   int parameter = -1;
@@ -88,7 +73,7 @@ int TorcsSweepCommand(const std::vector<std::string>& args) {
   }
   std::vector<double> base(kTorcsSetupDim, 0.5);
   if (!omega_text.empty()) {
-    const auto omega = UnitValues("--omega", omega_text);
+    const auto omega = ParseUnitIntervalList("--omega", omega_text);
     if (!omega) return Fail(omega.error().message());
     if (omega->size() != kTorcsSetupDim) return Fail("--omega needs 7 values");
     base = *omega;
@@ -102,7 +87,7 @@ int TorcsSweepCommand(const std::vector<std::string>& args) {
       work.push_back(job);
     }
   } else {
-    const auto values = UnitValues("--values", values_text);
+    const auto values = ParseUnitIntervalList("--values", values_text);
     if (!values) return Fail(values.error().message());
     std::vector<int> parameters;
     if (which == "all") {

@@ -17,6 +17,9 @@ out=${1:-runs/torcs-reference}
 shift || true
 tracks=${*:-forza e-track-1 alpine-2}
 random=${RANDOM_SETUPS:-20}
+# The simulator's driver tries grip levels this far apart (racing-sweep's 0.1 g
+# default moves its laps in steps of a level).
+grip_step=${GRIP_STEP:-0.02}
 values=0,0.25,0.5,0.75,1
 data=docs/data/torcs
 mkdir -p "$data"
@@ -38,7 +41,7 @@ for track in $tracks; do
   fi
   if [ ! -s "$dir/sim_sweep.csv" ]; then
     "$remps" racing-sweep --track "torcs:$track" --values "$values" \
-      > "$dir/sim_sweep.csv.part" && mv "$dir/sim_sweep.csv.part" "$dir/sim_sweep.csv"
+      --grip-step "$grip_step" > "$dir/sim_sweep.csv.part" && mv "$dir/sim_sweep.csv.part" "$dir/sim_sweep.csv"
   fi
   if [ ! -s "$dir/sim_random.csv" ]; then
     # The random setups TORCS raced (columns omega_0..omega_6), one lap each here.
@@ -47,7 +50,8 @@ for track in $tracks; do
       tail -n +2 "$dir/torcs_random.csv" | cut -d, -f5-11 | nl -v0 -s, -w1 |
         while IFS=, read -r k w0 w1 w2 w3 w4 w5 w6; do
           row=$("$remps" racing-sweep --track "torcs:$track" --parameter 0 \
-            --values "$w0" --omega "$w0,$w1,$w2,$w3,$w4,$w5,$w6" | tail -1)
+            --values "$w0" --omega "$w0,$w1,$w2,$w3,$w4,$w5,$w6" \
+            --grip-step "$grip_step" | tail -1)
           echo "$k,$(echo "$row" | cut -d, -f4,5)"
           echo "  simulator: setup $k of $random" >&2
         done

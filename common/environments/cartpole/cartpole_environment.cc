@@ -21,22 +21,14 @@ CartPoleParams ToCartPoleParams(const config::CartPoleConfig& cartpole) {
 
 namespace {
 
-Status RequireNonNegative(double value, const std::string& path) {
-  if (!(std::isfinite(value) && value >= 0)) {
-    return OutOfRangeError(path + " must be finite and >= 0, got " +
-                           std::to_string(value));
-  }
-  return OkStatus();
-}
-
 Status ValidateCartPole(const EnvironmentArguments& args) {
   const auto& cp = args.config.cartpole();
   if (cp.has_action_noise_std()) {
-    REMPS_RETURN_IF_ERROR(RequireNonNegative(
+    REMPS_RETURN_IF_ERROR(RequireFiniteNonNegative(
         cp.action_noise_std(), "environment.cartpole.action_noise_std"));
   }
   if (cp.has_state_noise_std()) {
-    REMPS_RETURN_IF_ERROR(RequireNonNegative(
+    REMPS_RETURN_IF_ERROR(RequireFiniteNonNegative(
         cp.state_noise_std(), "environment.cartpole.state_noise_std"));
   }
   if (cp.has_max_steps() && cp.max_steps() == 0) {

@@ -9,14 +9,6 @@
 namespace remps {
 namespace {
 
-Status RequireNonNegative(double value, const std::string& path) {
-  if (!(std::isfinite(value) && value >= 0)) {
-    return OutOfRangeError(path + " must be finite and >= 0, got " +
-                           std::to_string(value));
-  }
-  return OkStatus();
-}
-
 Status ValidateRacing(const EnvironmentArguments& args) {
   const auto& racing = args.config.racing();
   if (racing.has_max_steps() &&
@@ -25,11 +17,11 @@ Status ValidateRacing(const EnvironmentArguments& args) {
         "environment.racing.max_steps must be in [1, 1000000]");
   }
   if (racing.has_start_offset_std()) {
-    REMPS_RETURN_IF_ERROR(RequireNonNegative(
+    REMPS_RETURN_IF_ERROR(RequireFiniteNonNegative(
         racing.start_offset_std(), "environment.racing.start_offset_std"));
   }
   if (racing.has_start_heading_std()) {
-    REMPS_RETURN_IF_ERROR(RequireNonNegative(
+    REMPS_RETURN_IF_ERROR(RequireFiniteNonNegative(
         racing.start_heading_std(), "environment.racing.start_heading_std"));
   }
   return OkStatus();
