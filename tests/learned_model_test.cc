@@ -48,8 +48,7 @@ class LearnedModelTest : public ::testing::Test {
   }
 
   std::string Remps(const std::string& args) const {
-    return "timeout 120 " + std::string(REMPS_BIN_DIR) + "/remps " + args +
-           " 2>&1";
+    return RempsCommand(args) + " 2>&1";
   }
 
   fs::path root_;
@@ -111,15 +110,16 @@ TEST_F(LearnedModelTest, CollectFitEvaluateAndRunWithTheModel) {
       "run " + config + " --actors 1 --domain " + domain + " --out " +
       (root_ / "refit").string() + " --set model.learned_model_path=" + model +
       " --set iterations=4 --set model.refit.every=2 --set model.refit.epochs=1"
-      " --set model.refit.initial_data=" + (root_ / "data").string()));
+      " --set model.refit.initial_data=" +
+      (root_ / "data").string()));
   ASSERT_EQ(refit_status, 0) << refitted;
   EXPECT_EQ(Rows(root_ / "refit" / "model.csv"), 2u);  // header, one refit
   const std::string window =
       (root_ / "refit" / "model_window" / "iteration-000003.rec").string();
   ASSERT_TRUE(fs::exists(window));
-  const auto [in_force, in_force_status] = Capture(Remps(
-      "evaluate " + (root_ / "refit").string() + " " + window + " --exact " +
-      config));
+  const auto [in_force, in_force_status] =
+      Capture(Remps("evaluate " + (root_ / "refit").string() + " " + window +
+                    " --exact " + config));
   ASSERT_EQ(in_force_status, 0) << in_force;
   EXPECT_NE(in_force.find("mean omega-score d/domega log P per transition"),
             std::string::npos);

@@ -48,8 +48,7 @@ class QueueExampleTest : public ::testing::Test {
   }
 
   std::string Remps(const std::string& args) const {
-    return "timeout 120 " + std::string(REMPS_BIN_DIR) + "/remps " + args +
-           " 2>&1";
+    return RempsCommand(args) + " 2>&1";
   }
 
   fs::path root_;
@@ -109,9 +108,8 @@ TEST_F(QueueExampleTest, RunsThroughEveryCommandByItsRegisteredName) {
   // `remps sweep` plays the final policy under other service rates; a faster
   // server leaves less work waiting, so the return grows with ω.
   const auto [swept, sweep_status] =
-      Capture("timeout 120 " + std::string(REMPS_BIN_DIR) + "/remps sweep " +
-              (root_ / "in-process").string() +
-              " --omega 0.2,1.5 --episodes 50 2>/dev/null");
+      Capture(RempsCommand("sweep " + (root_ / "in-process").string() +
+                           " --omega 0.2,1.5 --episodes 50 2>/dev/null"));
   ASSERT_EQ(sweep_status, 0) << swept;
   std::istringstream rows(swept);
   std::string header, slow, fast;

@@ -39,6 +39,13 @@ inline std::pair<std::string, int> Capture(const std::string& command) {
   return {output, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
 }
 
+#ifdef REMPS_BIN_DIR
+// The shell command that runs `remps ARGS` from this build, bounded to 120 s.
+inline std::string RempsCommand(const std::string& args) {
+  return "timeout 120 " + std::string(REMPS_BIN_DIR) + "/remps " + args;
+}
+#endif
+
 // The whole of a file; empty if it does not exist (yet).
 inline std::string Read(const std::filesystem::path& path) {
   std::ifstream in(path);

@@ -13,8 +13,7 @@ namespace remps {
 namespace {
 
 std::string Sweep(const std::string& args) {
-  return "timeout 120 " + std::string(REMPS_BIN_DIR) + "/remps torcs-sweep " +
-         args + " 2>/dev/null";
+  return RempsCommand("torcs-sweep " + args + " 2>/dev/null");
 }
 
 std::vector<std::string> Lines(const std::string& text) {

@@ -164,17 +164,18 @@ std::string EnvironmentName(const config::EnvironmentConfig& env) {
 Result<ResolvedEnvironment> ResolveEnvironment(
     const config::EnvironmentConfig& env) {
   const std::string name = EnvironmentName(env);
-  std::vector<std::string> names = RegisteredEnvironmentNames();
+  // For the messages only.
+  const auto names = [] { return Join(RegisteredEnvironmentNames()); };
   if (env.kind_case() == config::EnvironmentConfig::KIND_NOT_SET) {
     return InvalidArgumentError(
         "environment: choose one of 'chain { ... }', 'cartpole { ... }', "
         "'racing { ... }', 'scr { ... }' or 'registered { name: \"...\" }' "
         "with a registered name (" +
-        Join(names) + ")");
+        names() + ")");
   }
   if (env.has_registered() && name.empty()) {
     return InvalidArgumentError(
-        "environment.registered.name is required: one of " + Join(names));
+        "environment.registered.name is required: one of " + names());
   }
   if (RegisteredTwice(name)) {
     return FailedPreconditionError("environment '" + name +
@@ -186,7 +187,7 @@ Result<ResolvedEnvironment> ResolveEnvironment(
         "environment" +
         std::string(env.has_registered() ? ".registered.name" : "") +
         ": no environment '" + name +
-        "' is registered in this program; registered: " + Join(names));
+        "' is registered in this program; registered: " + names());
   }
   ResolvedEnvironment resolved{registration, {env, {}, {}}};
   if (env.has_registered()) {

@@ -29,8 +29,6 @@ void DeleteUnderGil(PythonClass* c) {
   delete c;
 }
 
-std::string PythonErrorText(const std::exception& e) { return e.what(); }
-
 // `value` as a flat vector of doubles (numpy's conversion rules).
 std::vector<double> Doubles(const py::handle& value) {
   const auto array =
@@ -153,8 +151,7 @@ class PythonConfMdp final : public ConfMdp {
       instance_.attr("configure")(py::array_t<double>(
           static_cast<py::ssize_t>(omega.size()), omega.data()));
     } catch (const std::exception& e) {
-      return FailedPreconditionError(Where("configure()") + ": " +
-                                     PythonErrorText(e));
+      return FailedPreconditionError(Where("configure()") + ": " + e.what());
     }
     omega_.assign(omega.begin(), omega.end());
     return OkStatus();
@@ -178,7 +175,7 @@ class PythonConfMdp final : public ConfMdp {
       ReadObservation(result, "reset()", observation);
     } catch (const std::exception& e) {
       rng_view_->Point(nullptr);
-      Fail("reset()", PythonErrorText(e));
+      Fail("reset()", e.what());
     }
   }
 
@@ -227,7 +224,7 @@ class PythonConfMdp final : public ConfMdp {
       return {.reward = reward, .kind = kind};
     } catch (const std::exception& e) {
       rng_view_->Point(nullptr);
-      Fail(call, PythonErrorText(e));
+      Fail(call, e.what());
       return {.reward = 0, .kind = StepKind::kTerminal};
     }
   }
@@ -246,8 +243,7 @@ class PythonConfMdp final : public ConfMdp {
     } catch (const std::exception& e) {
       // Clone() cannot fail by its contract: the clone's first episode does.
       auto broken = std::make_unique<PythonConfMdp>(class_, instance_);
-      broken->broken_ =
-          Where("a copy for another thread") + ": " + PythonErrorText(e);
+      broken->broken_ = Where("a copy for another thread") + ": " + e.what();
       return broken;
     }
   }
@@ -360,7 +356,7 @@ Result<std::unique_ptr<ConfMdp>> MakePythonConfMdp(
     return std::unique_ptr<ConfMdp>(std::move(made));
   } catch (const std::exception& e) {
     return InvalidArgumentError("python environment " + label + ": " +
-                                PythonErrorText(e));
+                                e.what());
   }
 }
 

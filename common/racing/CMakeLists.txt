@@ -2,7 +2,7 @@ remps_library(NAME remps_racing
   SRCS track.cc torcs_track.cc vehicle.cc racing_cmdp.cc driver.cc
   HDRS track.h torcs_track.h vehicle.h racing_cmdp.h driver.h
   DEPS remps::cmdp
-  PRIVATE_DEPS tinyxml2::tinyxml2)
+  PRIVATE_DEPS remps::torcs)
 
 remps_test(NAME racing_test
   SRCS track_test.cc torcs_track_test.cc vehicle_test.cc racing_cmdp_test.cc

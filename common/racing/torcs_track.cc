@@ -1,70 +1,25 @@
 #include "common/racing/torcs_track.h"
 
-#include <tinyxml2.h>
-
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <numbers>
 #include <optional>
 #include <sstream>
 #include <utility>
 #include <vector>
 
+#include "common/torcs/torcs_params.h"
+
 namespace remps {
 namespace {
 
 using tinyxml2::XMLElement;
 
-XMLElement* Child(XMLElement* parent, const char* tag,
-                  const std::string& name) {
-  for (XMLElement* e = parent->FirstChildElement(tag); e != nullptr;
-       e = e->NextSiblingElement(tag)) {
-    const char* n = e->Attribute("name");
-    if (n != nullptr && name == n) return e;
-  }
-  return nullptr;
-}
-
-// The file's text with what tinyxml2 cannot read removed: the DOCTYPE with
-// its internal subset of entity declarations, and references to those
-// entities (shared surface definitions, which are not read here).
-std::string Readable(std::string text) {
-  const size_t doctype = text.find("<!DOCTYPE");
-  if (doctype != std::string::npos) {
-    const size_t subset = text.find('[', doctype);
-    const size_t close = text.find('>', doctype);
-    size_t end = close;
-    if (subset != std::string::npos && subset < close) {
-      end = text.find("]>", subset);
-      if (end != std::string::npos) ++end;
-    }
-    if (end != std::string::npos) text.erase(doctype, end + 1 - doctype);
-  }
-  for (size_t at = text.find('&'); at != std::string::npos;
-       at = text.find('&', at)) {
-    const size_t semicolon = text.find(';', at);
-    const std::string entity = semicolon == std::string::npos
-                                   ? ""
-                                   : text.substr(at, semicolon - at + 1);
-    const bool predefined = entity == "&amp;" || entity == "&lt;" ||
-                            entity == "&gt;" || entity == "&quot;" ||
-                            entity == "&apos;" || entity.rfind("&#", 0) == 0;
-    if (!predefined && !entity.empty() &&
-        entity.find_first_of(" <>\n") == std::string::npos) {
-      text.erase(at, entity.size());
-    } else {
-      ++at;
-    }
-  }
-  return text;
-}
-
 // A number attribute <attnum name=…> of `section` in SI units (m, rad), as
 // TORCS converts it; nullopt if absent.
 Result<std::optional<double>> Si(XMLElement* section, const std::string& name,
                                  const std::string& where) {
-  XMLElement* e = Child(section, "attnum", name);
+  XMLElement* e = TorcsChild(section, "attnum", name);
   if (e == nullptr) return std::optional<double>();
   const char* text = e->Attribute("val");
   char* end = nullptr;
@@ -89,7 +44,7 @@ Result<std::optional<double>> Si(XMLElement* section, const std::string& name,
 Result<int> ProfileSteps(XMLElement* segment, double global_step_length,
                          double radius, double end_radius, double arc,
                          const std::string& where) {
-  XMLElement* profile = Child(segment, "attstr", "profil");
+  XMLElement* profile = TorcsChild(segment, "attstr", "profil");
   if (profile && profile->Attribute("val") &&
       std::string(profile->Attribute("val")) != "spline") {
     return 1;
@@ -133,18 +88,12 @@ std::vector<std::pair<double, double>> TurnSteps(double radius,
 }  // namespace
 
 Result<std::string> TorcsTrackText(const std::filesystem::path& xml) {
-  std::ifstream in(xml, std::ios::binary);
-  if (!in) return IoError("cannot read " + xml.string());
-  const std::string text = Readable(std::string(
-      (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-    return InvalidArgumentError(xml.string() + ": " + doc.ErrorStr());
-  }
+  REMPS_RETURN_IF_ERROR(LoadTorcsParams(xml, doc));
   XMLElement* root = doc.FirstChildElement("params");
-  XMLElement* main = root ? Child(root, "section", "Main Track") : nullptr;
+  XMLElement* main = root ? TorcsChild(root, "section", "Main Track") : nullptr;
   XMLElement* segments =
-      main ? Child(main, "section", "Track Segments") : nullptr;
+      main ? TorcsChild(main, "section", "Track Segments") : nullptr;
   if (segments == nullptr) {
     return InvalidArgumentError(xml.string() +
                                 ": no 'Main Track/Track Segments' section");
@@ -159,8 +108,8 @@ Result<std::string> TorcsTrackText(const std::filesystem::path& xml) {
       Si(main, "profil steps length", xml.string() + ": Main Track"));
   const double global_step_length = global_steps.value_or(0);
   std::string name = xml.stem().string();
-  if (XMLElement* header = Child(root, "section", "Header")) {
-    if (XMLElement* n = Child(header, "attstr", "name")) {
+  if (XMLElement* header = TorcsChild(root, "section", "Header")) {
+    if (XMLElement* n = TorcsChild(header, "attstr", "name")) {
       if (n->Attribute("val")) name = n->Attribute("val");
     }
   }
@@ -173,7 +122,7 @@ Result<std::string> TorcsTrackText(const std::filesystem::path& xml) {
     const std::string where =
         xml.string() + ": segment '" +
         (s->Attribute("name") ? s->Attribute("name") : "") + "'";
-    XMLElement* type = Child(s, "attstr", "type");
+    XMLElement* type = TorcsChild(s, "attstr", "type");
     const std::string kind =
         type && type->Attribute("val") ? type->Attribute("val") : "";
     if (kind == "str") {

@@ -1,9 +1,8 @@
 # Laps of Debian's TORCS for setups of the racing task (torcs_evaluator.h).
 remps_library(NAME remps_torcs
-  SRCS torcs_files.cc torcs_evaluator.cc
-  HDRS torcs_files.h torcs_evaluator.h
-  DEPS remps::base
-  PRIVATE_DEPS tinyxml2::tinyxml2)
+  SRCS torcs_params.cc torcs_files.cc torcs_evaluator.cc
+  HDRS torcs_params.h torcs_files.h torcs_evaluator.h
+  DEPS remps::base tinyxml2::tinyxml2)
 
 # Against the installed TORCS (deploy/install_deps.sh installs it).
 remps_test(NAME torcs_test

@@ -1,11 +1,10 @@
 #include "common/torcs/torcs_files.h"
 
-#include <tinyxml2.h>
-
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
+
+#include "common/torcs/torcs_params.h"
 
 namespace remps {
 namespace {
@@ -15,23 +14,7 @@ using tinyxml2::XMLElement;
 
 // The child <section name="name"> of `parent`, or nullptr.
 XMLElement* Section(XMLElement* parent, const std::string& name) {
-  for (XMLElement* e = parent->FirstChildElement("section"); e != nullptr;
-       e = e->NextSiblingElement("section")) {
-    const char* n = e->Attribute("name");
-    if (n != nullptr && name == n) return e;
-  }
-  return nullptr;
-}
-
-// The <attnum|attstr name="name"> child of `section`, or nullptr.
-XMLElement* Attribute(XMLElement* section, const char* tag,
-                      const std::string& name) {
-  for (XMLElement* e = section->FirstChildElement(tag); e != nullptr;
-       e = e->NextSiblingElement(tag)) {
-    const char* n = e->Attribute("name");
-    if (n != nullptr && name == n) return e;
-  }
-  return nullptr;
+  return TorcsChild(parent, "section", name);
 }
 
 // A path of sections below the root: "Results/Quick Race/Rank/1".
@@ -58,29 +41,6 @@ Result<double> Number(XMLElement* e, const char* attribute,
                                 "' is not a number");
   }
   return value;
-}
-
-Status Load(XMLDocument& doc, const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return IoError("cannot read " + file.string());
-  std::string text((std::istreambuf_iterator<char>(in)),
-                   std::istreambuf_iterator<char>());
-  // TORCS's results carry an <?xml-stylesheet?> after the DOCTYPE, which
-  // tinyxml2 refuses (a declaration must come first); it means nothing here.
-  for (size_t at = text.find("<?xml-stylesheet"); at != std::string::npos;
-       at = text.find("<?xml-stylesheet", at)) {
-    const size_t end = text.find("?>", at);
-    if (end == std::string::npos) break;
-    text.erase(at, end + 2 - at);
-  }
-  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-    return IoError("cannot read " + file.string() + ": " + doc.ErrorStr());
-  }
-  if (doc.FirstChildElement("params") == nullptr) {
-    return InvalidArgumentError(file.string() +
-                                " is not a TORCS params document");
-  }
-  return OkStatus();
 }
 
 Status Save(XMLDocument& doc, const std::filesystem::path& file) {
@@ -116,11 +76,11 @@ const std::array<TorcsSetupParameter, kTorcsSetupDim>& TorcsSetupParameters() {
   return parameters;
 }
 
-Result<std::array<TorcsRange, kTorcsSetupDim>> ReadTorcsRanges(
-    const std::filesystem::path& setup_file) {
-  XMLDocument doc;
-  REMPS_RETURN_IF_ERROR(Load(doc, setup_file));
-  XMLElement* root = doc.FirstChildElement("params");
+namespace {
+
+// The ranges of the parameters in the setup document `root` of `setup_file`.
+Result<std::array<TorcsRange, kTorcsSetupDim>> RangesIn(
+    XMLElement* root, const std::filesystem::path& setup_file) {
   std::array<TorcsRange, kTorcsSetupDim> ranges;
   for (int k = 0; k < kTorcsSetupDim; ++k) {
     const TorcsSetupParameter& p = TorcsSetupParameters()[k];
@@ -129,7 +89,7 @@ Result<std::array<TorcsRange, kTorcsSetupDim>> ReadTorcsRanges(
                               "'";
     XMLElement* section = Section(root, p.sections[0]);
     XMLElement* number =
-        section ? Attribute(section, "attnum", p.attribute) : nullptr;
+        section ? TorcsChild(section, "attnum", p.attribute) : nullptr;
     if (number == nullptr) return NotFoundError(where + " is missing");
     REMPS_ASSIGN_OR_RETURN(ranges[k].min, Number(number, "min", where));
     REMPS_ASSIGN_OR_RETURN(ranges[k].max, Number(number, "max", where));
@@ -141,6 +101,15 @@ Result<std::array<TorcsRange, kTorcsSetupDim>> ReadTorcsRanges(
     }
   }
   return ranges;
+}
+
+}  // namespace
+
+Result<std::array<TorcsRange, kTorcsSetupDim>> ReadTorcsRanges(
+    const std::filesystem::path& setup_file) {
+  XMLDocument doc;
+  REMPS_RETURN_IF_ERROR(LoadTorcsParams(setup_file, doc));
+  return RangesIn(doc.FirstChildElement("params"), setup_file);
 }
 
 Result<std::array<double, kTorcsSetupDim>> WriteTorcsSetup(
@@ -157,10 +126,10 @@ Result<std::array<double, kTorcsSetupDim>> WriteTorcsSetup(
                              " must be in [0, 1], got " + Text(omega[k]));
     }
   }
-  REMPS_ASSIGN_OR_RETURN(const auto ranges, ReadTorcsRanges(setup_file));
   XMLDocument doc;
-  REMPS_RETURN_IF_ERROR(Load(doc, setup_file));
+  REMPS_RETURN_IF_ERROR(LoadTorcsParams(setup_file, doc));
   XMLElement* root = doc.FirstChildElement("params");
+  REMPS_ASSIGN_OR_RETURN(const auto ranges, RangesIn(root, setup_file));
   std::array<double, kTorcsSetupDim> written;
   for (int k = 0; k < kTorcsSetupDim; ++k) {
     const TorcsSetupParameter& p = TorcsSetupParameters()[k];
@@ -168,7 +137,7 @@ Result<std::array<double, kTorcsSetupDim>> WriteTorcsSetup(
     for (const std::string& name : p.sections) {
       XMLElement* section = Section(root, name);
       XMLElement* number =
-          section ? Attribute(section, "attnum", p.attribute) : nullptr;
+          section ? TorcsChild(section, "attnum", p.attribute) : nullptr;
       if (number == nullptr) {
         return NotFoundError(setup_file.string() + ": section '" + name +
                              "' attribute '" + p.attribute + "' is missing");
@@ -188,31 +157,32 @@ Status WriteTorcsRace(const std::filesystem::path& quickrace_template,
                                 std::to_string(race.laps));
   }
   XMLDocument doc;
-  REMPS_RETURN_IF_ERROR(Load(doc, quickrace_template));
+  REMPS_RETURN_IF_ERROR(LoadTorcsParams(quickrace_template, doc));
   XMLElement* root = doc.FirstChildElement("params");
   const auto missing = [&](const std::string& what) {
     return NotFoundError(quickrace_template.string() + ": no " + what);
   };
   XMLElement* track = SectionPath(root, {"Tracks", "1"});
   if (track == nullptr) return missing("section Tracks/1");
-  XMLElement* track_name = Attribute(track, "attstr", "name");
-  XMLElement* category = Attribute(track, "attstr", "category");
+  XMLElement* track_name = TorcsChild(track, "attstr", "name");
+  XMLElement* category = TorcsChild(track, "attstr", "category");
   if (!track_name || !category) return missing("track name or category");
   track_name->SetAttribute("val", race.track.c_str());
   category->SetAttribute("val", race.category.c_str());
 
   XMLElement* races = SectionPath(root, {"Races", "1"});
-  XMLElement* race_name = races ? Attribute(races, "attstr", "name") : nullptr;
+  XMLElement* race_name = races ? TorcsChild(races, "attstr", "name") : nullptr;
   if (race_name == nullptr) return missing("section Races/1 name");
   XMLElement* settings = Section(root, race_name->Attribute("val"));
-  XMLElement* laps = settings ? Attribute(settings, "attnum", "laps") : nullptr;
+  XMLElement* laps =
+      settings ? TorcsChild(settings, "attnum", "laps") : nullptr;
   if (laps == nullptr) return missing("laps of the race");
   laps->SetAttribute("val", std::to_string(race.laps).c_str());
 
   XMLElement* drivers = Section(root, "Drivers");
   if (drivers == nullptr) return missing("section Drivers");
-  XMLElement* focused = Attribute(drivers, "attstr", "focused module");
-  XMLElement* focused_idx = Attribute(drivers, "attnum", "focused idx");
+  XMLElement* focused = TorcsChild(drivers, "attstr", "focused module");
+  XMLElement* focused_idx = TorcsChild(drivers, "attnum", "focused idx");
   if (!focused || !focused_idx) return missing("focused driver");
   focused->SetAttribute("val", race.robot.c_str());
   focused_idx->SetAttribute("val", "1");
@@ -236,7 +206,7 @@ Status WriteTorcsRace(const std::filesystem::path& quickrace_template,
 
 Result<TorcsResult> ReadTorcsResult(const std::filesystem::path& results_file) {
   XMLDocument doc;
-  REMPS_RETURN_IF_ERROR(Load(doc, results_file));
+  REMPS_RETURN_IF_ERROR(LoadTorcsParams(results_file, doc));
   XMLElement* root = doc.FirstChildElement("params");
   // <section name=TRACK><section name="Results"><section name=RACE>
   //   <section name="Rank"><section name="1"> …
@@ -251,7 +221,7 @@ Result<TorcsResult> ReadTorcsResult(const std::filesystem::path& results_file) {
       const std::string where = results_file.string() + ": the winner";
       TorcsResult r;
       const auto number = [&](const char* name) -> Result<double> {
-        XMLElement* e = Attribute(first, "attnum", name);
+        XMLElement* e = TorcsChild(first, "attnum", name);
         if (e == nullptr) {
           return NotFoundError(where + " has no '" + std::string(name) + "'");
         }
