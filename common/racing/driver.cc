@@ -11,10 +11,55 @@ constexpr double kGravity = 9.81;
 constexpr double kStepSeconds = 0.02;
 constexpr double kPlanHorizon = 250;  // m ahead considered for braking
 constexpr double kPlanStep = 5;       // m between planning points
+constexpr double kTopSpeed = 100;     // m/s: the plan's cap on a straight
+constexpr double kSpeedLead = 0.2;    // s: how far ahead the speed is read
+constexpr double kAbsRolling =
+    0.9;  // wheel speed / car speed below which ABS eases
 
 double CornerSpeed(const TrackSegment& s, double grip) {
   if (s.kind == TrackSegment::Kind::kStraight) return 1e9;
   return std::sqrt(grip * kGravity * s.radius);
+}
+
+// Pure pursuit of the point (tx, ty): the normalised steer that puts the car
+// on a circle through it, plus `countersteer` times the body's slip angle
+// (steering into a slide, as a driver catches a car whose rear steps out).
+double PursuitSteer(const Vehicle& car, double tx, double ty,
+                    double countersteer) {
+  const VehicleState& s = car.state();
+  const double dx = tx - s.x, dy = ty - s.y;
+  const double local_y = -dx * std::sin(s.yaw) + dy * std::cos(s.yaw);
+  const double distance_sq = dx * dx + dy * dy;
+  const VehicleConstants& c = car.constants();
+  const double wheelbase = c.cg_to_front + c.cg_to_rear;
+  double steer_angle = std::atan(2 * wheelbase * local_y / distance_sq);
+  if (s.vx > 3) steer_angle += countersteer * std::atan(s.vy / s.vx);
+  return std::clamp(steer_angle / c.max_steer, -1.0, 1.0);
+}
+
+// Towards `target` m/s, with traction control as a driver's right foot does
+// it: ease off while the driven wheels spin faster than the peak slip ratio;
+// with `abs`, also ease the brake while the wheels turn slower than
+// kAbsRolling of the car's speed, as TORCS's robots filter their brake.
+double Pedal(const Vehicle& car, double target, bool abs) {
+  const VehicleState& s = car.state();
+  const VehicleConstants& c = car.constants();
+  double pedal = std::clamp((target - car.speed()) / 3.0, -1.0, 1.0);
+  const double rear =
+      0.5 * (s.wheel_speed[2] + s.wheel_speed[3]) * c.wheel_radius;
+  const double slip = (rear - s.vx) / std::max(std::abs(s.vx), 3.0);
+  if (pedal > 0 && slip > 0.6 * c.peak_slip_ratio) {
+    pedal *=
+        std::max(0.0, 1 - (slip - 0.6 * c.peak_slip_ratio) / c.peak_slip_ratio);
+  }
+  if (abs && pedal < 0 && s.vx > 3) {
+    const double rolling = 0.25 *
+                           (s.wheel_speed[0] + s.wheel_speed[1] +
+                            s.wheel_speed[2] + s.wheel_speed[3]) *
+                           c.wheel_radius / s.vx;
+    if (rolling < kAbsRolling) pedal *= std::max(0.0, rolling);
+  }
+  return pedal;
 }
 
 }  // namespace
@@ -22,22 +67,11 @@ double CornerSpeed(const TrackSegment& s, double grip) {
 std::vector<double> DriverAction(const RacingCmdp& env,
                                  const DriverStyle& style) {
   const Track& track = env.track();
-  const VehicleState& s = env.vehicle().state();
   const TrackPoint& here = env.track_point();
   const double speed = env.vehicle().speed();
 
-  // Steering: pure pursuit of the centreline point `lookahead` ahead.
   double tx, ty, heading;
   track.PoseAt(here.distance + 4 + style.lookahead * speed, &tx, &ty, &heading);
-  const double dx = tx - s.x, dy = ty - s.y;
-  const double local_y = -dx * std::sin(s.yaw) + dy * std::cos(s.yaw);
-  const double distance_sq = dx * dx + dy * dy;
-  const double wheelbase = env.vehicle().constants().cg_to_front +
-                           env.vehicle().constants().cg_to_rear;
-  const double steer_angle = std::atan(2 * wheelbase * local_y / distance_sq);
-  const double steer =
-      std::clamp(steer_angle / env.vehicle().constants().max_steer, -1.0, 1.0);
-
   // Speed: the lowest of the corner limits ahead, each raised by what braking
   // can shed before it.
   double target = 1e9;
@@ -47,41 +81,84 @@ std::vector<double> DriverAction(const RacingCmdp& env,
     target =
         std::min(target, std::sqrt(limit * limit + 2 * style.braking * ahead));
   }
-  double pedal = std::clamp((target - speed) / 3.0, -1.0, 1.0);
-  // Traction control, as a driver's right foot does it: ease off while the
-  // driven wheels spin faster than the peak slip ratio.
-  const VehicleConstants& c = env.vehicle().constants();
-  const double rear =
-      0.5 * (s.wheel_speed[2] + s.wheel_speed[3]) * c.wheel_radius;
-  const double slip = (rear - s.vx) / std::max(std::abs(s.vx), 3.0);
-  if (pedal > 0 && slip > 0.6 * c.peak_slip_ratio) {
-    pedal *=
-        std::max(0.0, 1 - (slip - 0.6 * c.peak_slip_ratio) / c.peak_slip_ratio);
+  return {Pedal(env.vehicle(), target, false),
+          PursuitSteer(env.vehicle(), tx, ty, 0)};
+}
+
+RacingLineDriver::RacingLineDriver(const RacingLine& line, const Vehicle& car,
+                                   const DriverStyle& style)
+    : line_(line), style_(style), speed_(line.size()) {
+  const int n = line.size();
+  // Downforce per squared speed as an acceleration: C_A / m.
+  const double aero = car.DownforcePerSpeedSquared() / car.constants().mass;
+  const double mu = style.grip;
+  for (int i = 0; i < n; ++i) {
+    // Lateral grip mu·(g + aero·v²) equal to v²·|κ|.
+    const double room = std::abs(line.curvature(i)) - mu * aero;
+    const double v2 = room > mu * kGravity / (kTopSpeed * kTopSpeed)
+                          ? mu * kGravity / room
+                          : kTopSpeed * kTopSpeed;
+    speed_[i] = std::sqrt(v2);
   }
-  return {pedal, steer};
+  // Braking zones: backwards from every point, the speed from which the car
+  // can still slow to the next point's with brake_share of the grip that
+  // cornering there leaves (the friction circle: braking into a bend while
+  // using all the grip the tyres have spins the car). Twice round the loop,
+  // so that the braking before the start line is planned too.
+  for (int pass = 0; pass < 2 * n; ++pass) {
+    const int i = n - 1 - pass % n;
+    const double next = speed_[(i + 1) % n];
+    const double grip = mu * (kGravity + aero * next * next);
+    const double lateral = next * next * std::abs(line.curvature(i));
+    const double decel =
+        style.brake_share *
+        std::sqrt(std::max(0.0, grip * grip - lateral * lateral));
+    speed_[i] = std::min(
+        speed_[i], std::sqrt(next * next + 2 * decel * line.step_length(i)));
+  }
+}
+
+std::vector<double> RacingLineDriver::Action(const RacingCmdp& env) const {
+  const double distance = env.track_point().distance;
+  const double speed = env.vehicle().speed();
+  double tx, ty;
+  line_.PointAt(distance + 4 + style_.lookahead * speed, &tx, &ty);
+  const double target = speed_[line_.IndexAt(distance + kSpeedLead * speed)];
+  return {Pedal(env.vehicle(), target, true),
+          PursuitSteer(env.vehicle(), tx, ty, style_.countersteer)};
 }
 
 Result<LapResult> BestLap(const Track& track, std::span<const double> omega,
-                          int max_steps, double grip_step) {
-  if (!(grip_step >= 0.001 && grip_step <= 1.8)) {
+                          const LapSearch& search) {
+  if (!(search.grip_step >= 0.001 && search.grip_step <= 1.8)) {
     return InvalidArgumentError("the grip step must be in [0.001, 1.8] g");
   }
+  std::optional<RacingLine> line;
+  if (search.line == DriverLine::kRacingLine) {
+    REMPS_ASSIGN_OR_RETURN(line, RacingLine::Plan(track));
+  }
+  const auto shared_track = std::make_shared<const Track>(track);
   LapResult best;
-  const int levels = static_cast<int>(std::floor(1.8 / grip_step + 1e-9)) + 1;
+  const int levels =
+      static_cast<int>(std::floor(1.8 / search.grip_step + 1e-9)) + 1;
   for (int level = 0; level < levels; ++level) {
-    const double grip = 0.6 + level * grip_step;
+    const double grip = 0.6 + level * search.grip_step;
     REMPS_ASSIGN_OR_RETURN(
-        auto env, RacingCmdp::Create(std::make_shared<const Track>(track),
-                                     {.max_steps = max_steps,
-                                      .start_offset_std = 0,
-                                      .start_heading_std = 0}));
+        auto env,
+        RacingCmdp::Create(shared_track, {.max_steps = search.max_steps,
+                                          .start_offset_std = 0,
+                                          .start_heading_std = 0}));
     REMPS_RETURN_IF_ERROR(env->Configure(omega));
     Rng rng(1);
     std::vector<double> o(kRacingStateDim);
     env->Reset(rng, o);
     const DriverStyle style{.grip = grip};
+    std::optional<RacingLineDriver> line_driver;
+    if (line) line_driver.emplace(*line, env->vehicle(), style);
     while (env->episode_running() && env->progress() < track.length()) {
-      env->Step(DriverAction(*env, style), rng, o);
+      env->Step(
+          line_driver ? line_driver->Action(*env) : DriverAction(*env, style),
+          rng, o);
     }
     if (env->progress() >= track.length()) {
       const double time = env->steps() * kStepSeconds;

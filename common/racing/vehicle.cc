@@ -96,6 +96,13 @@ void Vehicle::Substep(double throttle, double brake, double steer_angle,
   ChooseGear();
 }
 
+double Vehicle::DownforcePerSpeedSquared() const {
+  const VehicleConstants& c = constants_;
+  return 0.5 * c.air_density * c.frontal_area *
+         (c.lift_per_front_deg * setup_.front_wing_deg +
+          c.lift_per_rear_deg * setup_.rear_wing_deg);
+}
+
 void Vehicle::UpdateAerodynamics(double v2) {
   const VehicleConstants& c = constants_;
   const double q = 0.5 * c.air_density * c.frontal_area * v2;

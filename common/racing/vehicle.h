@@ -119,6 +119,8 @@ class Vehicle {
   double speed() const;  // |v|, m/s
   // Engine torque at full throttle, N·m, at `rpm`.
   double EngineTorque(double rpm) const;
+  // The setup's total downforce per squared speed, N/(m/s)².
+  double DownforcePerSpeedSquared() const;
 
  private:
   // Wheel torques of one substep, N·m.

@@ -36,7 +36,16 @@ int RacingSweepCommand(const std::vector<std::string>& args) {
   app.add_option("--grip-step", grip_step,
                  "the step between the driver's grip levels, g")
       ->check(CLI::Range(0.001, 1.8));
+  std::string line_name = "racing";
+  app.add_option("--line", line_name,
+                 "the driver's line: racing (planned within the road, speeds "
+                 "from the car's grip and downforce) or centreline")
+      ->check(CLI::IsMember({"racing", "centreline"}));
   if (const auto exit = Parse(app, args)) return *exit;
+  const LapSearch search{.grip_step = grip_step,
+                         .line = line_name == "racing"
+                                     ? DriverLine::kRacingLine
+                                     : DriverLine::kCentreline};
   const auto track = LoadTrack(track_name);
   if (!track) return Fail(track.error().message());
   const auto values = ParseUnitIntervalList("--values", values_text);
@@ -64,7 +73,7 @@ int RacingSweepCommand(const std::vector<std::string>& args) {
     for (const double value : *values) {
       std::vector<double> omega = base;
       omega[k] = value;
-      const auto lap = BestLap(*track, omega, 20000, grip_step);
+      const auto lap = BestLap(*track, omega, search);
       if (!lap) {
         std::fprintf(stderr, "remps racing-sweep: %s\n",
                      lap.error().message().c_str());

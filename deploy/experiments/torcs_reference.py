@@ -1,6 +1,9 @@
 """Tables comparing the racing simulator with real TORCS (torcs_reference.sh).
 
-    python3 deploy/experiments/torcs_reference.py DATA_DIR TRACK...
+    python3 deploy/experiments/torcs_reference.py DATA_DIR [--sim=PREFIX] TRACK...
+
+PREFIX names the simulator's files, DATA_DIR/TRACK_PREFIX_{sweep,random}.csv
+(default "sim": the racing-line driver; "sim_centreline": the centreline one).
 
 Per track: for each setup parameter the lap time at 0 and at 1 (the others at
 0.5) on each side and whether the two move the same way; over the random
@@ -45,14 +48,14 @@ def spearman(a, b):
     return float((ra * rb).sum() / np.sqrt((ra * ra).sum() * (rb * rb).sum()))
 
 
-def sweep_table(track, data):
+def sweep_table(track, data, sim_prefix):
     torcs_rows = rows(os.path.join(data, f"{track}_torcs_sweep.csv"))
     torcs = {(int(r["parameter"]), float(r["value"])): number(r["time_s"])
              for r in torcs_rows}
     crashes = [(int(r["parameter"]), float(r["value"])) for r in torcs_rows
                if r["error"]]
     sim = {(int(r["parameter"]), float(r["value"])): number(r["lap_time_s"])
-           for r in rows(os.path.join(data, f"{track}_sim_sweep.csv"))}
+           for r in rows(os.path.join(data, f"{track}_{sim_prefix}_sweep.csv"))}
     print(f"\n**{track}: one parameter at a time** (lap time in s at ω_k = 0, "
           f"0.5, 1; the others at 0.5; — : lap not completed)\n")
     print("| parameter | TORCS 0 / 0.5 / 1 | simulator 0 / 0.5 / 1 | "
@@ -77,18 +80,20 @@ def sweep_table(track, data):
           f"completed at 0 and at 1." +
           (f" TORCS crashed (segmentation fault) at {crashes}."
            if crashes else ""))
+    return agree, counted
 
 
-def random_table(track, data):
+def random_table(track, data, sim_prefix):
     torcs = rows(os.path.join(data, f"{track}_torcs_random.csv"))
-    sim = rows(os.path.join(data, f"{track}_sim_random.csv"))
+    sim = rows(os.path.join(data, f"{track}_{sim_prefix}_random.csv"))
     t = np.array([number(r["time_s"]) for r in torcs])
     s = np.array([number(r["lap_time_s"]) for r in sim])
     both = ~np.isnan(t) & ~np.isnan(s)
     crashed = sum(1 for r in torcs if r["error"])
     print(f"\n**{track}: {len(t)} random setups** — TORCS completed "
-          f"{int((~np.isnan(t)).sum())} (crashed on {crashed}), the simulator "
-          f"{int((~np.isnan(s)).sum())}, both {int(both.sum())}.")
+          f"{int((~np.isnan(t)).sum())} (and crashed on {crashed}), the "
+          f"simulator {int((~np.isnan(s)).sum())}, both {int(both.sum())}.")
+    rho = np.nan
     if both.sum() >= 3:
         rho = spearman(t[both], s[both])
         print(f"Spearman rank correlation of the lap times over those: "
@@ -102,13 +107,27 @@ def random_table(track, data):
               f"simulator ranks it {rank_in(s, bt)} of {both.sum()}. The "
               f"simulator's best: setup {bs} {omega(bs)}, {s[bs]:.2f} s; TORCS "
               f"ranks it {rank_in(t, bs)} of {both.sum()}.")
+    return rho, int((~np.isnan(s)).sum()), int(both.sum())
 
 
 def main():
-    data, tracks = sys.argv[1], sys.argv[2:]
-    for track in tracks:
-        sweep_table(track, data)
-        random_table(track, data)
+    data, args = sys.argv[1], sys.argv[2:]
+    sim_prefix = "sim"
+    if args and args[0].startswith("--sim="):
+        sim_prefix = args.pop(0)[len("--sim="):]
+    summary = []
+    for track in args:
+        agree, counted = sweep_table(track, data, sim_prefix)
+        rho, completed, both = random_table(track, data, sim_prefix)
+        summary.append((track, rho, completed, both, agree, counted))
+    print(f"\n**Summary ({sim_prefix})**\n")
+    print("| track | Spearman, random setups | simulator completed | both "
+          "completed | same direction |")
+    print("|---|---|---|---|---|")
+    for track, rho, completed, both, agree, counted in summary:
+        shown = "—" if np.isnan(rho) else f"{rho:+.2f}"
+        print(f"| {track} | {shown} | {completed} | {both} | {agree} of "
+              f"{counted} |")
 
 
 if __name__ == "__main__":

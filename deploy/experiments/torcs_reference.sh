@@ -3,7 +3,8 @@
 # 7 setup parameters swept over 0, 0.25, …, 1 with the others at 0.5, and RANDOM
 # (default 20) uniform setups, one lap each — in TORCS with its robot berniw 4
 # (`remps torcs-sweep`) and in the simulator with its reference driver
-# (`remps racing-sweep --track torcs:NAME`) on the same setups. Then
+# (`remps racing-sweep --track torcs:NAME --line LINE`, LINE racing by default,
+# or centreline) on the same setups. Then
 # torcs_reference.py compares them: per parameter the lap-time response on each
 # side, the Spearman rank correlation over the random setups, the best setup each
 # finds. Completed files are kept.
@@ -20,6 +21,9 @@ random=${RANDOM_SETUPS:-20}
 # The simulator's driver tries grip levels this far apart (racing-sweep's 0.1 g
 # default moves its laps in steps of a level).
 grip_step=${GRIP_STEP:-0.02}
+line=${LINE:-racing}
+sim=sim  # the simulator's files: sim_*.csv for the racing line
+[ "$line" = racing ] || sim=sim_$line
 values=0,0.25,0.5,0.75,1
 data=docs/data/torcs
 mkdir -p "$data"
@@ -39,11 +43,12 @@ for track in $tracks; do
       > "$dir/torcs_random.csv.part" || [ $? -eq 1 ]
     mv "$dir/torcs_random.csv.part" "$dir/torcs_random.csv"
   fi
-  if [ ! -s "$dir/sim_sweep.csv" ]; then
-    "$remps" racing-sweep --track "torcs:$track" --values "$values" \
-      --grip-step "$grip_step" > "$dir/sim_sweep.csv.part" && mv "$dir/sim_sweep.csv.part" "$dir/sim_sweep.csv"
+  if [ ! -s "$dir/${sim}_sweep.csv" ]; then
+    "$remps" racing-sweep --track "torcs:$track" --values "$values" --line "$line" \
+      --grip-step "$grip_step" > "$dir/${sim}_sweep.csv.part"
+    mv "$dir/${sim}_sweep.csv.part" "$dir/${sim}_sweep.csv"
   fi
-  if [ ! -s "$dir/sim_random.csv" ]; then
+  if [ ! -s "$dir/${sim}_random.csv" ]; then
     # The random setups TORCS raced (columns omega_0..omega_6), one lap each here.
     {
       echo "setup,completed,lap_time_s"
@@ -51,14 +56,15 @@ for track in $tracks; do
         while IFS=, read -r k w0 w1 w2 w3 w4 w5 w6; do
           row=$("$remps" racing-sweep --track "torcs:$track" --parameter 0 \
             --values "$w0" --omega "$w0,$w1,$w2,$w3,$w4,$w5,$w6" \
-            --grip-step "$grip_step" | tail -1)
+            --line "$line" --grip-step "$grip_step" | tail -1)
           echo "$k,$(echo "$row" | cut -d, -f4,5)"
           echo "  simulator: setup $k of $random" >&2
         done
-    } > "$dir/sim_random.csv.part" && mv "$dir/sim_random.csv.part" "$dir/sim_random.csv"
+    } > "$dir/${sim}_random.csv.part"
+    mv "$dir/${sim}_random.csv.part" "$dir/${sim}_random.csv"
   fi
-  for f in torcs_sweep torcs_random sim_sweep sim_random; do
+  for f in torcs_sweep torcs_random "${sim}_sweep" "${sim}_random"; do
     cp "$dir/$f.csv" "$data/${track}_$f.csv"
   done
 done
-/usr/bin/python3 deploy/experiments/torcs_reference.py "$data" $tracks
+/usr/bin/python3 deploy/experiments/torcs_reference.py "$data" --sim="$sim" $tracks
