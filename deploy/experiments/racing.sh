@@ -10,8 +10,12 @@
 # under other setups), refit (REMPS whose learned model is refitted online every 5
 # iterations, and REPS; a table of both, and of plain REMPS where `runs` ran), long (for longer runs in their own RUNS_DIR, after `runs`: REPS
 # at ω = 0 and bias-corrected REMPS, and a table of every method there). Completed runs are kept. SEEDS (default "1 2 3 4 5"), ITERATIONS (default
-# 100) and TRANSITIONS per iteration (default 20000) set the scale. Writes
-# docs/data/racing/ and docs/figures/racing/.
+# 100) and TRANSITIONS per iteration (default 20000) set the scale. TRACK (default
+# technical) is the simulator's track for every run, model and lap: a TORCS track
+# as torcs:NAME, whose data, model and figures then go to docs/data/racing-NAME/,
+# runs/racing-model-NAME and docs/figures/racing-NAME*; section torcs races the
+# start and each REMPS run's final setup there in real TORCS (berniw 4). Writes
+# docs/data/racing/ and docs/figures/racing/ for technical.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 remps=${REMPS:-build/bin/remps}
@@ -21,9 +25,17 @@ sections=${*:-model runs report remedies sensitivity}
 seeds=${SEEDS:-1 2 3 4 5}
 iterations=${ITERATIONS:-100}
 transitions=${TRANSITIONS:-20000}
-model_dir=runs/racing-model
-data=docs/data/racing
+track=${TRACK:-technical}
+if [ "$track" = technical ]; then
+  suffix=""
+else
+  suffix="-${track#torcs:}"
+  suffix=${suffix//[^A-Za-z0-9-]/_}
+fi
+model_dir=runs/racing-model$suffix
+data=docs/data/racing$suffix
 figures=docs/figures
+on_track=(--set environment.racing.track="$track")
 mkdir -p "$data" "$figures"
 # shellcheck source=deploy/experiments/distributed_runs.sh
 source deploy/experiments/distributed_runs.sh
@@ -33,6 +45,7 @@ source deploy/experiments/distributed_runs.sh
 # (REPS with the setup fixed at 0).
 variant() {
   local method=$1 s=$2 config=deploy/configs/racing_remps.txt extra
+  local model=(--set model.learned_model_path="$model_dir/model.pb")
   case $method in
     remps-tr) extra=(--set configurator.max_change=0.05,0.05,0.05,0.05,0.05,0.05,0.05) ;;
     remps-bc) extra=(--set algorithm.remps.configuration_bias_correction=true) ;;
@@ -41,13 +54,13 @@ variant() {
              --set model.refit.initial_data="$model_dir/data")
       ;;
     reps-zero)
-      config=deploy/configs/racing_reps.txt
+      config=deploy/configs/racing_reps.txt model=()
       extra=(--set environment.initial_omega=0,0,0,0,0,0,0)
       ;;
     *) echo "unknown variant '$method'" >&2; exit 2 ;;
   esac
   run "$method-s$s" "$config" --set seed="$s" --set iterations="$iterations" \
-    --set transitions_per_iteration="$transitions" "${extra[@]}"
+    --set transitions_per_iteration="$transitions" "${on_track[@]}" "${model[@]}" "${extra[@]}"
 }
 
 # reward_row SEED METHOD: "seed,method,reward_all,reward_last10,final_omega" of a run
@@ -62,12 +75,12 @@ reward_row() {
 for section in $sections; do
   case $section in
   model)
-    echo "racing: learned model (random policy, random setups: 100 000 transitions)"
+    echo "racing: learned model on $track (random policy, random setups: 100 000 transitions)"
     rm -rf "$model_dir"
     "$remps" collect deploy/configs/racing_reps.txt --out "$model_dir/data" \
-      --transitions 100000 --actors 2 --seed 1 2>&1 | grep -v '\[info\]'
+      --transitions 100000 --actors 2 --seed 1 "${on_track[@]}" 2>&1 | grep -v '\[info\]'
     "$remps" collect deploy/configs/racing_reps.txt --out "$model_dir/test" \
-      --transitions 20000 --actors 2 --seed 2 2>&1 | grep -v '\[info\]'
+      --transitions 20000 --actors 2 --seed 2 "${on_track[@]}" 2>&1 | grep -v '\[info\]'
     "$remps" fit "$model_dir/data" --out "$model_dir/model.pb" --hidden 32 --epochs 20 \
       --seed 1 | tee "$model_dir/fit.log" | tail -n 1
     {
@@ -81,7 +94,8 @@ for section in $sections; do
     for s in $seeds; do
       for method in reps remps; do
         run "$method-s$s" "deploy/configs/racing_$method.txt" --set seed=$s \
-          --set iterations="$iterations" --set transitions_per_iteration="$transitions"
+          --set iterations="$iterations" --set transitions_per_iteration="$transitions" \
+          "${on_track[@]}" $([ $method = remps ] && echo --set model.learned_model_path="$model_dir/model.pb")
       done
     done
     ;;
@@ -95,23 +109,45 @@ for section in $sections; do
           >> "$data/final.csv"
       done
     done
-    "$remps" plot --out "$figures/racing" --columns reward_mean,return_mean,omega_0,omega_2 \
-      --title "car-setup task (technical track)" \
+    "$remps" plot --out "$figures/racing$suffix" --columns reward_mean,return_mean,omega_0,omega_2 \
+      --title "car-setup task ($track track)" \
       --group REPS "$runs"/reps-s* --group REMPS "$runs"/remps-s*
+    # Per seed: the mean reward per step over all iterations and the last ten.
+    echo "seed,method,reward_all,reward_last10,final_omega" > "$data/seeds.csv"
+    for s in $seeds; do
+      for method in reps remps; do reward_row "$s" "$method" >> "$data/seeds.csv"; done
+    done
+    column -s, -t "$data/seeds.csv"
     # The reference driver's lap at the start setup and at each REMPS run's last.
     echo "run,omega,completed,lap_time_s" > "$data/lap_times.csv"
-    echo "start,0.5 0.5 0.5 0.5 0.5 0.5 0.5,1,$("$remps" racing-sweep --parameter 0 \
-      --values 0.5 | tail -n 1 | cut -d, -f5)" >> "$data/lap_times.csv"
+    echo "start,0.5 0.5 0.5 0.5 0.5 0.5 0.5,$("$remps" racing-sweep --track "$track" \
+      --parameter 0 --values 0.5 | tail -n 1 | cut -d, -f4,5)" >> "$data/lap_times.csv"
     for s in $seeds; do
       omega=$(tail -n 1 "$runs/remps-s$s/metrics.csv" | cut -d, -f13-19 |
         awk -F, '{ for (i = 1; i <= NF; i++) { v = $i < 0 ? 0 : ($i > 1 ? 1 : $i);
                    printf "%s%.4f", (i > 1 ? "," : ""), v } }')
-      lap=$("$remps" racing-sweep --omega "$omega" --parameter 0 --values "${omega%%,*}" |
+      lap=$("$remps" racing-sweep --track "$track" --omega "$omega" --parameter 0 --values "${omega%%,*}" |
         tail -n 1 | cut -d, -f4,5)
       echo "remps-s$s,${omega//,/ },$lap" >> "$data/lap_times.csv"
     done
     column -s, -t "$data/final.csv"
     column -s, -t "$data/lap_times.csv"
+    ;;
+  torcs)
+    # The setups of lap_times.csv (section report) raced by berniw 4 in real TORCS on
+    # the track the runs learned on, one lap each.
+    [ "${track#torcs:}" != "$track" ] || { echo "section torcs needs TRACK=torcs:NAME" >&2; exit 2; }
+    echo "racing: the start and the final REMPS setups in TORCS (${track#torcs:})"
+    echo "run,omega,completed,time_s,top_speed_mps,damage,wall_s,error" > "$data/torcs_laps.csv.part"
+    tail -n +2 "$data/lap_times.csv" | while IFS=, read -r name omega _; do
+      w=${omega// /,}
+      row=$("$remps" torcs-sweep --track "${track#torcs:}" --parameter 0 --values "${w%%,*}" \
+        --omega "$w" --jobs 1 2>/dev/null | tail -n 1) || true
+      echo "$name,$omega,$(echo "$row" | cut -d, -f12-13),$(echo "$row" | cut -d, -f15-)" \
+        >> "$data/torcs_laps.csv.part"
+    done
+    mv "$data/torcs_laps.csv.part" "$data/torcs_laps.csv"
+    column -s, -t "$data/torcs_laps.csv"
     ;;
   remedies)
     echo "racing: REMPS with a trust region on omega (0.05 per iteration, by the"
@@ -190,6 +226,6 @@ for section in $sections; do
     done
     column -s, -t "$data/long_runs.csv"
     ;;
-  *) echo "unknown section '$section' (model, runs, report, remedies, sensitivity, refit, long)" >&2; exit 2 ;;
+  *) echo "unknown section '$section' (model, runs, report, torcs, remedies, sensitivity, refit, long)" >&2; exit 2 ;;
   esac
 done
