@@ -1,20 +1,22 @@
 #!/usr/bin/env bash
-# The setups the racing experiments ended with (docs/data/racing/lap_times.csv:
-# the start, which REPS keeps, and each REMPS seed's final ω), raced in real
-# TORCS by berniw 4 on TORCS road tracks, one lap each (`remps torcs-sweep`).
-# Those runs learned on the simulator's own `technical` track, which TORCS does
-# not have, so this asks whether their setups carry over to TORCS's tracks.
+# The setups a racing experiment ended with (SETUPS, default
+# docs/data/racing/lap_times.csv of `racing.sh ... report`: the start, which
+# REPS keeps, and each REMPS seed's final ω), raced in real TORCS by berniw 4 on
+# TORCS road tracks, one lap each (`remps torcs-sweep`). The runs on the
+# simulator's own `technical` track learned on a track TORCS does not have, so
+# this asks whether their setups carry over to TORCS's tracks.
 #   bash deploy/experiments/torcs_learned_setups.sh [TRACK...]
 # TRACKs default to "forza e-track-1 alpine-2". Prints a Markdown table and writes
-# docs/data/torcs/learned_setups.csv.
+# OUT (default: torcs_learned_setups.csv beside SETUPS).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 remps=${REMPS:-build/bin/remps}
 tracks=${*:-forza e-track-1 alpine-2}
-out=docs/data/torcs/learned_setups.csv
+setups=${SETUPS:-docs/data/racing/lap_times.csv}
+out=${OUT:-$(dirname "$setups")/torcs_learned_setups.csv}
 mkdir -p "$(dirname "$out")"
 echo "run,track,completed,time_s,error" > "$out.part"
-tail -n +2 docs/data/racing/lap_times.csv | while IFS=, read -r run omega _; do
+tail -n +2 "$setups" | while IFS=, read -r run omega _; do
   w=$(echo "$omega" | tr ' ' ',')
   w0=${w%%,*}
   for track in $tracks; do

@@ -110,16 +110,90 @@ def random_table(track, data, sim_prefix):
     return rho, int((~np.isnan(s)).sum()), int(both.sum())
 
 
+VALUES = (0.0, 0.25, 0.5, 0.75, 1.0)
+
+
+def responses(path, column):
+    """{k: lap time at VALUES} for the parameters with a time at every value."""
+    table = {}
+    for r in rows(path):
+        table[(int(r["parameter"]), float(r["value"]))] = number(r[column])
+    out = {}
+    for k in range(len(NAMES)):
+        times = np.array([table.get((k, v), np.nan) for v in VALUES])
+        if not np.isnan(times).any():
+            out[k] = times / times[VALUES.index(0.5)]
+    return out
+
+
+def substitution_table(track, data, sim_prefix):
+    """What keeps the rankings apart, parameter by parameter.
+
+    Over the random setups both sides completed, the simulator's lap time with
+    its own one-at-a-time response to parameter k swapped for TORCS's (each a
+    factor relative to the lap at 0.5, interpolated linearly between the swept
+    values): if the Spearman correlation with TORCS rises, parameter k is part
+    of what separates them. "TORCS's own sweeps" predicts each random lap from
+    TORCS's one-at-a-time responses alone (their product): how far TORCS's
+    ranking is explained parameter by parameter at all; "the simulator's own
+    sweeps" does the same for the simulator's laps.
+    """
+    t_resp = responses(os.path.join(data, f"{track}_torcs_sweep.csv"), "time_s")
+    s_resp = responses(os.path.join(data, f"{track}_{sim_prefix}_sweep.csv"),
+                       "lap_time_s")
+    torcs = rows(os.path.join(data, f"{track}_torcs_random.csv"))
+    sim = rows(os.path.join(data, f"{track}_{sim_prefix}_random.csv"))
+    t = np.array([number(r["time_s"]) for r in torcs])
+    s = np.array([number(r["lap_time_s"]) for r in sim])
+    omega = np.array([[float(r[f"omega_{k}"]) for k in range(7)] for r in torcs])
+    both = ~np.isnan(t) & ~np.isnan(s)
+    if both.sum() < 3:
+        return {}
+    factor = lambda resp, k, w: np.interp(w, VALUES, resp[k])
+    result = {"none": spearman(t[both], s[both])}
+    for k in range(len(NAMES)):
+        if k in t_resp and k in s_resp:
+            swapped = s * factor(t_resp, k, omega[:, k]) / factor(s_resp, k, omega[:, k])
+            result[NAMES[k]] = spearman(t[both], swapped[both])
+    # Greedily, the parameters whose swaps together raise it most, in order.
+    chosen, current, path = [], s.copy(), []
+    while result["none"] < 0.7:
+        best = None
+        for k in range(len(NAMES)):
+            if k in chosen or k not in t_resp or k not in s_resp:
+                continue
+            trial = current * factor(t_resp, k, omega[:, k]) / factor(s_resp, k, omega[:, k])
+            rho = spearman(t[both], trial[both])
+            if best is None or rho > best[0]:
+                best = (rho, k, trial)
+        if best is None:
+            break
+        chosen.append(best[1])
+        current = best[2]
+        path.append(f"{NAMES[best[1]]} {best[0]:+.2f}")
+        if best[0] >= 0.7:
+            break
+    result["greedy"] = ", ".join(path)
+    if len(t_resp) == len(NAMES):
+        separable = np.prod([factor(t_resp, k, omega[:, k]) for k in range(7)], axis=0)
+        result["TORCS's own sweeps"] = spearman(t[both], separable[both])
+    if len(s_resp) == len(NAMES):
+        separable = np.prod([factor(s_resp, k, omega[:, k]) for k in range(7)], axis=0)
+        result["the simulator's own sweeps"] = spearman(s[both], separable[both])
+    return result
+
+
 def main():
     data, args = sys.argv[1], sys.argv[2:]
     sim_prefix = "sim"
     if args and args[0].startswith("--sim="):
         sim_prefix = args.pop(0)[len("--sim="):]
-    summary = []
+    summary, swaps = [], {}
     for track in args:
         agree, counted = sweep_table(track, data, sim_prefix)
         rho, completed, both = random_table(track, data, sim_prefix)
         summary.append((track, rho, completed, both, agree, counted))
+        swaps[track] = substitution_table(track, data, sim_prefix)
     print(f"\n**Summary ({sim_prefix})**\n")
     print("| track | Spearman, random setups | simulator completed | both "
           "completed | same direction |")
@@ -128,6 +202,19 @@ def main():
         shown = "—" if np.isnan(rho) else f"{rho:+.2f}"
         print(f"| {track} | {shown} | {completed} | {both} | {agree} of "
               f"{counted} |")
+    print(f"\n**Spearman over the random setups with one parameter's response "
+          f"swapped for TORCS's ({sim_prefix})** (— : a sweep lacks a lap)\n")
+    columns = ["none"] + NAMES + ["TORCS's own sweeps", "the simulator's own sweeps"]
+    print("| track | " + " | ".join(columns) + " |")
+    print("|---|" + "---|" * len(columns))
+    for track in args:
+        cells = [f"{swaps[track][c]:+.2f}" if c in swaps[track] else "—"
+                 for c in columns]
+        print(f"| {track} | " + " | ".join(cells) + " |")
+    print("\nSwapped together, greedily (each step the parameter that raises the "
+          "correlation most, until 0.7):\n")
+    for track in args:
+        print(f"- {track}: {swaps[track].get('greedy') or '(already 0.7 or more)'}")
 
 
 if __name__ == "__main__":
