@@ -3,13 +3,18 @@
 # processes: REMPS (policy and setup, disjoint projection, learned model) against REPS
 # (policy only, setup fixed at ω = 0.5), from a random Gaussian MLP policy.
 #   bash deploy/experiments/racing.sh [RUNS_DIR [SECTION...]]
-# RUNS_DIR defaults to runs/racing; SECTIONs (default all, in order): model, runs,
-# report, remedies (REMPS with a trust region on ω and with the bias-corrected
-# disjoint projection; REPS with the setup fixed at ω = 0, the setup the sensitivity
-# section finds best for early policies), sensitivity (the REPS policies' returns
-# under other setups), refit (REMPS whose learned model is refitted online every 5
-# iterations, and REPS; a table of both, and of plain REMPS where `runs` ran), long (for longer runs in their own RUNS_DIR, after `runs`: REPS
-# at ω = 0 and bias-corrected REMPS, and a table of every method there). Completed runs are kept. SEEDS (default "1 2 3 4 5"), ITERATIONS (default
+# RUNS_DIR defaults to runs/racing; SECTIONs (default: model runs report remedies
+# sensitivity, in that order): model (the learned model REMPS uses), runs (REPS and
+# REMPS), report (tables, figures, reference-driver laps of the final setups),
+# torcs (those setups in real TORCS, for a TORCS track), control (after runs: REPS
+# with the setup fixed at each REMPS seed's final one), remedies (REMPS with a
+# trust region on ω and with the bias-corrected disjoint projection; REPS with the
+# setup fixed at ω = 0, the setup the sensitivity section finds best for early
+# policies), sensitivity (the REPS policies' returns under other setups), refit
+# (REMPS whose learned model is refitted online every 5 iterations, and REPS),
+# long (for longer runs in their own RUNS_DIR, after runs: REPS at ω = 0 and
+# bias-corrected REMPS, and a table of every method there). Completed runs are
+# kept. SEEDS (default "1 2 3 4 5"), ITERATIONS (default
 # 100) and TRANSITIONS per iteration (default 20000) set the scale. TRACK (default
 # technical) is the simulator's track for every run, model and lap: a TORCS track
 # as torcs:NAME, whose data, model and figures then go to docs/data/racing-NAME/,
@@ -57,10 +62,21 @@ variant() {
       config=deploy/configs/racing_reps.txt model=()
       extra=(--set environment.initial_omega=0,0,0,0,0,0,0)
       ;;
+    reps-final)
+      config=deploy/configs/racing_reps.txt model=()
+      extra=(--set environment.initial_omega="$(final_omega "$s")")
+      ;;
     *) echo "unknown variant '$method'" >&2; exit 2 ;;
   esac
   run "$method-s$s" "$config" --set seed="$s" --set iterations="$iterations" \
     --set transitions_per_iteration="$transitions" "${on_track[@]}" "${model[@]}" "${extra[@]}"
+}
+
+# final_omega SEED: the setup REMPS seed SEED ended with, clamped to [0, 1].
+final_omega() {
+  tail -n 1 "$runs/remps-s$1/metrics.csv" | cut -d, -f13-19 |
+    awk -F, '{ for (i = 1; i <= NF; i++) { v = $i < 0 ? 0 : ($i > 1 ? 1 : $i);
+               printf "%s%.4f", (i > 1 ? "," : ""), v } }'
 }
 
 # reward_row SEED METHOD: "seed,method,reward_all,reward_last10,final_omega" of a run
@@ -123,9 +139,7 @@ for section in $sections; do
     echo "start,0.5 0.5 0.5 0.5 0.5 0.5 0.5,$("$remps" racing-sweep --track "$track" \
       --parameter 0 --values 0.5 | tail -n 1 | cut -d, -f4,5)" >> "$data/lap_times.csv"
     for s in $seeds; do
-      omega=$(tail -n 1 "$runs/remps-s$s/metrics.csv" | cut -d, -f13-19 |
-        awk -F, '{ for (i = 1; i <= NF; i++) { v = $i < 0 ? 0 : ($i > 1 ? 1 : $i);
-                   printf "%s%.4f", (i > 1 ? "," : ""), v } }')
+      omega=$(final_omega "$s")
       lap=$("$remps" racing-sweep --track "$track" --omega "$omega" --parameter 0 --values "${omega%%,*}" |
         tail -n 1 | cut -d, -f4,5)
       echo "remps-s$s,${omega//,/ },$lap" >> "$data/lap_times.csv"
@@ -148,6 +162,17 @@ for section in $sections; do
     done
     mv "$data/torcs_laps.csv.part" "$data/torcs_laps.csv"
     column -s, -t "$data/torcs_laps.csv"
+    ;;
+  control)
+    # After runs: REPS with the setup fixed from the start at the one its seed's
+    # REMPS run ended with, so that learning the setup and having it are told apart.
+    echo "racing: REPS at each REMPS run's final setup, $iterations iterations"
+    for s in $seeds; do variant reps-final "$s"; done
+    echo "seed,method,reward_all,reward_last10,final_omega" > "$data/control.csv"
+    for s in $seeds; do
+      for method in reps remps reps-final; do reward_row "$s" "$method" >> "$data/control.csv"; done
+    done
+    column -s, -t "$data/control.csv"
     ;;
   remedies)
     echo "racing: REMPS with a trust region on omega (0.05 per iteration, by the"
@@ -226,6 +251,6 @@ for section in $sections; do
     done
     column -s, -t "$data/long_runs.csv"
     ;;
-  *) echo "unknown section '$section' (model, runs, report, torcs, remedies, sensitivity, refit, long)" >&2; exit 2 ;;
+  *) echo "unknown section '$section' (model, runs, report, torcs, control, remedies, sensitivity, refit, long)" >&2; exit 2 ;;
   esac
 done
