@@ -13,8 +13,9 @@ constexpr double kPlanHorizon = 250;  // m ahead considered for braking
 constexpr double kPlanStep = 5;       // m between planning points
 constexpr double kTopSpeed = 100;     // m/s: the plan's cap on a straight
 constexpr double kSpeedLead = 0.2;    // s: how far ahead the speed is read
-constexpr double kAbsRolling =
-    0.9;  // wheel speed / car speed below which ABS eases
+// ABS eases the brake while the wheels turn slower than this share of the
+// car's speed.
+constexpr double kAbsRolling = 0.9;
 
 double CornerSpeed(const TrackSegment& s, double grip) {
   if (s.kind == TrackSegment::Kind::kStraight) return 1e9;
@@ -39,8 +40,8 @@ double PursuitSteer(const Vehicle& car, double tx, double ty,
 
 // Towards `target` m/s, with traction control as a driver's right foot does
 // it: ease off while the driven wheels spin faster than the peak slip ratio;
-// with `abs`, also ease the brake while the wheels turn slower than
-// kAbsRolling of the car's speed, as TORCS's robots filter their brake.
+// with `abs`, also ease the brake while the wheels lock (kAbsRolling), as
+// TORCS's robots filter their brake.
 double Pedal(const Vehicle& car, double target, bool abs) {
   const VehicleState& s = car.state();
   const VehicleConstants& c = car.constants();
