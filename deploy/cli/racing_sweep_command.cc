@@ -7,6 +7,7 @@
 #include "common/base/number_list.h"
 #include "common/cli/command_line.h"
 #include "common/racing/driver.h"
+#include "deploy/cli/setup_sweep_options.h"
 
 namespace remps {
 namespace {
@@ -50,28 +51,17 @@ int RacingSweepCommand(const std::vector<std::string>& args) {
   if (!track) return Fail(track.error().message());
   const auto values = ParseUnitIntervalList("--values", values_text);
   if (!values) return Fail(values.error().message());
-  std::vector<double> base(kRacingSetupDim, 0.5);
-  if (!omega_text.empty()) {
-    const auto omega = ParseUnitIntervalList("--omega", omega_text);
-    if (!omega) return Fail(omega.error().message());
-    if (omega->size() != kRacingSetupDim) return Fail("--omega needs 7 values");
-    base = *omega;
-  }
-  std::vector<int> parameters;
-  if (which == "all") {
-    for (int k = 0; k < kRacingSetupDim; ++k) parameters.push_back(k);
-  } else if (which.size() == 1 && which[0] >= '0' && which[0] <= '6') {
-    parameters.push_back(which[0] - '0');
-  } else {
-    return Fail("--parameter expects 0–6 or all, got '" + which + "'");
-  }
+  const auto base = ParseBaseSetup(omega_text, kRacingSetupDim);
+  if (!base) return Fail(base.error().message());
+  const auto parameters = ParseSweptParameters(which, kRacingSetupDim);
+  if (!parameters) return Fail(parameters.error().message());
   auto probe = RacingCmdp::Create(std::make_shared<const Track>(*track), {});
   if (!probe) return Fail(probe.error().message());
   const auto& names = (*probe)->spec().configuration_space.names;
   std::printf("parameter,name,value,completed,lap_time_s,grip\n");
-  for (const int k : parameters) {
+  for (const int k : *parameters) {
     for (const double value : *values) {
-      std::vector<double> omega = base;
+      std::vector<double> omega = *base;
       omega[k] = value;
       const auto lap = BestLap(*track, omega, search);
       if (!lap) {

@@ -9,6 +9,7 @@
 #include "common/base/random.h"
 #include "common/cli/command_line.h"
 #include "common/torcs/torcs_evaluator.h"
+#include "deploy/cli/setup_sweep_options.h"
 
 namespace remps {
 namespace {
@@ -71,13 +72,8 @@ int TorcsSweepCommand(const std::vector<std::string>& args) {
     return Fail("TORCS has no " + race.category + " track '" + race.track +
                 "'");
   }
-  std::vector<double> base(kTorcsSetupDim, 0.5);
-  if (!omega_text.empty()) {
-    const auto omega = ParseUnitIntervalList("--omega", omega_text);
-    if (!omega) return Fail(omega.error().message());
-    if (omega->size() != kTorcsSetupDim) return Fail("--omega needs 7 values");
-    base = *omega;
-  }
+  const auto base = ParseBaseSetup(omega_text, kTorcsSetupDim);
+  if (!base) return Fail(base.error().message());
   std::vector<Job> work;
   if (random > 0) {
     Rng rng(seed);
@@ -89,17 +85,12 @@ int TorcsSweepCommand(const std::vector<std::string>& args) {
   } else {
     const auto values = ParseUnitIntervalList("--values", values_text);
     if (!values) return Fail(values.error().message());
-    std::vector<int> parameters;
-    if (which == "all") {
-      for (int k = 0; k < kTorcsSetupDim; ++k) parameters.push_back(k);
-    } else if (which.size() == 1 && which[0] >= '0' && which[0] <= '6') {
-      parameters.push_back(which[0] - '0');
-    } else {
-      return Fail("--parameter expects 0-6 or all, got '" + which + "'");
-    }
-    for (const int k : parameters) {
+    const auto parameters = ParseSweptParameters(which, kTorcsSetupDim);
+    if (!parameters) return Fail(parameters.error().message());
+    for (const int k : *parameters) {
       for (const double value : *values) {
-        Job job{.kind = "sweep", .parameter = k, .value = value, .omega = base};
+        Job job{
+            .kind = "sweep", .parameter = k, .value = value, .omega = *base};
         job.omega[k] = value;
         work.push_back(job);
       }
