@@ -166,9 +166,15 @@ TEST_F(PrometheusTest, ARealPrometheusSeesTheRunAndItsSilentActor) {
   ASSERT_NE(last_line, std::string::npos) << metrics;
   const double last_iteration = std::stod(metrics.substr(
       last_line + 1, metrics.find(',', last_line) - last_line - 1));
-  EXPECT_EQ(FirstValue(Query("last_over_time(remps_learner_iteration[5m])")),
-            last_iteration)
-      << Query("last_over_time(remps_learner_iteration[5m])");
+  // The exporter stayed until a scrape had read it (the launcher's log says
+  // so); Prometheus stores what it scraped as it ingests it.
+  EXPECT_NE(Read(root_ / "run.log").find("the run's last figures were scraped"),
+            std::string::npos)
+      << Read(root_ / "run.log");
+  const std::string last = "last_over_time(remps_learner_iteration[5m])";
+  EXPECT_TRUE(
+      WaitFor([&] { return FirstValue(Query(last)) == last_iteration; }, 10s))
+      << Query(last) << "\nthe run's last iteration: " << last_iteration;
   // The exporter is gone, and so is its discovery file.
   EXPECT_FALSE(
       std::filesystem::exists(root_ / "runs/prometheus_targets/scraped.json"));

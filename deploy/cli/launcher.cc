@@ -82,10 +82,11 @@ struct Processes {
   }
 };
 
-// How long the exporter goes on after the run's end, so that the next scrape
-// (every second in deploy/prometheus/remps.yml) gets the last figures; the
-// launcher waits that long and a little more for it before stopping it.
-constexpr int kExporterLingerSeconds = 3;
+// The most the exporter goes on after the run's end, waiting for a scrape to
+// read the last figures (it exits at that scrape: within a second with
+// deploy/prometheus/remps.yml, within Prometheus's default 15 s elsewhere);
+// the launcher waits that long and a little more for it before stopping it.
+constexpr int kExporterLingerSeconds = 30;
 
 // With security, every process needs its identity in the material.
 Status CheckIdentities(const LaunchOptions& options) {

@@ -69,8 +69,9 @@ Result<std::optional<MonitorOptions>> ParseMonitor(
                  "(loopback unless ADDR says otherwise; port 0: any free one)");
   app.add_flag("--quiet", options.quiet, "no table, only the exporter");
   app.add_option("--linger", linger_s,
-                 "seconds to go on exporting after the run ended (its last "
-                 "figures reach the next scrape)")
+                 "the most seconds to go on exporting after the run ended: "
+                 "the exporter exits once a scrape has read the last figures "
+                 "(after 3 s if nothing had scraped it)")
       ->check(CLI::Range(0.0, 3600.0));
   REMPS_ASSIGN_OR_RETURN(const bool go_on, ParseArgs(app, args));
   if (!go_on) return std::nullopt;
@@ -181,6 +182,21 @@ Result<std::unique_ptr<Exporter>> StartExporter(const MonitorOptions& options) {
   return exporter;
 }
 
+// Whether the monitor may exit, `since_end` after the run's end. Without an
+// exporter: after `linger`. With one: once a scrape has begun after the end
+// (it carries the last figures), at most `linger` — and at most
+// kUnscrapedLinger where nothing had scraped it before the end, since then
+// likely nothing will.
+constexpr std::chrono::milliseconds kUnscrapedLinger{3000};
+bool DoneLingering(const Exporter* exporter, uint64_t scrapes_at_end,
+                   MonitorView::Clock::duration since_end,
+                   std::chrono::milliseconds linger) {
+  if (since_end >= linger) return true;
+  if (exporter == nullptr) return false;
+  if (exporter->endpoint->scrapes() > scrapes_at_end) return true;
+  return scrapes_at_end == 0 && since_end >= kUnscrapedLinger;
+}
+
 int Fail(const std::string& message) {
   std::fprintf(stderr, "remps monitor: %s\n", message.c_str());
   return 1;
@@ -228,6 +244,7 @@ int MonitorCommand(const std::vector<std::string>& args) {
   const auto start = MonitorView::Clock::now();
   auto next_render = start + options.interval;
   std::optional<MonitorView::Clock::time_point> ended_at;
+  uint64_t scrapes_at_end = 0;
   bool heard = false;
   int status = 0;
   while (!ShutdownRequested()) {
@@ -260,13 +277,16 @@ int MonitorCommand(const std::vector<std::string>& args) {
     }
     if (view.ended() && !ended_at) {
       ended_at = now;
+      if (*exporter) scrapes_at_end = (*exporter)->endpoint->scrapes();
       if (!options.quiet) std::printf("%s\n", view.Render(now).c_str());
       std::printf("remps monitor: run %s ended (%s)\n", view.run_id().c_str(),
                   view.learner_message().c_str());
       std::fflush(stdout);
     }
     if (ended_at) {
-      if (now - *ended_at >= options.linger) break;
+      if (DoneLingering(exporter->get(), scrapes_at_end, now - *ended_at,
+                        options.linger))
+        break;
       continue;
     }
     if (!options.quiet && now >= next_render) {
@@ -278,6 +298,13 @@ int MonitorCommand(const std::vector<std::string>& args) {
     }
   }
   if (*exporter) {
+    if (ended_at) {
+      std::printf("%s\n", (*exporter)->endpoint->scrapes() > scrapes_at_end
+                              ? "remps monitor: the run's last figures were "
+                                "scraped"
+                              : "remps monitor: no scrape after the run's end; "
+                                "its last figures were not collected");
+    }
     if (!options.run_dir.empty()) {
       std::error_code ignored;
       std::filesystem::remove(TargetsFile(options.run_dir), ignored);

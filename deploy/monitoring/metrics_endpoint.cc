@@ -1,13 +1,33 @@
 #include "deploy/monitoring/metrics_endpoint.h"
 
+#include <prometheus/collectable.h>
 #include <prometheus/exposer.h>
+#include <prometheus/metric_family.h>
 #include <prometheus/registry.h>
 
+#include <atomic>
 #include <cctype>
 #include <charconv>
 #include <exception>
 
 namespace remps {
+namespace {
+
+// Adds no metrics; counts the collections the exposer asks for. Registered
+// before the registry, so the exposer calls it first in every scrape.
+class ScrapeCounter final : public prometheus::Collectable {
+ public:
+  std::vector<prometheus::MetricFamily> Collect() const override {
+    scrapes_.fetch_add(1, std::memory_order_acq_rel);
+    return {};
+  }
+  uint64_t scrapes() const { return scrapes_.load(std::memory_order_acquire); }
+
+ private:
+  mutable std::atomic<uint64_t> scrapes_{0};
+};
+
+}  // namespace
 
 Result<std::string> ParseListenAddress(const std::string& text) {
   const size_t colon = text.rfind(':');
@@ -45,6 +65,8 @@ Result<std::unique_ptr<MetricsEndpoint>> MetricsEndpoint::Start(
     return MakeError(ErrorCode::kUnavailable,
                      "cannot serve metrics on " + bind + ": " + e.what());
   }
+  endpoint->scrape_counter_ = std::make_shared<ScrapeCounter>();
+  endpoint->exposer_->RegisterCollectable(endpoint->scrape_counter_);
   endpoint->exposer_->RegisterCollectable(registry);
   const std::vector<int> ports = endpoint->exposer_->GetListeningPorts();
   if (ports.empty()) {
@@ -57,6 +79,12 @@ Result<std::unique_ptr<MetricsEndpoint>> MetricsEndpoint::Start(
   return endpoint;
 }
 
-MetricsEndpoint::~MetricsEndpoint() = default;
+uint64_t MetricsEndpoint::scrapes() const {
+  return static_cast<const ScrapeCounter&>(*scrape_counter_).scrapes();
+}
+
+// The exposer goes first: its server's threads finish their responses while
+// the counter is still alive.
+MetricsEndpoint::~MetricsEndpoint() { exposer_.reset(); }
 
 }  // namespace remps

@@ -1,16 +1,20 @@
 // Serves a Prometheus registry over HTTP (GET /metrics) through
 // prometheus-cpp's exposer: the exposition format and the HTTP server are the
 // library's. Binds to loopback unless the address names another interface.
+// Counts the scrapes it serves, so that an exporter can stay until a scrape
+// has read its last figures.
 
 #ifndef REMPS_DEPLOY_MONITORING_METRICS_ENDPOINT_H_
 #define REMPS_DEPLOY_MONITORING_METRICS_ENDPOINT_H_
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
 #include "common/base/status.h"
 
 namespace prometheus {
+class Collectable;
 class Exposer;
 class Registry;
 }  // namespace prometheus
@@ -34,9 +38,14 @@ class MetricsEndpoint {
   int port() const { return port_; }
   // "http://ADDR:PORT/metrics".
   const std::string& url() const { return url_; }
+  // The scrapes begun so far. A scrape is counted before it reads the
+  // registry: one counted after an update carries that update. Destroying
+  // the endpoint lets a scrape in progress finish its response.
+  uint64_t scrapes() const;
 
  private:
   MetricsEndpoint() = default;
+  std::shared_ptr<prometheus::Collectable> scrape_counter_;
   std::unique_ptr<prometheus::Exposer> exposer_;
   int port_ = 0;
   std::string url_;

@@ -1,7 +1,11 @@
 #include "deploy/monitoring/run_metrics.h"
 
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
 #include <prometheus/text_serializer.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <sstream>
 
@@ -159,6 +163,62 @@ TEST(MetricsEndpointTest, AddressesAreCheckedAndABusyPortIsRefused) {
   const auto second = MetricsEndpoint::Start(
       "127.0.0.1:" + std::to_string((*first)->port()), metrics.registry());
   EXPECT_THAT(second, HasError(ErrorCode::kUnavailable, "cannot serve"));
+}
+
+// GET /metrics from the endpoint on loopback port `port`: the whole response,
+// or "" if it cannot connect.
+std::string HttpGetMetrics(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return "";
+  timeval limit{.tv_sec = 10, .tv_usec = 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &limit, sizeof(limit));
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  std::string response;
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) ==
+      0) {
+    const std::string request =
+        "GET /metrics HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n";
+    if (::send(fd, request.data(), request.size(), 0) ==
+        static_cast<ssize_t>(request.size())) {
+      char buffer[4096];
+      for (ssize_t n; (n = ::recv(fd, buffer, sizeof(buffer), 0)) > 0;)
+        response.append(buffer, static_cast<size_t>(n));
+    }
+  }
+  ::close(fd);
+  return response;
+}
+
+TEST(MetricsEndpointTest, CountsScrapesAndEachCarriesTheFiguresBeforeIt) {
+  RunMetrics metrics;
+  auto endpoint = MetricsEndpoint::Start("127.0.0.1:0", metrics.registry());
+  ASSERT_TRUE(endpoint.has_value()) << endpoint.error().message();
+  EXPECT_EQ((*endpoint)->scrapes(), 0u);
+  const auto now = RunMetrics::Clock::now();
+  ProcessReport learner{.run_id = "r",
+                        .role = ProcessReport::Role::kLearner,
+                        .iteration = 41,
+                        .completed_iterations = 42};
+  learner.rejected_by_kind.assign(std::size(kAllBatchRejections), 0);
+  metrics.Update(learner, now);
+  const std::string series =
+      "remps_learner_iteration{role=\"learner\",run_id=\"r\"}";
+  const std::string first = HttpGetMetrics((*endpoint)->port());
+  EXPECT_EQ((*endpoint)->scrapes(), 1u);
+  const size_t body = first.find("\r\n\r\n");
+  ASSERT_NE(body, std::string::npos) << first;
+  EXPECT_EQ(Value(first.substr(body + 4), series), 41);
+  // An update, then a scrape counted after it: that scrape has the update.
+  learner.iteration = 42;
+  learner.completed_iterations = 43;
+  metrics.Update(learner, now);
+  const uint64_t before = (*endpoint)->scrapes();
+  const std::string second = HttpGetMetrics((*endpoint)->port());
+  EXPECT_EQ((*endpoint)->scrapes(), before + 1);
+  EXPECT_EQ(Value(second.substr(second.find("\r\n\r\n") + 4), series), 42);
 }
 
 }  // namespace
