@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 #include <thread>
@@ -290,6 +292,46 @@ TEST(DdsLoopbackTest, AWriterKnowsWhichParticipantsItReaches) {
   hello_reader->reset();
   hello_writer->reset();
   commands->reset();
+}
+
+// The /dev/shm ports this process has mapped.
+std::set<std::string> OwnMappedPorts() {
+  std::set<std::string> ports;
+  std::ifstream maps("/proc/self/maps");
+  for (std::string line; std::getline(maps, line);) {
+    const size_t at = line.find("/dev/shm/fastrtps_port");
+    if (at != std::string::npos) ports.insert(line.substr(at + 9));
+  }
+  return ports;
+}
+
+TEST(DdsParticipantTest, ANewParticipantTakesNoPortADeadOneLeft) {
+  // What a participant killed with SIGKILL leaves: the lock files of its
+  // unicast ports (id 0's discovery port, id 1's data port).
+  const uint32_t first = 7410 + 250 * TestDomain();
+  const std::vector<std::filesystem::path> left = {
+      "/dev/shm/fastrtps_port" + std::to_string(first) + "_el",
+      "/dev/shm/fastrtps_port" + std::to_string(first + 3) + "_el"};
+  for (const auto& path : left) std::ofstream{path};
+  auto a =
+      DdsParticipant::Create(TestDomain(), REMPS_DDS_PROFILES, "remps_shm");
+  auto b =
+      DdsParticipant::Create(TestDomain(), REMPS_DDS_PROFILES, "remps_shm");
+  ASSERT_TRUE(a.has_value() && b.has_value());
+  const std::set<std::string> mapped = OwnMappedPorts();
+  for (const uint32_t port : {first, first + 1, first + 2, first + 3})
+    EXPECT_FALSE(mapped.count("fastrtps_port" + std::to_string(port))) << port;
+  for (const uint32_t port : {first + 4, first + 5, first + 6, first + 7})
+    EXPECT_TRUE(mapped.count("fastrtps_port" + std::to_string(port))) << port;
+  // And they still find each other.
+  auto writer = (*a)->CreateWriter<wire::ProcessReportPubSubType>(
+      "test_ids", "remps_commands");
+  auto reader = (*b)->CreateReader<wire::ProcessReportPubSubType>(
+      "test_ids", "remps_commands");
+  ASSERT_TRUE(writer && reader);
+  EXPECT_TRUE(
+      WaitUntil([&] { return (*writer)->matched_readers() == 1; }, 10s));
+  for (const auto& path : left) std::filesystem::remove(path);
 }
 
 TEST(DdsParticipantTest, BadProfileFileOrDomainIsAnError) {

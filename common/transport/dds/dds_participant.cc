@@ -1,13 +1,16 @@
 #include "common/transport/dds/dds_participant.h"
 
 #include <arpa/inet.h>
+#include <fastdds/rtps/common/Locator.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <netdb.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/rtps/common/Locator.h>
-#include <fastrtps/utils/IPLocator.h>
 #include <mutex>
 #include <set>
+
+#include "common/transport/dds/shared_memory_files.h"
 
 namespace remps {
 namespace {
@@ -112,12 +115,35 @@ Status SetInitialPeers(const std::vector<std::string>& peers,
   return OkStatus();
 }
 
+// Whether the participant talks over shared memory (Fast DDS's builtin
+// transports include it).
+bool UsesSharedMemory(const dds::DomainParticipantQos& qos) {
+  if (qos.transport().use_builtin_transports) return true;
+  for (const auto& transport : qos.transport().user_transports) {
+    if (std::dynamic_pointer_cast<
+            eprosima::fastdds::rtps::SharedMemTransportDescriptor>(transport))
+      return true;
+  }
+  return false;
+}
+
+// Over shared memory, a participant id no earlier participant of the domain
+// held (ParticipantIdClearOfOldPorts says why); ids the profile or the peers'
+// port ranges fix are left alone.
+void ChooseParticipantId(uint32_t domain_id, bool peers,
+                         dds::DomainParticipantQos& qos) {
+  if (peers || qos.wire_protocol().participant_id >= 0 ||
+      !UsesSharedMemory(qos))
+    return;
+  if (const auto id = ParticipantIdClearOfOldPorts(domain_id))
+    qos.wire_protocol().participant_id = static_cast<int32_t>(*id);
+}
+
 }  // namespace
 
 Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
     uint32_t domain_id, const std::filesystem::path& profiles,
-    const std::string& profile,
-    const std::optional<SecurityIdentity>& security,
+    const std::string& profile, const std::optional<SecurityIdentity>& security,
     const std::vector<std::string>& peers) {
   if (domain_id > 232) {
     return OutOfRangeError("dds domain id must be in [0, 232], got " +
@@ -133,10 +159,21 @@ Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
   }
   if (security) REMPS_RETURN_IF_ERROR(AddSecurityProperties(*security, qos));
   if (!peers.empty()) REMPS_RETURN_IF_ERROR(SetInitialPeers(peers, qos));
+  const int32_t profile_id = qos.wire_protocol().participant_id;
+  ChooseParticipantId(domain_id, !peers.empty(), qos);
   auto authentication = std::make_unique<AuthenticationCounter>();
   dds::DomainParticipant* participant = factory->create_participant(
       static_cast<dds::DomainId_t>(domain_id), qos, authentication.get(),
       dds::StatusMask::none());
+  if (participant == nullptr &&
+      qos.wire_protocol().participant_id != profile_id) {
+    // The chosen id was taken meanwhile (by another participant of this
+    // process): Fast DDS's own choice then.
+    qos.wire_protocol().participant_id = profile_id;
+    participant = factory->create_participant(
+        static_cast<dds::DomainId_t>(domain_id), qos, authentication.get(),
+        dds::StatusMask::none());
+  }
   if (participant == nullptr) {
     return MakeError(
         security ? ErrorCode::kPermissionDenied : ErrorCode::kInternal,
@@ -184,9 +221,8 @@ bool ReaderMatches::Contains(const ParticipantId& participant) const {
 void AuthenticationCounter::onParticipantAuthentication(
     dds::DomainParticipant* /*participant*/,
     eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {
-  if (info.status ==
-      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::
-          UNAUTHORIZED_PARTICIPANT)
+  if (info.status == eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::
+                         UNAUTHORIZED_PARTICIPANT)
     ++refused_;
 }
 

@@ -1,5 +1,9 @@
 #include "common/transport/dds/shared_memory_files.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <charconv>
 #include <fstream>
 #include <set>
@@ -12,6 +16,11 @@ namespace {
 // RTPS port numbering (the DDS-RTPS specification, 9.6.1.1): PB 7400 and DG
 // 250, so a domain owns the 250 ports from 7400 + 250·domain.
 constexpr uint32_t kPortBase = 7400, kDomainGain = 250;
+// A participant's unicast discovery port is 7400 + 250·domain + 10 + 2·id
+// (d1 = 10, PG = 2), its data port one above; ids up to 119 keep both inside
+// the domain's ports.
+constexpr uint32_t kUnicastOffset = 10, kParticipantGain = 2,
+                   kMaxParticipantId = 119;
 
 // The number after `prefix` in `name` when `name` is prefix + digits +
 // suffix; -1 otherwise.
@@ -47,11 +56,28 @@ std::set<std::string> MappedShmFiles(const std::filesystem::path& shm_dir) {
   return mapped;
 }
 
+bool IsLockFile(const std::string& name) {
+  return name.ends_with("_el") || name.ends_with("_sl");
+}
+
+// Whether some process holds the flock of the lock file at `path` (a file
+// that cannot be opened counts as held: it is left alone).
+bool LockIsHeld(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return true;
+  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
+  if (!held) ::flock(fd, LOCK_UN);
+  ::close(fd);
+  return held;
+}
+
 }  // namespace
 
 bool IsDomainPortFile(const std::string& name, uint32_t domain_id) {
   long port = PortNumberIn(name, "fastrtps_port", "");
   if (port < 0) port = PortNumberIn(name, "sem.fastrtps_port", "_mutex");
+  if (port < 0) port = PortNumberIn(name, "fastrtps_port", "_el");
+  if (port < 0) port = PortNumberIn(name, "fastrtps_port", "_sl");
   const long first = kPortBase + kDomainGain * static_cast<long>(domain_id);
   return port >= first && port < first + kDomainGain;
 }
@@ -69,12 +95,31 @@ std::vector<std::string> RemoveUnusedDomainPorts(
   if (candidates.empty()) return removed;
   const std::set<std::string> mapped = MappedShmFiles(shm_dir);
   for (const std::string& name : candidates) {
-    if (mapped.count(name)) continue;
+    if (IsLockFile(name) ? LockIsHeld(shm_dir / name) : mapped.count(name) > 0)
+      continue;
     if (std::filesystem::remove(shm_dir / name, error)) {
       removed.push_back(name);
     }
   }
   return removed;
+}
+
+std::optional<uint32_t> ParticipantIdClearOfOldPorts(
+    uint32_t domain_id, const std::filesystem::path& shm_dir) {
+  const uint32_t first = kPortBase + kDomainGain * domain_id + kUnicastOffset;
+  std::error_code error;
+  for (uint32_t id = 0; id <= kMaxParticipantId; ++id) {
+    const uint32_t port = first + kParticipantGain * id;
+    const bool used =
+        std::filesystem::exists(
+            shm_dir / ("fastrtps_port" + std::to_string(port) + "_el"),
+            error) ||
+        std::filesystem::exists(
+            shm_dir / ("fastrtps_port" + std::to_string(port + 1) + "_el"),
+            error);
+    if (!used) return id;
+  }
+  return std::nullopt;
 }
 
 }  // namespace remps

@@ -3,30 +3,48 @@
 //
 // Every participant listens on shared-memory ports numbered like its UDP
 // ports (7400 + 250·domain + offset), each a file "fastrtps_port<N>" with a
-// mutex "sem.fastrtps_port<N>_mutex". A participant removes its ports when it
-// is deleted, but not always: one killed with SIGKILL cannot, and a port that
-// a departing participant reopens to say goodbye to one already gone, or that
-// Fast DDS's health check marked unhealthy under load, is left for good.
+// mutex "sem.fastrtps_port<N>_mutex" and a lock file its listener holds
+// (flock) while it lives: "fastrtps_port<N>_el" (one listener, a
+// participant's own ports) or "_sl" (shared, the discovery port). A
+// participant removes its ports when it is deleted, but not always: one
+// killed with SIGKILL cannot, and a port that a departing participant reopens
+// to say goodbye to one already gone, or that Fast DDS's health check marked
+// unhealthy under load, is left for good.
 
 #ifndef REMPS_COMMON_TRANSPORT_DDS_SHARED_MEMORY_FILES_H_
 #define REMPS_COMMON_TRANSPORT_DDS_SHARED_MEMORY_FILES_H_
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace remps {
 
-// Whether `name` (a file name in /dev/shm) is a port file or port mutex of a
-// participant on `domain_id`.
+// Whether `name` (a file name in /dev/shm) is a port file, port mutex or
+// port lock file of a participant on `domain_id`.
 bool IsDomainPortFile(const std::string& name, uint32_t domain_id);
 
 // Removes from `shm_dir` the port files and mutexes of `domain_id` that no
-// running process has mapped (read from /proc/*/maps); returns the names
-// removed. Call it when every participant of the domain on this machine has
-// ended: a port no process maps is one nobody listens on or writes to.
+// running process has mapped (read from /proc/*/maps), and its lock files
+// that no process holds; returns the names removed. Call it when every
+// participant of the domain on this machine has ended: a port no process maps
+// is one nobody listens on or writes to.
 std::vector<std::string> RemoveUnusedDomainPorts(
+    uint32_t domain_id, const std::filesystem::path& shm_dir = "/dev/shm");
+
+// The lowest participant id on `domain_id` whose two unicast ports (discovery
+// 7410 + 250·domain + 2·id, data one above) have no lock file in `shm_dir`,
+// live or left behind; nothing if all 120 ids of the domain have one.
+//
+// Why: Fast DDS gives a new participant the lowest id whose ports it can
+// lock, and a participant killed with SIGKILL leaves its ports lockable. The
+// other participants keep the dead one's port segments mapped and may go on
+// writing into them after the newcomer has replaced them with its own, so
+// the newcomer never hears them: a restarted role that never rejoins its
+// run. An id no participant has held since the last clean-up avoids that.
+std::optional<uint32_t> ParticipantIdClearOfOldPorts(
     uint32_t domain_id, const std::filesystem::path& shm_dir = "/dev/shm");
 
 }  // namespace remps

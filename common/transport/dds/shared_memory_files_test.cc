@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -18,7 +19,10 @@ TEST(SharedMemoryFilesTest, KnowsTheFilesOfADomainsPorts) {
   EXPECT_TRUE(IsDomainPortFile("sem.fastrtps_port8167_mutex", 3));
   EXPECT_FALSE(IsDomainPortFile("fastrtps_port8400", 3));
   EXPECT_FALSE(IsDomainPortFile("fastrtps_port8149", 3));
-  EXPECT_FALSE(IsDomainPortFile("fastrtps_port8167_el", 3));
+  EXPECT_TRUE(IsDomainPortFile("fastrtps_port8167_el", 3));
+  EXPECT_TRUE(IsDomainPortFile("fastrtps_port8150_sl", 3));
+  EXPECT_FALSE(IsDomainPortFile("fastrtps_port8400_el", 3));
+  EXPECT_FALSE(IsDomainPortFile("fastrtps_port8167_xl", 3));
   EXPECT_FALSE(IsDomainPortFile("sem.fastrtps_port8167", 3));
   EXPECT_FALSE(IsDomainPortFile("fastrtps_port", 3));
   EXPECT_FALSE(IsDomainPortFile("fastrtps_port-8167", 3));
@@ -45,9 +49,8 @@ class SharedMemoryFilesDirTest : public ::testing::Test {
 
 TEST_F(SharedMemoryFilesDirTest, RemovesOnlyTheDomainsPortsNobodyMaps) {
   for (const char* name :
-       {"fastrtps_port8150", "sem.fastrtps_port8150_mutex",
-        "fastrtps_port8166", "fastrtps_port7900", "fastrtps_0f01a2b3",
-        "fastrtps_port8167"}) {
+       {"fastrtps_port8150", "sem.fastrtps_port8150_mutex", "fastrtps_port8166",
+        "fastrtps_port7900", "fastrtps_0f01a2b3", "fastrtps_port8167"}) {
     Touch(name);
   }
   // A live participant has port 8167 mapped.
@@ -69,6 +72,39 @@ TEST_F(SharedMemoryFilesDirTest, RemovesOnlyTheDomainsPortsNobodyMaps) {
 
   EXPECT_EQ(RemoveUnusedDomainPorts(3, dir_),
             std::vector<std::string>{"fastrtps_port8167"});
+}
+
+TEST_F(SharedMemoryFilesDirTest, RemovesOnlyTheLockFilesNobodyHolds) {
+  for (const char* name : {"fastrtps_port8160_el", "fastrtps_port8161_el",
+                           "fastrtps_port8150_sl"}) {
+    Touch(name);
+  }
+  // A live listener holds the lock of port 8161.
+  const int fd = open((dir_ / "fastrtps_port8161_el").c_str(), O_RDONLY);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(flock(fd, LOCK_EX | LOCK_NB), 0);
+  std::vector<std::string> removed = RemoveUnusedDomainPorts(3, dir_);
+  std::sort(removed.begin(), removed.end());
+  EXPECT_EQ(removed, (std::vector<std::string>{"fastrtps_port8150_sl",
+                                               "fastrtps_port8160_el"}));
+  EXPECT_TRUE(Exists("fastrtps_port8161_el"));
+  close(fd);
+  EXPECT_EQ(RemoveUnusedDomainPorts(3, dir_),
+            std::vector<std::string>{"fastrtps_port8161_el"});
+}
+
+TEST_F(SharedMemoryFilesDirTest, AnIdWhosePortsNoParticipantHeld) {
+  // Domain 3: participant id k listens on 8160 + 2k (discovery) and 8161 + 2k.
+  EXPECT_EQ(ParticipantIdClearOfOldPorts(3, dir_), 0u);
+  Touch("fastrtps_port8160_el");  // id 0, alive or left by a killed one
+  Touch("fastrtps_port8163_el");  // id 1's data port
+  Touch("fastrtps_port8164");     // id 2's port, no listener: still free
+  Touch("fastrtps_port8410_el");  // domain 4's id 0
+  EXPECT_EQ(ParticipantIdClearOfOldPorts(3, dir_), 2u);
+  EXPECT_EQ(ParticipantIdClearOfOldPorts(4, dir_), 1u);
+  for (int id = 0; id <= 119; ++id)
+    Touch("fastrtps_port" + std::to_string(8160 + 2 * id) + "_el");
+  EXPECT_EQ(ParticipantIdClearOfOldPorts(3, dir_), std::nullopt);
 }
 
 TEST_F(SharedMemoryFilesDirTest, AMissingDirectoryRemovesNothing) {
