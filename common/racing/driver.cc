@@ -148,7 +148,8 @@ Result<LapResult> BestLap(const Track& track, std::span<const double> omega,
         auto env,
         RacingCmdp::Create(shared_track, {.max_steps = search.max_steps,
                                           .start_offset_std = 0,
-                                          .start_heading_std = 0}));
+                                          .start_heading_std = 0,
+                                          .car = search.car}));
     REMPS_RETURN_IF_ERROR(env->Configure(omega));
     Rng rng(1);
     std::vector<double> o(kRacingStateDim);

@@ -96,7 +96,7 @@ RacingCmdp::RacingCmdp(std::shared_ptr<const Track> track,
     : track_(std::move(track)),
       params_(params),
       spec_(RacingSpec(params.max_steps)),
-      vehicle_({}, {}) {
+      vehicle_(params.car, {}) {
   omega_.fill(0.5);
   vehicle_.set_setup(SetupFromConfiguration(omega_));
 }

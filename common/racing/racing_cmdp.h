@@ -47,6 +47,7 @@ struct RacingParams {
   int max_steps = 2500;             // 50 s at 50 Hz
   double start_offset_std = 0.3;    // m, lateral
   double start_heading_std = 0.02;  // rad
+  VehicleConstants car;             // the task's car by default
   Status Validate() const;
 };
 

@@ -98,9 +98,12 @@ void Vehicle::Substep(double throttle, double brake, double steer_angle,
 
 double Vehicle::DownforcePerSpeedSquared() const {
   const VehicleConstants& c = constants_;
-  return 0.5 * c.air_density * c.frontal_area *
-         (c.lift_per_front_deg * setup_.front_wing_deg +
-          c.lift_per_rear_deg * setup_.rear_wing_deg);
+  // The body's share is added last, so that the task's car (no body
+  // downforce) gets exactly the wings' figures.
+  const double q_per_v2 = 0.5 * c.air_density * c.frontal_area;
+  return q_per_v2 * (c.lift_per_front_deg * setup_.front_wing_deg +
+                     c.lift_per_rear_deg * setup_.rear_wing_deg) +
+         q_per_v2 * (c.body_lift_front + c.body_lift_rear);
 }
 
 void Vehicle::UpdateAerodynamics(double v2) {
@@ -109,8 +112,39 @@ void Vehicle::UpdateAerodynamics(double v2) {
   const double cd = c.base_drag + c.drag_per_front_deg * setup_.front_wing_deg +
                     c.drag_per_rear_deg * setup_.rear_wing_deg;
   forces_.drag = q * cd;
-  forces_.downforce_front = q * c.lift_per_front_deg * setup_.front_wing_deg;
-  forces_.downforce_rear = q * c.lift_per_rear_deg * setup_.rear_wing_deg;
+  // The body's share last, as above.
+  forces_.downforce_front =
+      q * c.lift_per_front_deg * setup_.front_wing_deg + q * c.body_lift_front;
+  forces_.downforce_rear =
+      q * c.lift_per_rear_deg * setup_.rear_wing_deg + q * c.body_lift_rear;
+}
+
+VehicleConstants TorcsAeroConstants() {
+  // car2-trb1.xml: Cx, front area, front/rear Clift, the wings' areas;
+  // berniw 4's setup: ride heights. simuv2 (aero.cpp, wing.cpp): body drag
+  // 0.645·Cx·A·v², body downforce Clift·hm·v² with
+  // hm = 2·exp(−3·(1.5·Σ ride heights)⁴), wing drag 1.23·area·sin(angle)·v²
+  // and wing downforce four times that.
+  constexpr double kCx = 0.347, kFrontArea = 1.97;
+  constexpr double kFrontClift = 0.7, kRearClift = 0.68;
+  constexpr double kFrontWingArea = 0.23, kRearWingArea = 0.68;
+  constexpr double kRideHeightsSum = 0.100 + 0.100 + 0.105 + 0.105;  // m
+  constexpr double kWingDragPerArea = 1.23, kWingLiftPerDrag = 4;
+  constexpr double kRadiansPerDegree = std::numbers::pi / 180;
+  VehicleConstants c;
+  // The simulator's coefficients multiply q = ½·ρ·A·v² of its own car.
+  const double q_per_v2 = 0.5 * c.air_density * c.frontal_area;
+  const double hm = 2 * std::exp(-3 * std::pow(1.5 * kRideHeightsSum, 4));
+  c.base_drag = 0.645 * kCx * kFrontArea / q_per_v2;
+  c.body_lift_front = kFrontClift * hm / q_per_v2;
+  c.body_lift_rear = kRearClift * hm / q_per_v2;
+  c.drag_per_front_deg =
+      kWingDragPerArea * kFrontWingArea * kRadiansPerDegree / q_per_v2;
+  c.drag_per_rear_deg =
+      kWingDragPerArea * kRearWingArea * kRadiansPerDegree / q_per_v2;
+  c.lift_per_front_deg = kWingLiftPerDrag * c.drag_per_front_deg;
+  c.lift_per_rear_deg = kWingLiftPerDrag * c.drag_per_rear_deg;
+  return c;
 }
 
 // Loads: static split, longitudinal and lateral transfer, downforce.
@@ -169,10 +203,9 @@ void Vehicle::StepTyre(int i, double cos_steer, double sin_steer,
   const double sx = slip_ratio / c.peak_slip_ratio;
   const double sy = (w / reference) / c.peak_slip_angle;
   const double slip = std::sqrt(sx * sx + sy * sy);
-  const double mu =
-      c.friction *
-      std::max(0.2, 1 - c.load_sensitivity * (fz - c.nominal_load) /
-                            c.nominal_load);
+  const double mu = c.friction * std::max(0.2, 1 - c.load_sensitivity *
+                                                       (fz - c.nominal_load) /
+                                                       c.nominal_load);
   const double peak = mu * fz;
   double fx = 0, fy = 0;
   // ∂F_x/∂s_x: the local slope of the curve along the slip direction plus
@@ -201,8 +234,8 @@ void Vehicle::StepTyre(int i, double cos_steer, double sin_steer,
   body.yaw_moment += px[i] * by - py[i] * bx;
 
   // Wheel spin, linearly implicit in the tyre's slip stiffness.
-  const double stiffness = c.wheel_radius * c.wheel_radius * slope /
-                           (c.peak_slip_ratio * reference);
+  const double stiffness =
+      c.wheel_radius * c.wheel_radius * slope / (c.peak_slip_ratio * reference);
   const double inertia = c.wheel_inertia + h * stiffness;
   const double drive = i >= 2 ? torques.drive_per_rear_wheel : 0.0;
   double omega = s.wheel_speed[i] + h * (drive - fx * c.wheel_radius) / inertia;

@@ -14,7 +14,8 @@
 //   μ(F_z) = μ₀·(1 − k·(F_z − F_z0)/F_z0): the axle that carries more of the
 //   load transfer has less grip, which is how the anti-roll bars set the
 //   balance.
-// - Aerodynamics: drag and front/rear downforce grow with the wing angles.
+// - Aerodynamics: drag and front/rear downforce grow with the wing angles
+//   (and, in TorcsAeroConstants(), a body downforce the wings do not change).
 // - Engine and gearbox: a torque curve over rpm, six gears, automatic shifts,
 //   rear-wheel drive through an open differential.
 // - Brakes: a pressure command split front/rear by the repartition; a disk's
@@ -63,13 +64,15 @@ struct VehicleConstants {
   double drag_per_rear_deg = 0.012;
   double lift_per_front_deg = 0.060;  // downforce coefficient on the front axle
   double lift_per_rear_deg = 0.080;   // … on the rear axle
-  double friction = 1.5;              // μ₀ at the nominal load
-  double load_sensitivity = 0.12;     // k
-  double nominal_load = 3000;         // N, F_z0
-  double peak_slip_ratio = 0.10;      // κ_peak
-  double peak_slip_angle = 0.12;      // rad, α_peak
-  double shape = 1.6;                 // C
-  double max_steer = 0.35;            // rad at steer = ±1
+  double body_lift_front = 0;         // downforce coefficients with flat wings
+  double body_lift_rear = 0;
+  double friction = 1.5;           // μ₀ at the nominal load
+  double load_sensitivity = 0.12;  // k
+  double nominal_load = 3000;      // N, F_z0
+  double peak_slip_ratio = 0.10;   // κ_peak
+  double peak_slip_angle = 0.12;   // rad, α_peak
+  double shape = 1.6;              // C
+  double max_steer = 0.35;         // rad at steer = ±1
   double brake_pressure_torque =
       14000;  // N·m per m of disk diameter at full pressure
   double final_drive = 3.9;
@@ -79,6 +82,15 @@ struct VehicleConstants {
   std::array<double, 6> gears = {3.2, 2.2, 1.65, 1.3, 1.05, 0.88};
   double rolling_resistance = 0.015;  // × F_z
 };
+
+// The default car with the aerodynamics of the car TORCS's berniw 4 drives
+// (car2-trb1 in TORCS 1.3's simuv2), for comparisons with TORCS: a body drag
+// 0.645·Cx·A and a body downforce Clift·hm per axle (hm from berniw's ride
+// heights) that the wings do not change, and wings of 1.23·area·sin(angle) of
+// drag and four times that of downforce — linearised in the angle (1.6% high
+// at 18°), on the axles rather than at the wings' positions. The task's own
+// car (VehicleConstants{}) is unchanged.
+VehicleConstants TorcsAeroConstants();
 
 struct VehicleState {
   double x = 0, y = 0, yaw = 0;         // world frame

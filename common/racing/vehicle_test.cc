@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "common/base/random.h"
 
@@ -133,6 +134,37 @@ TEST(VehicleTest, TheBrakeRepartitionDecidesWhichAxleLocks) {
   EXPECT_EQ(front_heavy.first, 2);
   EXPECT_EQ(front_heavy.second, 0);
   EXPECT_EQ(rear_heavy.second, 2);
+}
+
+TEST(VehicleTest,
+     TorcsAerodynamicsHaveABodyDownforceAndWingsOfFourTimesTheirDrag) {
+  VehicleSetup flat;
+  flat.front_wing_deg = flat.rear_wing_deg = 0;
+  // The task's car has no downforce with flat wings; TORCS's car2-trb1 has
+  // (0.7 + 0.68)·hm, hm = 2·exp(−3·(1.5·0.41 m)⁴) with berniw's ride heights.
+  EXPECT_EQ(Vehicle({}, flat).DownforcePerSpeedSquared(), 0);
+  const double hm = 2 * std::exp(-3 * std::pow(1.5 * 0.41, 4));
+  const VehicleConstants torcs = TorcsAeroConstants();
+  EXPECT_NEAR(Vehicle(torcs, flat).DownforcePerSpeedSquared(), 1.38 * hm, 1e-9);
+  // 12° of front wing: 1.23·0.23 m²·sin(12°) of drag (linearised), four
+  // times that of downforce, on the front axle.
+  VehicleSetup front = flat;
+  front.front_wing_deg = 12;
+  Vehicle flat_car(torcs, flat), winged(torcs, front);
+  flat_car.Reset(0, 0, 0, 40);
+  winged.Reset(0, 0, 0, 40);
+  flat_car.Advance(0, 0, 0.01);
+  winged.Advance(0, 0, 0.01);
+  const double drag = winged.forces().drag - flat_car.forces().drag;
+  const double v2 = 40.0 * 40.0;
+  // (The two cars' speeds differ by the substep's extra drag: 1% bounds.)
+  const double expected = 1.23 * 0.23 * 12 * std::numbers::pi / 180;
+  EXPECT_NEAR(drag / v2, expected, 0.01 * expected);
+  EXPECT_NEAR(
+      winged.forces().downforce_front - flat_car.forces().downforce_front,
+      4 * drag, 0.01 * 4 * drag);
+  EXPECT_NEAR(winged.forces().downforce_rear, flat_car.forces().downforce_rear,
+              0.01 * flat_car.forces().downforce_rear);
 }
 
 TEST(VehicleTest, TheSameInputsGiveTheSameTrajectory) {

@@ -42,11 +42,17 @@ int RacingSweepCommand(const std::vector<std::string>& args) {
                  "the driver's line: racing (planned within the road, speeds "
                  "from the car's grip and downforce) or centreline")
       ->check(CLI::IsMember({"racing", "centreline"}));
+  std::string aero = "task";
+  app.add_option("--aero", aero,
+                 "the car's aerodynamics: task (the racing task's car) or "
+                 "torcs (TORCS's car2-trb1: a body downforce, weaker wings)")
+      ->check(CLI::IsMember({"task", "torcs"}));
   if (const auto exit = Parse(app, args)) return *exit;
-  const LapSearch search{.grip_step = grip_step,
-                         .line = line_name == "racing"
-                                     ? DriverLine::kRacingLine
-                                     : DriverLine::kCentreline};
+  const LapSearch search{
+      .grip_step = grip_step,
+      .line = line_name == "racing" ? DriverLine::kRacingLine
+                                    : DriverLine::kCentreline,
+      .car = aero == "torcs" ? TorcsAeroConstants() : VehicleConstants{}};
   const auto track = LoadTrack(track_name);
   if (!track) return Fail(track.error().message());
   const auto values = ParseUnitIntervalList("--values", values_text);
