@@ -149,7 +149,8 @@ Result<LapResult> BestLap(const Track& track, std::span<const double> omega,
         RacingCmdp::Create(shared_track, {.max_steps = search.max_steps,
                                           .start_offset_std = 0,
                                           .start_heading_std = 0,
-                                          .car = search.car}));
+                                          .car = search.car,
+                                          .ranges = search.ranges}));
     REMPS_RETURN_IF_ERROR(env->Configure(omega));
     Rng rng(1);
     std::vector<double> o(kRacingStateDim);

@@ -77,7 +77,8 @@ struct LapSearch {
   // finds the best level more closely (and costs proportionally more laps).
   double grip_step = 0.1;
   DriverLine line = DriverLine::kRacingLine;
-  VehicleConstants car;  // the task's car by default
+  VehicleConstants car;                   // the task's car by default
+  SetupRanges ranges = kTaskSetupRanges;  // how ω maps onto the setup
 };
 
 // The best standing-start lap of the driver over a range of aggression levels

@@ -15,20 +15,8 @@ constexpr double kPenalty = -1000;
 constexpr int kProgressGraceSteps = 200;
 constexpr double kMinProgressKmh = 5;
 
-// (low, high) of each setup parameter, in the order of thesis Table 5.5.
-constexpr std::array<std::array<double, 2>, kRacingSetupDim> kSetupRanges = {{
-    {0, 18},       // rear wing, degrees
-    {0, 12},       // front wing, degrees
-    {0.3, 0.8},    // front share of the brake pressure
-    {0, 30000},    // front anti-roll bar, N·m/rad
-    {0, 30000},    // rear anti-roll bar, N·m/rad
-    {0.26, 0.38},  // front brake disk diameter, m
-    {0.24, 0.36},  // rear brake disk diameter, m
-}};
-
-double Map(std::span<const double> omega, int k) {
-  return kSetupRanges[k][0] +
-         omega[k] * (kSetupRanges[k][1] - kSetupRanges[k][0]);
+double Map(std::span<const double> omega, const SetupRanges& ranges, int k) {
+  return ranges[k][0] + omega[k] * (ranges[k][1] - ranges[k][0]);
 }
 
 double WrapSigned(double angle) {
@@ -48,14 +36,15 @@ Status RacingParams::Validate() const {
   return OkStatus();
 }
 
-VehicleSetup SetupFromConfiguration(std::span<const double> omega) {
-  return {.rear_wing_deg = Map(omega, 0),
-          .front_wing_deg = Map(omega, 1),
-          .brake_front_share = Map(omega, 2),
-          .front_antiroll = Map(omega, 3),
-          .rear_antiroll = Map(omega, 4),
-          .front_disk_m = Map(omega, 5),
-          .rear_disk_m = Map(omega, 6)};
+VehicleSetup SetupFromConfiguration(std::span<const double> omega,
+                                    const SetupRanges& ranges) {
+  return {.rear_wing_deg = Map(omega, ranges, 0),
+          .front_wing_deg = Map(omega, ranges, 1),
+          .brake_front_share = Map(omega, ranges, 2),
+          .front_antiroll = Map(omega, ranges, 3),
+          .rear_antiroll = Map(omega, ranges, 4),
+          .front_disk_m = Map(omega, ranges, 5),
+          .rear_disk_m = Map(omega, ranges, 6)};
 }
 
 StepOutcome RacingOutcome(std::span<const double> observation, int steps,
@@ -98,7 +87,7 @@ RacingCmdp::RacingCmdp(std::shared_ptr<const Track> track,
       spec_(RacingSpec(params.max_steps)),
       vehicle_(params.car, {}) {
   omega_.fill(0.5);
-  vehicle_.set_setup(SetupFromConfiguration(omega_));
+  vehicle_.set_setup(SetupFromConfiguration(omega_, params_.ranges));
 }
 
 Result<std::unique_ptr<RacingCmdp>> RacingCmdp::Create(
@@ -111,7 +100,7 @@ Result<std::unique_ptr<RacingCmdp>> RacingCmdp::Create(
 Status RacingCmdp::Configure(std::span<const double> omega) {
   REMPS_RETURN_IF_ERROR(spec_.configuration_space.Validate(omega));
   std::copy(omega.begin(), omega.end(), omega_.begin());
-  vehicle_.set_setup(SetupFromConfiguration(omega_));
+  vehicle_.set_setup(SetupFromConfiguration(omega_, params_.ranges));
   return OkStatus();
 }
 

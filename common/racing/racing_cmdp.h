@@ -43,16 +43,48 @@ inline constexpr int kRangeFinders = 19;
 inline constexpr int kTrackIndex = 5;
 inline constexpr int kTrackPosIndex = kTrackIndex + kRangeFinders;  // 24
 
+// (low, high) of each setup parameter in physical units, in the order of
+// thesis Table 5.5: ω_k = 0 is low, 1 is high.
+using SetupRanges = std::array<std::array<double, 2>, kRacingSetupDim>;
+
+// The task's ranges (above).
+inline constexpr SetupRanges kTaskSetupRanges = {{
+    {0, 18},       // rear wing, degrees
+    {0, 12},       // front wing, degrees
+    {0.3, 0.8},    // front share of the brake pressure
+    {0, 30000},    // front anti-roll bar, N·m/rad
+    {0, 30000},    // rear anti-roll bar, N·m/rad
+    {0.26, 0.38},  // front brake disk diameter, m
+    {0.24, 0.36},  // rear brake disk diameter, m
+}};
+
+// The ranges of TORCS's berniw 4 setup (car2-trb1) where the simulator's
+// parameter means the same thing: the wings, the brake repartition, the disk
+// diameters. The anti-roll bars keep the task's ranges: TORCS's are spring
+// rates of another suspension model. For comparisons with TORCS.
+inline constexpr SetupRanges kTorcsSetupRanges = {{
+    {0, 18},
+    {0, 12},
+    {0.3, 0.7},
+    {0, 30000},
+    {0, 30000},
+    {0.10, 0.38},
+    {0.10, 0.38},
+}};
+
 struct RacingParams {
   int max_steps = 2500;             // 50 s at 50 Hz
   double start_offset_std = 0.3;    // m, lateral
   double start_heading_std = 0.02;  // rad
   VehicleConstants car;             // the task's car by default
+  SetupRanges ranges = kTaskSetupRanges;
   Status Validate() const;
 };
 
 // ω (normalised) → physical setup. Precondition: 7 values in [0, 1].
-VehicleSetup SetupFromConfiguration(std::span<const double> omega);
+VehicleSetup SetupFromConfiguration(
+    std::span<const double> omega,
+    const SetupRanges& ranges = kTaskSetupRanges);
 
 // The range finders' directions, degrees from the car's heading (> 0: left).
 inline constexpr std::array<double, kRangeFinders> kRangeFinderAngles = {

@@ -1,11 +1,11 @@
 #include "common/racing/racing_cmdp.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
+
+#include "common/base/status_matchers.h"
 
 namespace remps {
 namespace {
@@ -50,6 +50,23 @@ TEST(RacingCmdpTest, SpecFollowsTheTorcsInterfaceAndThesisTable) {
   EXPECT_EQ(high.rear_antiroll, 30000);
   EXPECT_DOUBLE_EQ(low.front_disk_m, 0.26);
   EXPECT_DOUBLE_EQ(high.rear_disk_m, 0.36);
+}
+
+TEST(RacingCmdpTest, TorcsRangesMapTheBrakesOntoTorcsOwnBounds) {
+  const VehicleSetup low =
+      SetupFromConfiguration(std::vector<double>(7, 0.0), kTorcsSetupRanges);
+  const VehicleSetup high =
+      SetupFromConfiguration(std::vector<double>(7, 1.0), kTorcsSetupRanges);
+  EXPECT_DOUBLE_EQ(low.front_disk_m, 0.10);
+  EXPECT_DOUBLE_EQ(low.rear_disk_m, 0.10);
+  EXPECT_DOUBLE_EQ(high.rear_disk_m, 0.38);
+  EXPECT_DOUBLE_EQ(high.brake_front_share, 0.7);
+  EXPECT_EQ(high.rear_wing_deg, 18);  // as the task's
+  EXPECT_EQ(high.front_antiroll, 30000);
+  // An environment made with them configures its car with them.
+  auto env = Make("technical", {.ranges = kTorcsSetupRanges});
+  ASSERT_TRUE(env->Configure(std::vector<double>(7, 0.0)).has_value());
+  EXPECT_DOUBLE_EQ(env->vehicle().setup().front_disk_m, 0.10);
 }
 
 TEST(RacingCmdpTest, StartObservationMatchesTheGeometry) {
@@ -145,13 +162,14 @@ TEST(RacingCmdpTest, BadInputIsRejectedAndLeavesTheEpisodeIntact) {
   EXPECT_EQ(env->steps(), 0);
   std::vector<double> nan_omega(7, 0.5);
   nan_omega[3] = NAN;
-  EXPECT_THAT(env->Configure(nan_omega),
-              HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(env->Configure(nan_omega), HasError(ErrorCode::kInvalidArgument));
   EXPECT_EQ(env->configuration()[3], 0.5);
   EXPECT_THAT(RacingCmdp::Create(nullptr, {}),
               HasError(ErrorCode::kInvalidArgument));
-  EXPECT_THAT(RacingCmdp::Create(std::make_shared<const Track>(*ShippedTrack("fast")), {.max_steps = 0}),
-              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(
+      RacingCmdp::Create(std::make_shared<const Track>(*ShippedTrack("fast")),
+                         {.max_steps = 0}),
+      HasError(ErrorCode::kOutOfRange));
 }
 
 // Golden steps, derived by hand from the model's equations.

@@ -47,12 +47,19 @@ int RacingSweepCommand(const std::vector<std::string>& args) {
                  "the car's aerodynamics: task (the racing task's car) or "
                  "torcs (TORCS's car2-trb1: a body downforce, weaker wings)")
       ->check(CLI::IsMember({"task", "torcs"}));
+  std::string ranges = "task";
+  app.add_option("--ranges", ranges,
+                 "how ω maps onto the setup: task (the racing task's ranges) "
+                 "or torcs (TORCS's berniw 4 ranges for the brake repartition, "
+                 "0.3-0.7, and the disks, 0.10-0.38 m)")
+      ->check(CLI::IsMember({"task", "torcs"}));
   if (const auto exit = Parse(app, args)) return *exit;
   const LapSearch search{
       .grip_step = grip_step,
       .line = line_name == "racing" ? DriverLine::kRacingLine
                                     : DriverLine::kCentreline,
-      .car = aero == "torcs" ? TorcsAeroConstants() : VehicleConstants{}};
+      .car = aero == "torcs" ? TorcsAeroConstants() : VehicleConstants{},
+      .ranges = ranges == "torcs" ? kTorcsSetupRanges : kTaskSetupRanges};
   const auto track = LoadTrack(track_name);
   if (!track) return Fail(track.error().message());
   const auto values = ParseUnitIntervalList("--values", values_text);

@@ -5,7 +5,8 @@
 # (`remps torcs-sweep`) and in the simulator with its reference driver
 # (`remps racing-sweep --track torcs:NAME --line LINE --aero AERO`, LINE racing
 # by default, or centreline; AERO task by default, or torcs: the task's car with
-# TORCS's car2-trb1 aerodynamics) on the same setups. Then
+# TORCS's car2-trb1 aerodynamics; RANGES task by default, or torcs: ω mapped onto
+# TORCS's brake repartition and disk ranges) on the same setups. Then
 # torcs_reference.py compares them: per parameter the lap-time response on each
 # side, the Spearman rank correlation over the random setups, the best setup each
 # finds. Completed files are kept.
@@ -24,10 +25,13 @@ random=${RANDOM_SETUPS:-20}
 grip_step=${GRIP_STEP:-0.02}
 line=${LINE:-racing}
 aero=${AERO:-task}
-# The simulator's files: sim_*.csv for the racing line and the task's car.
+ranges=${RANGES:-task}
+# The simulator's files: sim_*.csv for the racing line and the task's car and
+# ranges.
 sim=sim
 [ "$line" = racing ] || sim=${sim}_$line
 [ "$aero" = task ] || sim=${sim}_${aero}aero
+[ "$ranges" = task ] || sim=${sim}_${ranges}ranges
 values=0,0.25,0.5,0.75,1
 data=docs/data/torcs
 mkdir -p "$data"
@@ -49,7 +53,8 @@ for track in $tracks; do
   fi
   if [ ! -s "$dir/${sim}_sweep.csv" ]; then
     "$remps" racing-sweep --track "torcs:$track" --values "$values" --line "$line" \
-      --aero "$aero" --grip-step "$grip_step" > "$dir/${sim}_sweep.csv.part"
+      --aero "$aero" --ranges "$ranges" --grip-step "$grip_step" \
+      > "$dir/${sim}_sweep.csv.part"
     mv "$dir/${sim}_sweep.csv.part" "$dir/${sim}_sweep.csv"
   fi
   if [ ! -s "$dir/${sim}_random.csv" ]; then
@@ -60,7 +65,8 @@ for track in $tracks; do
         while IFS=, read -r k w0 w1 w2 w3 w4 w5 w6; do
           row=$("$remps" racing-sweep --track "torcs:$track" --parameter 0 \
             --values "$w0" --omega "$w0,$w1,$w2,$w3,$w4,$w5,$w6" \
-            --line "$line" --aero "$aero" --grip-step "$grip_step" | tail -1)
+            --line "$line" --aero "$aero" --ranges "$ranges" \
+            --grip-step "$grip_step" | tail -1)
           echo "$k,$(echo "$row" | cut -d, -f4,5)"
           echo "  simulator: setup $k of $random" >&2
         done
