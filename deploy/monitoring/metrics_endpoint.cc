@@ -11,11 +11,10 @@
 #include <exception>
 
 namespace remps {
-namespace {
 
 // Adds no metrics; counts the collections the exposer asks for. Registered
 // before the registry, so the exposer calls it first in every scrape.
-class ScrapeCounter final : public prometheus::Collectable {
+class MetricsEndpoint::ScrapeCounter final : public prometheus::Collectable {
  public:
   std::vector<prometheus::MetricFamily> Collect() const override {
     scrapes_.fetch_add(1, std::memory_order_acq_rel);
@@ -26,8 +25,6 @@ class ScrapeCounter final : public prometheus::Collectable {
  private:
   mutable std::atomic<uint64_t> scrapes_{0};
 };
-
-}  // namespace
 
 Result<std::string> ParseListenAddress(const std::string& text) {
   const size_t colon = text.rfind(':');
@@ -79,9 +76,7 @@ Result<std::unique_ptr<MetricsEndpoint>> MetricsEndpoint::Start(
   return endpoint;
 }
 
-uint64_t MetricsEndpoint::scrapes() const {
-  return static_cast<const ScrapeCounter&>(*scrape_counter_).scrapes();
-}
+uint64_t MetricsEndpoint::scrapes() const { return scrape_counter_->scrapes(); }
 
 // The exposer goes first: its server's threads finish their responses while
 // the counter is still alive.

@@ -14,7 +14,6 @@
 #include "common/base/status.h"
 
 namespace prometheus {
-class Collectable;
 class Exposer;
 class Registry;
 }  // namespace prometheus
@@ -44,8 +43,9 @@ class MetricsEndpoint {
   uint64_t scrapes() const;
 
  private:
+  class ScrapeCounter;
   MetricsEndpoint() = default;
-  std::shared_ptr<prometheus::Collectable> scrape_counter_;
+  std::shared_ptr<ScrapeCounter> scrape_counter_;
   std::unique_ptr<prometheus::Exposer> exposer_;
   int port_ = 0;
   std::string url_;
