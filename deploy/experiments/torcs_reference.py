@@ -149,12 +149,19 @@ def substitution_table(track, data, sim_prefix):
     both = ~np.isnan(t) & ~np.isnan(s)
     if both.sum() < 3:
         return {}
-    factor = lambda resp, k, w: np.interp(w, VALUES, resp[k])
+    def factor(resp, k):
+        return np.interp(omega[:, k], VALUES, resp[k])
+
+    def swapped(laps, k):
+        return laps * factor(t_resp, k) / factor(s_resp, k)
+
+    def separable(resp):
+        return np.prod([factor(resp, k) for k in range(len(NAMES))], axis=0)
+
     result = {"none": spearman(t[both], s[both])}
     for k in range(len(NAMES)):
         if k in t_resp and k in s_resp:
-            swapped = s * factor(t_resp, k, omega[:, k]) / factor(s_resp, k, omega[:, k])
-            result[NAMES[k]] = spearman(t[both], swapped[both])
+            result[NAMES[k]] = spearman(t[both], swapped(s, k)[both])
     # Greedily, the parameters whose swaps together raise it most, in order.
     chosen, current, path = [], s.copy(), []
     while result["none"] < 0.7:
@@ -162,7 +169,7 @@ def substitution_table(track, data, sim_prefix):
         for k in range(len(NAMES)):
             if k in chosen or k not in t_resp or k not in s_resp:
                 continue
-            trial = current * factor(t_resp, k, omega[:, k]) / factor(s_resp, k, omega[:, k])
+            trial = swapped(current, k)
             rho = spearman(t[both], trial[both])
             if best is None or rho > best[0]:
                 best = (rho, k, trial)
@@ -175,11 +182,10 @@ def substitution_table(track, data, sim_prefix):
             break
     result["greedy"] = ", ".join(path)
     if len(t_resp) == len(NAMES):
-        separable = np.prod([factor(t_resp, k, omega[:, k]) for k in range(7)], axis=0)
-        result["TORCS's own sweeps"] = spearman(t[both], separable[both])
+        result["TORCS's own sweeps"] = spearman(t[both], separable(t_resp)[both])
     if len(s_resp) == len(NAMES):
-        separable = np.prod([factor(s_resp, k, omega[:, k]) for k in range(7)], axis=0)
-        result["the simulator's own sweeps"] = spearman(s[both], separable[both])
+        result["the simulator's own sweeps"] = spearman(s[both],
+                                                        separable(s_resp)[both])
     return result
 
 
