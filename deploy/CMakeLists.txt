@@ -7,6 +7,11 @@ if(REMPS_BUILD_TESTS)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_transport_boundary.sh ${PROJECT_SOURCE_DIR})
   add_test(NAME TransportBoundary.EachKindOfLeakIsCaught
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_transport_boundary_test.sh)
+  # No script under pipefail pipes into grep -q or head (a pipeline that fails by timing).
+  add_test(NAME Pipefail.NoScriptPipesIntoAnEarlyExitingReader
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_pipefail.sh ${PROJECT_SOURCE_DIR})
+  add_test(NAME Pipefail.EachEarlyExitingReaderIsCaught
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_pipefail_test.sh)
 
   # The .deb, extracted into a temporary root, runs on its own.
   add_test(NAME Package.TheDebRunsFromAnExtractedRoot

@@ -16,7 +16,10 @@ fail() { echo "package_test: $*" >&2; exit 1; }
 (cd "$build" && cpack -B "$work/pkg" > "$work/cpack.log" 2>&1) ||
   { cat "$work/cpack.log" >&2; fail "cpack failed"; }
 deb=$(ls "$work"/pkg/remps_*.deb)
-dpkg-deb --info "$deb" | grep -q "Depends:.*libfastrtps" || fail "$deb declares no Fast DDS dependency"
+# The whole listing is read before it is matched: `dpkg-deb | grep -q` under pipefail
+# fails whenever grep exits at its match before dpkg-deb has written the rest (SIGPIPE).
+info=$(dpkg-deb --info "$deb")
+grep -q "Depends:.*libfastrtps" <<< "$info" || fail "$deb declares no Fast DDS dependency"
 dpkg-deb -x "$deb" "$work/root"
 for exe in remps remps-learner remps-actor remps-configurator; do
   [ -x "$work/root/usr/bin/$exe" ] || fail "$exe is not in the package"

@@ -204,7 +204,7 @@ for section in $sections; do
       setups="$setups;$setup"
     done
     echo "seed,$("$remps" sweep "$runs/reps-s1" --omega 0.5,0.5,0.5,0.5,0.5,0.5,0.5 \
-      --episodes 1 | head -n 1)" > "$data/sensitivity.csv"
+      --episodes 1 | sed -n 1p)" > "$data/sensitivity.csv"
     for s in $seeds; do
       "$remps" sweep "$runs/reps-s$s" --omega "$setups" --episodes 200 |
         tail -n +2 | sed "s/^/$s,/" >> "$data/sensitivity.csv"

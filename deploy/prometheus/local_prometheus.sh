@@ -26,7 +26,7 @@ YML
   prometheus_pid=$!
   local _
   for _ in $(seq 1 300); do
-    curl -s --max-time 1 "http://127.0.0.1:$prometheus_port/-/ready" | grep -q Ready && return 0
+    grep -q Ready <<< "$(curl -s --max-time 1 "http://127.0.0.1:$prometheus_port/-/ready")" && return 0
     sleep 0.1  # polling the server's readiness, bounded
   done
   echo "local_prometheus: not ready in 30 s (see $dir/prometheus.log)" >&2

@@ -77,7 +77,7 @@ CONF
   slurmctld -f "$SLURM_CONF" || fail "slurmctld did not start (see $dir/log/slurmctld.log)"
   slurmd -f "$SLURM_CONF" -N "$host" || fail "slurmd did not start (see $dir/log/slurmd.log)"
   for _ in $(seq 300); do
-    if sinfo -h -o %t 2> /dev/null | grep -qx idle; then
+    if grep -qx idle <<< "$(sinfo -h -o %t 2> /dev/null)"; then
       echo "local_cluster: node $host idle; export SLURM_CONF=$SLURM_CONF"
       return 0
     fi

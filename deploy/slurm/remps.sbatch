@@ -46,7 +46,8 @@ profiles=${REMPS_DATA_DIR:-$bin/../share/remps}/dds/profiles.xml
 
 # Task 0 runs on the allocation's first node; Slurm's address for it is where
 # the others reach it.
-head=$(scontrol show hostnames "$SLURM_JOB_NODELIST" | head -n 1)
+hosts=$(scontrol show hostnames "$SLURM_JOB_NODELIST")
+head=${hosts%%$'\n'*}
 address=$(scontrol show node "$head" | sed -n 's/.*NodeAddr=\([^ ]*\).*/\1/p')
 [ -n "$address" ] || fail "Slurm knows no address of node $head"
 mkdir -p "$run_dir/logs"
