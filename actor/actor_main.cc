@@ -31,6 +31,7 @@ struct ActorFlags : RoleFlags {
   // A number, or "auto": the learner grants one (actor_id_grant.h).
   std::string actor_id = "auto";
   uint64_t transitions = 100'000, seed = 1;
+  int workers = 1;
   double learner_timeout_s = kDefaultLearnerSilenceLimit.count();
 };
 
@@ -51,6 +52,11 @@ void AddFlags(CLI::App& app, ActorFlags& flags) {
         return "";
       });
   AddLearnerTimeoutFlag(app, flags.learner_timeout_s);
+  app.add_option("--workers", flags.workers,
+                 "rollout workers (threads, each with its own environment) "
+                 "that run assignments side by side")
+      ->capture_default_str()
+      ->check(CLI::Range(1, kMaxActorWorkers));
   app.add_option("--record", flags.record,
                  "record a data set to this file instead of joining a run");
   app.add_option("--transitions", flags.transitions,
@@ -145,6 +151,7 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
   }
   (void)InitLogging("remps-actor-" + std::to_string(actor_id), "info");
   if (granted) spdlog::info("the learner granted actor id {}", actor_id);
+  if (flags.workers > 1) spdlog::info("{} rollout workers", flags.workers);
   auto core = ActorCore::Create(config, flags.run_id, actor_id);
   if (!core) return Fail(core.error().ToString(), kExitFailure);
   auto role = ActorRole::Create(
@@ -152,7 +159,11 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
       {.run_id = flags.run_id,
        .actor_id = actor_id,
        .learner_silence_limit = std::chrono::milliseconds(
-           static_cast<int64_t>(flags.learner_timeout_s * 1000))});
+           static_cast<int64_t>(flags.learner_timeout_s * 1000)),
+       .workers = flags.workers,
+       .make_core = [&] {
+         return ActorCore::Create(config, flags.run_id, actor_id);
+       }});
   if (!role) return Fail(role.error().ToString(), kExitFailure);
   const Status ran = (*role)->Run([] { return ShutdownRequested(); });
   if (!ran) {

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <thread>
 
 namespace remps {
@@ -23,6 +24,25 @@ Result<std::unique_ptr<ActorRole>> ActorRole::Create(
       role->watch_,
       RunWatch::Create(bus, options.run_id, options.learner_silence_limit,
                        clock, /*reports=*/false));
+  if (options.workers > 1) {
+    if (!options.make_core) {
+      return InvalidArgumentError("an actor with " +
+                                  std::to_string(options.workers) +
+                                  " workers needs a way to make their cores");
+    }
+    ActorRole* self = role.get();
+    REMPS_ASSIGN_OR_RETURN(
+        role->pool_,
+        ActorWorkerPool::Create(
+            options.workers, options.make_core,
+            [self](const AssignmentMessage& assignment, BatchMessage& batch,
+                   const Status& ran, double seconds) {
+              self->Finished(assignment, batch, ran, seconds);
+            }));
+  } else if (options.workers < 1) {
+    return InvalidArgumentError("an actor needs at least one worker, got " +
+                                std::to_string(options.workers));
+  }
   return role;
 }
 
@@ -36,7 +56,8 @@ ActorRole::ActorRole(std::unique_ptr<ActorCore> core,
               .role = ProcessReport::Role::kActor,
               .process_id = options.actor_id,
               .idle_share = 1,
-              .message = "ready"} {}
+              .message = "ready",
+              .workers = static_cast<uint32_t>(std::max(options.workers, 1))} {}
 
 Result<bool> ActorRole::Step() {
   watch_->Poll();
@@ -45,6 +66,7 @@ Result<bool> ActorRole::Step() {
   TakeAssignments();
   if (dismissed_) return false;
   DropStaleAssignments();
+  if (pool_) return StartReadyAssignments();
   const bool ready = !pending_.empty() && core_->Ready(pending_.front());
   UpdateReport(pending_.empty() ? "ready" : "simulating");
   if (!ready) return false;
@@ -62,9 +84,14 @@ Status ActorRole::Run(const std::function<bool()>& stop) {
   });
   while (!stop() && !StopReason()) {
     REMPS_ASSIGN_OR_RETURN(const bool ran, Step());
-    // Block on the assignment stream rather than spin: an idle actor costs
-    // nothing.
-    if (!ran) assignments_->WaitForData(50ms);
+    // Block rather than spin: an idle actor costs nothing. With every worker
+    // busy, the next thing to do is to hand a queued assignment to the first
+    // worker that finishes.
+    if (pool_ && !pending_.empty() && pool_->busy() == pool_->size()) {
+      pool_->WaitForIdle(50ms);
+    } else if (!ran) {
+      assignments_->WaitForData(50ms);
+    }
   }
   return OkStatus();
 }
@@ -80,6 +107,7 @@ void ActorRole::TakeParameters() {
     watch_->Heard();
     const bool first = !core_->policy_version().has_value();
     const Status applied = core_->SetParameters(*delivery->message);
+    if (applied) parameters_held_ = *delivery->message;
     if (!applied) {
       spdlog::warn("parameters rejected: {}", applied.error().message());
     } else if (first) {
@@ -96,6 +124,7 @@ void ActorRole::TakeConfigurations() {
         message->outcome == ConfigurationMessage::Outcome::kRejected)
       continue;
     const Status applied = core_->SetConfiguration(*message);
+    if (applied) configuration_held_ = *message;
     if (!applied)
       spdlog::warn("configuration rejected: {}", applied.error().message());
   }
@@ -131,10 +160,43 @@ Status ActorRole::RunNextAssignment() {
   const AssignmentMessage assignment = std::move(pending_.front());
   pending_.pop_front();
   const Status ran = core_->Run(assignment, batch_);
+  if (ran) REMPS_RETURN_IF_ERROR(PublishBatch(batch_));
+  Finished(assignment, batch_, ran, Seconds(clock_.Now() - work_start));
+  UpdateReport(pending_.empty() ? "ready" : "simulating");
+  return OkStatus();
+}
+
+Result<bool> ActorRole::StartReadyAssignments() {
+  {
+    const std::lock_guard lock(stats_mutex_);
+    if (publish_failure_) return std::unexpected(*publish_failure_);
+  }
+  bool started = false;
+  while (!pending_.empty() && core_->Ready(pending_.front()) &&
+         parameters_held_ && configuration_held_ &&
+         pool_->TryStart(pending_.front(), *parameters_held_,
+                         *configuration_held_)) {
+    pending_.pop_front();
+    started = true;
+  }
+  UpdateReport(pending_.empty() && pool_->busy() == 0 ? "ready" : "simulating");
+  return started;
+}
+
+void ActorRole::Finished(const AssignmentMessage& assignment,
+                         BatchMessage& batch, const Status& ran,
+                         double seconds) {
+  // The one-worker path published before calling this; workers publish here.
+  Status published = OkStatus();
+  if (ran && pool_) published = PublishBatch(batch);
+  const std::lock_guard lock(stats_mutex_);
+  busy_s_ += seconds;
+  if (!published) {
+    if (!publish_failure_) publish_failure_ = published.error();
+    return;
+  }
   if (ran) {
-    REMPS_RETURN_IF_ERROR(
-        PublishWithRetry(*batches_, batch_, "a batch", [] { return false; }));
-    transitions_ += batch_.batch.size();
+    transitions_ += batch.batch.size();
     episodes_ += assignment.episode_ids.size();
     failure_.clear();
   } else {
@@ -142,20 +204,28 @@ Status ActorRole::RunNextAssignment() {
     failure_ = ran.error().message();
     failed_iteration_ = assignment.iteration;
   }
-  busy_s_ += Seconds(clock_.Now() - work_start);
-  UpdateReport(pending_.empty() ? "ready" : "simulating");
-  return OkStatus();
+}
+
+Status ActorRole::PublishBatch(BatchMessage& batch) {
+  const std::lock_guard lock(publish_mutex_);
+  batch.sequence_number = next_sequence_++;
+  return PublishWithRetry(*batches_, batch, "a batch", [] { return false; });
 }
 
 void ActorRole::UpdateReport(const char* state) {
   const double elapsed = Seconds(clock_.Now() - start_);
-  const std::lock_guard lock(report_mutex_);
+  const double workers = report_.workers;  // fixed at creation
+  const std::scoped_lock lock(stats_mutex_, report_mutex_);
   report_.policy_version = core_->policy_version().value_or(0);
   report_.configuration_version = core_->configuration_version().value_or(0);
   report_.transitions = transitions_;
   report_.episodes = episodes_;
-  report_.transitions_per_second = busy_s_ > 0 ? transitions_ / busy_s_ : 0;
-  report_.idle_share = elapsed > 0 ? 1 - busy_s_ / elapsed : 1;
+  // The process's rate with every worker busy, and the share of worker time
+  // spent waiting: what the learner sizes deadlines and spreads work by.
+  report_.transitions_per_second =
+      busy_s_ > 0 ? transitions_ / busy_s_ * workers : 0;
+  report_.idle_share =
+      elapsed > 0 ? std::max(0.0, 1 - busy_s_ / (elapsed * workers)) : 1;
   // A failure stays in the reports until an assignment succeeds.
   if (failure_.empty()) {
     report_.message = state;

@@ -10,6 +10,13 @@
 // long assignment (an environment in another process) does not silence it.
 // Tests drive Step() and PublishReport() from one thread with a ManualClock.
 //
+// With `workers` > 1 the role runs up to that many assignments at once on an
+// ActorWorkerPool (one core per worker, made by `make_core`): Step() then
+// hands ready assignments to idle workers and returns, and the workers publish
+// their batches. Its own core still checks every message before any worker
+// applies it. Batches carry one sequence of numbers per actor id, in the order
+// they are published, as the learner requires.
+//
 // Thread safety: Step() and Run() from one thread; PublishReport() and
 // Report() from any.
 
@@ -24,6 +31,7 @@
 #include <string>
 
 #include "actor/actor_core.h"
+#include "actor/actor_worker_pool.h"
 #include "common/base/clock.h"
 #include "common/transport/bus.h"
 #include "common/transport/run_watch.h"
@@ -37,6 +45,9 @@ struct ActorRoleOptions {
   std::chrono::milliseconds report_period{200};
   // Run() ends when no learner of the run was heard of for this long.
   std::chrono::milliseconds learner_silence_limit = kDefaultLearnerSilenceLimit;
+  // Rollout workers (≥ 1); more than one needs `make_core`.
+  int workers = 1;
+  ActorWorkerPool::MakeCore make_core;
 };
 
 class ActorRole {
@@ -66,8 +77,10 @@ class ActorRole {
   // Publishes Report(); advisory (bus.h), so a failure is ignored.
   void PublishReport();
 
-  // Assignments received and not run yet.
+  // Assignments received and not started yet.
   size_t pending() const { return pending_.size(); }
+  // Assignments running on workers (0 with one worker, between Steps).
+  int running() const { return pool_ ? pool_->busy() : 0; }
 
  private:
   ActorRole(std::unique_ptr<ActorCore> core, const ActorRoleOptions& options,
@@ -79,6 +92,15 @@ class ActorRole {
   // Drops assignments older than the parameters held: their iteration ended.
   void DropStaleAssignments();
   Status RunNextAssignment();
+  // With workers: starts ready assignments on idle workers; whether it
+  // started one. Fails with the first batch a worker could not publish.
+  Result<bool> StartReadyAssignments();
+  // A worker's assignment has run (on its thread): publishes its batch and
+  // counts it.
+  void Finished(const AssignmentMessage& assignment, BatchMessage& batch,
+                const Status& ran, double seconds);
+  // Publishes a batch under the next sequence number.
+  Status PublishBatch(BatchMessage& batch);
   void UpdateReport(const char* state);
 
   std::unique_ptr<ActorCore> core_;
@@ -93,17 +115,27 @@ class ActorRole {
   ParticipantId self_{};  // this process on the bus
   std::optional<std::string> dismissed_;
   std::deque<AssignmentMessage> pending_;
-  BatchMessage batch_;  // reused by every assignment
+  BatchMessage batch_;  // reused by every assignment (one worker)
+  // The last messages core_ accepted: what the workers apply.
+  std::optional<ParameterMessage> parameters_held_;
+  std::optional<ConfigurationMessage> configuration_held_;
   Clock::TimePoint start_;
+  std::mutex publish_mutex_;  // guards batches_ and next_sequence_
+  uint64_t next_sequence_ = 0;
+  mutable std::mutex stats_mutex_;  // guards the counters below
   uint64_t transitions_ = 0, episodes_ = 0;
-  double busy_s_ = 0;
+  double busy_s_ = 0;  // summed over workers
   // Why the last assignment failed (empty once one succeeds), and its
   // iteration: the reports carry it, so the learner can tell when every
   // actor fails.
   std::string failure_;
   uint64_t failed_iteration_ = 0;
+  // The first batch a worker could not publish: ends the role.
+  std::optional<Error> publish_failure_;
   mutable std::mutex report_mutex_;
   ProcessReport report_;  // guarded by report_mutex_
+  // With workers > 1. Last, so that its threads end before anything they use.
+  std::unique_ptr<ActorWorkerPool> pool_;
 };
 
 }  // namespace remps

@@ -670,3 +670,62 @@ TEST_F(Roles, AConfiguratorStopsWhenItsLearnerFallsSilent) {
 
 }  // namespace
 }  // namespace remps
+
+namespace remps {
+namespace {
+
+// An actor with several rollout workers, run as remps-actor runs it: its own
+// threads, the steady clock. Its assignments run side by side and the learner
+// still gets the in-process sample set, iteration after iteration.
+TEST(ActorWorkersTest, OneActorWithFourWorkersCollectsTheInProcessSampleSet) {
+  const config::ExperimentConfig config = CartPoleConfig();
+  auto env = *MakeEnvironment(config.environment());
+  InProcessNetwork network;
+  auto learner_bus = network.Connect();
+  auto sampler = *DistributedSampler::Create(
+      *learner_bus, {.run_id = kRun, .min_actors = 1}, env->spec());
+
+  auto configurator_bus = network.Connect();
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("remps_actor_workers_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  auto configurator = *ConfiguratorRole::Create(
+      *configurator_bus,
+      *MakeConfigurationPolicy({}, env->spec().configuration_space),
+      *ConfigurationHistory::Open(dir / "configurations.csv"), ApprovalBox(dir),
+      {.run_id = kRun, .initial_omega = {8.0}});
+
+  auto actor_bus = network.Connect();
+  auto actor = ActorRole::Create(
+      *actor_bus, *ActorCore::Create(config, kRun, 0),
+      {.run_id = kRun, .actor_id = 0, .workers = 4, .make_core = [&] {
+         return ActorCore::Create(config, kRun, 0);
+       }});
+  ASSERT_TRUE(actor) << actor.error().message();
+
+  std::atomic<bool> stop = false;
+  std::jthread configurator_thread(
+      [&] { (void)configurator->Run([&] { return stop.load(); }); });
+  std::jthread actor_thread(
+      [&] { (void)(*actor)->Run([&] { return stop.load(); }); });
+
+  const std::vector<double> theta(
+      (*MakePolicy(config.policy(), env->spec(), 1))->num_params(), 0.0);
+  const std::vector<double> omega = {8.0};
+  for (uint64_t k = 0; k < 2; ++k) {
+    TransitionBatch out(env->spec().observation_space.dim(),
+                        env->spec().action_space.dim(), kBudget);
+    const auto stats = sampler->Collect(theta, omega, k, out);
+    ASSERT_TRUE(stats.has_value()) << stats.error().message();
+    ExpectSameSamples(out, Reference(config, theta, {8.0}, k));
+  }
+  EXPECT_EQ((*actor)->Report().workers, 4u);
+  stop = true;
+  actor_thread.join();
+  configurator_thread.join();
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace remps

@@ -6,6 +6,10 @@
 #ifndef REMPS_TESTS_SHM_CLEANUP_H_
 #define REMPS_TESTS_SHM_CLEANUP_H_
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -13,10 +17,19 @@
 
 namespace remps {
 
+// Whether a process holds the flock of the file at `path`.
+inline bool FileLockIsHeld(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
+  ::close(fd);
+  return held;
+}
+
 // Removes the /dev/shm files of Fast DDS (segments, the port mutexes
 // "sem.fastrtps_*", the data-sharing pools "fast_datasharing_*") that no
-// running process maps and that did not exist before:
-// what a SIGKILLed participant leaves behind.
+// running process maps, and remps's participant-id claims that nobody holds,
+// that did not exist before: what a SIGKILLed participant leaves behind.
 inline void RemoveOrphanedSegments(const std::set<std::string>& before) {
   std::set<std::string> mapped;
   for (const auto& proc : std::filesystem::directory_iterator("/proc")) {
@@ -35,6 +48,9 @@ inline void RemoveOrphanedSegments(const std::set<std::string>& before) {
         !mapped.count(name.substr(0, name.size() - 3))) {
       std::filesystem::remove(entry.path());
     }
+    const bool claim = name.rfind("remps_participant_", 0) == 0;
+    if (claim && !before.count(name) && !FileLockIsHeld(entry.path()))
+      std::filesystem::remove(entry.path());
   }
 }
 

@@ -85,6 +85,11 @@ inline constexpr char kActorFailurePrefix[] = "failed: ";
 // What a process says about itself, periodically (its heartbeat): actors
 // "ready for work at this version" and their rates, the learner its iteration's
 // time split, the configurator its last decision.
+// The most rollout workers one actor process runs (a bound on threads, not a
+// recommendation: a process needs no more workers than its host has
+// simulators to wait on or cores to compute on).
+inline constexpr int kMaxActorWorkers = 4096;
+
 struct ProcessReport {
   enum class Role { kActor, kLearner, kConfigurator };
   std::string run_id;
@@ -128,6 +133,9 @@ struct ProcessReport {
   uint64_t applied = 0, clipped = 0, rejected = 0;
   bool awaiting_approval = false;
   std::vector<double> omega;
+  // Actor only: its rollout workers, each running one assignment at a time
+  // (0 from a process that predates them: read as 1).
+  uint32_t workers = 1;
 
   static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 };

@@ -179,8 +179,9 @@ Processes StartProcesses(const LaunchOptions& options,
   p.configurator = Spawn(
       with("remps-configurator", {"--run-dir", options.run_dir.string()}));
   for (int a = 0; a < options.actors; ++a) {
-    p.actors.push_back(
-        Spawn(with("remps-actor", {"--actor-id", std::to_string(a)})));
+    p.actors.push_back(Spawn(
+        with("remps-actor", {"--actor-id", std::to_string(a), "--workers",
+                             std::to_string(options.workers_per_actor)})));
   }
   std::vector<std::string> learner_flags = {
       "--run-dir", options.run_dir.string(), "--min-actors",
@@ -289,6 +290,20 @@ int SuperviseUntilTheLearnerEnds(Processes& p) {
   }
 }
 
+// More processes than cores is right for environments that wait (a remote
+// simulator) and wasteful for those that compute; many processes on one host
+// is what Fast DDS scales worst in. Either way the operator is told.
+void WarnAboutTheLayout(const LaunchOptions& options) {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (static_cast<unsigned>(options.actors) > cores) {
+    std::fprintf(stderr,
+                 "remps run: warning: %d actor processes on %u cores; unless "
+                 "the environment waits rather than computes, fewer processes "
+                 "with more workers each (--workers-per-actor) go as fast\n",
+                 options.actors, cores);
+  }
+}
+
 }  // namespace
 
 int LaunchDistributedRun(const LaunchOptions& options) {
@@ -303,9 +318,14 @@ int LaunchDistributedRun(const LaunchOptions& options) {
   InstallShutdownHandlers();
   Processes processes = StartProcesses(options, *config_path, run_id);
   WriteProcessesFile(options.run_dir, processes);
-  std::printf("remps run: %s on domain %u with %d actors (run id %s) -> %s\n",
+  const std::string workers =
+      options.workers_per_actor > 1
+          ? " of " + std::to_string(options.workers_per_actor) + " workers"
+          : "";
+  std::printf("remps run: %s on domain %u with %d actors%s (run id %s) -> %s\n",
               options.config.name().c_str(), options.domain_id, options.actors,
-              run_id.c_str(), options.run_dir.c_str());
+              workers.c_str(), run_id.c_str(), options.run_dir.c_str());
+  WarnAboutTheLayout(options);
   std::fflush(stdout);
   const int status = SuperviseUntilTheLearnerEnds(processes);
   // Every process of the run is reaped: remove the port files Fast DDS left

@@ -24,6 +24,7 @@ struct LaunchOptions {
   config::ExperimentConfig config;  // overrides applied, validated
   std::filesystem::path run_dir;
   int actors = 1;
+  int workers_per_actor = 1;  // rollout workers (threads) of each actor
   uint32_t domain_id = 0;
   std::filesystem::path profiles;
   std::string participant_profile = "remps_shm";
@@ -35,6 +36,10 @@ struct LaunchOptions {
   // there; every process takes its role's identity.
   std::filesystem::path security_dir;
 };
+
+// The most actor processes one launch starts (a bound on what one command
+// line may ask, not a recommendation: DefaultActorLayout()).
+inline constexpr int kMaxActorProcesses = 1024;
 
 // Returns the process exit status: the learner's, or 130 when interrupted.
 int LaunchDistributedRun(const LaunchOptions& options);

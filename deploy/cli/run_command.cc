@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "common/config/overrides.h"
 #include "common/racing/track.h"
 #include "common/registry/registry.h"
+#include "common/transport/messages.h"
 #include "configurator/configuration_policy.h"
 #include "deploy/cli/launcher.h"
 #include "deploy/monitoring/metrics_endpoint.h"
@@ -82,10 +84,17 @@ Result<config::ExperimentConfig> LoadConfigWithOverrides(
   return config;
 }
 
-// One actor per core: on this workload the learner sleeps while actors
+// One worker per core: on this workload the learner sleeps while actors
 // simulate and the actors sleep while it optimises.
+ActorLayout DefaultActorLayout(unsigned cores) {
+  const int workers = static_cast<int>(std::max(1u, cores));
+  const int actors = std::min(workers, kDefaultActorProcesses);
+  return {.actors = actors,
+          .workers_per_actor = (workers + actors - 1) / actors};
+}
+
 int DefaultActors() {
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return DefaultActorLayout(std::thread::hardware_concurrency()).actors;
 }
 
 namespace {
@@ -95,7 +104,7 @@ struct RunFlags {
       profiles = (DataDir() / "dds" / "profiles.xml").string(),
       profile = "remps_shm";
   std::vector<std::string> overrides;
-  int actors = DefaultActors();
+  std::optional<int> actors, workers_per_actor;
   std::optional<uint32_t> domain;
   std::string prometheus;
   std::string security;
@@ -117,8 +126,15 @@ void AddRunFlags(CLI::App& app, RunFlags& flags) {
                  "continue the run in this directory from its checkpoint")
       ->excludes(out);
   app.add_option("--actors", flags.actors,
-                 "actor processes; 0 runs in-process (default: one per core)")
-      ->check(CLI::Range(0, 256));
+                 "actor processes; 0 runs in-process (default: one rollout "
+                 "worker per core, in at most " +
+                     std::to_string(kDefaultActorProcesses) + " processes)")
+      ->check(CLI::Range(0, kMaxActorProcesses));
+  app.add_option("--workers-per-actor", flags.workers_per_actor,
+                 "rollout workers (threads, each with its own environment) of "
+                 "each actor process (default 1 with --actors, else as many "
+                 "as make one per core)")
+      ->check(CLI::Range(1, kMaxActorWorkers));
   app.add_option("--domain", flags.domain,
                  "DDS domain id (default: derived from the process id)")
       ->check(CLI::Range(0, 232));
@@ -166,13 +182,23 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
       .domain_id =
           flags.domain.value_or(static_cast<uint32_t>(1 + ::getpid() % 200)),
       .profiles = flags.profiles,
-      .actors = flags.actors,
+      .actors = 0,
       .participant_profile = flags.profile,
       .resume = !flags.resume.empty(),
       .prometheus = flags.prometheus,
       .security_dir = flags.security.empty()
                           ? std::filesystem::path()
                           : std::filesystem::absolute(flags.security)};
+  const ActorLayout layout =
+      DefaultActorLayout(std::thread::hardware_concurrency());
+  command.actors = flags.actors.value_or(layout.actors);
+  command.workers_per_actor = flags.workers_per_actor.value_or(
+      flags.actors ? 1 : layout.workers_per_actor);
+  if (command.actors == 0 && flags.workers_per_actor) {
+    return InvalidArgumentError(
+        "--workers-per-actor sets the threads of actor processes; with "
+        "--actors 0 the run is in-process and has none");
+  }
   if (!command.security_dir.empty() && command.actors == 0) {
     return InvalidArgumentError(
         "--security secures the processes of a distributed run; give "
@@ -202,6 +228,7 @@ int ExecuteRunCommand(const RunCommand& command) {
         {.config = command.config,
          .run_dir = command.run_dir,
          .actors = command.actors,
+         .workers_per_actor = command.workers_per_actor,
          .domain_id = command.domain_id,
          .profiles = command.profiles,
          .participant_profile = command.participant_profile,

@@ -1,8 +1,9 @@
 // `remps run CONFIG [--set field.path=value]... [--out DIR | --resume DIR]
-//  [--actors N] [--domain D] [--profiles XML] [--profile NAME]`: loads a
-// text-format experiment config, applies the overrides in order, validates the
-// result and runs it — with N actor processes (deploy/launcher.h; N defaults
-// to the number of cores) or, with --actors 0, in-process
+//  [--actors N] [--workers-per-actor W] [--domain D] [--profiles XML]
+//  [--profile NAME]`: loads a text-format experiment config, applies the
+// overrides in order, validates the result and runs it — with N actor
+// processes of W rollout workers each (deploy/launcher.h; by default one
+// worker per core, DefaultActorLayout()) or, with --actors 0, in-process
 // (learner/runner/runner.h) — printing one progress line per iteration. The
 // run directory defaults to runs/<config name>.
 
@@ -26,6 +27,7 @@ struct RunCommand {
   // 0 (--actors 0): in-process; N: learner, configurator, N actors. Default:
   // the number of cores.
   int actors = 1;
+  int workers_per_actor = 1;  // rollout workers (threads) of each actor
   std::string participant_profile = "remps_shm";  // --profile
   bool resume = false;  // --resume DIR: continue the run in DIR
   // --prometheus ADDR:PORT: export the run's metrics (remps monitor).
@@ -41,7 +43,24 @@ struct RunCommand {
 Result<config::ExperimentConfig> LoadConfigWithOverrides(
     const std::string& config_path, const std::vector<std::string>& overrides);
 
-// The default number of actor processes: one per core.
+// How a run's rollout workers are spread over actor processes.
+struct ActorLayout {
+  int actors = 1;
+  int workers_per_actor = 1;
+};
+
+// The most actor processes a run starts on one host by default. Fast DDS 2.9
+// scales worst in participants per host (discovery among them, shared-memory
+// ports and their locks: docs/performance.md, "Scale"), not in threads, so a
+// bigger host gets more workers per process rather than more processes.
+inline constexpr int kDefaultActorProcesses = 8;
+
+// The default for a host of `cores` cores: one rollout worker per core, in
+// at most kDefaultActorProcesses processes of equal size (the total rounded
+// up to a multiple of the processes).
+ActorLayout DefaultActorLayout(unsigned cores);
+
+// The default number of actor processes (DefaultActorLayout's, for this host).
 int DefaultActors();
 
 // Parses the arguments after `run`. Errors name the flag, the file or the

@@ -35,7 +35,7 @@ size_t NextAssignmentEpisodes(const CollectionProgress& p,
   const double full =
       std::max(1.0, std::floor(sizing.target_transitions / length));
   const double share =
-      std::ceil(missing / length / std::max<size_t>(p.live_actors, 1));
+      std::ceil(missing / length / std::max<size_t>(p.live_workers, 1));
   const double episodes = std::clamp(std::min(full, share), 1.0,
                                      static_cast<double>(sizing.max_episodes));
   return static_cast<size_t>(episodes);

@@ -1,8 +1,8 @@
 // How many episodes the distributed sampler puts in the next work assignment.
 // An assignment should carry about `target_transitions` (one message large
 // enough to amortise its cost), except near the end of an iteration, where
-// the episodes still missing are spread over the live actors instead of
-// overshooting the budget by whole assignments. Which actor simulates which
+// the episodes still missing are spread over the live actors' workers instead
+// of overshooting the budget by whole assignments. Which actor simulates which
 // episode never changes the result (episodes are seeded by index and
 // assembled in index order); sizing only moves time.
 
@@ -22,7 +22,7 @@ struct CollectionProgress {
   // Mean episode length to assume before any episode of this iteration came
   // back (the previous iteration's, or the longest possible at the start).
   double prior_episode_length = 1;
-  size_t live_actors = 1;
+  size_t live_workers = 1;  // rollout workers of the live actors
 };
 
 struct AssignmentSizing {

@@ -36,7 +36,7 @@ TEST(AssignmentSizingTest, BatchesStayWithinOneMessage) {
 
 TEST(AssignmentSizingTest, FullAssignmentsWhileMuchIsMissing) {
   const CollectionProgress start{
-      .budget = 100000, .prior_episode_length = 20, .live_actors = 2};
+      .budget = 100000, .prior_episode_length = 20, .live_workers = 2};
   EXPECT_EQ(NextAssignmentEpisodes(start, {.target_transitions = 2000}), 100u);
 }
 
@@ -45,7 +45,7 @@ TEST(AssignmentSizingTest, TheIterationsOwnEpisodesOverrideThePrior) {
                              .received_transitions = 500,
                              .received_episodes = 10,
                              .prior_episode_length = 200,
-                             .live_actors = 1};
+                             .live_workers = 1};
   EXPECT_DOUBLE_EQ(EstimatedEpisodeLength(p), 50.0);
   EXPECT_EQ(NextAssignmentEpisodes(p, {.target_transitions = 2000}), 40u);
 }
@@ -55,7 +55,7 @@ TEST(AssignmentSizingTest, TheLastEpisodesAreSpreadOverTheActors) {
   const CollectionProgress p{.budget = 10000,
                              .received_transitions = 9000,
                              .received_episodes = 900,
-                             .live_actors = 4};
+                             .live_workers = 4};
   EXPECT_EQ(NextAssignmentEpisodes(p, {.target_transitions = 2000}), 25u);
 }
 
@@ -64,7 +64,7 @@ TEST(AssignmentSizingTest, NothingWhenPendingWorkIsExpectedToFillTheBudget) {
                              .received_transitions = 9000,
                              .received_episodes = 900,
                              .pending_episodes = 100,
-                             .live_actors = 2};
+                             .live_workers = 2};
   EXPECT_EQ(NextAssignmentEpisodes(p, {}), 0u);
   CollectionProgress short_by_one = p;
   short_by_one.pending_episodes = 99;

@@ -17,7 +17,9 @@ using namespace std::chrono_literals;
 // (deploy/dds/profiles.xml), header and encapsulation included.
 constexpr size_t kTransitionsPerAssignment = 8000;
 constexpr size_t kMaxBatchBytes = 512 * 1024;
-constexpr int kAssignmentsInFlightPerActor = 4;
+// Per actor: one running on each of its workers and three queued behind them,
+// so that a worker never waits for the learner's next assignment.
+constexpr int kAssignmentsQueuedPerActor = 3;
 constexpr size_t kMaxEpisodesPerAssignment = 4096;
 
 }  // namespace
@@ -486,9 +488,10 @@ CollectionProgress DistributedSampler::Progress(Clock::TimePoint now) const {
           episode_length_estimate_ > 0
               ? episode_length_estimate_
               : static_cast<double>(std::max(spec_.max_episode_steps, 1)),
-      .live_actors = 0};
+      .live_workers = 0};
+  // Work near an iteration's end is spread over workers, not processes.
   for (const auto& [actor, seen] : last_seen_)
-    progress.live_actors += Live(actor, now);
+    progress.live_workers += Live(actor, now) ? WorkersOf(actor) : 0;
   return progress;
 }
 
@@ -507,7 +510,8 @@ Status DistributedSampler::AssignWork(Clock::TimePoint now) {
     assigned = false;
     for (const auto& [actor, seen] : last_seen_) {
       if (!Live(actor, now) || !Reachable(actor) ||
-          it_->ledger.InFlight(actor) >= kAssignmentsInFlightPerActor ||
+          it_->ledger.InFlight(actor) >=
+              static_cast<int>(WorkersOf(actor)) + kAssignmentsQueuedPerActor ||
           Complete())
         continue;
       REMPS_ASSIGN_OR_RETURN(const bool sent, AssignTo(actor, now));
@@ -516,6 +520,13 @@ Status DistributedSampler::AssignWork(Clock::TimePoint now) {
     }
   }
   return OkStatus();
+}
+
+uint32_t DistributedSampler::WorkersOf(uint32_t actor) const {
+  const auto report = actor_report_.find(actor);
+  return report == actor_report_.end()
+             ? 1
+             : std::max<uint32_t>(report->second.workers, 1);
 }
 
 bool DistributedSampler::Reachable(uint32_t actor) const {

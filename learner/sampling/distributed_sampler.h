@@ -163,6 +163,8 @@ class DistributedSampler final : public Sampler {
   // assignment publisher has matched its subscriber.
   bool Reachable(uint32_t actor) const;
   bool Live(uint32_t actor, Clock::TimePoint now) const;
+  // The rollout workers `actor` reported (1 before its first report).
+  uint32_t WorkersOf(uint32_t actor) const;
   // Sends `actor` its next assignment; false if no more work is needed now.
   Result<bool> AssignTo(uint32_t actor, Clock::TimePoint now);
   CollectionProgress Progress(Clock::TimePoint now) const;

@@ -1,5 +1,6 @@
 #include "common/transport/dds/conversions.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace remps {
@@ -189,7 +190,7 @@ void ToWire(const AssignmentMessage& m, wire::WorkAssignment& out) {
   out.episode_ids(m.episode_ids);
   out.dismissal(m.dismissed.has_value());
   out.grant(m.granted.has_value());
-  out.addressee(m.dismissed   ? *m.dismissed
+  out.addressee(m.dismissed ? *m.dismissed
                 : m.granted ? *m.granted
                             : ParticipantId{});
 }
@@ -264,6 +265,7 @@ void ToWire(const ProcessReport& m, wire::ProcessReport& out) {
   out.rejected(m.rejected);
   out.awaiting_approval(m.awaiting_approval);
   out.omega(m.omega);
+  out.workers(m.workers);
 }
 
 ProcessReport FromWire(const wire::ProcessReport& in) {
@@ -304,7 +306,8 @@ ProcessReport FromWire(const wire::ProcessReport& in) {
       .clipped = in.clipped(),
       .rejected = in.rejected(),
       .awaiting_approval = in.awaiting_approval(),
-      .omega = in.omega()};
+      .omega = in.omega(),
+      .workers = std::max<uint32_t>(in.workers(), 1)};
 }
 
 }  // namespace remps

@@ -128,15 +128,19 @@ bool UsesSharedMemory(const dds::DomainParticipantQos& qos) {
 }
 
 // Over shared memory, a participant id no earlier participant of the domain
-// held (ParticipantIdClearOfOldPorts says why); ids the profile or the peers'
-// port ranges fix are left alone.
-void ChooseParticipantId(uint32_t domain_id, bool peers,
-                         dds::DomainParticipantQos& qos) {
+// held (ParticipantIdClearOfOldPorts says why), claimed so that participants
+// created at the same moment cannot choose the same one (ParticipantIdClaim);
+// ids the profile or the peers' port ranges fix are left alone. Returns the
+// claim, to be held as long as the participant lives.
+std::unique_ptr<ParticipantIdClaim> ChooseParticipantId(
+    uint32_t domain_id, bool peers, dds::DomainParticipantQos& qos) {
   if (peers || qos.wire_protocol().participant_id >= 0 ||
       !UsesSharedMemory(qos))
-    return;
-  if (const auto id = ParticipantIdClearOfOldPorts(domain_id))
-    qos.wire_protocol().participant_id = static_cast<int32_t>(*id);
+    return nullptr;
+  auto claim = ParticipantIdClaim::ClaimClearId(domain_id);
+  if (claim)
+    qos.wire_protocol().participant_id = static_cast<int32_t>(claim->id());
+  return claim;
 }
 
 }  // namespace
@@ -160,16 +164,18 @@ Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
   if (security) REMPS_RETURN_IF_ERROR(AddSecurityProperties(*security, qos));
   if (!peers.empty()) REMPS_RETURN_IF_ERROR(SetInitialPeers(peers, qos));
   const int32_t profile_id = qos.wire_protocol().participant_id;
-  ChooseParticipantId(domain_id, !peers.empty(), qos);
+  std::unique_ptr<ParticipantIdClaim> claim =
+      ChooseParticipantId(domain_id, !peers.empty(), qos);
   auto authentication = std::make_unique<AuthenticationCounter>();
   dds::DomainParticipant* participant = factory->create_participant(
       static_cast<dds::DomainId_t>(domain_id), qos, authentication.get(),
       dds::StatusMask::none());
   if (participant == nullptr &&
       qos.wire_protocol().participant_id != profile_id) {
-    // The chosen id was taken meanwhile (by another participant of this
-    // process): Fast DDS's own choice then.
+    // The chosen id was refused (a participant that claims nothing took its
+    // ports meanwhile): Fast DDS's own choice then.
     qos.wire_protocol().participant_id = profile_id;
+    claim.reset();
     participant = factory->create_participant(
         static_cast<dds::DomainId_t>(domain_id), qos, authentication.get(),
         dds::StatusMask::none());
@@ -189,6 +195,7 @@ Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
   auto made = std::unique_ptr<DdsParticipant>(
       new DdsParticipant(participant, std::move(authentication)));
   if (security) made->identity_ = security->identity;
+  made->id_claim_ = std::move(claim);
   made->publisher_ = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   made->subscriber_ =
       participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);

@@ -33,6 +33,7 @@
 #include <string>
 
 #include "common/base/status.h"
+#include "common/transport/dds/shared_memory_files.h"
 
 namespace remps {
 
@@ -302,6 +303,9 @@ class DdsParticipant {
   dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, dds::Topic*> topics_;
   std::optional<std::string> identity_;  // with security: who this is
+  // The participant id's claim (shared_memory_files.h), held until the
+  // participant is deleted; none where the id was not chosen here.
+  std::unique_ptr<ParticipantIdClaim> id_claim_;
 };
 
 }  // namespace remps

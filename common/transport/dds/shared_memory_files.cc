@@ -71,7 +71,27 @@ bool LockIsHeld(const std::filesystem::path& path) {
   return held;
 }
 
+// Whether `port` (a participant's discovery port) or the data port above it
+// has a lock file in `shm_dir`.
+bool PortsHaveLockFiles(const std::filesystem::path& shm_dir, uint32_t port) {
+  std::error_code error;
+  return std::filesystem::exists(
+             shm_dir / ("fastrtps_port" + std::to_string(port) + "_el"),
+             error) ||
+         std::filesystem::exists(
+             shm_dir / ("fastrtps_port" + std::to_string(port + 1) + "_el"),
+             error);
+}
+
+std::string ClaimPrefix(uint32_t domain_id) {
+  return "remps_participant_" + std::to_string(domain_id) + "_";
+}
+
 }  // namespace
+
+bool IsDomainClaimFile(const std::string& name, uint32_t domain_id) {
+  return PortNumberIn(name, ClaimPrefix(domain_id), ".claim") >= 0;
+}
 
 bool IsDomainPortFile(const std::string& name, uint32_t domain_id) {
   long port = PortNumberIn(name, "fastrtps_port", "");
@@ -90,13 +110,16 @@ std::vector<std::string> RemoveUnusedDomainPorts(
   for (const auto& entry :
        std::filesystem::directory_iterator(shm_dir, error)) {
     const std::string name = entry.path().filename().string();
-    if (IsDomainPortFile(name, domain_id)) candidates.push_back(name);
+    if (IsDomainPortFile(name, domain_id) || IsDomainClaimFile(name, domain_id))
+      candidates.push_back(name);
   }
   if (candidates.empty()) return removed;
   const std::set<std::string> mapped = MappedShmFiles(shm_dir);
   for (const std::string& name : candidates) {
-    if (IsLockFile(name) ? LockIsHeld(shm_dir / name) : mapped.count(name) > 0)
-      continue;
+    const bool held = IsLockFile(name) || IsDomainClaimFile(name, domain_id)
+                          ? LockIsHeld(shm_dir / name)
+                          : mapped.count(name) > 0;
+    if (held) continue;
     if (std::filesystem::remove(shm_dir / name, error)) {
       removed.push_back(name);
     }
@@ -107,19 +130,44 @@ std::vector<std::string> RemoveUnusedDomainPorts(
 std::optional<uint32_t> ParticipantIdClearOfOldPorts(
     uint32_t domain_id, const std::filesystem::path& shm_dir) {
   const uint32_t first = kPortBase + kDomainGain * domain_id + kUnicastOffset;
-  std::error_code error;
   for (uint32_t id = 0; id <= kMaxParticipantId; ++id) {
-    const uint32_t port = first + kParticipantGain * id;
-    const bool used =
-        std::filesystem::exists(
-            shm_dir / ("fastrtps_port" + std::to_string(port) + "_el"),
-            error) ||
-        std::filesystem::exists(
-            shm_dir / ("fastrtps_port" + std::to_string(port + 1) + "_el"),
-            error);
-    if (!used) return id;
+    if (!PortsHaveLockFiles(shm_dir, first + kParticipantGain * id)) return id;
   }
   return std::nullopt;
+}
+
+std::unique_ptr<ParticipantIdClaim> ParticipantIdClaim::ClaimClearId(
+    uint32_t domain_id, const std::filesystem::path& shm_dir) {
+  const uint32_t first = kPortBase + kDomainGain * domain_id + kUnicastOffset;
+  for (uint32_t id = 0; id <= kMaxParticipantId; ++id) {
+    const uint32_t port = first + kParticipantGain * id;
+    if (PortsHaveLockFiles(shm_dir, port)) continue;
+    std::filesystem::path path =
+        shm_dir / (ClaimPrefix(domain_id) + std::to_string(id) + ".claim");
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) continue;
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd);  // claimed by a participant being created
+      continue;
+    }
+    // A participant that claims nothing (another program) may have taken the
+    // ports between the check and the lock.
+    if (PortsHaveLockFiles(shm_dir, port)) {
+      ::close(fd);
+      continue;
+    }
+    return std::unique_ptr<ParticipantIdClaim>(
+        new ParticipantIdClaim(id, fd, std::move(path)));
+  }
+  return nullptr;
+}
+
+ParticipantIdClaim::~ParticipantIdClaim() {
+  // Unlinked while still locked: a chooser that opened the file meanwhile
+  // fails to lock it and moves on; the next one makes a new file.
+  std::error_code error;
+  std::filesystem::remove(path_, error);
+  ::close(fd_);
 }
 
 }  // namespace remps

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,10 +28,10 @@ namespace remps {
 bool IsDomainPortFile(const std::string& name, uint32_t domain_id);
 
 // Removes from `shm_dir` the port files and mutexes of `domain_id` that no
-// running process has mapped (read from /proc/*/maps), and its lock files
-// that no process holds; returns the names removed. Call it when every
-// participant of the domain on this machine has ended: a port no process maps
-// is one nobody listens on or writes to.
+// running process has mapped (read from /proc/*/maps), and its lock files and
+// id claims that no process holds; returns the names removed. Call it when
+// every participant of the domain on this machine has ended: a port no process
+// maps is one nobody listens on or writes to.
 std::vector<std::string> RemoveUnusedDomainPorts(
     uint32_t domain_id, const std::filesystem::path& shm_dir = "/dev/shm");
 
@@ -46,6 +47,42 @@ std::vector<std::string> RemoveUnusedDomainPorts(
 // run. An id no participant has held since the last clean-up avoids that.
 std::optional<uint32_t> ParticipantIdClearOfOldPorts(
     uint32_t domain_id, const std::filesystem::path& shm_dir = "/dev/shm");
+
+// A participant id of one domain on this machine, claimed for the lifetime of
+// this object: a lock (flock) on "remps_participant_<domain>_<id>.claim" in
+// `shm_dir`, taken before the participant is created and given up after it
+// is deleted.
+//
+// Why: ParticipantIdClearOfOldPorts() alone is a check, not a reservation.
+// Two participants created at once — two of one process, or several
+// processes started together — see the same lowest id free (its ports' lock
+// files appear only once the first participant is up), and the second is
+// refused or takes ports the first one listens on. A claim makes the choice
+// atomic: an id is chosen only by whoever holds its lock.
+class ParticipantIdClaim {
+ public:
+  // The lowest id that ParticipantIdClearOfOldPorts() would give and that
+  // nobody has claimed; nothing if there is none.
+  static std::unique_ptr<ParticipantIdClaim> ClaimClearId(
+      uint32_t domain_id, const std::filesystem::path& shm_dir = "/dev/shm");
+  // Removes the claim file and releases the lock.
+  ~ParticipantIdClaim();
+  ParticipantIdClaim(const ParticipantIdClaim&) = delete;
+  ParticipantIdClaim& operator=(const ParticipantIdClaim&) = delete;
+
+  uint32_t id() const { return id_; }
+
+ private:
+  ParticipantIdClaim(uint32_t id, int fd, std::filesystem::path path)
+      : id_(id), fd_(fd), path_(std::move(path)) {}
+
+  uint32_t id_;
+  int fd_;
+  std::filesystem::path path_;
+};
+
+// Whether `name` is a claim file of `domain_id` (ParticipantIdClaim).
+bool IsDomainClaimFile(const std::string& name, uint32_t domain_id);
 
 }  // namespace remps
 

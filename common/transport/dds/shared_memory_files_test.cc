@@ -107,6 +107,40 @@ TEST_F(SharedMemoryFilesDirTest, AnIdWhosePortsNoParticipantHeld) {
   EXPECT_EQ(ParticipantIdClearOfOldPorts(3, dir_), std::nullopt);
 }
 
+TEST_F(SharedMemoryFilesDirTest, ClaimsMadeAtOnceGetDistinctIds) {
+  Touch("fastrtps_port8160_el");  // id 0 is held by a participant
+  auto first = ParticipantIdClaim::ClaimClearId(3, dir_);
+  auto second = ParticipantIdClaim::ClaimClearId(3, dir_);
+  ASSERT_TRUE(first && second);
+  // Neither participant exists yet (no lock files of theirs): the check
+  // alone would give both id 1.
+  EXPECT_EQ(ParticipantIdClearOfOldPorts(3, dir_), 1u);
+  EXPECT_EQ(first->id(), 1u);
+  EXPECT_EQ(second->id(), 2u);
+  EXPECT_TRUE(Exists("remps_participant_3_1.claim"));
+  // A claim given up frees its id and removes its file.
+  first.reset();
+  EXPECT_FALSE(Exists("remps_participant_3_1.claim"));
+  auto again = ParticipantIdClaim::ClaimClearId(3, dir_);
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->id(), 1u);
+  for (int id = 0; id <= 119; ++id)
+    Touch("fastrtps_port" + std::to_string(8160 + 2 * id) + "_el");
+  EXPECT_EQ(ParticipantIdClaim::ClaimClearId(3, dir_), nullptr);
+}
+
+TEST_F(SharedMemoryFilesDirTest, AClaimNobodyHoldsIsCleanedUpWithThePorts) {
+  Touch("remps_participant_3_4.claim");  // left by a participant killed -9
+  auto held = ParticipantIdClaim::ClaimClearId(3, dir_);
+  ASSERT_TRUE(held);
+  EXPECT_EQ(held->id(), 0u);
+  Touch("remps_participant_4_0.claim");  // another domain's
+  EXPECT_EQ(RemoveUnusedDomainPorts(3, dir_),
+            std::vector<std::string>{"remps_participant_3_4.claim"});
+  EXPECT_TRUE(Exists("remps_participant_3_0.claim"));
+  EXPECT_TRUE(Exists("remps_participant_4_0.claim"));
+}
+
 TEST_F(SharedMemoryFilesDirTest, AMissingDirectoryRemovesNothing) {
   EXPECT_TRUE(RemoveUnusedDomainPorts(3, dir_ / "absent").empty());
 }
