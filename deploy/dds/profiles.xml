@@ -161,9 +161,12 @@
   </data_reader>
   <!-- Work assignments and status: reliable but never blocking the writer. A dead
        reader (a killed actor) stays matched until its lease expires; with KEEP_ALL its
-       missing acknowledgments would fill the writer's history and block the learner. -->
+       missing acknowledgments would fill the writer's history and block the learner.
+       Every actor reads every assignment: the depth holds an iteration's burst of one
+       assignment per rollout worker (a sample overwritten before a reader took it is
+       lost to that reader). -->
   <data_writer profile_name="remps_commands">
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos></topic>
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>
@@ -171,7 +174,7 @@
     <times><heartbeatPeriod><nanosec>50000000</nanosec></heartbeatPeriod></times>
   </data_writer>
   <data_reader profile_name="remps_commands">
-    <topic><historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos></topic>
+    <topic><historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos></topic>
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>

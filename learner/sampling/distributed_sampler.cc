@@ -133,7 +133,10 @@ Result<bool> DistributedSampler::Advance() {
 }
 
 Status DistributedSampler::AwaitActors(Clock::TimePoint now) {
-  if (!actors_deadline_) actors_deadline_ = now + options_.progress_timeout;
+  if (!actors_deadline_) {
+    actors_deadline_ = now + options_.progress_timeout;
+    awaiting_actors_since_ = now;
+  }
   TakeReports(now);
   const uint32_t live = TransportStatsAt(now).live_actors;
   // Roles that wait for a learner hear of it while it waits for them.
@@ -159,6 +162,11 @@ Status DistributedSampler::AwaitActors(Clock::TimePoint now) {
   }
   actors_joined_ = true;
   phase_ = Phase::kAwaitingDecision;
+  uint32_t workers = 0;
+  for (const auto& [actor, seen] : last_seen_)
+    workers += Live(actor, now) ? WorkersOf(actor) : 0;
+  spdlog::info("{} actors with {} rollout workers joined in {:.2f} s", live,
+               workers, Seconds(now - *awaiting_actors_since_));
   return OkStatus();
 }
 

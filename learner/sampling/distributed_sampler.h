@@ -213,7 +213,8 @@ class DistributedSampler final : public Sampler {
   double episode_length_estimate_ = 0;
   uint64_t ingested_ = 0;  // accepted transitions since the sampler started
   bool actors_joined_ = false;
-  std::optional<Clock::TimePoint> actors_deadline_, last_waiting_report_;
+  std::optional<Clock::TimePoint> actors_deadline_, last_waiting_report_,
+      awaiting_actors_since_;
   BatchAccounting& accounting_;  // *options_.accounting
 };
 

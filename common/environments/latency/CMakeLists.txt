@@ -8,3 +8,7 @@ remps_environment(NAME latency
 remps_test(NAME latency_test
   SRCS latency_cmdp_test.cc
   DEPS remps::environments remps::registry remps::rollout remps::policy)
+
+remps_benchmark(NAME latency_benchmark
+  SRCS latency_benchmark.cc
+  DEPS remps_environment_latency)
