@@ -42,6 +42,61 @@ class SilentErrors : public google::protobuf::io::ErrorCollector {
   std::string first;
 };
 
+std::string Quoted(const std::string& value) {
+  if (!value.empty() && (value.front() == '"' || value.front() == '\''))
+    return value;
+  return "\"" + google::protobuf::CEscape(value) + "\"";
+}
+
+// Parses `text` (fields of `message`'s type) into a scratch message; nothing
+// changes on error, which names the path and the value.
+Result<std::unique_ptr<Message>> ParseScratch(const Message& message,
+                                              const std::string& text,
+                                              const std::string& path,
+                                              const std::string& value,
+                                              const std::string& type) {
+  std::unique_ptr<Message> scratch(message.New());
+  SilentErrors errors;
+  TextFormat::Parser parser;
+  parser.RecordErrorsTo(&errors);
+  if (!parser.ParseFromString(text, scratch.get())) {
+    return InvalidArgumentError(
+        "override " + path + ": '" + value + "' is not a valid " + type +
+        (errors.first.empty() ? "" : " (" + errors.first + ")"));
+  }
+  return scratch;
+}
+
+// Sets the entry `key` of the map `field` of `message` (added or replaced).
+Status SetMapEntry(Message& message, const FieldDescriptor& field,
+                   const std::string& key, const std::string& value,
+                   const std::string& path) {
+  const FieldDescriptor* value_field = field.message_type()->map_value();
+  if (value_field->cpp_type() == FieldDescriptor::CPPTYPE_MESSAGE) {
+    return InvalidArgumentError("override " + path +
+                                ": the map's values are messages");
+  }
+  const std::string text_value =
+      value_field->cpp_type() == FieldDescriptor::CPPTYPE_STRING ? Quoted(value)
+                                                                 : value;
+  REMPS_ASSIGN_OR_RETURN(
+      std::unique_ptr<Message> scratch,
+      ParseScratch(message,
+                   field.name() + " { key: \"" +
+                       google::protobuf::CEscape(key) + "\"" +
+                       " value: " + text_value + " }",
+                   path, value, std::string(value_field->type_name()) + " value"));
+  std::vector<const FieldDescriptor*> set;
+  scratch->GetReflection()->ListFields(*scratch, &set);
+  if (set.size() != 1 || set[0] != &field ||
+      scratch->GetReflection()->FieldSize(*scratch, &field) != 1) {
+    return InvalidArgumentError("override " + path + ": '" + value +
+                                "' sets more than the field " + path);
+  }
+  message.MergeFrom(*scratch);  // a map merges by key: the new value wins
+  return OkStatus();
+}
+
 }  // namespace
 
 Status ApplyOverride(std::string_view assignment, Message& root) {
@@ -63,6 +118,9 @@ Status ApplyOverride(std::string_view assignment, Message& root) {
                            " has no field '" + names[i] + "'");
     }
     const bool last = i + 1 == names.size();
+    // A map's key is the path's last name: params.step_wait_ms=2.
+    if (field->is_map() && i + 2 == names.size())
+      return SetMapEntry(*message, *field, names[i + 1], value, path);
     if (!last) {
       if (field->cpp_type() != FieldDescriptor::CPPTYPE_MESSAGE ||
           field->is_repeated()) {

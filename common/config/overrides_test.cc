@@ -29,6 +29,40 @@ TEST(OverridesTest, SetsScalarsNestedFieldsEnumsAndLists) {
   EXPECT_EQ(config.name(), "tuned");
 }
 
+TEST(OverridesTest, AMapsEntryIsNamedByItsKey) {
+  config::ExperimentConfig config;
+  auto& params =
+      *config.mutable_environment()->mutable_registered()->mutable_params();
+  params["step_wait_ms"] = 1;
+  params["episode_length"] = 50;
+  ASSERT_TRUE(
+      ApplyOverride("environment.registered.params.step_wait_ms=10", config)
+          .has_value());
+  ASSERT_TRUE(ApplyOverride("environment.registered.params.noise_std=0.5",
+                            config)
+                  .has_value());
+  ASSERT_TRUE(ApplyOverride("environment.registered.options.module=my env.py",
+                            config)
+                  .has_value());
+  const auto& registered = config.environment().registered();
+  EXPECT_EQ(registered.params().at("step_wait_ms"), 10);
+  EXPECT_EQ(registered.params().at("noise_std"), 0.5);
+  EXPECT_EQ(registered.params().at("episode_length"), 50);
+  EXPECT_EQ(registered.options().at("module"), "my env.py");
+  // A bad value, or one that smuggles in another field, changes nothing.
+  EXPECT_FALSE(ApplyOverride("environment.registered.params.noise_std=fast",
+                             config)
+                   .has_value());
+  EXPECT_FALSE(ApplyOverride(
+                   "environment.registered.params.noise_std=1 } seed: 9 "
+                   "params { key: \"x\" value: 2",
+                   config)
+                   .has_value());
+  EXPECT_EQ(registered.params().at("noise_std"), 0.5);
+  EXPECT_FALSE(config.has_seed());
+  EXPECT_EQ(registered.params().size(), 3u);
+}
+
 TEST(OverridesTest, SelectingAnotherOneofBranchReplacesTheFirst) {
   config::ExperimentConfig config;
   ASSERT_TRUE(
