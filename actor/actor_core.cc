@@ -25,7 +25,9 @@ ActorCore::ActorCore(RolloutWorker worker, std::string run_id,
       run_id_(std::move(run_id)),
       actor_id_(actor_id),
       seed_(seed),
-      max_episode_steps_(max_episode_steps) {}
+      max_episode_steps_(max_episode_steps) {
+  worker_.CountStepsIn(&steps_);
+}
 
 Status ActorCore::SetParameters(const ParameterMessage& parameters) {
   if (parameters.run_id != run_id_)

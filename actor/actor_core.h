@@ -8,6 +8,7 @@
 #ifndef REMPS_ACTOR_ACTOR_CORE_H_
 #define REMPS_ACTOR_ACTOR_CORE_H_
 
+#include <atomic>
 #include <memory>
 #include <optional>
 
@@ -30,6 +31,11 @@ class ActorCore {
   Status SetConfiguration(const ConfigurationMessage& configuration);
 
   std::optional<uint64_t> policy_version() const { return policy_version_; }
+  // Steps simulated so far, those of the assignment running included; may be
+  // read from any thread.
+  uint64_t steps_simulated() const {
+    return steps_.load(std::memory_order_relaxed);
+  }
   std::optional<uint64_t> configuration_version() const {
     return configuration_version_;
   }
@@ -54,6 +60,7 @@ class ActorCore {
   int max_episode_steps_;
   uint64_t next_sequence_ = 0;
   std::optional<uint64_t> policy_version_, configuration_version_;
+  std::atomic<uint64_t> steps_{0};
 };
 
 }  // namespace remps

@@ -236,8 +236,14 @@ void ActorRole::UpdateReport(const char* state) {
 }
 
 ProcessReport ActorRole::Report() const {
+  // Read at every report, not at UpdateReport(): the count moves while an
+  // assignment runs, which is what it is for.
+  const uint64_t steps =
+      core_->steps_simulated() + (pool_ ? pool_->steps_simulated() : 0);
   const std::lock_guard lock(report_mutex_);
-  return report_;
+  ProcessReport report = report_;
+  report.steps_simulated = steps;
+  return report;
 }
 
 void ActorRole::PublishReport() { (void)reports_->Publish(Report()); }

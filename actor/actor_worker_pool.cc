@@ -56,6 +56,12 @@ int ActorWorkerPool::busy() const {
   return busy;
 }
 
+uint64_t ActorWorkerPool::steps_simulated() const {
+  uint64_t steps = 0;  // the cores' own counters: no lock needed
+  for (const auto& worker : workers_) steps += worker->core->steps_simulated();
+  return steps;
+}
+
 void ActorWorkerPool::WaitForIdle(std::chrono::milliseconds timeout) {
   std::unique_lock lock(mutex_);
   idle_.wait_for(lock, timeout, [&] {

@@ -53,6 +53,8 @@ class ActorWorkerPool {
 
   int size() const { return static_cast<int>(workers_.size()); }
   int busy() const;
+  // Steps the workers simulated so far, running assignments included.
+  uint64_t steps_simulated() const;
 
   // Returns once a worker is idle, or after `timeout`.
   void WaitForIdle(std::chrono::milliseconds timeout);

@@ -344,6 +344,82 @@ TEST_F(Roles, ALostAssignmentIsHandedToAnotherActor) {
   EXPECT_EQ(stats->transport->live_actors, 2u);  // still heard of
 }
 
+// Slow is not lost: an actor whose simulators keep stepping (its reported
+// step count rises) keeps its assignments however long they take; once it
+// stands still for the assignment timeout they are handed out again.
+TEST_F(Roles, ASlowActorKeepsItsWorkWhileItStepsAndLosesItWhenItStops) {
+  StartConfigurator();
+  // The slow actor, played by the test: it reports and takes its
+  // assignments, but answers none.
+  auto bus = network_.Connect();
+  auto assignments = *bus->SubscribeAssignments();
+  auto reports = *bus->PublishReports();
+  uint64_t steps = 0;
+  std::vector<uint64_t> episodes;  // as assigned to it, in order
+  const auto play = [&](bool stepping) {
+    if (stepping) steps += 5;
+    ASSERT_TRUE(reports
+                    ->Publish({.run_id = kRun,
+                               .role = ProcessReport::Role::kActor,
+                               .process_id = 5,
+                               .steps_simulated = steps})
+                    .has_value());
+    while (auto a = assignments->Take()) {
+      if (a->message && a->message->actor_id == 5) {
+        episodes.insert(episodes.end(), a->message->episode_ids.begin(),
+                        a->message->episode_ids.end());
+      }
+    }
+  };
+  out_ = TransitionBatch(env_->spec().observation_space.dim(),
+                         env_->spec().action_space.dim(), kBudget);
+  const std::vector<double> omega = {8.0};
+  sampler_->Begin(theta_, omega, 0, out_);
+  // 30 s (six assignment timeouts) of stepping without a batch.
+  for (int round = 0; round < 300; ++round) {
+    const auto complete = sampler_->Advance();
+    ASSERT_TRUE(complete.has_value()) << complete.error().message();
+    ASSERT_FALSE(*complete);
+    play(/*stepping=*/true);
+    Round(100ms);
+  }
+  ASSERT_FALSE(episodes.empty());
+  const std::set<uint64_t> distinct(episodes.begin(), episodes.end());
+  EXPECT_EQ(distinct.size(), episodes.size())
+      << "work was handed out again while its actor stepped";
+  // It stands still: within the timeout and a little more, the same episodes
+  // are handed out again (to it: it is the only actor).
+  const size_t while_stepping = episodes.size();
+  for (int round = 0; round < 80; ++round) {
+    ASSERT_TRUE(sampler_->Advance().has_value());
+    play(/*stepping=*/false);
+    Round(100ms);
+  }
+  ASSERT_GT(episodes.size(), while_stepping);
+  EXPECT_TRUE(distinct.count(episodes[while_stepping]))
+      << "episode " << episodes[while_stepping] << " is new, not redone";
+}
+
+// A learner that waits longer than the actors' silence limit (here for an
+// operator's approval) is still heard by them.
+TEST_F(Roles, ActorsHearTheirLearnerThroughAWaitLongerThanTheirLimit) {
+  config::ConfiguratorConfig rules;
+  rules.set_manual_approval(true);
+  StartConfigurator(rules);
+  AddActor(0);
+  out_ = TransitionBatch(env_->spec().observation_space.dim(),
+                         env_->spec().action_space.dim(), kBudget);
+  const std::vector<double> omega = {8.0};
+  sampler_->Begin(theta_, omega, 0, out_);
+  for (int round = 0; round < 90; ++round) {  // 90 s against a 60 s limit
+    ASSERT_TRUE(sampler_->Advance().has_value());
+    Round(1s);
+    ASSERT_FALSE(actors_[0]->StopReason().has_value())
+        << "at " << round << " s: " << *actors_[0]->StopReason();
+  }
+  ASSERT_TRUE(configurator_->awaiting_approval().has_value());
+}
+
 TEST_F(Roles, AnActorThatJoinsLateGetsTheLatestParametersAndWork) {
   StartConfigurator();
   AddActor(0);
@@ -485,8 +561,9 @@ TEST_F(Roles, NoBatchForTheProgressTimeoutEndsTheIteration) {
       0, {8.0}, [](int) {}, 1s);
   ASSERT_FALSE(stats.has_value());
   EXPECT_EQ(stats.error().code(), ErrorCode::kDeadlineExceeded);
-  EXPECT_NE(stats.error().message().find("no batches for 60000 ms"),
-            std::string::npos)
+  EXPECT_NE(
+      stats.error().message().find("no batches and no steps for 60000 ms"),
+      std::string::npos)
       << stats.error().message();
 }
 

@@ -13,6 +13,7 @@
 #ifndef REMPS_COMMON_ROLLOUT_ROLLOUT_H_
 #define REMPS_COMMON_ROLLOUT_ROLLOUT_H_
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -60,6 +61,11 @@ class RolloutWorker {
   ConfMdp& env() { return *env_; }
   Policy& policy() { return *policy_; }
 
+  // From now on every step simulated adds one to `*steps` (nullptr: none),
+  // which another thread may read: an actor's progress within an assignment,
+  // for a learner that must tell a slow simulator from a stuck one.
+  void CountStepsIn(std::atomic<uint64_t>* steps) { steps_ = steps; }
+
   // Simulates one episode with Rng(episode_seed), appending to `batch` until
   // the episode ends or the batch is full (then the last transition is marked
   // kBudgetCut). Precondition: batch dims match and the batch is not full.
@@ -79,6 +85,7 @@ class RolloutWorker {
   std::unique_ptr<ConfMdp> env_;
   std::unique_ptr<Policy> policy_;
   std::vector<double> observation_, next_observation_, action_;
+  std::atomic<uint64_t>* steps_ = nullptr;
 };
 
 }  // namespace remps

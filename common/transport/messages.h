@@ -82,14 +82,14 @@ inline constexpr uint32_t kUnassignedActorId = 0xffffffffu;
 // reason follows; report.iteration is that assignment's iteration).
 inline constexpr char kActorFailurePrefix[] = "failed: ";
 
-// What a process says about itself, periodically (its heartbeat): actors
-// "ready for work at this version" and their rates, the learner its iteration's
-// time split, the configurator its last decision.
 // The most rollout workers one actor process runs (a bound on threads, not a
 // recommendation: a process needs no more workers than its host has
 // simulators to wait on or cores to compute on).
 inline constexpr int kMaxActorWorkers = 4096;
 
+// What a process says about itself, periodically (its heartbeat): actors
+// "ready for work at this version" and their rates, the learner its iteration's
+// time split, the configurator its last decision.
 struct ProcessReport {
   enum class Role { kActor, kLearner, kConfigurator };
   std::string run_id;
@@ -136,6 +136,10 @@ struct ProcessReport {
   // Actor only: its rollout workers, each running one assignment at a time
   // (0 from a process that predates them: read as 1).
   uint32_t workers = 1;
+  // Actor only: steps simulated so far, those of assignments still running
+  // included. It rises while a slow simulator works; it stands still when one
+  // is stuck.
+  uint64_t steps_simulated = 0;
 
   static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 };

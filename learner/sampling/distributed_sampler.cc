@@ -165,8 +165,10 @@ Status DistributedSampler::AwaitActors(Clock::TimePoint now) {
   uint32_t workers = 0;
   for (const auto& [actor, seen] : last_seen_)
     workers += Live(actor, now) ? WorkersOf(actor) : 0;
-  spdlog::info("{} actors with {} rollout workers joined in {:.2f} s", live,
-               workers, Seconds(now - *awaiting_actors_since_));
+  if (live > 0) {
+    spdlog::info("{} actors with {} rollout workers joined in {:.2f} s", live,
+                 workers, Seconds(now - *awaiting_actors_since_));
+  }
   return OkStatus();
 }
 
@@ -185,6 +187,7 @@ Status DistributedSampler::Propose(Clock::TimePoint now) {
 Result<bool> DistributedSampler::AwaitDecision(Clock::TimePoint now) {
   Iteration& it = *it_;
   if (!it.proposed) REMPS_RETURN_IF_ERROR(Propose(now));
+  KeepActorsHearing(now);
   if (now - it.last_waiting_report > options_.waiting_report_period) {
     ProcessReport report =
         WaitingReport("iteration " + std::to_string(it.number) +
@@ -257,14 +260,25 @@ Result<bool> DistributedSampler::CollectPass(Clock::TimePoint now) {
   }
   REMPS_RETURN_IF_ERROR(AssignWork(now));
   if (Complete()) return true;
+  KeepActorsHearing(now);
+  if (now - it.last_waiting_report > options_.waiting_report_period) {
+    // The configurator and the monitor hear the learner during a long
+    // collection too.
+    PublishReport(WaitingReport(
+        "iteration " + std::to_string(it.number) + ": collecting, " +
+        std::to_string(it.ledger.prefix_transitions()) + " of " +
+        std::to_string(it.budget) + " transitions"));
+    it.last_waiting_report = now;
+  }
   if (now - it.last_progress > options_.progress_timeout) {
     const auto failure = AnActorsFailure();
-    return MakeError(
-        ErrorCode::kDeadlineExceeded,
-        "no batches for " + std::to_string(options_.progress_timeout.count()) +
-            " ms in iteration " + std::to_string(it.number) + " (" +
-            std::to_string(last_seen_.size()) + " actors seen)" +
-            (failure ? "; " + *failure : std::string()));
+    return MakeError(ErrorCode::kDeadlineExceeded,
+                     "no batches and no steps for " +
+                         std::to_string(options_.progress_timeout.count()) +
+                         " ms in iteration " + std::to_string(it.number) +
+                         " (" + std::to_string(last_seen_.size()) +
+                         " actors seen)" +
+                         (failure ? "; " + *failure : std::string()));
   }
   return false;
 }
@@ -449,14 +463,17 @@ void DistributedSampler::ReassignLostAssignments(Clock::TimePoint now) {
                                       : report->second.transitions_per_second,
         options_.assignment_timeout);
     if (now - it.sent_at[sequence] <= deadline) continue;
+    // Slow is not lost: an actor whose simulators still step is working
+    // through what it holds (a remote simulator, tens of milliseconds a
+    // step). Its assignments go to others once it stands still.
+    if (Stepping(actor, now)) continue;
     const std::vector<uint64_t> missing =
         it.ledger.WithdrawAssignment(sequence);
     it.redo.insert(it.redo.end(), missing.begin(), missing.end());
     spdlog::warn(
         "assignment {} to actor {} had no answer for {:.1f} s; its {} "
         "episodes go to the others",
-        sequence, actor, std::chrono::duration<double>(deadline).count(),
-        missing.size());
+        sequence, actor, Seconds(now - it.sent_at[sequence]), missing.size());
   }
 }
 
@@ -602,13 +619,46 @@ std::vector<uint32_t> DistributedSampler::TakeReports(Clock::TimePoint now) {
       known->second = delivery->sender;
       last_sequence_.erase(actor);
       contender_of_.erase(actor);
+      steps_of_.erase(actor);
       restarted.push_back(actor);
     }
     participant_of_.emplace(actor, delivery->sender);
     last_seen_[actor] = now;
+    NoteProgress(actor, report.steps_simulated, now);
     actor_report_[actor] = std::move(report);
   }
   return restarted;
+}
+
+void DistributedSampler::NoteProgress(uint32_t actor, uint64_t steps,
+                                      Clock::TimePoint now) {
+  auto known = steps_of_.find(actor);
+  if (known == steps_of_.end()) {
+    steps_of_[actor] = {.steps = steps, .since = now};
+    return;
+  }
+  if (steps == known->second.steps) return;
+  known->second = {.steps = steps, .since = now};
+  // Steps are progress: a slow simulator keeps the iteration alive between
+  // its batches.
+  if (it_ && phase_ == Phase::kCollecting) it_->last_progress = now;
+}
+
+bool DistributedSampler::Stepping(uint32_t actor, Clock::TimePoint now) const {
+  const auto known = steps_of_.find(actor);
+  return known != steps_of_.end() &&
+         now - known->second.since <= options_.assignment_timeout;
+}
+
+void DistributedSampler::KeepActorsHearing(Clock::TimePoint now) {
+  if (last_keepalive_ && now - *last_keepalive_ < options_.keepalive_period)
+    return;
+  last_keepalive_ = now;
+  // Addressed to no actor: every actor of the run hears its learner, and
+  // none takes it for work. Advisory: the next one follows.
+  (void)assignments_->Publish({.run_id = options_.run_id,
+                               .actor_id = kUnassignedActorId,
+                               .sequence_number = next_assignment_sequence_++});
 }
 
 void DistributedSampler::GrantId(const ParticipantId& sender) {

@@ -61,12 +61,19 @@ struct DistributedSamplerOptions {
   // An actor silent for longer is presumed dead; its episodes go to the others.
   // Actors report at least every 200 ms while alive.
   std::chrono::milliseconds actor_timeout{1000};
-  // No batch for longer fails the iteration.
+  // No batch and no step of any actor's simulators for longer fails the
+  // iteration.
   std::chrono::milliseconds progress_timeout{60000};
   // An assignment of a live actor with no answer for this long (or longer,
   // for a slow actor: AssignmentDeadline()) is presumed lost and handed to
-  // the others. Honest assignments of in-process simulators take milliseconds.
+  // the others — unless the actor's simulators stepped within this time too
+  // (ProcessReport::steps_simulated): a slow actor is not a stuck one.
+  // Honest assignments of in-process simulators take milliseconds.
   std::chrono::milliseconds assignment_timeout{5000};
+  // While it waits for the configurator or collects, the learner tells every
+  // actor it is there this often (an assignment addressed to no actor), so
+  // that a long wait is never taken for a learner gone.
+  std::chrono::milliseconds keepalive_period{5000};
   // While waiting for the configurator: how often the learner reports so,
   // and how often it warns in the log.
   std::chrono::milliseconds waiting_report_period{1000};
@@ -165,6 +172,12 @@ class DistributedSampler final : public Sampler {
   bool Live(uint32_t actor, Clock::TimePoint now) const;
   // The rollout workers `actor` reported (1 before its first report).
   uint32_t WorkersOf(uint32_t actor) const;
+  // Records `actor`'s reported step count; a change is progress.
+  void NoteProgress(uint32_t actor, uint64_t steps, Clock::TimePoint now);
+  // Whether `actor`'s simulators stepped within assignment_timeout.
+  bool Stepping(uint32_t actor, Clock::TimePoint now) const;
+  // Publishes a keepalive for the actors if keepalive_period has passed.
+  void KeepActorsHearing(Clock::TimePoint now);
   // Sends `actor` its next assignment; false if no more work is needed now.
   Result<bool> AssignTo(uint32_t actor, Clock::TimePoint now);
   CollectionProgress Progress(Clock::TimePoint now) const;
@@ -191,6 +204,13 @@ class DistributedSampler final : public Sampler {
   ProcessReport last_iteration_report_;  // what ReportIteration published
   std::map<uint32_t, Clock::TimePoint> last_seen_;
   std::map<uint32_t, uint64_t> last_sequence_;
+  // Each actor's last reported step count and when it last changed.
+  struct StepCount {
+    uint64_t steps = 0;
+    Clock::TimePoint since;
+  };
+  std::map<uint32_t, StepCount> steps_of_;
+  std::optional<Clock::TimePoint> last_keepalive_;
   // The participant behind each actor id, from its first report or accepted
   // batch: batches under that id from any other participant are an
   // impersonation — unless the first fell silent, then the newcomer is the

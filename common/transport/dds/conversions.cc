@@ -266,6 +266,7 @@ void ToWire(const ProcessReport& m, wire::ProcessReport& out) {
   out.awaiting_approval(m.awaiting_approval);
   out.omega(m.omega);
   out.workers(m.workers);
+  out.steps_simulated(m.steps_simulated);
 }
 
 ProcessReport FromWire(const wire::ProcessReport& in) {
@@ -307,7 +308,8 @@ ProcessReport FromWire(const wire::ProcessReport& in) {
       .rejected = in.rejected(),
       .awaiting_approval = in.awaiting_approval(),
       .omega = in.omega(),
-      .workers = std::max<uint32_t>(in.workers(), 1)};
+      .workers = std::max<uint32_t>(in.workers(), 1),
+      .steps_simulated = in.steps_simulated()};
 }
 
 }  // namespace remps
