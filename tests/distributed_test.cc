@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -45,14 +46,15 @@ class DistributedTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(root_); }
 
   // Runs `remps run` (in-process when actors == 0) and returns its exit status.
-  int Run(const std::string& name, int actors) {
+  int Run(const std::string& name, int actors, const std::string& extra = "") {
     std::string command = "timeout 120 " + std::string(REMPS_BIN_DIR) +
                           "/remps run " + (root_ / "config.txt").string() +
                           " --out " + (root_ / name).string() + " --actors " +
-                          std::to_string(actors);
+                          std::to_string(actors) + " " + extra;
     if (actors > 0) {
       // A domain no other test holds, different for each run.
-      command += " --domain " + ReserveTestDomainText();
+      last_domain_ = ReserveTestDomainText();
+      command += " --domain " + last_domain_;
     }
     command += " > " + (root_ / (name + ".log")).string() + " 2>&1";
     return std::system(command.c_str());
@@ -74,7 +76,27 @@ class DistributedTest : public ::testing::Test {
   }
 
   std::filesystem::path root_;
+  std::string last_domain_;  // of the last distributed run
 };
+
+// The files a run on `domain` may leave in /dev/shm: Fast DDS's ports of the
+// domain, remps's participant-id claims.
+std::vector<std::string> DomainFilesInShm(int domain) {
+  std::vector<std::string> left;
+  const int first = 7400 + 250 * domain, last = first + 249;
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
+    const std::string name = entry.path().filename().string();
+    int port = 0;
+    if ((std::sscanf(name.c_str(), "fastrtps_port%d", &port) == 1 ||
+         std::sscanf(name.c_str(), "sem.fastrtps_port%d", &port) == 1) &&
+        port >= first && port <= last) {
+      left.push_back(name);
+    }
+    if (name.starts_with("remps_participant_" + std::to_string(domain) + "_"))
+      left.push_back(name);
+  }
+  return left;
+}
 
 TEST_F(DistributedTest, OneAndThreeActorsReproduceTheInProcessRunExactly) {
   ASSERT_EQ(Run("in-process", 0), 0);
@@ -88,6 +110,41 @@ TEST_F(DistributedTest, OneAndThreeActorsReproduceTheInProcessRunExactly) {
   const auto history = ReadCsv(root_ / "three-actors" / "configurations.csv");
   ASSERT_EQ(history.size(), 5u);
   EXPECT_EQ(history[1][1], "applied");
+}
+
+// The suite's one case at scale: 256 rollout workers in 4 actor processes,
+// stepping an environment that waits 1 ms a step, reproduce the in-process run
+// — whose steps do not wait: waiting never changes what is simulated — with
+// no process failing and none of the run's files left in /dev/shm. The sweep
+// over N is deploy/bench/scale.sh.
+TEST_F(DistributedTest, TwoHundredFiftySixWaitingWorkersReproduceTheInProcessRun) {
+  std::ofstream(root_ / "config.txt") << R"(
+    name: "latency-256"
+    environment { registered { name: "latency" } }
+    policy { linear_softmax {} }
+    algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATE_KERNEL } }
+    transitions_per_iteration: 51200
+    iterations: 2
+    seed: 3
+  )";
+  ASSERT_EQ(Run("in-process", 0,
+                "--set environment.registered.params.step_wait_ms=0"),
+            0);
+  ASSERT_EQ(Run("workers", 4,
+                "--workers-per-actor 64 "
+                "--set environment.registered.params.step_wait_ms=1"),
+            0)
+      << Read(root_ / "workers.log");
+  const std::string log = Read(root_ / "workers.log");
+  EXPECT_NE(log.find("4 actors with 256 rollout workers joined"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("before the run ended"), std::string::npos) << log;
+  const auto reference = Metrics("in-process");
+  ASSERT_EQ(reference.size(), 3u);  // header + 2 iterations
+  EXPECT_EQ(Metrics("workers"), reference);
+  EXPECT_EQ(DomainFilesInShm(std::stoi(last_domain_)),
+            std::vector<std::string>{});
 }
 
 TEST_F(DistributedTest, AnEpisodeBudgetIsReproducedByTwoActors) {

@@ -88,7 +88,7 @@ TEST(EnvironmentRegistryTest, AnUnknownNameListsTheRegisteredOnes) {
   const auto made = MakeEnvironment(Registered("mountain_car"));
   ASSERT_FALSE(made);
   EXPECT_THAT(made.error().message(),
-              HasSubstr("registered: 'cartpole', 'chain', 'python', 'queue'"));
+              HasSubstr("registered: 'cartpole', 'chain', 'latency', 'python', 'queue'"));
 }
 
 TEST(EnvironmentRegistryTest, ARegisteredEnvironmentIsMadeAndConfigured) {

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "common/base/clock.h"
 #include "deploy/cli/human_number.h"
@@ -104,40 +106,83 @@ std::string MonitorView::RenderLearner(
       l.rejected_batches, ThroughputVerdict(split));
 }
 
+std::string MonitorView::RenderActorRow(
+    uint32_t id, const Seen& seen, Clock::time_point now,
+    std::chrono::milliseconds stale_after) const {
+  const ProcessReport& a = seen.report;
+  const double e2e = EndToEndRate(seen);
+  std::string row = fmt::format(
+      "{:>6} {:>12} {:>12} {:>10} {:>18} {:>9} {:>5.0f}%  {:.1f} s ago{}\n", id,
+      Human(a.transitions_per_second),
+      std::isnan(e2e) ? std::string("?") : Human(e2e), a.episodes,
+      fmt::format("{} {}", a.policy_version, PolicyLag(a, now)),
+      a.configuration_version, 100 * a.idle_share, Seconds(now - seen.at),
+      now - seen.at > stale_after ? " (SILENT)" : "");
+  // An actor whose last assignment failed says why (until one succeeds).
+  if (a.message.starts_with(kActorFailurePrefix))
+    row += fmt::format("{:>6} {}\n", "", a.message);
+  return row;
+}
+
+std::string MonitorView::RenderActorSummary(
+    Clock::time_point now, std::chrono::milliseconds stale_after) const {
+  size_t live = 0, silent = 0, failing = 0, simulating = 0;
+  uint64_t workers = 0;
+  std::vector<double> rates;
+  for (const auto& [id, seen] : actors_) {
+    const ProcessReport& a = seen.report;
+    const bool quiet = now - seen.at > stale_after;
+    silent += quiet;
+    live += !quiet;
+    failing += a.message.starts_with(kActorFailurePrefix);
+    simulating += !quiet && a.message == "simulating";
+    workers += std::max<uint32_t>(a.workers, 1);
+    rates.push_back(a.transitions_per_second);
+  }
+  std::sort(rates.begin(), rates.end());
+  const auto at = [&](double q) {
+    return Human(rates[static_cast<size_t>(q * (rates.size() - 1))]);
+  };
+  return fmt::format(
+      "actors        {} ({} rollout workers): {} live ({} simulating), {} "
+      "silent, {} failing\n"
+      "  busy rate/s: slowest {}, median {}, fastest {}; the {} slowest and "
+      "the {} fastest:\n",
+      actors_.size(), workers, live, simulating, silent, failing, at(0),
+      at(0.5), at(1), kExtremeActorsShown, kExtremeActorsShown);
+}
+
 std::string MonitorView::Render(Clock::time_point now,
                                 std::chrono::milliseconds stale_after) const {
-  const auto age = [&](const Seen& s) {
-    const double seconds = Seconds(now - s.at);
-    return fmt::format("{:.1f} s ago{}", seconds,
-                       now - s.at > stale_after ? " (SILENT)" : "");
-  };
   std::string out = fmt::format("run {}\n", run_id_.empty() ? "?" : run_id_);
   out += RenderLearner(now, stale_after);
   if (configurator_) {
     const ProcessReport& c = configurator_->report;
-    out += fmt::format("configurator  version {}  {}  seen {}\n",
-                       c.configuration_version, c.message, age(*configurator_));
+    out += fmt::format(
+        "configurator  version {}  {}  seen {:.1f} s ago{}\n",
+        c.configuration_version, c.message, Seconds(now - configurator_->at),
+        now - configurator_->at > stale_after ? " (SILENT)" : "");
   } else {
     out += "configurator  not heard of\n";
+  }
+  if (actors_.empty()) return out + "  no actor heard of\n";
+  // Every actor, or the slowest and the fastest of many, slowest first.
+  std::vector<std::pair<uint32_t, const Seen*>> shown;
+  for (const auto& [id, seen] : actors_) shown.emplace_back(id, &seen);
+  if (actors_.size() > kActorRowsShown) {
+    out += RenderActorSummary(now, stale_after);
+    std::stable_sort(shown.begin(), shown.end(), [](auto& a, auto& b) {
+      return a.second->report.transitions_per_second <
+             b.second->report.transitions_per_second;
+    });
+    shown.erase(shown.begin() + kExtremeActorsShown,
+                shown.end() - kExtremeActorsShown);
   }
   out += fmt::format("{:>6} {:>12} {:>12} {:>10} {:>18} {:>9} {:>6}  {}\n",
                      "actor", "busy rate/s", "end to end/s", "episodes",
                      "policy v (lag)", "config v", "idle", "last seen");
-  for (const auto& [id, seen] : actors_) {
-    const ProcessReport& a = seen.report;
-    const double e2e = EndToEndRate(seen);
-    out +=
-        fmt::format("{:>6} {:>12} {:>12} {:>10} {:>18} {:>9} {:>5.0f}%  {}\n",
-                    id, Human(a.transitions_per_second),
-                    std::isnan(e2e) ? std::string("?") : Human(e2e), a.episodes,
-                    fmt::format("{} {}", a.policy_version, PolicyLag(a, now)),
-                    a.configuration_version, 100 * a.idle_share, age(seen));
-    // An actor whose last assignment failed says why (until one succeeds).
-    if (a.message.starts_with(kActorFailurePrefix)) {
-      out += fmt::format("{:>6} {}\n", "", a.message);
-    }
-  }
-  if (actors_.empty()) out += "  no actor heard of\n";
+  for (const auto& [id, seen] : shown)
+    out += RenderActorRow(id, *seen, now, stale_after);
   return out;
 }
 

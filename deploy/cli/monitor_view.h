@@ -7,8 +7,11 @@
 // publication) and the share of wall time each stage takes, the ingest rate
 // and the run's end-to-end rate, live actors, stale and rejected batches, and
 // a verdict on what bounds throughput (throughput_verdict.h); for the
-// configurator its last decision. Transport-free: the command feeds it what it
-// reads from the report topic.
+// configurator its last decision. A run of more than kActorRowsShown actors
+// gets a summary instead of one row each — counts by state, rollout workers,
+// the spread of busy rates — and the rows of its slowest and fastest actors,
+// so that the frame stays one screen at 256 actors. Transport-free: the command
+// feeds it what it reads from the report topic.
 
 #ifndef REMPS_DEPLOY_CLI_MONITOR_VIEW_H_
 #define REMPS_DEPLOY_CLI_MONITOR_VIEW_H_
@@ -52,6 +55,11 @@ class MonitorView {
                      std::chrono::milliseconds stale_after =
                          std::chrono::milliseconds(2000)) const;
 
+  // Above this many actors the table shows a summary and the extremes.
+  static constexpr size_t kActorRowsShown = 16;
+  // The slowest and the fastest actors shown then, each.
+  static constexpr size_t kExtremeActorsShown = 4;
+
  private:
   struct Seen {
     ProcessReport report;
@@ -73,6 +81,12 @@ class MonitorView {
                         Clock::time_point now) const;
   std::string RenderLearner(Clock::time_point now,
                             std::chrono::milliseconds stale_after) const;
+  std::string RenderActorRow(uint32_t id, const Seen& seen,
+                             Clock::time_point now,
+                             std::chrono::milliseconds stale_after) const;
+  // Counts by state and the spread of rates, for a run of many actors.
+  std::string RenderActorSummary(Clock::time_point now,
+                                 std::chrono::milliseconds stale_after) const;
 
   std::string run_id_;
   std::optional<Seen> learner_, configurator_;

@@ -1,8 +1,10 @@
 #include "deploy/cli/monitor_view.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -66,6 +68,33 @@ TEST(MonitorViewTest, ShowsEveryProcessWithItsStats) {
   EXPECT_NE(text.find("9.50 M"), std::string::npos) << text;
   EXPECT_NE(text.find("25%"), std::string::npos) << text;
   EXPECT_EQ(text.find("SILENT"), std::string::npos) << text;
+}
+
+TEST(MonitorViewTest, ManyActorsGetASummaryAndTheirSlowestAndFastestRows) {
+  MonitorView view;
+  const auto t0 = MonitorView::Clock::now();
+  for (uint32_t id = 0; id < 256; ++id) {
+    ProcessReport actor = Actor(id, 1000.0 * (id + 1));
+    actor.workers = 4;
+    actor.message =
+        id < 3 ? std::string(kActorFailurePrefix) + "boom" : "simulating";
+    // Actors 250 and up were last heard 5 s ago.
+    view.Update(actor, id >= 250 ? t0 - 5s : t0);
+  }
+  const std::string text = view.Render(t0 + 100ms);
+  EXPECT_NE(text.find("actors        256 (1024 rollout workers): 250 live "
+                      "(247 simulating), 6 silent, 3 failing"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("slowest 1.0 k, median"), std::string::npos) << text;
+  EXPECT_NE(text.find("fastest 256.0 k"), std::string::npos) << text;
+  // Rows: the 4 slowest (0–3) and the 4 fastest (252–255), no others.
+  const auto row_of = [&](uint32_t id) {
+    return text.find(fmt::format("\n{:>6} ", id)) != std::string::npos;
+  };
+  for (uint32_t id : {0u, 3u, 252u, 255u}) EXPECT_TRUE(row_of(id)) << id;
+  for (uint32_t id : {4u, 100u, 251u}) EXPECT_FALSE(row_of(id)) << id;
+  EXPECT_LT(std::count(text.begin(), text.end(), '\n'), 25) << text;
 }
 
 TEST(MonitorViewTest, AnActorWhoseWorkFailedSaysWhyUnderItsRow) {
