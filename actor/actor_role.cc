@@ -89,6 +89,10 @@ Status ActorRole::Run(const std::function<bool()>& stop) {
     // worker that finishes.
     if (pool_ && !pending_.empty() && pool_->busy() == pool_->size()) {
       pool_->WaitForIdle(50ms);
+    } else if (!pending_.empty() && !core_->Ready(pending_.front())) {
+      // Work that waits for its iteration's parameters or configuration,
+      // which come on other topics: look again soon.
+      parameters_->WaitForData(5ms);
     } else if (!ran) {
       assignments_->WaitForData(50ms);
     }

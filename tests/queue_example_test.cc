@@ -62,10 +62,14 @@ TEST_F(QueueExampleTest, RunsThroughEveryCommandByItsRegisteredName) {
             " --transitions 6000 --actors 2 --omega-range 0.2:1.5"));
   ASSERT_EQ(collect_status, 0) << collected;
 
+  // Ten epochs: after three the model is so rough that REMPS's first
+  // projection throws θ to 10^3–10^4, and whether the run then fails depends
+  // on the CPU's rounding (it does on a Zen 4 build). This test is about the
+  // commands, not about a model that rough.
   const std::string model = (root_ / "model.pb").string();
   const auto [fitted, fit_status] =
       Capture(Remps("fit " + (root_ / "data").string() + " --out " + model +
-                    " --hidden 8 --epochs 3"));
+                    " --hidden 8 --epochs 10"));
   ASSERT_EQ(fit_status, 0) << fitted;
   const auto [scored, evaluate_status] =
       Capture(Remps("evaluate " + model + " " + (root_ / "data").string()));
