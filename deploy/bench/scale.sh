@@ -8,9 +8,10 @@
 #
 # Sections (default: all; about 15 minutes at STEP_MS=1):
 #   workers    N rollout workers in min(N, 8) actor processes, N = WORKERS_N
-#              (default "1 16 64 128 256 512"): join time, collection rate against the
-#              ideal N × (one worker's rate), learner CPU per iteration, each actor
-#              process's resident and shared memory, open files and mapped port files.
+#              (default "1 16 64 128 256 512"), PER_WORKER transitions each per
+#              iteration (default 1000): join time, collection rate against the ideal
+#              N × (one worker's rate), each actor process's resident and shared
+#              memory, open files and mapped port files.
 #   processes  N actor processes of one worker, N = PROCESSES_N (default
 #              "1 16 32 64 96 110"): the same figures, and where joining stops (a run
 #              whose actors do not all join within 90 s is reported as failed).
@@ -38,8 +39,17 @@ column_mean() {  # FILE NAME FIRST_ROW: mean of column NAME over data rows FIRST
     END { if (n) printf "%.6f", s / n; else print "nan" }' "$1"
 }
 rows() { if [ -f "$1" ]; then wc -l < "$1"; else echo 0; fi; }
-kib() { awk -v key="$2:" '$1 == key { print $2 }' "/proc/$1/status" 2> /dev/null || echo 0; }
-cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat" 2> /dev/null || echo 0; }
+# A number always, for a process that may have just exited.
+kib() {
+  local v
+  v=$(awk -v key="$2:" '$1 == key { print $2 }' "/proc/$1/status" 2> /dev/null || true)
+  echo "${v:-0}"
+}
+cpu_ticks() {
+  local v
+  v=$(awk '{ print $14 + $15 }' "/proc/$1/stat" 2> /dev/null || true)
+  echo "${v:-0}"
+}
 pids_of() { awk -v role="$2" '$1 == role { print $NF }' "$1/processes.txt"; }
 # The mean over the actor processes of RUN_DIR of: resident KiB, shared KiB, open
 # files, mapped Fast DDS port files.
@@ -115,7 +125,7 @@ if want workers; then
   single=""
   for n in ${WORKERS_N:-1 16 64 128 256 512}; do
     p=$((n < 8 ? n : 8))
-    transitions=$((n * 1000 > 4000 ? n * 1000 : 4000))
+    transitions=$((n * ${PER_WORKER:-1000}))
     run "workers-$n" $p $((n / p)) $transitions || continue
     [ -n "$single" ] || single=$(cat "$out/workers-$n.rate")
     printf '%-22s ideal %.0f/s, efficiency %.1f%%\n' "" "$(echo "$single * $n" | bc -l)" \

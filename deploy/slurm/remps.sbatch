@@ -6,7 +6,11 @@
 # task 0's node (--peers), since Fast DDS 2.9 cannot secure a discovery server.
 #
 #   sbatch --ntasks=K+1 [--nodes=...] remps.sbatch CONFIG RUN_DIR [--security DIR]
-#          [--domain D] [--discovery-port P]
+#          [--domain D] [--discovery-port P] [--workers-per-actor W]
+#
+# Each actor task runs W rollout workers (threads; default 1): give a node one task
+# with W = its cores (--ntasks-per-node=1) rather than one task per core, since Fast
+# DDS scales in participants per node far worse than in threads.
 #
 # K actors (ids 0..K-1, from the task ranks). RUN_DIR (on a file system every node
 # sees) gets what `remps run` leaves: metrics.csv, status.csv, actors.csv, the
@@ -19,20 +23,23 @@
 set -euo pipefail
 fail() { echo "remps.sbatch: $*" >&2; exit 2; }
 
-[ $# -ge 2 ] || fail "usage: sbatch --ntasks=K+1 remps.sbatch CONFIG RUN_DIR [--security DIR] [--domain D] [--discovery-port P]"
+[ $# -ge 2 ] || fail "usage: sbatch --ntasks=K+1 remps.sbatch CONFIG RUN_DIR [--security DIR] [--domain D] [--discovery-port P] [--workers-per-actor W]"
 [ -n "${SLURM_JOB_ID:-}" ] || fail "run me with sbatch (no SLURM_JOB_ID)"
 config=$(realpath "$1") run_dir=$(realpath -m "$2")
 shift 2
-security="" domain=$((20 + SLURM_JOB_ID % 200)) discovery_port=11811
+security="" domain=$((20 + SLURM_JOB_ID % 200)) discovery_port=11811 workers=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --security) [ $# -ge 2 ] || fail "--security needs a directory"; security=$(realpath "$2"); shift 2 ;;
     --domain) [ $# -ge 2 ] || fail "--domain needs a number"; domain=$2; shift 2 ;;
     --discovery-port) [ $# -ge 2 ] || fail "--discovery-port needs a number"; discovery_port=$2; shift 2 ;;
+    --workers-per-actor) [ $# -ge 2 ] || fail "--workers-per-actor needs a number"; workers=$2; shift 2 ;;
     *) fail "unknown argument '$1'" ;;
   esac
 done
 [ -f "$config" ] || fail "config '$config' does not exist"
+[[ "$workers" =~ ^[0-9]+$ ]] && [ "$workers" -ge 1 ] && [ "$workers" -le 4096 ] ||
+  fail "--workers-per-actor must be in [1, 4096], got '$workers'"
 [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || fail "--domain must be in [0, 232], got '$domain'"
 [ -z "$security" ] || [ -f "$security/identity_ca.pem" ] ||
   fail "'$security' holds no security material (remps security init makes it)"
@@ -81,7 +88,7 @@ fi
 } > "$run_dir/slurm-head.sh"
 cat > "$run_dir/slurm-tasks.conf" <<TASKS
 0 bash $run_dir/slurm-head.sh
-1-$actors $bin/remps-actor $common --actor-id %o
+1-$actors $bin/remps-actor $common --actor-id %o --workers $workers
 TASKS
 echo "remps.sbatch: run $run_id on domain $domain, $actors actors, head $head ($address)$([ -n "$security" ] && echo ', secured') -> $run_dir"
 srun --kill-on-bad-exit=0 --output="$run_dir/logs/task-%t.log" --multi-prog "$run_dir/slurm-tasks.conf"
