@@ -59,8 +59,13 @@ TEST(ActorFaultTest, KilledActorsEpisodesAreRedoneAndTheRunIsUnchanged) {
             0);
 
   const std::string domain = ReserveTestDomainText();
-  const pid_t launcher = LaunchRun(remps, config, root / "faulty", 3, domain);
-  // Once the first iteration is in metrics.csv, kill actor 1 without warning.
+  const auto log = root / "faulty.log";
+  const pid_t launcher = StartLogged(
+      {remps, "run", config.string(), "--out", (root / "faulty").string(),
+       "--actors", "3", "--domain", domain},
+      log);
+  // Once the first iteration is in metrics.csv, kill actor 0 without
+  // warning, and actor 1 once the launcher has said so.
   ASSERT_TRUE(WaitFor(
       [&] {
         return Rows(root / "faulty" / "metrics.csv") >= 2 &&
@@ -68,10 +73,24 @@ TEST(ActorFaultTest, KilledActorsEpisodesAreRedoneAndTheRunIsUnchanged) {
       },
       120s))
       << "the run did not reach its first iteration";
-  ASSERT_EQ(kill(Processes(root / "faulty")["actor 1"], SIGKILL), 0);
+  auto processes = Processes(root / "faulty");
+  const pid_t first = processes["actor 0"], second = processes["actor 1"];
+  const std::string first_named = "remps-actor 0 (pid " +
+                                  std::to_string(first) +
+                                  ") was killed by signal 9",
+                    second_named = "remps-actor 1 (pid " +
+                                   std::to_string(second) +
+                                   ") was killed by signal 9";
+  ASSERT_EQ(kill(first, SIGKILL), 0);
+  ASSERT_TRUE(WaitFor(
+      [&] { return Read(log).find(first_named) != std::string::npos; }, 30s))
+      << Read(log);
+  ASSERT_EQ(kill(second, SIGKILL), 0);
   const int status = WaitForExit(launcher, 120s);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
+  // Each dead actor named by its own id, not by its place among the living.
+  EXPECT_NE(Read(log).find(second_named), std::string::npos) << Read(log);
   EXPECT_EQ(MetricsWithoutTimes(root / "faulty" / "metrics.csv"),
             MetricsWithoutTimes(root / "reference" / "metrics.csv"));
   RemoveOrphanedSegments(before);

@@ -17,6 +17,10 @@
 #              whose actors do not all join within 90 s is reported as failed).
 #   idle       the learner's CPU while N actor processes wait for work (the learner
 #              waits for an operator's approval), N = IDLE_N (default "8 32 64").
+#   faults     256 workers in 32 processes of 8: kill -9 of 3 processes (26 workers,
+#              10%) in the middle of an iteration, and the learner killed -9 after
+#              its second iteration and the run resumed with every process started
+#              at once; each run's metrics against the in-process run's.
 # REMPS: another build's remps binary.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -165,4 +169,67 @@ if want idle; then
     wait $launcher 2> /dev/null || true
     remove_orphans
   done
+fi
+
+# metrics.csv of RUN_DIR without its timing columns (names with "_s").
+untimed() {
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = ($i !~ /_s$/) }
+           { line = ""; for (i = 1; i <= NF; i++) if (keep[i]) line = line $i ","; print line }' \
+    "$1/metrics.csv"
+}
+
+if want faults; then
+  echo "== faults at 256 workers (32 processes of 8), step ${step_ms} ms"
+  transitions=128000 iterations=4
+  overrides=(--set iterations=$iterations --set transitions_per_iteration=$transitions)
+  "$remps" run "$config" --actors 0 --out "$out/faults-reference" "${overrides[@]}" \
+    --set environment.registered.params.step_wait_ms=0 > "$out/faults-reference.log" 2>&1
+  domain=$(((domain + 1 - 100) % 60 + 100))
+  dir="$out/faults-kill"
+  timeout 300 "$remps" run "$config" --actors 32 --workers-per-actor 8 --domain $domain \
+    --out "$dir" "${overrides[@]}" \
+    --set "environment.registered.params.step_wait_ms=$step_ms" > "$dir.log" 2>&1 &
+  launcher=$!
+  for _ in $(seq 1200); do  # bounded: 120 s for the first iteration
+    [ "$(rows "$dir/metrics.csv")" -ge 2 ] && break
+    sleep 0.1
+  done
+  sleep 0.3  # into the second iteration's collection
+  victims=$(pids_of "$dir" actor | sed -n 1,3p)
+  kill -9 $victims
+  killed_at=$(date +%s.%N)
+  rc=0
+  wait $launcher || rc=$?
+  remove_orphans
+  same=no
+  [ "$(untimed "$dir")" = "$(untimed "$out/faults-reference")" ] && same=yes
+  printf 'kill -9 of 3 of 32 actor processes: exit %d, same metrics as in-process: %s, %s\n' \
+    $rc $same "$(grep -c 'silent for' "$dir.log" || true) silent-actor redos logged"
+  printf '  iteration of the kill: %.2f s (the others %s s)\n' \
+    "$(awk -F, 'NR == 3 { print $NF }' "$dir/metrics.csv")" \
+    "$(awk -F, 'NR > 1 && NR != 3 { printf "%.2f ", $NF }' "$dir/metrics.csv")"
+
+  domain=$(((domain + 1 - 100) % 60 + 100))
+  dir="$out/faults-resume"
+  timeout 300 "$remps" run "$config" --actors 32 --workers-per-actor 8 --domain $domain \
+    --out "$dir" "${overrides[@]}" \
+    --set "environment.registered.params.step_wait_ms=$step_ms" > "$dir.log" 2>&1 &
+  launcher=$!
+  for _ in $(seq 1200); do
+    [ "$(rows "$dir/metrics.csv")" -ge 3 ] && break
+    sleep 0.1
+  done
+  kill -9 "$(pids_of "$dir" learner)"
+  wait $launcher || true
+  remove_orphans
+  start=$(date +%s.%N)
+  rc=0
+  timeout 300 "$remps" run "$config" --resume "$dir" --actors 32 --workers-per-actor 8 \
+    --domain $domain "${overrides[@]}" \
+    --set "environment.registered.params.step_wait_ms=$step_ms" > "$dir-resumed.log" 2>&1 || rc=$?
+  remove_orphans
+  same=no
+  [ "$(untimed "$dir")" = "$(untimed "$out/faults-reference")" ] && same=yes
+  printf 'learner killed after iteration 2, resumed with 32 processes started at once: exit %d, %s, same metrics as in-process: %s\n' \
+    $rc "$(grep -o 'joined in [0-9.]* s' "$dir-resumed.log" || echo 'no join line')" $same
 fi

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <thread>
 #include <vector>
 
@@ -64,8 +65,9 @@ namespace {
 // The processes of one run on this machine.
 struct Processes {
   pid_t configurator = 0, learner = 0;
-  pid_t monitor = 0;  // the metrics exporter, with --prometheus
-  std::vector<pid_t> actors;
+  pid_t monitor = 0;               // the metrics exporter, with --prometheus
+  std::vector<pid_t> actors;       // the live ones
+  std::map<pid_t, int> actor_ids;  // every actor started: its --actor-id
 
   std::vector<pid_t> helpers() const {
     std::vector<pid_t> all;
@@ -182,6 +184,7 @@ Processes StartProcesses(const LaunchOptions& options,
     p.actors.push_back(Spawn(
         with("remps-actor", {"--actor-id", std::to_string(a), "--workers",
                              std::to_string(options.workers_per_actor)})));
+    p.actor_ids[p.actors.back()] = a;
   }
   std::vector<std::string> learner_flags = {
       "--run-dir", options.run_dir.string(), "--min-actors",
@@ -221,10 +224,9 @@ std::string RoleOf(const Processes& p, pid_t pid) {
     return "remps-configurator (pid " + std::to_string(pid) + ")";
   if (pid == p.monitor)
     return "remps monitor (pid " + std::to_string(pid) + ")";
-  for (size_t a = 0; a < p.actors.size(); ++a) {
-    if (p.actors[a] == pid)
-      return "remps-actor " + std::to_string(a) + " (pid " +
-             std::to_string(pid) + ")";
+  if (const auto id = p.actor_ids.find(pid); id != p.actor_ids.end()) {
+    return "remps-actor " + std::to_string(id->second) + " (pid " +
+           std::to_string(pid) + ")";
   }
   return "pid " + std::to_string(pid);
 }

@@ -565,10 +565,17 @@ Result<bool> DistributedSampler::AssignTo(uint32_t actor,
   Iteration& it = *it_;
   while (!it.redo.empty() && it.ledger.received(it.redo.front()))
     it.redo.pop_front();  // came back late from its first actor after all
-  // Episodes of silent actors first, in full; then new ones as needed.
-  size_t episodes = it.redo.empty()
-                        ? NextAssignmentEpisodes(Progress(now), it.sizing)
-                        : std::min(it.redo.size(), it.sizing.max_episodes);
+  // Episodes of silent actors first, spread over the live workers (a dead
+  // actor's share handed to one worker would be the iteration's tail); then
+  // new ones as needed.
+  size_t episodes = 0;
+  if (it.redo.empty()) {
+    episodes = NextAssignmentEpisodes(Progress(now), it.sizing);
+  } else {
+    const size_t workers = std::max<size_t>(Progress(now).live_workers, 1);
+    episodes = std::min({it.redo.size(), it.sizing.max_episodes,
+                         (it.redo.size() + workers - 1) / workers});
+  }
   if (it.redo.empty() && options_.max_episodes != 0) {
     episodes =
         std::min<size_t>(episodes, options_.max_episodes - it.next_episode);
