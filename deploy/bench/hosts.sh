@@ -26,6 +26,7 @@ per_worker=${PER_WORKER:-1000}
 command -v fast-discovery-server > /dev/null || { echo "needs fast-discovery-server (fastdds-tools)" >&2; exit 2; }
 rm -rf "$out"
 mkdir -p "$out"
+touch "$out/.start"
 
 prefix="rh$(($$ % 10000))"
 subnet="10.214.$(($$ % 250))"
@@ -38,8 +39,16 @@ cleanup() {
     kill -9 "$pid" 2> /dev/null || true
   done
   for ns in "${namespaces[@]}"; do ip netns del "$ns" 2> /dev/null || true; done
+  # What a process stopped by SIGKILL (or the discovery server's own shared-memory
+  # transport) left in /dev/shm since the start, and nobody maps.
+  local mapped
+  mapped=$(cat /proc/[0-9]*/maps 2> /dev/null | grep -o '/dev/shm/[^ ]*' | sort -u || true)
+  find /dev/shm -maxdepth 1 -newer "$out/.start" \( -name 'fastrtps_*' -o -name 'sem.fastrtps_*' \
+    -o -name 'fast_datasharing_*' -o -name 'remps_participant_*' \) |
+    while read -r f; do grep -qxF "$f" <<< "$mapped" || rm -f "$f"; done
 }
 trap cleanup EXIT
+trap 'exit 130' INT TERM  # through the EXIT trap
 add_ns() { ip netns add "$1" && namespaces+=("$1") && ip -n "$1" link set lo up; }
 
 # The switch, then the head (host 0) and the actor hosts, one veth each.
