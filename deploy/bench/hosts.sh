@@ -32,12 +32,17 @@ prefix="rh$(($$ % 10000))"
 subnet="10.214.$(($$ % 250))"
 namespaces=()
 pids=()
-cleanup() {
+# SIGTERM to every process started, 10 s each to exit, then SIGKILL.
+stop_processes() {
   for pid in "${pids[@]}"; do kill "$pid" 2> /dev/null || true; done
   for pid in "${pids[@]}"; do
     for _ in $(seq 100); do kill -0 "$pid" 2> /dev/null || break; sleep 0.1; done
     kill -9 "$pid" 2> /dev/null || true
   done
+  pids=()
+}
+cleanup() {
+  stop_processes
   for ns in "${namespaces[@]}"; do ip netns del "$ns" 2> /dev/null || true; done
   # What a process stopped by SIGKILL (or the discovery server's own shared-memory
   # transport) left in /dev/shm since the start, and nobody maps.
@@ -147,7 +152,7 @@ one_mode() {
   done
   local status=0
   wait "$learner" || status=$?
-  cleanup_mode
+  stop_processes
   local join same=no
   join=$(grep -o 'joined in [0-9.]* s' "$dir/logs/learner.log" || echo "no join line")
   [ -f "$dir/run/metrics.csv" ] &&
@@ -166,15 +171,6 @@ one_mode() {
     "$(echo "100 * $rate / ($hosts * $workers * $single)" | bc -l)" $((hosts * workers)) "$single" \
     "$(echo "($cpu1 - $cpu0) / $(getconf CLK_TCK) / 2" | bc -l)" \
     $((n > 0 ? rss / n : 0)) $((n > 0 ? fds / n : 0)) "$same"
-}
-
-cleanup_mode() {
-  for pid in "${pids[@]}"; do kill "$pid" 2> /dev/null || true; done
-  for pid in "${pids[@]}"; do
-    for _ in $(seq 100); do kill -0 "$pid" 2> /dev/null || break; sleep 0.1; done
-    kill -9 "$pid" 2> /dev/null || true
-  done
-  pids=()
 }
 
 for mode in "${modes[@]}"; do one_mode "$mode"; done
