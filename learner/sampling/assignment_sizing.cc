@@ -34,16 +34,10 @@ size_t NextAssignmentEpisodes(const CollectionProgress& p,
   if (missing <= 0) return 0;
   const double full =
       std::max(1.0, std::floor(sizing.target_transitions / length));
-  // A worker's fair share of what has not come back yet — assigned or not —
-  // so that work handed out all at once (slow simulators, or an iteration's
-  // last episodes) is split evenly instead of halving with every assignment.
-  const double unreceived =
-      missing / length + static_cast<double>(p.pending_episodes);
   const double share =
-      std::ceil(unreceived / std::max<size_t>(p.live_workers, 1));
-  const double episodes =
-      std::clamp(std::min({full, share, std::ceil(missing / length)}), 1.0,
-                 static_cast<double>(sizing.max_episodes));
+      std::ceil(missing / length / std::max<size_t>(p.live_workers, 1));
+  const double episodes = std::clamp(std::min(full, share), 1.0,
+                                     static_cast<double>(sizing.max_episodes));
   return static_cast<size_t>(episodes);
 }
 

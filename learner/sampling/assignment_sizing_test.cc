@@ -59,19 +59,6 @@ TEST(AssignmentSizingTest, TheLastEpisodesAreSpreadOverTheActors) {
   EXPECT_EQ(NextAssignmentEpisodes(p, {.target_transitions = 2000}), 25u);
 }
 
-TEST(AssignmentSizingTest, WorkHandedOutAtOnceIsSplitEvenly) {
-  // 1800 transitions of 50-step episodes over 2 workers: 18 and 18, not 18
-  // and then half of what is left.
-  CollectionProgress p{
-      .budget = 1800, .prior_episode_length = 50, .live_workers = 2};
-  const AssignmentSizing sizing{.target_transitions = 8000};
-  EXPECT_EQ(NextAssignmentEpisodes(p, sizing), 18u);
-  p.pending_episodes = 18;
-  EXPECT_EQ(NextAssignmentEpisodes(p, sizing), 18u);
-  p.pending_episodes = 36;
-  EXPECT_EQ(NextAssignmentEpisodes(p, sizing), 0u);
-}
-
 TEST(AssignmentSizingTest, NothingWhenPendingWorkIsExpectedToFillTheBudget) {
   const CollectionProgress p{.budget = 10000,
                              .received_transitions = 9000,
