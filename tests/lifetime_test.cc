@@ -44,9 +44,12 @@ class LifetimeTest : public ::testing::Test {
     shm_before_ = SegmentsNow();
   }
   void TearDown() override {
+    // Reaped before the clean-up: a process killed but not yet gone still maps
+    // its segments, which would then be left behind. SIGKILL makes the wait
+    // short.
     for (const pid_t pid : started_) {
       if (Alive(pid)) kill(pid, SIGKILL);
-      waitpid(pid, nullptr, WNOHANG);
+      waitpid(pid, nullptr, 0);
     }
     RemoveOrphanedSegments(shm_before_);
     std::filesystem::remove_all(root_);
