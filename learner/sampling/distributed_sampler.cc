@@ -162,12 +162,9 @@ Status DistributedSampler::AwaitActors(Clock::TimePoint now) {
   }
   actors_joined_ = true;
   phase_ = Phase::kAwaitingDecision;
-  uint32_t workers = 0;
-  for (const auto& [actor, seen] : last_seen_)
-    workers += Live(actor, now) ? WorkersOf(actor) : 0;
   if (live > 0) {
     spdlog::info("{} actors with {} rollout workers joined in {:.2f} s", live,
-                 workers, Seconds(now - *awaiting_actors_since_));
+                 LiveWorkers(now), Seconds(now - *awaiting_actors_since_));
   }
   return OkStatus();
 }
@@ -513,11 +510,16 @@ CollectionProgress DistributedSampler::Progress(Clock::TimePoint now) const {
           episode_length_estimate_ > 0
               ? episode_length_estimate_
               : static_cast<double>(std::max(spec_.max_episode_steps, 1)),
-      .live_workers = 0};
-  // Work near an iteration's end is spread over workers, not processes.
-  for (const auto& [actor, seen] : last_seen_)
-    progress.live_workers += Live(actor, now) ? WorkersOf(actor) : 0;
+      // Work near an iteration's end is spread over workers, not processes.
+      .live_workers = LiveWorkers(now)};
   return progress;
+}
+
+size_t DistributedSampler::LiveWorkers(Clock::TimePoint now) const {
+  size_t workers = 0;
+  for (const auto& [actor, seen] : last_seen_)
+    workers += Live(actor, now) ? WorkersOf(actor) : 0;
+  return workers;
 }
 
 bool DistributedSampler::Complete() const {
@@ -572,7 +574,7 @@ Result<bool> DistributedSampler::AssignTo(uint32_t actor,
   if (it.redo.empty()) {
     episodes = NextAssignmentEpisodes(Progress(now), it.sizing);
   } else {
-    const size_t workers = std::max<size_t>(Progress(now).live_workers, 1);
+    const size_t workers = std::max<size_t>(LiveWorkers(now), 1);
     episodes = std::min({it.redo.size(), it.sizing.max_episodes,
                          (it.redo.size() + workers - 1) / workers});
   }

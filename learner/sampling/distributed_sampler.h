@@ -172,6 +172,8 @@ class DistributedSampler final : public Sampler {
   bool Live(uint32_t actor, Clock::TimePoint now) const;
   // The rollout workers `actor` reported (1 before its first report).
   uint32_t WorkersOf(uint32_t actor) const;
+  // The rollout workers of the live actors.
+  size_t LiveWorkers(Clock::TimePoint now) const;
   // Records `actor`'s reported step count; a change is progress.
   void NoteProgress(uint32_t actor, uint64_t steps, Clock::TimePoint now);
   // Whether `actor`'s simulators stepped within assignment_timeout.
