@@ -15,6 +15,7 @@
 # secure a discovery server. Needs root, ip (iproute2) and fast-discovery-server.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+source deploy/bench/lib.sh
 bin=$(realpath build/bin)
 profiles=$(realpath deploy/dds/profiles.xml)
 out=$(realpath -m "${1:-runs/bench-hosts}")
@@ -45,12 +46,8 @@ cleanup() {
   stop_processes
   for ns in "${namespaces[@]}"; do ip netns del "$ns" 2> /dev/null || true; done
   # What a process stopped by SIGKILL (or the discovery server's own shared-memory
-  # transport) left in /dev/shm since the start, and nobody maps.
-  local mapped
-  mapped=$(cat /proc/[0-9]*/maps 2> /dev/null | grep -o '/dev/shm/[^ ]*' | sort -u || true)
-  find /dev/shm -maxdepth 1 -newer "$out/.start" \( -name 'fastrtps_*' -o -name 'sem.fastrtps_*' \
-    -o -name 'fast_datasharing_*' -o -name 'remps_participant_*' \) |
-    while read -r f; do grep -qxF "$f" <<< "$mapped" || rm -f "$f"; done
+  # transport) left in /dev/shm since the start.
+  remove_orphans "$out/.start"
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM  # through the EXIT trap
@@ -89,14 +86,6 @@ sed "s/value: $step_ms }/value: 0 }/" "$out/config.txt" > "$out/reference.txt"
   --set transitions_per_iteration=2000 > "$out/single.log" 2>&1
 awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "collection_s") c = i; if ($i == "samples") n = i } next }
          { printf "%.3f", $n / $c }' "$out/single/metrics.csv" > "$out/single.rate"
-
-untimed() {
-  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = ($i !~ /_s$/) }
-           { line = ""; for (i = 1; i <= NF; i++) if (keep[i]) line = line $i ","; print line }' "$1"
-}
-kib() { local v; v=$(awk -v key="$2:" '$1 == key { print $2 }' "/proc/$1/status" 2> /dev/null || true); echo "${v:-0}"; }
-cpu_ticks() { local v; v=$(awk '{ print $14 + $15 }' "/proc/$1/stat" 2> /dev/null || true); echo "${v:-0}"; }
-rows() { if [ -f "$1" ]; then wc -l < "$1"; else echo 0; fi; }
 
 # start NS LOG ENV... -- ARGV...: a process inside a namespace, in the background.
 start() {

@@ -31,6 +31,7 @@ sections=("${@:2}")
 want() { [ ${#sections[@]} -eq 0 ] || [[ " ${sections[*]} " == *" $1 "* ]]; }
 config=deploy/configs/latency_remps.txt
 [ -x "$remps" ] || { echo "build first: $remps is missing" >&2; exit 2; }
+source deploy/bench/lib.sh
 rm -rf "$out"
 mkdir -p "$out"
 marker="$out/.start"
@@ -41,18 +42,6 @@ column_mean() {  # FILE NAME FIRST_ROW: mean of column NAME over data rows FIRST
     NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i; next }
     NR - 2 >= first { s += $c; n++ }
     END { if (n) printf "%.6f", s / n; else print "nan" }' "$1"
-}
-rows() { if [ -f "$1" ]; then wc -l < "$1"; else echo 0; fi; }
-# A number always, for a process that may have just exited.
-kib() {
-  local v
-  v=$(awk -v key="$2:" '$1 == key { print $2 }' "/proc/$1/status" 2> /dev/null || true)
-  echo "${v:-0}"
-}
-cpu_ticks() {
-  local v
-  v=$(awk '{ print $14 + $15 }' "/proc/$1/stat" 2> /dev/null || true)
-  echo "${v:-0}"
 }
 pids_of() { awk -v role="$2" '$1 == role { print $NF }' "$1/processes.txt"; }
 # The mean over the actor processes of RUN_DIR of: resident KiB, shared KiB, open
@@ -69,13 +58,6 @@ actor_footprint() {
   done
   [ "$n" -gt 0 ] || { echo "nan nan nan nan"; return; }
   echo "$((rss / n)) $((shared / n)) $((fds / n)) $((ports / n))"
-}
-remove_orphans() {
-  local mapped
-  mapped=$(cat /proc/[0-9]*/maps 2> /dev/null | grep -o '/dev/shm/[^ ]*' | sort -u || true)
-  find /dev/shm -maxdepth 1 -newer "$marker" \( -name 'fastrtps_*' -o -name 'sem.fastrtps_*' \
-    -o -name 'fast_datasharing_*' -o -name 'remps_participant_*' \) |
-    while read -r f; do grep -qxF "$f" <<< "$mapped" || rm -f "$f"; done
 }
 domain=$((100 + $$ % 60))
 
@@ -102,7 +84,7 @@ run() {
   local rc=0
   wait $launcher || rc=$?
   end=$(date +%s.%N)
-  remove_orphans
+  remove_orphans "$marker"
   local join
   join=$(grep -o 'joined in [0-9.]* s' "$log" | grep -o '[0-9.]*' || true)
   if [ $rc -ne 0 ] || [ "$(rows "$dir/metrics.csv")" -lt 4 ]; then
@@ -167,16 +149,9 @@ if want idle; then
       "$(echo "1000000 * ($after - $before) / $hz / 10 / $n" | bc -l)"
     kill -INT $launcher 2> /dev/null || true
     wait $launcher 2> /dev/null || true
-    remove_orphans
+    remove_orphans "$marker"
   done
 fi
-
-# metrics.csv of RUN_DIR without its timing columns (names with "_s").
-untimed() {
-  awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = ($i !~ /_s$/) }
-           { line = ""; for (i = 1; i <= NF; i++) if (keep[i]) line = line $i ","; print line }' \
-    "$1/metrics.csv"
-}
 
 if want faults; then
   echo "== faults at 256 workers (32 processes of 8), step ${step_ms} ms"
@@ -200,9 +175,9 @@ if want faults; then
   killed_at=$(date +%s.%N)
   rc=0
   wait $launcher || rc=$?
-  remove_orphans
+  remove_orphans "$marker"
   same=no
-  [ "$(untimed "$dir")" = "$(untimed "$out/faults-reference")" ] && same=yes
+  [ "$(untimed "$dir/metrics.csv")" = "$(untimed "$out/faults-reference/metrics.csv")" ] && same=yes
   printf 'kill -9 of 3 of 32 actor processes: exit %d, same metrics as in-process: %s, %s\n' \
     $rc $same "$(grep -c 'silent for' "$dir.log" || true) silent-actor redos logged"
   printf '  iteration of the kill: %.2f s (the others %s s)\n' \
@@ -221,15 +196,15 @@ if want faults; then
   done
   kill -9 "$(pids_of "$dir" learner)"
   wait $launcher || true
-  remove_orphans
+  remove_orphans "$marker"
   start=$(date +%s.%N)
   rc=0
   timeout 300 "$remps" run "$config" --resume "$dir" --actors 32 --workers-per-actor 8 \
     --domain $domain "${overrides[@]}" \
     --set "environment.registered.params.step_wait_ms=$step_ms" > "$dir-resumed.log" 2>&1 || rc=$?
-  remove_orphans
+  remove_orphans "$marker"
   same=no
-  [ "$(untimed "$dir")" = "$(untimed "$out/faults-reference")" ] && same=yes
+  [ "$(untimed "$dir/metrics.csv")" = "$(untimed "$out/faults-reference/metrics.csv")" ] && same=yes
   printf 'learner killed after iteration 2, resumed with 32 processes started at once: exit %d, %s, same metrics as in-process: %s\n' \
     $rc "$(grep -o 'joined in [0-9.]* s' "$dir-resumed.log" || echo 'no join line')" $same
 fi
