@@ -25,19 +25,27 @@ double EstimatedEpisodeLength(const CollectionProgress& p) {
   return std::max(length, 1.0);
 }
 
-size_t NextAssignmentEpisodes(const CollectionProgress& p,
+size_t AssignmentRounds::Next(const CollectionProgress& p,
                               const AssignmentSizing& sizing) {
   const double length = EstimatedEpisodeLength(p);
-  const double missing = static_cast<double>(p.budget) -
-                         static_cast<double>(p.received_transitions) -
-                         static_cast<double>(p.pending_episodes) * length;
+  const double missing = (static_cast<double>(p.budget) -
+                          static_cast<double>(p.received_transitions) -
+                          static_cast<double>(p.pending_episodes) * length) /
+                         length;  // episodes
   if (missing <= 0) return 0;
+  const size_t workers = std::max<size_t>(p.live_workers, 1);
+  // A new round when this one is over, or when workers were lost (its
+  // shares were sized for more of them).
+  if (left_ == 0 || left_ > workers) {
+    share_ = missing / (2.0 * static_cast<double>(workers));
+    left_ = workers;
+  }
+  --left_;
   const double full =
       std::max(1.0, std::floor(sizing.target_transitions / length));
-  const double share =
-      std::ceil(missing / length / std::max<size_t>(p.live_workers, 1));
-  const double episodes = std::clamp(std::min(full, share), 1.0,
-                                     static_cast<double>(sizing.max_episodes));
+  const double episodes =
+      std::clamp(std::min({full, std::ceil(share_), std::ceil(missing)}), 1.0,
+                 static_cast<double>(sizing.max_episodes));
   return static_cast<size_t>(episodes);
 }
 

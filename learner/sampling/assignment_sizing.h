@@ -1,8 +1,9 @@
 // How many episodes the distributed sampler puts in the next work assignment.
-// An assignment should carry about `target_transitions` (one message large
-// enough to amortise its cost), except near the end of an iteration, where
-// the episodes still missing are spread over the live actors' workers instead
-// of overshooting the budget by whole assignments. Which actor simulates which
+// An assignment carries at most about `target_transitions` (one message large
+// enough to amortise its cost); within that, an iteration is handed out in
+// rounds over the live actors' workers (AssignmentRounds), so that no worker
+// becomes the iteration's tail and the budget is not overshot by whole
+// assignments. Which actor simulates which
 // episode never changes the result (episodes are seeded by index and
 // assembled in index order); sizing only moves time.
 
@@ -42,10 +43,29 @@ size_t TransitionsPerAssignment(int state_dim, int action_dim,
 // the prior. Always ≥ 1.
 double EstimatedEpisodeLength(const CollectionProgress& progress);
 
-// Episodes for the next new assignment: 0 when those received and pending are
-// expected to fill the budget; otherwise in [1, sizing.max_episodes].
-size_t NextAssignmentEpisodes(const CollectionProgress& progress,
-                              const AssignmentSizing& sizing);
+// Hands an iteration's new episodes out in rounds (factoring: Hummel,
+// Schonberg and Flynn, 1992). A round is one assignment per live worker, each
+// of an even share of half the work missing at the round's start. Every worker
+// starts on an equal share; shares halve from round to round, so that the
+// workers finish together whatever their speed; and some work stays
+// unassigned until the last rounds, for actors that become reachable late (a
+// restarted one). Handing everything out at once would leave them none; a
+// share of what is still missing at each assignment (guided self-scheduling)
+// gives the first worker of a round e times the last one's.
+//
+// Thread safety: one thread; one object per iteration.
+class AssignmentRounds {
+ public:
+  // Episodes for the next new assignment: 0 when those received and pending
+  // are expected to fill the budget; otherwise in [1, sizing.max_episodes],
+  // at most what the budget still misses, and at most the target's worth.
+  size_t Next(const CollectionProgress& progress,
+              const AssignmentSizing& sizing);
+
+ private:
+  double share_ = 0;  // episodes per assignment in the current round
+  size_t left_ = 0;   // assignments left in the current round
+};
 
 // How long an assignment may go unanswered before it is presumed lost (an
 // actor restarted before its reader matched, a stuck actor): `floor`, or 4×

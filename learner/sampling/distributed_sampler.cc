@@ -38,6 +38,7 @@ struct DistributedSampler::Iteration {
   size_t budget = 0;
   BatchExpectation expected;
   AssignmentSizing sizing;
+  AssignmentRounds rounds;  // how the new episodes are handed out
   EpisodeLedger ledger;
   std::vector<BatchMessage> messages;  // accepted batches, in arrival order
   std::deque<uint64_t> redo;           // episodes of silent actors
@@ -572,7 +573,7 @@ Result<bool> DistributedSampler::AssignTo(uint32_t actor,
   // new ones as needed.
   size_t episodes = 0;
   if (it.redo.empty()) {
-    episodes = NextAssignmentEpisodes(Progress(now), it.sizing);
+    episodes = it.rounds.Next(Progress(now), it.sizing);
   } else {
     const size_t workers = std::max<size_t>(LiveWorkers(now), 1);
     episodes = std::min({it.redo.size(), it.sizing.max_episodes,
