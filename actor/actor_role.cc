@@ -17,7 +17,8 @@ Result<std::unique_ptr<ActorRole>> ActorRole::Create(
   role->self_ = bus.id();
   REMPS_ASSIGN_OR_RETURN(role->parameters_, bus.SubscribeParameters());
   REMPS_ASSIGN_OR_RETURN(role->configurations_, bus.SubscribeConfigurations());
-  REMPS_ASSIGN_OR_RETURN(role->assignments_, bus.SubscribeAssignments());
+  REMPS_ASSIGN_OR_RETURN(role->assignments_,
+                         bus.SubscribeAssignmentsTo(options.actor_id));
   REMPS_ASSIGN_OR_RETURN(role->batches_, bus.PublishBatches());
   REMPS_ASSIGN_OR_RETURN(role->reports_, bus.PublishReports());
   REMPS_ASSIGN_OR_RETURN(

@@ -93,6 +93,29 @@ class Subscriber {
   virtual void Recycle(M&& spent) { (void)spent; }
 };
 
+// Returns from `inner` only the assignments addressed to `actor`.
+class AddressedAssignments final : public Subscriber<AssignmentMessage> {
+ public:
+  AddressedAssignments(std::unique_ptr<Subscriber<AssignmentMessage>> inner,
+                       uint32_t actor)
+      : inner_(std::move(inner)), actor_(actor) {}
+  bool WaitForData(std::chrono::milliseconds timeout) override {
+    return inner_->WaitForData(timeout);
+  }
+  std::optional<Delivery<AssignmentMessage>> Take() override {
+    while (auto delivery = inner_->Take()) {
+      // A malformed message is the caller's to count, whoever it was for.
+      if (!delivery->message || AddressedTo(*delivery->message, actor_))
+        return delivery;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::unique_ptr<Subscriber<AssignmentMessage>> inner_;
+  uint32_t actor_;
+};
+
 // One process's connection to a run's topics. Each call makes a new endpoint.
 class Bus {
  public:
@@ -122,7 +145,16 @@ class Bus {
   virtual PublisherOf<ConfigurationMessage> PublishConfigurations() = 0;
   virtual SubscriberOf<ConfigurationMessage> SubscribeConfigurations() = 0;
   virtual PublisherOf<AssignmentMessage> PublishAssignments() = 0;
+  // Every assignment of the run: what an actor without an id yet reads for
+  // its grant, and what tests and tools watch.
   virtual SubscriberOf<AssignmentMessage> SubscribeAssignments() = 0;
+  // The assignments addressed to actor `actor` (AddressedTo). The bus filters
+  // where the learner writes them where it can (DDS: a content filter the
+  // writer evaluates per reader), so that each assignment travels to its actor
+  // only; a message that reaches the subscriber all the same is never
+  // returned by Take().
+  virtual SubscriberOf<AssignmentMessage> SubscribeAssignmentsTo(
+      uint32_t actor) = 0;
   virtual PublisherOf<BatchMessage> PublishBatches() = 0;
   virtual SubscriberOf<BatchMessage> SubscribeBatches() = 0;
   virtual PublisherOf<ProcessReport> PublishReports() = 0;

@@ -92,8 +92,8 @@ class InProcessSubscriber final : public Subscriber<M> {
       : inbox_(std::move(inbox)) {}
   bool WaitForData(std::chrono::milliseconds timeout) override {
     std::unique_lock lock(inbox_->mutex);
-    return inbox_->arrived.wait_for(
-        lock, timeout, [&] { return !inbox_->messages.empty(); });
+    return inbox_->arrived.wait_for(lock, timeout,
+                                    [&] { return !inbox_->messages.empty(); });
   }
   std::optional<Delivery<M>> Take() override {
     const std::lock_guard lock(inbox_->mutex);
@@ -149,6 +149,11 @@ class InProcessBus final : public Bus {
   }
   SubscriberOf<AssignmentMessage> SubscribeAssignments() override {
     return Sub(topics_.assignments);
+  }
+  SubscriberOf<AssignmentMessage> SubscribeAssignmentsTo(
+      uint32_t actor) override {
+    REMPS_ASSIGN_OR_RETURN(auto all, Sub(topics_.assignments));
+    return std::make_unique<AddressedAssignments>(std::move(all), actor);
   }
   PublisherOf<BatchMessage> PublishBatches() override {
     return Pub(topics_.batches);

@@ -78,6 +78,15 @@ struct AssignmentMessage {
 // the learner grants it one.
 inline constexpr uint32_t kUnassignedActorId = 0xffffffffu;
 
+// Whether actor `actor` needs `assignment`: work, a dismissal or a grant under
+// its id, or a learner's keepalive (addressed to kUnassignedActorId, for every
+// actor). An actor subscribes to these only (Bus::SubscribeAssignmentsTo), so
+// that an assignment is delivered to one actor process, not to all of them.
+inline bool AddressedTo(const AssignmentMessage& assignment, uint32_t actor) {
+  return assignment.actor_id == actor ||
+         assignment.actor_id == kUnassignedActorId;
+}
+
 // How an actor's report.message starts while its last assignment failed (the
 // reason follows; report.iteration is that assignment's iteration).
 inline constexpr char kActorFailurePrefix[] = "failed: ";

@@ -3,9 +3,9 @@
 # types stay private; the wire-level tests and benchmark here name them.
 remps_library(NAME remps_transport_dds
   SRCS conversions.cc dds_participant.cc dds_bus.cc transition_blocks.cc
-       shared_memory_files.cc
+       shared_memory_files.cc addressee_filter.cc
   HDRS conversions.h dds_participant.h remps_bus.h dds_bus.h transition_blocks.h
-       shared_memory_files.h
+       shared_memory_files.h addressee_filter.h
   DEPS remps::transport
   PRIVATE_DEPS remps::idl::dds fastrtps fastcdr)
 
@@ -21,7 +21,7 @@ endfunction()
 
 remps_test(NAME transport_dds_test
   SRCS conversions_test.cc dds_loopback_test.cc transition_blocks_test.cc
-       shared_memory_files_test.cc
+       shared_memory_files_test.cc addressee_filter_test.cc
   DEPS remps::transport::dds remps::idl::dds)
 remps_dds_paths(transport_dds_test)
 

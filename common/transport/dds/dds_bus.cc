@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/base/number_list.h"
+#include "common/transport/dds/addressee_filter.h"
 #include "common/transport/dds/conversions.h"
 #include "common/transport/dds/dds_participant.h"
 #include "common/transport/dds/remps_bus.h"
@@ -240,6 +241,20 @@ class DdsBus final : public Bus {
   SubscriberOf<AssignmentMessage> SubscribeAssignments() override {
     return Sub<AssignmentMessage, wire::WorkAssignmentPubSubType>(
         topics::kAssignments, topics::kCommandProfile);
+  }
+  SubscriberOf<AssignmentMessage> SubscribeAssignmentsTo(
+      uint32_t actor) override {
+    REMPS_ASSIGN_OR_RETURN(
+        auto reader,
+        participant_->CreateFilteredReader<wire::WorkAssignmentPubSubType>(
+            topics::kAssignments, topics::kCommandProfile,
+            kAddresseeFilterClass, kAddresseeFilterExpression,
+            {std::to_string(actor)}));
+    return std::make_unique<AddressedAssignments>(
+        std::make_unique<
+            DdsSubscriber<AssignmentMessage, wire::WorkAssignmentPubSubType>>(
+            std::move(reader)),
+        actor);
   }
   PublisherOf<BatchMessage> PublishBatches() override {
     if (!block_batches_) {

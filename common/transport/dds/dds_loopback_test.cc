@@ -249,6 +249,60 @@ TEST(DdsLoopbackTest, ALateReaderGetsOnlyTheLatestParameters) {
   writer->reset();
 }
 
+// Each actor's process receives the assignments addressed to it and the
+// learner's keepalives, nothing of another actor's.
+TEST(DdsLoopbackTest, AnAssignmentReachesItsActorOnly) {
+  const DdsBusOptions options{.domain_id = TestDomain(),
+                              .profiles = REMPS_DDS_PROFILES};
+  auto learner = ConnectDdsBus(options);
+  auto first = ConnectDdsBus(options);
+  auto second = ConnectDdsBus(options);
+  ASSERT_TRUE(learner && first && second);
+  auto assignments = (*learner)->PublishAssignments();
+  auto to_first = (*first)->SubscribeAssignmentsTo(1);
+  auto to_second = (*second)->SubscribeAssignmentsTo(2);
+  auto all = (*second)->SubscribeAssignments();
+  ASSERT_TRUE(assignments && to_first && to_second && all);
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        return (*assignments)->Reaches((*first)->id()) &&
+               (*assignments)->Reaches((*second)->id());
+      },
+      10s));
+  // Two readers of the second's participant: the filtered and the plain one.
+  const std::vector<uint32_t> addressees = {1, 2, 1, kUnassignedActorId, 3, 2};
+  for (size_t k = 0; k < addressees.size(); ++k) {
+    ASSERT_TRUE((*assignments)
+                    ->Publish({.run_id = "r",
+                               .actor_id = addressees[k],
+                               .sequence_number = k,
+                               .episode_ids = {k}})
+                    .has_value());
+  }
+  // Sequence numbers received by `subscriber` until it has `count`.
+  auto receive = [](Subscriber<AssignmentMessage>& subscriber, size_t count) {
+    std::vector<uint64_t> sequences;
+    WaitUntil(
+        [&] {
+          while (auto delivery = subscriber.Take()) {
+            if (delivery->message)
+              sequences.push_back(delivery->message->sequence_number);
+            else
+              ADD_FAILURE() << delivery->message.error().message();
+          }
+          return sequences.size() >= count;
+        },
+        10s);
+    return sequences;
+  };
+  // The plain reader had all six: everything was delivered by then.
+  EXPECT_EQ(receive(**all, 6), (std::vector<uint64_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(receive(**to_first, 3), (std::vector<uint64_t>{0, 2, 3}));
+  EXPECT_EQ(receive(**to_second, 3), (std::vector<uint64_t>{1, 3, 5}));
+  EXPECT_FALSE((*to_first)->Take().has_value());
+  EXPECT_FALSE((*to_second)->Take().has_value());
+}
+
 // The learner assigns work to an actor only once its assignment writer
 // reaches the actor's participant: a volatile topic drops what was written
 // before.

@@ -10,12 +10,17 @@
 #include <mutex>
 #include <set>
 
+#include "common/transport/dds/addressee_filter.h"
 #include "common/transport/dds/shared_memory_files.h"
 
 namespace remps {
 namespace {
 
 using eprosima::fastrtps::types::ReturnCode_t;
+
+// Readers whose content filter a writer evaluates itself: one per actor
+// process of the largest run, and room for the tools beside them.
+constexpr size_t kMaxFilteredReaders = 4096;
 
 // Fast DDS keeps loaded profiles for the life of the process; load each file
 // once.
@@ -196,6 +201,12 @@ Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
       new DdsParticipant(participant, std::move(authentication)));
   if (security) made->identity_ = security->identity;
   made->id_claim_ = std::move(claim);
+  if (participant->register_content_filter_factory(
+          kAddresseeFilterClass, &AddresseeFilterFactory::Instance()) !=
+      ReturnCode_t::RETCODE_OK) {
+    return MakeError(ErrorCode::kInternal,
+                     "cannot register the assignments' content filter");
+  }
   made->publisher_ = participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   made->subscriber_ =
       participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
@@ -281,6 +292,40 @@ Result<dds::Topic*> DdsParticipant::GetTopic(const std::string& name,
   }
   topics_[name] = topic;
   return topic;
+}
+
+Result<dds::TopicDescription*> DdsParticipant::GetFilteredTopic(
+    dds::Topic* topic, const char* filter_class, const std::string& expression,
+    const std::vector<std::string>& parameters) {
+  std::string name = topic->get_name() + "|" + filter_class;
+  for (const std::string& parameter : parameters) name += "|" + parameter;
+  const auto found = filtered_topics_.find(name);
+  if (found != filtered_topics_.end()) return found->second;
+  dds::ContentFilteredTopic* filtered =
+      participant_->create_contentfilteredtopic(name, topic, expression,
+                                                parameters, filter_class);
+  if (filtered == nullptr) {
+    return MakeError(ErrorCode::kInternal,
+                     "cannot create the content-filtered topic '" + name +
+                         "' (" + expression + ")");
+  }
+  filtered_topics_[name] = filtered;
+  return filtered;
+}
+
+Result<dds::DataWriterQos> DdsParticipant::WriterQos(
+    const std::string& qos_profile) const {
+  dds::DataWriterQos qos;
+  if (publisher_->get_datawriter_qos_from_profile(qos_profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    return MakeError(
+        ErrorCode::kInternal,
+        "the dds profiles have no data_writer profile '" + qos_profile + "'");
+  }
+  qos.writer_resource_limits().reader_filters_allocation =
+      eprosima::fastrtps::ResourceLimitedContainerConfig(0, kMaxFilteredReaders,
+                                                         1);
+  return qos;
 }
 
 }  // namespace remps

@@ -23,6 +23,7 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <filesystem>
@@ -31,6 +32,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/base/status.h"
 #include "common/transport/dds/shared_memory_files.h"
@@ -261,9 +263,11 @@ class DdsParticipant {
   Result<std::unique_ptr<DdsWriter<typename PubSub::type>>> CreateWriter(
       const std::string& topic, const std::string& qos_profile) {
     REMPS_ASSIGN_OR_RETURN(dds::Topic * t, GetTopic(topic, new PubSub()));
+    REMPS_ASSIGN_OR_RETURN(const dds::DataWriterQos qos,
+                           WriterQos(qos_profile));
     auto matches = std::make_unique<ReaderMatches>();
-    dds::DataWriter* writer = publisher_->create_datawriter_with_profile(
-        t, qos_profile, matches.get(), dds::StatusMask::publication_matched());
+    dds::DataWriter* writer = publisher_->create_datawriter(
+        t, qos, matches.get(), dds::StatusMask::publication_matched());
     if (writer == nullptr)
       return EndpointRefused("writer", "publish", topic, qos_profile);
     return std::make_unique<DdsWriter<typename PubSub::type>>(
@@ -276,6 +280,27 @@ class DdsParticipant {
     REMPS_ASSIGN_OR_RETURN(dds::Topic * t, GetTopic(topic, new PubSub()));
     dds::DataReader* reader =
         subscriber_->create_datareader_with_profile(t, qos_profile);
+    if (reader == nullptr)
+      return EndpointRefused("reader", "subscribe to", topic, qos_profile);
+    return std::make_unique<DdsReader<typename PubSub::type>>(subscriber_,
+                                                              reader);
+  }
+
+  // A reader of `topic` that receives only the samples the filter of class
+  // `filter_class` passes for `expression` and `parameters` (a content-
+  // filtered topic; the class is registered on every participant, so that a
+  // writer of this process or another evaluates it before sending).
+  template <typename PubSub>
+  Result<std::unique_ptr<DdsReader<typename PubSub::type>>>
+  CreateFilteredReader(const std::string& topic, const std::string& qos_profile,
+                       const char* filter_class, const std::string& expression,
+                       const std::vector<std::string>& parameters) {
+    REMPS_ASSIGN_OR_RETURN(dds::Topic * t, GetTopic(topic, new PubSub()));
+    REMPS_ASSIGN_OR_RETURN(
+        dds::TopicDescription * filtered,
+        GetFilteredTopic(t, filter_class, expression, parameters));
+    dds::DataReader* reader =
+        subscriber_->create_datareader_with_profile(filtered, qos_profile);
     if (reader == nullptr)
       return EndpointRefused("reader", "subscribe to", topic, qos_profile);
     return std::make_unique<DdsReader<typename PubSub::type>>(subscriber_,
@@ -295,6 +320,16 @@ class DdsParticipant {
   // Takes ownership of `type`.
   Result<dds::Topic*> GetTopic(const std::string& name,
                                dds::TopicDataType* type);
+  // The content-filtered topic of `topic` for that filter, created on first
+  // use.
+  Result<dds::TopicDescription*> GetFilteredTopic(
+      dds::Topic* topic, const char* filter_class,
+      const std::string& expression,
+      const std::vector<std::string>& parameters);
+  // The data_writer profile's QoS, with room for the content filters of as
+  // many readers as a run has processes (Fast DDS's default evaluates those of
+  // 32 readers in the writer and leaves the others to their readers).
+  Result<dds::DataWriterQos> WriterQos(const std::string& qos_profile) const;
 
   // Outlives participant_, whose listener it is.
   std::unique_ptr<AuthenticationCounter> authentication_;
@@ -302,6 +337,7 @@ class DdsParticipant {
   dds::Publisher* publisher_ = nullptr;
   dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, dds::Topic*> topics_;
+  std::map<std::string, dds::ContentFilteredTopic*> filtered_topics_;
   std::optional<std::string> identity_;  // with security: who this is
   // The participant id's claim (shared_memory_files.h), held until the
   // participant is deleted; none where the id was not chosen here.

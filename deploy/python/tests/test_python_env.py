@@ -174,8 +174,9 @@ class PythonEnvironmentRunTest(unittest.TestCase):
             remps.run(reps_config(env, iterations=1), out=self.out("actor"),
                       actors=1, domain=test_domain(), timeout=120)
         message = str(failed.exception)
-        self.assertIn("every actor failed its work in iteration 0; actor 0: "
-                      "episode 0: python environment", message)
+        # Whichever of the actor's workers failed first: its first episode.
+        self.assertRegex(message, r"every actor failed its work in iteration "
+                         r"0; actor 0: episode \d+: python environment")
         self.assertIn("ZeroDivisionError", message)
 
 
