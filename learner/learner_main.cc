@@ -9,6 +9,7 @@
 
 #include "common/base/logging.h"
 #include "common/base/process.h"
+#include "common/base/run_dir_lock.h"
 #include "common/cli/bus_file.h"
 #include "common/cli/command_line.h"
 #include "common/config/experiment_config.h"
@@ -96,6 +97,14 @@ int RunLearner(int argc, char** argv) {
     return kExitUsage;
   }
   (void)InitLogging("remps-learner", "info");
+  // Held (or adopted from the launcher) before anything of the run is
+  // written, until the learner's last file is: one run per directory.
+  auto run_dir_lock = RunDirLock::Acquire(flags.run_dir);
+  if (!run_dir_lock) {
+    std::fprintf(stderr, "remps-learner: %s\n",
+                 run_dir_lock.error().message().c_str());
+    return kExitFailure;
+  }
   auto bus = ConnectDdsBus({.domain_id = flags.bus.domain,
                             .profiles = flags.bus.profiles,
                             .participant_profile = flags.bus.profile,
@@ -109,8 +118,6 @@ int RunLearner(int argc, char** argv) {
   }
   // Where the run meets, for `remps monitor RUN_DIR` — a run started by hand
   // has no launcher to write it.
-  std::error_code made;
-  std::filesystem::create_directories(flags.run_dir, made);
   const Status bus_written =
       WriteBusFile(flags.run_dir, BusAddressOf(flags.bus, flags.run_id));
   if (!bus_written) {
@@ -143,6 +150,7 @@ int RunLearner(int argc, char** argv) {
          return std::unique_ptr<Sampler>(std::move(sampler));
        },
        .resume = flags.resume,
+       .run_dir_locked = true,
        .progress =
            [](const std::string& line) {
              std::printf("%s\n", line.c_str());

@@ -11,10 +11,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "common/base/run_dir_lock.h"
 #include "tests/run_files.h"
 #include "tests/test_domain.h"
 
@@ -98,6 +100,44 @@ std::vector<std::string> DomainFilesInShm(int domain) {
   return left;
 }
 
+// One run per run directory: while a process holds the directory (here this
+// test), a run, a distributed run and a resume of it are refused, naming the
+// holder, before any file of theirs is written.
+TEST_F(DistributedTest, ARunDirectoryInUseIsRefusedBeforeAnythingIsWritten) {
+  const std::filesystem::path busy = root_ / "busy";
+  {
+    auto held = RunDirLock::Acquire(busy);
+    ASSERT_TRUE(held.has_value()) << held.error().message();
+    const std::string holder =
+        "is in use by process " + std::to_string(getpid());
+    // `remps run CONFIG ARGS`'s verdict: "refused" naming the holder, or
+    // what it said instead.
+    auto refused = [&](const std::string& args) {
+      const std::filesystem::path log_path = root_ / "busy.log";
+      const std::string command =
+          "timeout 120 " + std::string(REMPS_BIN_DIR) + "/remps run " +
+          (root_ / "config.txt").string() + " " + args + " --domain " +
+          ReserveTestDomainText() + " > " + log_path.string() + " 2>&1";
+      if (std::system(command.c_str()) == 0) return std::string("ran");
+      std::ifstream log(log_path);
+      const std::string text((std::istreambuf_iterator<char>(log)),
+                             std::istreambuf_iterator<char>());
+      return text.find(holder) != std::string::npos ? std::string("refused")
+                                                    : text;
+    };
+    EXPECT_EQ(refused("--actors 0 --out " + busy.string()), "refused");
+    EXPECT_EQ(refused("--actors 1 --out " + busy.string()), "refused");
+    EXPECT_EQ(refused("--actors 1 --resume " + busy.string()), "refused");
+    EXPECT_EQ(refused("--actors 0 --resume " + busy.string()), "refused");
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(busy))
+      files.push_back(entry.path().filename().string());
+    EXPECT_EQ(files, std::vector<std::string>{"run.lock"});
+  }
+  EXPECT_EQ(Run("busy", 1), 0);  // released with its holder
+  EXPECT_EQ(Metrics("busy").size(), 5u);
+}
+
 TEST_F(DistributedTest, OneAndThreeActorsReproduceTheInProcessRunExactly) {
   ASSERT_EQ(Run("in-process", 0), 0);
   ASSERT_EQ(Run("one-actor", 1), 0);
@@ -117,7 +157,8 @@ TEST_F(DistributedTest, OneAndThreeActorsReproduceTheInProcessRunExactly) {
 // — whose steps do not wait: waiting never changes what is simulated — with
 // no process failing and none of the run's files left in /dev/shm. The sweep
 // over N is deploy/bench/scale.sh.
-TEST_F(DistributedTest, TwoHundredFiftySixWaitingWorkersReproduceTheInProcessRun) {
+TEST_F(DistributedTest,
+       TwoHundredFiftySixWaitingWorkersReproduceTheInProcessRun) {
   std::ofstream(root_ / "config.txt") << R"(
     name: "latency-256"
     environment { registered { name: "latency" } }

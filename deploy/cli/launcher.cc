@@ -24,10 +24,11 @@ namespace remps {
 
 using namespace std::chrono_literals;
 
-pid_t Spawn(const std::vector<std::string>& argv) {
+pid_t Spawn(const std::vector<std::string>& argv, const RunDirLock* lock) {
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid != 0) return pid;
+  if (lock != nullptr) lock->HandToChild();
   // A child of a launcher that dies (even by SIGKILL) is told to stop: no
   // process of a run outlives its launcher.
   prctl(PR_SET_PDEATHSIG, SIGTERM);
@@ -153,7 +154,7 @@ Result<std::filesystem::path> PrepareRunDirectory(
 
 Processes StartProcesses(const LaunchOptions& options,
                          const std::filesystem::path& config_path,
-                         const std::string& run_id) {
+                         const std::string& run_id, const RunDirLock& lock) {
   const std::filesystem::path bin = ExecutableDir();
   std::vector<std::string> common = {
       "--config",   config_path.string(),
@@ -190,7 +191,9 @@ Processes StartProcesses(const LaunchOptions& options,
       "--run-dir", options.run_dir.string(), "--min-actors",
       std::to_string(options.actors)};
   if (options.resume) learner_flags.push_back("--resume");
-  p.learner = Spawn(with("remps-learner", learner_flags));
+  // The learner holds the run directory's lock with the launcher: it stays
+  // locked while the learner writes, even if the launcher is killed.
+  p.learner = Spawn(with("remps-learner", learner_flags), &lock);
   return p;
 }
 
@@ -309,6 +312,13 @@ void WarnAboutTheLayout(const LaunchOptions& options) {
 }  // namespace
 
 int LaunchDistributedRun(const LaunchOptions& options) {
+  // Before anything of the run is written: a second run or resume of this
+  // directory is refused here, not after it has overwritten the config.
+  auto lock = RunDirLock::Acquire(options.run_dir);
+  if (!lock) {
+    std::fprintf(stderr, "remps run: %s\n", lock.error().message().c_str());
+    return 1;
+  }
   const auto config_path = PrepareRunDirectory(options);
   if (!config_path) {
     std::fprintf(stderr, "remps run: %s\n",
@@ -318,7 +328,7 @@ int LaunchDistributedRun(const LaunchOptions& options) {
   const std::string run_id =
       options.config.name() + "-" + std::to_string(getpid());
   InstallShutdownHandlers();
-  Processes processes = StartProcesses(options, *config_path, run_id);
+  Processes processes = StartProcesses(options, *config_path, run_id, *lock);
   WriteProcessesFile(options.run_dir, processes);
   const std::string workers =
       options.workers_per_actor > 1

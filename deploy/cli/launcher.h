@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/base/run_dir_lock.h"
 #include "experiment.pb.h"
 
 namespace remps {
@@ -44,8 +45,10 @@ inline constexpr int kMaxActorProcesses = 1024;
 // Returns the process exit status: the learner's, or 130 when interrupted.
 int LaunchDistributedRun(const LaunchOptions& options);
 
-// Starts argv[0] (a path) with `argv`; returns its pid.
-pid_t Spawn(const std::vector<std::string>& argv);
+// Starts argv[0] (a path) with `argv`; returns its pid. With `lock`, the
+// child holds the run directory's lock too (RunDirLock::HandToChild).
+pid_t Spawn(const std::vector<std::string>& argv,
+            const RunDirLock* lock = nullptr);
 
 // SIGTERM, a bounded wait (10 s), then SIGKILL for what is left; reaps
 // everything and clears `children`.

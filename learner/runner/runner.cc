@@ -14,6 +14,7 @@
 #include "checkpoint.pb.h"
 #include "common/base/file_io.h"
 #include "common/base/number_list.h"
+#include "common/base/run_dir_lock.h"
 #include "common/config/experiment_config.h"
 #include "common/registry/registry.h"
 #include "learner/refit/online_refit.h"
@@ -452,6 +453,11 @@ Result<RunOutcome> ExperimentRun::Finish() {
 Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
                                  const RunOptions& options) {
   REMPS_RETURN_IF_ERROR(ValidateExperimentConfig(config));
+  // Held until the run's last file is written: one run per directory.
+  std::optional<RunDirLock> lock;
+  if (!options.run_dir_locked) {
+    REMPS_ASSIGN_OR_RETURN(lock, RunDirLock::Acquire(options.run_dir));
+  }
   ExperimentRun run(config, options);
   REMPS_RETURN_IF_ERROR(run.Build());
   REMPS_RETURN_IF_ERROR(run.RestoreOrPrepare());

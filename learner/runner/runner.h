@@ -33,6 +33,9 @@ struct RunOptions {
   // Continue the run in run_dir from its checkpoint.pb instead of starting
   // afresh.
   bool resume = false;
+  // The caller holds run_dir's lock (RunDirLock) already; otherwise the run
+  // takes it, and fails when another process holds it.
+  bool run_dir_locked = false;
   // Called with one progress line per iteration (and a last summary line).
   std::function<void(const std::string&)> progress;
 };
@@ -50,8 +53,9 @@ struct RunOutcome {
 Status CheckSampleSetFits(const config::ExperimentConfig& config,
                           const EnvSpec& spec);
 
-// Fails on an invalid config, an existing metrics.csv in run_dir (a finished or
-// running run is never overwritten), or an error inside an iteration (the
+// Fails on an invalid config, a run directory another process holds (a run or
+// a resume of it going on), an existing metrics.csv in run_dir (a finished run
+// is never overwritten), or an error inside an iteration (the
 // message names the iteration; the rows written so far stay).
 Result<RunOutcome> RunExperiment(const config::ExperimentConfig& config,
                                  const RunOptions& options);

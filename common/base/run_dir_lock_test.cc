@@ -1,0 +1,134 @@
+#include "common/base/run_dir_lock.h"
+
+#include <fcntl.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "common/base/status_matchers.h"
+
+namespace remps {
+namespace {
+
+using ::testing::HasSubstr;
+
+class RunDirLockTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::path(::testing::TempDir()) /
+           ("run_dir_lock_" + std::to_string(getpid()));
+    std::filesystem::remove_all(dir_);
+  }
+  void TearDown() override {
+    unsetenv("REMPS_RUN_DIR_LOCK_FD");
+    std::filesystem::remove_all(dir_);
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(RunDirLockTest, ASecondHolderIsRefusedWithTheFirstOnesPid) {
+  auto first = RunDirLock::Acquire(dir_);
+  ASSERT_TRUE(first.has_value()) << first.error().message();
+  EXPECT_TRUE(std::filesystem::is_directory(dir_));  // made on the way
+  const auto second = RunDirLock::Acquire(dir_);
+  ASSERT_FALSE(second.has_value());
+  EXPECT_EQ(second.error().code(), ErrorCode::kFailedPrecondition);
+  EXPECT_THAT(second.error().message(),
+              HasSubstr("in use by process " + std::to_string(getpid())));
+  EXPECT_THAT(second.error().message(), HasSubstr(dir_.string()));
+}
+
+TEST_F(RunDirLockTest, TheLockGoesWithItsHolder) {
+  { ASSERT_TRUE(RunDirLock::Acquire(dir_).has_value()); }
+  // The lock file stays behind and holds nothing.
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "run.lock"));
+  EXPECT_TRUE(RunDirLock::Acquire(dir_).has_value());
+}
+
+TEST_F(RunDirLockTest, AProcessKilledWhileHoldingItReleasesIt) {
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  if (child == 0) {
+    auto lock = RunDirLock::Acquire(dir_);
+    const char byte = lock.has_value() ? 1 : 0;
+    (void)!write(ready[1], &byte, 1);
+    pause();  // until killed
+    _exit(0);
+  }
+  char byte = 0;
+  ASSERT_EQ(read(ready[0], &byte, 1), 1);  // the child holds it now
+  ASSERT_EQ(byte, 1);
+  const auto refused = RunDirLock::Acquire(dir_);
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_THAT(refused.error().message(),
+              HasSubstr("process " + std::to_string(child)));
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  close(ready[0]);
+  close(ready[1]);
+  EXPECT_TRUE(RunDirLock::Acquire(dir_).has_value());
+}
+
+// A launcher hands its lock to the learner it starts: the learner adopts it,
+// and the directory stays locked while the launcher's copy is gone.
+TEST_F(RunDirLockTest, AChildAdoptsTheLockItsParentHandedDown) {
+  auto parent_lock = RunDirLock::Acquire(dir_);
+  ASSERT_TRUE(parent_lock.has_value());
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  if (child == 0) {
+    parent_lock->HandToChild();
+    auto adopted = RunDirLock::Acquire(dir_);
+    const char byte = adopted.has_value() ? 1 : 0;
+    (void)!write(ready[1], &byte, 1);
+    pause();
+    _exit(0);
+  }
+  char byte = 0;
+  ASSERT_EQ(read(ready[0], &byte, 1), 1);
+  EXPECT_EQ(byte, 1);
+  *parent_lock = std::move(*RunDirLock::Acquire(dir_ / "elsewhere"));
+  const auto refused = RunDirLock::Acquire(dir_);  // the child holds it
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_THAT(refused.error().message(),
+              HasSubstr("process " + std::to_string(child)));
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  close(ready[0]);
+  close(ready[1]);
+  EXPECT_TRUE(RunDirLock::Acquire(dir_).has_value());
+}
+
+TEST_F(RunDirLockTest, ADescriptorOfAnotherFileIsNotAdopted) {
+  auto held = RunDirLock::Acquire(dir_);
+  ASSERT_TRUE(held.has_value());
+  const std::filesystem::path other = dir_ / "other";
+  std::ofstream(other) << "x";
+  const int fd = open(other.c_str(), O_RDONLY);
+  ASSERT_GE(fd, 0);
+  setenv("REMPS_RUN_DIR_LOCK_FD", std::to_string(fd).c_str(), 1);
+  EXPECT_FALSE(RunDirLock::Acquire(dir_).has_value());
+  setenv("REMPS_RUN_DIR_LOCK_FD", "not a number", 1);
+  EXPECT_FALSE(RunDirLock::Acquire(dir_).has_value());
+  close(fd);
+}
+
+TEST_F(RunDirLockTest, ADirectoryThatCannotBeMadeIsAnError) {
+  std::ofstream(dir_.string() + "_file") << "x";
+  const auto refused =
+      RunDirLock::Acquire(std::filesystem::path(dir_.string() + "_file") / "d");
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_EQ(refused.error().code(), ErrorCode::kIo);
+  std::filesystem::remove(dir_.string() + "_file");
+}
+
+}  // namespace
+}  // namespace remps
