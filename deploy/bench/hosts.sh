@@ -9,7 +9,8 @@
 #   deploy/bench/hosts.sh [OUT_DIR [MODE...]]     MODE: unsecured, secured (default both)
 #
 # Prints, per mode: the join time, the collection rate against the ideal, the learner's
-# CPU per iteration, each actor's resident memory and open files, and whether the run's
+# CPU per iteration, the packets an actor host receives per iteration (its eth0, the
+# mean over the hosts), each actor's resident memory and open files, and whether the run's
 # metrics equal the in-process run's. Secured: every process authenticates (its own
 # certificate) and finds the head by unicast (--peers), since Fast DDS 2.9 cannot
 # secure a discovery server. Needs root, ip (iproute2) and fast-discovery-server.
@@ -87,6 +88,16 @@ sed "s/value: $step_ms }/value: 0 }/" "$out/config.txt" > "$out/reference.txt"
 awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "collection_s") c = i; if ($i == "samples") n = i } next }
          { printf "%.3f", $n / $c }' "$out/single/metrics.csv" > "$out/single.rate"
 
+# The packets the actor hosts received so far, all together (what the learner
+# sends them: parameters, assignments, acknowledgements, heartbeats).
+actor_hosts_rx_packets() {
+  local h total=0
+  for h in $(seq 1 "$hosts"); do
+    total=$((total + $(ip netns exec "$prefix-h$h" cat /sys/class/net/eth0/statistics/rx_packets)))
+  done
+  echo "$total"
+}
+
 # start NS LOG ENV... -- ARGV...: a process inside a namespace, in the background.
 start() {
   local ns=$1 log=$2
@@ -125,7 +136,7 @@ one_mode() {
     "$bin/remps-learner" "${common[@]}" --run-dir "$dir/run" --min-actors "$hosts"
   # ip netns exec and env exec what they run: these pids are the roles' own.
   local learner=${pids[-1]} learner_pid=${pids[-1]}
-  local rss=0 fds=0 n=0 cpu0=0 cpu1=0
+  local rss=0 fds=0 n=0 cpu0=0 cpu1=0 rx0=0 rx1=0
   for _ in $(seq 3000); do  # bounded: 300 s
     kill -0 "$learner" 2> /dev/null || break
     if [ $n -eq 0 ] && [ "$(rows "$dir/run/metrics.csv")" -ge 2 ]; then
@@ -135,8 +146,12 @@ one_mode() {
         n=$((n + 1))
       done
       cpu0=$(cpu_ticks "$learner_pid")
+      rx0=$(actor_hosts_rx_packets)
     fi
-    [ "$(rows "$dir/run/metrics.csv")" -ge 4 ] && cpu1=$(cpu_ticks "$learner_pid")
+    if [ "$(rows "$dir/run/metrics.csv")" -ge 4 ]; then
+      cpu1=$(cpu_ticks "$learner_pid")
+      [ "$rx1" -gt 0 ] || rx1=$(actor_hosts_rx_packets)
+    fi
     sleep 0.1
   done
   local status=0
@@ -155,10 +170,11 @@ one_mode() {
                         NR > 2 { s += $c; k++ } END { printf "%.6f", s / k }' "$dir/run/metrics.csv")
   rate=$(echo "$transitions / $collection" | bc -l)
   single=$(cat "$out/single.rate")
-  printf '%s: %d hosts x %d workers: %s, rate %.0f/s (%.1f%% of %d x %.0f/s), learner CPU %.2f s per iteration, actor %d KiB resident, %d open files, same metrics as in-process: %s\n' \
+  printf '%s: %d hosts x %d workers: %s, rate %.0f/s (%.1f%% of %d x %.0f/s), learner CPU %.2f s per iteration, packets into an actor host %d per iteration, actor %d KiB resident, %d open files, same metrics as in-process: %s\n' \
     "$mode" "$hosts" "$workers" "$join" "$rate" \
     "$(echo "100 * $rate / ($hosts * $workers * $single)" | bc -l)" $((hosts * workers)) "$single" \
     "$(echo "($cpu1 - $cpu0) / $(getconf CLK_TCK) / 2" | bc -l)" \
+    $(((rx1 - rx0) / hosts / 2)) \
     $((n > 0 ? rss / n : 0)) $((n > 0 ? fds / n : 0)) "$same"
 }
 

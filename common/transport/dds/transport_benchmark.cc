@@ -26,6 +26,7 @@
 #include "common/policy/linear_softmax_policy.h"
 #include "common/rollout/rollout.h"
 #include "common/transport/batch_validation.h"
+#include "common/transport/dds/addressee_filter.h"
 #include "common/transport/dds/conversions.h"
 #include "common/transport/dds/dds_bus.h"
 #include "common/transport/dds/dds_participant.h"
@@ -86,6 +87,30 @@ void BM_BatchFromWireAndValidate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * message.batch.size());
 }
 BENCHMARK(BM_BatchFromWireAndValidate);
+
+// What the learner's assignment writer spends per actor process and
+// assignment: the content filter reads the actor id of the serialised sample
+// (addressee_filter.h) and the writer sends to one reader.
+void BM_AddresseeFilterOfAnAssignment(benchmark::State& state) {
+  std::vector<uint64_t> episodes(32);
+  for (size_t k = 0; k < episodes.size(); ++k) episodes[k] = 1000 + k;
+  wire::WorkAssignment sample;
+  ToWire(AssignmentMessage{.run_id = "a-run-of-typical-length-1234",
+                           .actor_id = 17,
+                           .sequence_number = 99,
+                           .episode_ids = episodes},
+         sample);
+  wire::WorkAssignmentPubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(
+      type.getSerializedSizeProvider(&sample)());
+  REMPS_CHECK(type.serialize(&sample, &payload));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        AddresseeOfSerializedAssignment(payload.data, payload.length));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_AddresseeFilterOfAnAssignment);
 
 // The writers live in a child process, as actors do: the reader's process
 // then holds only the learner's side, and its CPU time (getrusage, every
