@@ -40,6 +40,19 @@ Status ResolveBounds(const ConfigurationSpace& space, std::vector<double>& low,
   return OkStatus();
 }
 
+// A recording that could not be written whole (a full disk) is removed: it
+// would only take the space, and no reader takes a file without its footer.
+std::unexpected<Error> WriteFailure(const Error& error,
+                                    const std::filesystem::path& out) {
+  std::error_code ignored;
+  std::filesystem::remove(out, ignored);
+  return MakeError(
+      error.code(),
+      error.message() +
+          (error.code() == ErrorCode::kIo ? " (disk full?)" : std::string()) +
+          "; the partial recording " + out.string() + " was removed");
+}
+
 }  // namespace
 
 Status ParseOmegaRange(const std::string& text, std::vector<double>& low,
@@ -60,8 +73,8 @@ Status ParseOmegaRange(const std::string& text, std::vector<double>& low,
   return OkStatus();
 }
 
-Result<RecordingStats> RecordTransitions(
-    const config::ExperimentConfig& config, const RecordingOptions& options) {
+Result<RecordingStats> RecordTransitions(const config::ExperimentConfig& config,
+                                         const RecordingOptions& options) {
   if (options.transitions == 0) {
     return InvalidArgumentError("recording: transitions must be positive");
   }
@@ -108,7 +121,8 @@ Result<RecordingStats> RecordTransitions(
     episode.Clear();
     REMPS_RETURN_IF_ERROR(worker.RunEpisode(
         EpisodeSeed(stream, summary.episodes), summary.episodes, episode));
-    REMPS_RETURN_IF_ERROR(writer.Append(omega, episode));
+    if (Status appended = writer.Append(omega, episode); !appended)
+      return WriteFailure(appended.error(), options.out);
     summary.transitions += episode.size();
     ++summary.episodes;
     if (options.progress && summary.transitions >= next_report) {
@@ -116,7 +130,8 @@ Result<RecordingStats> RecordTransitions(
       next_report += std::max<uint64_t>(options.transitions / 10, 1);
     }
   }
-  REMPS_RETURN_IF_ERROR(writer.Close());
+  if (Status closed = writer.Close(); !closed)
+    return WriteFailure(closed.error(), options.out);
   return summary;
 }
 

@@ -41,10 +41,12 @@ struct RecordingStats {
 };
 
 // Fails on a config that does not build, bounds outside the configuration
-// space, zero transitions or a file that cannot be written (which is then
-// left without its footer, so no reader takes it for complete).
-Result<RecordingStats> RecordTransitions(
-    const config::ExperimentConfig& config, const RecordingOptions& options);
+// space, zero transitions or a file that cannot be written whole (a full
+// disk: the partial file is removed, and the message says so). A cancelled
+// recording keeps its file without the footer, so no reader takes it for
+// complete.
+Result<RecordingStats> RecordTransitions(const config::ExperimentConfig& config,
+                                         const RecordingOptions& options);
 
 // Parses "LO:HI" (one value each, for every dimension) or "LO1,LO2:HI1,HI2".
 Status ParseOmegaRange(const std::string& text, std::vector<double>& low,

@@ -1,12 +1,14 @@
 #include "actor/recording.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 
+#include "common/base/status_matchers.h"
 #include "common/config/experiment_config.h"
 #include "common/record/transition_record.h"
 
@@ -94,7 +96,8 @@ TEST_F(RecordingTest, RangesOutsideTheConfigurationSpaceAreRejected) {
   ASSERT_FALSE(outside.has_value());
   EXPECT_NE(outside.error().message().find("not inside"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / "c.rec"));
-  EXPECT_THAT(RecordTransitions(CartPoleConfig(), {.out = dir_ / "d.rec", .transitions = 0}),
+  EXPECT_THAT(RecordTransitions(CartPoleConfig(),
+                                {.out = dir_ / "d.rec", .transitions = 0}),
               HasError(ErrorCode::kInvalidArgument));
 }
 
@@ -119,6 +122,29 @@ TEST_F(RecordingTest, ACancelledRecordingLeavesAFileNoReaderTakes) {
   ASSERT_FALSE(more.has_value());
   EXPECT_NE(more.error().message().find("footer is missing"),
             std::string::npos);
+}
+
+TEST_F(RecordingTest, AFullDiskLeavesNoPartialRecording) {
+  const fs::path out = dir_ / "full.rec";
+  // The disk fills up after a few episodes: the file-size limit of a child.
+  const pid_t child = fork();
+  if (child == 0) {
+    signal(SIGXFSZ, SIG_IGN);  // a write past the limit fails with EFBIG
+    const rlimit limit{.rlim_cur = 20000, .rlim_max = 20000};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    const auto recorded = RecordTransitions(
+        CartPoleConfig(), {.out = out, .transitions = 100000});
+    const bool said_so =
+        !recorded.has_value() &&
+        recorded.error().message().find("disk full?") != std::string::npos &&
+        recorded.error().message().find("was removed") != std::string::npos;
+    _exit(said_so ? 0 : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << "the recording did not fail naming the full disk";
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -98,6 +99,43 @@ std::vector<std::string> DomainFilesInShm(int domain) {
       left.push_back(name);
   }
   return left;
+}
+
+// A stop between an iteration's rows and its checkpoint leaves rows the
+// resumed run writes again: the resume trims every per-iteration file, so
+// that each iteration is in each once.
+TEST_F(DistributedTest, AResumeTrimsEveryFileOfTheRun) {
+  ASSERT_EQ(Run("stopped", 2, "--set iterations=2"), 0);
+  // As if the run had stopped after writing iteration 2's rows but before
+  // its checkpoint: copies of iteration 1's rows, renumbered.
+  for (const char* file : {"metrics.csv", "status.csv", "actors.csv"}) {
+    const auto rows = ReadCsv(root_ / "stopped" / file);
+    ASSERT_GE(rows.size(), 2u) << file;
+    std::ofstream out(root_ / "stopped" / file, std::ios::app);
+    for (const auto& row : rows) {
+      if (row.empty() || row[0] != "1") continue;
+      out << "2";
+      for (size_t c = 1; c < row.size(); ++c) out << "," << row[c];
+      out << "\n";
+    }
+  }
+  const std::string resume = "timeout 120 " + std::string(REMPS_BIN_DIR) +
+                             "/remps run " + (root_ / "config.txt").string() +
+                             " --resume " + (root_ / "stopped").string() +
+                             " --actors 2 --domain " + ReserveTestDomainText() +
+                             " > " + (root_ / "resume.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(resume.c_str()), 0);
+  for (const char* file : {"metrics.csv", "status.csv", "actors.csv"}) {
+    const auto rows = ReadCsv(root_ / "stopped" / file);
+    std::map<std::string, int> times;  // rows per iteration
+    for (size_t r = 1; r < rows.size(); ++r) ++times[rows[r][0]];
+    const int per_iteration = std::string(file) == "actors.csv" ? 2 : 1;
+    EXPECT_EQ(times, (std::map<std::string, int>{{"0", per_iteration},
+                                                 {"1", per_iteration},
+                                                 {"2", per_iteration},
+                                                 {"3", per_iteration}}))
+        << file;
+  }
 }
 
 // One run per run directory: while a process holds the directory (here this

@@ -1,13 +1,17 @@
 #include "common/base/file_io.h"
 
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <thread>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
 
 namespace remps {
 namespace {
@@ -35,6 +39,40 @@ TEST(FileIoTest, ReplacesTheFileWholeAndLeavesNoTemporary) {
             std::string::npos);
 }
 
+// A write that fails part-way (the disk full: here the file-size limit of a
+// child process) leaves the old file as it was and no temporary behind.
+TEST(FileIoTest, AFailedWriteLeavesTheFileAndNoTemporary) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("remps_file_io_full_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "summary.txt";
+  ASSERT_TRUE(WriteFileAtomically(path, "old"));
+  const pid_t child = fork();
+  if (child == 0) {
+    signal(SIGXFSZ, SIG_IGN);  // a write past the limit fails with EFBIG
+    const rlimit limit{.rlim_cur = 64, .rlim_max = 64};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    const Status status = WriteFileAtomically(path, std::string(4096, 'x'));
+    _exit(!status && status.error().message().find("disk full?") !=
+                         std::string::npos
+              ? 0
+              : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+      << "the write did not fail as disk full";
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), "old");
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    names.push_back(entry.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"summary.txt"});
+  std::filesystem::remove_all(dir);
+}
+
 // Two writers replacing one file at once (the learner and the configurator
 // both write bus.txt) both succeed, and the file is one of theirs whole.
 TEST(FileIoTest, ConcurrentWritersOfOneFileBothSucceed) {
@@ -45,7 +83,8 @@ TEST(FileIoTest, ConcurrentWritersOfOneFileBothSucceed) {
     for (int i = 0; i < 200; ++i)
       if (!WriteFileAtomically(path, text)) ++failures;
   };
-  std::thread a(write, std::string(1000, 'a')), b(write, std::string(1000, 'b'));
+  std::thread a(write, std::string(1000, 'a')),
+      b(write, std::string(1000, 'b'));
   a.join();
   b.join();
   EXPECT_EQ(failures.load(), 0);

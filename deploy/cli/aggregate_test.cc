@@ -60,6 +60,26 @@ TEST_F(AggregateTest, MissingColumnOrFileIsNamed) {
               HasError(ErrorCode::kInvalidArgument, "line 3: malformed row"));
 }
 
+// Two runs in one file (or a resume that kept its stopped iteration) would be
+// summed as one: refused, naming the repeated line and the first.
+TEST_F(AggregateTest, AnIterationThatComesTwiceIsRefused) {
+  const auto twice = Run("twice", "iteration,wall_s\n0,1\n1,2\n1,2\n2,3\n");
+  EXPECT_THAT(AggregateColumn({twice}, "wall_s"),
+              HasError(ErrorCode::kInvalidArgument,
+                       "line 4: iteration 1 again (first on line 3)"));
+  // Per actor, each iteration once for each actor.
+  const auto dir = root_ / "actors";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "actors.csv")
+      << "iteration,actor_id,transitions\n0,0,5\n0,1,6\n1,0,5\n1,1,6\n";
+  EXPECT_TRUE(AggregateColumn({dir}, "actors.csv:transitions").has_value());
+  std::ofstream(dir / "actors.csv", std::ios::app) << "1,0,5\n";
+  EXPECT_THAT(AggregateColumn({dir}, "actors.csv:transitions"),
+              HasError(ErrorCode::kInvalidArgument,
+                       "line 6: iteration 1 of actor 0 again (first on line "
+                       "4)"));
+}
+
 TEST(StudentT95Test, KnownQuantiles) {
   EXPECT_DOUBLE_EQ(StudentT95(9), 2.262);
   EXPECT_DOUBLE_EQ(StudentT95(1000), 1.96);

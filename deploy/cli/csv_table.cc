@@ -1,7 +1,9 @@
 #include "deploy/cli/csv_table.h"
 
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <utility>
 
 #include "common/base/number_list.h"
 
@@ -52,7 +54,30 @@ Result<CsvTable> ReadCsvTable(const std::filesystem::path& path) {
     }
     table.rows.push_back(std::move(cells));
   }
+  REMPS_RETURN_IF_ERROR(CheckEachIterationOnce(table));
   return table;
+}
+
+Status CheckEachIterationOnce(const CsvTable& table) {
+  const std::optional<size_t> iteration = table.Column("iteration");
+  if (!iteration) return OkStatus();
+  const std::optional<size_t> actor = table.Column("actor_id");
+  // Line of each (iteration, actor) key; rows start on line 2.
+  std::map<std::pair<std::string, std::string>, size_t> first_line;
+  for (size_t row = 0; row < table.rows.size(); ++row) {
+    const auto& cells = table.rows[row];
+    const std::pair<std::string, std::string> key{
+        cells[*iteration], actor ? cells[*actor] : std::string()};
+    const auto [seen, fresh] = first_line.emplace(key, row + 2);
+    if (fresh) continue;
+    return InvalidArgumentError(
+        "'" + table.path.string() + "' line " + std::to_string(row + 2) +
+        ": iteration " + key.first +
+        (actor ? " of actor " + key.second : std::string()) +
+        " again (first on line " + std::to_string(seen->second) +
+        "): the file holds two runs, or a resume that did not trim it");
+  }
+  return OkStatus();
 }
 
 }  // namespace remps

@@ -1,7 +1,8 @@
 // The CSV files of a run directory (metrics.csv, status.csv, actors.csv) as a
 // table of named columns. One rule for malformed input, shared by every
 // command that reads them: a row without exactly the header's cells is
-// refused, naming the file and the line.
+// refused, naming the file and the line; so is an iteration that comes twice
+// (two runs in one directory, or a resume that did not trim the file).
 
 #ifndef REMPS_DEPLOY_CLI_CSV_TABLE_H_
 #define REMPS_DEPLOY_CLI_CSV_TABLE_H_
@@ -31,8 +32,14 @@ struct CsvTable {
 // The cells of one line (a trailing comma is an empty last cell).
 std::vector<std::string> SplitCsvLine(const std::string& line);
 
-// kNotFound for a missing or empty file; kInvalidArgument for a malformed row.
+// kNotFound for a missing or empty file; kInvalidArgument for a malformed row
+// or an iteration that comes twice (CheckEachIterationOnce).
 Result<CsvTable> ReadCsvTable(const std::filesystem::path& path);
+
+// A table with an "iteration" column has each iteration once — once per
+// actor where it has an "actor_id" column too; kInvalidArgument naming the
+// line that repeats one and the line it repeats.
+Status CheckEachIterationOnce(const CsvTable& table);
 
 }  // namespace remps
 

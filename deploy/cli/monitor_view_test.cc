@@ -229,6 +229,11 @@ TEST(FinishedRunViewTest, AFinishedRunShowsItsFinalFiguresFromItsFiles) {
   std::ofstream(dir / "status.csv", std::ios::app) << "2,0.1\n";
   EXPECT_THAT(RenderFinishedRun(dir),
               HasError(ErrorCode::kInvalidArgument, "status.csv' line 4"));
+  // So is an iteration that comes twice.
+  std::ofstream(dir / "status.csv") << "iteration,wall_s\n0,1\n0,1\n";
+  EXPECT_THAT(RenderFinishedRun(dir),
+              HasError(ErrorCode::kInvalidArgument,
+                       "status.csv' line 3: iteration 0 again"));
   std::filesystem::remove_all(dir);
 }
 

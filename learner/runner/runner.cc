@@ -74,9 +74,13 @@ std::string ProgressLine(const MetricsRow& row, uint64_t total) {
   return line;
 }
 
-// Rewrites metrics.csv without the rows of iterations >= first: a crash between
-// a row and its checkpoint leaves a row the resumed run will write again.
-Status KeepMetricsBefore(const std::filesystem::path& path, uint64_t first) {
+// Rewrites a per-iteration CSV of the run (metrics.csv, status.csv,
+// actors.csv: the iteration first) without the rows of iterations >= first: a
+// stop between a row and its checkpoint leaves rows the resumed run writes
+// again. A missing file is an error only when `required`.
+Status KeepRowsBefore(const std::filesystem::path& path, uint64_t first,
+                      bool required) {
+  if (!required && !std::filesystem::exists(path)) return OkStatus();
   std::ifstream in(path);
   if (!in) return NotFoundError("no '" + path.string() + "' to resume");
   std::string kept, line;
@@ -111,7 +115,7 @@ Status SummaryFromMetrics(const std::filesystem::path& path,
     std::vector<std::string> cells;
     std::stringstream row(line);
     for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-    if (cells.size() != names.size()) continue;  // KeepMetricsBefore's rule
+    if (cells.size() != names.size()) continue;  // KeepRowsBefore's rule
     auto* record = summary.add_iterations();
     record->set_iteration(ParseUnsigned(cells[iteration]).value_or(0));
     record->set_samples(ParseUnsigned(cells[samples]).value_or(0));
@@ -290,8 +294,12 @@ Status ExperimentRun::RestoreOrPrepare() {
   }
   total_transitions_ = resumed_->total_transitions();
   earlier_s_ = resumed_->elapsed_s();
-  REMPS_RETURN_IF_ERROR(
-      KeepMetricsBefore(options_.run_dir / "metrics.csv", first_));
+  REMPS_RETURN_IF_ERROR(KeepRowsBefore(options_.run_dir / "metrics.csv", first_,
+                                       /*required=*/true));
+  for (const char* file : {"status.csv", "actors.csv"}) {
+    REMPS_RETURN_IF_ERROR(
+        KeepRowsBefore(options_.run_dir / file, first_, /*required=*/false));
+  }
   return SummaryFromMetrics(options_.run_dir / "metrics.csv", summary_);
 }
 
