@@ -4,7 +4,8 @@ remps_test(NAME demo_integration_test
   DEPS remps::deploy::cli)
 
 remps_process_test(NAME distributed_test SRCS distributed_test.cc)
-remps_process_test(NAME actor_fault_test SRCS actor_fault_test.cc)
+remps_process_test(NAME actor_fault_test SRCS actor_fault_test.cc
+  DEPS remps::transport::dds)
 remps_process_test(NAME learner_fault_test SRCS learner_fault_test.cc)
 remps_process_test(NAME configurator_fault_test SRCS configurator_fault_test.cc)
 remps_process_test(NAME operations_test SRCS operations_test.cc)

@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/transport/dds/shared_memory_files.h"
 #include "tests/run_files.h"
 #include "tests/shm_cleanup.h"
 #include "tests/test_domain.h"
@@ -93,6 +94,13 @@ TEST(ActorFaultTest, KilledActorsEpisodesAreRedoneAndTheRunIsUnchanged) {
   EXPECT_NE(Read(log).find(second_named), std::string::npos) << Read(log);
   EXPECT_EQ(MetricsWithoutTimes(root / "faulty" / "metrics.csv"),
             MetricsWithoutTimes(root / "reference" / "metrics.csv"));
+  // The killed actors' data-sharing pools went with the run.
+  for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_FALSE(IsDataSharingFileOf(name, first) ||
+                 IsDataSharingFileOf(name, second))
+        << "left behind: " << name;
+  }
   RemoveOrphanedSegments(before);
   std::filesystem::remove_all(root);
 }

@@ -1,9 +1,8 @@
 #include "common/registry/registry.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
+#include "common/base/status_matchers.h"
 #include "common/config/experiment_config.h"
 
 namespace remps {
@@ -39,8 +38,24 @@ TEST(RegistryTest, TheRacingTaskIsBuiltFromAShippedTrackOrAFile) {
   EXPECT_FALSE(MakeEnvironment(Environment("racing { track: \"monza\" }")));
   const auto outside = MakeEnvironment(
       Environment("racing {} initial_omega: [2, 0, 0, 0, 0, 0, 0]"));
-  EXPECT_THAT(outside,
-              HasError(ErrorCode::kOutOfRange));
+  EXPECT_THAT(outside, HasError(ErrorCode::kOutOfRange));
+}
+
+// An episode bound past what an int holds is named with its own value, not
+// the wrapped one ("must be positive, got -1").
+TEST(RegistryTest, AnEpisodeLengthTooLargeIsRefusedWithItsValue) {
+  EXPECT_THAT(
+      MakeEnvironment(Environment("chain { episode_length: 4294967295 }")),
+      HasError(ErrorCode::kOutOfRange,
+               "episode_length must be in [1, 1000000], got "
+               "4294967295"));
+  EXPECT_THAT(
+      MakeEnvironment(Environment("cartpole { max_steps: 4294967295 }")),
+      HasError(ErrorCode::kOutOfRange,
+               "max_steps must be in [1, 1000000], got 4294967295"));
+  EXPECT_THAT(MakeEnvironment(Environment("chain { episode_length: 0 }")),
+              HasError(ErrorCode::kOutOfRange, "got 0"));
+  EXPECT_TRUE(MakeEnvironment(Environment("cartpole { max_steps: 1000000 }")));
 }
 
 TEST(RegistryTest, TheScrBridgeIsBuiltForLoopbackServersOnly) {

@@ -69,6 +69,7 @@ struct Processes {
   pid_t monitor = 0;               // the metrics exporter, with --prometheus
   std::vector<pid_t> actors;       // the live ones
   std::map<pid_t, int> actor_ids;  // every actor started: its --actor-id
+  std::vector<pid_t> started;      // every process started, for the clean-up
 
   std::vector<pid_t> helpers() const {
     std::vector<pid_t> all;
@@ -194,6 +195,7 @@ Processes StartProcesses(const LaunchOptions& options,
   // The learner holds the run directory's lock with the launcher: it stays
   // locked while the learner writes, even if the launcher is killed.
   p.learner = Spawn(with("remps-learner", learner_flags), &lock);
+  p.started = p.all();
   return p;
 }
 
@@ -343,6 +345,9 @@ int LaunchDistributedRun(const LaunchOptions& options) {
   // Every process of the run is reaped: remove the port files Fast DDS left
   // (a role stopped by SIGKILL, or a port reopened while the run shut down).
   RemoveUnusedDomainPorts(options.domain_id);
+  // And the data-sharing pools of roles killed with SIGKILL.
+  RemoveDataSharingFilesOf(
+      std::vector<int64_t>(processes.started.begin(), processes.started.end()));
   return status;
 }
 

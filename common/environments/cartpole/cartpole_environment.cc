@@ -31,8 +31,11 @@ Status ValidateCartPole(const EnvironmentArguments& args) {
     REMPS_RETURN_IF_ERROR(RequireFiniteNonNegative(
         cp.state_noise_std(), "environment.cartpole.state_noise_std"));
   }
-  if (cp.has_max_steps() && cp.max_steps() == 0) {
-    return OutOfRangeError("environment.cartpole.max_steps must be positive");
+  if (cp.has_max_steps() &&
+      (cp.max_steps() == 0 || cp.max_steps() > 1'000'000)) {
+    return OutOfRangeError(
+        "environment.cartpole.max_steps must be in [1, 1000000], got " +
+        std::to_string(cp.max_steps()));
   }
   return OkStatus();
 }

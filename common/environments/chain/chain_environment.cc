@@ -25,8 +25,11 @@ Status ValidateChain(const EnvironmentArguments& args) {
         "environment.chain.slip_ratio_k must be in [0, 1], got " +
         std::to_string(chain.slip_ratio_k()));
   }
-  if (chain.has_episode_length() && chain.episode_length() == 0) {
-    return OutOfRangeError("environment.chain.episode_length must be positive");
+  if (chain.has_episode_length() &&
+      (chain.episode_length() == 0 || chain.episode_length() > 1'000'000)) {
+    return OutOfRangeError(
+        "environment.chain.episode_length must be in [1, 1000000], got " +
+        std::to_string(chain.episode_length()));
   }
   return OkStatus();
 }

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <string_view>
@@ -123,6 +124,46 @@ std::vector<std::string> RemoveUnusedDomainPorts(
     if (std::filesystem::remove(shm_dir / name, error)) {
       removed.push_back(name);
     }
+  }
+  return removed;
+}
+
+bool IsDataSharingFileOf(const std::string& name, int64_t pid) {
+  constexpr std::string_view kPrefix = "fast_datasharing_";
+  if (!name.starts_with(kPrefix)) return false;
+  // The GUID prefix: twelve bytes in hex, separated by dots.
+  unsigned bytes[12];
+  int consumed = 0;
+  if (std::sscanf(name.c_str() + kPrefix.size(),
+                  "%2x.%2x.%2x.%2x.%2x.%2x.%2x.%2x.%2x.%2x.%2x.%2x_%n",
+                  &bytes[0], &bytes[1], &bytes[2], &bytes[3], &bytes[4],
+                  &bytes[5], &bytes[6], &bytes[7], &bytes[8], &bytes[9],
+                  &bytes[10], &bytes[11], &consumed) != 12 ||
+      consumed == 0)
+    return false;
+  return bytes[4] == static_cast<unsigned>(pid & 0xff) &&
+         bytes[5] == static_cast<unsigned>((pid >> 8) & 0xff);
+}
+
+std::vector<std::string> RemoveDataSharingFilesOf(
+    const std::vector<int64_t>& pids, const std::filesystem::path& shm_dir) {
+  std::vector<std::string> removed, candidates;
+  std::error_code error;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(shm_dir, error)) {
+    const std::string name = entry.path().filename().string();
+    for (const int64_t pid : pids) {
+      if (IsDataSharingFileOf(name, pid)) {
+        candidates.push_back(name);
+        break;
+      }
+    }
+  }
+  if (candidates.empty()) return removed;
+  const std::set<std::string> mapped = MappedShmFiles(shm_dir);
+  for (const std::string& name : candidates) {
+    if (mapped.count(name)) continue;  // a live participant's, pid aliased
+    if (std::filesystem::remove(shm_dir / name, error)) removed.push_back(name);
   }
   return removed;
 }

@@ -35,6 +35,21 @@ bool IsDomainPortFile(const std::string& name, uint32_t domain_id);
 std::vector<std::string> RemoveUnusedDomainPorts(
     uint32_t domain_id, const std::filesystem::path& shm_dir = "/dev/shm");
 
+// Whether `name` is a data-sharing file ("fast_datasharing_<GUID prefix>_
+// <entity>": a writer's pool or a reader's notification segment) of a
+// participant of process `pid`. A GUID prefix holds the low 16 bits of its
+// process's id (bytes 4 and 5), so a match is a candidate, not a proof.
+bool IsDataSharingFileOf(const std::string& name, int64_t pid);
+
+// Removes from `shm_dir` the data-sharing files of participants of the
+// processes `pids` (ended: a launcher's children) that no running process has
+// mapped; returns the names removed. A participant removes its own when it is
+// deleted; one killed with SIGKILL leaves them, and nothing else (not
+// `fastdds shm clean`) does.
+std::vector<std::string> RemoveDataSharingFilesOf(
+    const std::vector<int64_t>& pids,
+    const std::filesystem::path& shm_dir = "/dev/shm");
+
 // The lowest participant id on `domain_id` whose two unicast ports (discovery
 // 7410 + 250·domain + 2·id, data one above) have no lock file in `shm_dir`,
 // live or left behind; nothing if all 120 ids of the domain have one.

@@ -74,6 +74,45 @@ TEST_F(SharedMemoryFilesDirTest, RemovesOnlyTheDomainsPortsNobodyMaps) {
             std::vector<std::string>{"fastrtps_port8167"});
 }
 
+TEST(SharedMemoryFilesTest, TellsADataSharingFileByItsProcess) {
+  // Process 17713 is 0x4531: bytes 4 and 5 of the GUID prefix are 31 45.
+  const std::string pool =
+      "fast_datasharing_01.0f.78.fd.31.45.30.9a.00.00.00.00_0.0.4.3";
+  EXPECT_TRUE(IsDataSharingFileOf(pool, 17713));
+  EXPECT_TRUE(IsDataSharingFileOf(pool, 17713 + 65536));  // aliased
+  EXPECT_FALSE(IsDataSharingFileOf(pool, 17714));
+  EXPECT_FALSE(IsDataSharingFileOf("fastrtps_port8150", 17713));
+  EXPECT_FALSE(IsDataSharingFileOf("fast_datasharing_01.0f.78", 17713));
+  EXPECT_FALSE(IsDataSharingFileOf(
+      "fast_datasharing_01.0f.78.fd.31.45.30.9a.00.00.00.00", 17713));
+}
+
+// A killed actor's pool is removed; a live participant's of an aliased pid,
+// which it maps, and another process's are left.
+TEST_F(SharedMemoryFilesDirTest, RemovesTheDataSharingFilesOfEndedProcesses) {
+  const std::string dead_pool =
+      "fast_datasharing_01.0f.78.fd.31.45.30.9a.00.00.00.00_0.0.4.3";
+  const std::string dead_reader =
+      "fast_datasharing_01.0f.78.fd.31.45.30.9a.01.00.00.00_0.0.8.4";
+  const std::string aliased =
+      "fast_datasharing_01.0f.78.fd.31.45.77.77.00.00.00.00_0.0.4.3";
+  const std::string other =
+      "fast_datasharing_01.0f.78.fd.32.45.52.ba.02.00.00.00_0.0.8.4";
+  for (const std::string& name : {dead_pool, dead_reader, aliased, other})
+    Touch(name);
+  const int fd = open((dir_ / aliased).c_str(), O_RDONLY);
+  ASSERT_GE(fd, 0);
+  void* mapped = mmap(nullptr, 4096, PROT_READ, MAP_SHARED, fd, 0);
+  ASSERT_NE(mapped, MAP_FAILED);
+  close(fd);
+  std::vector<std::string> removed = RemoveDataSharingFilesOf({17713}, dir_);
+  std::sort(removed.begin(), removed.end());
+  EXPECT_EQ(removed, (std::vector<std::string>{dead_pool, dead_reader}));
+  EXPECT_TRUE(Exists(aliased));
+  EXPECT_TRUE(Exists(other));
+  munmap(mapped, 4096);
+}
+
 TEST_F(SharedMemoryFilesDirTest, RemovesOnlyTheLockFilesNobodyHolds) {
   for (const char* name : {"fastrtps_port8160_el", "fastrtps_port8161_el",
                            "fastrtps_port8150_sl"}) {
