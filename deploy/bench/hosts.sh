@@ -17,7 +17,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 source deploy/bench/lib.sh
-bin=$(realpath build/bin)
+bin=$(realpath "${BIN:-build/bin}")  # BIN: another build's binaries
 profiles=$(realpath deploy/dds/profiles.xml)
 out=$(realpath -m "${1:-runs/bench-hosts}")
 modes=("${@:2}")
