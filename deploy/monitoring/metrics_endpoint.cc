@@ -1,5 +1,6 @@
 #include "deploy/monitoring/metrics_endpoint.h"
 
+#include <arpa/inet.h>
 #include <prometheus/collectable.h>
 #include <prometheus/exposer.h>
 #include <prometheus/metric_family.h>
@@ -9,6 +10,8 @@
 #include <cctype>
 #include <charconv>
 #include <exception>
+#include <string>
+#include <vector>
 
 namespace remps {
 
@@ -26,6 +29,17 @@ class MetricsEndpoint::ScrapeCounter final : public prometheus::Collectable {
   mutable std::atomic<uint64_t> scrapes_{0};
 };
 
+namespace {
+
+// A client that opens a connection and never finishes its request holds one
+// server thread until the read times out (CivetWeb's default: 30 s, one
+// thread: every scrape waited behind it). Many threads and a short timeout
+// keep a slow or hostile client from delaying the others' scrapes.
+constexpr int kServerThreads = 16;
+constexpr int kRequestTimeoutMs = 1000;
+
+}  // namespace
+
 Result<std::string> ParseListenAddress(const std::string& text) {
   const size_t colon = text.rfind(':');
   std::string host =
@@ -41,12 +55,23 @@ Result<std::string> ParseListenAddress(const std::string& text) {
     return InvalidArgumentError("'" + text +
                                 "' is not ADDR:PORT (a port from 0 to 65535)");
   }
+  bool numeric = true;
   for (const char c : host) {
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' ||
           c == '-')) {
       return InvalidArgumentError("'" + text + "': '" + host +
                                   "' is not a host name or IPv4 address");
     }
+    numeric =
+        numeric && (std::isdigit(static_cast<unsigned char>(c)) || c == '.');
+  }
+  // Digits and dots are an IPv4 address or nothing: the server would read
+  // 999.1.1.1 as 231.1.1.1.
+  in_addr parsed{};
+  if (numeric && inet_pton(AF_INET, host.c_str(), &parsed) != 1) {
+    return InvalidArgumentError("'" + text + "': '" + host +
+                                "' is not an IPv4 address (four numbers from "
+                                "0 to 255)");
   }
   return host + ":" + std::to_string(value);
 }
@@ -57,7 +82,11 @@ Result<std::unique_ptr<MetricsEndpoint>> MetricsEndpoint::Start(
   REMPS_ASSIGN_OR_RETURN(const std::string bind, ParseListenAddress(address));
   auto endpoint = std::unique_ptr<MetricsEndpoint>(new MetricsEndpoint());
   try {
-    endpoint->exposer_ = std::make_unique<prometheus::Exposer>(bind, 1);
+    endpoint->exposer_ =
+        std::make_unique<prometheus::Exposer>(std::vector<std::string>{
+            "listening_ports", bind, "num_threads",
+            std::to_string(kServerThreads), "request_timeout_ms",
+            std::to_string(kRequestTimeoutMs)});
   } catch (const std::exception& e) {
     return MakeError(ErrorCode::kUnavailable,
                      "cannot serve metrics on " + bind + ": " + e.what());

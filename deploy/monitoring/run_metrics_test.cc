@@ -7,7 +7,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <sstream>
+#include <vector>
 
 #include "common/base/status_matchers.h"
 #include "common/transport/batch_validation.h"
@@ -155,6 +157,12 @@ TEST(MetricsEndpointTest, AddressesAreCheckedAndABusyPortIsRefused) {
               HasError(ErrorCode::kInvalidArgument));
   EXPECT_THAT(ParseListenAddress("a b:1"),
               HasError(ErrorCode::kInvalidArgument, "not a host name"));
+  // Not read as 231.1.1.1, as the server would.
+  EXPECT_THAT(ParseListenAddress("999.1.1.1:19555"),
+              HasError(ErrorCode::kInvalidArgument, "not an IPv4 address"));
+  EXPECT_THAT(ParseListenAddress("1.2.3:9464"),
+              HasError(ErrorCode::kInvalidArgument, "not an IPv4 address"));
+  EXPECT_EQ(*ParseListenAddress("localhost:9464"), "localhost:9464");
   RunMetrics metrics;
   auto first = MetricsEndpoint::Start("127.0.0.1:0", metrics.registry());
   ASSERT_TRUE(first.has_value()) << first.error().message();
@@ -219,6 +227,37 @@ TEST(MetricsEndpointTest, CountsScrapesAndEachCarriesTheFiguresBeforeIt) {
   const std::string second = HttpGetMetrics((*endpoint)->port());
   EXPECT_EQ((*endpoint)->scrapes(), before + 1);
   EXPECT_EQ(Value(second.substr(second.find("\r\n\r\n") + 4), series), 42);
+}
+
+// A client that sends half a request and waits does not hold the others up:
+// a scrape beside eight of them is served by a free server thread, not after
+// their read timeouts.
+TEST(MetricsEndpointTest, AnUnfinishedRequestDoesNotDelayAScrape) {
+  RunMetrics metrics;
+  auto endpoint = MetricsEndpoint::Start("127.0.0.1:0", metrics.registry());
+  ASSERT_TRUE(endpoint.has_value()) << endpoint.error().message();
+  std::vector<int> stalled;
+  for (int k = 0; k < 8; ++k) {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(fd, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<uint16_t>((*endpoint)->port()));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(
+        ::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)),
+        0);
+    const std::string half = "GET /metrics HTTP/1.1\r\nHost: x\r\n";
+    ASSERT_EQ(::send(fd, half.data(), half.size(), 0),
+              static_cast<ssize_t>(half.size()));
+    stalled.push_back(fd);
+  }
+  // HttpGetMetrics gives up after 10 s of silence: a server of one thread
+  // with a 30 s read timeout answered only after the stalled clients had
+  // timed out, one after the other.
+  const std::string response = HttpGetMetrics((*endpoint)->port());
+  EXPECT_NE(response.find("200 OK"), std::string::npos) << response;
+  for (const int fd : stalled) ::close(fd);
 }
 
 }  // namespace
