@@ -4,7 +4,10 @@
 // Every run is bounded by `timeout`; the launcher stops and reaps every process
 // it started.
 
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -99,6 +102,36 @@ std::vector<std::string> DomainFilesInShm(int domain) {
       left.push_back(name);
   }
   return left;
+}
+
+// An exporter port in use is refused before the run writes anything: a rerun
+// in the same directory then starts cleanly.
+TEST_F(DistributedTest, ABusyExporterPortIsRefusedBeforeAnythingIsWritten) {
+  const int busy = ::socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(busy, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(
+      ::bind(busy, reinterpret_cast<sockaddr*>(&address), sizeof(address)), 0);
+  ASSERT_EQ(::listen(busy, 1), 0);
+  socklen_t length = sizeof(address);
+  ASSERT_EQ(::getsockname(busy, reinterpret_cast<sockaddr*>(&address), &length),
+            0);
+  const std::string port = std::to_string(ntohs(address.sin_port));
+  EXPECT_NE(Run("exported", 1, "--prometheus 127.0.0.1:" + port), 0);
+  ::close(busy);
+  std::ifstream log(root_ / "exported.log");
+  const std::string text((std::istreambuf_iterator<char>(log)),
+                         std::istreambuf_iterator<char>());
+  EXPECT_NE(
+      text.find("--prometheus: cannot serve metrics on 127.0.0.1:" + port),
+      std::string::npos)
+      << text;
+  EXPECT_FALSE(std::filesystem::exists(root_ / "exported" / "metrics.csv"));
+  EXPECT_FALSE(
+      std::filesystem::exists(root_ / "exported" / "launch_config.txt"));
+  EXPECT_EQ(Run("exported", 1), 0);
 }
 
 // A stop between an iteration's rows and its checkpoint leaves rows the

@@ -18,6 +18,7 @@
 #include "common/base/file_io.h"
 #include "common/base/process.h"
 #include "common/transport/dds/shared_memory_files.h"
+#include "deploy/monitoring/metrics_endpoint.h"
 #include "learner/runner/checkpoint_io.h"
 
 namespace remps {
@@ -314,6 +315,14 @@ void WarnAboutTheLayout(const LaunchOptions& options) {
 }  // namespace
 
 int LaunchDistributedRun(const LaunchOptions& options) {
+  // An exporter that cannot listen would stop the run once it has begun.
+  if (!options.prometheus.empty()) {
+    if (const Status can = CheckCanListen(options.prometheus); !can) {
+      std::fprintf(stderr, "remps run: --prometheus: %s\n",
+                   can.error().message().c_str());
+      return 1;
+    }
+  }
   // Before anything of the run is written: a second run or resume of this
   // directory is refused here, not after it has overwritten the config.
   auto lock = RunDirLock::Acquire(options.run_dir);

@@ -209,6 +209,11 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
         "--prometheus exports what the processes of a distributed run report; "
         "give --actors 1 or more");
   }
+  if (!command.prometheus.empty()) {
+    const auto address = ParseListenAddress(command.prometheus);
+    if (!address)
+      return InvalidArgumentError("--prometheus: " + address.error().message());
+  }
   return command;
 }
 

@@ -57,6 +57,10 @@ TEST_F(RunCommandTest, BadInputIsRejectedWithTheReason) {
             std::string::npos);
   EXPECT_THAT(ParseRunCommand({path_.string(), "extra.txt"}),
               HasError(ErrorCode::kInvalidArgument));
+  EXPECT_THAT(
+      ParseRunCommand(
+          {path_.string(), "--actors", "1", "--prometheus", "999.1.1.1:19555"}),
+      HasError(ErrorCode::kInvalidArgument, "--prometheus: '999.1.1.1:19555'"));
 }
 
 TEST_F(RunCommandTest, ActorsDefaultToTheCoresAndZeroMeansInProcess) {

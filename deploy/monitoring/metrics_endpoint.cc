@@ -1,14 +1,19 @@
 #include "deploy/monitoring/metrics_endpoint.h"
 
 #include <arpa/inet.h>
+#include <netdb.h>
 #include <prometheus/collectable.h>
 #include <prometheus/exposer.h>
 #include <prometheus/metric_family.h>
 #include <prometheus/registry.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <exception>
 #include <string>
 #include <vector>
@@ -74,6 +79,37 @@ Result<std::string> ParseListenAddress(const std::string& text) {
                                 "0 to 255)");
   }
   return host + ":" + std::to_string(value);
+}
+
+Status CheckCanListen(const std::string& address) {
+  REMPS_ASSIGN_OR_RETURN(const std::string bind, ParseListenAddress(address));
+  const size_t colon = bind.rfind(':');
+  const std::string host = bind.substr(0, colon), port = bind.substr(colon + 1);
+  addrinfo hints{};
+  hints.ai_family = AF_INET;
+  hints.ai_socktype = SOCK_STREAM;
+  hints.ai_flags = AI_PASSIVE;
+  addrinfo* found = nullptr;
+  if (getaddrinfo(host.c_str(), port.c_str(), &hints, &found) != 0 ||
+      found == nullptr) {
+    return MakeError(ErrorCode::kUnavailable,
+                     "cannot serve metrics on " + bind + ": '" + host +
+                         "' does not resolve to an IPv4 address");
+  }
+  const int fd = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  const int on = 1;
+  if (fd >= 0) setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
+  const bool bound =
+      fd >= 0 && ::bind(fd, found->ai_addr, found->ai_addrlen) == 0;
+  const int reason = errno;
+  if (fd >= 0) close(fd);
+  freeaddrinfo(found);
+  if (!bound) {
+    return MakeError(
+        ErrorCode::kUnavailable,
+        "cannot serve metrics on " + bind + ": " + std::strerror(reason));
+  }
+  return OkStatus();
 }
 
 Result<std::unique_ptr<MetricsEndpoint>> MetricsEndpoint::Start(

@@ -24,6 +24,11 @@ namespace remps {
 // Fails (kInvalidArgument) on anything else.
 Result<std::string> ParseListenAddress(const std::string& text);
 
+// Whether an endpoint could listen on `address` now: parsed, resolved, and its
+// port free (bound and released at once). Fails like Start() does — before a
+// caller writes anything that a failed start would leave half done.
+Status CheckCanListen(const std::string& address);
+
 class MetricsEndpoint {
  public:
   // Listens on `address` (ParseListenAddress) and serves `registry`. Fails

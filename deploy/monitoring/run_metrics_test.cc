@@ -171,6 +171,14 @@ TEST(MetricsEndpointTest, AddressesAreCheckedAndABusyPortIsRefused) {
   const auto second = MetricsEndpoint::Start(
       "127.0.0.1:" + std::to_string((*first)->port()), metrics.registry());
   EXPECT_THAT(second, HasError(ErrorCode::kUnavailable, "cannot serve"));
+  // Checked before a run begins, with the same verdict.
+  EXPECT_THAT(CheckCanListen("127.0.0.1:" + std::to_string((*first)->port())),
+              HasError(ErrorCode::kUnavailable, "cannot serve"));
+  EXPECT_TRUE(CheckCanListen("127.0.0.1:0"));
+  EXPECT_THAT(CheckCanListen("no-such-host.invalid:9464"),
+              HasError(ErrorCode::kUnavailable, "does not resolve"));
+  EXPECT_THAT(CheckCanListen("999.1.1.1:9464"),
+              HasError(ErrorCode::kInvalidArgument));
 }
 
 // GET /metrics from the endpoint on loopback port `port`: the whole response,
