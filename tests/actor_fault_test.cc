@@ -88,8 +88,8 @@ TEST(ActorFaultTest, KilledActorsEpisodesAreRedoneAndTheRunIsUnchanged) {
       << Read(log);
   ASSERT_EQ(kill(second, SIGKILL), 0);
   const int status = WaitForExit(launcher, 120s);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0);
+  ASSERT_TRUE(WIFEXITED(status)) << Read(log);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << Read(log);
   // Each dead actor named by its own id, not by its place among the living.
   EXPECT_NE(Read(log).find(second_named), std::string::npos) << Read(log);
   EXPECT_EQ(MetricsWithoutTimes(root / "faulty" / "metrics.csv"),

@@ -61,13 +61,8 @@ Result<std::string> ReadChecksummedFile(const std::filesystem::path& path,
                                         std::string_view magic,
                                         std::string_view what) {
   const std::string name = std::string(what) + " '" + path.string() + "'";
-  std::error_code error;
-  if (!std::filesystem::exists(path, error))
-    return NotFoundError(name + " does not exist");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return IoError(name + " cannot be opened");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-  if (in.bad()) return IoError(name + " cannot be read");
+  REMPS_ASSIGN_OR_RETURN(const std::string bytes,
+                         ReadRegularFile(path, kMaxChecksummedFileBytes, what));
   if (bytes.empty()) return InvalidArgumentError(name + " is empty");
   if (bytes.size() < kHeaderSize ||
       std::string_view(bytes).substr(0, kMagicSize) != magic) {

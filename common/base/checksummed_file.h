@@ -46,6 +46,8 @@ Result<std::string> ReadChecksummedFile(const std::filesystem::path& path,
 //
 // Records larger than this are refused on read (and never written).
 inline constexpr uint32_t kMaxChecksummedRecordBytes = 1u << 30;
+// The most a whole checksummed file (a model, a checkpoint) may hold.
+inline constexpr uint64_t kMaxChecksummedFileBytes = 1ull << 30;
 
 Status AppendChecksummedRecord(std::ostream& out, std::string_view payload);
 

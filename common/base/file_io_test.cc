@@ -73,6 +73,33 @@ TEST(FileIoTest, AFailedWriteLeavesTheFileAndNoTemporary) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(FileIoTest, ReadsARegularFileWithinItsBoundAndRefusesTheRest) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("remps_file_io_read_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  ASSERT_TRUE(WriteFileAtomically(dir / "config.txt", "name: \"x\""));
+  EXPECT_EQ(*ReadRegularFile(dir / "config.txt", 1024, "config file"),
+            "name: \"x\"");
+  // Larger than its kind may be.
+  ASSERT_TRUE(WriteFileAtomically(dir / "big.txt", std::string(4096, 'x')));
+  const auto big = ReadRegularFile(dir / "big.txt", 1024, "config file");
+  ASSERT_FALSE(big.has_value());
+  EXPECT_EQ(big.error().code(), ErrorCode::kOutOfRange);
+  EXPECT_NE(big.error().message().find("big.txt"), std::string::npos);
+  // A device never ends; a link to one is the device.
+  const auto zero = ReadRegularFile("/dev/zero", 1024, "track");
+  ASSERT_FALSE(zero.has_value());
+  EXPECT_EQ(zero.error().message(),
+            "track '/dev/zero' is a device, not a file");
+  std::filesystem::create_symlink("/dev/zero", dir / "checkpoint.pb");
+  EXPECT_FALSE(ReadRegularFile(dir / "checkpoint.pb", 1024, "checkpoint"));
+  EXPECT_FALSE(RequireRegularFile(dir, "recording"));
+  const auto missing = ReadRegularFile(dir / "nope", 1024, "model");
+  ASSERT_FALSE(missing.has_value());
+  EXPECT_EQ(missing.error().code(), ErrorCode::kNotFound);
+  std::filesystem::remove_all(dir);
+}
+
 // Two writers replacing one file at once (the learner and the configurator
 // both write bus.txt) both succeed, and the file is one of theirs whole.
 TEST(FileIoTest, ConcurrentWritersOfOneFileBothSucceed) {

@@ -49,12 +49,14 @@ Status WriteBusFile(const std::filesystem::path& run_dir, const BusAddress& a) {
 
 Result<BusAddress> ReadBusFile(const std::filesystem::path& run_dir) {
   const std::filesystem::path path = run_dir / "bus.txt";
-  std::ifstream in(path);
-  if (!in) {
+  auto text = ReadRegularFile(path, 1u << 20, "bus file");
+  if (!text && text.error().code() == ErrorCode::kNotFound) {
     return NotFoundError("'" + path.string() +
                          "' does not exist (is this the directory of a "
                          "distributed run?)");
   }
+  if (!text) return std::unexpected(text.error());
+  std::istringstream in(*text);
   std::map<std::string, std::string> values;
   for (std::string line; std::getline(in, line);) {
     const size_t space = line.find(' ');

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/base/file_io.h"
 #include "common/environment_registry/environment_registry.h"
 
 namespace remps {
@@ -228,12 +229,11 @@ Result<ExperimentConfig> ParseExperimentConfig(std::string_view text,
 
 Result<ExperimentConfig> LoadExperimentConfig(
     const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) return IoError("cannot open config file '" + path.string() + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // A config is a page of text; 16 MiB is far past any real one.
+  REMPS_ASSIGN_OR_RETURN(const std::string text,
+                         ReadRegularFile(path, 16u << 20, "config file"));
   REMPS_ASSIGN_OR_RETURN(ExperimentConfig config,
-                         ParseExperimentConfig(text.str(), path.string()));
+                         ParseExperimentConfig(text, path.string()));
   const Status valid = ValidateExperimentConfig(config);
   if (!valid) return std::unexpected(valid.error().WithContext(path.string()));
   return config;

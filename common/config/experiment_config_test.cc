@@ -101,7 +101,11 @@ TEST(ExperimentConfigTest,
      LoadReportsMissingFilesAndPrefixesErrorsWithThePath) {
   const auto missing = LoadExperimentConfig("/nonexistent/remps.txt");
   ASSERT_FALSE(missing.has_value());
-  EXPECT_EQ(missing.error().code(), ErrorCode::kIo);
+  EXPECT_EQ(missing.error().code(), ErrorCode::kNotFound);
+  // A device is not a config, however long one waits for its end.
+  const auto device = LoadExperimentConfig("/dev/zero");
+  ASSERT_FALSE(device.has_value());
+  EXPECT_NE(device.error().message().find("is a device"), std::string::npos);
 
   const auto path =
       std::filesystem::temp_directory_path() /

@@ -258,11 +258,9 @@ Status Track::Close() {
 }
 
 Result<Track> Track::Load(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) return IoError(path.string() + ": cannot open the track");
-  std::stringstream text;
-  text << in.rdbuf();
-  return Parse(text.str(), path.string());
+  REMPS_ASSIGN_OR_RETURN(const std::string text,
+                         ReadRegularFile(path, 16u << 20, "track"));
+  return Parse(text, path.string());
 }
 
 int Track::SegmentIndexAt(double distance) const {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/base/checksummed_file.h"
+#include "common/base/file_io.h"
 
 namespace remps {
 namespace {
@@ -143,6 +144,9 @@ std::unexpected<Error> TransitionRecordReader::Fail(
 
 Result<TransitionRecordReader> TransitionRecordReader::Open(
     const std::filesystem::path& path) {
+  // Read as a stream, entry by entry (each bounded): a device or a pipe would
+  // never end.
+  REMPS_RETURN_IF_ERROR(RequireRegularFile(path, "recording"));
   auto stream = std::make_unique<Stream>();
   stream->file.open(path, std::ios::binary);
   if (!stream->file) return IoError(path.string() + ": cannot open");

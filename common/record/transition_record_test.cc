@@ -1,7 +1,5 @@
 #include "common/record/transition_record.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,6 +7,8 @@
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "common/base/status_matchers.h"
 
 namespace remps {
 namespace {
@@ -132,7 +132,9 @@ TEST_F(TransitionRecordTest, ForeignAndInconsistentInputIsRejected) {
   std::ofstream(foreign) << "iteration,samples\n0,100\n";
   EXPECT_NE(ReadAll(foreign, nullptr).find("not a remps transition recording"),
             std::string::npos);
-  EXPECT_NE(ReadAll(dir_ / "missing.rec", nullptr).find("cannot open"),
+  EXPECT_NE(ReadAll(dir_ / "missing.rec", nullptr).find("does not exist"),
+            std::string::npos);
+  EXPECT_NE(ReadAll("/dev/zero", nullptr).find("is a device, not a file"),
             std::string::npos);
   const fs::path old_format = dir_ / "old.rec";
   std::ofstream(old_format, std::ios::binary) << "REMPSREC\x0a\x02\x08\x01";

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "common/base/data_dir.h"
+#include "common/base/file_io.h"
 #include "common/cli/command_line.h"
 #include "common/config/experiment_config.h"
 #include "common/config/overrides.h"
@@ -23,19 +24,25 @@
 
 namespace remps {
 
+// A config is a page of text; far past any real one.
+constexpr uint64_t kMaxConfigBytes = 16u << 20;
+
 Result<config::ExperimentConfig> LoadConfigWithOverrides(
     const std::string& config_path, const std::vector<std::string>& overrides) {
   if (config_path.empty()) return InvalidArgumentError("missing CONFIG file");
-  if (std::filesystem::is_directory(config_path)) {
-    return InvalidArgumentError("config '" + config_path +
-                                "' is a directory, not a config file");
+  auto text = ReadRegularFile(config_path, kMaxConfigBytes, "config");
+  if (!text && text.error().code() == ErrorCode::kNotFound) {
+    // Relative paths are read from where the command runs.
+    std::error_code ignored;
+    return NotFoundError(
+        text.error().message() + " (looked for in " +
+        std::filesystem::current_path(ignored).string() +
+        "; the shipped configs are in deploy/configs/ of the source tree and "
+        "share/remps/configs/ of an installed package)");
   }
-  std::ifstream in(config_path);
-  if (!in) return IoError("cannot open config file '" + config_path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
+  if (!text) return std::unexpected(text.error());
   REMPS_ASSIGN_OR_RETURN(config::ExperimentConfig config,
-                         ParseExperimentConfig(text.str(), config_path));
+                         ParseExperimentConfig(*text, config_path));
   for (const std::string& assignment : overrides) {
     REMPS_RETURN_IF_ERROR(ApplyOverride(assignment, config));
   }

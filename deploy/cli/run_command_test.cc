@@ -45,7 +45,11 @@ TEST_F(RunCommandTest, OverridesApplyInOrderAndOutDefaultsToRunsName) {
 
 TEST_F(RunCommandTest, BadInputIsRejectedWithTheReason) {
   EXPECT_THAT(ParseRunCommand({}), HasError(ErrorCode::kInvalidArgument));
-  EXPECT_THAT(ParseRunCommand({"/nonexistent.txt"}), HasError(ErrorCode::kIo));
+  // A missing config names where it was looked for and where configs are.
+  EXPECT_THAT(ParseRunCommand({"/nonexistent.txt"}),
+              HasError(ErrorCode::kNotFound, "the shipped configs are in"));
+  EXPECT_THAT(ParseRunCommand({"/dev/zero"}),
+              HasError(ErrorCode::kInvalidArgument, "is a device"));
   EXPECT_THAT(ParseRunCommand({path_.string(), "--bogus"}),
               HasError(ErrorCode::kInvalidArgument));
   EXPECT_THAT(ParseRunCommand({path_.string(), "--set"}),
