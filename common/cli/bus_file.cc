@@ -79,6 +79,14 @@ Result<BusAddress> ReadBusFile(const std::filesystem::path& run_dir) {
   }
   address.domain_id = static_cast<uint32_t>(*domain);
   address.discovery_server = values["discovery_server"];
+  if (!address.discovery_server.empty()) {
+    const std::string problem =
+        DiscoveryServerProblem(address.discovery_server);
+    if (!problem.empty()) {
+      return InvalidArgumentError("'" + path.string() +
+                                  "': discovery_server: " + problem);
+    }
+  }
   std::istringstream peers(values["peers"]);
   for (std::string peer; std::getline(peers, peer, ',');)
     if (!peer.empty()) address.peers.push_back(peer);

@@ -63,11 +63,31 @@ TEST_F(BusFileTest, AMissingOrDamagedFileIsRefusedByName) {
   const auto missing = ReadBusFile(dir_);
   ASSERT_FALSE(missing.has_value());
   EXPECT_NE(missing.error().message().find("bus.txt"), std::string::npos);
-  std::ofstream(dir_ / "bus.txt") << "domain 999\nprofiles /p.xml\n"
-                                  << "participant_profile remps_shm\nrun_id r\n";
+  std::ofstream(dir_ / "bus.txt")
+      << "domain 999\nprofiles /p.xml\n"
+      << "participant_profile remps_shm\nrun_id r\n";
   const auto bad = ReadBusFile(dir_);
   ASSERT_FALSE(bad.has_value());
   EXPECT_NE(bad.error().message().find("bad domain '999'"), std::string::npos);
+  std::ofstream(dir_ / "bus.txt")
+      << "domain 9\nprofiles /p.xml\nparticipant_profile remps_udp\n"
+      << "run_id r\ndiscovery_server abc:99999\n";
+  const auto server = ReadBusFile(dir_);
+  ASSERT_FALSE(server.has_value());
+  EXPECT_NE(
+      server.error().message().find("discovery_server: expected IPv4:PORT"),
+      std::string::npos)
+      << server.error().message();
+  EXPECT_EQ(DiscoveryServerProblem("10.0.0.1:11811"), "");
+  EXPECT_NE(DiscoveryServerProblem("10.0.0.1:0"), "");
+  EXPECT_NE(DiscoveryServerProblem("300.0.0.1:11811"), "");
+  // A directory is not the bus file.
+  std::filesystem::remove(dir_ / "bus.txt");
+  std::filesystem::create_directory(dir_ / "bus.txt");
+  const auto directory = ReadBusFile(dir_);
+  ASSERT_FALSE(directory.has_value());
+  EXPECT_NE(directory.error().message().find("is a directory"),
+            std::string::npos);
 }
 
 TEST_F(BusFileTest, TheDiscoveryServerComesFromTheFlagOrTheEnvironment) {

@@ -1,5 +1,7 @@
 #include "common/cli/command_line.h"
 
+#include <arpa/inet.h>
+
 #include <algorithm>
 #include <cstdio>
 
@@ -122,13 +124,21 @@ void AddBusFlags(CLI::App& app, BusFlags& flags, bool required) {
                  "IPv4:PORT of a Fast DDS discovery server to be a client of "
                  "(as ROS_DISCOVERY_SERVER=IPv4:PORT does; unsecured runs "
                  "across machines, docs/operations.md)")
-      ->check([](const std::string& value) -> std::string {
-        const size_t colon = value.rfind(':');
-        if (colon == std::string::npos || colon == 0 ||
-            !ParseUnsigned(value.substr(colon + 1)))
-          return "expected IPv4:PORT, e.g. 10.0.0.1:11811, got '" + value + "'";
-        return "";
-      });
+      ->check(DiscoveryServerProblem);
+}
+
+std::string DiscoveryServerProblem(const std::string& value) {
+  const size_t colon = value.rfind(':');
+  const std::optional<uint64_t> port =
+      colon == std::string::npos ? std::nullopt
+                                 : ParseUnsigned(value.substr(colon + 1));
+  in_addr address{};
+  if (colon == std::string::npos || !port || *port == 0 || *port > 65535 ||
+      inet_pton(AF_INET, value.substr(0, colon).c_str(), &address) != 1)
+    return "expected IPv4:PORT (a port from 1 to 65535), e.g. "
+           "10.0.0.1:11811, got '" +
+           value + "'";
+  return "";
 }
 
 int GuardedMain(std::string_view program, int (*body)(int, char**), int argc,

@@ -51,7 +51,8 @@ struct BusFlags {
   // machines); empty: the profile's discovery.
   std::vector<std::string> peers;
   // A Fast DDS discovery server (IP:PORT) to be a client of, as
-  // ROS_DISCOVERY_SERVER does; empty: that variable, or the profile's discovery.
+  // ROS_DISCOVERY_SERVER does; empty: that variable, or the profile's
+  // discovery.
   std::string discovery_server;
 };
 // Adds --domain and --profiles (required when `required`) and --profile.
@@ -67,6 +68,10 @@ struct RoleFlags {
 void AddRoleFlags(CLI::App& app, RoleFlags& flags, bool required = true);
 // Adds --learner-timeout (seconds) for the roles that wait for a learner.
 void AddLearnerTimeoutFlag(CLI::App& app, double& seconds);
+
+// Why `value` is not a discovery server's IPv4:PORT (an IPv4 address and a
+// port from 1 to 65535), or "" when it is one.
+std::string DiscoveryServerProblem(const std::string& value);
 
 // Runs an executable's main so that no exception escapes it: one that does
 // (a library's, or a bug's) becomes a clear last line on stderr and exit code

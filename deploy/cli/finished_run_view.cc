@@ -12,11 +12,18 @@
 namespace remps {
 namespace {
 
-// The sum of a column over every row.
+// The sum of a column of durations or counts over every row: each one
+// finite and not negative.
 Result<double> Sum(const CsvTable& table, const std::string& column) {
   double sum = 0;
   for (size_t r = 0; r < table.rows.size(); ++r) {
     REMPS_ASSIGN_OR_RETURN(const auto value, table.Number(r, column));
+    if (value && !(*value >= 0 && std::isfinite(*value))) {
+      return InvalidArgumentError(
+          "'" + table.path.string() + "' line " + std::to_string(r + 2) + ": " +
+          column + " of " + table.rows[r][*table.Column(column)] +
+          " cannot be (it is never negative)");
+    }
     sum += value.value_or(0);
   }
   return sum;
@@ -27,8 +34,8 @@ struct ActorTotals {
 };
 
 // Each actor's last row of actors.csv.
-Result<std::map<int, ActorTotals>> LastActorRows(const CsvTable& actors) {
-  std::map<int, ActorTotals> last;
+Result<std::map<int64_t, ActorTotals>> LastActorRows(const CsvTable& actors) {
+  std::map<int64_t, ActorTotals> last;
   for (size_t r = 0; r < actors.rows.size(); ++r) {
     REMPS_ASSIGN_OR_RETURN(const auto id, actors.Number(r, "actor_id"));
     REMPS_ASSIGN_OR_RETURN(const auto transitions,
@@ -38,9 +45,15 @@ Result<std::map<int, ActorTotals>> LastActorRows(const CsvTable& actors) {
                            actors.Number(r, "transitions_per_second"));
     REMPS_ASSIGN_OR_RETURN(const auto idle, actors.Number(r, "idle_share"));
     if (!id) continue;
-    last[static_cast<int>(*id)] = {transitions.value_or(0),
-                                   episodes.value_or(0), rate.value_or(0),
-                                   idle.value_or(NAN)};
+    if (!(*id >= 0 && *id <= 4294967295.0 && *id == std::floor(*id))) {
+      return InvalidArgumentError("'" + actors.path.string() + "' line " +
+                                  std::to_string(r + 2) + ": '" +
+                                  actors.rows[r][*actors.Column("actor_id")] +
+                                  "' is not an actor id");
+    }
+    last[static_cast<int64_t>(*id)] = {transitions.value_or(0),
+                                       episodes.value_or(0), rate.value_or(0),
+                                       idle.value_or(NAN)};
   }
   return last;
 }

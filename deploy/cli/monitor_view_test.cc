@@ -234,6 +234,18 @@ TEST(FinishedRunViewTest, AFinishedRunShowsItsFinalFiguresFromItsFiles) {
   EXPECT_THAT(RenderFinishedRun(dir),
               HasError(ErrorCode::kInvalidArgument,
                        "status.csv' line 3: iteration 0 again"));
+  // A negative duration, an actor id that is none.
+  std::ofstream(dir / "status.csv") << "iteration,wall_s\n0,1\n1,-5\n";
+  EXPECT_THAT(RenderFinishedRun(dir),
+              HasError(ErrorCode::kInvalidArgument,
+                       "status.csv' line 3: wall_s of -5 cannot be"));
+  std::ofstream(dir / "status.csv") << "iteration,wall_s\n0,1\n1,1\n";
+  std::ofstream(dir / "actors.csv")
+      << "iteration,actor_id,live,transitions,episodes,"
+         "transitions_per_second,idle_share\n1,nan,1,1,1,1,0.5\n";
+  EXPECT_THAT(RenderFinishedRun(dir),
+              HasError(ErrorCode::kInvalidArgument,
+                       "actors.csv' line 2: 'nan' is not an actor id"));
   std::filesystem::remove_all(dir);
 }
 
