@@ -152,20 +152,35 @@ std::vector<std::array<uint64_t, 3>> ActorRows(const std::filesystem::path& run,
   return rows;
 }
 
-TEST(ActorFaultTest, ARestartedActorRejoinsTheRun) {
-  const auto root = std::filesystem::temp_directory_path() /
-                    ("remps_actor_rejoin_test_" + std::to_string(::getpid()));
+// One try of the rejoin scenario in `root`: a run of two actors, actor 1
+// killed with SIGKILL and started again by hand.
+struct RejoinTry {
+  bool rejoined = false;
+  bool aborted = false;  // Fast DDS gave up on a shared-memory mutex
+  std::string diagnostics;
+  std::vector<std::string> rejected;  // status.csv's rejected_batches
+};
+
+RejoinTry TryRejoin(const std::filesystem::path& root) {
+  RejoinTry result;
   std::filesystem::remove_all(root);
   std::filesystem::create_directories(root);
   const auto config =
       WriteChainConfig(root / "config.txt", "rejoin", 100000, 13);
   const std::string remps = std::string(REMPS_BIN_DIR) + "/remps";
-  const auto before = SegmentsNow();
   const auto run = root / "run";
-  const std::string domain = ReserveTestDomainText();
-  const pid_t launcher = LaunchRun(remps, config, run, 2, domain);
-  ASSERT_TRUE(WaitFor([&] { return Rows(run / "actors.csv") >= 6; }, 120s));
-  ASSERT_EQ(kill(Processes(run)["actor 1"], SIGKILL), 0);
+  const auto launch_log = root / "launch.log";
+  const pid_t launcher =
+      StartLogged({remps, "run", config.string(), "--out", run.string(),
+                   "--actors", "2", "--domain", ReserveTestDomainText()},
+                  launch_log);
+  if (!WaitFor([&] { return Rows(run / "actors.csv") >= 6; }, 120s)) {
+    result.diagnostics = "the run did not start:\n" + Read(launch_log);
+    kill(launcher, SIGINT);
+    WaitForExit(launcher, 60s);
+    return result;
+  }
+  kill(Processes(run)["actor 1"], SIGKILL);
   // The replacement, started as an operator would: the run's own arguments
   // (bus.txt, launch_config.txt) and the dead actor's id.
   std::map<std::string, std::string> bus;
@@ -174,28 +189,17 @@ TEST(ActorFaultTest, ARestartedActorRejoinsTheRun) {
     for (std::string key, value; in >> key >> value;) bus[key] = value;
   }
   const std::string bin = std::string(REMPS_BIN_DIR) + "/remps-actor";
-  const std::string launch_config = (run / "launch_config.txt").string();
-  const std::string restarted_log = (root / "restarted_actor.log").string();
-  const pid_t restarted = fork();
-  if (restarted == 0) {
-    // Its output goes to a file of its own, shown if the test fails.
-    const int log =
-        ::open(restarted_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (log >= 0) {
-      ::dup2(log, STDOUT_FILENO);
-      ::dup2(log, STDERR_FILENO);
-    }
-    execl(bin.c_str(), bin.c_str(), "--config", launch_config.c_str(),
-          "--run-id", bus["run_id"].c_str(), "--actor-id", "1", "--domain",
-          bus["domain"].c_str(), "--profiles", bus["profiles"].c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const auto restarted_log = root / "restarted_actor.log";
+  const pid_t restarted =
+      StartLogged({bin, "--config", (run / "launch_config.txt").string(),
+                   "--run-id", bus["run_id"], "--actor-id", "1", "--domain",
+                   bus["domain"], "--profiles", bus["profiles"]},
+                  restarted_log);
   // Rejoined: a row where actor 1 is live with transitions of the new process,
   // whose count starts from 0: after a row where the learner counted it dead,
   // or below the count of the killed process (the learner may hand the id
   // over before an iteration ends with actor 1 dead).
-  const bool rejoined = WaitFor(
+  result.rejoined = WaitFor(
       [&] {
         bool dead = false;
         uint64_t most = 0;
@@ -207,22 +211,38 @@ TEST(ActorFaultTest, ARestartedActorRejoinsTheRun) {
         return false;
       },
       60s);
-  ASSERT_EQ(kill(launcher, SIGINT), 0);
+  kill(launcher, SIGINT);
   WaitForExit(launcher, 60s);
   kill(restarted, SIGTERM);
   WaitForExit(restarted, 30s);
-  RemoveOrphanedSegments(before);
+  result.aborted = KilledByASharedMemoryMutex(Read(launch_log));
   const std::string actors = Read(run / "actors.csv");
-  EXPECT_TRUE(rejoined) << "restarted actor's output:\n"
-                        << Read(restarted_log) << "\nlast rows of actors.csv:\n"
-                        << actors.substr(
-                               actors.size() > 2000 ? actors.size() - 2000 : 0);
+  result.diagnostics =
+      "launcher's output:\n" + Read(launch_log) +
+      "\nrestarted actor's output:\n" + Read(restarted_log) +
+      "\nlast rows of actors.csv:\n" +
+      actors.substr(actors.size() > 2000 ? actors.size() - 2000 : 0);
+  result.rejected = Column(run / "status.csv", "rejected_batches");
+  return result;
+}
+
+TEST(ActorFaultTest, ARestartedActorRejoinsTheRun) {
+  const auto root = std::filesystem::temp_directory_path() /
+                    ("remps_actor_rejoin_test_" + std::to_string(::getpid()));
+  const auto before = SegmentsNow();
+  RejoinTry outcome = TryRejoin(root / "first");
+  if (!outcome.rejoined && outcome.aborted) {
+    // The kill aborted the learner inside Fast DDS (docs/operations.md, "A
+    // process aborted by a killed actor"): the run had ended before a
+    // rejoin could be seen. Once more, from the start.
+    outcome = TryRejoin(root / "second");
+  }
+  RemoveOrphanedSegments(before);
+  EXPECT_TRUE(outcome.rejoined) << outcome.diagnostics;
   // Its batches were taken: nothing was rejected (as an impersonation or a
   // repeated sequence number).
-  const std::vector<std::string> rejected =
-      Column(run / "status.csv", "rejected_batches");
-  ASSERT_FALSE(rejected.empty());
-  EXPECT_EQ(rejected.back(), "0") << Read(run / "status.csv");
+  ASSERT_FALSE(outcome.rejected.empty());
+  EXPECT_EQ(outcome.rejected.back(), "0") << outcome.diagnostics;
   std::filesystem::remove_all(root);
 }
 
