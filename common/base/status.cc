@@ -38,4 +38,26 @@ Error Error::WithContext(std::string_view context) const {
   return Error(code_, std::string(context) + ": " + message_);
 }
 
+std::string Printable(std::string_view text, size_t max_chars) {
+  std::string out;
+  size_t shown = 0;
+  for (const char c : text) {
+    if (shown == max_chars) {
+      out += "\u2026";
+      break;
+    }
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) {
+      out += c;
+    } else {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xf];
+    }
+    ++shown;
+  }
+  return out;
+}
+
 }  // namespace remps

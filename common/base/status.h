@@ -33,6 +33,12 @@ enum class ErrorCode {
 
 std::string_view ErrorCodeName(ErrorCode code);
 
+// `text` fit to be quoted in a message to a terminal: bytes that are not
+// printable ASCII (control characters, escape sequences, damaged files) as
+// \xNN, and cut after `max_chars` with "…". Input from files, the network or
+// a user goes into messages through this.
+std::string Printable(std::string_view text, size_t max_chars = 60);
+
 class Error {
  public:
   Error(ErrorCode code, std::string message)

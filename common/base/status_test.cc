@@ -45,5 +45,13 @@ TEST(StatusTest, ContextIsPrefixedAndCodeKept) {
   EXPECT_EQ(error.ToString(), "i/o error: a.txt: cannot open");
 }
 
+TEST(PrintableTest, BytesThatAreNoTextAreEscapedAndLongTextIsCut) {
+  EXPECT_EQ(Printable("segment"), "segment");
+  EXPECT_EQ(Printable(std::string("\x01\xff\x1b[31m", 7)),
+            "\\x01\\xff\\x1b[31m");
+  EXPECT_EQ(Printable(std::string(100, 'a'), 10), "aaaaaaaaaa\u2026");
+  EXPECT_EQ(Printable(""), "");
+}
+
 }  // namespace
 }  // namespace remps

@@ -183,13 +183,14 @@ Result<Track> Track::Parse(std::string_view text, std::string_view source) {
       segment.length = segment.radius * degrees * kPi / 180.0;
       track.segments_.push_back(segment);
     } else {
-      return LineError(
-          source, line_number,
-          "unknown item '" + keyword + "' (name, width, straight, arc)");
+      return LineError(source, line_number,
+                       "unknown item '" + Printable(keyword) +
+                           "' (name, width, straight, arc)");
     }
     std::string extra;
     if (words >> extra) {
-      return LineError(source, line_number, "unexpected '" + extra + "'");
+      return LineError(source, line_number,
+                       "unexpected '" + Printable(extra) + "'");
     }
   }
   if (track.width_ <= 0) {

@@ -1,12 +1,11 @@
 #include "common/racing/track.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "common/base/random.h"
+#include "common/base/status_matchers.h"
 
 namespace remps {
 namespace {
@@ -23,8 +22,7 @@ TEST(TrackTest, ShippedTracksCloseWithTheirDesignedLength) {
   ASSERT_TRUE(technical.has_value()) << technical.error().message();
   EXPECT_EQ(technical->name(), "technical");
   EXPECT_EQ(technical->segments().size(), 14u);
-  EXPECT_THAT(ShippedTrack("monza"),
-              HasError(ErrorCode::kNotFound));
+  EXPECT_THAT(ShippedTrack("monza"), HasError(ErrorCode::kNotFound));
 }
 
 TEST(TrackTest, ProjectionInvertsThePoseAtAnyDistanceAndOffset) {
@@ -102,6 +100,11 @@ TEST(TrackTest, BadTrackFilesAreRejectedWithTheLine) {
   };
   EXPECT_NE(message("width 10\nbend 5\n").find("t.txt:2: unknown item 'bend'"),
             std::string::npos);
+  // A damaged file's bytes reach the terminal escaped, not raw.
+  EXPECT_NE(message("width 10\n\x01\xff\x1b[31m 5\n")
+                .find("unknown item '\\x01\\xff\\x1b[31m'"),
+            std::string::npos)
+      << message("width 10\n\x01\xff\x1b[31m 5\n");
   EXPECT_NE(message("width 10\narc 50 90\n").find("t.txt:2: arc needs left"),
             std::string::npos);
   EXPECT_NE(message("width 10\nstraight -4\n").find("positive length"),
