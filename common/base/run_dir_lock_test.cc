@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include "common/base/status_matchers.h"
@@ -51,28 +52,47 @@ TEST_F(RunDirLockTest, TheLockGoesWithItsHolder) {
   EXPECT_TRUE(RunDirLock::Acquire(dir_).has_value());
 }
 
-TEST_F(RunDirLockTest, AProcessKilledWhileHoldingItReleasesIt) {
-  int ready[2];
-  ASSERT_EQ(pipe(ready), 0);
-  const pid_t child = fork();
-  if (child == 0) {
-    auto lock = RunDirLock::Acquire(dir_);
-    const char byte = lock.has_value() ? 1 : 0;
-    (void)!write(ready[1], &byte, 1);
-    pause();  // until killed
-    _exit(0);
+// A child process that runs `before` (in the child), takes the lock of `dir`
+// and waits to be killed; Start() returns once the child holds it.
+class LockHoldingChild {
+ public:
+  bool Start(
+      const std::filesystem::path& dir,
+      const std::function<void()>& before = [] {}) {
+    if (pipe(ready_) != 0) return false;
+    pid_ = fork();
+    if (pid_ == 0) {
+      before();
+      auto lock = RunDirLock::Acquire(dir);
+      const char byte = lock.has_value() ? 1 : 0;
+      (void)!write(ready_[1], &byte, 1);
+      pause();  // until killed
+      _exit(0);
+    }
+    char byte = 0;
+    return read(ready_[0], &byte, 1) == 1 && byte == 1;
   }
-  char byte = 0;
-  ASSERT_EQ(read(ready[0], &byte, 1), 1);  // the child holds it now
-  ASSERT_EQ(byte, 1);
+  void Kill() {
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    close(ready_[0]);
+    close(ready_[1]);
+  }
+  pid_t pid() const { return pid_; }
+
+ private:
+  int ready_[2] = {-1, -1};
+  pid_t pid_ = -1;
+};
+
+TEST_F(RunDirLockTest, AProcessKilledWhileHoldingItReleasesIt) {
+  LockHoldingChild child;
+  ASSERT_TRUE(child.Start(dir_));
   const auto refused = RunDirLock::Acquire(dir_);
   ASSERT_FALSE(refused.has_value());
   EXPECT_THAT(refused.error().message(),
-              HasSubstr("process " + std::to_string(child)));
-  kill(child, SIGKILL);
-  waitpid(child, nullptr, 0);
-  close(ready[0]);
-  close(ready[1]);
+              HasSubstr("process " + std::to_string(child.pid())));
+  child.Kill();
   EXPECT_TRUE(RunDirLock::Acquire(dir_).has_value());
 }
 
@@ -81,29 +101,14 @@ TEST_F(RunDirLockTest, AProcessKilledWhileHoldingItReleasesIt) {
 TEST_F(RunDirLockTest, AChildAdoptsTheLockItsParentHandedDown) {
   auto parent_lock = RunDirLock::Acquire(dir_);
   ASSERT_TRUE(parent_lock.has_value());
-  int ready[2];
-  ASSERT_EQ(pipe(ready), 0);
-  const pid_t child = fork();
-  if (child == 0) {
-    parent_lock->HandToChild();
-    auto adopted = RunDirLock::Acquire(dir_);
-    const char byte = adopted.has_value() ? 1 : 0;
-    (void)!write(ready[1], &byte, 1);
-    pause();
-    _exit(0);
-  }
-  char byte = 0;
-  ASSERT_EQ(read(ready[0], &byte, 1), 1);
-  EXPECT_EQ(byte, 1);
+  LockHoldingChild child;
+  ASSERT_TRUE(child.Start(dir_, [&] { parent_lock->HandToChild(); }));
   *parent_lock = std::move(*RunDirLock::Acquire(dir_ / "elsewhere"));
   const auto refused = RunDirLock::Acquire(dir_);  // the child holds it
   ASSERT_FALSE(refused.has_value());
   EXPECT_THAT(refused.error().message(),
-              HasSubstr("process " + std::to_string(child)));
-  kill(child, SIGKILL);
-  waitpid(child, nullptr, 0);
-  close(ready[0]);
-  close(ready[1]);
+              HasSubstr("process " + std::to_string(child.pid())));
+  child.Kill();
   EXPECT_TRUE(RunDirLock::Acquire(dir_).has_value());
 }
 
