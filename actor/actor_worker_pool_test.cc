@@ -61,12 +61,14 @@ std::vector<float> Rewards(const AssignmentMessage& a, double theta,
 }
 
 // Holds every worker inside `done` until `expected` of them are there at
-// once (or 30 s pass), recording each batch's rewards by episode.
+// once (or 30 s pass), recording each batch's rewards by episode; with
+// `hold`, they then stay there until Release() (or 30 s more).
 struct Rendezvous {
   std::mutex mutex;
   std::condition_variable cv;
   int expected = 0, arrived = 0;
-  bool all_met = false;
+  bool hold = false;
+  bool all_met = false, released = false;
   std::map<uint64_t, std::vector<float>> rewards;
 
   void Arrive(const AssignmentMessage& a, BatchMessage& batch,
@@ -79,11 +81,24 @@ struct Rendezvous {
     cv.notify_all();
     if (cv.wait_for(lock, 30s, [&] { return arrived >= expected; }))
       all_met = true;
+    if (hold) cv.wait_for(lock, 30s, [&] { return released; });
+  }
+  // Waits (bounded) until `expected` workers are inside, then lets them go.
+  bool AllArrived() {
+    std::unique_lock lock(mutex);
+    return cv.wait_for(lock, 30s, [&] { return arrived >= expected; });
+  }
+  void Release() {
+    {
+      const std::lock_guard lock(mutex);
+      released = true;
+    }
+    cv.notify_all();
   }
 };
 
 TEST(ActorWorkerPoolTest, FourWorkersRunFourAssignmentsAtOnce) {
-  Rendezvous rendezvous{.expected = 4};
+  Rendezvous rendezvous{.expected = 4, .hold = true};
   auto pool = ActorWorkerPool::Create(
       4, [] { return ActorCore::Create(ChainConfig(), "run", 3); },
       [&](const AssignmentMessage& a, BatchMessage& batch, const Status& ran,
@@ -93,9 +108,11 @@ TEST(ActorWorkerPoolTest, FourWorkersRunFourAssignmentsAtOnce) {
     EXPECT_TRUE((*pool)->TryStart(Assignment(1, e), Parameters(1, 0.2),
                                   Configuration(1, 0.8)));
   }
-  // All four are held in `done` until the last arrives: none is idle.
+  // All four are held in `done` until released: none is idle.
+  EXPECT_TRUE(rendezvous.AllArrived());
   EXPECT_FALSE((*pool)->TryStart(Assignment(1, 9), Parameters(1, 0.2),
                                  Configuration(1, 0.8)));
+  rendezvous.Release();
   pool->reset();  // joins the workers once their assignments are done
   EXPECT_TRUE(rendezvous.all_met) << "the four assignments did not overlap";
   for (uint64_t e = 0; e < 4; ++e)

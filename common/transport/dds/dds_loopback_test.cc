@@ -257,19 +257,21 @@ TEST(DdsLoopbackTest, AnAssignmentReachesItsActorOnly) {
   auto learner = ConnectDdsBus(options);
   auto first = ConnectDdsBus(options);
   auto second = ConnectDdsBus(options);
-  ASSERT_TRUE(learner && first && second);
+  auto watcher = ConnectDdsBus(options);  // a tool reading every assignment
+  ASSERT_TRUE(learner && first && second && watcher);
   auto assignments = (*learner)->PublishAssignments();
   auto to_first = (*first)->SubscribeAssignmentsTo(1);
   auto to_second = (*second)->SubscribeAssignmentsTo(2);
-  auto all = (*second)->SubscribeAssignments();
+  auto all = (*watcher)->SubscribeAssignments();
   ASSERT_TRUE(assignments && to_first && to_second && all);
+  // One reader per participant, so that reaching each is reaching its reader.
   ASSERT_TRUE(WaitUntil(
       [&] {
         return (*assignments)->Reaches((*first)->id()) &&
-               (*assignments)->Reaches((*second)->id());
+               (*assignments)->Reaches((*second)->id()) &&
+               (*assignments)->Reaches((*watcher)->id());
       },
       10s));
-  // Two readers of the second's participant: the filtered and the plain one.
   const std::vector<uint32_t> addressees = {1, 2, 1, kUnassignedActorId, 3, 2};
   for (size_t k = 0; k < addressees.size(); ++k) {
     ASSERT_TRUE((*assignments)
