@@ -278,12 +278,7 @@ class DdsParticipant {
   Result<std::unique_ptr<DdsReader<typename PubSub::type>>> CreateReader(
       const std::string& topic, const std::string& qos_profile) {
     REMPS_ASSIGN_OR_RETURN(dds::Topic * t, GetTopic(topic, new PubSub()));
-    dds::DataReader* reader =
-        subscriber_->create_datareader_with_profile(t, qos_profile);
-    if (reader == nullptr)
-      return EndpointRefused("reader", "subscribe to", topic, qos_profile);
-    return std::make_unique<DdsReader<typename PubSub::type>>(subscriber_,
-                                                              reader);
+    return ReaderOn<PubSub>(t, topic, qos_profile);
   }
 
   // A reader of `topic` that receives only the samples the filter of class
@@ -299,15 +294,24 @@ class DdsParticipant {
     REMPS_ASSIGN_OR_RETURN(
         dds::TopicDescription * filtered,
         GetFilteredTopic(t, filter_class, expression, parameters));
+    return ReaderOn<PubSub>(filtered, topic, qos_profile);
+  }
+
+ private:
+  // A reader of `description` (the topic named `topic`, or a filtered view of
+  // it) with the data_reader profile `qos_profile`.
+  template <typename PubSub>
+  Result<std::unique_ptr<DdsReader<typename PubSub::type>>> ReaderOn(
+      dds::TopicDescription* description, const std::string& topic,
+      const std::string& qos_profile) {
     dds::DataReader* reader =
-        subscriber_->create_datareader_with_profile(filtered, qos_profile);
+        subscriber_->create_datareader_with_profile(description, qos_profile);
     if (reader == nullptr)
       return EndpointRefused("reader", "subscribe to", topic, qos_profile);
     return std::make_unique<DdsReader<typename PubSub::type>>(subscriber_,
                                                               reader);
   }
 
- private:
   DdsParticipant(dds::DomainParticipant* participant,
                  std::unique_ptr<AuthenticationCounter> authentication);
 
