@@ -80,6 +80,17 @@ class LockHoldingChild {
   }
   pid_t pid() const { return pid_; }
 
+  // While the child lives, taking the lock is refused naming it; once it is
+  // killed, the lock is free.
+  void ExpectItHoldsTheLockUntilKilled(const std::filesystem::path& dir) {
+    const auto refused = RunDirLock::Acquire(dir);
+    ASSERT_FALSE(refused.has_value());
+    EXPECT_THAT(refused.error().message(),
+                HasSubstr("process " + std::to_string(pid_)));
+    Kill();
+    EXPECT_TRUE(RunDirLock::Acquire(dir).has_value());
+  }
+
  private:
   int ready_[2] = {-1, -1};
   pid_t pid_ = -1;
@@ -88,12 +99,7 @@ class LockHoldingChild {
 TEST_F(RunDirLockTest, AProcessKilledWhileHoldingItReleasesIt) {
   LockHoldingChild child;
   ASSERT_TRUE(child.Start(dir_));
-  const auto refused = RunDirLock::Acquire(dir_);
-  ASSERT_FALSE(refused.has_value());
-  EXPECT_THAT(refused.error().message(),
-              HasSubstr("process " + std::to_string(child.pid())));
-  child.Kill();
-  EXPECT_TRUE(RunDirLock::Acquire(dir_).has_value());
+  child.ExpectItHoldsTheLockUntilKilled(dir_);
 }
 
 // A launcher hands its lock to the learner it starts: the learner adopts it,
@@ -103,13 +109,9 @@ TEST_F(RunDirLockTest, AChildAdoptsTheLockItsParentHandedDown) {
   ASSERT_TRUE(parent_lock.has_value());
   LockHoldingChild child;
   ASSERT_TRUE(child.Start(dir_, [&] { parent_lock->HandToChild(); }));
+  // The parent's copy goes; the child's keeps the directory locked.
   *parent_lock = std::move(*RunDirLock::Acquire(dir_ / "elsewhere"));
-  const auto refused = RunDirLock::Acquire(dir_);  // the child holds it
-  ASSERT_FALSE(refused.has_value());
-  EXPECT_THAT(refused.error().message(),
-              HasSubstr("process " + std::to_string(child.pid())));
-  child.Kill();
-  EXPECT_TRUE(RunDirLock::Acquire(dir_).has_value());
+  child.ExpectItHoldsTheLockUntilKilled(dir_);
 }
 
 TEST_F(RunDirLockTest, ADescriptorOfAnotherFileIsNotAdopted) {

@@ -229,9 +229,9 @@ Result<ExperimentConfig> ParseExperimentConfig(std::string_view text,
 
 Result<ExperimentConfig> LoadExperimentConfig(
     const std::filesystem::path& path) {
-  // A config is a page of text; 16 MiB is far past any real one.
-  REMPS_ASSIGN_OR_RETURN(const std::string text,
-                         ReadRegularFile(path, 16u << 20, "config file"));
+  REMPS_ASSIGN_OR_RETURN(
+      const std::string text,
+      ReadRegularFile(path, kMaxConfigFileBytes, "config file"));
   REMPS_ASSIGN_OR_RETURN(ExperimentConfig config,
                          ParseExperimentConfig(text, path.string()));
   const Status valid = ValidateExperimentConfig(config);

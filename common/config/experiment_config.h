@@ -22,6 +22,10 @@ namespace remps {
 Result<config::ExperimentConfig> ParseExperimentConfig(std::string_view text,
                                                        std::string_view source);
 
+// The most a config file may hold: a config is a page of text, and a path
+// that names something far larger is not one.
+inline constexpr uint64_t kMaxConfigFileBytes = 16u << 20;
+
 // Reads and parses a config file, then validates it.
 Result<config::ExperimentConfig> LoadExperimentConfig(
     const std::filesystem::path& path);

@@ -24,13 +24,10 @@
 
 namespace remps {
 
-// A config is a page of text; far past any real one.
-constexpr uint64_t kMaxConfigBytes = 16u << 20;
-
 Result<config::ExperimentConfig> LoadConfigWithOverrides(
     const std::string& config_path, const std::vector<std::string>& overrides) {
   if (config_path.empty()) return InvalidArgumentError("missing CONFIG file");
-  auto text = ReadRegularFile(config_path, kMaxConfigBytes, "config");
+  auto text = ReadRegularFile(config_path, kMaxConfigFileBytes, "config");
   if (!text && text.error().code() == ErrorCode::kNotFound) {
     // Relative paths are read from where the command runs.
     std::error_code ignored;
