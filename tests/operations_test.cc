@@ -163,7 +163,27 @@ TEST_F(OperationsTest, ARejectionStopsTheRunWithTheOperatorsReason) {
   const auto [nothing, none] =
       Capture(remps_ + " approve " + run.string() + " 2>&1");
   EXPECT_EQ(none, 1);
-  EXPECT_NE(nothing.find("no configuration waits"), std::string::npos);
+  EXPECT_NE(nothing.find("is not running"), std::string::npos) << nothing;
+}
+
+// A run stopped while its configurator waited (killed: no summary.txt, its
+// pending request left behind) takes no verdict: nobody would read it.
+TEST_F(OperationsTest, ApprovingAStoppedRunIsRefused) {
+  const auto run = root_ / "stopped";
+  std::filesystem::create_directories(run);
+  std::ofstream(run / "pending_configuration.txt")
+      << "version 3\nomega 1.5\nreason closer\n";
+  std::ofstream(run / "run.lock") << "12345\n";  // nobody holds it
+  const auto [said, status] =
+      Capture(remps_ + " approve " + run.string() + " 2>&1");
+  EXPECT_EQ(status, 1);
+  EXPECT_NE(said.find("is not running"), std::string::npos) << said;
+  EXPECT_FALSE(std::filesystem::exists(run / "approvals.txt"));
+  const auto [missing, refused] =
+      Capture(remps_ + " approve " + (root_ / "nope").string() + " 2>&1");
+  EXPECT_EQ(refused, 1);
+  EXPECT_NE(missing.find("there is no run directory"), std::string::npos)
+      << missing;
 }
 
 }  // namespace

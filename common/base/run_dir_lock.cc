@@ -93,6 +93,16 @@ Result<RunDirLock> RunDirLock::Acquire(const std::filesystem::path& dir) {
   return RunDirLock(fd, path);
 }
 
+RunDirLock::Holding RunDirLock::Probe(const std::filesystem::path& dir) {
+  const int fd = open((dir / kLockFile).c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return Holding::kNoLockFile;
+  // A shared lock conflicts with the holder's exclusive one and with nothing
+  // else; it goes with the descriptor.
+  const bool free = flock(fd, LOCK_SH | LOCK_NB) == 0;
+  close(fd);
+  return free ? Holding::kFree : Holding::kHeld;
+}
+
 RunDirLock::RunDirLock(RunDirLock&& other) noexcept
     : fd_(other.fd_), path_(std::move(other.path_)) {
   other.fd_ = -1;

@@ -28,6 +28,14 @@ class RunDirLock {
   // cannot be made.
   static Result<RunDirLock> Acquire(const std::filesystem::path& dir);
 
+  // Whether a run of `dir` is going on, for tools that act on a live run
+  // (`remps approve`): kHeld, a process holds the lock; kFree, a run.lock is
+  // there and nobody holds it (the run has stopped); kNoLockFile, no run
+  // started here (or this is the directory of a role whose learner runs on
+  // another machine). Holds nothing afterwards.
+  enum class Holding { kNoLockFile, kFree, kHeld };
+  static Holding Probe(const std::filesystem::path& dir);
+
   RunDirLock(RunDirLock&& other) noexcept;
   RunDirLock& operator=(RunDirLock&& other) noexcept;
   RunDirLock(const RunDirLock&) = delete;

@@ -128,6 +128,17 @@ TEST_F(RunDirLockTest, ADescriptorOfAnotherFileIsNotAdopted) {
   close(fd);
 }
 
+TEST_F(RunDirLockTest, AProbeTellsALiveRunFromAStoppedOneAndTakesNothing) {
+  EXPECT_EQ(RunDirLock::Probe(dir_), RunDirLock::Holding::kNoLockFile);
+  {
+    auto held = RunDirLock::Acquire(dir_);
+    ASSERT_TRUE(held.has_value());
+    EXPECT_EQ(RunDirLock::Probe(dir_), RunDirLock::Holding::kHeld);
+  }
+  EXPECT_EQ(RunDirLock::Probe(dir_), RunDirLock::Holding::kFree);
+  EXPECT_TRUE(RunDirLock::Acquire(dir_).has_value());  // the probe kept none
+}
+
 TEST_F(RunDirLockTest, ADirectoryThatCannotBeMadeIsAnError) {
   std::ofstream(dir_.string() + "_file") << "x";
   const auto refused =

@@ -11,6 +11,7 @@
 #include "common/base/data_dir.h"
 #include "common/base/file_io.h"
 #include "common/base/process.h"
+#include "common/base/run_dir_lock.h"
 #include "common/cli/bus_file.h"
 #include "common/cli/command_line.h"
 #include "common/transport/dds/dds_bus.h"
@@ -332,14 +333,23 @@ int ApproveCommand(const std::vector<std::string>& args) {
   auto* reject = app.add_option("--reject", reason,
                                 "reject the configuration, with this reason");
   if (const auto exit = Parse(app, args)) return *exit;
+  if (!std::filesystem::is_directory(run_dir)) {
+    std::fprintf(stderr, "remps approve: there is no run directory '%s'\n",
+                 run_dir.c_str());
+    return 1;
+  }
   const ApprovalBox box(run_dir);
   const auto pending = box.Pending();
-  if (!pending &&
-      std::filesystem::exists(std::filesystem::path(run_dir) / "summary.txt")) {
+  // A verdict for a run that has stopped would be read by nobody, and a
+  // resume asks again: say so rather than "approved".
+  const bool stopped =
+      RunDirLock::Probe(run_dir) == RunDirLock::Holding::kFree ||
+      std::filesystem::exists(std::filesystem::path(run_dir) / "summary.txt");
+  if (stopped) {
     std::fprintf(stderr,
-                 "remps approve: the run in '%s' has ended; nothing waits for "
-                 "approval\n",
-                 run_dir.c_str());
+                 "remps approve: the run in '%s' is not running (it has ended "
+                 "or was stopped); nothing waits for approval%s\n",
+                 run_dir.c_str(), pending ? " (a resume asks again)" : "");
     return 1;
   }
   if (!pending) {
