@@ -59,7 +59,10 @@ Result<EpisodeResult> RolloutWorker::RunEpisode(uint64_t episode_seed,
     batch.Append(observation_, action_, next_observation_, outcome.reward,
                  static_cast<DoneFlag>(outcome.kind), episode_id, log_prob);
     ++result.steps;
-    if (steps_ != nullptr) steps_->fetch_add(1, std::memory_order_relaxed);
+    if (steps_ != nullptr) {  // one writer: no locked add on the hot path
+      steps_->store(steps_->load(std::memory_order_relaxed) + 1,
+                    std::memory_order_relaxed);
+    }
     result.total_reward += outcome.reward;
     if (outcome.kind != StepKind::kRunning) {
       result.finished = true;

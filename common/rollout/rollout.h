@@ -63,7 +63,8 @@ class RolloutWorker {
 
   // From now on every step simulated adds one to `*steps` (nullptr: none),
   // which another thread may read: an actor's progress within an assignment,
-  // for a learner that must tell a slow simulator from a stuck one.
+  // for a learner that must tell a slow simulator from a stuck one. This
+  // worker must be the counter's only writer (the add is a plain store).
   void CountStepsIn(std::atomic<uint64_t>* steps) { steps_ = steps; }
 
   // Simulates one episode with Rng(episode_seed), appending to `batch` until

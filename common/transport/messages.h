@@ -91,6 +91,12 @@ inline bool AddressedTo(const AssignmentMessage& assignment, uint32_t actor) {
 // reason follows; report.iteration is that assignment's iteration).
 inline constexpr char kActorFailurePrefix[] = "failed: ";
 
+// What one batch may carry between processes (no honest sender exceeds it;
+// a receiver rejects more unread): observations and actions of at most
+// kMaxWireDim numbers, at most kMaxWireTransitions transitions.
+inline constexpr uint32_t kMaxWireDim = 4096;
+inline constexpr uint32_t kMaxWireTransitions = 1u << 22;
+
 // The most rollout workers one actor process runs (a bound on threads, not a
 // recommendation: a process needs no more workers than its host has
 // simulators to wait on or cores to compute on).

@@ -17,9 +17,11 @@
 #include "common/base/data_dir.h"
 #include "common/base/file_io.h"
 #include "common/base/process.h"
+#include "common/registry/registry.h"
 #include "common/transport/dds/shared_memory_files.h"
 #include "deploy/monitoring/metrics_endpoint.h"
 #include "learner/runner/checkpoint_io.h"
+#include "learner/sampling/distributed_sampler.h"
 
 namespace remps {
 
@@ -114,11 +116,21 @@ Status CheckIdentities(const LaunchOptions& options) {
   return OkStatus();
 }
 
+// An environment whose transitions cannot travel in batches is refused here,
+// not after the learner has waited out its progress timeout for batches it
+// rejects.
+Status CheckTransitionsTravel(const config::ExperimentConfig& config) {
+  REMPS_ASSIGN_OR_RETURN(const auto probe,
+                         MakeEnvironment(config.environment()));
+  return CheckTransitionsFitTheWire(probe->spec());
+}
+
 // Creates the run directory (refusing one that holds a run unless resuming)
 // and writes the config the processes read; returns its path.
 Result<std::filesystem::path> PrepareRunDirectory(
     const LaunchOptions& options) {
   REMPS_RETURN_IF_ERROR(CheckIdentities(options));
+  REMPS_RETURN_IF_ERROR(CheckTransitionsTravel(options.config));
   std::error_code error;
   std::filesystem::create_directories(options.run_dir, error);
   if (error) {

@@ -51,9 +51,26 @@ struct DistributedSampler::Iteration {
   Clock::TimePoint last_waiting_report, last_waiting_warning;
 };
 
+Status CheckTransitionsFitTheWire(const EnvSpec& spec) {
+  const int observation = spec.observation_space.dim();
+  const int action = spec.action_space.dim();
+  if (observation <= static_cast<int>(kMaxWireDim) &&
+      action <= static_cast<int>(kMaxWireDim)) {
+    return OkStatus();
+  }
+  return InvalidArgumentError(
+      "environment '" + spec.name + "' has " + std::to_string(observation) +
+      "-dimensional observations and " + std::to_string(action) +
+      "-dimensional actions; batches between processes carry at most " +
+      std::to_string(kMaxWireDim) +
+      " numbers each: run it in-process (--actors 0) or make its "
+      "observations smaller");
+}
+
 Result<std::unique_ptr<DistributedSampler>> DistributedSampler::Create(
     Bus& bus, const DistributedSamplerOptions& options, const EnvSpec& spec,
     const Clock& clock) {
+  REMPS_RETURN_IF_ERROR(CheckTransitionsFitTheWire(spec));
   auto sampler = std::unique_ptr<DistributedSampler>(
       new DistributedSampler(options, spec, clock));
   REMPS_ASSIGN_OR_RETURN(sampler->parameters_, bus.PublishParameters());

@@ -63,7 +63,7 @@ struct DistributedSamplerOptions {
   std::chrono::milliseconds actor_timeout{1000};
   // No batch and no step of any actor's simulators for longer fails the
   // iteration.
-  std::chrono::milliseconds progress_timeout{60000};
+  std::chrono::milliseconds progress_timeout = kDefaultProgressTimeout;
   // An assignment of a live actor with no answer for this long (or longer,
   // for a slow actor: AssignmentDeadline()) is presumed lost and handed to
   // the others — unless the actor's simulators stepped within this time too
@@ -86,9 +86,15 @@ struct DistributedSamplerOptions {
       std::make_shared<BatchAccounting>();
 };
 
+// Whether `spec`'s transitions can travel in batches (kMaxWireDim): an
+// environment whose observations or actions are larger runs in-process only.
+// kInvalidArgument naming the sizes and the remedy otherwise.
+Status CheckTransitionsFitTheWire(const EnvSpec& spec);
+
 class DistributedSampler final : public Sampler {
  public:
-  // The bus and the clock must outlive the sampler.
+  // The bus and the clock must outlive the sampler. Fails as
+  // CheckTransitionsFitTheWire does.
   static Result<std::unique_ptr<DistributedSampler>> Create(
       Bus& bus, const DistributedSamplerOptions& options, const EnvSpec& spec,
       const Clock& clock = SteadyClock());

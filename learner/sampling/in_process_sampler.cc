@@ -106,28 +106,31 @@ SampleStats ComputeSampleStats(const TransitionBatch& batch) {
 
 Result<std::unique_ptr<InProcessSampler>> InProcessSampler::Create(
     const ConfMdp& env, const Policy& policy, uint64_t run_seed,
-    int num_threads, uint64_t max_episodes) {
+    int num_threads, uint64_t max_episodes, StallBound stall) {
   if (num_threads < 1 || num_threads > 1024) {
     return InvalidArgumentError("sampler threads must be in [1, 1024], got " +
                                 std::to_string(num_threads));
   }
   // Fails here, not in the first Collect(), if the policy does not fit.
   REMPS_RETURN_IF_ERROR(RolloutWorker::Create(env.Clone(), policy.Clone()));
-  return std::unique_ptr<InProcessSampler>(new InProcessSampler(
-      env.Clone(), policy.Clone(), num_threads, run_seed, max_episodes));
+  return std::unique_ptr<InProcessSampler>(
+      new InProcessSampler(env.Clone(), policy.Clone(), num_threads, run_seed,
+                           max_episodes, std::move(stall)));
 }
 
 InProcessSampler::InProcessSampler(std::unique_ptr<ConfMdp> env,
                                    std::unique_ptr<Policy> policy,
                                    int num_threads, uint64_t run_seed,
-                                   uint64_t max_episodes)
+                                   uint64_t max_episodes, StallBound stall)
     : env_(std::move(env)),
       policy_(std::move(policy)),
       lanes_(static_cast<size_t>(num_threads)),
       run_seed_(run_seed),
       max_episode_steps_(env_->spec().max_episode_steps),
       max_episodes_(max_episodes),
-      mean_episode_length_(std::max(env_->spec().max_episode_steps, 1)) {}
+      mean_episode_length_(std::max(env_->spec().max_episode_steps, 1)),
+      watchdog_(static_cast<size_t>(num_threads), stall.limit,
+                std::move(stall.on_stall)) {}
 
 Result<InProcessSampler::Lane*> InProcessSampler::ReadyLane(size_t index,
                                                             int state_dim,
@@ -140,6 +143,7 @@ Result<InProcessSampler::Lane*> InProcessSampler::ReadyLane(size_t index,
         RolloutWorker::Create(env_->Clone(), policy_->Clone()));
     lane.reset(new Lane{std::move(worker),
                         TransitionBatch(state_dim, action_dim, capacity)});
+    lane->worker.CountStepsIn(watchdog_.counter(index));
   }
   if (lane->buffer.capacity() < capacity ||
       lane->buffer.state_dim() != state_dim ||
@@ -163,6 +167,7 @@ Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
                  static_cast<double>(kMaxEpisodesPerClaim)));
   EpisodeLedger ledger(budget, max_episodes_, per_claim);
   std::vector<Status> failures(lanes_.size());
+  watchdog_.Arm("iteration " + std::to_string(iteration));
   ParallelFor(
       static_cast<int>(lanes_.size()), lanes_.size(),
       [&](size_t chunk, size_t, size_t) {
@@ -203,6 +208,7 @@ Result<SampleStats> InProcessSampler::Collect(std::span<const double> theta,
           return OkStatus();
         }();
       });
+  watchdog_.Disarm();
   for (const Status& failure : failures) REMPS_RETURN_IF_ERROR(failure);
   out.Clear();
   for (uint64_t e = 0; e < ledger.prefix_end() && !out.full(); ++e) {

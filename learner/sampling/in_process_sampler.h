@@ -6,7 +6,8 @@
 // claiming once the completed prefix of episodes covers the budget; at most
 // num_threads blocks of episodes are simulated and discarded. With an episode
 // limit n, the set is episodes 0 … n−1 in full (the caller sizes the budget so
-// that they fit).
+// that they fit). A collection in which no lane steps for the stall limit
+// (a hung environment step) is ended by a StepWatchdog.
 
 #ifndef REMPS_LEARNER_RUNNER_IN_PROCESS_SAMPLER_H_
 #define REMPS_LEARNER_RUNNER_IN_PROCESS_SAMPLER_H_
@@ -17,8 +18,15 @@
 #include "common/cmdp/conf_mdp.h"
 #include "common/policy/policy.h"
 #include "learner/sampling/sampler.h"
+#include "learner/sampling/step_watchdog.h"
 
 namespace remps {
+
+// What ends a collection that has stopped stepping (step_watchdog.h).
+struct StallBound {
+  std::chrono::milliseconds limit = kDefaultProgressTimeout;
+  StepWatchdog::OnStall on_stall = StepWatchdog::ExitOnStall;
+};
 
 class InProcessSampler final : public Sampler {
  public:
@@ -27,7 +35,7 @@ class InProcessSampler final : public Sampler {
   // max_episodes = 0: no episode limit.
   static Result<std::unique_ptr<InProcessSampler>> Create(
       const ConfMdp& env, const Policy& policy, uint64_t run_seed,
-      int num_threads, uint64_t max_episodes = 0);
+      int num_threads, uint64_t max_episodes = 0, StallBound stall = {});
 
   Result<SampleStats> Collect(std::span<const double> theta,
                               std::span<const double> omega, uint64_t iteration,
@@ -45,7 +53,8 @@ class InProcessSampler final : public Sampler {
   };
 
   InProcessSampler(std::unique_ptr<ConfMdp> env, std::unique_ptr<Policy> policy,
-                   int num_threads, uint64_t run_seed, uint64_t max_episodes);
+                   int num_threads, uint64_t run_seed, uint64_t max_episodes,
+                   StallBound stall);
   // Lane `index` ready to simulate into a buffer of `capacity` transitions:
   // built on first use, its buffer regrown if too small.
   Result<Lane*> ReadyLane(size_t index, int state_dim, int action_dim,
@@ -59,6 +68,7 @@ class InProcessSampler final : public Sampler {
   uint64_t max_episodes_;  // 0: none
   // Of the last sample set; sizes the episode claims. At first the longest.
   double mean_episode_length_;
+  StepWatchdog watchdog_;  // one step counter per lane
 };
 
 }  // namespace remps

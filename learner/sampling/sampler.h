@@ -11,6 +11,7 @@
 #ifndef REMPS_LEARNER_RUNNER_SAMPLER_H_
 #define REMPS_LEARNER_RUNNER_SAMPLER_H_
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -25,6 +26,10 @@
 namespace remps {
 
 // One actor as the learner last heard of it (from its status messages).
+// How long a collection may go without a single step (in-process) or without
+// a batch or a step of any actor (distributed) before the run stops.
+inline constexpr std::chrono::milliseconds kDefaultProgressTimeout{60000};
+
 struct ActorStats {
   uint32_t actor_id = 0;
   uint64_t transitions = 0, episodes = 0;  // produced over the run

@@ -16,9 +16,8 @@
 
 namespace remps {
 
-// Limits that no honest sender exceeds; beyond them a batch is rejected unread.
-inline constexpr uint32_t kMaxWireDim = 4096;
-inline constexpr uint32_t kMaxWireTransitions = 1u << 22;
+// The limits kMaxWireDim and kMaxWireTransitions (messages.h): beyond them
+// a batch is rejected unread.
 
 void ToWire(const BatchMessage& message, wire::TransitionBatch& out);
 Result<BatchMessage> FromWire(const wire::TransitionBatch& in);

@@ -69,3 +69,32 @@ class NoStep:
 
     def reset(self, seed=None, options=None):
         return np.zeros(1)
+
+
+class Hangs(Walk):
+    """A step that never returns (a simulator that deadlocked)."""
+
+    def observation(self):
+        import time
+        while True:
+            time.sleep(3600)
+
+
+class Wide(Walk):
+    """Observations of 5000 numbers: more than a batch between processes
+    carries."""
+
+    def __init__(self, at=3):
+        super().__init__(at)
+        self.observation_space = Box([-100.0] * 5000, [100.0] * 5000)
+
+    def observation(self):
+        return np.full(5000, self.x)
+
+    def reset(self, seed=None, options=None):
+        super().reset(seed, options)
+        return self.observation()
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = super().step(action)
+        return self.observation(), reward, terminated, truncated, info

@@ -179,6 +179,26 @@ class PythonEnvironmentRunTest(unittest.TestCase):
                          r"0; actor 0: episode \d+: python environment")
         self.assertIn("ZeroDivisionError", message)
 
+    def test_observations_too_wide_for_batches_are_refused_before_launch(self):
+        env = remps.python_environment(os.path.join(HERE, "bad_envs.py"),
+                                       "Wide")
+        out = self.out("wide")
+        with self.assertRaises(remps.RunError) as failed:
+            remps.run(reps_config(env, iterations=1, transitions=100), out=out,
+                      actors=1, domain=test_domain(), timeout=120)
+        message = str(failed.exception)
+        self.assertIn("5000-dimensional observations", message)
+        self.assertIn("--actors 0", message)
+        # Refused before any process ran: no run was recorded.
+        self.assertFalse(os.path.exists(os.path.join(out, "metrics.csv")))
+
+    def test_the_same_environment_runs_in_process(self):
+        env = remps.python_environment(os.path.join(HERE, "bad_envs.py"),
+                                       "Wide", at=1000)
+        run = remps.run(reps_config(env, iterations=1, transitions=100),
+                        out=self.out("wide-local"), timeout=120)
+        self.assertEqual(len(run.metrics["iteration"]), 1)
+
 
 if __name__ == "__main__":
     unittest.main()
