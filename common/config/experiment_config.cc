@@ -270,13 +270,14 @@ Status ValidateExperimentConfig(const ExperimentConfig& config) {
                                   std::to_string(i) + "] is not finite");
     }
   }
-  // One transition gives the dual a constant reward (η = ∞, KL 0) and the
-  // projection a single sample: no iteration learns anything from it.
   if (config.has_transitions_per_iteration() &&
-      config.transitions_per_iteration() < 2) {
+      config.transitions_per_iteration() < kMinTransitionsPerIteration) {
     return OutOfRangeError(
-        "transitions_per_iteration must be at least 2, got " +
-        std::to_string(config.transitions_per_iteration()));
+        "transitions_per_iteration must be at least " +
+        std::to_string(kMinTransitionsPerIteration) + ", got " +
+        std::to_string(config.transitions_per_iteration()) +
+        " (fewer give the dual nearly constant rewards and the policy "
+        "projection too few samples: θ collapses instead of learning)");
   }
   if (config.has_episodes_per_iteration()) {
     if (config.has_transitions_per_iteration()) {

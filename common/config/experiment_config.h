@@ -35,6 +35,13 @@ Status ValidateExperimentConfig(const config::ExperimentConfig& config);
 
 // The largest episodes_per_iteration accepted.
 inline constexpr uint64_t kMaxEpisodesPerIteration = 100'000;
+// The smallest transitions_per_iteration accepted. A handful of transitions
+// gives the dual rewards that are almost constant (η = ∞) and the policy
+// projection fewer samples than a policy has parameters: θ collapsed (to
+// 3.4e-9 with 2, to [283, −13.9, 539, …] with 3 on cart-pole)
+// instead of learning. 100 is no recommendation (the shipped configs use
+// thousands), only a floor below which no iteration means anything.
+inline constexpr uint64_t kMinTransitionsPerIteration = 100;
 
 // The sample set's capacity in transitions: transitions_per_iteration (default
 // 10 000), or episodes_per_iteration × max_episode_steps when episodes are

@@ -132,13 +132,22 @@ TEST(ExperimentConfigTest, ARunNameCannotLeaveTheRunsDirectory) {
             "");
 }
 
-TEST(ExperimentConfigTest, ABudgetOfOneTransitionIsRefused) {
-  std::string text = kValid;
-  const std::string one =
-      std::string(text).replace(text.find("transitions_per_iteration: 10000"),
-                                32, "transitions_per_iteration: 1");
-  EXPECT_NE(ErrorOf(one).find("transitions_per_iteration must be at least 2"),
-            std::string::npos);
+TEST(ExperimentConfigTest, ABudgetBelowTheFloorIsRefused) {
+  const std::string text = kValid;
+  const auto with_budget = [&](uint64_t n) {
+    return std::string(text).replace(
+        text.find("transitions_per_iteration: 10000"), 32,
+        "transitions_per_iteration: " + std::to_string(n));
+  };
+  for (uint64_t n : {uint64_t{1}, uint64_t{2}, uint64_t{3},
+                     kMinTransitionsPerIteration - 1}) {
+    EXPECT_NE(ErrorOf(with_budget(n))
+                  .find("transitions_per_iteration must be at least 100, got " +
+                        std::to_string(n)),
+              std::string::npos)
+        << n;
+  }
+  EXPECT_EQ(ErrorOf(with_budget(kMinTransitionsPerIteration)), "");
 }
 
 TEST(ExperimentConfigTest, AModelRefitNeedsALearnedModelThatTheAlgorithmUses) {
