@@ -6,6 +6,7 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <netdb.h>
 
+#include <cstdio>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <mutex>
 #include <set>
@@ -43,8 +44,51 @@ Status LoadProfilesOnce(const std::filesystem::path& profiles) {
   return OkStatus();
 }
 
+// The mode bits of `path` as four octal digits ("0666").
+std::string OctalMode(std::filesystem::perms mode) {
+  char text[8];
+  std::snprintf(text, sizeof text, "%04o", static_cast<unsigned>(mode) & 07777);
+  return text;
+}
+
+// A private key is the identity: refused when users other than its owner may
+// read or change it, or replace it through a directory every user can write
+// (as ssh refuses such keys).
+Status CheckKeyIsPrivate(const std::filesystem::path& key,
+                         const std::filesystem::path& identity_dir) {
+  using std::filesystem::perms;
+  std::error_code error;
+  const perms key_mode = std::filesystem::status(key, error).permissions();
+  if (error) {
+    return IoError("security: cannot read the mode of '" + key.string() +
+                   "': " + error.message());
+  }
+  if ((key_mode & (perms::group_all | perms::others_all)) != perms::none) {
+    return MakeError(ErrorCode::kPermissionDenied,
+                     "security: private key '" + key.string() + "' has mode " +
+                         OctalMode(key_mode) +
+                         ": users other than its owner can use or change the "
+                         "identity it proves; chmod 600 '" +
+                         key.string() + "'");
+  }
+  for (const std::filesystem::path& dir :
+       {identity_dir, identity_dir.parent_path()}) {
+    const perms mode = std::filesystem::status(dir, error).permissions();
+    if (!error && (mode & perms::others_write) != perms::none &&
+        (mode & perms::sticky_bit) == perms::none) {
+      return MakeError(ErrorCode::kPermissionDenied,
+                       "security: '" + dir.string() + "' has mode " +
+                           OctalMode(mode) +
+                           ": every user can replace the identity in it; "
+                           "chmod o-w '" +
+                           dir.string() + "'");
+    }
+  }
+  return OkStatus();
+}
+
 // Adds the builtin security plugins' properties for `security` to `qos`;
-// fails naming a file that is missing.
+// fails naming a file that is missing, or a private key others can reach.
 Status AddSecurityProperties(const SecurityIdentity& security,
                              dds::DomainParticipantQos& qos) {
   const std::filesystem::path dir = std::filesystem::absolute(security.dir);
@@ -71,6 +115,7 @@ Status AddSecurityProperties(const SecurityIdentity& security,
           ")");
     }
   }
+  REMPS_RETURN_IF_ERROR(CheckKeyIsPrivate(own / "key.pem", own));
   auto& properties = qos.properties().properties();
   properties.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
   properties.emplace_back("dds.sec.access.plugin",

@@ -74,7 +74,8 @@ wire::ParameterUpdate Parameters() {
 TEST(SecuredJoinOffsetTest, RolesStartedAtOnceJoinApart) {
   std::set<int64_t> offsets;
   std::vector<std::string> identities = {"configurator", "learner"};
-  for (int k = 0; k < 8; ++k) identities.push_back("actor-" + std::to_string(k));
+  for (int k = 0; k < 8; ++k)
+    identities.push_back("actor-" + std::to_string(k));
   for (const std::string& identity : identities)
     offsets.insert(SecuredJoinOffset(identity).count());
   EXPECT_EQ(offsets.size(), identities.size());
@@ -243,8 +244,8 @@ TEST_F(SecurityTest, ForeignWrongOrTamperedMaterialCannotJoin) {
   fs::create_directories(ca);
   std::ofstream(ca / "ca.cnf")
       << "[ca]\ndefault_ca = d\n[d]\ndatabase = " << (ca / "index.txt").string()
-      << "\nnew_certs_dir = " << ca.string() << "\nserial = "
-      << (ca / "serial").string()
+      << "\nnew_certs_dir = " << ca.string()
+      << "\nserial = " << (ca / "serial").string()
       << "\ndefault_md = sha256\npolicy = p\nunique_subject = no\n"
          "[p]\ncountryName = optional\norganizationName = optional\n"
          "commonName = supplied\n[v3]\nbasicConstraints = CA:FALSE\n"
@@ -274,6 +275,31 @@ TEST_F(SecurityTest, ForeignWrongOrTamperedMaterialCannotJoin) {
   EXPECT_THAT(Join("actor-5"),
               HasError(ErrorCode::kNotFound, "remps security add-actor"));
   fs::remove_all(mixed);
+}
+
+// A private key other users can read, or a directory every user can write
+// (where the key could be replaced), is refused before DDS sees it.
+TEST_F(SecurityTest, AKeyOthersCanReachIsRefused) {
+  const fs::path loose = root_ / "loose";
+  fs::remove_all(loose);
+  fs::copy(root_ / "run", loose, fs::copy_options::recursive);
+  const fs::path key = loose / "actor-0" / "key.pem";
+  fs::permissions(key, fs::perms(0666));
+  EXPECT_THAT(Join("actor-0", loose),
+              HasError(ErrorCode::kPermissionDenied,
+                       "private key '" + key.string() +
+                           "' has mode 0666: users other than its owner"));
+  fs::permissions(key, fs::perms(0640));
+  EXPECT_THAT(Join("actor-0", loose),
+              HasError(ErrorCode::kPermissionDenied, "has mode 0640"));
+  fs::permissions(key, fs::perms(0600));
+  fs::permissions(loose / "actor-0", fs::perms(0777));
+  EXPECT_THAT(Join("actor-0", loose),
+              HasError(ErrorCode::kPermissionDenied,
+                       "has mode 0777: every user can replace the identity"));
+  fs::permissions(loose / "actor-0", fs::perms(0700));
+  EXPECT_TRUE(Join("actor-0", loose).has_value());
+  fs::remove_all(loose);
 }
 
 }  // namespace
