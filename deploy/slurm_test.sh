@@ -32,6 +32,12 @@ bash "$here/slurm/local_cluster.sh" start "$work/cluster" "$port" > "$work/clust
   { cat "$work/cluster.log" >&2; fail "the Slurm cluster did not start"; }
 export SLURM_CONF=$work/cluster/slurm.conf
 export PATH=$build/bin:$PATH
+# A second start in the same directory is refused and leaves the first running.
+if bash "$here/slurm/local_cluster.sh" start "$work/cluster" "$port" > "$work/again.log" 2>&1; then
+  fail "a second start in the cluster's directory succeeded"
+fi
+grep -q "a cluster already runs in" "$work/again.log" || { cat "$work/again.log" >&2; fail "the second start did not say why it was refused"; }
+grep -qx idle <<< "$(sinfo -h -o %t)" || fail "the refused second start disturbed the first cluster"
 
 cat > "$work/config.txt" <<'CONFIG'
 name: "slurm"
@@ -45,6 +51,15 @@ CONFIG
 remps security init "$work/security" --actors 2 > /dev/null
 timeout 120 remps run "$work/config.txt" --actors 0 --out "$work/reference" > "$work/reference.log" 2>&1 ||
   { cat "$work/reference.log" >&2; fail "the in-process run failed"; }
+
+# Three actors with identities for two: refused up front, naming the missing one.
+status=0
+timeout 120 sbatch --wait --quiet --overcommit --ntasks=4 --output="$work/short.out" \
+  "$here/slurm/remps.sbatch" "$work/config.txt" "$work/short" --security "$work/security" \
+  --domain "$domain" || status=$?
+[ "$status" -eq 2 ] || { cat "$work/short.out" >&2; fail "a job short of identities ended with status $status, not 2"; }
+grep -q "no identity 'actor-2'" "$work/short.out" || { cat "$work/short.out" >&2; fail "the refusal did not name actor-2"; }
+[ ! -e "$work/short/metrics.csv" ] || fail "the refused job started a run"
 
 # sbatch --wait returns the job's exit status; timeout bounds it.
 status=0

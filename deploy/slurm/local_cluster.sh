@@ -29,6 +29,20 @@ stop() {
   done
 }
 
+# A second start in the same directory would overwrite the first cluster's
+# pid files and leave its daemons running after stop: refused.
+refuse_if_running() {
+  local name pid
+  for name in munged slurmctld slurmd; do
+    [ -f "$dir/$name.pid" ] || continue
+    pid=$(cat "$dir/$name.pid" 2> /dev/null || true)
+    if [[ "$pid" =~ ^[0-9]+$ ]] && kill -0 "$pid" 2> /dev/null; then
+      fail "a cluster already runs in $dir ($name, pid $pid); 'local_cluster.sh stop $dir' first"
+    fi
+    rm -f "$dir/$name.pid" # left by a cluster that died
+  done
+}
+
 start() {
   [ "$(id -u)" -eq 0 ] || fail "needs root"
   local tool
@@ -88,7 +102,8 @@ CONF
 
 case "$command" in
   start)
-    trap stop EXIT # a start that fails half-way leaves nothing running
+    refuse_if_running # before the trap: a refusal stops nothing
+    trap stop EXIT    # a start that fails half-way leaves nothing running
     start
     trap - EXIT
     ;;

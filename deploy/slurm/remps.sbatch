@@ -46,6 +46,14 @@ done
 case "$config$run_dir$security" in *[[:space:]]*) fail "paths with spaces are not supported" ;; esac
 actors=$((${SLURM_NTASKS:-1} - 1))
 [ "$actors" -ge 1 ] || fail "needs at least 2 tasks (task 0: learner and configurator; one actor per other task), got ${SLURM_NTASKS:-1}"
+if [ -n "$security" ]; then
+  # Every process's identity up front: an actor without one would fail to join
+  # and the learner would wait out its timeout for it.
+  for identity in learner configurator $(seq -f 'actor-%g' 0 $((actors - 1))); do
+    [ -f "$security/$identity/cert.pem" ] ||
+      fail "no identity '$identity' in $security for $actors actors ($([[ $identity == actor-* ]] && echo "remps security add-actor $security ${identity#actor-}" || echo "made by remps security init?"))"
+  done
+fi
 command -v remps-learner > /dev/null || fail "remps-learner is not on PATH (install the .deb, or add the build's bin/ to PATH)"
 bin=$(dirname "$(command -v remps-learner)")
 profiles=${REMPS_DATA_DIR:-$bin/../share/remps}/dds/profiles.xml
