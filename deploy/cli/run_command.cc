@@ -20,6 +20,7 @@
 #include "configurator/configuration_policy.h"
 #include "deploy/cli/launcher.h"
 #include "deploy/monitoring/metrics_endpoint.h"
+#include "learner/runner/memory_estimate.h"
 #include "learner/runner/runner.h"
 
 namespace remps {
@@ -52,7 +53,7 @@ Result<config::ExperimentConfig> LoadConfigWithOverrides(
   const auto rules = MakeConfigurationPolicy(config.configurator(),
                                              probe->spec().configuration_space);
   if (!rules) return std::unexpected(rules.error().WithContext(config_path));
-  const Status fits = CheckSampleSetFits(config, probe->spec());
+  const Status fits = CheckRunFitsInMemory(config, probe->spec());
   if (!fits) return std::unexpected(fits.error().WithContext(config_path));
   // The learner may run elsewhere (another directory, a run directory's
   // copy of the config): a relative model path is fixed here.

@@ -20,6 +20,7 @@
 #include "learner/refit/online_refit.h"
 #include "learner/runner/algorithm_factory.h"
 #include "learner/runner/checkpoint_io.h"
+#include "learner/runner/memory_estimate.h"
 #include "learner/runner/metrics_writer.h"
 #include "learner/runner/transport_stats_writer.h"
 #include "learner/sampling/in_process_sampler.h"
@@ -145,49 +146,6 @@ Status PrepareRunDir(const config::ExperimentConfig& config,
   return WriteFileAtomically(dir / "config.txt", text);
 }
 
-std::string Mebibytes(long double bytes) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.0Lf MiB", bytes / (1024.0L * 1024));
-  return buffer;
-}
-
-// Half the machine's physical memory, in bytes.
-long double DefaultMemoryLimit() {
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-  return pages > 0 && page > 0 ? 0.5L * pages * page : 4.0L * (1u << 30);
-}
-
-}  // namespace
-
-Status CheckSampleSetFits(const config::ExperimentConfig& config,
-                          const EnvSpec& spec) {
-  const long double budget = static_cast<long double>(
-      TransitionBudget(config, spec.max_episode_steps));
-  // Per transition: the set's float columns (s, a, s', r, log μ), done and the
-  // episode id; as much again for the batches or lanes that fill it; and about
-  // eight doubles of the learner's own (rewards, weights, log-probabilities).
-  const long double columns =
-      4.0L * (2 * spec.observation_space.dim() + spec.action_space.dim() + 2) +
-      1 + 8;
-  const long double needed = budget * (2 * columns + 64);
-  const bool configured = config.has_memory_limit_mib();
-  const long double limit = configured
-                                ? config.memory_limit_mib() * 1024.0L * 1024.0L
-                                : DefaultMemoryLimit();
-  if (needed <= limit) return OkStatus();
-  return OutOfRangeError(
-      "a sample set of " +
-      std::to_string(static_cast<uint64_t>(
-          std::min(budget, static_cast<long double>(UINT64_MAX)))) +
-      " transitions needs about " + Mebibytes(needed) + "; the limit is " +
-      Mebibytes(limit) +
-      (configured ? " (memory_limit_mib)"
-                  : " (half this machine's memory; set memory_limit_mib to "
-                    "change it)"));
-}
-
-namespace {
-
 // One run of an experiment, in the steps RunExperiment takes: build the
 // parts, restore or prepare the run directory, then per iteration collect,
 // step the algorithm, record and checkpoint, and finally write the summary.
@@ -242,7 +200,7 @@ class ExperimentRun {
 
 Status ExperimentRun::Build() {
   REMPS_ASSIGN_OR_RETURN(env_, MakeEnvironment(config_.environment()));
-  REMPS_RETURN_IF_ERROR(CheckSampleSetFits(config_, env_->spec()));
+  REMPS_RETURN_IF_ERROR(CheckRunFitsInMemory(config_, env_->spec()));
   REMPS_ASSIGN_OR_RETURN(policy_,
                          MakePolicy(config_.policy(), env_->spec(), seed_));
   if (config_.model().has_refit()) {

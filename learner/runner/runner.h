@@ -46,13 +46,6 @@ struct RunOutcome {
   double wall_s = 0;
 };
 
-// Whether an iteration's sample set under `config` fits its memory limit
-// (memory_limit_mib, default half the machine's memory): the set, the batches
-// or lanes that fill it and the learner's per-sample work. Fails with
-// kOutOfRange naming the figure it would need, before anything is allocated.
-Status CheckSampleSetFits(const config::ExperimentConfig& config,
-                          const EnvSpec& spec);
-
 // Fails on an invalid config, a run directory another process holds (a run or
 // a resume of it going on), an existing metrics.csv in run_dir (a finished run
 // is never overwritten), or an error inside an iteration (the

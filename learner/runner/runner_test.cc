@@ -265,16 +265,17 @@ GaussianMlpModel FlatCartPoleModel() {
 config::ExperimentConfig CartPoleStateKernelConfig(const std::string& rest) {
   return *ParseExperimentConfig(
       R"pb(
-        name: "learned"
-        environment {
-          cartpole {}
-          initial_omega: 8
-        }
-        policy { linear_softmax {} }
-        algorithm {
-          remps { epsilon: 0.01 projection: PROJECTION_STATE_KERNEL }
-        }
-      )pb" + rest,
+            name: "learned"
+            environment {
+              cartpole {}
+              initial_omega: 8
+            }
+            policy { linear_softmax {} }
+            algorithm {
+              remps { epsilon: 0.01 projection: PROJECTION_STATE_KERNEL }
+            }
+      )pb" +
+          rest,
       "test");
 }
 
@@ -408,7 +409,7 @@ TEST_F(RunnerTest, ASampleSetThatDoesNotFitIsRefusedBeforeAnythingIsAllocated) {
       Config("algorithm { remps { projection: PROJECTION_STATIONARY } }");
   config.set_transitions_per_iteration(UINT64_MAX);
   EXPECT_THAT(RunExperiment(config, {.run_dir = dir_ / "huge"}),
-              HasError(ErrorCode::kOutOfRange, "half this machine's memory"));
+              HasError(ErrorCode::kOutOfRange, "(most of it a sample set of"));
   config.set_transitions_per_iteration(1'000'000);
   config.set_memory_limit_mib(10);
   EXPECT_THAT(RunExperiment(config, {.run_dir = dir_ / "limited"}),
@@ -417,6 +418,29 @@ TEST_F(RunnerTest, ASampleSetThatDoesNotFitIsRefusedBeforeAnythingIsAllocated) {
   config.set_memory_limit_mib(1000);
   config.set_iterations(1);
   EXPECT_TRUE(RunExperiment(config, {.run_dir = dir_ / "fits"}).has_value());
+}
+
+// 10¹⁰ weights pass no limit, whatever the sample set: the policy is counted
+// from the config, before it is made.
+TEST_F(RunnerTest, APolicyThatDoesNotFitIsRefusedBeforeItIsMade) {
+  const auto config = ParseExperimentConfig(
+      R"pb(
+        name: "wide"
+        environment { racing { track: "technical" } }
+        policy { gaussian { hidden_units: [ 100000, 100000 ] } }
+        algorithm { reps { epsilon: 0.01 } }
+        transitions_per_iteration: 1000
+      )pb",
+      "test");
+  ASSERT_TRUE(config.has_value()) << config.error().message();
+  EXPECT_THAT(RunExperiment(*config, {.run_dir = dir_ / "wide"}),
+              HasError(ErrorCode::kOutOfRange,
+                       "(most of it a policy of 1e+10 parameters"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "wide" / "metrics.csv"));
+  auto unlimited = *config;
+  unlimited.set_memory_limit_mib(UINT64_MAX >> 20);
+  EXPECT_THAT(RunExperiment(unlimited, {.run_dir = dir_ / "wide"}),
+              HasError(ErrorCode::kOutOfRange, "at most 2147483647"));
 }
 
 std::string Read(const std::filesystem::path& path) {
