@@ -213,6 +213,12 @@ Result<AssignmentMessage> FromWire(const wire::WorkAssignment& in) {
     (in.dismissal() ? m.dismissed : m.granted) = in.addressee();
     return m;
   }
+  // A keepalive: addressed to no actor, for every actor to hear its learner.
+  if (in.episode_ids().empty() && in.actor_id() == kUnassignedActorId) {
+    return AssignmentMessage{.run_id = in.run_id(),
+                             .actor_id = in.actor_id(),
+                             .sequence_number = in.sequence_number()};
+  }
   if (in.episode_ids().empty() ||
       in.episode_ids().size() > kMaxWireTransitions) {
     return InvalidArgumentError("work assignment has " +

@@ -126,6 +126,22 @@ TEST(ConversionsTest, AssignmentsAndDismissalsRoundTrip) {
   EXPECT_THAT(FromWire(on_wire), HasError(ErrorCode::kInvalidArgument));
 }
 
+// What the learner sends while it waits (a manual approval): addressed to no
+// actor, no episodes. Actors must read it to know their learner lives.
+TEST(ConversionsTest, AKeepaliveRoundTrips) {
+  wire::WorkAssignment on_wire;
+  ToWire(
+      AssignmentMessage{
+          .run_id = "r", .actor_id = kUnassignedActorId, .sequence_number = 41},
+      on_wire);
+  const auto back = FromWire(on_wire);
+  ASSERT_TRUE(back.has_value()) << back.error().message();
+  EXPECT_EQ(back->actor_id, kUnassignedActorId);
+  EXPECT_EQ(back->sequence_number, 41u);
+  EXPECT_TRUE(back->episode_ids.empty());
+  EXPECT_FALSE(back->granted || back->dismissed);
+}
+
 TEST(ConversionsTest, IdGrantsRoundTripAndMustNameAnId) {
   const ParticipantId newcomer = {9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 1};
   wire::WorkAssignment on_wire;

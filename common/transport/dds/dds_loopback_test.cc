@@ -274,12 +274,16 @@ TEST(DdsLoopbackTest, AnAssignmentReachesItsActorOnly) {
       10s));
   const std::vector<uint32_t> addressees = {1, 2, 1, kUnassignedActorId, 3, 2};
   for (size_t k = 0; k < addressees.size(); ++k) {
-    ASSERT_TRUE((*assignments)
-                    ->Publish({.run_id = "r",
-                               .actor_id = addressees[k],
-                               .sequence_number = k,
-                               .episode_ids = {k}})
-                    .has_value());
+    // A keepalive, as the learner sends it, carries no episodes.
+    const bool keepalive = addressees[k] == kUnassignedActorId;
+    ASSERT_TRUE(
+        (*assignments)
+            ->Publish({.run_id = "r",
+                       .actor_id = addressees[k],
+                       .sequence_number = k,
+                       .episode_ids = keepalive ? std::vector<uint64_t>{}
+                                                : std::vector<uint64_t>{k}})
+            .has_value());
   }
   // Sequence numbers received by `subscriber` until it has `count`.
   auto receive = [](Subscriber<AssignmentMessage>& subscriber, size_t count) {
