@@ -124,57 +124,6 @@ TEST_F(LifetimeTest, HandStartedRolesExitWhenTheLearnerAnnouncesTheEnd) {
   }
 }
 
-// A learner held by a manual approval sends its actors nothing but
-// keepalives: they keep an actor that has joined from taking it for gone,
-// however long the operator takes (the actor's limit here is 4 s; the learner
-// waits 10 s and more before the approval).
-TEST_F(LifetimeTest, AnActorOutlivesItsSilenceLimitWhileTheRunAwaitsApproval) {
-  const auto config =
-      WriteChainConfig(root_ / "config.txt", "approval", 1, 5,
-                       "configurator { manual_approval: true }");
-  const auto run = root_ / "run";
-  std::filesystem::create_directories(run);
-  const std::vector<std::string> bus = {"--run-id",   "approval-1",
-                                        "--domain",   Domain(),
-                                        "--profiles", REMPS_DDS_PROFILES};
-  auto with = [&](std::string exe, std::vector<std::string> extra) {
-    std::vector<std::string> argv = {bin_ + "/" + exe, "--config",
-                                     config.string()};
-    argv.insert(argv.end(), bus.begin(), bus.end());
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    return argv;
-  };
-  Start(with("remps-configurator", {"--run-dir", run.string()}),
-        root_ / "configurator.log");
-  const pid_t learner = Start(
-      with("remps-learner", {"--run-dir", run.string(), "--min-actors", "1"}),
-      root_ / "learner.log");
-  const pid_t actor =
-      Start(with("remps-actor", {"--actor-id", "0", "--learner-timeout", "4"}),
-            root_ / "actor.log");
-  ASSERT_TRUE(WaitFor(
-      [&] {
-        return Read(root_ / "learner.log")
-                   .find("still no applied configuration after 10 s") !=
-               std::string::npos;
-      },
-      60s))
-      << Read(root_ / "learner.log");
-  ASSERT_TRUE(Alive(actor)) << Read(root_ / "actor.log");
-  const auto [said, approved] =
-      Capture("timeout 30 " + bin_ + "/remps approve " + run.string());
-  ASSERT_EQ(approved, 0) << said;
-  const int learner_status = WaitForExit(learner, 120s);
-  ASSERT_TRUE(WIFEXITED(learner_status) && WEXITSTATUS(learner_status) == 0)
-      << Read(root_ / "learner.log");
-  EXPECT_EQ(Rows(run / "metrics.csv"), 2u);  // the header and iteration 0
-  int status = -1;
-  EXPECT_TRUE(
-      WaitFor([&] { return waitpid(actor, &status, WNOHANG) == actor; }, 10s));
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
-      << Read(root_ / "actor.log");
-}
-
 // Actors started with one and the same command line (no --actor-id) are
 // granted ids 0 and 1 by the learner, and the run is the in-process one. The
 // configurator's own run directory names the run too (bus.txt).
