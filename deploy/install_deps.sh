@@ -12,6 +12,7 @@ packages=(
   libprotobuf-dev protobuf-compiler         # config, checkpoint and summary schemas
   zlib1g-dev                                # checksums of checkpoints and models
   openssl                                   # remps security: CAs, certificates, signed permissions
+  libssl-dev                                # the learner binds actor ids to their certificates
   libspdlog-dev                             # logging
   libcli11-dev                              # command-line parsing
   prometheus-cpp-dev                        # the metrics endpoint (exposition, HTTP)

@@ -13,6 +13,7 @@
 #include "common/cli/bus_file.h"
 #include "common/cli/command_line.h"
 #include "common/config/experiment_config.h"
+#include "common/transport/dds/actor_identities.h"
 #include "common/transport/dds/dds_bus.h"
 #include "learner/runner/runner.h"
 #include "learner/sampling/distributed_sampler.h"
@@ -135,8 +136,27 @@ int RunLearner(int argc, char** argv) {
                      .c_str());
     return kExitFailure;
   }
+  // Secured: which actor each participant is follows from its certificate,
+  // so that one actor's credential cannot act as another.
+  std::optional<ActorIdentities> identities;
+  if (!flags.bus.security.empty()) {
+    auto loaded = ActorIdentities::Load(flags.bus.security);
+    if (!loaded) {
+      std::fprintf(stderr, "remps-learner: %s\n",
+                   loaded.error().message().c_str());
+      return kExitFailure;
+    }
+    identities = std::move(*loaded);
+  }
   const DistributedSamplerOptions options{
       .run_id = flags.run_id,
+      .authenticated_actor =
+          identities
+              ? std::function<std::optional<uint32_t>(const ParticipantId&)>(
+                    [&](const ParticipantId& sender) {
+                      return identities->ActorOf(sender);
+                    })
+              : nullptr,
       .min_actors = flags.min_actors,
       .max_episodes = EpisodeLimit(*config),
       .cancelled = [] { return ShutdownRequested(); }};

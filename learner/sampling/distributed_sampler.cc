@@ -405,6 +405,13 @@ BatchVerdict DistributedSampler::Judge(const BatchMessage& message,
   const auto owner = participant_of_.find(message.actor_id);
   const bool of_this_run =
       verdict.accepted || verdict.rejection != BatchRejection::kUnknownRun;
+  if (of_this_run && !ProvenActor(sender, message.actor_id)) {
+    return {.accepted = false,
+            .rejection = BatchRejection::kImpersonation,
+            .reason = "a participant authenticated as " +
+                      AuthenticatedAs(sender) + " sent a batch as actor " +
+                      std::to_string(message.actor_id)};
+  }
   if (of_this_run && owner != participant_of_.end() &&
       owner->second != sender) {
     return {.accepted = false,
@@ -425,6 +432,18 @@ BatchVerdict DistributedSampler::Judge(const BatchMessage& message,
     }
   }
   return verdict;
+}
+
+bool DistributedSampler::ProvenActor(const ParticipantId& sender,
+                                     uint32_t actor) const {
+  return !options_.authenticated_actor ||
+         options_.authenticated_actor(sender) == actor;
+}
+
+std::string DistributedSampler::AuthenticatedAs(
+    const ParticipantId& sender) const {
+  const auto proven = options_.authenticated_actor(sender);
+  return proven ? "actor " + std::to_string(*proven) : "no actor";
 }
 
 void DistributedSampler::TakeBatches(Clock::TimePoint now) {
@@ -633,6 +652,17 @@ std::vector<uint32_t> DistributedSampler::TakeReports(Clock::TimePoint now) {
     const uint32_t actor = report.process_id;
     if (actor == kUnassignedActorId) {
       GrantId(delivery->sender);
+      continue;
+    }
+    // A report under another actor's id would make the learner take the
+    // real one for a contender and dismiss it.
+    if (!ProvenActor(delivery->sender, actor)) {
+      if (impersonating_reporters_.insert(delivery->sender).second) {
+        spdlog::warn(
+            "ignoring the reports of a participant authenticated as {} that "
+            "reports as actor {}",
+            AuthenticatedAs(delivery->sender), actor);
+      }
       continue;
     }
     const auto known = participant_of_.find(actor);

@@ -25,6 +25,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,12 @@ struct BatchAccounting {
 
 struct DistributedSamplerOptions {
   std::string run_id;
+  // In a secured run, the actor each sender is authenticated as (none: a
+  // participant of no actor identity): a batch or report under another actor
+  // id is refused as impersonation. Empty (unsecured runs): ids are taken as
+  // given.
+  std::function<std::optional<uint32_t>(const ParticipantId&)>
+      authenticated_actor;
   // The first collection starts once this many actors were heard of (so that
   // every machine of a deployment takes part from the start), or after
   // progress_timeout with those that were; 0: at once.
@@ -152,6 +159,10 @@ class DistributedSampler final : public Sampler {
               Clock::TimePoint now);
   BatchVerdict Judge(const BatchMessage& message,
                      const ParticipantId& sender) const;
+  // Whether `sender` may speak as `actor` (always, in an unsecured run), and
+  // what it is authenticated as, for messages.
+  bool ProvenActor(const ParticipantId& sender, uint32_t actor) const;
+  std::string AuthenticatedAs(const ParticipantId& sender) const;
   void CountUnused(BatchRejection kind, const BatchMessage* message,
                    const ParticipantId& sender, const std::string& why);
   void AssembleReceivedPrefix();
@@ -224,6 +235,9 @@ class DistributedSampler final : public Sampler {
   // impersonation — unless the first fell silent, then the newcomer is the
   // actor restarted.
   std::map<uint32_t, ParticipantId> participant_of_;
+  // Senders whose reports claim an actor id they are not authenticated as
+  // (logged once each).
+  std::set<ParticipantId> impersonating_reporters_;
   // A second participant reporting under a live actor id, since when, and
   // when it was last told to exit.
   struct Contender {

@@ -1,13 +1,15 @@
 # The DDS adapter: the only library that links Fast DDS. Its contract is
 # dds_bus.h, which names no Fast DDS type, so Fast DDS and the generated wire
 # types stay private; the wire-level tests and benchmark here name them.
+find_package(OpenSSL REQUIRED)  # the subject hash of actor certificates
+
 remps_library(NAME remps_transport_dds
   SRCS conversions.cc dds_participant.cc dds_bus.cc transition_blocks.cc
-       shared_memory_files.cc addressee_filter.cc
+       shared_memory_files.cc addressee_filter.cc actor_identities.cc
   HDRS conversions.h dds_participant.h remps_bus.h dds_bus.h transition_blocks.h
-       shared_memory_files.h addressee_filter.h
+       shared_memory_files.h addressee_filter.h actor_identities.h
   DEPS remps::transport
-  PRIVATE_DEPS remps::idl::dds fastrtps fastcdr)
+  PRIVATE_DEPS remps::idl::dds fastrtps fastcdr OpenSSL::Crypto)
 
 # The shipped DDS profiles and the security script, by path, for the tests and
 # benchmarks that create participants themselves (when the target is built).

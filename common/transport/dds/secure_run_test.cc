@@ -112,5 +112,73 @@ TEST(SecureRunTest,
   fs::remove_all(root);
 }
 
+// One actor's credential is one actor: a copy of actor-0's material filed as
+// actor-7 and run as `remps-actor --actor-id 7` is authenticated as actor 0,
+// so its reports under id 7 are ignored and it is never given work.
+TEST(SecureRunTest, ACopiedCredentialCannotActAsAnotherActor) {
+  const fs::path root = fs::temp_directory_path() /
+                        ("remps_impostor_test_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const auto shm_before = SegmentsNow();
+  const std::string bin = REMPS_BIN_DIR;
+  // Long enough to outlast the impostor's join; stopped once it was judged.
+  const auto config =
+      WriteChainConfig(root / "config.txt", "impostor", 100000, 6);
+  ASSERT_EQ(std::system((bin + "/remps security init " +
+                         (root / "sec").string() + " --actors 1 > /dev/null")
+                            .c_str()),
+            0);
+  fs::copy(root / "sec", root / "stolen", fs::copy_options::recursive);
+  fs::rename(root / "stolen" / "actor-0", root / "stolen" / "actor-7");
+  const std::string domain = std::to_string(ReserveTestDomain());
+  const fs::path run = root / "secured";
+  const pid_t launcher =
+      StartLogged({bin + "/remps", "run", config.string(), "--out",
+                   run.string(), "--actors", "1", "--domain", domain,
+                   "--security", (root / "sec").string()},
+                  root / "run.log");
+  ASSERT_TRUE(WaitFor([&] { return fs::exists(run / "bus.txt"); }, 30s));
+  std::string run_id;
+  std::stringstream bus(Read(run / "bus.txt"));
+  for (std::string key, value; bus >> key >> value;)
+    if (key == "run_id") run_id = value;
+  const pid_t impostor = StartLogged(
+      {bin + "/remps-actor", "--config", config.string(), "--run-id", run_id,
+       "--domain", domain, "--profiles", REMPS_DDS_PROFILES, "--security",
+       (root / "stolen").string(), "--actor-id", "7"},
+      root / "impostor.log");
+  const bool judged = WaitFor(
+      [&] {
+        return Read(root / "run.log")
+                   .find(
+                       "ignoring the reports of a participant authenticated "
+                       "as actor 0 that reports as actor 7") !=
+               std::string::npos;
+      },
+      120s);
+  // Iterations after the verdict, in which work would have gone to actor 7.
+  const size_t rows_then = Rows(run / "metrics.csv");
+  const bool went_on =
+      WaitFor([&] { return Rows(run / "metrics.csv") >= rows_then + 5; }, 60s);
+  kill(launcher, SIGINT);
+  const int status = WaitForExit(launcher, 60s);
+  kill(impostor, SIGKILL);
+  waitpid(impostor, nullptr, 0);
+  EXPECT_TRUE(judged) << Read(root / "run.log") << Read(root / "impostor.log");
+  EXPECT_TRUE(went_on);
+  EXPECT_TRUE(WIFEXITED(status)) << Read(root / "run.log");
+  // No row of actors.csv is actor 7's.
+  std::stringstream actors(Read(run / "actors.csv"));
+  size_t rows = 0;
+  for (std::string line; std::getline(actors, line); ++rows) {
+    const size_t comma = line.find(',');
+    EXPECT_NE(line.substr(comma + 1, 2), "7,") << line;
+  }
+  EXPECT_GT(rows, 5u);
+  RemoveOrphanedSegments(shm_before);
+  fs::remove_all(root);
+}
+
 }  // namespace
 }  // namespace remps

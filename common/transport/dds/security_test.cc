@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "common/base/status_matchers.h"
+#include "common/transport/dds/actor_identities.h"
 #include "common/transport/dds/conversions.h"
 #include "common/transport/dds/dds_bus.h"
 #include "common/transport/dds/dds_participant.h"
@@ -275,6 +276,35 @@ TEST_F(SecurityTest, ForeignWrongOrTamperedMaterialCannotJoin) {
   EXPECT_THAT(Join("actor-5"),
               HasError(ErrorCode::kNotFound, "remps security add-actor"));
   fs::remove_all(mixed);
+}
+
+// A secured participant's GUID prefix begins with its certificate's subject
+// hash (the handshake checks it), so the learner can tell which actor sent a
+// message: a copy of actor-0's credential filed as actor-7 is still actor 0.
+TEST_F(SecurityTest, AParticipantIsTheActorItsCertificateNames) {
+  const auto identities = ActorIdentities::Load(root_ / "run");
+  ASSERT_TRUE(identities.has_value()) << identities.error().message();
+  EXPECT_EQ(identities->size(), 1u);  // actor-0
+  auto actor = Join("actor-0");
+  auto learner = Join("learner");
+  ASSERT_TRUE(actor.has_value() && learner.has_value());
+  const auto head = AuthenticatedPrefixHead(root_ / "run/actor-0/cert.pem");
+  ASSERT_TRUE(head.has_value()) << head.error().message();
+  EXPECT_TRUE(std::equal(head->begin(), head->end(), (*actor)->id().begin()));
+  EXPECT_EQ(identities->ActorOf((*actor)->id()), 0u);
+  EXPECT_EQ(identities->ActorOf((*learner)->id()), std::nullopt);
+  // The credential copied under another actor's name.
+  const fs::path copied = root_ / "copied";
+  fs::remove_all(copied);
+  fs::copy(root_ / "run", copied, fs::copy_options::recursive);
+  fs::rename(copied / "actor-0", copied / "actor-7");
+  auto impostor = Join("actor-7", copied);
+  ASSERT_TRUE(impostor.has_value()) << impostor.error().message();
+  EXPECT_EQ(identities->ActorOf((*impostor)->id()), 0u);
+  fs::remove_all(copied);
+  EXPECT_THAT(
+      AuthenticatedPrefixHead(root_ / "run" / "governance.xml"),
+      HasError(ErrorCode::kInvalidArgument, "holds no PEM certificate"));
 }
 
 // A private key other users can read, or a directory every user can write
