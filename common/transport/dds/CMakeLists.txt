@@ -39,6 +39,11 @@ remps_process_test(NAME rogue_batch_test
   SRCS rogue_batch_test.cc
   DEPS remps::transport::dds remps::idl::dds)
 
+# Forged participant unregistrations (CVE-2023-50257) against a running run.
+remps_process_test(NAME forged_disconnect_test
+  SRCS forged_disconnect_test.cc
+  DEPS fastrtps)
+
 # A secured run against a participant without certificates.
 remps_process_test(NAME secure_run_test
   SRCS secure_run_test.cc

@@ -340,7 +340,7 @@ Result<std::unique_ptr<Bus>> ConnectDdsBus(const DdsBusOptions& options) {
               ? std::nullopt
               : std::optional<SecurityIdentity>(SecurityIdentity{
                     .dir = options.security_dir, .identity = options.identity}),
-          options.peers));
+          options.peers, options.log_departures));
   return std::make_unique<DdsBus>(std::move(participant),
                                   UsesBlockWire(options));
 }

@@ -40,6 +40,8 @@ struct DdsBusOptions {
   // false: batches travel on the sequence wire only, even where the block
   // wire could carry them (a baseline; peers that do not share /dev/shm).
   bool block_batches = true;
+  // Log every remote participant that leaves (the learner's).
+  bool log_departures = false;
 };
 
 // How long a secured participant of `identity` waits before it joins: the

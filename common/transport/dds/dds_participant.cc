@@ -5,11 +5,13 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <netdb.h>
+#include <spdlog/spdlog.h>
 
 #include <cstdio>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <mutex>
 #include <set>
+#include <sstream>
 
 #include "common/transport/dds/addressee_filter.h"
 #include "common/transport/dds/shared_memory_files.h"
@@ -198,7 +200,7 @@ std::unique_ptr<ParticipantIdClaim> ChooseParticipantId(
 Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
     uint32_t domain_id, const std::filesystem::path& profiles,
     const std::string& profile, const std::optional<SecurityIdentity>& security,
-    const std::vector<std::string>& peers) {
+    const std::vector<std::string>& peers, bool log_departures) {
   if (domain_id > 232) {
     return OutOfRangeError("dds domain id must be in [0, 232], got " +
                            std::to_string(domain_id));
@@ -216,7 +218,7 @@ Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
   const int32_t profile_id = qos.wire_protocol().participant_id;
   std::unique_ptr<ParticipantIdClaim> claim =
       ChooseParticipantId(domain_id, !peers.empty(), qos);
-  auto authentication = std::make_unique<AuthenticationCounter>();
+  auto authentication = std::make_unique<AuthenticationCounter>(log_departures);
   dds::DomainParticipant* participant = factory->create_participant(
       static_cast<dds::DomainId_t>(domain_id), qos, authentication.get(),
       dds::StatusMask::none());
@@ -287,6 +289,22 @@ void AuthenticationCounter::onParticipantAuthentication(
   if (info.status == eprosima::fastrtps::rtps::ParticipantAuthenticationInfo::
                          UNAUTHORIZED_PARTICIPANT)
     ++refused_;
+}
+
+void AuthenticationCounter::on_participant_discovery(
+    dds::DomainParticipant* /*participant*/,
+    eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Info = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+  if (!log_departures_) return;
+  if (info.status != Info::REMOVED_PARTICIPANT &&
+      info.status != Info::DROPPED_PARTICIPANT)
+    return;
+  std::ostringstream guid;
+  guid << info.info.m_guid.guidPrefix;
+  spdlog::info("participant {} {}", guid.str(),
+               info.status == Info::REMOVED_PARTICIPANT
+                   ? "said it left the domain"
+                   : "was dropped: its lease expired");
 }
 
 DdsParticipant::DdsParticipant(

@@ -218,15 +218,26 @@ struct SecurityIdentity {
   std::string identity;  // learner, configurator, monitor, actor-<k>
 };
 
-// Counts the remote participants the security handshake refused.
+// Counts the remote participants the security handshake refused, and logs
+// those that leave: a participant that said it left (an unregistration,
+// which Fast DDS 2.9 accepts unauthenticated: CVE-2023-50257) or whose lease
+// expired, when asked to (the learner: a role that drops out in the middle
+// of a run is worth a line; every role logging every other's departure at
+// the end would not be).
 class AuthenticationCounter final : public dds::DomainParticipantListener {
  public:
+  explicit AuthenticationCounter(bool log_departures)
+      : log_departures_(log_departures) {}
   void onParticipantAuthentication(
       dds::DomainParticipant* participant,
       eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override;
+  void on_participant_discovery(
+      dds::DomainParticipant* participant,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
   uint64_t refused() const { return refused_.load(); }
 
  private:
+  bool log_departures_;
   std::atomic<uint64_t> refused_{0};
 };
 
@@ -241,12 +252,13 @@ class DdsParticipant {
   // those hosts by unicast instead of to the multicast group: discovery across
   // machines without multicast and without a discovery server, which Fast DDS
   // 2.9 cannot combine with security. Fails naming a peer that does not
-  // resolve.
+  // resolve. With `log_departures`, every remote participant that leaves is
+  // logged (AuthenticationCounter).
   static Result<std::unique_ptr<DdsParticipant>> Create(
       uint32_t domain_id, const std::filesystem::path& profiles,
       const std::string& profile,
       const std::optional<SecurityIdentity>& security = std::nullopt,
-      const std::vector<std::string>& peers = {});
+      const std::vector<std::string>& peers = {}, bool log_departures = false);
   ~DdsParticipant();
   DdsParticipant(const DdsParticipant&) = delete;
   DdsParticipant& operator=(const DdsParticipant&) = delete;
