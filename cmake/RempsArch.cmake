@@ -55,6 +55,34 @@ else()
   message(STATUS "remps: building for the compiler's default instruction set")
 endif()
 
+# The extensions the level implies, in __builtin_cpu_supports' names, from the
+# compiler's own macros: what common/base/cpu_level_guard.cc checks at start.
+set(remps_march_flag "")
+if(REMPS_RESOLVED_ARCH)
+  set(remps_march_flag -march=${REMPS_RESOLVED_ARCH})
+endif()
+execute_process(
+  COMMAND ${CMAKE_CXX_COMPILER} ${remps_march_flag} -dM -E -x c++ /dev/null
+  OUTPUT_VARIABLE remps_arch_macros ERROR_QUIET)
+set(REMPS_REQUIRED_CPU_FEATURES "")
+foreach(pair SSE3:sse3 SSSE3:ssse3 SSE4_1:sse4.1 SSE4_2:sse4.2 POPCNT:popcnt
+             AVX:avx AVX2:avx2 FMA:fma BMI:bmi BMI2:bmi2 AVX512F:avx512f
+             AVX512BW:avx512bw AVX512CD:avx512cd AVX512DQ:avx512dq
+             AVX512VL:avx512vl)
+  string(REPLACE ":" ";" pair ${pair})
+  list(GET pair 0 macro)
+  list(GET pair 1 feature)
+  if(remps_arch_macros MATCHES "#define __${macro}__ 1")
+    list(APPEND REMPS_REQUIRED_CPU_FEATURES ${feature})
+  endif()
+endforeach()
+string(REPLACE ";" "," REMPS_REQUIRED_CPU_FEATURES "${REMPS_REQUIRED_CPU_FEATURES}")
+if(REMPS_RESOLVED_ARCH)
+  set(REMPS_BUILD_ARCH_NAME ${REMPS_RESOLVED_ARCH})
+else()
+  set(REMPS_BUILD_ARCH_NAME "x86-64")
+endif()
+
 # With AVX, g++ 12 reports false -Warray-bounds errors inside Eigen's loads of
 # fixed-size vectors (GCC PR 106247) and false -Wmaybe-uninitialized ones where
 # it vectorises copies out of initialised arrays (GCC PR 105593), so those two

@@ -52,10 +52,11 @@ endfunction()
 
 # remps_binary(NAME name SRCS ... [DEPS ...])
 # An executable installed into build/bin. Each one hosts environments written
-# in Python (common/python_host, linked whole so that it installs itself).
+# in Python (common/python_host, linked whole so that it installs itself) and
+# refuses a CPU older than the build's level (common/base/cpu_level_guard.cc).
 function(remps_binary)
   cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS" ${ARGN})
-  add_executable(${ARG_NAME} ${ARG_SRCS})
+  add_executable(${ARG_NAME} ${ARG_SRCS} $<TARGET_OBJECTS:remps_cpu_level_guard>)
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS}
                         "$<LINK_LIBRARY:WHOLE_ARCHIVE,remps_python_host>")
   target_compile_options(${ARG_NAME} PRIVATE ${REMPS_WARNINGS})

@@ -25,6 +25,7 @@ packages=(
   gnuplot-nox                               # figures of the results docs
   fastdds-tools                             # fast-discovery-server, for several machines
   iproute2                                  # ip netns: the several-machines test
+  qemu-user                                 # the package test runs remps as older CPUs
   bc                                        # arithmetic of deploy/bench/runtime.sh
   slurm-wlm munge                           # the Slurm launch and its test on a one-node cluster
   torcs libtinyxml2-dev                     # real TORCS (about 530 MB with its data) and its XML files

@@ -35,6 +35,28 @@ remps="$work/root/usr/bin/remps"
 "$remps" demo --transitions 2000 > demo.log 2>&1 || { cat demo.log >&2; fail "remps demo failed"; }
 grep -q "exact J 2.3456" demo.log || { cat demo.log >&2; fail "remps demo printed no chain result"; }
 
+# Older CPUs, emulated by Debian's qemu-user: on each model the package runs, or
+# refuses at start naming the extensions the CPU lacks; it never dies of SIGILL.
+# Nehalem has no AVX: a package built for x86-64-v3 or later must refuse there.
+if command -v qemu-x86_64 > /dev/null; then
+  level=$("$remps" --version | sed -n 's/.*(built for \(.*\))$/\1/p')
+  for cpu in Nehalem Haswell Skylake-Server; do
+    status=0
+    qemu-x86_64 -cpu "$cpu" "$remps" demo --transitions 500 > "qemu-$cpu.log" 2>&1 || status=$?
+    case $status in
+      0) grep -q "exact J" "qemu-$cpu.log" || { cat "qemu-$cpu.log" >&2; fail "under qemu -cpu $cpu the demo printed no result"; } ;;
+      2) grep -q "compiled for -march=$level, and this CPU lacks" "qemu-$cpu.log" ||
+           { cat "qemu-$cpu.log" >&2; fail "under qemu -cpu $cpu the refusal did not name what is missing"; } ;;
+      *) cat "qemu-$cpu.log" >&2; fail "under qemu -cpu $cpu the package exited with status $status" ;;
+    esac
+    echo "package_test: qemu -cpu $cpu: $([ "$status" -eq 0 ] && echo runs || echo refuses)"
+  done
+  case $level in
+    x86-64-v3 | x86-64-v4)
+      grep -q "lacks.*avx2" qemu-Nehalem.log || fail "a package for $level did not refuse Nehalem for its AVX2" ;;
+  esac
+fi
+
 # A domain no other test holds (tests/test_domain.h's lock files).
 source "$(dirname "$0")/test_domain.sh"
 reserve_test_domain || fail "no free DDS domain"

@@ -13,3 +13,13 @@ remps_test(NAME base_test
   SRCS status_test.cc random_test.cc check_test.cc file_io_test.cc
        number_list_test.cc run_dir_lock_test.cc memory_limit_test.cc
   DEPS remps::base)
+
+# The start-up check of the CPU against the build's instruction set, for every
+# executable (remps_binary) and the Python module: an object of its own, for
+# the x86-64 baseline whatever the build's level.
+add_library(remps_cpu_level_guard OBJECT cpu_level_guard.cc)
+target_compile_options(remps_cpu_level_guard PRIVATE -march=x86-64 ${REMPS_WARNINGS})
+target_compile_definitions(remps_cpu_level_guard PRIVATE
+  REMPS_REQUIRED_CPU_FEATURES="${REMPS_REQUIRED_CPU_FEATURES}"
+  REMPS_BUILD_ARCH="${REMPS_BUILD_ARCH_NAME}")
+set_target_properties(remps_cpu_level_guard PROPERTIES POSITION_INDEPENDENT_CODE ON)

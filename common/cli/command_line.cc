@@ -54,7 +54,9 @@ std::optional<std::string> UnknownFlag(const CLI::App& app,
 
 }  // namespace
 
-std::string_view RempsVersion() { return REMPS_VERSION; }
+std::string_view RempsVersion() {
+  return REMPS_VERSION " (built for " REMPS_BUILD_ARCH ")";
+}
 
 void ConfigureApp(CLI::App& app) {
   app.option_defaults()->always_capture_default();

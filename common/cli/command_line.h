@@ -22,7 +22,8 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitUsage = 2;
 
-// The version `--version` prints.
+// The version `--version` prints, with the instruction set the build needs:
+// "0.1.0 (built for x86-64-v4)".
 std::string_view RempsVersion();
 
 // An App whose --help shows defaults and which knows --version.

@@ -3,7 +3,8 @@
 # build/python/remps (PYTHONPATH=build/python); a package installs it into
 # Debian's /usr/lib/python3/dist-packages.
 pybind11_add_module(remps_python_module MODULE
-  remps_module.cc vector_env.cc vector_env.h)
+  remps_module.cc vector_env.cc vector_env.h
+  $<TARGET_OBJECTS:remps_cpu_level_guard>)
 set_target_properties(remps_python_module PROPERTIES
   OUTPUT_NAME _remps
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/remps)
