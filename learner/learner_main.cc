@@ -112,7 +112,8 @@ int RunLearner(int argc, char** argv) {
                             .security_dir = flags.bus.security,
                             .identity = "learner",
                             .peers = flags.bus.peers,
-                            .discovery_server = flags.bus.discovery_server});
+                            .discovery_server = flags.bus.discovery_server,
+                            .log_departures = true});
   if (!bus) {
     std::fprintf(stderr, "remps-learner: %s\n", bus.error().message().c_str());
     return kExitFailure;
