@@ -138,7 +138,7 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
        .identity = granted ? std::string() : "actor-" + std::to_string(*given),
        .peers = flags.bus.peers,
        .discovery_server = flags.bus.discovery_server});
-  if (!bus) return Fail(bus.error().ToString(), kExitFailure);
+  if (!bus) return Fail(bus.error().message(), kExitFailure);
   uint32_t actor_id = given.value_or(0);
   if (granted) {
     const auto id = RequestActorId(
@@ -153,7 +153,7 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
   if (granted) spdlog::info("the learner granted actor id {}", actor_id);
   if (flags.workers > 1) spdlog::info("{} rollout workers", flags.workers);
   auto core = ActorCore::Create(config, flags.run_id, actor_id);
-  if (!core) return Fail(core.error().ToString(), kExitFailure);
+  if (!core) return Fail(core.error().message(), kExitFailure);
   auto role = ActorRole::Create(
       **bus, std::move(*core),
       {.run_id = flags.run_id,
@@ -164,10 +164,10 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
        .make_core = [&] {
          return ActorCore::Create(config, flags.run_id, actor_id);
        }});
-  if (!role) return Fail(role.error().ToString(), kExitFailure);
+  if (!role) return Fail(role.error().message(), kExitFailure);
   const Status ran = (*role)->Run([] { return ShutdownRequested(); });
   if (!ran) {
-    spdlog::error("{}", ran.error().ToString());
+    spdlog::error("{}", ran.error().message());
     return kExitFailure;
   }
   return SayWhyItStopped((*role)->StopReason());

@@ -52,13 +52,13 @@ int RunConfigurator(int argc, char** argv) {
   if (!config) return Fail(config.error().message(), kExitUsage);
   (void)InitLogging("remps-configurator", "info");
   const auto env = MakeEnvironment(config->environment());
-  if (!env) return Fail(env.error().ToString(), kExitFailure);
+  if (!env) return Fail(env.error().message(), kExitFailure);
   auto policy = MakeConfigurationPolicy(config->configurator(),
                                         (*env)->spec().configuration_space);
-  if (!policy) return Fail(policy.error().ToString(), kExitUsage);
+  if (!policy) return Fail(policy.error().message(), kExitUsage);
   auto history = ConfigurationHistory::Open(
       std::filesystem::path(flags.run_dir) / "configurations.csv");
-  if (!history) return Fail(history.error().ToString(), kExitFailure);
+  if (!history) return Fail(history.error().message(), kExitFailure);
   auto bus = ConnectDdsBus({.domain_id = flags.bus.domain,
                             .profiles = flags.bus.profiles,
                             .participant_profile = flags.bus.profile,
@@ -66,13 +66,13 @@ int RunConfigurator(int argc, char** argv) {
                             .identity = "configurator",
                             .peers = flags.bus.peers,
                             .discovery_server = flags.bus.discovery_server});
-  if (!bus) return Fail(bus.error().ToString(), kExitFailure);
+  if (!bus) return Fail(bus.error().message(), kExitFailure);
   // Any role's run directory is enough for `remps monitor RUN_DIR`, also on a
   // machine the learner does not share its directory with.
   if (const Status written = WriteBusFile(
           flags.run_dir, BusAddressOf(flags.bus, flags.run_id));
       !written) {
-    return Fail(written.error().ToString(), kExitFailure);
+    return Fail(written.error().message(), kExitFailure);
   }
   const auto omega = (*env)->configuration();
   auto role = ConfiguratorRole::Create(
@@ -83,10 +83,10 @@ int RunConfigurator(int argc, char** argv) {
        .manual_approval = config->configurator().manual_approval(),
        .learner_silence_limit = std::chrono::milliseconds(
            static_cast<int64_t>(flags.learner_timeout_s * 1000))});
-  if (!role) return Fail(role.error().ToString(), kExitFailure);
+  if (!role) return Fail(role.error().message(), kExitFailure);
   const Status ran = (*role)->Run([] { return ShutdownRequested(); });
   if (!ran) {
-    spdlog::error("{}", ran.error().ToString());
+    spdlog::error("{}", ran.error().message());
     return kExitFailure;
   }
   const auto reason = (*role)->StopReason();

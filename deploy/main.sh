@@ -8,7 +8,10 @@ cd "$(dirname "$0")/.."
 
 bash deploy/install_deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
+# Only what the main job runs: the four executables and the Python module (the
+# tests and benchmarks are deploy/test.sh's).
+cmake --build build -j"$(nproc)" --target remps remps-learner remps-actor \
+  remps-configurator remps_python_module
 bash deploy/python/register.sh build
 build/bin/remps demo "$@"
 out="runs/main-$(date +%Y%m%d-%H%M%S)"

@@ -186,7 +186,7 @@ int RunLearner(int argc, char** argv) {
                      : "failed: " + outcome.error().message());
   if (!outcome) {
     std::fprintf(stderr, "remps-learner: %s\n",
-                 outcome.error().ToString().c_str());
+                 outcome.error().message().c_str());
     return kExitFailure;
   }
   return kExitOk;

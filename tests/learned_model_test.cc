@@ -77,12 +77,22 @@ TEST_F(LearnedModelTest, CollectFitEvaluateAndRunWithTheModel) {
   ASSERT_EQ(fit_status, 0) << fitted;
   EXPECT_NE(fitted.find("epoch    3/3"), std::string::npos) << fitted;
   EXPECT_NE(fitted.find("held-out log-likelihood"), std::string::npos);
+  // Both commands give a verdict on the model's bias in ω, in words.
+  const auto has_verdict = [](const std::string& said, const char* command) {
+    const std::string prefix = std::string("remps ") + command + ": ";
+    return said.find(prefix + "WARNING: the model is biased in omega") !=
+               std::string::npos ||
+           said.find(prefix + "the omega-score is within 3 standard errors") !=
+               std::string::npos;
+  };
+  EXPECT_TRUE(has_verdict(fitted, "fit")) << fitted;
 
   const auto [scored, evaluate_status] =
       Capture(Remps("evaluate " + model + " " + (root_ / "data").string() +
                     " --exact " + config));
   ASSERT_EQ(evaluate_status, 0) << scored;
   EXPECT_NE(scored.find("exact model: mean log-likelihood"), std::string::npos);
+  EXPECT_TRUE(has_verdict(scored, "evaluate")) << scored;
 
   // A truncated recording is refused by name.
   const fs::path cut = root_ / "cut.rec";

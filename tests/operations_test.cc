@@ -101,6 +101,31 @@ TEST_F(OperationsTest, MonitorWithNobodyOnTheDomainSaysSo) {
   const auto [usage, bad] = Capture(remps_ + " monitor 2>&1");
   EXPECT_EQ(bad, 2);
   EXPECT_NE(usage.find("--domain"), std::string::npos) << usage;
+  // A run directory that does not exist is named before the wait.
+  const auto [missing, failed] = Capture("timeout 60 " + remps_ + " monitor " +
+                                         (root_ / "nope").string() +
+                                         " --timeout 1 2>&1");
+  EXPECT_EQ(failed, 1);
+  EXPECT_NE(missing.find("there is no run directory '" +
+                         (root_ / "nope").string() + "' (yet)"),
+            std::string::npos)
+      << missing;
+}
+
+// Every subcommand, however it parses the rest of its flags, prints the
+// version and the instruction set the build needs.
+TEST_F(OperationsTest, EveryCommandTakesVersion) {
+  for (const std::string command :
+       {"demo", "run", "monitor", "approve", "plot", "aggregate",
+        "environments", "collect", "fit", "evaluate", "sweep", "racing-sweep",
+        "torcs-sweep", "scr-server", "chain-surface", "security",
+        "security init"}) {
+    const auto [said, status] =
+        Capture(remps_ + " " + command + " --version 2>&1");
+    EXPECT_EQ(status, 0) << command << ": " << said;
+    EXPECT_NE(said.find("(built for "), std::string::npos)
+        << command << ": " << said;
+  }
 }
 
 TEST_F(OperationsTest, ManualApprovalGatesEveryConfiguration) {

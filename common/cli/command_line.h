@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/base/closest_name.h"
 #include "common/base/status.h"
 
 namespace remps {
@@ -79,11 +80,6 @@ std::string DiscoveryServerProblem(const std::string& value);
 // kExitFailure instead of an abort.
 int GuardedMain(std::string_view program, int (*body)(int, char**), int argc,
                 char** argv);
-
-// The name in `candidates` closest to `given` in edit distance, if it is close
-// enough to be a likely typo.
-std::optional<std::string> ClosestName(
-    std::string_view given, const std::vector<std::string>& candidates);
 
 }  // namespace remps
 

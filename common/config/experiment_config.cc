@@ -1,5 +1,6 @@
 #include "common/config/experiment_config.h"
 
+#include <google/protobuf/descriptor.h>
 #include <google/protobuf/io/tokenizer.h>
 #include <google/protobuf/text_format.h>
 
@@ -7,10 +8,12 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "common/base/closest_name.h"
 #include "common/base/file_io.h"
 #include "common/environment_registry/environment_registry.h"
 
@@ -37,6 +40,25 @@ std::string FieldNameBefore(const std::string& line, int column) {
   return line.substr(begin, end - begin);
 }
 
+// "; did you mean 'transitions_per_iteration'?" for protobuf's
+// `Message type "remps.config.X" has no field named "y".`, from the fields of
+// X; empty for any other message.
+std::string FieldSuggestion(const std::string& message) {
+  static const std::regex kUnknownField(
+      R"re(Message type "([A-Za-z0-9_.]+)" has no field named "([A-Za-z0-9_]+)")re");
+  std::smatch match;
+  if (!std::regex_search(message, match, kUnknownField)) return "";
+  const google::protobuf::Descriptor* type =
+      google::protobuf::DescriptorPool::generated_pool()->FindMessageTypeByName(
+          match[1].str());
+  if (type == nullptr) return "";
+  std::vector<std::string> fields;
+  for (int i = 0; i < type->field_count(); ++i)
+    fields.push_back(type->field(i)->name());
+  const auto closest = ClosestName(match[2].str(), fields);
+  return closest ? "; did you mean '" + *closest + "'?" : "";
+}
+
 class CollectFirstError : public google::protobuf::io::ErrorCollector {
  public:
   CollectFirstError(std::string_view text, std::string_view source)
@@ -48,7 +70,8 @@ class CollectFirstError : public google::protobuf::io::ErrorCollector {
   void AddError(int line, int column, const std::string& message) override {
     if (!first_.empty()) return;
     std::string located = source_ + ":" + std::to_string(line + 1) + ":" +
-                          std::to_string(column + 1) + ": " + message;
+                          std::to_string(column + 1) + ": " + message +
+                          FieldSuggestion(message);
     if (line >= 0 && line < static_cast<int>(lines_.size())) {
       const std::string field = FieldNameBefore(lines_[line], column);
       if (!field.empty() &&

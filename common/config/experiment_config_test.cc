@@ -43,6 +43,20 @@ TEST(ExperimentConfigTest, UnknownFieldIsNamedWithItsLine) {
   EXPECT_NE(error.find("bogus_field"), std::string::npos) << error;
 }
 
+TEST(ExperimentConfigTest, AMistypedFieldGetsADidYouMean) {
+  EXPECT_NE(ErrorOf("name: \"x\"\ntransitions_per_iteraton: 3\n")
+                .find("; did you mean 'transitions_per_iteration'?"),
+            std::string::npos);
+  // Inside a nested message, from that message's fields.
+  EXPECT_NE(ErrorOf("name: \"x\"\nalgorithm { remps { epsilom: 0.1 } }\n")
+                .find("did you mean 'epsilon'?"),
+            std::string::npos)
+      << ErrorOf("name: \"x\"\nalgorithm { remps { epsilom: 0.1 } }\n");
+  // Nothing close: no guess.
+  EXPECT_EQ(ErrorOf("name: \"x\"\nbogus_field: 3\n").find("did you mean"),
+            std::string::npos);
+}
+
 TEST(ExperimentConfigTest, MalformedValueNamesTheField) {
   const std::string error = ErrorOf("name: \"x\"\niterations: many\n");
   EXPECT_NE(error.find("test.txt:2:"), std::string::npos) << error;

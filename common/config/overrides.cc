@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "common/base/closest_name.h"
+
 namespace remps {
 namespace {
 
@@ -113,9 +115,15 @@ Status ApplyOverride(std::string_view assignment, Message& root) {
     const FieldDescriptor* field =
         message->GetDescriptor()->FindFieldByName(names[i]);
     if (field == nullptr) {
-      return NotFoundError("override " + path + ": " +
-                           message->GetDescriptor()->name() +
-                           " has no field '" + names[i] + "'");
+      const google::protobuf::Descriptor* type = message->GetDescriptor();
+      std::vector<std::string> fields;
+      for (int f = 0; f < type->field_count(); ++f)
+        fields.push_back(type->field(f)->name());
+      const auto closest = ClosestName(names[i], fields);
+      return NotFoundError(
+          "override " + path + ": " + type->name() + " has no field '" +
+          names[i] + "'" +
+          (closest ? "; did you mean '" + *closest + "'?" : std::string()));
     }
     const bool last = i + 1 == names.size();
     // A map's key is the path's last name: params.step_wait_ms=2.

@@ -78,8 +78,10 @@ TEST(OverridesTest, ErrorsNameThePathAndChangeNothing) {
   config.mutable_environment()->add_initial_omega(0.8);
   const auto unknown = ApplyOverride("algorithm.remps.epsilom=0.1", config);
   ASSERT_FALSE(unknown.has_value());
-  EXPECT_NE(unknown.error().message().find("no field 'epsilom'"),
-            std::string::npos);
+  EXPECT_NE(unknown.error().message().find(
+                "no field 'epsilom'; did you mean 'epsilon'?"),
+            std::string::npos)
+      << unknown.error().message();
   const auto bad_value = ApplyOverride("seed=-4", config);
   ASSERT_FALSE(bad_value.has_value());
   EXPECT_NE(bad_value.error().message().find("override seed"),

@@ -353,3 +353,31 @@ TEST(GaussianMlpModelTest, SavedModelsLoadIdenticallyAndCorruptOnesFail) {
 
 }  // namespace
 }  // namespace remps
+
+namespace remps {
+namespace {
+
+TEST(OmegaBiasWarningTest, NamesABiasedDimensionAndWhatToDo) {
+  // The point mass of a new user's first fit: 14 standard errors from 0.
+  const OmegaScoreSummary biased{.mean = {-0.0343, 0.001},
+                                 .standard_error = {0.0024, 0.002}};
+  const auto warning = OmegaBiasWarning(biased, {"friction", "mass"});
+  ASSERT_TRUE(warning.has_value());
+  EXPECT_NE(warning->find("friction: -0.0343 (s.e. 0.0024, 14 s.e. from 0)"),
+            std::string::npos)
+      << *warning;
+  EXPECT_EQ(warning->find("mass"), std::string::npos) << *warning;
+  EXPECT_NE(warning->find("configurator.max_change"), std::string::npos);
+  // Within the bound, or with no spread to judge by: no warning.
+  EXPECT_FALSE(OmegaBiasWarning({.mean = {0.016}, .standard_error = {0.008}},
+                                {"friction"}));
+  EXPECT_FALSE(OmegaBiasWarning({.mean = {0.0}, .standard_error = {0.0}}, {}));
+  // Unnamed dimensions are numbered.
+  const auto unnamed =
+      OmegaBiasWarning({.mean = {1.0}, .standard_error = {0.1}}, {});
+  ASSERT_TRUE(unnamed.has_value());
+  EXPECT_NE(unnamed->find("omega_0: 1"), std::string::npos) << *unnamed;
+}
+
+}  // namespace
+}  // namespace remps

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <numeric>
 #include <string>
@@ -453,6 +454,32 @@ Result<OmegaScoreSummary> SummariseOmegaScore(const TransitionModel& model,
     }
   }
   return summary;
+}
+
+std::optional<std::string> OmegaBiasWarning(
+    const OmegaScoreSummary& score, const std::vector<std::string>& names) {
+  std::string biased;
+  for (size_t d = 0; d < score.mean.size(); ++d) {
+    const double se = score.standard_error[d];
+    const double z = se > 0 ? std::abs(score.mean[d]) / se : 0;
+    if (!(z > kOmegaBiasStandardErrors)) continue;
+    char line[160];
+    std::snprintf(line, sizeof line, "%s%s: %.4g (s.e. %.2g, %.0f s.e. from 0)",
+                  biased.empty() ? "" : "; ",
+                  d < names.size() && !names[d].empty()
+                      ? names[d].c_str()
+                      : ("omega_" + std::to_string(d)).c_str(),
+                  score.mean[d], se, z);
+    biased += line;
+  }
+  if (biased.empty()) return std::nullopt;
+  return "the model is biased in omega: its mean omega-score (0 for an "
+         "unbiased model) is " +
+         biased +
+         ". Steps on omega taken with it may go the wrong way. Fit on more "
+         "data (remps collect --transitions), a bigger model (remps fit "
+         "--hidden 64), refit it online (model.refit), or bound the "
+         "configurator's steps (configurator.max_change)";
 }
 
 }  // namespace remps

@@ -13,7 +13,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "common/base/status.h"
@@ -133,6 +135,17 @@ struct OmegaScoreSummary {
 };
 Result<OmegaScoreSummary> SummariseOmegaScore(const TransitionModel& model,
                                               const ModelDataset& data);
+
+// How far from 0, in standard errors, a dimension's mean ω-score may be
+// before the model is called biased in ω.
+inline constexpr double kOmegaBiasStandardErrors = 3;
+
+// A plain warning when some dimension's mean ω-score is more than
+// kOmegaBiasStandardErrors from 0 — the model would bias ω's
+// likelihood-ratio gradient — naming the dimension (`names[d]`, or "ω_d")
+// and what to do; nothing otherwise.
+std::optional<std::string> OmegaBiasWarning(
+    const OmegaScoreSummary& score, const std::vector<std::string>& names);
 
 }  // namespace remps
 

@@ -156,7 +156,7 @@ int DemoCommand(const std::vector<std::string>& args) {
   const auto reports = RunDemo(*options);
   if (!reports) {
     std::fprintf(stderr, "remps demo: %s\n",
-                 reports.error().ToString().c_str());
+                 reports.error().message().c_str());
     return kExitFailure;
   }
   for (const auto& report : *reports)

@@ -357,9 +357,16 @@ int LaunchDistributedRun(const LaunchOptions& options) {
       options.workers_per_actor > 1
           ? " of " + std::to_string(options.workers_per_actor) + " workers"
           : "";
-  std::printf("remps run: %s on domain %u with %d actors%s (run id %s) -> %s\n",
-              options.config.name().c_str(), options.domain_id, options.actors,
-              workers.c_str(), run_id.c_str(), options.run_dir.c_str());
+  const std::string secured =
+      options.security_dir.empty()
+          ? ""
+          : ", secured with DDS Security (" + options.security_dir.string() +
+                ")";
+  std::printf(
+      "remps run: %s on domain %u with %d actors%s (run id %s)%s -> %s\n",
+      options.config.name().c_str(), options.domain_id, options.actors,
+      workers.c_str(), run_id.c_str(), secured.c_str(),
+      options.run_dir.c_str());
   WarnAboutTheLayout(options);
   std::fflush(stdout);
   const int status = SuperviseUntilTheLearnerEnds(processes);

@@ -207,6 +207,41 @@ int CollectCommand(const std::vector<std::string>& args) {
   return 0;
 }
 
+namespace {
+
+// A model file, or a run directory whose checkpoint holds a refitted model.
+Result<GaussianMlpModel> LoadEvaluatedModel(const std::string& path) {
+  if (!std::filesystem::is_directory(path)) return GaussianMlpModel::Load(path);
+  REMPS_ASSIGN_OR_RETURN(
+      const state::Checkpoint checkpoint,
+      ReadCheckpoint(std::filesystem::path(path) / "checkpoint.pb"));
+  if (!checkpoint.has_model_refit()) {
+    return InvalidArgumentError(
+        path + ": the run does not refit a model (no model in its checkpoint)");
+  }
+  return GaussianMlpModel::FromProto(checkpoint.model_refit().model());
+}
+
+// " m (s.e. e)" per configuration dimension.
+void PrintScore(const OmegaScoreSummary& score) {
+  for (size_t d = 0; d < score.mean.size(); ++d)
+    std::printf(" %.4f (s.e. %.4f)", score.mean[d], score.standard_error[d]);
+}
+
+// The verdict on a model's ω-score, in plain words.
+void PrintBiasVerdict(const char* command, const OmegaScoreSummary& score) {
+  if (const auto warning = OmegaBiasWarning(score, {})) {
+    std::printf("remps %s: WARNING: %s\n", command, warning->c_str());
+  } else {
+    std::printf(
+        "remps %s: the omega-score is within %.0f standard errors of 0 in "
+        "every dimension: no significant bias in omega\n",
+        command, kOmegaBiasStandardErrors);
+  }
+}
+
+}  // namespace
+
 int FitCommand(const std::vector<std::string>& args) {
   CLI::App app("Fits a diagonal Gaussian MLP transition model to recordings.",
                "remps fit");
@@ -267,31 +302,15 @@ int FitCommand(const std::vector<std::string>& args) {
       fitted->stats.held_out_log_likelihood, fitted->stats.held_out_transitions,
       fitted->stats.train_log_likelihood, fitted->stats.train_transitions,
       fitted->stats.best_epoch, out.c_str());
+  // On the recordings it was fitted to: a model biased there is biased.
+  const auto score = SummariseOmegaScore(fitted->model, loaded->data);
+  if (!score) return Fail("fit", score.error(), 1);
+  std::printf("remps fit: mean omega-score d/domega log P per transition");
+  PrintScore(*score);
+  std::printf(" (0 for an unbiased model)\n");
+  PrintBiasVerdict("fit", *score);
   return 0;
 }
-
-namespace {
-
-// A model file, or a run directory whose checkpoint holds a refitted model.
-Result<GaussianMlpModel> LoadEvaluatedModel(const std::string& path) {
-  if (!std::filesystem::is_directory(path)) return GaussianMlpModel::Load(path);
-  REMPS_ASSIGN_OR_RETURN(
-      const state::Checkpoint checkpoint,
-      ReadCheckpoint(std::filesystem::path(path) / "checkpoint.pb"));
-  if (!checkpoint.has_model_refit()) {
-    return InvalidArgumentError(
-        path + ": the run does not refit a model (no model in its checkpoint)");
-  }
-  return GaussianMlpModel::FromProto(checkpoint.model_refit().model());
-}
-
-// " m (s.e. e)" per configuration dimension.
-void PrintScore(const OmegaScoreSummary& score) {
-  for (size_t d = 0; d < score.mean.size(); ++d)
-    std::printf(" %.4f (s.e. %.4f)", score.mean[d], score.standard_error[d]);
-}
-
-}  // namespace
 
 int EvaluateCommand(const std::vector<std::string>& args) {
   CLI::App app("A fitted model's log-likelihood on recordings.",
@@ -324,6 +343,7 @@ int EvaluateCommand(const std::vector<std::string>& args) {
   std::printf("model: mean omega-score d/domega log P per transition");
   PrintScore(*score);
   std::printf(" (0 for an unbiased model)\n");
+  PrintBiasVerdict("evaluate", *score);
   if (!exact_config.empty()) {
     const auto config = LoadConfigWithOverrides(exact_config, {});
     if (!config) return Fail("evaluate", config.error(), 2);

@@ -110,7 +110,20 @@ Status WaitForBus(MonitorOptions& options, const BusFlags& flags,
     while (!std::filesystem::exists(path) && !ShutdownRequested() &&
            std::chrono::steady_clock::now() < deadline) {
       if (!said) {
-        std::fprintf(stderr, "remps monitor: waiting for %s\n", path.c_str());
+        // Said at once: a mistyped directory is seen now, not at the timeout.
+        if (!std::filesystem::is_directory(options.run_dir)) {
+          std::fprintf(stderr,
+                       "remps monitor: there is no run directory '%s' (yet); "
+                       "waiting up to %lld s for a run to start there\n",
+                       options.run_dir.c_str(),
+                       static_cast<long long>(
+                           std::chrono::duration_cast<std::chrono::seconds>(
+                               options.timeout)
+                               .count()));
+        } else {
+          std::fprintf(stderr, "remps monitor: waiting for %s\n",
+                       path.c_str());
+        }
         said = true;
       }
       std::this_thread::sleep_for(100ms);  // polling a file, bounded

@@ -43,7 +43,17 @@ void MonitorView::Update(const ProcessReport& report, Clock::time_point now) {
   if (report.run_id != run_id_) return;
   switch (report.role) {
     case ProcessReport::Role::kLearner:
-      if (!learner_) learner_.emplace();
+      if (!learner_) {
+        learner_.emplace();
+      } else if (report.run_ended) {
+        // The last word carries no figures: the last frame shows the run's
+        // final ones, with how it ended.
+        ProcessReport last = learner_->report;
+        last.run_ended = true;
+        last.message = report.message;
+        Remember(*learner_, last, now);
+        break;
+      }
       Remember(*learner_, report, now);
       version_published_at_.try_emplace(report.completed_iterations, now);
       break;

@@ -70,6 +70,30 @@ TEST(MonitorViewTest, ShowsEveryProcessWithItsStats) {
   EXPECT_EQ(text.find("SILENT"), std::string::npos) << text;
 }
 
+// The learner's last word (run_ended, no figures) leaves its final figures
+// on the last frame.
+TEST(MonitorViewTest, TheLastFrameShowsTheRunsFinalFigures) {
+  MonitorView view;
+  const auto t0 = MonitorView::Clock::now();
+  view.Update({.run_id = "r",
+               .role = ProcessReport::Role::kLearner,
+               .iteration = 29,
+               .live_actors = 2,
+               .message = "iteration done",
+               .completed_iterations = 30},
+              t0);
+  view.Update({.run_id = "r",
+               .role = ProcessReport::Role::kLearner,
+               .run_ended = true,
+               .message = "done"},
+              t0 + 10ms);
+  EXPECT_TRUE(view.ended());
+  EXPECT_EQ(view.learner_message(), "done");
+  const std::string text = view.Render(t0 + 20ms);
+  EXPECT_NE(text.find("iteration 29"), std::string::npos) << text;
+  EXPECT_NE(text.find("live actors 2"), std::string::npos) << text;
+}
+
 TEST(MonitorViewTest, ManyActorsGetASummaryAndTheirSlowestAndFastestRows) {
   MonitorView view;
   const auto t0 = MonitorView::Clock::now();

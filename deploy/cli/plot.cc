@@ -222,8 +222,10 @@ Result<PlotRequest> ParsePlotRequest(const std::vector<std::string>& args) {
   PlotRequest request;
   std::vector<std::string> runs, group_names, columns;
   std::string out;
-  app.add_option("RUN_DIR", runs, "run directories (after their --group)")
-      ->required();
+  // Not required here: CLI11 may give a run directory that follows a --group
+  // to the group's value list; which runs there are, and in which group, is
+  // read from the arguments' order by GroupRuns.
+  app.add_option("RUN_DIR", runs, "run directories (after their --group)");
   app.add_option("--group", group_names,
                  "start a group of runs with this name (repeatable)")
       ->expected(1)
@@ -252,6 +254,8 @@ Result<PlotRequest> ParsePlotRequest(const std::vector<std::string>& args) {
               : x == "wall"  ? XAxis::kWall
                              : XAxis::kIteration;
   request.groups = GroupRuns(args);
+  if (request.groups.empty())
+    return InvalidArgumentError("RUN_DIR is required (see --help)");
   for (const PlotGroup& group : request.groups) {
     if (group.runs.empty())
       return InvalidArgumentError("group '" + group.name + "' has no run");

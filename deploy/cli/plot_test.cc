@@ -126,6 +126,22 @@ TEST_F(PlotTest, SamplesOnTheXAxisRuntimeColumnsAndTheRunsOwnDirectory) {
               HasError(ErrorCode::kInvalidArgument));
 }
 
+// Flags may follow the runs of a group.
+TEST_F(PlotTest, FlagsAfterAGroupsRunsAreFlags) {
+  const auto request =
+      ParsePlotRequest({"--group", "A", "runs/a1", "runs/a2", "--out", "figs",
+                        "--group", "B", "runs/b1", "--x", "samples"});
+  ASSERT_TRUE(request.has_value()) << request.error().message();
+  ASSERT_EQ(request->groups.size(), 2u);
+  EXPECT_EQ(request->groups[0].name, "A");
+  EXPECT_EQ(request->groups[0].runs,
+            (std::vector<std::filesystem::path>{"runs/a1", "runs/a2"}));
+  EXPECT_EQ(request->groups[1].runs,
+            (std::vector<std::filesystem::path>{"runs/b1"}));
+  EXPECT_EQ(request->out, std::filesystem::path("figs"));
+  EXPECT_EQ(request->x, XAxis::kSamples);
+}
+
 TEST_F(PlotTest, BadRequestsNameWhatIsWrong) {
   EXPECT_THAT(ParsePlotRequest({}), HasError(ErrorCode::kInvalidArgument));
   EXPECT_THAT(ParsePlotRequest({"--group", "empty"}),

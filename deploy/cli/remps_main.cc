@@ -4,6 +4,7 @@
 // Exit status: 0 on success, 2 for bad usage or input, 1 for a failure while
 // running.
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -103,8 +104,17 @@ int Main(int argc, char** argv) {
   }
   std::vector<std::string> names;
   for (const Command& c : kCommands) {
-    if (name == c.name) return c.main(args);
-    names.push_back(c.name);
+    if (name != c.name) {
+      names.push_back(c.name);
+      continue;
+    }
+    // Every subcommand takes --version, whatever parses the rest of its
+    // flags (CLI11, or a script such as `security`'s).
+    if (std::find(args.begin(), args.end(), "--version") != args.end()) {
+      std::printf("remps %s %s\n", c.name, RempsVersion().data());
+      return kExitOk;
+    }
+    return c.main(args);
   }
   const auto closest = ClosestName(name, names);
   std::fprintf(stderr,

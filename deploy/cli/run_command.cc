@@ -117,8 +117,9 @@ struct RunFlags {
 
 void AddRunFlags(CLI::App& app, RunFlags& flags) {
   ConfigureApp(app);
-  app.add_option("CONFIG", flags.config, "experiment config (text format)")
-      ->required();
+  app.add_option("CONFIG", flags.config,
+                 "experiment config (text format); with --resume, the run "
+                 "directory's own config.txt when left out");
   app.add_option("--set", flags.overrides,
                  "override one field: --set field.path=value (repeatable, "
                  "applied in order)")
@@ -175,6 +176,15 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
   AddRunFlags(app, flags);
   REMPS_ASSIGN_OR_RETURN(const bool go_on, ParseArgs(app, args));
   if (!go_on) return RunCommand{.help_shown = true};
+  if (flags.config.empty()) {
+    if (flags.resume.empty()) {
+      return InvalidArgumentError(
+          "CONFIG is required (or --resume RUN_DIR, which continues a run "
+          "under the config it recorded)");
+    }
+    // A resume continues the run it finds, under the config it recorded.
+    flags.config = (std::filesystem::path(flags.resume) / "config.txt").string();
+  }
   REMPS_ASSIGN_OR_RETURN(
       config::ExperimentConfig config,
       LoadConfigWithOverrides(flags.config, flags.overrides));
@@ -257,7 +267,7 @@ int ExecuteRunCommand(const RunCommand& command) {
                                        std::fflush(stdout);
                                      }});
   if (!outcome) {
-    std::fprintf(stderr, "remps run: %s\n", outcome.error().ToString().c_str());
+    std::fprintf(stderr, "remps run: %s\n", outcome.error().message().c_str());
     return 1;
   }
   return 0;

@@ -67,6 +67,28 @@ TEST_F(RunCommandTest, BadInputIsRejectedWithTheReason) {
       HasError(ErrorCode::kInvalidArgument, "--prometheus: '999.1.1.1:19555'"));
 }
 
+// `remps run --resume DIR` needs no CONFIG: the run directory recorded its
+// own, and --set still applies on top of it.
+TEST_F(RunCommandTest, AResumeWithoutAConfigTakesTheRunDirectorysOwn) {
+  const std::filesystem::path run =
+      path_.parent_path() / ("remps_resume_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(run);
+  std::filesystem::copy_file(path_, run / "config.txt");
+  const auto command =
+      ParseRunCommand({"--resume", run.string(), "--set", "iterations=7"});
+  ASSERT_TRUE(command.has_value()) << command.error().message();
+  EXPECT_EQ(command->config.name(), "cli");
+  EXPECT_EQ(command->config.iterations(), 7u);
+  EXPECT_TRUE(command->resume);
+  EXPECT_EQ(command->run_dir, run);
+  std::filesystem::remove(run / "config.txt");
+  EXPECT_THAT(ParseRunCommand({"--resume", run.string()}),
+              HasError(ErrorCode::kNotFound, "config.txt"));
+  std::filesystem::remove_all(run);
+  EXPECT_THAT(ParseRunCommand({"--set", "seed=2"}),
+              HasError(ErrorCode::kInvalidArgument, "CONFIG is required"));
+}
+
 TEST_F(RunCommandTest, ActorsDefaultToTheCoresAndZeroMeansInProcess) {
   const auto by_default = ParseRunCommand({path_.string()});
   ASSERT_TRUE(by_default.has_value());

@@ -74,7 +74,7 @@ int ScrServerCommand(const std::vector<std::string>& args) {
   PrintCounts(server->stats());
   if (!served) {
     std::fprintf(stderr, "remps scr-server: %s\n",
-                 served.error().ToString().c_str());
+                 served.error().message().c_str());
     return 1;
   }
   return 0;

@@ -92,7 +92,7 @@ for section in $sections; do
       out="$data/${method}_seeds.csv"
       echo "seed,final_omega,final_return,final_length,first_iteration_return_1600" > "$out"
       for dir in "$runs/$method"-s*; do
-        grep -qs 'status: "completed"' "$dir/summary.txt" || continue
+        grep -qs 'status: "completed"' "$dir/summary.pb.txt" "$dir/summary.txt" || continue
         awk -F, -v seed="${dir##*-s}" '
           NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
           { omega = $col["omega_0"]; ret = $col["return_mean"]; len = $col["length_mean"] }

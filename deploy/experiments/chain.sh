@@ -12,7 +12,9 @@ figures=docs/figures
 [ -x "$remps" ] || { echo "build first: bash deploy/main.sh" >&2; exit 1; }
 rm -rf "$runs"
 mkdir -p "$runs/logs" "$data" "$figures"
-rm -f "$data"/*.csv "$data"/*.txt
+# Only what this script writes is replaced (random_starts.txt is appended to);
+# data other scripts made stay (adaptive_epsilon.sh's adaptive_epsilon.csv).
+rm -f "$data/random_starts.txt"
 seeds=$(seq 1 10)
 
 run() {  # run NAME CONFIG [--set ...]

@@ -10,7 +10,7 @@ mkdir -p "$runs/logs"
 run() {
   local name=$1 config=$2
   shift 2
-  if grep -qs 'status: "completed"' "$runs/$name/summary.txt"; then
+  if grep -qs 'status: "completed"' "$runs/$name/summary.pb.txt" "$runs/$name/summary.txt"; then
     echo "  $name: completed before, kept"
     return
   fi

@@ -7,7 +7,7 @@
 run_in_process() {
   local name=$1 config=$2
   shift 2
-  if grep -qs 'status: "completed"' "$runs/$name/summary.txt"; then return; fi
+  if grep -qs 'status: "completed"' "$runs/$name/summary.pb.txt" "$runs/$name/summary.txt"; then return; fi
   rm -rf "${runs:?}/$name"
   "$remps" run "$config" --actors 0 --out "$runs/$name" "$@" > "$runs/$name.log" 2>&1
 }

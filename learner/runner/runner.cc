@@ -1,6 +1,7 @@
 #include "learner/runner/runner.h"
 
 #include <google/protobuf/text_format.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,12 +17,14 @@
 #include "common/base/number_list.h"
 #include "common/base/run_dir_lock.h"
 #include "common/config/experiment_config.h"
+#include "common/model/model_fitting.h"
 #include "common/registry/registry.h"
 #include "learner/refit/online_refit.h"
 #include "learner/runner/algorithm_factory.h"
 #include "learner/runner/checkpoint_io.h"
 #include "learner/runner/memory_estimate.h"
 #include "learner/runner/metrics_writer.h"
+#include "learner/runner/summary_text.h"
 #include "learner/runner/transport_stats_writer.h"
 #include "learner/sampling/in_process_sampler.h"
 
@@ -95,7 +98,7 @@ Status KeepRowsBefore(const std::filesystem::path& path, uint64_t first,
   return WriteFileAtomically(path, kept);
 }
 
-// The per-iteration records of summary.txt for the rows metrics.csv kept: a
+// The per-iteration records of summary.pb.txt for the rows metrics.csv kept: a
 // resumed run's summary describes the whole run, not only its last part.
 Status SummaryFromMetrics(const std::filesystem::path& path,
                           state::RunSummary& summary) {
@@ -177,6 +180,7 @@ class ExperimentRun {
   Result<SampleStats> CollectSamples(uint64_t k, MetricsRow& row);
   Status RecordIteration(const MetricsRow& row, const SampleStats& stats);
   Status WriteCheckpoint(uint64_t completed);
+  void CheckModelBias(uint64_t k);
 
   const config::ExperimentConfig& config_;
   const RunOptions& options_;
@@ -184,6 +188,10 @@ class ExperimentRun {
   std::unique_ptr<ConfMdp> env_;
   std::unique_ptr<Policy> policy_;
   std::unique_ptr<OnlineRefit> refit_;  // runs with model.refit
+  // A learned model that is not refitted, kept to check it (CheckModelBias);
+  // the refits that were checked.
+  std::optional<GaussianMlpModel> learned_model_;
+  std::optional<uint32_t> refits_checked_;
   std::unique_ptr<Algorithm> algorithm_;
   std::unique_ptr<Sampler> sampler_;
   std::optional<state::Checkpoint> resumed_;
@@ -209,6 +217,9 @@ Status ExperimentRun::Build() {
     REMPS_ASSIGN_OR_RETURN(
         refit_, OnlineRefit::Create(config_, std::move(model),
                                     env_->spec().name, options_.run_dir));
+  } else if (!config_.model().learned_model_path().empty()) {
+    REMPS_ASSIGN_OR_RETURN(learned_model_,
+                           LoadLearnedModel(config_, env_->spec()));
   }
   REMPS_ASSIGN_OR_RETURN(algorithm_,
                          MakeAlgorithm(config_, env_->spec(), *policy_,
@@ -291,6 +302,7 @@ Status ExperimentRun::RunIteration(uint64_t k) {
   }
   row.collection_s = Since(iteration_start);
   if (refit_) REMPS_RETURN_IF_ERROR(refit_->BeforeStep(k));
+  if (algorithm_->uses_samples()) CheckModelBias(k);
   row.j_exact = ExactAverageReward(config_.environment(), theta_, omega_);
   const Result<IterationResult> step = algorithm_->Step(
       {.samples = algorithm_->uses_samples() ? &*batch_ : nullptr,
@@ -316,6 +328,39 @@ Status ExperimentRun::RunIteration(uint64_t k) {
     REMPS_RETURN_IF_ERROR(refit_->AfterCheckpoint(k + 1, iterations_));
   }
   return OkStatus();
+}
+
+// The learned model in force, against this iteration's samples — drawn from
+// the environment itself and never trained on: at the first iteration this
+// process runs and after each refit put in force. A model biased in ω would
+// steer ω the wrong way without a sign in the returns until it is too late.
+void ExperimentRun::CheckModelBias(uint64_t k) {
+  const TransitionModel* model = nullptr;
+  if (refit_) {
+    if (refits_checked_ == refit_->refits()) return;
+    refits_checked_ = refit_->refits();
+    model = refit_->model().get();
+  } else if (learned_model_ && k == first_) {
+    model = &*learned_model_;
+  }
+  if (model == nullptr || batch_->size() == 0) return;
+  const TransitionBatch& b = *batch_;
+  ModelDataset data{.state_dim = b.state_dim(),
+                    .action_dim = b.action_dim(),
+                    .configuration_dim = static_cast<int>(omega_.size())};
+  std::vector<double> s, a, s_next;
+  for (size_t i = 0; i < b.size(); ++i) {
+    s.assign(b.state(i).begin(), b.state(i).end());
+    a.assign(b.action(i).begin(), b.action(i).end());
+    s_next.assign(b.next_state(i).begin(), b.next_state(i).end());
+    data.Append(s, a, s_next, omega_);
+  }
+  const auto score = SummariseOmegaScore(*model, data);
+  if (!score) return;  // samples the model cannot score give no verdict
+  if (const auto warning = OmegaBiasWarning(
+          *score, env_->spec().configuration_space.names)) {
+    spdlog::warn("{}: on this iteration's samples {}", Where(k), *warning);
+  }
 }
 
 Result<SampleStats> ExperimentRun::CollectSamples(uint64_t k, MetricsRow& row) {
@@ -397,7 +442,11 @@ Result<RunOutcome> ExperimentRun::Finish() {
   std::string text;
   google::protobuf::TextFormat::PrintToString(summary_, &text);
   REMPS_RETURN_IF_ERROR(
-      WriteFileAtomically(options_.run_dir / "summary.txt", text));
+      WriteFileAtomically(options_.run_dir / "summary.pb.txt", text));
+  // Last: its presence says the run has ended (finished_run_view.h).
+  REMPS_RETURN_IF_ERROR(WriteFileAtomically(
+      options_.run_dir / "summary.txt",
+      ReadableSummary(summary_, theta_, omega_, outcome.wall_s)));
   if (options_.progress) {
     // A resumed run reports the whole run, then the part this process ran.
     const std::string part =

@@ -1,11 +1,13 @@
 #include "learner/runner/runner.h"
 
+#include <google/protobuf/text_format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "checkpoint.pb.h"
 #include "common/base/status_matchers.h"
 #include "common/config/experiment_config.h"
 #include "common/model/gaussian_mlp_model.h"
@@ -14,6 +16,11 @@
 
 namespace remps {
 namespace {
+
+std::string Read(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
 
 class RunnerTest : public ::testing::Test {
  protected:
@@ -74,7 +81,19 @@ TEST_F(RunnerTest, WritesConfigMetricsAndSummary) {
   EXPECT_EQ(progress[3].rfind("iteration    3 (4/4)", 0), 0u) << progress[3];
   EXPECT_EQ(progress[4].rfind("done: 4 iterations in ", 0), 0u) << progress[4];
   EXPECT_TRUE(std::filesystem::exists(dir_ / "config.txt"));
-  EXPECT_TRUE(std::filesystem::exists(dir_ / "summary.txt"));
+  // summary.txt for people, summary.pb.txt for programs.
+  const std::string summary = Read(dir_ / "summary.txt");
+  EXPECT_NE(summary.find("): completed\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("iterations  4, 8000 transitions sampled"),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("final omega ["), std::string::npos) << summary;
+  EXPECT_NE(summary.find("exact J "), std::string::npos) << summary;
+  state::RunSummary record;
+  ASSERT_TRUE(google::protobuf::TextFormat::ParseFromString(
+      Read(dir_ / "summary.pb.txt"), &record));
+  EXPECT_EQ(record.iterations_size(), 4);
+  EXPECT_EQ(record.status(), "completed");
   // A large ε on the chain moves toward the global maximum θ = 1, ω = 0.
   EXPECT_GT(outcome->theta[0], 0.2);
   EXPECT_LT(outcome->omega[0], 0.8);
@@ -443,14 +462,10 @@ TEST_F(RunnerTest, APolicyThatDoesNotFitIsRefusedBeforeItIsMade) {
               HasError(ErrorCode::kOutOfRange, "at most 2147483647"));
 }
 
-std::string Read(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
-// The number of per-iteration records in a run's summary.txt.
+// The number of per-iteration records in a run's summary.pb.txt.
 size_t SummaryRecords(const std::filesystem::path& run) {
-  std::ifstream in(run / "summary.txt");
+  std::ifstream in(run / "summary.pb.txt");
   size_t records = 0;
   for (std::string line; std::getline(in, line);)
     records += line.rfind("iterations {", 0) == 0;

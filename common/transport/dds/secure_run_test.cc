@@ -105,7 +105,10 @@ TEST(SecureRunTest,
   EXPECT_NE(rejected.find("impersonation: 0"), std::string::npos) << rejected;
   EXPECT_NE(rejected.find("unassigned episodes: 0"), std::string::npos)
       << rejected;
-  // bus.txt names the material, so the monitor finds the run as itself.
+  // The run says it is secured, and bus.txt names the material, so the
+  // monitor finds the run as itself.
+  EXPECT_NE(Read(root / "run.log").find("secured with DDS Security"),
+            std::string::npos);
   EXPECT_NE(Read(run / "bus.txt").find("security " + (root / "sec").string()),
             std::string::npos);
   RemoveOrphanedSegments(shm_before);
