@@ -236,7 +236,8 @@ Result<PlotRequest> ParsePlotRequest(const std::vector<std::string>& args) {
   app.add_option("--columns", columns,
                  "columns: metrics.csv's, status.csv:NAME or actors.csv:NAME "
                  "(default return_mean, length_mean, omega_*)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->allow_extra_args(false);  // one comma-separated list; then a run
   std::string x = "iteration";
   app.add_option("--x", x, "the x-axis: iteration, samples or wall")
       ->check(CLI::IsMember({"iteration", "samples", "wall"}));
