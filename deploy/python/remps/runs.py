@@ -110,24 +110,42 @@ def _remps_executable():
 
 
 def run(config, out=None, actors=0, overrides=(), domain=None, timeout=None,
-        echo=False):
+        echo=False, progress=None):
     """Runs an experiment and returns a Run.
 
     config: a dict, text, or a config file's path. out: the run directory
-    (default: a new temporary one). actors: 0 for in-process, else the number
+    (default: a new temporary one); one that holds a run already is refused
+    before anything is written. actors: 0 for in-process, else the number
     of actor processes. overrides: "path=value" settings (remps run --set).
     domain: the DDS domain (default: remps run's). timeout: seconds, then the
-    run is stopped. echo: print remps's output as it comes.
+    run is stopped. echo: print remps's output as it comes. progress: called
+    with each line of remps's output as it comes (one per iteration, "done:
+    …" at the end), without its newline.
     """
     if isinstance(config, dict):
         text = config_text(config)
     else:
         text = config_text(load_config(config))
+    if out is not None and os.path.exists(os.path.join(out, "metrics.csv")):
+        raise RunError(f"run directory '{out}' already holds a run "
+                       "(metrics.csv); choose another out")
     run_dir = out or tempfile.mkdtemp(prefix="remps-run-")
-    os.makedirs(run_dir, exist_ok=True)
-    config_path = os.path.join(run_dir, "python_config.txt")
-    with open(config_path, "w") as f:
+    # The config goes to remps through a file of its own, outside the run
+    # directory (remps writes the run's config.txt there itself): a run that
+    # remps refuses leaves the directory as it was.
+    with tempfile.NamedTemporaryFile("w", prefix="remps-config-",
+                                     suffix=".txt", delete=False) as f:
         f.write(text)
+        config_path = f.name
+    try:
+        return _run(config_path, run_dir, actors, overrides, domain, timeout,
+                    echo, progress)
+    finally:
+        os.unlink(config_path)
+
+
+def _run(config_path, run_dir, actors, overrides, domain, timeout, echo,
+         progress):
     command = [_remps_executable(), "run", config_path, "--out", run_dir,
                "--actors", str(int(actors))]
     if domain is not None:
@@ -143,6 +161,8 @@ def run(config, out=None, actors=0, overrides=(), domain=None, timeout=None,
             lines.append(line)
             if echo:
                 sys.stdout.write(line)
+            if progress is not None:
+                progress(line.rstrip("\n"))
 
     reader = threading.Thread(target=relay, daemon=True)
     reader.start()

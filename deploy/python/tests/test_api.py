@@ -50,6 +50,21 @@ class RunTest(unittest.TestCase):
         self.assertEqual(run.metrics["return_mean"].dtype, np.float64)
         self.assertTrue(np.all(run.metrics["samples"] >= 3000))
 
+    def test_progress_comes_line_by_line_and_a_taken_directory_is_refused(self):
+        with tempfile.TemporaryDirectory() as out:
+            seen = []
+            remps.run(CARTPOLE_REMPS, out=out,
+                      overrides=["iterations=2",
+                                 "transitions_per_iteration=2000"],
+                      timeout=120, progress=seen.append)
+            self.assertTrue(any(line.startswith("iteration    1 (2/2)")
+                                for line in seen), seen)
+            self.assertTrue(seen[-1].startswith("done: 2 iterations"), seen)
+            before = sorted(os.listdir(out))
+            with self.assertRaisesRegex(remps.RunError, "already holds a run"):
+                remps.run(CARTPOLE_REMPS, out=out, timeout=60)
+            self.assertEqual(sorted(os.listdir(out)), before)
+
     def test_a_failing_run_raises_with_remps_message(self):
         with tempfile.TemporaryDirectory() as out:
             with self.assertRaisesRegex(remps.RunError,
