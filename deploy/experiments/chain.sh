@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Reproduces docs/results-chain.md: runs every chain experiment in-process, aggregates
-# over seeds and draws the figures. Takes about a minute on two cores.
+# over seeds and draws the figures. Takes about 30 s on two cores (27 s measured).
 #   bash deploy/experiments/chain.sh [RUNS_DIR]   (default runs/chain-experiments)
 # Writes docs/data/chain/*.csv and docs/figures/chain_*.png.
 set -euo pipefail
