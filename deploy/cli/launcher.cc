@@ -17,11 +17,9 @@
 #include "common/base/data_dir.h"
 #include "common/base/file_io.h"
 #include "common/base/process.h"
-#include "common/registry/registry.h"
 #include "common/transport/dds/shared_memory_files.h"
 #include "deploy/monitoring/metrics_endpoint.h"
 #include "learner/runner/checkpoint_io.h"
-#include "learner/sampling/distributed_sampler.h"
 
 namespace remps {
 
@@ -116,21 +114,11 @@ Status CheckIdentities(const LaunchOptions& options) {
   return OkStatus();
 }
 
-// An environment whose transitions cannot travel in batches is refused here,
-// not after the learner has waited out its progress timeout for batches it
-// rejects.
-Status CheckTransitionsTravel(const config::ExperimentConfig& config) {
-  REMPS_ASSIGN_OR_RETURN(const auto probe,
-                         MakeEnvironment(config.environment()));
-  return CheckTransitionsFitTheWire(probe->spec());
-}
-
 // Creates the run directory (refusing one that holds a run unless resuming)
 // and writes the config the processes read; returns its path.
 Result<std::filesystem::path> PrepareRunDirectory(
     const LaunchOptions& options) {
   REMPS_RETURN_IF_ERROR(CheckIdentities(options));
-  REMPS_RETURN_IF_ERROR(CheckTransitionsTravel(options.config));
   std::error_code error;
   std::filesystem::create_directories(options.run_dir, error);
   if (error) {
@@ -357,11 +345,10 @@ int LaunchDistributedRun(const LaunchOptions& options) {
       options.workers_per_actor > 1
           ? " of " + std::to_string(options.workers_per_actor) + " workers"
           : "";
-  const std::string secured =
-      options.security_dir.empty()
-          ? ""
-          : ", secured with DDS Security (" + options.security_dir.string() +
-                ")";
+  const std::string secured = options.security_dir.empty()
+                                  ? ""
+                                  : ", secured with DDS Security (" +
+                                        options.security_dir.string() + ")";
   std::printf(
       "remps run: %s on domain %u with %d actors%s (run id %s)%s -> %s\n",
       options.config.name().c_str(), options.domain_id, options.actors,

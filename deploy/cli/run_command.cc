@@ -22,11 +22,13 @@
 #include "deploy/monitoring/metrics_endpoint.h"
 #include "learner/runner/memory_estimate.h"
 #include "learner/runner/runner.h"
+#include "learner/sampling/distributed_sampler.h"
 
 namespace remps {
 
 Result<config::ExperimentConfig> LoadConfigWithOverrides(
-    const std::string& config_path, const std::vector<std::string>& overrides) {
+    const std::string& config_path, const std::vector<std::string>& overrides,
+    std::optional<EnvSpec>* spec) {
   if (config_path.empty()) return InvalidArgumentError("missing CONFIG file");
   auto text = ReadRegularFile(config_path, kMaxConfigFileBytes, "config");
   if (!text && text.error().code() == ErrorCode::kNotFound) {
@@ -55,6 +57,7 @@ Result<config::ExperimentConfig> LoadConfigWithOverrides(
   if (!rules) return std::unexpected(rules.error().WithContext(config_path));
   const Status fits = CheckRunFitsInMemory(config, probe->spec());
   if (!fits) return std::unexpected(fits.error().WithContext(config_path));
+  if (spec != nullptr) *spec = probe->spec();
   // The learner may run elsewhere (another directory, a run directory's
   // copy of the config): a relative model path is fixed here.
   auto& env = *config.mutable_environment();
@@ -183,11 +186,13 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
           "under the config it recorded)");
     }
     // A resume continues the run it finds, under the config it recorded.
-    flags.config = (std::filesystem::path(flags.resume) / "config.txt").string();
+    flags.config =
+        (std::filesystem::path(flags.resume) / "config.txt").string();
   }
+  std::optional<EnvSpec> spec;
   REMPS_ASSIGN_OR_RETURN(
       config::ExperimentConfig config,
-      LoadConfigWithOverrides(flags.config, flags.overrides));
+      LoadConfigWithOverrides(flags.config, flags.overrides, &spec));
   RunCommand command{
       .config = config,
       .run_dir = !flags.resume.empty() ? std::filesystem::path(flags.resume)
@@ -214,6 +219,10 @@ Result<RunCommand> ParseRunCommand(const std::vector<std::string>& args) {
         "--workers-per-actor sets the threads of actor processes; with "
         "--actors 0 the run is in-process and has none");
   }
+  // Refused here, not after the learner has waited out its progress timeout
+  // for batches it rejects.
+  if (command.actors > 0)
+    REMPS_RETURN_IF_ERROR(CheckTransitionsFitTheWire(*spec));
   if (!command.security_dir.empty() && command.actors == 0) {
     return InvalidArgumentError(
         "--security secures the processes of a distributed run; give "

@@ -11,10 +11,12 @@
 #define REMPS_DEPLOY_CLI_RUN_COMMAND_H_
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "common/base/status.h"
+#include "common/cmdp/conf_mdp.h"
 #include "experiment.pb.h"
 
 namespace remps {
@@ -39,9 +41,12 @@ struct RunCommand {
 
 // Reads a text-format config, applies `overrides` ("field.path=value") in
 // order and validates the result; a relative model.learned_model_path is made
-// absolute. Errors name the file, the override or the field.
+// absolute. Errors name the file, the override or the field. The environment
+// is made once to check the config against it; with `spec`, its spec is kept
+// there for the caller's own checks.
 Result<config::ExperimentConfig> LoadConfigWithOverrides(
-    const std::string& config_path, const std::vector<std::string>& overrides);
+    const std::string& config_path, const std::vector<std::string>& overrides,
+    std::optional<EnvSpec>* spec = nullptr);
 
 // How a run's rollout workers are spread over actor processes.
 struct ActorLayout {
