@@ -76,26 +76,46 @@ void Append(std::vector<uint8_t>& out, std::initializer_list<uint8_t> bytes) {
   out.insert(out.end(), bytes);
 }
 
-// An RTPS message from `victim`'s SPDP writer to the SPDP readers: "the
-// participant `victim` is disposed and unregistered" (RTPS 2.3, 8.3 and 9.4;
-// little-endian submessage, inline QoS, no payload).
-std::vector<uint8_t> ForgedUnregistration(const Prefix& victim) {
+void AppendLittleEndian(std::vector<uint8_t>& out, uint32_t value) {
+  for (int b = 0; b < 4; ++b)
+    out.push_back(static_cast<uint8_t>(value >> 8 * b));
+}
+
+// An RTPS message of one DATA submessage from `sender`'s SPDP writer to the
+// SPDP readers (RTPS 2.3, 8.3 and 9.4; little endian): `flags` besides E, the
+// writer's sequence number, and what follows the submessage's fixed part
+// (inline QoS, or a serialised payload).
+std::vector<uint8_t> SpdpData(const Prefix& sender, uint8_t flags,
+                              uint32_t sequence,
+                              const std::vector<uint8_t>& body) {
   std::vector<uint8_t> m;
   Append(m,
          {'R', 'T', 'P', 'S', 2, 3, 0x01, 0x0f});   // protocol, version, vendor
-  m.insert(m.end(), victim.begin(), victim.end());  // the claimed sender
-  // DATA: flags E (little endian) | Q (inline QoS); 52 octets follow.
-  Append(m, {0x15, 0x03, 52, 0});
+  m.insert(m.end(), sender.begin(), sender.end());  // the claimed sender
+  const uint16_t octets = static_cast<uint16_t>(20 + body.size());
+  Append(m, {0x15, static_cast<uint8_t>(0x01 | flags),
+             static_cast<uint8_t>(octets & 0xff),
+             static_cast<uint8_t>(octets >> 8)});
   Append(m, {0, 0, 16, 0});             // extra flags, octets to inline QoS
   Append(m, {0x00, 0x01, 0x00, 0xc7});  // reader: SPDP participant reader
   Append(m, {0x00, 0x01, 0x00, 0xc2});  // writer: SPDP participant writer
-  Append(m, {0, 0, 0, 0, 0x40, 0x42, 0x0f, 0});  // sequence number 1 000 000
-  Append(m, {0x70, 0x00, 16, 0});  // PID_KEY_HASH: the participant
-  m.insert(m.end(), victim.begin(), victim.end());
-  Append(m, {0x00, 0x00, 0x01, 0xc1});
-  Append(m, {0x71, 0x00, 4, 0, 0, 0, 0, 0x03});  // PID_STATUS_INFO: D | U
-  Append(m, {0x01, 0x00, 0, 0});                 // PID_SENTINEL
+  AppendLittleEndian(m, 0);             // sequence number, high and low
+  AppendLittleEndian(m, sequence);
+  m.insert(m.end(), body.begin(), body.end());
   return m;
+}
+
+// "The participant `victim` is disposed and unregistered", as from its own
+// SPDP writer: inline QoS (flag Q), no payload, a sequence number above any
+// announcement's.
+std::vector<uint8_t> ForgedUnregistration(const Prefix& victim) {
+  std::vector<uint8_t> qos;
+  Append(qos, {0x70, 0x00, 16, 0});  // PID_KEY_HASH: the participant
+  qos.insert(qos.end(), victim.begin(), victim.end());
+  Append(qos, {0x00, 0x00, 0x01, 0xc1});
+  Append(qos, {0x71, 0x00, 4, 0, 0, 0, 0, 0x03});  // PID_STATUS_INFO: D | U
+  Append(qos, {0x01, 0x00, 0, 0});                 // PID_SENTINEL
+  return SpdpData(victim, 0x02, 1'000'000, qos);
 }
 
 // A prefix as Fast DDS prints it: "01.0f.78.fd.…".
@@ -109,9 +129,9 @@ std::string Dotted(const Prefix& prefix) {
   return text;
 }
 
-// An SPDP announcement of a participant `sender` whose identity token claims
-// `count` properties (CVE-2025-62599: the reader sizes the sequence from the
-// claim before reading any of it).
+// An SPDP announcement (flag D: a payload) of a participant `sender` whose
+// identity token claims `count` properties (CVE-2025-62599: the reader sizes
+// the sequence from the claim before reading any of it).
 std::vector<uint8_t> ForgedTokenAnnouncement(const Prefix& sender,
                                              uint32_t count) {
   std::vector<uint8_t> payload;
@@ -126,26 +146,13 @@ std::vector<uint8_t> ForgedTokenAnnouncement(const Prefix& sender,
   const uint16_t parameter = static_cast<uint16_t>(4 + padded + 4 + 8);
   Append(payload, {0x01, 0x10, static_cast<uint8_t>(parameter & 0xff),
                    static_cast<uint8_t>(parameter >> 8)});
-  for (int b = 0; b < 4; ++b)
-    payload.push_back(static_cast<uint8_t>(id_length >> (8 * b)));
+  AppendLittleEndian(payload, id_length);
   payload.insert(payload.end(), class_id.begin(), class_id.end());
   payload.resize(payload.size() + (padded - class_id.size()), 0);
-  for (int b = 0; b < 4; ++b)
-    payload.push_back(static_cast<uint8_t>(count >> (8 * b)));
+  AppendLittleEndian(payload, count);
   payload.resize(payload.size() + 8, 0);
   Append(payload, {0x01, 0x00, 0, 0});  // PID_SENTINEL
-  std::vector<uint8_t> m;
-  Append(m, {'R', 'T', 'P', 'S', 2, 3, 0x01, 0x0f});
-  m.insert(m.end(), sender.begin(), sender.end());
-  const uint16_t octets = static_cast<uint16_t>(20 + payload.size());
-  Append(m, {0x15, 0x05, static_cast<uint8_t>(octets & 0xff),
-             static_cast<uint8_t>(octets >> 8)});  // DATA: E | D
-  Append(m, {0, 0, 16, 0});
-  Append(m, {0x00, 0x01, 0x00, 0xc7});
-  Append(m, {0x00, 0x01, 0x00, 0xc2});
-  Append(m, {0, 0, 0, 0, 1, 0, 0, 0});
-  m.insert(m.end(), payload.begin(), payload.end());
-  return m;
+  return SpdpData(sender, 0x04, 1, payload);
 }
 
 // A run on the UDP profile (secured or not, the test's parameter) and a
@@ -284,8 +291,7 @@ TEST_P(ForgedDisconnectTest, AnAbsurdTokenLeavesTheRunRunning) {
   EXPECT_GT(sent, 0u);
   // Read, and refused (Fast DDS says so on stderr), …
   EXPECT_TRUE(WaitFor(
-      [&] { return Log().find("bad_alloc caught") != std::string::npos; },
-      30s))
+      [&] { return Log().find("bad_alloc caught") != std::string::npos; }, 30s))
       << Log();
   // … and nobody went down.
   EXPECT_TRUE(GoesOn()) << Log();
