@@ -10,11 +10,14 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
+#include <string_view>
 
 #include "actor/actor_core.h"
 #include "actor/actor_id_grant.h"
 #include "actor/actor_role.h"
+#include "actor/actor_session.h"
 #include "actor/recording.h"
 #include "common/base/logging.h"
 #include "common/base/number_list.h"
@@ -130,14 +133,15 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
             flags.bus.security,
         kExitUsage);
   }
-  auto bus = ConnectDdsBus(
-      {.domain_id = flags.bus.domain,
-       .profiles = flags.bus.profiles,
-       .participant_profile = flags.bus.profile,
-       .security_dir = flags.bus.security,
-       .identity = granted ? std::string() : "actor-" + std::to_string(*given),
-       .peers = flags.bus.peers,
-       .discovery_server = flags.bus.discovery_server});
+  const DdsBusOptions bus_options{
+      .domain_id = flags.bus.domain,
+      .profiles = flags.bus.profiles,
+      .participant_profile = flags.bus.profile,
+      .security_dir = flags.bus.security,
+      .identity = granted ? std::string() : "actor-" + std::to_string(*given),
+      .peers = flags.bus.peers,
+      .discovery_server = flags.bus.discovery_server};
+  auto bus = ConnectDdsBus(bus_options);
   if (!bus) return Fail(bus.error().message(), kExitFailure);
   uint32_t actor_id = given.value_or(0);
   if (granted) {
@@ -152,25 +156,42 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
   (void)InitLogging("remps-actor-" + std::to_string(actor_id), "info");
   if (granted) spdlog::info("the learner granted actor id {}", actor_id);
   if (flags.workers > 1) spdlog::info("{} rollout workers", flags.workers);
-  auto core = ActorCore::Create(config, flags.run_id, actor_id);
-  if (!core) return Fail(core.error().message(), kExitFailure);
-  auto role = ActorRole::Create(
-      **bus, std::move(*core),
-      {.run_id = flags.run_id,
-       .actor_id = actor_id,
-       .learner_silence_limit = std::chrono::milliseconds(
-           static_cast<int64_t>(flags.learner_timeout_s * 1000)),
-       .workers = flags.workers,
-       .make_core = [&] {
-         return ActorCore::Create(config, flags.run_id, actor_id);
-       }});
-  if (!role) return Fail(role.error().message(), kExitFailure);
-  const Status ran = (*role)->Run([] { return ShutdownRequested(); });
-  if (!ran) {
-    spdlog::error("{}", ran.error().message());
+  // Only a secured handshake loses key material (join_health.h).
+  // REMPS_JOIN_HEAL=0 turns the healing off: the control of
+  // deploy/bench/secured_starts.sh.
+  const char* heal_setting = std::getenv("REMPS_JOIN_HEAL");
+  const bool heal =
+      !flags.bus.security.empty() &&
+      !(heal_setting != nullptr && std::string_view(heal_setting) == "0");
+  const ActorRoleOptions role_options{
+      .run_id = flags.run_id,
+      .actor_id = actor_id,
+      .learner_silence_limit = std::chrono::milliseconds(
+          static_cast<int64_t>(flags.learner_timeout_s * 1000)),
+      .workers = flags.workers,
+      .make_core =
+          [&] { return ActorCore::Create(config, flags.run_id, actor_id); },
+      .join_health = heal
+                         ? std::optional<JoinHealthOptions>(JoinHealthOptions{})
+                         : std::nullopt};
+  std::unique_ptr<Bus> first_bus = std::move(*bus);
+  const auto outcome = RunActorSession(
+      {.connect = [&]() -> Result<std::unique_ptr<Bus>> {
+         if (first_bus) return std::move(first_bus);
+         return ConnectDdsBus(bus_options);
+       },
+       .make_role = [&](Bus& on) -> Result<std::unique_ptr<ActorRole>> {
+         REMPS_ASSIGN_OR_RETURN(
+             auto core, ActorCore::Create(config, flags.run_id, actor_id));
+         return ActorRole::Create(on, std::move(core), role_options);
+       },
+       .stop = [] { return ShutdownRequested(); },
+       .max_joins = heal ? 5 : 1});
+  if (!outcome) {
+    spdlog::error("{}", outcome.error().message());
     return kExitFailure;
   }
-  return SayWhyItStopped((*role)->StopReason());
+  return SayWhyItStopped(outcome->stop_reason);
 }
 
 int RunActor(int argc, char** argv) {

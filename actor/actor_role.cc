@@ -25,6 +25,9 @@ Result<std::unique_ptr<ActorRole>> ActorRole::Create(
       role->watch_,
       RunWatch::Create(bus, options.run_id, options.learner_silence_limit,
                        clock, /*reports=*/false));
+  if (options.join_health) {
+    role->health_ = std::make_unique<JoinHealth>(*options.join_health, clock);
+  }
   if (options.workers > 1) {
     if (!options.make_core) {
       return InvalidArgumentError("an actor with " +
@@ -67,6 +70,11 @@ Result<bool> ActorRole::Step() {
   TakeAssignments();
   if (dismissed_) return false;
   DropStaleAssignments();
+  if (health_) {
+    health_->WaitingForConfiguration(!pending_.empty() && parameters_held_ &&
+                                     !configuration_held_);
+    WatchBatchWriter();
+  }
   if (pool_) return StartReadyAssignments();
   const bool ready = !pending_.empty() && core_->Ready(pending_.front());
   UpdateReport(pending_.empty() ? "ready" : "simulating");
@@ -83,7 +91,7 @@ Status ActorRole::Run(const std::function<bool()>& stop) {
       std::this_thread::sleep_for(options_.report_period);
     }
   });
-  while (!stop() && !StopReason()) {
+  while (!stop() && !StopReason() && !StalledJoin()) {
     REMPS_ASSIGN_OR_RETURN(const bool ran, Step());
     // Block rather than spin: an idle actor costs nothing. With every worker
     // busy, the next thing to do is to hand a queued assignment to the first
@@ -110,6 +118,7 @@ void ActorRole::TakeParameters() {
       continue;
     }
     watch_->Heard();
+    if (health_) health_->HeardParameters(delivery->sender);
     const bool first = !core_->policy_version().has_value();
     const Status applied = core_->SetParameters(*delivery->message);
     if (applied) parameters_held_ = *delivery->message;
@@ -130,6 +139,7 @@ void ActorRole::TakeConfigurations() {
       continue;
     const Status applied = core_->SetConfiguration(*message);
     if (applied) configuration_held_ = *message;
+    if (applied && health_) health_->HeardConfiguration();
     if (!applied)
       spdlog::warn("configuration rejected: {}", applied.error().message());
   }
@@ -140,6 +150,7 @@ void ActorRole::TakeAssignments() {
     const auto& message = delivery->message;
     if (!message || message->run_id != options_.run_id) continue;
     watch_->Heard();
+    if (health_) health_->HeardAssignment(delivery->sender);
     if (message->actor_id != options_.actor_id || message->granted) continue;
     if (!message->dismissed) {
       pending_.push_back(*message);
@@ -251,6 +262,26 @@ ProcessReport ActorRole::Report() const {
   return report;
 }
 
-void ActorRole::PublishReport() { (void)reports_->Publish(Report()); }
+void ActorRole::WatchBatchWriter() {
+  const std::optional<ParticipantId> learner = health_->learner();
+  if (!learner || !health_->Watching(JoinHealth::Writer::kBatches)) return;
+  const std::lock_guard lock(publish_mutex_);
+  health_->SawWriter(JoinHealth::Writer::kBatches, batches_->Reaches(*learner),
+                     batches_->WaitForAcknowledgments(0ms).has_value(),
+                     next_sequence_ > 0);
+}
+
+void ActorRole::PublishReport() {
+  if (health_) {
+    const std::optional<ParticipantId> learner = health_->learner();
+    if (learner && health_->Watching(JoinHealth::Writer::kReports)) {
+      health_->SawWriter(
+          JoinHealth::Writer::kReports, reports_->Reaches(*learner),
+          reports_->WaitForAcknowledgments(0ms).has_value(), reported_);
+    }
+  }
+  (void)reports_->Publish(Report());
+  reported_ = true;
+}
 
 }  // namespace remps

@@ -32,6 +32,7 @@
 
 #include "actor/actor_core.h"
 #include "actor/actor_worker_pool.h"
+#include "actor/join_health.h"
 #include "common/base/clock.h"
 #include "common/transport/bus.h"
 #include "common/transport/run_watch.h"
@@ -48,6 +49,9 @@ struct ActorRoleOptions {
   // Rollout workers (≥ 1); more than one needs `make_core`.
   int workers = 1;
   ActorWorkerPool::MakeCore make_core;
+  // Watch how the participant joined (join_health.h): a secured bus's
+  // handshake can leave one stream dark. Nothing: not watched.
+  std::optional<JoinHealthOptions> join_health;
 };
 
 class ActorRole {
@@ -73,6 +77,12 @@ class ActorRole {
     return dismissed_ ? dismissed_ : watch_->StopReason();
   }
 
+  // With `join_health`: the stream of the run this participant's join left
+  // dark (join_health.h), which ends Run(); the cure is a new participant
+  // (actor_session.h). Nothing while every stream works or is not watched.
+  std::optional<std::string> StalledJoin() const {
+    return health_ ? health_->Stalled() : std::nullopt;
+  }
   ProcessReport Report() const;
   // Publishes Report(); advisory (bus.h), so a failure is ignored.
   void PublishReport();
@@ -102,6 +112,8 @@ class ActorRole {
   // Publishes a batch under the next sequence number.
   Status PublishBatch(BatchMessage& batch);
   void UpdateReport(const char* state);
+  // Shows join_health what the batch writer does (main thread).
+  void WatchBatchWriter();
 
   std::unique_ptr<ActorCore> core_;
   ActorRoleOptions options_;
@@ -112,7 +124,9 @@ class ActorRole {
   std::unique_ptr<Publisher<BatchMessage>> batches_;
   std::unique_ptr<Publisher<ProcessReport>> reports_;
   std::unique_ptr<RunWatch> watch_;
-  ParticipantId self_{};  // this process on the bus
+  std::unique_ptr<JoinHealth> health_;  // with options_.join_health
+  bool reported_ = false;               // the heartbeat thread's
+  ParticipantId self_{};                // this process on the bus
   std::optional<std::string> dismissed_;
   std::deque<AssignmentMessage> pending_;
   BatchMessage batch_;  // reused by every assignment (one worker)

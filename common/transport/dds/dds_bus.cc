@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <optional>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -325,11 +326,16 @@ std::chrono::milliseconds SecuredJoinOffset(const std::string& identity) {
   return milliseconds(0);  // the configurator, the monitor
 }
 
+bool SecuredJoinAtOnce() {
+  const char* value = std::getenv("REMPS_SECURED_JOIN_AT_ONCE");
+  return value != nullptr && std::string_view(value) == "1";
+}
+
 Result<std::unique_ptr<Bus>> ConnectDdsBus(const DdsBusOptions& options) {
   // Fast DDS reads the variable when it creates the participant.
   if (!options.discovery_server.empty())
     ::setenv("ROS_DISCOVERY_SERVER", options.discovery_server.c_str(), 1);
-  if (!options.security_dir.empty()) {
+  if (!options.security_dir.empty() && !SecuredJoinAtOnce()) {
     std::this_thread::sleep_for(SecuredJoinOffset(options.identity));
   }
   REMPS_ASSIGN_OR_RETURN(

@@ -55,6 +55,11 @@ struct DdsBusOptions {
 // handshakes, whoever starts them.
 std::chrono::milliseconds SecuredJoinOffset(const std::string& identity);
 
+// Whether REMPS_SECURED_JOIN_AT_ONCE=1 is set: secured participants then join
+// without their offsets, to measure the handshake race and its healing
+// (deploy/bench/secured_starts.sh). Nothing else should set it.
+bool SecuredJoinAtOnce();
+
 // Whether actors on this bus send their batches as blocks by data-sharing
 // (idl/remps_topics.idl, TransitionBlock): on one machine (the remps_shm
 // profile) without security, which rules data-sharing out, unless

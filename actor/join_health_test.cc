@@ -1,0 +1,140 @@
+#include "actor/join_health.h"
+
+#include <gtest/gtest.h>
+
+namespace remps {
+namespace {
+
+using namespace std::chrono_literals;
+using Writer = JoinHealth::Writer;
+
+const ParticipantId kLearner{1, 2, 3};
+
+class JoinHealthTest : public ::testing::Test {
+ protected:
+  // Every stream of a healthy join, as the role reports them.
+  void HearEverything() {
+    health_.HeardParameters(kLearner);
+    health_.HeardAssignment(kLearner);
+    health_.HeardConfiguration();
+    health_.SawWriter(Writer::kReports, true, true, true);
+    health_.SawWriter(Writer::kBatches, true, true, true);
+  }
+  ManualClock clock_;
+  JoinHealth health_{{.window = 5s, .keepalive_period = 5s}, clock_};
+};
+
+TEST_F(JoinHealthTest, NothingIsCheckedBeforeTheLearnerIsHeard) {
+  clock_.Advance(10min);
+  health_.SawWriter(Writer::kReports, false, false, true);
+  EXPECT_FALSE(health_.Stalled());
+  EXPECT_FALSE(health_.learner());
+  EXPECT_FALSE(health_.Watching(Writer::kReports));
+}
+
+TEST_F(JoinHealthTest, AJoinWhoseStreamsAllWorkNeverStalls) {
+  HearEverything();
+  clock_.Advance(10min);
+  EXPECT_FALSE(health_.Stalled());
+  EXPECT_FALSE(health_.Watching(Writer::kReports));
+  EXPECT_FALSE(health_.Watching(Writer::kBatches));
+  EXPECT_EQ(health_.learner(), kLearner);
+}
+
+TEST_F(JoinHealthTest, AssignmentsWithoutParametersStallAfterTheWindow) {
+  health_.HeardAssignment(kLearner);
+  health_.SawWriter(Writer::kReports, true, true, true);
+  health_.SawWriter(Writer::kBatches, true, true, false);
+  clock_.Advance(5s);
+  EXPECT_FALSE(health_.Stalled());
+  clock_.Advance(1ms);
+  ASSERT_TRUE(health_.Stalled());
+  EXPECT_EQ(*health_.Stalled(),
+            "no parameters arrived 5 s after the learner's first assignment");
+}
+
+TEST_F(JoinHealthTest, ParametersWithoutAssignmentsWaitForAKeepalivePeriod) {
+  health_.HeardParameters(kLearner);
+  health_.SawWriter(Writer::kReports, true, true, true);
+  health_.SawWriter(Writer::kBatches, true, true, false);
+  clock_.Advance(10s);
+  EXPECT_FALSE(health_.Stalled());
+  clock_.Advance(1ms);
+  ASSERT_TRUE(health_.Stalled());
+  EXPECT_NE(health_.Stalled()->find("no assignment or keepalive arrived 10 s"),
+            std::string::npos);
+  health_.HeardAssignment(kLearner);
+  EXPECT_FALSE(health_.Stalled());
+}
+
+TEST_F(JoinHealthTest, AnAssignmentThatWaitsForAConfigurationStalls) {
+  health_.HeardParameters(kLearner);
+  health_.HeardAssignment(kLearner);
+  health_.SawWriter(Writer::kReports, true, true, true);
+  health_.SawWriter(Writer::kBatches, true, true, false);
+  clock_.Advance(1min);
+  health_.WaitingForConfiguration(true);
+  clock_.Advance(5s);
+  EXPECT_FALSE(health_.Stalled());
+  health_.WaitingForConfiguration(true);  // still waiting: the clock runs on
+  clock_.Advance(1ms);
+  ASSERT_TRUE(health_.Stalled());
+  EXPECT_NE(health_.Stalled()->find("configuration"), std::string::npos);
+  health_.HeardConfiguration();
+  EXPECT_FALSE(health_.Stalled());
+}
+
+TEST_F(JoinHealthTest, AWriterTheLearnerNeverMatchesStalls) {
+  health_.HeardParameters(kLearner);
+  health_.HeardAssignment(kLearner);
+  health_.SawWriter(Writer::kBatches, true, true, false);
+  health_.SawWriter(Writer::kReports, false, true, true);
+  clock_.Advance(5001ms);
+  ASSERT_TRUE(health_.Stalled());
+  EXPECT_EQ(*health_.Stalled(),
+            "the learner has not matched this actor's reports 5 s after it "
+            "was heard");
+}
+
+TEST_F(JoinHealthTest, UnacknowledgedReportsStallOnceTheyOutlastTheWindow) {
+  health_.HeardParameters(kLearner);
+  health_.HeardAssignment(kLearner);
+  health_.SawWriter(Writer::kBatches, true, true, false);
+  health_.SawWriter(Writer::kReports, true, false, true);
+  clock_.Advance(5s);
+  health_.SawWriter(Writer::kReports, true, false, true);
+  EXPECT_FALSE(health_.Stalled());
+  clock_.Advance(1ms);
+  ASSERT_TRUE(health_.Stalled());
+  EXPECT_NE(health_.Stalled()->find("acknowledged none of this actor's "
+                                    "reports"),
+            std::string::npos);
+}
+
+TEST_F(JoinHealthTest, BatchesGetTwiceTheWindowToBeAcknowledged) {
+  health_.HeardParameters(kLearner);
+  health_.HeardAssignment(kLearner);
+  health_.SawWriter(Writer::kReports, true, true, true);
+  // Matched and nothing written: acknowledged proves nothing yet.
+  health_.SawWriter(Writer::kBatches, true, true, false);
+  EXPECT_TRUE(health_.Watching(Writer::kBatches));
+  health_.SawWriter(Writer::kBatches, true, false, true);
+  clock_.Advance(10s);
+  EXPECT_FALSE(health_.Stalled());
+  clock_.Advance(1ms);
+  ASSERT_TRUE(health_.Stalled());
+  EXPECT_NE(health_.Stalled()->find("batches for 10 s"), std::string::npos);
+}
+
+TEST_F(JoinHealthTest, AStreamThatWorkedOnceIsNotCheckedAgain) {
+  HearEverything();
+  // A learner that later stops acknowledging (busy, or gone) is the silence
+  // rules' business, not a stalled join.
+  health_.SawWriter(Writer::kReports, true, false, true);
+  health_.SawWriter(Writer::kBatches, false, false, true);
+  clock_.Advance(1h);
+  EXPECT_FALSE(health_.Stalled());
+}
+
+}  // namespace
+}  // namespace remps
