@@ -180,10 +180,13 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
          if (first_bus) return std::move(first_bus);
          return ConnectDdsBus(bus_options);
        },
-       .make_role = [&](Bus& on) -> Result<std::unique_ptr<ActorRole>> {
+       .make_role = [&](Bus& on,
+                        bool watch_join) -> Result<std::unique_ptr<ActorRole>> {
          REMPS_ASSIGN_OR_RETURN(
              auto core, ActorCore::Create(config, flags.run_id, actor_id));
-         return ActorRole::Create(on, std::move(core), role_options);
+         ActorRoleOptions options = role_options;
+         if (!watch_join) options.join_health.reset();
+         return ActorRole::Create(on, std::move(core), options);
        },
        .stop = [] { return ShutdownRequested(); },
        .max_joins = heal ? 5 : 1});

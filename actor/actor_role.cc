@@ -13,7 +13,7 @@ Result<std::unique_ptr<ActorRole>> ActorRole::Create(
     Bus& bus, std::unique_ptr<ActorCore> core, const ActorRoleOptions& options,
     const Clock& clock) {
   auto role = std::unique_ptr<ActorRole>(
-      new ActorRole(std::move(core), options, clock));
+      new ActorRole(bus, std::move(core), options, clock));
   role->self_ = bus.id();
   REMPS_ASSIGN_OR_RETURN(role->parameters_, bus.SubscribeParameters());
   REMPS_ASSIGN_OR_RETURN(role->configurations_, bus.SubscribeConfigurations());
@@ -50,9 +50,10 @@ Result<std::unique_ptr<ActorRole>> ActorRole::Create(
   return role;
 }
 
-ActorRole::ActorRole(std::unique_ptr<ActorCore> core,
+ActorRole::ActorRole(Bus& bus, std::unique_ptr<ActorCore> core,
                      const ActorRoleOptions& options, const Clock& clock)
-    : core_(std::move(core)),
+    : bus_(bus),
+      core_(std::move(core)),
       options_(options),
       clock_(clock),
       start_(clock.Now()),
@@ -73,6 +74,7 @@ Result<bool> ActorRole::Step() {
   if (health_) {
     health_->WaitingForConfiguration(!pending_.empty() && parameters_held_ &&
                                      !configuration_held_);
+    health_->SawUndecodable(bus_.undecodable_messages());
     WatchBatchWriter();
   }
   if (pool_) return StartReadyAssignments();
@@ -150,7 +152,11 @@ void ActorRole::TakeAssignments() {
     const auto& message = delivery->message;
     if (!message || message->run_id != options_.run_id) continue;
     watch_->Heard();
-    if (health_) health_->HeardAssignment(delivery->sender);
+    if (health_) {
+      health_->HeardAssignment(delivery->sender,
+                               message->actor_id == options_.actor_id &&
+                                   !message->granted && !message->dismissed);
+    }
     if (message->actor_id != options_.actor_id || message->granted) continue;
     if (!message->dismissed) {
       pending_.push_back(*message);

@@ -93,8 +93,8 @@ class ActorRole {
   int running() const { return pool_ ? pool_->busy() : 0; }
 
  private:
-  ActorRole(std::unique_ptr<ActorCore> core, const ActorRoleOptions& options,
-            const Clock& clock);
+  ActorRole(Bus& bus, std::unique_ptr<ActorCore> core,
+            const ActorRoleOptions& options, const Clock& clock);
 
   void TakeParameters();
   void TakeConfigurations();
@@ -115,6 +115,7 @@ class ActorRole {
   // Shows join_health what the batch writer does (main thread).
   void WatchBatchWriter();
 
+  Bus& bus_;
   std::unique_ptr<ActorCore> core_;
   ActorRoleOptions options_;
   const Clock& clock_;

@@ -10,24 +10,21 @@ Result<ActorSessionOutcome> RunActorSession(
   while (true) {
     REMPS_ASSIGN_OR_RETURN(std::unique_ptr<Bus> bus, options.connect());
     ++outcome.joins;
+    const bool watch = outcome.joins < options.max_joins;
     REMPS_ASSIGN_OR_RETURN(std::unique_ptr<ActorRole> role,
-                           options.make_role(*bus));
+                           options.make_role(*bus, watch));
     REMPS_RETURN_IF_ERROR(role->Run(options.stop));
     const std::optional<std::string> stalled = role->StalledJoin();
     if (!stalled || options.stop()) {
       outcome.stop_reason = role->StopReason();
       return outcome;
     }
-    if (outcome.joins >= options.max_joins) {
-      return std::unexpected(MakeError(
-          ErrorCode::kUnavailable, "the join stalled on " +
-                                       std::to_string(outcome.joins) +
-                                       " participants in a row: " + *stalled));
-    }
     spdlog::warn(
         "the join stalled ({}); leaving and joining again on a new "
-        "participant ({} of {})",
-        *stalled, outcome.joins + 1, options.max_joins);
+        "participant ({} of {}{})",
+        *stalled, outcome.joins + 1, options.max_joins,
+        outcome.joins + 1 == options.max_joins ? ", the last, not watched"
+                                               : "");
     // The role first: it holds the bus's endpoints.
     role.reset();
     bus.reset();

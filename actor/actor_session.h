@@ -3,7 +3,10 @@
 // (ActorRole::StalledJoin, join_health.h), leaves and joins again on a new
 // participant — a new handshake — up to `max_joins` participants in all. A
 // secured participant that lost an endpoint's key material is healed this way
-// instead of waiting out the learner's silence limit.
+// instead of waiting out the learner's silence limit. The last participant is
+// not watched: whatever stalled three or four joins in a row is not the race
+// of a handshake, and the run's own silence rules judge it, as without
+// healing.
 //
 // The bus and the role are made by the caller's functions, so that tests can
 // give it an in-process bus that loses a stream.
@@ -23,8 +26,10 @@ namespace remps {
 
 struct ActorSessionOptions {
   std::function<Result<std::unique_ptr<Bus>>()> connect;
-  // Makes the role on the bus just connected (which outlives it).
-  std::function<Result<std::unique_ptr<ActorRole>>(Bus&)> make_role;
+  // Makes the role on the bus just connected (which outlives it); with
+  // `watch_join`, one that watches its join (ActorRoleOptions::join_health).
+  std::function<Result<std::unique_ptr<ActorRole>>(Bus&, bool watch_join)>
+      make_role;
   std::function<bool()> stop;
   int max_joins = 5;
 };
@@ -35,8 +40,7 @@ struct ActorSessionOutcome {
   int joins = 0;  // participants made (1: the first join worked)
 };
 
-// Fails with the first error of connect, make_role or the role's Run(), and
-// when the join stalls on the last participant allowed (naming the stream).
+// Fails with the first error of connect, make_role or the role's Run().
 Result<ActorSessionOutcome> RunActorSession(const ActorSessionOptions& options);
 
 }  // namespace remps

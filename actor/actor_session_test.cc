@@ -128,10 +128,21 @@ class FakeLearner {
       std::chrono::seconds bound,
       const std::atomic<bool>& stop = std::atomic<bool>(false)) {
     const auto deadline = std::chrono::steady_clock::now() + bound;
-    while (!stop && std::chrono::steady_clock::now() < deadline) {
+    for (int round = 0; !stop && std::chrono::steady_clock::now() < deadline;
+         ++round) {
       (void)assignments_->Publish({.run_id = "run",
                                    .actor_id = kUnassignedActorId,
                                    .sequence_number = next_sequence_++});
+      // Work now and then: what proves that parameters were published.
+      if (round % 10 == 0) {
+        (void)assignments_->Publish({.run_id = "run",
+                                     .actor_id = 3,
+                                     .iteration = 1,
+                                     .policy_version = 1,
+                                     .configuration_version = 1,
+                                     .sequence_number = next_sequence_++,
+                                     .episode_ids = {next_episode_++}});
+      }
       (void)reports_->WaitForData(20ms);
       while (auto delivery = reports_->Take()) {
         if (delivery->message && delivery->message->process_id == 3 &&
@@ -148,6 +159,7 @@ class FakeLearner {
   std::unique_ptr<Subscriber<ProcessReport>> reports_;
   std::unique_ptr<Subscriber<BatchMessage>> batches_;  // matched, never read
   uint64_t next_sequence_ = 0;
+  uint64_t next_episode_ = 0;
 };
 
 struct Session {
@@ -158,27 +170,27 @@ struct Session {
   std::vector<ParticipantId> participants;  // the session thread's
 
   ActorSessionOptions Options(int dark_joins, int max_joins) {
-    return {
-        .connect = [this, dark_joins]() -> Result<std::unique_ptr<Bus>> {
-          std::unique_ptr<Bus> bus = network.Connect();
-          if (connects++ < dark_joins)
-            bus = std::make_unique<BusWithDarkParameters>(std::move(bus));
-          participants.push_back(bus->id());
-          return bus;
-        },
-        .make_role = [this](Bus& bus) -> Result<std::unique_ptr<ActorRole>> {
-          REMPS_ASSIGN_OR_RETURN(auto core,
-                                 ActorCore::Create(config, "run", 3));
-          return ActorRole::Create(
-              bus, std::move(core),
-              {.run_id = "run",
-               .actor_id = 3,
-               .report_period = 20ms,
-               .join_health = JoinHealthOptions{.window = 200ms,
-                                                .keepalive_period = 200ms}});
-        },
-        .stop = [this] { return stop.load(); },
-        .max_joins = max_joins};
+    return {.connect = [this, dark_joins]() -> Result<std::unique_ptr<Bus>> {
+              std::unique_ptr<Bus> bus = network.Connect();
+              if (connects++ < dark_joins)
+                bus = std::make_unique<BusWithDarkParameters>(std::move(bus));
+              participants.push_back(bus->id());
+              return bus;
+            },
+            .make_role = [this](Bus& bus, bool watch_join)
+                -> Result<std::unique_ptr<ActorRole>> {
+              REMPS_ASSIGN_OR_RETURN(auto core,
+                                     ActorCore::Create(config, "run", 3));
+              ActorRoleOptions options{
+                  .run_id = "run", .actor_id = 3, .report_period = 20ms};
+              if (watch_join) {
+                options.join_health = JoinHealthOptions{
+                    .window = 200ms, .keepalive_period = 200ms};
+              }
+              return ActorRole::Create(bus, std::move(core), options);
+            },
+            .stop = [this] { return stop.load(); },
+            .max_joins = max_joins};
   }
 };
 
@@ -199,23 +211,26 @@ TEST(ActorSessionTest, AJoinWithADarkStreamIsMadeAgainOnANewParticipant) {
   EXPECT_NE(session.participants[0], session.participants[1]);
 }
 
-TEST(ActorSessionTest, AJoinThatKeepsStallingEndsNamingTheDarkStream) {
+TEST(ActorSessionTest, TheLastJoinAllowedStaysUnwatched) {
   Session session;
   FakeLearner learner(session.network);
   std::optional<Result<ActorSessionOutcome>> outcome;
+  std::atomic<bool> learner_stop{false};
+  std::thread keepalives(
+      [&] { (void)learner.WaitForAnActorWithParameters(30s, learner_stop); });
   std::thread actor(
       [&] { outcome = RunActorSession(session.Options(100, 3)); });
-  // Never healed: the learner's loop ends at its bound or with the session.
-  std::thread keepalives(
-      [&] { (void)learner.WaitForAnActorWithParameters(30s, session.stop); });
-  actor.join();
+  // Every participant loses the parameters: the third one, not watched,
+  // stays until it is stopped (the run's silence rules would end it).
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (session.connects < 3 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(5ms);  // a bounded poll of the count
   session.stop = true;
+  actor.join();
+  learner_stop = true;
   keepalives.join();
-  ASSERT_TRUE(outcome);
-  ASSERT_FALSE(outcome->has_value());
-  EXPECT_EQ(outcome->error().message(),
-            "the join stalled on 3 participants in a row: no parameters "
-            "arrived 0.2 s after the learner's first assignment");
+  ASSERT_TRUE(outcome && outcome->has_value());
+  EXPECT_EQ((*outcome)->joins, 3);
   EXPECT_EQ(session.connects, 3);
 }
 

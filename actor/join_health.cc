@@ -15,10 +15,23 @@ void JoinHealth::HeardParameters(const ParticipantId& learner) {
   parameters_ = true;
 }
 
-void JoinHealth::HeardAssignment(const ParticipantId& learner) {
+void JoinHealth::HeardAssignment(const ParticipantId& learner, bool work) {
   const std::lock_guard lock(mutex_);
   HeardLearner(learner);
   assignments_ = true;
+  if (work && !first_work_) first_work_ = clock_.Now();
+}
+
+void JoinHealth::SawUndecodable(uint64_t total) {
+  const std::lock_guard lock(mutex_);
+  if (total <= undecodable_) return;
+  undecodable_ = total;
+  const Clock::TimePoint now = clock_.Now();
+  if (!undecodable_last_ ||
+      now - *undecodable_last_ > options_.undecodable_gap) {
+    undecodable_since_ = now;
+  }
+  undecodable_last_ = now;
 }
 
 void JoinHealth::HeardConfiguration() {
@@ -82,10 +95,18 @@ std::optional<std::string> JoinHealth::StalledWriter(
 
 std::optional<std::string> JoinHealth::Stalled() const {
   const std::lock_guard lock(mutex_);
-  if (!first_heard_) return std::nullopt;
   const Clock::TimePoint now = clock_.Now();
+  if (!(parameters_ && assignments_ && configuration_) && undecodable_since_ &&
+      now - *undecodable_last_ <= options_.undecodable_gap &&
+      *undecodable_last_ - *undecodable_since_ > options_.window) {
+    return fmt::format(
+        "messages this participant has no key to decode have kept arriving "
+        "for {:.0f} s",
+        Seconds(*undecodable_last_ - *undecodable_since_));
+  }
+  if (!first_heard_) return std::nullopt;
   const auto heard_for = now - *first_heard_;
-  if (!parameters_ && heard_for > options_.window) {
+  if (!parameters_ && first_work_ && now - *first_work_ > options_.window) {
     return fmt::format(
         "no parameters arrived {:g} s after the learner's first assignment",
         Seconds(options_.window));

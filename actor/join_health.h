@@ -1,20 +1,26 @@
 // Whether an actor's participant joined its run completely. Fast DDS 2.9's
-// secured handshake now and then loses the key material of one endpoint when
+// secured handshake now and then loses the key material of an endpoint when
 // participants join at once (docs/security.md, "Known limitations"): that
-// endpoint's messages never arrive while every other endpoint's do. Seen from
-// the actor, one stream of the run stays dark although the learner is heard:
-//   - the learner's parameters never arrive while its assignments (or
-//     keepalives) do, or its assignments never arrive while its parameters do;
+// endpoint's messages never arrive while other endpoints' do. Seen from the
+// actor, a stream of the run stays dark:
+//   - work addressed to this actor arrives but the parameters it needs never
+//     do (the learner publishes them before any work), or the parameters
+//     arrive but no assignment or keepalive ever does;
 //   - an assignment waits for a configuration that never arrives;
 //   - the learner never matches one of the actor's writers (reports,
-//     batches), or never acknowledges what it wrote.
-// Stalled() names the dark stream once it has been dark for `window` after
-// the learner was first heard (assignments: `window` plus the learner's
-// keepalive period, the longest a healthy learner is silent on them; batch
-// acknowledgments: twice `window`, for a learner that is slow to read). Only
-// the start is checked: a stream that worked once is not checked again, and
-// nothing is checked before the learner is heard (it may not have started).
-// The cure is a new participant: a new handshake (actor_session.h).
+//     batches), or never acknowledges what it wrote;
+//   - secured messages that this participant cannot decode keep arriving
+//     (Bus::undecodable_messages rising without a pause of `undecodable_gap`)
+//     while a stream of the learner has not worked yet: the case where
+//     nothing of the learner gets through at all.
+// Stalled() names the dark stream once it has been dark for `window` (an
+// assignment after the parameters: `window` plus the learner's keepalive
+// period, the longest a healthy learner is silent on them; batch
+// acknowledgments: twice `window`, for a learner that is slow to read). A
+// learner that waits for its configurator publishes keepalives and nothing
+// else, which is no stall. Only the start is checked: a stream that worked
+// once is not checked again. The cure is a new participant: a new handshake
+// (actor_session.h).
 //
 // Transport-free: the role feeds it what it sees on the bus.
 // Thread safety: every method may be called from any thread.
@@ -34,6 +40,7 @@ namespace remps {
 struct JoinHealthOptions {
   std::chrono::milliseconds window{5000};
   std::chrono::milliseconds keepalive_period{5000};
+  std::chrono::milliseconds undecodable_gap{3000};
 };
 
 class JoinHealth {
@@ -43,9 +50,11 @@ class JoinHealth {
   JoinHealth(const JoinHealthOptions& options, const Clock& clock)
       : options_(options), clock_(clock) {}
 
-  // Something of the learner arrived, from participant `learner`.
+  // Something of the learner arrived, from participant `learner`: its
+  // parameters, or an assignment (`work`: addressed to this actor; else a
+  // keepalive or a word to another actor).
   void HeardParameters(const ParticipantId& learner);
-  void HeardAssignment(const ParticipantId& learner);
+  void HeardAssignment(const ParticipantId& learner, bool work);
   void HeardConfiguration();
   // Whether an assignment is held back because no configuration arrived.
   void WaitingForConfiguration(bool waiting);
@@ -53,6 +62,8 @@ class JoinHealth {
   // whether everything it wrote is acknowledged, whether it wrote anything.
   void SawWriter(Writer writer, bool reaches_learner, bool acknowledged,
                  bool wrote);
+  // The bus's count of messages it could not decode, so far.
+  void SawUndecodable(uint64_t total);
 
   // Whether `writer` is still watched: the learner was heard and the writer
   // has not yet shown that it works.
@@ -80,6 +91,11 @@ class JoinHealth {
   std::optional<ParticipantId> learner_;
   std::optional<Clock::TimePoint> first_heard_;
   bool parameters_ = false, assignments_ = false, configuration_ = false;
+  std::optional<Clock::TimePoint> first_work_;
+  uint64_t undecodable_ = 0;
+  // The current run of rises of the undecodable count (no pause longer than
+  // undecodable_gap): its first and last rise.
+  std::optional<Clock::TimePoint> undecodable_since_, undecodable_last_;
   std::optional<Clock::TimePoint> waiting_for_configuration_since_;
   WriterState reports_, batches_;
 };

@@ -15,7 +15,7 @@ class JoinHealthTest : public ::testing::Test {
   // Every stream of a healthy join, as the role reports them.
   void HearEverything() {
     health_.HeardParameters(kLearner);
-    health_.HeardAssignment(kLearner);
+    health_.HeardAssignment(kLearner, /*work=*/true);
     health_.HeardConfiguration();
     health_.SawWriter(Writer::kReports, true, true, true);
     health_.SawWriter(Writer::kBatches, true, true, true);
@@ -42,7 +42,7 @@ TEST_F(JoinHealthTest, AJoinWhoseStreamsAllWorkNeverStalls) {
 }
 
 TEST_F(JoinHealthTest, AssignmentsWithoutParametersStallAfterTheWindow) {
-  health_.HeardAssignment(kLearner);
+  health_.HeardAssignment(kLearner, /*work=*/true);
   health_.SawWriter(Writer::kReports, true, true, true);
   health_.SawWriter(Writer::kBatches, true, true, false);
   clock_.Advance(5s);
@@ -51,6 +51,55 @@ TEST_F(JoinHealthTest, AssignmentsWithoutParametersStallAfterTheWindow) {
   ASSERT_TRUE(health_.Stalled());
   EXPECT_EQ(*health_.Stalled(),
             "no parameters arrived 5 s after the learner's first assignment");
+}
+
+TEST_F(JoinHealthTest, KeepalivesWithoutParametersAreALearnerThatWaits) {
+  // A learner waiting for its configurator (or for `remps approve`) has
+  // published no parameters yet; only work proves that it has.
+  health_.HeardAssignment(kLearner, /*work=*/false);
+  health_.SawWriter(Writer::kReports, true, true, true);
+  health_.SawWriter(Writer::kBatches, true, true, false);
+  clock_.Advance(1h);
+  EXPECT_FALSE(health_.Stalled());
+}
+
+TEST_F(JoinHealthTest, UndecodableMessagesWithoutPauseAreAStall) {
+  // Nothing of the learner is heard: only the bus's count says why.
+  for (uint64_t total = 1; total <= 6; ++total) {  // for 5 s: the window
+    health_.SawUndecodable(total);
+    EXPECT_FALSE(health_.Stalled()) << total;
+    clock_.Advance(1s);
+  }
+  health_.SawUndecodable(7);  // 6 s after the first
+  ASSERT_TRUE(health_.Stalled());
+  EXPECT_EQ(*health_.Stalled(),
+            "messages this participant has no key to decode have kept "
+            "arriving for 6 s");
+  clock_.Advance(3001ms);  // they stopped: the keys came after all
+  EXPECT_FALSE(health_.Stalled());
+}
+
+TEST_F(JoinHealthTest, HandshakesThatPauseBetweenThemAreNoStall) {
+  // Bursts of a few messages while other participants' handshakes run.
+  uint64_t total = 0;
+  for (int burst = 0; burst < 6; ++burst) {
+    for (int k = 0; k < 3; ++k) {
+      health_.SawUndecodable(++total);
+      clock_.Advance(500ms);
+    }
+    EXPECT_FALSE(health_.Stalled()) << burst;
+    clock_.Advance(3500ms);
+  }
+  EXPECT_FALSE(health_.Stalled());
+}
+
+TEST_F(JoinHealthTest, UndecodableMessagesAfterEveryStreamWorkedAreNoStall) {
+  HearEverything();
+  for (uint64_t total = 1; total <= 20; ++total) {
+    health_.SawUndecodable(total);
+    clock_.Advance(1s);
+  }
+  EXPECT_FALSE(health_.Stalled());
 }
 
 TEST_F(JoinHealthTest, ParametersWithoutAssignmentsWaitForAKeepalivePeriod) {
@@ -63,13 +112,13 @@ TEST_F(JoinHealthTest, ParametersWithoutAssignmentsWaitForAKeepalivePeriod) {
   ASSERT_TRUE(health_.Stalled());
   EXPECT_NE(health_.Stalled()->find("no assignment or keepalive arrived 10 s"),
             std::string::npos);
-  health_.HeardAssignment(kLearner);
+  health_.HeardAssignment(kLearner, /*work=*/true);
   EXPECT_FALSE(health_.Stalled());
 }
 
 TEST_F(JoinHealthTest, AnAssignmentThatWaitsForAConfigurationStalls) {
   health_.HeardParameters(kLearner);
-  health_.HeardAssignment(kLearner);
+  health_.HeardAssignment(kLearner, /*work=*/true);
   health_.SawWriter(Writer::kReports, true, true, true);
   health_.SawWriter(Writer::kBatches, true, true, false);
   clock_.Advance(1min);
@@ -86,7 +135,7 @@ TEST_F(JoinHealthTest, AnAssignmentThatWaitsForAConfigurationStalls) {
 
 TEST_F(JoinHealthTest, AWriterTheLearnerNeverMatchesStalls) {
   health_.HeardParameters(kLearner);
-  health_.HeardAssignment(kLearner);
+  health_.HeardAssignment(kLearner, /*work=*/true);
   health_.SawWriter(Writer::kBatches, true, true, false);
   health_.SawWriter(Writer::kReports, false, true, true);
   clock_.Advance(5001ms);
@@ -98,7 +147,7 @@ TEST_F(JoinHealthTest, AWriterTheLearnerNeverMatchesStalls) {
 
 TEST_F(JoinHealthTest, UnacknowledgedReportsStallOnceTheyOutlastTheWindow) {
   health_.HeardParameters(kLearner);
-  health_.HeardAssignment(kLearner);
+  health_.HeardAssignment(kLearner, /*work=*/true);
   health_.SawWriter(Writer::kBatches, true, true, false);
   health_.SawWriter(Writer::kReports, true, false, true);
   clock_.Advance(5s);
@@ -113,7 +162,7 @@ TEST_F(JoinHealthTest, UnacknowledgedReportsStallOnceTheyOutlastTheWindow) {
 
 TEST_F(JoinHealthTest, BatchesGetTwiceTheWindowToBeAcknowledged) {
   health_.HeardParameters(kLearner);
-  health_.HeardAssignment(kLearner);
+  health_.HeardAssignment(kLearner, /*work=*/true);
   health_.SawWriter(Writer::kReports, true, true, true);
   // Matched and nothing written: acknowledged proves nothing yet.
   health_.SawWriter(Writer::kBatches, true, true, false);

@@ -130,6 +130,10 @@ class Bus {
   // received the other's credentials and refused them, so a participant may
   // never count a stranger that refused it instead.
   virtual uint64_t refused_participants() const { return 0; }
+  // Secured messages this process received and could not decode for want of
+  // the sender's key material, so far (a secured DDS bus; 0 elsewhere): a few
+  // during a handshake, and without end when one lost an endpoint's keys.
+  virtual uint64_t undecodable_messages() const { return 0; }
 
   template <typename M>
   using PublisherOf = Result<std::unique_ptr<Publisher<M>>>;

@@ -6,8 +6,10 @@ find_package(OpenSSL REQUIRED)  # the subject hash of actor certificates
 remps_library(NAME remps_transport_dds
   SRCS conversions.cc dds_participant.cc dds_bus.cc transition_blocks.cc
        shared_memory_files.cc addressee_filter.cc actor_identities.cc
+       key_material_watch.cc
   HDRS conversions.h dds_participant.h remps_bus.h dds_bus.h transition_blocks.h
        shared_memory_files.h addressee_filter.h actor_identities.h
+       key_material_watch.h
   DEPS remps::transport
   PRIVATE_DEPS remps::idl::dds fastrtps fastcdr OpenSSL::Crypto)
 

@@ -12,6 +12,7 @@
 #include "common/transport/dds/addressee_filter.h"
 #include "common/transport/dds/conversions.h"
 #include "common/transport/dds/dds_participant.h"
+#include "common/transport/dds/key_material_watch.h"
 #include "common/transport/dds/remps_bus.h"
 #include "common/transport/dds/transition_blocks.h"
 #include "remps_topicsPubSubTypes.h"
@@ -209,6 +210,9 @@ class DdsBus final : public Bus {
   ParticipantId id() const override { return participant_->id(); }
   uint64_t refused_participants() const override {
     return participant_->refused_participants();
+  }
+  uint64_t undecodable_messages() const override {
+    return UndecodableMessages();
   }
 
   PublisherOf<ParameterMessage> PublishParameters() override {

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "common/transport/dds/addressee_filter.h"
+#include "common/transport/dds/key_material_watch.h"
 #include "common/transport/dds/shared_memory_files.h"
 
 namespace remps {
@@ -213,7 +214,10 @@ Result<std::unique_ptr<DdsParticipant>> DdsParticipant::Create(
     return NotFoundError("dds profile file '" + profiles.string() +
                          "' has no participant profile '" + profile + "'");
   }
-  if (security) REMPS_RETURN_IF_ERROR(AddSecurityProperties(*security, qos));
+  if (security) {
+    REMPS_RETURN_IF_ERROR(AddSecurityProperties(*security, qos));
+    WatchKeyMaterial();
+  }
   if (!peers.empty()) REMPS_RETURN_IF_ERROR(SetInitialPeers(peers, qos));
   const int32_t profile_id = qos.wire_protocol().participant_id;
   std::unique_ptr<ParticipantIdClaim> claim =
