@@ -58,7 +58,8 @@ function(remps_binary)
   cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS" ${ARGN})
   add_executable(${ARG_NAME} ${ARG_SRCS} $<TARGET_OBJECTS:remps_cpu_level_guard>)
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS}
-                        "$<LINK_LIBRARY:WHOLE_ARCHIVE,remps_python_host>")
+                        "$<LINK_LIBRARY:WHOLE_ARCHIVE,remps_python_host>"
+                        "$<LINK_LIBRARY:WHOLE_ARCHIVE,remps_python_host_embedded>")
   target_compile_options(${ARG_NAME} PRIVATE ${REMPS_WARNINGS})
   set_target_properties(${ARG_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                                                ${PROJECT_BINARY_DIR}/bin)

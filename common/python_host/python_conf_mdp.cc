@@ -203,16 +203,22 @@ class PythonConfMdp final : public ConfMdp {
             "returned a tuple of " + std::to_string(parts.size()) +
             " items; expected (obs, reward, terminated, truncated, info)");
       }
+      // Old Gym's (obs, reward, done, info) would read its info as
+      // "truncated" and its done as "terminated", time limits included.
+      if (parts.size() == 4 && py::isinstance<py::dict>(parts[3])) {
+        throw py::value_error(
+            "returned (obs, reward, done, info), the old Gym step API; return "
+            "(obs, reward, terminated, truncated, info) as Gymnasium does "
+            "(terminated: the episode reached a terminal state; truncated: it "
+            "was cut short, by a time limit)");
+      }
       ReadObservation(parts[0], call, observation);
       const double reward = parts[1].cast<double>();
       if (!std::isfinite(reward)) {
         throw py::value_error("returned the reward " + std::to_string(reward));
       }
       const bool terminated = parts[2].cast<bool>();
-      const bool truncated =
-          parts.size() >= 4 && !py::isinstance<py::dict>(parts[3])
-              ? parts[3].cast<bool>()
-              : false;
+      const bool truncated = parts.size() >= 4 ? parts[3].cast<bool>() : false;
       const int limit = class_->spec.max_episode_steps;
       StepKind kind = StepKind::kRunning;
       if (terminated) {

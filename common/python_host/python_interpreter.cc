@@ -4,13 +4,7 @@
 
 #include <mutex>
 
-#include "common/python_bindings/rng_binding.h"
-
 namespace py = pybind11;
-
-// The module environments hosted here see as `remps_host` (the host points
-// each environment's np_random, an Rng view, at the episode's stream).
-PYBIND11_EMBEDDED_MODULE(remps_host, m) { remps::DefineRngClass(m); }
 
 namespace remps {
 namespace {
@@ -24,6 +18,7 @@ Status Start() {
 #ifdef REMPS_PYTHON_PACKAGE_DIR
       sys.attr("path").attr("append")(REMPS_PYTHON_PACKAGE_DIR);
 #endif
+      // The embedded module (embedded_module.cc) that defines the Rng view.
       py::module_::import("remps_host");
     }
     // Release the GIL this thread holds after start-up; callers take it.

@@ -9,9 +9,12 @@ set_target_properties(remps_python_module PROPERTIES
   OUTPUT_NAME _remps
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/remps)
 target_include_directories(remps_python_module PRIVATE ${PROJECT_SOURCE_DIR})
+# The host of Python environments, whole (it installs their maker): a Python
+# environment steps in the user's own interpreter.
 target_link_libraries(remps_python_module PRIVATE
   remps::registry remps::config remps::python::bindings remps::base
-  protobuf::libprotobuf)
+  remps::learner::runner protobuf::libprotobuf
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,remps_python_host>")
 target_compile_options(remps_python_module PRIVATE ${REMPS_WARNINGS})
 target_compile_definitions(remps_python_module PRIVATE
   REMPS_BIN_DIR="${PROJECT_BINARY_DIR}/bin")

@@ -9,11 +9,15 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <filesystem>
+#include <random>
+
 #include "common/config/experiment_config.h"
 #include "common/environment_registry/environment_registry.h"
 #include "common/python_bindings/rng_binding.h"
 #include "common/registry/registry.h"
 #include "deploy/python/vector_env.h"
+#include "learner/runner/checkpoint_io.h"
 
 namespace py = pybind11;
 
@@ -104,8 +108,15 @@ class PyEnv {
 
   const EnvSpec& spec() const { return env_->spec(); }
 
-  py::array_t<double> Reset(uint64_t seed) {
-    rng_.emplace(seed);
+  // A seed starts the episode stream anew; without one the stream goes on
+  // (and the first one is seeded from the operating system's entropy).
+  py::array_t<double> Reset(std::optional<uint64_t> seed) {
+    if (seed) {
+      rng_.emplace(*seed);
+    } else if (!rng_) {
+      rng_.emplace((uint64_t{std::random_device{}()} << 32) ^
+                   std::random_device{}());
+    }
     py::array_t<double> obs(spec().observation_space.dim());
     env_->Reset(*rng_, {obs.mutable_data(), static_cast<size_t>(obs.size())});
     return obs;
@@ -138,6 +149,64 @@ class PyEnv {
   std::optional<Rng> rng_;
 };
 
+// A run's policy with the parameters of its last checkpoint, and the last
+// configuration applied: what the run learnt, to act with.
+class PyPolicy {
+ public:
+  PyPolicy(const std::string& run_dir, uint64_t seed) : rng_(seed) {
+    const std::filesystem::path path =
+        std::filesystem::path(run_dir) / "checkpoint.pb";
+    if (!std::filesystem::exists(path)) {
+      throw py::value_error("run directory '" + run_dir +
+                            "' holds no checkpoint.pb (is it a run of remps "
+                            "run, with one iteration done?)");
+    }
+    const state::Checkpoint checkpoint = OrRaise(ReadCheckpoint(path));
+    config_ = checkpoint.config();
+    env_ = OrRaise(MakeEnvironment(config_.environment()));
+    policy_ =
+        OrRaise(MakePolicy(config_.policy(), env_->spec(), config_.seed()));
+    const std::vector<double> theta(checkpoint.theta().begin(),
+                                    checkpoint.theta().end());
+    OrRaise(policy_->SetParams(theta));
+    omega_.assign(checkpoint.omega().begin(), checkpoint.omega().end());
+    iterations_ = checkpoint.completed_iterations();
+  }
+
+  // A draw from π(·|obs): an int for a discrete action space, else an array.
+  py::object Act(const py::object& observation) {
+    const auto obs =
+        py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
+            observation);
+    const EnvSpec& spec = env_->spec();
+    const size_t dim = spec.observation_space.dim();
+    if (!obs || static_cast<size_t>(obs.size()) != dim) {
+      throw py::value_error("observation: expected " + std::to_string(dim) +
+                            " numbers" +
+                            (obs ? ", got " + std::to_string(obs.size()) : ""));
+    }
+    std::vector<double> action(spec.action_space.dim());
+    (void)policy_->Sample({obs.data(), dim}, rng_, action);
+    if (spec.action_space.kind() == Space::Kind::kDiscrete)
+      return py::int_(static_cast<long>(action[0]));
+    return Array(action);
+  }
+
+  const EnvSpec& spec() const { return env_->spec(); }
+  const Policy& policy() const { return *policy_; }
+  const std::vector<double>& omega() const { return omega_; }
+  uint64_t iterations() const { return iterations_; }
+  std::string environment_json() const { return ToJson(config_.environment()); }
+
+ private:
+  config::ExperimentConfig config_;
+  std::unique_ptr<ConfMdp> env_;  // for its spec
+  std::unique_ptr<Policy> policy_;
+  std::vector<double> omega_;
+  uint64_t iterations_ = 0;
+  Rng rng_;
+};
+
 class PyVectorEnv {
  public:
   PyVectorEnv(const std::string& env_json, int num_envs, uint64_t seed,
@@ -151,11 +220,11 @@ class PyVectorEnv {
     std::fill_n(final_observations_.mutable_data(), n * dim, 0.0);
   }
 
-  py::array_t<double> Reset() {
+  py::array_t<double> Reset(std::optional<uint64_t> seed) {
     py::array_t<double> obs(
         {static_cast<py::ssize_t>(envs_->num_envs()),
          static_cast<py::ssize_t>(envs_->spec().observation_space.dim())});
-    envs_->Reset({obs.mutable_data(), static_cast<size_t>(obs.size())});
+    envs_->Reset({obs.mutable_data(), static_cast<size_t>(obs.size())}, seed);
     return obs;
   }
 
@@ -223,7 +292,7 @@ PYBIND11_MODULE(_remps, m) {
 
   py::class_<PyEnv>(m, "Env")
       .def(py::init<const std::string&>(), py::arg("environment_json"))
-      .def("reset", &PyEnv::Reset, py::arg("seed"))
+      .def("reset", &PyEnv::Reset, py::arg("seed") = py::none())
       .def("step", &PyEnv::Step, py::arg("action"))
       .def("configure", &PyEnv::Configure, py::arg("omega"))
       .def_property_readonly("name",
@@ -245,11 +314,32 @@ PYBIND11_MODULE(_remps, m) {
       .def_property_readonly(
           "omega", [](PyEnv& e) { return Array(e.env().configuration()); });
 
+  py::class_<PyPolicy>(m, "Policy")
+      .def(py::init<const std::string&, uint64_t>(), py::arg("run_dir"),
+           py::arg("seed") = 1)
+      .def("act", &PyPolicy::Act, py::arg("observation"))
+      .def_property_readonly(
+          "theta", [](const PyPolicy& p) { return Array(p.policy().params()); })
+      .def_property_readonly("omega",
+                             [](const PyPolicy& p) { return Array(p.omega()); })
+      .def_property_readonly("iterations", &PyPolicy::iterations)
+      .def_property_readonly("environment_json", &PyPolicy::environment_json)
+      .def_property_readonly("observation_space",
+                             [](const PyPolicy& p) {
+                               return SpaceDict(p.spec().observation_space);
+                             })
+      .def_property_readonly(
+          "action_space",
+          [](const PyPolicy& p) { return SpaceDict(p.spec().action_space); })
+      .def_property_readonly("configuration_space", [](const PyPolicy& p) {
+        return ConfigurationSpaceDict(p.spec().configuration_space);
+      });
+
   py::class_<PyVectorEnv>(m, "VectorEnv")
       .def(py::init<const std::string&, int, uint64_t, int>(),
            py::arg("environment_json"), py::arg("num_envs"),
            py::arg("seed") = 1, py::arg("threads") = 1)
-      .def("reset", &PyVectorEnv::Reset)
+      .def("reset", &PyVectorEnv::Reset, py::arg("seed") = py::none())
       .def("step", &PyVectorEnv::Step, py::arg("actions"))
       .def("configure", &PyVectorEnv::Configure, py::arg("omega"))
       .def_property_readonly(

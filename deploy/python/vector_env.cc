@@ -39,10 +39,16 @@ void VectorEnv::StartEpisode(size_t k, std::span<double> observation) {
   envs_[k]->Reset(rngs_[k], observation);
 }
 
-void VectorEnv::Reset(std::span<double> observations) {
+void VectorEnv::Reset(std::span<double> observations,
+                      std::optional<uint64_t> seed) {
   const size_t dim = spec().observation_space.dim();
+  if (seed) seed_ = *seed;
   for (size_t k = 0; k < envs_.size(); ++k) {
-    episodes_[k] = 0;
+    if (seed || !started_) {
+      episodes_[k] = 0;
+    } else {
+      ++episodes_[k];
+    }
     StartEpisode(k, observations.subspan(k * dim, dim));
   }
   started_ = true;

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -39,8 +40,11 @@ class VectorEnv {
   int num_envs() const { return static_cast<int>(envs_.size()); }
   const EnvSpec& spec() const { return envs_[0]->spec(); }
 
-  // Starts every copy's first episode.
-  void Reset(std::span<double> observations);
+  // With `seed`, starts every copy's first episode under that seed (copy k's
+  // episode e from DeriveSeed(seed, {k, e})); without, every copy starts its
+  // next episode of the stream it is on (the first ones on the first call).
+  void Reset(std::span<double> observations,
+             std::optional<uint64_t> seed = std::nullopt);
   // Validates every action first (nothing is stepped if one is invalid,
   // naming its row), then steps all copies; `actions` is num_envs × action
   // dim. Fails before Reset() or if an environment fails.

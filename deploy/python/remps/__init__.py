@@ -6,8 +6,17 @@
     run.metrics["return_mean"]            # a numpy array, one value per iteration
 
     envs = remps.VectorEnv({"cartpole": {}}, num_envs=10_000)
-    obs = envs.reset()
-    obs, reward, terminated, truncated = envs.step(np.zeros(10_000))
+    obs, info = envs.reset(seed=1)
+    obs, reward, terminated, truncated, info = envs.step(np.zeros(10_000))
+
+    policy = remps.load_policy(run.run_dir)     # what the run learnt
+    env = policy.make_env()                      # its environment, at its ω
+    obs, info = env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step(policy.act(obs))
+
+``Env`` and ``VectorEnv`` follow Gymnasium's API (gymnasium.Env,
+gymnasium.vector.VectorEnv with same-step autoreset); ``RecordEpisodeStatistics``
+is its wrapper of that name, ``check_env`` its checker.
 
 An environment written in Python is a class (see remps.spaces and
 docs/environments.md, "In Python"); ``remps.python_environment(path, "Class")``
@@ -18,17 +27,21 @@ The C++ core (remps._remps) is imported on first use, so that an environment
 module imported inside remps-actor may use remps.spaces alone.
 """
 
-from remps.spaces import Box, ConfigurationSpace, Discrete  # noqa: F401
+from remps.spaces import (Box, ConfigurationSpace, Discrete,  # noqa: F401
+                          MultiDiscrete)
 
 __all__ = [
-    "Box", "ConfigurationSpace", "Discrete", "Env", "Rng", "Run", "RunError",
-    "VectorEnv", "config_text", "environment_names", "load_config",
-    "python_environment", "run",
+    "Box", "ConfigurationSpace", "Discrete", "Env", "MultiDiscrete",
+    "RecordEpisodeStatistics", "Rng", "Run", "RunError", "RunPolicy",
+    "VectorEnv", "check_env", "config_text", "environment_names",
+    "load_config", "load_policy", "python_environment", "run",
 ]
 
 _LAZY = {
     "Env": "remps.envs", "VectorEnv": "remps.envs", "Rng": "remps.envs",
-    "environment_names": "remps.envs",
+    "environment_names": "remps.envs", "check_env": "remps.envs",
+    "RecordEpisodeStatistics": "remps.envs", "load_policy": "remps.envs",
+    "RunPolicy": "remps.envs",
     "load_config": "remps.runs", "config_text": "remps.runs",
     "python_environment": "remps.runs", "run": "remps.runs",
     "Run": "remps.runs", "RunError": "remps.runs",

@@ -98,3 +98,11 @@ class Wide(Walk):
     def step(self, action):
         obs, reward, terminated, truncated, info = super().step(action)
         return self.observation(), reward, terminated, truncated, info
+
+
+class OldGymStep(Walk):
+    """Old Gym's step: (obs, reward, done, info)."""
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = super().step(action)
+        return obs, reward, terminated or truncated, info

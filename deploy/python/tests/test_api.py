@@ -77,16 +77,16 @@ class EnvTest(unittest.TestCase):
     def test_an_episode_is_a_function_of_its_seed(self):
         env = remps.Env({"cartpole": {}, "initial_omega": [5.0]})
         self.assertEqual(env.omega.tolist(), [5.0])
-        self.assertEqual(env.action_space, {"kind": "discrete", "n": 2})
-        first = [env.reset(4)] + [env.step(1)[0] for _ in range(5)]
-        second = [env.reset(4)] + [env.step(1)[0] for _ in range(5)]
+        self.assertEqual(env.action_space, remps.Discrete(2))
+        first = [env.reset(seed=4)[0]] + [env.step(1)[0] for _ in range(5)]
+        second = [env.reset(seed=4)[0]] + [env.step(1)[0] for _ in range(5)]
         np.testing.assert_array_equal(np.array(first), np.array(second))
 
     def test_bad_actions_and_configurations_are_refused(self):
         env = remps.Env("queue")
         with self.assertRaisesRegex(ValueError, "before reset|no running"):
             env.step(1)
-        env.reset(1)
+        env.reset(seed=1)
         with self.assertRaisesRegex(ValueError, "action"):
             env.step(2)
         with self.assertRaisesRegex(ValueError, "service_rate"):
@@ -96,11 +96,11 @@ class EnvTest(unittest.TestCase):
 class VectorEnvTest(unittest.TestCase):
     def test_it_steps_every_copy_and_starts_ended_episodes_again(self):
         envs = remps.VectorEnv({"cartpole": {}}, num_envs=64, seed=3)
-        obs = envs.reset()
+        obs, _ = envs.reset()
         self.assertEqual(obs.shape, (64, 4))
         ended = np.zeros(64, dtype=bool)
         for _ in range(250):
-            obs, reward, terminated, truncated = envs.step(np.zeros(64))
+            obs, reward, terminated, truncated, _ = envs.step(np.zeros(64))
             self.assertEqual(reward.shape, (64,))
             self.assertEqual(terminated.dtype, np.bool_)
             done = terminated | truncated
@@ -126,7 +126,7 @@ class VectorEnvTest(unittest.TestCase):
 
     def test_copy_k_plays_the_episodes_of_its_own_seed(self):
         many = remps.VectorEnv("queue", num_envs=5, seed=11)
-        self.assertEqual(many.reset().shape, (5, 1))
+        self.assertEqual(many.reset()[0].shape, (5, 1))
         actions = np.ones(5)
         rows = [many.step(actions)[0][3] for _ in range(10)]
         again = remps.VectorEnv("queue", num_envs=5, seed=11)
@@ -137,18 +137,18 @@ class VectorEnvTest(unittest.TestCase):
 
     def test_a_bad_batch_of_actions_is_refused_before_any_step(self):
         envs = remps.VectorEnv("cartpole", num_envs=4)
-        before = envs.reset()
+        before, _ = envs.reset(seed=5)
         with self.assertRaisesRegex(ValueError, "row 2"):
             envs.step(np.array([0, 1, 3, 0]))
         with self.assertRaisesRegex(ValueError, "expected 4"):
             envs.step(np.zeros(3))
         with self.assertRaisesRegex(ValueError, "num_envs"):
             remps.VectorEnv("cartpole", num_envs=0)
-        after, _, _, _ = envs.step(np.zeros(4))
+        after, _, _, _, _ = envs.step(np.zeros(4))
         # The refused batches stepped nothing: the first step equals that of
         # copies that saw no refused batch.
         fresh = remps.VectorEnv("cartpole", num_envs=4)
-        np.testing.assert_array_equal(fresh.reset(), before)
+        np.testing.assert_array_equal(fresh.reset(seed=5)[0], before)
         np.testing.assert_array_equal(fresh.step(np.zeros(4))[0], after)
 
     def test_rng_draws_remps_stream(self):
