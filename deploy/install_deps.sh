@@ -21,6 +21,7 @@ packages=(
   libfmt-dev                                # formatting (spdlog uses it too)
   libboost-dev                              # ziggurat normal sampler (Boost.Random, header-only)
   pybind11-dev python3-dev python3-numpy    # the Python API and environments written in Python
+  python3-venv python3-pip python3-setuptools python3-wheel # pip installs the build's package into a venv
   libgtest-dev libgmock-dev libbenchmark-dev # tests and benchmarks
   gnuplot-nox                               # figures of the results docs
   fastdds-tools                             # fast-discovery-server, for several machines

@@ -31,6 +31,12 @@ foreach(source ${package_sources})
        SYMBOLIC)
 endforeach()
 
+# pip's view of the same directory (a venv or another Python 3.11 installs it
+# from the build tree, offline).
+configure_file(pyproject.toml.in ${PROJECT_BINARY_DIR}/python/pyproject.toml
+               @ONLY)
+configure_file(setup.py.in ${PROJECT_BINARY_DIR}/python/setup.py COPYONLY)
+
 install(FILES ${package_sources}
         DESTINATION lib/python3/dist-packages/remps)
 install(TARGETS remps_python_module
