@@ -45,27 +45,39 @@ environment { chain {} initial_omega: 0.8 }
 policy { chain { initial_theta: 0.2 } }
 algorithm { remps { epsilon: 0.01 projection: PROJECTION_STATIONARY } }
 transitions_per_iteration: 10000
-iterations: 6
+iterations: 4
 seed: 4
 CONFIG
 remps security init "$work/security" --actors 2 > /dev/null
-timeout 120 remps run "$work/config.txt" --actors 0 --out "$work/reference" > "$work/reference.log" 2>&1 ||
+timeout 120 remps run "$work/config.txt" --actors 0 --set iterations=6 --out "$work/reference" \
+  > "$work/reference.log" 2>&1 ||
   { cat "$work/reference.log" >&2; fail "the in-process run failed"; }
 
 # Three actors with identities for two: refused up front, naming the missing one.
 status=0
-timeout 120 sbatch --wait --quiet --overcommit --ntasks=4 --output="$work/short.out" \
+timeout 120 sbatch --wait --quiet --ntasks=4 --output="$work/short.out" \
   "$here/slurm/remps.sbatch" "$work/config.txt" "$work/short" --security "$work/security" \
   --domain "$domain" || status=$?
 [ "$status" -eq 2 ] || { cat "$work/short.out" >&2; fail "a job short of identities ended with status $status, not 2"; }
 grep -q "no identity 'actor-2'" "$work/short.out" || { cat "$work/short.out" >&2; fail "the refusal did not name actor-2"; }
 [ ! -e "$work/short/metrics.csv" ] || fail "the refused job started a run"
 
-# sbatch --wait returns the job's exit status; timeout bounds it.
+# A mistyped override: refused before any task, naming the field.
 status=0
-timeout 240 sbatch --wait --quiet --overcommit --ntasks=3 --output="$work/job.out" \
-  "$here/slurm/remps.sbatch" "$work/config.txt" "$work/run" --security "$work/security" \
+timeout 120 sbatch --wait --quiet --ntasks=3 --output="$work/typo.out" \
+  "$here/slurm/remps.sbatch" "$work/config.txt" "$work/typo" --set iteratons=6 \
   --domain "$domain" || status=$?
+[ "$status" -eq 2 ] || { cat "$work/typo.out" >&2; fail "a job with a mistyped --set ended with status $status, not 2"; }
+grep -q "did you mean 'iterations'" "$work/typo.out" || { cat "$work/typo.out" >&2; fail "the refusal did not name the field"; }
+[ ! -e "$work/typo/metrics.csv" ] || fail "the refused job started a run"
+
+# The documented command, as written (three tasks on this node, no
+# --overcommit), with an override; sbatch --wait returns the job's exit
+# status; timeout bounds it.
+status=0
+timeout 240 sbatch --wait --quiet --ntasks=3 --output="$work/job.out" \
+  "$here/slurm/remps.sbatch" "$work/config.txt" "$work/run" --security "$work/security" \
+  --domain "$domain" --set iterations=6 || status=$?
 if [ "$status" -ne 0 ]; then
   cat "$work/job.out" "$work"/run/logs/*.log >&2 || true
   fail "the job failed with status $status"

@@ -1,13 +1,13 @@
 # The `remps` command: one library of its subcommands (tested here) and the
 # executable that dispatches to them.
 remps_library(NAME remps_deploy_cli
-  SRCS demo.cc run_command.cc launcher.cc aggregate.cc plot.cc monitor_view.cc
+  SRCS config_command.cc demo.cc run_command.cc launcher.cc aggregate.cc plot.cc monitor_view.cc
        throughput_verdict.cc csv_table.cc finished_run_view.cc
        security_command.cc environments_command.cc torcs_sweep_command.cc
        setup_sweep_options.cc
        monitor_command.cc model_commands.cc
        sweep_command.cc racing_sweep_command.cc scr_server_command.cc
-  HDRS demo.h run_command.h launcher.h aggregate.h plot.h monitor_view.h
+  HDRS config_command.h demo.h run_command.h launcher.h aggregate.h plot.h monitor_view.h
        throughput_verdict.h csv_table.h finished_run_view.h
        security_command.h human_number.h environments_command.h
        torcs_sweep_command.h setup_sweep_options.h

@@ -11,6 +11,7 @@
 
 #include "common/cli/command_line.h"
 #include "deploy/cli/aggregate.h"
+#include "deploy/cli/config_command.h"
 #include "deploy/cli/demo.h"
 #include "deploy/cli/environments_command.h"
 #include "deploy/cli/model_commands.h"
@@ -41,6 +42,10 @@ constexpr Command kCommands[] = {
      "run an experiment: in-process (--actors 0) or as a learner, a "
      "configurator and N actor processes",
      RunCommandMain},
+    {"config",
+     "the config as a run would use it: overrides applied, checked (for "
+     "launchers that start the roles themselves)",
+     ConfigCommand},
     {"monitor",
      "a live view of a running system: actors, learner, "
      "configurator",

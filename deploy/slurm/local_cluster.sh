@@ -62,7 +62,12 @@ start() {
     fail "munged did not start (see $dir/log/munged.log)"
   local host cpus
   host=$(hostname)
-  cpus=$(nproc)
+  # Eight task slots per core: remps's roles wait on each other and on the
+  # network far more than they compute, and the documented
+  # `sbatch --ntasks=K+1 remps.sbatch ...` must start on a 2-core node
+  # (with CPUs=2 a job of 3 tasks pends forever, "PartitionConfig").
+  # config_overrides makes slurmd take this count instead of the hardware's.
+  cpus=$((8 * $(nproc)))
   cat > "$dir/slurm.conf" <<CONF
 ClusterName=remps-local
 SlurmctldHost=$host(127.0.0.1)
@@ -84,6 +89,7 @@ SlurmctldLogFile=$dir/log/slurmctld.log
 SlurmdLogFile=$dir/log/slurmd.log
 ReturnToService=2
 MpiDefault=none
+SlurmdParameters=config_overrides
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=remps Nodes=$host Default=YES MaxTime=INFINITE State=UP OverSubscribe=FORCE:4
 CONF

@@ -7,6 +7,11 @@
 #
 #   sbatch --ntasks=K+1 [--nodes=...] remps.sbatch CONFIG RUN_DIR [--security DIR]
 #          [--domain D] [--discovery-port P] [--workers-per-actor W]
+#          [--set field.path=value]...
+#
+# --set overrides a field of CONFIG as `remps run --set` does; the config the
+# roles get (RUN_DIR/launch_config.txt) is made and checked by `remps config`
+# before any task starts, so a bad config or override fails the job at once.
 #
 # Each actor task runs W rollout workers (threads; default 1): give a node one task
 # with W = its cores (--ntasks-per-node=1) rather than one task per core, since Fast
@@ -23,13 +28,15 @@
 set -euo pipefail
 fail() { echo "remps.sbatch: $*" >&2; exit 2; }
 
-[ $# -ge 2 ] || fail "usage: sbatch --ntasks=K+1 remps.sbatch CONFIG RUN_DIR [--security DIR] [--domain D] [--discovery-port P] [--workers-per-actor W]"
+[ $# -ge 2 ] || fail "usage: sbatch --ntasks=K+1 remps.sbatch CONFIG RUN_DIR [--security DIR] [--domain D] [--discovery-port P] [--workers-per-actor W] [--set field.path=value]..."
 [ -n "${SLURM_JOB_ID:-}" ] || fail "run me with sbatch (no SLURM_JOB_ID)"
 config=$(realpath "$1") run_dir=$(realpath -m "$2")
 shift 2
 security="" domain=$((20 + SLURM_JOB_ID % 200)) discovery_port=11811 workers=1
+overrides=()
 while [ $# -gt 0 ]; do
   case "$1" in
+    --set) [ $# -ge 2 ] || fail "--set needs field.path=value"; overrides+=(--set "$2"); shift 2 ;;
     --security) [ $# -ge 2 ] || fail "--security needs a directory"; security=$(realpath "$2"); shift 2 ;;
     --domain) [ $# -ge 2 ] || fail "--domain needs a number"; domain=$2; shift 2 ;;
     --discovery-port) [ $# -ge 2 ] || fail "--discovery-port needs a number"; discovery_port=$2; shift 2 ;;
@@ -56,6 +63,7 @@ if [ -n "$security" ]; then
 fi
 command -v remps-learner > /dev/null || fail "remps-learner is not on PATH (install the .deb, or add the build's bin/ to PATH)"
 bin=$(dirname "$(command -v remps-learner)")
+[ -x "$bin/remps" ] || fail "no remps beside $bin/remps-learner"
 profiles=${REMPS_DATA_DIR:-$bin/../share/remps}/dds/profiles.xml
 [ -f "$profiles" ] || fail "no DDS profiles at $profiles"
 
@@ -67,6 +75,9 @@ address=$(scontrol show node "$head" | sed -n 's/.*NodeAddr=\([^ ]*\).*/\1/p')
 [ -n "$address" ] || fail "Slurm knows no address of node $head"
 mkdir -p "$run_dir/logs"
 [ ! -e "$run_dir/metrics.csv" ] || fail "run directory '$run_dir' already holds a run"
+"$bin/remps" config "$config" "${overrides[@]}" --out "$run_dir/launch_config.txt" ||
+  fail "the config was refused (above); no task started"
+config=$run_dir/launch_config.txt
 
 run_id=slurm-$SLURM_JOB_ID
 common="--config $config --run-id $run_id --domain $domain --profiles $profiles --profile remps_udp"
