@@ -24,14 +24,7 @@ void JoinHealth::HeardAssignment(const ParticipantId& learner, bool work) {
 
 void JoinHealth::SawUndecodable(uint64_t total) {
   const std::lock_guard lock(mutex_);
-  if (total <= undecodable_) return;
-  undecodable_ = total;
-  const Clock::TimePoint now = clock_.Now();
-  if (!undecodable_last_ ||
-      now - *undecodable_last_ > options_.undecodable_gap) {
-    undecodable_since_ = now;
-  }
-  undecodable_last_ = now;
+  undecodable_.Saw(total, clock_.Now());
 }
 
 void JoinHealth::HeardConfiguration() {
@@ -96,13 +89,13 @@ std::optional<std::string> JoinHealth::StalledWriter(
 std::optional<std::string> JoinHealth::Stalled() const {
   const std::lock_guard lock(mutex_);
   const Clock::TimePoint now = clock_.Now();
-  if (!(parameters_ && assignments_ && configuration_) && undecodable_since_ &&
-      now - *undecodable_last_ <= options_.undecodable_gap &&
-      *undecodable_last_ - *undecodable_since_ > options_.window) {
+  const auto undecodable = undecodable_.Lasting(now);
+  if (!(parameters_ && assignments_ && configuration_) && undecodable &&
+      *undecodable > options_.window) {
     return fmt::format(
         "messages this participant has no key to decode have kept arriving "
         "for {:.0f} s",
-        Seconds(*undecodable_last_ - *undecodable_since_));
+        Seconds(*undecodable));
   }
   if (!first_heard_) return std::nullopt;
   const auto heard_for = now - *first_heard_;

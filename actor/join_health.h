@@ -34,6 +34,7 @@
 
 #include "common/base/clock.h"
 #include "common/transport/messages.h"
+#include "common/transport/undecodable_streak.h"
 
 namespace remps {
 
@@ -92,10 +93,7 @@ class JoinHealth {
   std::optional<Clock::TimePoint> first_heard_;
   bool parameters_ = false, assignments_ = false, configuration_ = false;
   std::optional<Clock::TimePoint> first_work_;
-  uint64_t undecodable_ = 0;
-  // The current run of rises of the undecodable count (no pause longer than
-  // undecodable_gap): its first and last rise.
-  std::optional<Clock::TimePoint> undecodable_since_, undecodable_last_;
+  UndecodableStreak undecodable_{options_.undecodable_gap};
   std::optional<Clock::TimePoint> waiting_for_configuration_since_;
   WriterState reports_, batches_;
 };

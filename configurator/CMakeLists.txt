@@ -7,6 +7,7 @@ remps_library(NAME remps_configurator
 
 remps_test(NAME configurator_test
   SRCS configuration_policy_test.cc approval_box_test.cc
+       configurator_role_test.cc
   DEPS remps::configurator)
 
 remps_binary(NAME remps-configurator

@@ -1,11 +1,11 @@
 #include "configurator/approval_box.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <fstream>
+
+#include "common/base/status_matchers.h"
 
 namespace remps {
 namespace {

@@ -53,8 +53,8 @@ ConfigurationMessage Decide(const ConfigurationPolicy& policy,
   }
   applied.reason = why.str();
   applied.outcome = applied.reason.empty()
-                       ? ConfigurationMessage::Outcome::kApplied
-                       : ConfigurationMessage::Outcome::kClipped;
+                        ? ConfigurationMessage::Outcome::kApplied
+                        : ConfigurationMessage::Outcome::kClipped;
   if (applied.reason.empty()) applied.reason = "applied as proposed";
   return applied;
 }

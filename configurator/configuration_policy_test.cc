@@ -1,10 +1,10 @@
 #include "configurator/configuration_policy.h"
 
-#include "common/base/status_matchers.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "common/base/status_matchers.h"
 
 namespace remps {
 namespace {

@@ -7,7 +7,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
+#include <string_view>
 
 #include "common/base/logging.h"
 #include "common/base/process.h"
@@ -56,40 +59,71 @@ int RunConfigurator(int argc, char** argv) {
   auto policy = MakeConfigurationPolicy(config->configurator(),
                                         (*env)->spec().configuration_space);
   if (!policy) return Fail(policy.error().message(), kExitUsage);
-  auto history = ConfigurationHistory::Open(
-      std::filesystem::path(flags.run_dir) / "configurations.csv");
-  if (!history) return Fail(history.error().message(), kExitFailure);
-  auto bus = ConnectDdsBus({.domain_id = flags.bus.domain,
-                            .profiles = flags.bus.profiles,
-                            .participant_profile = flags.bus.profile,
-                            .security_dir = flags.bus.security,
-                            .identity = "configurator",
-                            .peers = flags.bus.peers,
-                            .discovery_server = flags.bus.discovery_server});
-  if (!bus) return Fail(bus.error().message(), kExitFailure);
+  const DdsBusOptions bus_options{
+      .domain_id = flags.bus.domain,
+      .profiles = flags.bus.profiles,
+      .participant_profile = flags.bus.profile,
+      .security_dir = flags.bus.security,
+      .identity = "configurator",
+      .peers = flags.bus.peers,
+      .discovery_server = flags.bus.discovery_server};
   // Any role's run directory is enough for `remps monitor RUN_DIR`, also on a
   // machine the learner does not share its directory with.
-  if (const Status written = WriteBusFile(
-          flags.run_dir, BusAddressOf(flags.bus, flags.run_id));
+  if (const Status written =
+          WriteBusFile(flags.run_dir, BusAddressOf(flags.bus, flags.run_id));
       !written) {
     return Fail(written.error().message(), kExitFailure);
   }
   const auto omega = (*env)->configuration();
-  auto role = ConfiguratorRole::Create(
-      **bus, std::move(*policy), std::move(*history),
-      ApprovalBox(flags.run_dir),
-      {.run_id = flags.run_id,
-       .initial_omega = {omega.begin(), omega.end()},
-       .manual_approval = config->configurator().manual_approval(),
-       .learner_silence_limit = std::chrono::milliseconds(
-           static_cast<int64_t>(flags.learner_timeout_s * 1000))});
-  if (!role) return Fail(role.error().message(), kExitFailure);
-  const Status ran = (*role)->Run([] { return ShutdownRequested(); });
-  if (!ran) {
-    spdlog::error("{}", ran.error().message());
-    return kExitFailure;
+  // A secured join is watched (the handshake can lose key material,
+  // docs/security.md) and made again on a new participant when it stalls, up
+  // to kMaxJoins participants; the last one is not watched. The history file
+  // carries every decision from one participant to the next, as across a
+  // restart. REMPS_JOIN_HEAL=0 turns this off (the control of
+  // deploy/bench/secured_starts.sh).
+  constexpr int kMaxJoins = 5;
+  const char* heal_setting = std::getenv("REMPS_JOIN_HEAL");
+  const bool heal =
+      !flags.bus.security.empty() &&
+      !(heal_setting != nullptr && std::string_view(heal_setting) == "0");
+  std::unique_ptr<Bus> bus;
+  std::unique_ptr<ConfiguratorRole> role;
+  for (int joins = 1;; ++joins) {
+    auto history = ConfigurationHistory::Open(
+        std::filesystem::path(flags.run_dir) / "configurations.csv");
+    if (!history) return Fail(history.error().message(), kExitFailure);
+    auto connected = ConnectDdsBus(bus_options);
+    if (!connected) return Fail(connected.error().message(), kExitFailure);
+    bus = std::move(*connected);
+    auto made = ConfiguratorRole::Create(
+        *bus, *policy, std::move(*history), ApprovalBox(flags.run_dir),
+        {.run_id = flags.run_id,
+         .initial_omega = {omega.begin(), omega.end()},
+         .manual_approval = config->configurator().manual_approval(),
+         .learner_silence_limit = std::chrono::milliseconds(
+             static_cast<int64_t>(flags.learner_timeout_s * 1000)),
+         .join_window = heal && joins < kMaxJoins
+                            ? std::optional<std::chrono::milliseconds>(
+                                  std::chrono::seconds(5))
+                            : std::nullopt});
+    if (!made) return Fail(made.error().message(), kExitFailure);
+    role = std::move(*made);
+    const Status ran = role->Run([] { return ShutdownRequested(); });
+    if (!ran) {
+      spdlog::error("{}", ran.error().message());
+      return kExitFailure;
+    }
+    const std::optional<std::string> stalled = role->StalledJoin();
+    if (!stalled || ShutdownRequested()) break;
+    spdlog::warn(
+        "the join stalled ({}); leaving and joining again on a new "
+        "participant ({} of {}{})",
+        *stalled, joins + 1, kMaxJoins,
+        joins + 1 == kMaxJoins ? ", the last, not watched" : "");
+    role.reset();  // before the bus, whose endpoints it holds
+    bus.reset();
   }
-  const auto reason = (*role)->StopReason();
+  const auto reason = role->StopReason();
   if (reason && reason->rfind("the run ended", 0) != 0) {
     spdlog::error("stopping: {}", *reason);
     return kExitFailure;

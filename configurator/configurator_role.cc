@@ -11,7 +11,7 @@ Result<std::unique_ptr<ConfiguratorRole>> ConfiguratorRole::Create(
     ApprovalBox approvals, const ConfiguratorRoleOptions& options,
     const Clock& clock) {
   auto role = std::unique_ptr<ConfiguratorRole>(
-      new ConfiguratorRole(std::move(policy), std::move(history),
+      new ConfiguratorRole(bus, std::move(policy), std::move(history),
                            std::move(approvals), options, clock));
   REMPS_ASSIGN_OR_RETURN(role->proposals_, bus.SubscribeProposals());
   REMPS_ASSIGN_OR_RETURN(role->decisions_, bus.PublishConfigurations());
@@ -23,12 +23,13 @@ Result<std::unique_ptr<ConfiguratorRole>> ConfiguratorRole::Create(
   return role;
 }
 
-ConfiguratorRole::ConfiguratorRole(ConfigurationPolicy policy,
+ConfiguratorRole::ConfiguratorRole(Bus& bus, ConfigurationPolicy policy,
                                    ConfigurationHistory history,
                                    ApprovalBox approvals,
                                    const ConfiguratorRoleOptions& options,
                                    const Clock& clock)
-    : policy_(std::move(policy)),
+    : bus_(bus),
+      policy_(std::move(policy)),
       history_(std::move(history)),
       approvals_(std::move(approvals)),
       options_(options),
@@ -49,12 +50,14 @@ Status ConfiguratorRole::RestorePreviousLife() {
 
 Status ConfiguratorRole::Step() {
   watch_->Poll();
+  if (options_.join_window) WatchJoin();
   PublishReportIfDue();
   if (awaiting_approval_) return CheckVerdict();
   while (auto delivery = proposals_->Take()) {
     if (!delivery->message || delivery->message->run_id != options_.run_id)
       continue;
     watch_->Heard();
+    learner_ = delivery->sender;
     REMPS_RETURN_IF_ERROR(DecideOn(*delivery->message));
     if (awaiting_approval_) break;  // later proposals wait for the verdict
   }
@@ -62,7 +65,7 @@ Status ConfiguratorRole::Step() {
 }
 
 Status ConfiguratorRole::Run(const std::function<bool()>& stop) {
-  while (!stop() && !StopReason()) {
+  while (!stop() && !StopReason() && !StalledJoin()) {
     REMPS_RETURN_IF_ERROR(Step());
     // Whatever arrived is taken at the next Step whether or not this wait saw
     // it arrive: a proposal delivered while this process was starting (a
@@ -71,6 +74,33 @@ Status ConfiguratorRole::Run(const std::function<bool()>& stop) {
     proposals_->WaitForData(awaiting_approval_ ? 200ms : 100ms);
   }
   return OkStatus();
+}
+
+void ConfiguratorRole::WatchJoin() {
+  undecodable_.Saw(bus_.undecodable_messages(), clock_.Now());
+  if (learner_ && first_decision_ && !decisions_work_) {
+    decisions_work_ = decisions_->Reaches(*learner_) &&
+                      decisions_->WaitForAcknowledgments(0ms).has_value();
+  }
+}
+
+std::optional<std::string> ConfiguratorRole::StalledJoin() const {
+  if (!options_.join_window) return std::nullopt;
+  const Clock::TimePoint now = clock_.Now();
+  const auto undecodable = undecodable_.Lasting(now);
+  if (!watch_->heard() && undecodable && *undecodable > *options_.join_window) {
+    return "messages this participant has no key to decode have kept "
+           "arriving for " +
+           std::to_string(static_cast<int>(Seconds(*undecodable))) + " s";
+  }
+  if (first_decision_ && !decisions_work_ &&
+      now - *first_decision_ > *options_.join_window) {
+    return "the learner has neither matched nor acknowledged this "
+           "configurator's first decision " +
+           std::to_string(static_cast<int>(Seconds(*options_.join_window))) +
+           " s after it was published";
+  }
+  return std::nullopt;
 }
 
 Status ConfiguratorRole::DecideOn(const ConfigurationMessage& proposal) {
@@ -110,6 +140,7 @@ Status ConfiguratorRole::Conclude(ConfigurationMessage decision) {
   REMPS_RETURN_IF_ERROR(history_.Append(decision));
   REMPS_RETURN_IF_ERROR(PublishWithRetry(
       *decisions_, decision, "a configuration decision", [] { return false; }));
+  if (!first_decision_) first_decision_ = clock_.Now();
   switch (decision.outcome) {
     case ConfigurationMessage::Outcome::kApplied:
       ++applied_;

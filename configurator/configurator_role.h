@@ -23,6 +23,7 @@
 #include "common/base/clock.h"
 #include "common/transport/bus.h"
 #include "common/transport/run_watch.h"
+#include "common/transport/undecodable_streak.h"
 #include "configurator/approval_box.h"
 #include "configurator/configuration_history.h"
 #include "configurator/configuration_policy.h"
@@ -38,6 +39,13 @@ struct ConfiguratorRoleOptions {
   std::chrono::milliseconds report_period{500};
   // Run() ends when no learner of the run was heard of for this long.
   std::chrono::milliseconds learner_silence_limit = kDefaultLearnerSilenceLimit;
+  // Watch how the participant joined (a secured bus: its handshake can lose
+  // an endpoint's key material, docs/security.md): the join stalled when
+  // messages it cannot decode keep arriving for `join_window` before the
+  // learner was heard, or when the learner has neither matched nor
+  // acknowledged the first decision `join_window` after it was published.
+  // Nothing: not watched.
+  std::optional<std::chrono::milliseconds> join_window;
 };
 
 class ConfiguratorRole {
@@ -60,6 +68,9 @@ class ConfiguratorRole {
   // Why the configurator should stop on its own: its run ended, or its
   // learner is silent (run_watch.h); nothing while the run goes on.
   std::optional<std::string> StopReason() const { return watch_->StopReason(); }
+  // With `join_window`: why the join stalled, which ends Run() (the cure is a
+  // new participant); nothing while it works or is not watched.
+  std::optional<std::string> StalledJoin() const;
 
   const std::vector<double>& current() const { return current_; }
   // The decision waiting for an operator's verdict, if any.
@@ -68,9 +79,11 @@ class ConfiguratorRole {
   }
 
  private:
-  ConfiguratorRole(ConfigurationPolicy policy, ConfigurationHistory history,
-                   ApprovalBox approvals,
+  ConfiguratorRole(Bus& bus, ConfigurationPolicy policy,
+                   ConfigurationHistory history, ApprovalBox approvals,
                    const ConfiguratorRoleOptions& options, const Clock& clock);
+  // Shows the join watch what the bus and the decision writer do.
+  void WatchJoin();
 
   Status RestorePreviousLife();
   Status DecideOn(const ConfigurationMessage& proposal);
@@ -80,6 +93,7 @@ class ConfiguratorRole {
   void PublishReportIfDue();
   void PublishReport();
 
+  Bus& bus_;
   ConfigurationPolicy policy_;
   ConfigurationHistory history_;
   ApprovalBox approvals_;
@@ -93,8 +107,14 @@ class ConfiguratorRole {
   std::optional<uint64_t> last_version_;
   std::optional<ConfigurationMessage> awaiting_approval_;
   std::string last_decision_ = "no proposal yet";
-  uint64_t applied_ = 0, clipped_ = 0, rejected_ = 0;  // decided by this process
+  uint64_t applied_ = 0, clipped_ = 0,
+           rejected_ = 0;  // decided by this process
   std::optional<Clock::TimePoint> last_report_;
+  // The join watch (with options_.join_window).
+  UndecodableStreak undecodable_{std::chrono::seconds(3)};
+  std::optional<ParticipantId> learner_;  // the proposals' sender
+  std::optional<Clock::TimePoint> first_decision_;
+  bool decisions_work_ = false;
 };
 
 }  // namespace remps

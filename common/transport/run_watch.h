@@ -48,6 +48,9 @@ class RunWatch {
     ended_ = std::move(how);
   }
 
+  // Whether the learner was heard at all.
+  bool heard() const { return learner_seen_; }
+
   // Why the role should stop (the run ended, or the learner is silent), or
   // nothing: the message is the role's last log line.
   std::optional<std::string> StopReason() const;
