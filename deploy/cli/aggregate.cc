@@ -28,6 +28,9 @@ Result<Series> ReadSeries(const std::filesystem::path& dir,
   }
   // actors.csv has a row per actor and iteration.
   const bool summed = SummedOverActors(spec.name);
+  if (spec.actor && !table.Column("actor_id")) {
+    return NotFoundError("'" + path.string() + "' has no column 'actor_id'");
+  }
   std::map<uint64_t, std::pair<double, size_t>> sums;
   for (size_t r = 0; r < table.rows.size(); ++r) {
     const auto malformed = [&] {
@@ -39,6 +42,9 @@ Result<Series> ReadSeries(const std::filesystem::path& dir,
     const auto value = table.Number(r, spec.name);
     if (!iteration || !value) return malformed();
     if (!*value) continue;
+    if (spec.actor &&
+        ParseUnsigned(table.rows[r][*table.Column("actor_id")]) != *spec.actor)
+      continue;
     auto& [sum, n] = sums[*iteration];
     sum += **value;
     ++n;
@@ -84,14 +90,24 @@ bool SummedOverActors(const std::string& name) {
 
 Result<ColumnSpec> ParseColumnSpec(const std::string& text) {
   const size_t colon = text.find(':');
-  if (colon == std::string::npos) return ColumnSpec{.name = text};
-  ColumnSpec spec{.file = text.substr(0, colon),
-                  .name = text.substr(colon + 1)};
+  ColumnSpec spec{.name = text};
+  if (colon != std::string::npos) {
+    spec = {.file = text.substr(0, colon), .name = text.substr(colon + 1)};
+  }
   if (spec.file != "metrics.csv" && spec.file != "status.csv" &&
       spec.file != "actors.csv") {
     return InvalidArgumentError("'" + text +
                                 "': columns are of metrics.csv, status.csv or "
                                 "actors.csv (FILE:COLUMN)");
+  }
+  if (const size_t at = spec.name.find('@'); at != std::string::npos) {
+    const auto actor = ParseUnsigned(spec.name.substr(at + 1));
+    if (spec.file != "actors.csv" || !actor || *actor > UINT32_MAX) {
+      return InvalidArgumentError(
+          "'" + text + "': @K names actor K of actors.csv (actors.csv:NAME@K)");
+    }
+    spec.actor = static_cast<uint32_t>(*actor);
+    spec.name.resize(at);
   }
   if (spec.name.empty())
     return InvalidArgumentError("'" + text + "' names no column");

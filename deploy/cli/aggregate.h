@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,9 +36,12 @@ enum class XAxis { kIteration, kSamples, kWall };
 // "status.csv:name" the learner's per-iteration status, "actors.csv:name" the
 // actors' — summed over the actors for transitions, episodes and
 // transitions_per_second, their mean for the others.
+// FILE:NAME, or actors.csv:NAME@K for actor K's rows alone (per-actor
+// figures) instead of all actors' summed or averaged.
 struct ColumnSpec {
   std::string file = "metrics.csv";
   std::string name;
+  std::optional<uint32_t> actor;
 };
 Result<ColumnSpec> ParseColumnSpec(const std::string& text);
 

@@ -3,11 +3,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
+#include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <utility>
 
+#include "common/base/number_list.h"
 #include "common/cli/command_line.h"
 #include "deploy/cli/aggregate.h"
 #include "deploy/cli/csv_table.h"
@@ -24,12 +30,17 @@ Result<std::vector<std::string>> Header(const std::filesystem::path& run) {
   return std::move(table.names);
 }
 
-std::vector<std::string> DefaultColumns(
-    const std::vector<std::string>& header) {
+// Return, length, every ω, and for a distributed run the learner's ingest
+// rate (status.csv): the run's throughput.
+std::vector<std::string> DefaultColumns(const std::vector<std::string>& header,
+                                        const std::filesystem::path& run) {
   std::vector<std::string> columns = {"return_mean", "length_mean"};
   for (const std::string& name : header) {
     if (name.rfind("omega_", 0) == 0) columns.push_back(name);
   }
+  const auto status = ReadCsvTable(run / "status.csv");
+  if (status && status->Column("ingest_per_second"))
+    columns.push_back("status.csv:ingest_per_second");
   return columns;
 }
 
@@ -85,8 +96,88 @@ std::string Quoted(const std::string& text) {
   return quoted + "\"";
 }
 
+// One line of a figure: a group's mean over its runs (or, per actor, one
+// actor's), drawn from its data file.
+struct Line {
+  std::string name;
+  std::string column;     // what AggregateColumn reads
+  std::string data_file;  // in the output directory
+  size_t runs;
+  const PlotGroup* group;
+};
+
+// The actor ids of a run's actors.csv, in order.
+std::vector<uint32_t> ActorIds(const std::filesystem::path& run) {
+  std::set<uint32_t> ids;
+  const auto table = ReadCsvTable(run / "actors.csv");
+  if (!table || !table->Column("actor_id")) return {};
+  for (const auto& row : table->rows) {
+    if (*table->Column("actor_id") >= row.size()) continue;
+    const auto id = ParseUnsigned(row[*table->Column("actor_id")]);
+    if (id && *id <= UINT32_MAX) ids.insert(static_cast<uint32_t>(*id));
+  }
+  return {ids.begin(), ids.end()};
+}
+
+std::vector<Line> LinesOf(const PlotRequest& r, const std::string& column,
+                          const std::vector<uint32_t>& actors) {
+  std::vector<Line> lines;
+  const bool per_actor = r.per_actor && column.rfind("actors.csv:", 0) == 0 &&
+                         column.find('@') == std::string::npos;
+  for (const PlotGroup& group : r.groups) {
+    const std::string stem = Slug(column) + "_" + Slug(group.name);
+    if (!per_actor) {
+      lines.push_back(
+          {group.name, column, stem + ".csv", group.runs.size(), &group});
+      continue;
+    }
+    for (uint32_t actor : actors) {
+      const std::string k = std::to_string(actor);
+      lines.push_back(
+          {(r.groups.size() > 1 ? group.name + " " : "") + "actor " + k,
+           column + "@" + k, stem + "_actor" + k + ".csv", group.runs.size(),
+           &group});
+    }
+  }
+  return lines;
+}
+
+// panel.png and panel.svg: the first six figures on one page, two a row —
+// the run (or the comparison) at a glance.
+std::string PanelScript(
+    const PlotRequest& r,
+    const std::vector<std::pair<std::string, std::string>>& panels) {
+  const size_t shown = std::min<size_t>(panels.size(), 6);
+  const size_t rows = (shown + 1) / 2;
+  if (shown == 0) return "";
+  std::string title = r.title;
+  if (title.empty()) {
+    for (const PlotGroup& group : r.groups)
+      title += (title.empty() ? "" : " vs ") + group.name;
+  }
+  std::ostringstream gp;
+  for (const char* kind : {"png", "svg"}) {
+    const std::string size =
+        "size 1400," + std::to_string(std::max<size_t>(rows, 1) * 420);
+    gp << (std::string(kind) == "png" ? "set terminal pngcairo " + size
+                                      : "set terminal svg " + size)
+       << " noenhanced\nset output " << Quoted(std::string("panel.") + kind)
+       << "\nset multiplot layout " << rows << ",2 title " << Quoted(title)
+       << "\n";
+    for (size_t k = 0; k < shown; ++k) {
+      gp << "set ylabel " << Quoted(panels[k].first) << "\nset title "
+         << Quoted(panels[k].first) << "\nplot " << panels[k].second << "\n";
+    }
+    gp << "unset multiplot\nunset output\n";
+  }
+  return gp.str();
+}
+
 std::string Script(const PlotRequest& r,
-                   const std::vector<std::string>& columns) {
+                   const std::vector<std::string>& columns,
+                   const std::map<std::string, std::vector<Line>>& lines_of) {
+  const OmegaNames omega_names = ReadOmegaNames(r.groups[0].runs[0]);
+  std::vector<std::pair<std::string, std::string>> panels;  // label, plot
   std::ostringstream gp;
   gp << "set datafile separator \",\"\nset style fill transparent solid 0.25 "
         "noborder\nset xlabel "
@@ -95,10 +186,10 @@ std::string Script(const PlotRequest& r,
   for (const std::string& column : columns) {
     std::ostringstream plot;
     bool bands = false;
-    for (size_t g = 0; g < r.groups.size(); ++g) {
-      const size_t runs = r.groups[g].runs.size();
-      const std::string data =
-          Quoted(Slug(column) + "_" + Slug(r.groups[g].name) + ".csv");
+    const std::vector<Line>& lines = lines_of.at(column);
+    for (size_t g = 0; g < lines.size(); ++g) {
+      const size_t runs = lines[g].runs;
+      const std::string data = Quoted(lines[g].data_file);
       const std::string colour = Quoted(kColours[g % std::size(kColours)]);
       plot << (g ? ", \\\n     " : "");
       // A band only where there is a spread to show: several runs.
@@ -109,13 +200,14 @@ std::string Script(const PlotRequest& r,
       }
       plot << data << " using 2:3 skip 1 with lines lw 2 lc rgb " << colour
            << " title "
-           << Quoted(r.groups[g].name +
+           << Quoted(lines[g].name +
                      (runs == 1 ? " (1 run)"
                                 : " (mean of " + std::to_string(runs) +
                                       " runs, 95% band)"));
     }
-    gp << "set ylabel " << Quoted(ColumnLabel(column)) << "\nset title "
-       << Quoted((r.title.empty() ? "" : r.title + ": ") + ColumnLabel(column) +
+    const std::string label = ColumnLabel(column, omega_names);
+    gp << "set ylabel " << Quoted(label) << "\nset title "
+       << Quoted((r.title.empty() ? "" : r.title + ": ") + label +
                  (bands ? " (mean over runs, 95% band)" : ""))
        << "\n";
     for (const char* kind : {"png", "svg"}) {
@@ -125,7 +217,9 @@ std::string Script(const PlotRequest& r,
          << "set output " << Quoted(Slug(column) + "." + kind) << "\nplot "
          << plot.str() << "\nunset output\n";
     }
+    panels.emplace_back(label, plot.str());
   }
+  gp << PanelScript(r, panels);
   return gp.str();
 }
 
@@ -154,7 +248,21 @@ Status RunGnuplot(const std::filesystem::path& dir) {
 
 }  // namespace
 
-std::string ColumnLabel(const std::string& column) {
+OmegaNames ReadOmegaNames(const std::filesystem::path& run) {
+  OmegaNames names;
+  const auto table = ReadCsvTable(run / "configuration.csv");
+  if (!table) return names;
+  const auto column = table->Column("column");
+  const auto name = table->Column("name");
+  if (!column || !name) return names;
+  for (const auto& row : table->rows) {
+    if (row.size() > std::max(*column, *name)) names[row[*column]] = row[*name];
+  }
+  return names;
+}
+
+std::string ColumnLabel(const std::string& column,
+                        const OmegaNames& omega_names) {
   const size_t colon = column.find(':');
   const std::string file =
       colon == std::string::npos ? "metrics.csv" : column.substr(0, colon);
@@ -164,8 +272,12 @@ std::string ColumnLabel(const std::string& column) {
   for (const Label& l : kLabels) {
     if (name == l.column) label = l.text;
   }
-  if (name.rfind("omega_", 0) == 0)
-    label = "configuration omega_" + name.substr(6);
+  if (name.rfind("omega_", 0) == 0) {
+    const auto named = omega_names.find(name);
+    label = named != omega_names.end() && named->second != name
+                ? "configuration: " + named->second + " (" + name + ")"
+                : "configuration omega_" + name.substr(6);
+  }
   if (name.rfind("theta_", 0) == 0)
     label = "policy parameter theta_" + name.substr(6);
   if (file == "actors.csv")
@@ -201,6 +313,8 @@ std::vector<PlotGroup> GroupRuns(const std::vector<std::string>& args) {
     } else if (flag == "--out" || flag == "--columns" || flag == "--title" ||
                flag == "--x") {
       if (!inline_value) ++i;
+    } else if (flag == "--per-actor") {
+      continue;
     } else {
       if (groups.empty())
         groups.push_back(
@@ -242,6 +356,9 @@ Result<PlotRequest> ParsePlotRequest(const std::vector<std::string>& args) {
   app.add_option("--x", x, "the x-axis: iteration, samples or wall")
       ->check(CLI::IsMember({"iteration", "samples", "wall"}));
   app.add_option("--title", request.title, "the figures' title");
+  app.add_flag("--per-actor", request.per_actor,
+               "draw actors.csv columns with a line per actor instead of "
+               "summed or averaged over the actors");
   REMPS_ASSIGN_OR_RETURN(const bool go_on, ParseArgs(app, args));
   if (!go_on) {
     request.help_shown = true;
@@ -270,18 +387,30 @@ Status Plot(const PlotRequest& request) {
   REMPS_ASSIGN_OR_RETURN(const std::vector<std::string> header,
                          Header(request.groups[0].runs[0]));
   const std::vector<std::string> columns =
-      request.columns.empty() ? DefaultColumns(header) : request.columns;
+      request.columns.empty()
+          ? DefaultColumns(header, request.groups[0].runs[0])
+          : request.columns;
   std::error_code error;
   std::filesystem::create_directories(request.out, error);
   if (error) {
     return IoError("cannot create '" + request.out.string() + "'");
   }
+  const std::vector<uint32_t> actors = request.per_actor
+                                           ? ActorIds(request.groups[0].runs[0])
+                                           : std::vector<uint32_t>{};
+  if (request.per_actor && actors.empty()) {
+    return NotFoundError("--per-actor: '" +
+                         (request.groups[0].runs[0] / "actors.csv").string() +
+                         "' names no actor (a distributed run writes it)");
+  }
+  std::map<std::string, std::vector<Line>> lines_of;
   for (const std::string& column : columns) {
-    for (const PlotGroup& group : request.groups) {
-      REMPS_ASSIGN_OR_RETURN(const std::vector<AggregateRow> rows,
-                             AggregateColumn(group.runs, column, request.x));
-      std::ofstream out(request.out /
-                        (Slug(column) + "_" + Slug(group.name) + ".csv"));
+    lines_of[column] = LinesOf(request, column, actors);
+    for (const Line& line : lines_of[column]) {
+      REMPS_ASSIGN_OR_RETURN(
+          const std::vector<AggregateRow> rows,
+          AggregateColumn(line.group->runs, line.column, request.x));
+      std::ofstream out(request.out / line.data_file);
       out << "iteration,x,mean,ci_low,ci_high,runs\n";
       for (const AggregateRow& row : rows) {
         out << row.iteration << "," << row.x << "," << row.mean << ","
@@ -290,7 +419,7 @@ Status Plot(const PlotRequest& request) {
       if (!out) return IoError("cannot write the data of '" + column + "'");
     }
   }
-  std::ofstream(request.out / "plot.gp") << Script(request, columns);
+  std::ofstream(request.out / "plot.gp") << Script(request, columns, lines_of);
   return RunGnuplot(request.out);
 }
 

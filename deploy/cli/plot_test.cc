@@ -126,6 +126,62 @@ TEST_F(PlotTest, SamplesOnTheXAxisRuntimeColumnsAndTheRunsOwnDirectory) {
               HasError(ErrorCode::kInvalidArgument));
 }
 
+// ω by the environment's names, one page of every figure, and per-actor
+// lines.
+TEST_F(PlotTest, NamedOmegaAPanelAndALinePerActor) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gnuplot is not installed";
+  const auto run = root_ / "named";
+  std::filesystem::create_directories(run);
+  std::ofstream(run / "metrics.csv")
+      << "iteration,return_mean,length_mean,omega_0\n0,5,10,1\n1,7,11,2\n";
+  std::ofstream(run / "configuration.csv")
+      << "column,name,low,high,default\nomega_0,friction,0.1,5,2\n";
+  std::ofstream(run / "status.csv")
+      << "iteration,ingest_per_second\n0,1000\n1,3000\n";
+  std::ofstream(run / "actors.csv")
+      << "iteration,actor_id,transitions_per_second\n"
+         "0,0,10\n0,1,30\n1,0,20\n1,1,40\n";
+  auto request = ParsePlotRequest({run.string()});
+  ASSERT_TRUE(request.has_value()) << request.error().message();
+  ASSERT_TRUE(Plot(*request));
+  const auto figures = run / "figures";
+  std::string script = Read(figures / "plot.gp");
+  EXPECT_NE(script.find("set ylabel \"configuration: friction (omega_0)\""),
+            std::string::npos)
+      << script;
+  // A distributed run's defaults include its throughput; four figures, one
+  // page of two rows.
+  EXPECT_EQ(Read(figures / "status_csv_ingest_per_second.png").substr(1, 3),
+            "PNG");
+  EXPECT_NE(script.find("set multiplot layout 2,2"), std::string::npos);
+  EXPECT_EQ(Read(figures / "panel.png").substr(1, 3), "PNG");
+  EXPECT_NE(Read(figures / "panel.svg").find("<svg"), std::string::npos);
+
+  request = ParsePlotRequest({"--per-actor", "--columns",
+                              "actors.csv:transitions_per_second", "--out",
+                              (root_ / "per-actor").string(), run.string()});
+  ASSERT_TRUE(request.has_value()) << request.error().message();
+  ASSERT_TRUE(Plot(*request));
+  const auto per_actor = root_ / "per-actor";
+  EXPECT_NE(
+      Read(per_actor / "actors_csv_transitions_per_second_named_actor0.csv")
+          .find("\n1,1,20,"),
+      std::string::npos);
+  EXPECT_NE(
+      Read(per_actor / "actors_csv_transitions_per_second_named_actor1.csv")
+          .find("\n1,1,40,"),
+      std::string::npos);
+  script = Read(per_actor / "plot.gp");
+  EXPECT_NE(script.find("\"actor 1 (1 run)\""), std::string::npos) << script;
+
+  EXPECT_THAT(ParsePlotRequest({"--columns", "return_mean@1", run.string()}),
+              HasError(ErrorCode::kInvalidArgument, "actors.csv:NAME@K"));
+  request = ParsePlotRequest({"--per-actor", root_.string() + "/remps-s0"});
+  ASSERT_TRUE(request.has_value());
+  EXPECT_THAT(Plot(*request), HasError(ErrorCode::kNotFound, "names no actor"));
+}
+
 // Flags may follow the runs of a group.
 TEST_F(PlotTest, FlagsAfterAGroupsRunsAreFlags) {
   const auto request =

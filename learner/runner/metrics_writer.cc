@@ -1,7 +1,11 @@
 #include "learner/runner/metrics_writer.h"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <cmath>
 #include <cstdio>
+
+#include "common/base/file_io.h"
 
 namespace remps {
 namespace {
@@ -77,6 +81,17 @@ Status MetricsWriter::Write(const MetricsRow& row) {
   out_ << line << "\n" << std::flush;
   if (!out_) return IoError("writing metrics failed (disk full?)");
   return OkStatus();
+}
+
+Status WriteConfigurationColumns(const std::filesystem::path& dir,
+                                 const ConfigurationSpace& space) {
+  // Shortest round-trip numbers: 0.8, not 0.80000000000000004.
+  std::string text = "column,name,low,high,default\n";
+  for (int k = 0; k < space.dim(); ++k) {
+    text += fmt::format("omega_{},{},{},{},{}\n", k, space.names[k],
+                        space.low[k], space.high[k], space.default_value[k]);
+  }
+  return WriteFileAtomically(dir / kConfigurationColumnsFile, text);
 }
 
 }  // namespace remps

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "common/base/status.h"
+#include "common/cmdp/space.h"
 
 namespace remps {
 
@@ -58,6 +59,14 @@ class MetricsWriter {
   std::ofstream out_;
   int theta_dim_, omega_dim_;
 };
+
+// metrics.csv's companion, configuration.csv in the same directory: what each
+// omega_k column is — the environment's name for that coordinate of ω
+// (force_magnitude, a Python class's friction), its bounds and its default —
+// so that plots and readers label ω by name. Written atomically, whole.
+inline constexpr char kConfigurationColumnsFile[] = "configuration.csv";
+Status WriteConfigurationColumns(const std::filesystem::path& dir,
+                                 const ConfigurationSpace& space);
 
 }  // namespace remps
 

@@ -61,7 +61,24 @@ std::string Number(double value, const char* format) {
   return buffer;
 }
 
-std::string ProgressLine(const MetricsRow& row, uint64_t total) {
+// ω by name where the environment names its coordinates ("[friction=0.1]"),
+// as a plain vector where it does not (omega_0, ...).
+std::string Omega(const std::vector<double>& omega,
+                  const std::vector<std::string>& names) {
+  const bool named = names.size() == omega.size() && !omega.empty() &&
+                     names[0].rfind("omega_", 0) != 0;
+  if (!named || omega.size() > 4) return Vector(omega);
+  std::string out = "[";
+  char buffer[32];
+  for (size_t i = 0; i < omega.size(); ++i) {
+    std::snprintf(buffer, sizeof buffer, "%.4g", omega[i]);
+    out += (i ? ", " : "") + names[i] + "=" + buffer;
+  }
+  return out + "]";
+}
+
+std::string ProgressLine(const MetricsRow& row, uint64_t total,
+                         const std::vector<std::string>& omega_names) {
   char line[512];
   std::snprintf(
       line, sizeof line,
@@ -74,7 +91,8 @@ std::string ProgressLine(const MetricsRow& row, uint64_t total) {
       Number(row.reward_mean, "%.4f").c_str(),
       row.j_exact ? Number(*row.j_exact, "%.6f").c_str() : "-",
       Number(row.eta, "%.3g").c_str(), Number(row.kl, "%.2g").c_str(),
-      Vector(row.theta).c_str(), Vector(row.omega).c_str(), row.wall_s);
+      Vector(row.theta).c_str(), Omega(row.omega, omega_names).c_str(),
+      row.wall_s);
   return line;
 }
 
@@ -280,6 +298,8 @@ Status ExperimentRun::RunIterations() {
                                              static_cast<int>(theta_.size()),
                                              static_cast<int>(omega_.size()),
                                              resumed_.has_value()));
+  REMPS_RETURN_IF_ERROR(WriteConfigurationColumns(
+      options_.run_dir, env_->spec().configuration_space));
   const uint64_t budget =
       TransitionBudget(config_, env_->spec().max_episode_steps);
   batch_.emplace(env_->spec().observation_space.dim(),
@@ -357,8 +377,8 @@ void ExperimentRun::CheckModelBias(uint64_t k) {
   }
   const auto score = SummariseOmegaScore(*model, data);
   if (!score) return;  // samples the model cannot score give no verdict
-  if (const auto warning = OmegaBiasWarning(
-          *score, env_->spec().configuration_space.names)) {
+  if (const auto warning =
+          OmegaBiasWarning(*score, env_->spec().configuration_space.names)) {
     spdlog::warn("{}: on this iteration's samples {}", Where(k), *warning);
   }
 }
@@ -407,7 +427,10 @@ Status ExperimentRun::RecordIteration(const MetricsRow& row,
     REMPS_RETURN_IF_ERROR(transport_log_->Write(times, *stats.transport));
   }
   sampler_->ReportIteration(times, stats);
-  if (options_.progress) options_.progress(ProgressLine(row, iterations_));
+  if (options_.progress) {
+    options_.progress(
+        ProgressLine(row, iterations_, env_->spec().configuration_space.names));
+  }
   auto* summary_row = summary_.add_iterations();
   summary_row->set_iteration(row.iteration);
   summary_row->set_samples(row.samples);

@@ -80,6 +80,12 @@ TEST_F(RunnerTest, WritesConfigMetricsAndSummary) {
   EXPECT_EQ(progress[0].rfind("iteration    0 (1/4)", 0), 0u) << progress[0];
   EXPECT_EQ(progress[3].rfind("iteration    3 (4/4)", 0), 0u) << progress[3];
   EXPECT_EQ(progress[4].rfind("done: 4 iterations in ", 0), 0u) << progress[4];
+  // ω by the environment's name, on the console and beside metrics.csv.
+  EXPECT_NE(progress[0].find("omega [slip_probability=0.8]"),
+            std::string::npos)
+      << progress[0];
+  EXPECT_EQ(Read(dir_ / "configuration.csv"),
+            "column,name,low,high,default\nomega_0,slip_probability,0,1,0.8\n");
   EXPECT_TRUE(std::filesystem::exists(dir_ / "config.txt"));
   // summary.txt for people, summary.pb.txt for programs.
   const std::string summary = Read(dir_ / "summary.txt");
@@ -461,7 +467,6 @@ TEST_F(RunnerTest, APolicyThatDoesNotFitIsRefusedBeforeItIsMade) {
   EXPECT_THAT(RunExperiment(unlimited, {.run_dir = dir_ / "wide"}),
               HasError(ErrorCode::kOutOfRange, "at most 2147483647"));
 }
-
 
 // The number of per-iteration records in a run's summary.pb.txt.
 size_t SummaryRecords(const std::filesystem::path& run) {

@@ -44,14 +44,13 @@ std::string ReadableSummary(const state::RunSummary& summary,
                         At(last.return_mean(), last.iteration()),
                         At(best->return_mean(), best->iteration()));
     if (last.has_j_exact()) {
-      text += fmt::format("exact J     {}\n",
-                          At(last.j_exact(), last.iteration()));
+      text +=
+          fmt::format("exact J     {}\n", At(last.j_exact(), last.iteration()));
     }
   }
   text += fmt::format("final theta {}\nfinal omega {}\n", Numbers(theta),
                       Numbers(omega));
-  text +=
-      "every iteration: metrics.csv; the whole record: summary.pb.txt\n";
+  text += "every iteration: metrics.csv; the whole record: summary.pb.txt\n";
   return text;
 }
 
