@@ -33,6 +33,8 @@ sleep "$seconds"  # the length of the graph, not synchronisation
 query='run_actor:remps_actor_transitions:rate30s'
 url="http://127.0.0.1:$port/graph?g0.expr=$(python3 -c 'import sys, urllib.parse; print(urllib.parse.quote(sys.argv[1]))' "$query")&g0.tab=0&g0.range_input=1m"
 mkdir -p "$(dirname "$png")"
-chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1280,720 \
+# Tall enough for the graph's x-axis and its legend (the series' labels), which
+# Prometheus draws below the plot.
+chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1280,1080 \
   --virtual-time-budget=20000 --screenshot="$(realpath -m "$png")" "$url" 2> "$work/chromium.log"
 echo "prometheus_screenshot: wrote $png"
