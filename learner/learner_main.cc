@@ -176,7 +176,9 @@ int RunLearner(int argc, char** argv) {
            [](const std::string& line) {
              std::printf("%s\n", line.c_str());
              std::fflush(stdout);
-           }});
+           },
+       .sampler_note = "distributed: " + std::to_string(flags.min_actors) +
+                       " actor(s) expected at the start"});
   WriteBatchAccounting(flags.run_dir, *options.accounting,
                        (*bus)->refused_participants());
   AnnounceTheEnd(**reports, **last_parameters, flags.run_id,

@@ -23,3 +23,22 @@ target_compile_definitions(remps_cpu_level_guard PRIVATE
   REMPS_REQUIRED_CPU_FEATURES="${REMPS_REQUIRED_CPU_FEATURES}"
   REMPS_BUILD_ARCH="${REMPS_BUILD_ARCH_NAME}")
 set_target_properties(remps_cpu_level_guard PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The build's provenance (build_info.h): the commit is read at every build.
+set(build_commit_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
+add_custom_target(remps_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${build_commit_dir}/build_commit.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/WriteBuildCommit.cmake
+  BYPRODUCTS ${build_commit_dir}/build_commit.h
+  COMMENT "the sources' commit")
+remps_library(NAME remps_base_build_info
+  SRCS build_info.cc
+  HDRS build_info.h)
+add_dependencies(remps_base_build_info remps_build_commit)
+target_include_directories(remps_base_build_info PRIVATE ${build_commit_dir})
+target_compile_definitions(remps_base_build_info PRIVATE
+  REMPS_VERSION="${PROJECT_VERSION}"
+  REMPS_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+  REMPS_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  REMPS_BUILD_ARCH="${REMPS_BUILD_ARCH_NAME}")

@@ -3,9 +3,10 @@
 # the actors heal it (docs/security.md, "Known limitations"): RUNS secured runs of
 # the chain REMPS config (ITERATIONS iterations, ACTORS actors, shared memory), one
 # after the other, each with every process joining at once (REMPS_SECURED_JOIN_AT_ONCE=1:
-# no join offsets, the race's worst case). With HEAL=0 the actors do not rejoin, the
-# control. Per run: exit status, wall time, and the joins the actors made again; a
-# summary at the end. A progress line per run.
+# no join offsets, the race's worst case; AT_ONCE=0 keeps the offsets, as a plain
+# `remps run --security` does). With HEAL=0 the actors and the configurator do not
+# join again, the control. Per run: exit status, wall time, and the joins made again;
+# a summary at the end. A progress line per run.
 #
 #   deploy/bench/secured_starts.sh [RUNS [ACTORS [OUT_DIR]]]   (about 8 s a run)
 set -euo pipefail
@@ -25,7 +26,7 @@ for i in $(seq 1 "$runs"); do
   run="$out/run-$i"
   start=$(date +%s%N)
   rc=0
-  REMPS_SECURED_JOIN_AT_ONCE=1 REMPS_JOIN_HEAL=${HEAL:-1} \
+  REMPS_SECURED_JOIN_AT_ONCE=${AT_ONCE:-1} REMPS_JOIN_HEAL=${HEAL:-1} \
     "$remps" run deploy/configs/chain_remps.txt --actors "$actors" --security "$out/sec" \
     --domain "$domain" --set iterations="$iterations" --out "$run" > "$run.log" 2>&1 || rc=$?
   ms=$((($(date +%s%N) - start) / 1000000))

@@ -1,6 +1,7 @@
 #include "learner/runner/runner.h"
 
 #include <google/protobuf/text_format.h>
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -8,11 +9,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <optional>
 #include <sstream>
 
 #include "checkpoint.pb.h"
+#include "common/base/build_info.h"
 #include "common/base/file_io.h"
 #include "common/base/number_list.h"
 #include "common/base/run_dir_lock.h"
@@ -149,6 +152,30 @@ Status SummaryFromMetrics(const std::filesystem::path& path,
   return OkStatus();
 }
 
+// One paragraph of provenance.txt: what made (or resumed) the run.
+std::string Provenance(const config::ExperimentConfig& config,
+                       const RunOptions& options, const char* what) {
+  const BuildInfo& build = GetBuildInfo();
+  const std::time_t now = std::time(nullptr);
+  char when[32];
+  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  const std::string sampler =
+      !options.sampler_note.empty()
+          ? options.sampler_note
+          : "in-process, " +
+                std::to_string(config.has_sampler_threads()
+                                   ? config.sampler_threads()
+                                   : 1) +
+                " sampler thread(s)";
+  return fmt::format(
+      "{} {}\nremps {}, commit {}{}\nbuild {}, {}, -march {}\nhost {}\n"
+      "sampler {}\nseed {}\n",
+      what, when, build.version, build.commit,
+      build.dirty ? " with changed tracked files" : "", build.compiler,
+      build.build_type, build.arch, HostCpu(), sampler,
+      config.has_seed() ? config.seed() : 1);
+}
+
 Status PrepareRunDir(const config::ExperimentConfig& config,
                      const std::filesystem::path& dir) {
   std::error_code error;
@@ -165,6 +192,20 @@ Status PrepareRunDir(const config::ExperimentConfig& config,
   std::string text;
   google::protobuf::TextFormat::PrintToString(config, &text);
   return WriteFileAtomically(dir / "config.txt", text);
+}
+
+// provenance.txt: a fresh run's first paragraph, or a resume's next one.
+Status RecordProvenance(const config::ExperimentConfig& config,
+                        const RunOptions& options, bool resumed) {
+  const std::filesystem::path path = options.run_dir / "provenance.txt";
+  std::string text;
+  if (resumed && std::filesystem::exists(path)) {
+    REMPS_ASSIGN_OR_RETURN(text,
+                           ReadRegularFile(path, 1 << 20, "provenance file"));
+    text += "\n";
+  }
+  text += Provenance(config, options, resumed ? "resumed" : "started");
+  return WriteFileAtomically(path, text);
 }
 
 // One run of an experiment, in the steps RunExperiment takes: build the
@@ -256,7 +297,11 @@ Status ExperimentRun::Build() {
 }
 
 Status ExperimentRun::RestoreOrPrepare() {
-  if (!options_.resume) return PrepareRunDir(config_, options_.run_dir);
+  if (!options_.resume) {
+    REMPS_RETURN_IF_ERROR(PrepareRunDir(config_, options_.run_dir));
+    return RecordProvenance(config_, options_, /*resumed=*/false);
+  }
+  REMPS_RETURN_IF_ERROR(RecordProvenance(config_, options_, /*resumed=*/true));
   REMPS_ASSIGN_OR_RETURN(resumed_,
                          ReadCheckpoint(options_.run_dir / "checkpoint.pb"));
   REMPS_RETURN_IF_ERROR(CheckResumable(resumed_->config(), config_));

@@ -38,6 +38,9 @@ struct RunOptions {
   bool run_dir_locked = false;
   // Called with one progress line per iteration (and a last summary line).
   std::function<void(const std::string&)> progress;
+  // How the samples are collected, for provenance.txt ("distributed: 2
+  // actors"); empty: in-process, with the config's sampler threads.
+  std::string sampler_note;
 };
 
 struct RunOutcome {
@@ -46,6 +49,11 @@ struct RunOutcome {
   double wall_s = 0;
 };
 
+// The run directory gets provenance.txt: what made the run (the build's
+// commit and whether its tracked files were changed, compiler, build type,
+// -march level, the host's CPU, how samples were collected, the start time),
+// one more paragraph per resume.
+//
 // Fails on an invalid config, a run directory another process holds (a run or
 // a resume of it going on), an existing metrics.csv in run_dir (a finished run
 // is never overwritten), or an error inside an iteration (the

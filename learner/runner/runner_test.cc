@@ -81,12 +81,19 @@ TEST_F(RunnerTest, WritesConfigMetricsAndSummary) {
   EXPECT_EQ(progress[3].rfind("iteration    3 (4/4)", 0), 0u) << progress[3];
   EXPECT_EQ(progress[4].rfind("done: 4 iterations in ", 0), 0u) << progress[4];
   // ω by the environment's name, on the console and beside metrics.csv.
-  EXPECT_NE(progress[0].find("omega [slip_probability=0.8]"),
-            std::string::npos)
+  EXPECT_NE(progress[0].find("omega [slip_probability=0.8]"), std::string::npos)
       << progress[0];
   EXPECT_EQ(Read(dir_ / "configuration.csv"),
             "column,name,low,high,default\nomega_0,slip_probability,0,1,0.8\n");
   EXPECT_TRUE(std::filesystem::exists(dir_ / "config.txt"));
+  // What made the run.
+  const std::string provenance = Read(dir_ / "provenance.txt");
+  EXPECT_EQ(provenance.rfind("started 20", 0), 0u) << provenance;
+  for (const char* line :
+       {"\nremps 0.", ", commit ", "\nbuild ", ", -march ", "\nhost ",
+        "\nsampler in-process, 1 sampler thread(s)\n", "\nseed "}) {
+    EXPECT_NE(provenance.find(line), std::string::npos) << line << provenance;
+  }
   // summary.txt for people, summary.pb.txt for programs.
   const std::string summary = Read(dir_ / "summary.txt");
   EXPECT_NE(summary.find("): completed\n"), std::string::npos) << summary;
@@ -150,6 +157,10 @@ TEST_F(RunnerTest, AResumedRunEqualsAnUninterruptedOne) {
         << progress.back();
     EXPECT_EQ(resumed->theta, whole->theta) << algorithm;
     EXPECT_EQ(resumed->omega, whole->omega) << algorithm;
+    // provenance.txt: the start, then the resume, each with its build.
+    const std::string provenance = Read(dir_ / "split" / "provenance.txt");
+    EXPECT_EQ(provenance.rfind("started ", 0), 0u) << provenance;
+    EXPECT_NE(provenance.find("\n\nresumed "), std::string::npos) << provenance;
     const auto a = Lines(dir_ / "whole" / "metrics.csv");
     const auto b = Lines(dir_ / "split" / "metrics.csv");
     ASSERT_EQ(a.size(), b.size());
