@@ -99,7 +99,8 @@ CartPoleCmdp::CartPoleCmdp(const CartPoleParams& params)
           .configuration_space = {.names = {"force_magnitude"},
                                   .low = {0.0},
                                   .high = {30.0},
-                                  .default_value = {8.0}},
+                                  .default_value = {8.0},
+                                  .units = {"N"}},
           .max_episode_steps = params.max_steps} {}
 
 Status CartPoleCmdp::Configure(std::span<const double> omega) {

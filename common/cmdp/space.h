@@ -63,6 +63,9 @@ struct ConfigurationSpace {
   std::vector<std::string> names;
   std::vector<double> low, high;
   std::vector<double> default_value;
+  // Each coordinate's unit ("N"; "" where it has none), for labels; empty
+  // where the environment declares no units.
+  std::vector<std::string> units;
 
   int dim() const { return static_cast<int>(names.size()); }
   // Checks size, finiteness and bounds; messages name the coordinate.

@@ -79,6 +79,15 @@ ConfigurationSpace ReadConfigurationSpace(const py::object& space) {
       out.names.push_back("omega_" + std::to_string(k));
     }
   }
+  if (py::hasattr(space, "units") && !space.attr("units").is_none()) {
+    for (const auto& unit : space.attr("units")) {
+      out.units.push_back(py::str(unit));
+    }
+    if (out.units.size() != out.names.size()) {
+      throw py::value_error(
+          "configuration_space: units must have one entry per coordinate");
+    }
+  }
   if (out.low.empty() || out.high.size() != out.low.size() ||
       out.default_value.size() != out.low.size() ||
       out.names.size() != out.low.size()) {

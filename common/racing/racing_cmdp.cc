@@ -76,7 +76,9 @@ EnvSpec RacingSpec(int max_steps) {
                      "front_brake_disk", "rear_brake_disk"},
            .low = std::vector<double>(kRacingSetupDim, 0.0),
            .high = std::vector<double>(kRacingSetupDim, 1.0),
-           .default_value = std::vector<double>(kRacingSetupDim, 0.5)},
+           .default_value = std::vector<double>(kRacingSetupDim, 0.5),
+           .units =
+               std::vector<std::string>(kRacingSetupDim, "share of its range")},
       .max_episode_steps = max_steps};
 }
 

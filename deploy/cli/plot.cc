@@ -254,9 +254,13 @@ OmegaNames ReadOmegaNames(const std::filesystem::path& run) {
   if (!table) return names;
   const auto column = table->Column("column");
   const auto name = table->Column("name");
+  const auto unit = table->Column("unit");
   if (!column || !name) return names;
   for (const auto& row : table->rows) {
-    if (row.size() > std::max(*column, *name)) names[row[*column]] = row[*name];
+    if (row.size() <= std::max(*column, *name)) continue;
+    names[row[*column]] = row[*name];
+    if (unit && *unit < row.size() && !row[*unit].empty())
+      names[row[*column]] += " [" + row[*unit] + "]";
   }
   return names;
 }

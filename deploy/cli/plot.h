@@ -46,8 +46,9 @@ struct PlotRequest {
   bool help_shown = false;  // --help or --version: nothing to plot
 };
 
-// What the run called each coordinate of ω (omega_k -> its name), from the
-// run directory's configuration.csv (learner/runner/metrics_writer.h); empty
+// What the run called each coordinate of ω (omega_k -> its name, with its
+// unit where it has one: "force_magnitude [N]"), from the run directory's
+// configuration.csv (learner/runner/metrics_writer.h); empty
 // where the run has none (runs of older builds).
 using OmegaNames = std::map<std::string, std::string>;
 OmegaNames ReadOmegaNames(const std::filesystem::path& run);

@@ -136,7 +136,7 @@ TEST_F(PlotTest, NamedOmegaAPanelAndALinePerActor) {
   std::ofstream(run / "metrics.csv")
       << "iteration,return_mean,length_mean,omega_0\n0,5,10,1\n1,7,11,2\n";
   std::ofstream(run / "configuration.csv")
-      << "column,name,low,high,default\nomega_0,friction,0.1,5,2\n";
+      << "column,name,unit,low,high,default\nomega_0,friction,N s/m,0.1,5,2\n";
   std::ofstream(run / "status.csv")
       << "iteration,ingest_per_second\n0,1000\n1,3000\n";
   std::ofstream(run / "actors.csv")
@@ -147,8 +147,9 @@ TEST_F(PlotTest, NamedOmegaAPanelAndALinePerActor) {
   ASSERT_TRUE(Plot(*request));
   const auto figures = run / "figures";
   std::string script = Read(figures / "plot.gp");
-  EXPECT_NE(script.find("set ylabel \"configuration: friction (omega_0)\""),
-            std::string::npos)
+  EXPECT_NE(
+      script.find("set ylabel \"configuration: friction [N s/m] (omega_0)\""),
+      std::string::npos)
       << script;
   // A distributed run's defaults include its throughput; four figures, one
   // page of two rows.

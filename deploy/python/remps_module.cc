@@ -93,6 +93,7 @@ py::dict ConfigurationSpaceDict(const ConfigurationSpace& space) {
   d["low"] = Array(space.low);
   d["high"] = Array(space.high);
   d["default"] = Array(space.default_value);
+  if (!space.units.empty()) d["units"] = space.units;
   return d;
 }
 

@@ -86,9 +86,11 @@ Status MetricsWriter::Write(const MetricsRow& row) {
 Status WriteConfigurationColumns(const std::filesystem::path& dir,
                                  const ConfigurationSpace& space) {
   // Shortest round-trip numbers: 0.8, not 0.80000000000000004.
-  std::string text = "column,name,low,high,default\n";
+  std::string text = "column,name,unit,low,high,default\n";
   for (int k = 0; k < space.dim(); ++k) {
-    text += fmt::format("omega_{},{},{},{},{}\n", k, space.names[k],
+    const std::string unit =
+        static_cast<size_t>(k) < space.units.size() ? space.units[k] : "";
+    text += fmt::format("omega_{},{},{},{},{},{}\n", k, space.names[k], unit,
                         space.low[k], space.high[k], space.default_value[k]);
   }
   return WriteFileAtomically(dir / kConfigurationColumnsFile, text);

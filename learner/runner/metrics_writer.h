@@ -62,7 +62,8 @@ class MetricsWriter {
 
 // metrics.csv's companion, configuration.csv in the same directory: what each
 // omega_k column is — the environment's name for that coordinate of ω
-// (force_magnitude, a Python class's friction), its bounds and its default —
+// (force_magnitude, a Python class's friction), its unit (empty where none is
+// declared), its bounds and its default —
 // so that plots and readers label ω by name. Written atomically, whole.
 inline constexpr char kConfigurationColumnsFile[] = "configuration.csv";
 Status WriteConfigurationColumns(const std::filesystem::path& dir,

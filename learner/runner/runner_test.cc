@@ -84,7 +84,8 @@ TEST_F(RunnerTest, WritesConfigMetricsAndSummary) {
   EXPECT_NE(progress[0].find("omega [slip_probability=0.8]"), std::string::npos)
       << progress[0];
   EXPECT_EQ(Read(dir_ / "configuration.csv"),
-            "column,name,low,high,default\nomega_0,slip_probability,0,1,0.8\n");
+            "column,name,unit,low,high,default\n"
+            "omega_0,slip_probability,,0,1,0.8\n");
   EXPECT_TRUE(std::filesystem::exists(dir_ / "config.txt"));
   // What made the run.
   const std::string provenance = Read(dir_ / "provenance.txt");

@@ -148,18 +148,22 @@ class MultiDiscrete(Space):
 
 
 class ConfigurationSpace:
-    """The box of configurations ω, with names and a default ω."""
+    """The box of configurations ω, with names, a default ω and optionally
+    each coordinate's unit (labels of plots)."""
 
-    def __init__(self, low, high, default, names=None):
+    def __init__(self, low, high, default, names=None, units=None):
         self.low = np.asarray(low, dtype=np.float64).ravel()
         self.high = np.asarray(high, dtype=np.float64).ravel()
         self.default = np.asarray(default, dtype=np.float64).ravel()
         self.names = (list(names) if names is not None
                       else [f"omega_{k}" for k in range(self.low.size)])
+        self.units = list(units) if units is not None else None
         sizes = {self.low.size, self.high.size, self.default.size, len(self.names)}
+        if self.units is not None:
+            sizes.add(len(self.units))
         if len(sizes) != 1 or self.low.size == 0:
-            raise ValueError("ConfigurationSpace: names, low, high and default "
-                             "need one non-empty length")
+            raise ValueError("ConfigurationSpace: names, low, high, default "
+                             "(and units) need one non-empty length")
         if np.any(self.default < self.low) or np.any(self.default > self.high):
             raise ValueError("ConfigurationSpace: the default is outside the box")
 

@@ -259,6 +259,15 @@ class PythonConfMdpTest(unittest.TestCase):
         self.assertEqual(env.spec.max_episode_steps, 7)
         self.assertEqual(env.configuration_space.names, ["force_magnitude"])
 
+    def test_configuration_spaces_carry_names_and_units(self):
+        self.assertEqual(remps.Env("cartpole").configuration_space.units, ["N"])
+        self.assertIsNone(remps.Env(CartPole).configuration_space.units)
+        space = remps.ConfigurationSpace([0.1], [5.0], [2.0], names=["friction"],
+                                         units=["N s/m"])
+        self.assertEqual(space.units, ["N s/m"])
+        with self.assertRaisesRegex(ValueError, "units"):
+            remps.ConfigurationSpace([0.1], [5.0], [2.0], units=["a", "b"])
+
 
 class LoadPolicyTest(unittest.TestCase):
     def test_a_runs_policy_acts_in_its_environment_at_its_omega(self):
