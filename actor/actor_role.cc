@@ -280,7 +280,11 @@ void ActorRole::WatchBatchWriter() {
 void ActorRole::PublishReport() {
   if (health_) {
     const std::optional<ParticipantId> learner = health_->learner();
-    if (learner && health_->Watching(JoinHealth::Writer::kReports)) {
+    if (!learner) {
+      health_->SawReportsUnheard(
+          reports_->Matched(),
+          reports_->WaitForAcknowledgments(0ms).has_value());
+    } else if (health_->Watching(JoinHealth::Writer::kReports)) {
       health_->SawWriter(
           JoinHealth::Writer::kReports, reports_->Reaches(*learner),
           reports_->WaitForAcknowledgments(0ms).has_value(), reported_);

@@ -62,6 +62,15 @@ bool JoinHealth::Watching(Writer writer) const {
          !(writer == Writer::kReports ? reports_ : batches_).healthy;
 }
 
+void JoinHealth::SawReportsUnheard(bool matched, bool acknowledged) {
+  const std::lock_guard lock(mutex_);
+  if (learner_ || !matched || acknowledged) {
+    reports_unacknowledged_since_.reset();
+  } else if (!reports_unacknowledged_since_) {
+    reports_unacknowledged_since_ = clock_.Now();
+  }
+}
+
 std::optional<ParticipantId> JoinHealth::learner() const {
   const std::lock_guard lock(mutex_);
   return learner_;
@@ -96,6 +105,13 @@ std::optional<std::string> JoinHealth::Stalled() const {
         "messages this participant has no key to decode have kept arriving "
         "for {:.0f} s",
         Seconds(*undecodable));
+  }
+  if (!learner_ && reports_unacknowledged_since_ &&
+      now - *reports_unacknowledged_since_ > options_.window) {
+    return fmt::format(
+        "a matched reader has acknowledged none of this actor's reports for "
+        "{:.0f} s, and nothing of the learner arrived",
+        Seconds(now - *reports_unacknowledged_since_));
   }
   if (!first_heard_) return std::nullopt;
   const auto heard_for = now - *first_heard_;

@@ -9,6 +9,9 @@
 //   - an assignment waits for a configuration that never arrives;
 //   - the learner never matches one of the actor's writers (reports,
 //     batches), or never acknowledges what it wrote;
+//   - before anything of the learner arrives, a reader is matched with the
+//     actor's reports and never acknowledges them (a learner that cannot
+//     decode them waits for this actor and sends it nothing);
 //   - secured messages that this participant cannot decode keep arriving
 //     (Bus::undecodable_messages rising without a pause of `undecodable_gap`)
 //     while a stream of the learner has not worked yet: the case where
@@ -65,6 +68,11 @@ class JoinHealth {
                  bool wrote);
   // The bus's count of messages it could not decode, so far.
   void SawUndecodable(uint64_t total);
+  // Before the learner is heard: whether the report writer is matched with
+  // any reader, and whether all it wrote is acknowledged. Reports that a
+  // matched reader never acknowledges are a learner that cannot read this
+  // actor (and waits for it, sending nothing).
+  void SawReportsUnheard(bool matched, bool acknowledged);
 
   // Whether `writer` is still watched: the learner was heard and the writer
   // has not yet shown that it works.
@@ -94,6 +102,7 @@ class JoinHealth {
   bool parameters_ = false, assignments_ = false, configuration_ = false;
   std::optional<Clock::TimePoint> first_work_;
   UndecodableStreak undecodable_{options_.undecodable_gap};
+  std::optional<Clock::TimePoint> reports_unacknowledged_since_;
   std::optional<Clock::TimePoint> waiting_for_configuration_since_;
   WriterState reports_, batches_;
 };

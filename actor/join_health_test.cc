@@ -79,6 +79,29 @@ TEST_F(JoinHealthTest, UndecodableMessagesWithoutPauseAreAStall) {
   EXPECT_FALSE(health_.Stalled());
 }
 
+TEST_F(JoinHealthTest, ReportsAMatchedReaderNeverAcknowledgesAreAStall) {
+  // Nothing of the learner arrives: it waits for this actor, whose reports
+  // it cannot decode.
+  health_.SawReportsUnheard(/*matched=*/false, /*acknowledged=*/true);
+  clock_.Advance(1min);  // no reader yet: nobody to acknowledge
+  EXPECT_FALSE(health_.Stalled());
+  health_.SawReportsUnheard(true, false);
+  clock_.Advance(3s);
+  health_.SawReportsUnheard(true, true);  // acknowledged after all
+  clock_.Advance(3s);
+  health_.SawReportsUnheard(true, false);
+  clock_.Advance(5s);
+  health_.SawReportsUnheard(true, false);
+  EXPECT_FALSE(health_.Stalled());
+  clock_.Advance(1ms);
+  ASSERT_TRUE(health_.Stalled());
+  EXPECT_EQ(*health_.Stalled(),
+            "a matched reader has acknowledged none of this actor's reports "
+            "for 5 s, and nothing of the learner arrived");
+  health_.HeardAssignment(kLearner, /*work=*/false);  // the learner is heard
+  EXPECT_FALSE(health_.Stalled());
+}
+
 TEST_F(JoinHealthTest, HandshakesThatPauseBetweenThemAreNoStall) {
   // Bursts of a few messages while other participants' handshakes run.
   uint64_t total = 0;

@@ -63,6 +63,8 @@ class Publisher {
   // Whether a subscriber of `participant` is matched, so that what is
   // published from now on reaches it.
   virtual bool Reaches(const ParticipantId& participant) const = 0;
+  // Whether any subscriber is matched.
+  virtual bool Matched() const { return false; }
 
   // Waits until every matched subscriber has what was published (before a
   // process that just said its last word exits); kDeadlineExceeded after

@@ -52,6 +52,11 @@ class Topic {
     }
   }
 
+  bool HasSubscribers() {
+    const std::lock_guard lock(mutex_);
+    return std::any_of(inboxes_.begin(), inboxes_.end(),
+                       [](const auto& weak) { return !weak.expired(); });
+  }
   bool HasSubscriberOf(const ParticipantId& participant) {
     const std::lock_guard lock(mutex_);
     return std::any_of(inboxes_.begin(), inboxes_.end(), [&](const auto& weak) {
@@ -79,6 +84,7 @@ class InProcessPublisher final : public Publisher<M> {
   bool Reaches(const ParticipantId& participant) const override {
     return topic_.HasSubscriberOf(participant);
   }
+  bool Matched() const override { return topic_.HasSubscribers(); }
 
  private:
   Topic<M>& topic_;

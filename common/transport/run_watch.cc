@@ -38,11 +38,11 @@ std::optional<std::string> RunWatch::StopReason() const {
   if (silent > silence_limit_ && (reports_ || !learner_seen_)) {
     const std::string seconds = std::to_string(
         std::chrono::duration_cast<std::chrono::seconds>(silent).count());
-    return learner_seen_ ? "the learner of run " + run_id_ +
-                               " has been silent for " + seconds + " s"
-                         : "no learner of run " + run_id_ +
-                               " was heard of in " + seconds +
-                               " s (is the run id right? is the learner up?)";
+    return learner_seen_
+               ? "the learner of run " + run_id_ + " has been silent for " +
+                     seconds + " s"
+               : "no learner of run " + run_id_ + " was heard of in " +
+                     seconds + " s (is the run id right? is the learner up?)";
   }
   return std::nullopt;
 }

@@ -45,6 +45,7 @@ class DdsPublisher final : public Publisher<M> {
   bool Reaches(const ParticipantId& participant) const override {
     return writer_->Reaches(participant);
   }
+  bool Matched() const override { return writer_->Matched(); }
   Status WaitForAcknowledgments(std::chrono::milliseconds timeout) override {
     return writer_->WaitForAcknowledgments(timeout);
   }
@@ -97,6 +98,7 @@ class DdsBlockPublisher final : public Publisher<BatchMessage> {
   bool Reaches(const ParticipantId& participant) const override {
     return writer_->Reaches(participant);
   }
+  bool Matched() const override { return writer_->Matched(); }
   Status WaitForAcknowledgments(std::chrono::milliseconds timeout) override {
     return writer_->WaitForAcknowledgments(timeout);
   }

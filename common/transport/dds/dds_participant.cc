@@ -287,6 +287,11 @@ bool ReaderMatches::Contains(const ParticipantId& participant) const {
   return readers_.count(participant) > 0;
 }
 
+bool ReaderMatches::Any() const {
+  std::lock_guard lock(mutex_);
+  return !readers_.empty();
+}
+
 void AuthenticationCounter::onParticipantAuthentication(
     dds::DomainParticipant* /*participant*/,
     eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) {

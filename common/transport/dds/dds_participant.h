@@ -51,6 +51,7 @@ class ReaderMatches : public dds::DataWriterListener {
       dds::DataWriter* writer,
       const dds::PublicationMatchedStatus& info) override;
   bool Contains(const ParticipantId& participant) const;
+  bool Any() const;
 
  private:
   mutable std::mutex mutex_;
@@ -113,6 +114,7 @@ class DdsWriter {
   bool Reaches(const ReaderMatches::ParticipantId& participant) const {
     return matches_->Contains(participant);
   }
+  bool Matched() const { return matches_->Any(); }
 
   // Waits until every matched reader acknowledged what was written.
   Status WaitForAcknowledgments(std::chrono::milliseconds timeout) {

@@ -67,7 +67,8 @@ void BM_JoinARunningRun(benchmark::State& state) {
   const bool secured = state.range(0) != 0;
   const std::string profile = state.range(1) ? "remps_udp" : "remps_shm";
   if (secured && SecurityDir().empty()) {
-    state.SkipWithError("remps-security.sh init failed (is openssl installed?)");
+    state.SkipWithError(
+        "remps-security.sh init failed (is openssl installed?)");
     return;
   }
   auto learner = DdsParticipant::Create(JoinDomain(), REMPS_DDS_PROFILES,

@@ -16,8 +16,8 @@ inline constexpr char kAssignments[] = "remps_assignments";  // remps_stream
 inline constexpr char kTransitions[] = "remps_transitions";  // remps_stream
 // The same batches as blocks by data-sharing (dds_bus.h, UsesBlockWire).
 inline constexpr char kTransitionBlocks[] =
-    "remps_transition_blocks";  // remps_blocks
-inline constexpr char kStatus[] = "remps_status";            // remps_stream
+    "remps_transition_blocks";                     // remps_blocks
+inline constexpr char kStatus[] = "remps_status";  // remps_stream
 
 inline constexpr char kLatestProfile[] = "remps_latest";
 inline constexpr char kStreamProfile[] = "remps_stream";

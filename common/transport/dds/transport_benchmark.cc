@@ -316,7 +316,8 @@ void RunIngest(benchmark::State& state, WriterProcess& child,
                system = cpu_after.system - cpu_before.system;
   state.counters["learner_ns"] =
       transitions > 0 ? 1e9 * (user + system) / transitions : 0;
-  state.counters["kernel_ns"] = transitions > 0 ? 1e9 * system / transitions : 0;
+  state.counters["kernel_ns"] =
+      transitions > 0 ? 1e9 * system / transitions : 0;
 }
 
 // The reader is a bare DDS reader of the sequence wire: take, FromWire,
