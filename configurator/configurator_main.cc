@@ -67,13 +67,6 @@ int RunConfigurator(int argc, char** argv) {
       .identity = "configurator",
       .peers = flags.bus.peers,
       .discovery_server = flags.bus.discovery_server};
-  // Any role's run directory is enough for `remps monitor RUN_DIR`, also on a
-  // machine the learner does not share its directory with.
-  if (const Status written =
-          WriteBusFile(flags.run_dir, BusAddressOf(flags.bus, flags.run_id));
-      !written) {
-    return Fail(written.error().message(), kExitFailure);
-  }
   const auto omega = (*env)->configuration();
   // A secured join is watched (the handshake can lose key material,
   // docs/security.md) and made again on a new participant when it stalls, up
@@ -95,6 +88,16 @@ int RunConfigurator(int argc, char** argv) {
     auto connected = ConnectDdsBus(bus_options);
     if (!connected) return Fail(connected.error().message(), kExitFailure);
     bus = std::move(*connected);
+    // Any role's run directory is enough for `remps monitor RUN_DIR`, also
+    // on a machine the learner does not share its directory with (the
+    // history made the directory).
+    if (joins == 1) {
+      if (const Status written = WriteBusFile(
+              flags.run_dir, BusAddressOf(flags.bus, flags.run_id));
+          !written) {
+        return Fail(written.error().message(), kExitFailure);
+      }
+    }
     auto made = ConfiguratorRole::Create(
         *bus, *policy, std::move(*history), ApprovalBox(flags.run_dir),
         {.run_id = flags.run_id,

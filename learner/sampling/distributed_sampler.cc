@@ -156,6 +156,10 @@ Status DistributedSampler::AwaitActors(Clock::TimePoint now) {
     awaiting_actors_since_ = now;
   }
   TakeReports(now);
+  // Actors hear of the learner while it waits for them, and so can tell a
+  // learner that does not read them (a secured join that lost key material,
+  // actor/join_health.h) from one that waits for others.
+  KeepActorsHearing(now);
   const uint32_t live = TransportStatsAt(now).live_actors;
   // Roles that wait for a learner hear of it while it waits for them.
   if (!last_waiting_report_ ||
