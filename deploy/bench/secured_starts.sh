@@ -33,7 +33,9 @@ for i in $(seq 1 "$runs"); do
   rejoins=$(grep -c "the join stalled" "$run.log" || true)
   printf '%d %d %d.%03d %d\n' "$i" "$rc" $((ms / 1000)) $((ms % 1000)) "$rejoins" |
     tee -a "$out/rows.txt"
-  rm -rf "$run"  # the log stays
+  # The log stays. A role still writing its last lines can make rm fail on a
+  # directory that is not empty yet: that must not end the benchmark.
+  rm -rf "$run" 2> /dev/null || rm -rf "$run" || true
 done
 awk '{ n++; if ($2 != 0) failed++; if ($4 > 0) healed++; joins += $4; s += $3
        if ($3 > max) max = $3 }
