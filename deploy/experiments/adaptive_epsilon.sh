@@ -8,6 +8,8 @@
 # final J and the KL of the last iteration (the bound in force). About two minutes.
 #   bash deploy/experiments/adaptive_epsilon.sh [RUNS_DIR]
 set -euo pipefail
+# shellcheck source=deploy/experiments/provenance.sh
+source "$(dirname "$0")/provenance.sh"
 cd "$(dirname "$0")/../.."
 remps=build/bin/remps
 runs=${1:-runs/adaptive-epsilon}
@@ -48,4 +50,5 @@ projected=(--set algorithm.remps.adaptive_epsilon.min=0.001 --set algorithm.remp
            --set algorithm.remps.adaptive_epsilon.prediction=ADAPTIVE_PREDICTION_PROJECTED)
 variant projected-from-0.01 --set algorithm.remps.epsilon=0.01 "${projected[@]}" >> "$out"
 variant projected-from-2 --set algorithm.remps.epsilon=2 "${projected[@]}" >> "$out"
+record_provenance adaptive_epsilon "$(dirname "$out")" "$runs"
 column -s, -t "$out"

@@ -9,6 +9,8 @@
 # the last iteration (the bound in force). About 20 minutes on two cores.
 #   bash deploy/experiments/adaptive_epsilon_cartpole.sh [RUNS_DIR]
 set -euo pipefail
+# shellcheck source=deploy/experiments/provenance.sh
+source "$(dirname "$0")/provenance.sh"
 cd "$(dirname "$0")/../.."
 remps=build/bin/remps
 runs=${1:-runs/adaptive-epsilon-cartpole}
@@ -58,4 +60,5 @@ for variant in $variants; do
       "$runs/$variant-s$seed/metrics.csv"
   done
 done >> "$out"
+record_provenance adaptive_epsilon_cartpole "$(dirname "$out")" "$runs"
 column -s, -t "$out"

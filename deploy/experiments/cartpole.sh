@@ -10,6 +10,8 @@
 # 2-core machine of docs/performance.md: model 15 s, exact ~45 min, gpomdp ~15 min,
 # learned ~75 min.
 set -euo pipefail
+# shellcheck source=deploy/experiments/provenance.sh
+source "$(dirname "$0")/provenance.sh"
 cd "$(dirname "$0")/../.."
 remps=${REMPS:-build/bin/remps}  # REMPS: another build of the binaries
 runs=${1:-runs/cartpole}
@@ -82,6 +84,7 @@ for section in $sections; do
       --group REMPS "$runs"/remps-exact-s* --group "G(PO)MDP" "$runs"/gpomdp-exact-s*
     "$remps" plot --out "$figures/cartpole_learned" --title "cart-pole, learned model" \
       --group REMPS "$runs"/remps-learned-s* --group "G(PO)MDP" "$runs"/gpomdp-learned-s*
+    record_provenance cartpole "$data" "$runs"
     column -s, -t "$data/final.csv"
     ;;
   seeds)

@@ -4,6 +4,8 @@
 #   bash deploy/experiments/chain.sh [RUNS_DIR]   (default runs/chain-experiments)
 # Writes docs/data/chain/*.csv and docs/figures/chain_*.png.
 set -euo pipefail
+# shellcheck source=deploy/experiments/provenance.sh
+source "$(dirname "$0")/provenance.sh"
 cd "$(dirname "$0")/../.."
 remps=build/bin/remps
 runs=${1:-runs/chain-experiments}
@@ -99,4 +101,5 @@ for variant in spmi spmi_alt spmi_sup spi_smi smi_spi; do
 done
 "$remps" plot --out "$figures/chain_spmi" --columns j_exact \
   --title "SPMI variants on the chain from (0.2, 0.8)" "${spmi_groups[@]}"
+record_provenance chain "$data" "$runs"
 echo "done: $data, $figures"

@@ -7,6 +7,8 @@
 # mean return and omega over the last 100 iterations. About 4 minutes on two cores.
 #   bash deploy/experiments/gpomdp_learning_rate.sh [RUNS_DIR]
 set -euo pipefail
+# shellcheck source=deploy/experiments/provenance.sh
+source "$(dirname "$0")/provenance.sh"
 cd "$(dirname "$0")/../.."
 remps=build/bin/remps
 runs=${1:-runs/gpomdp-learning-rate}
@@ -38,4 +40,5 @@ for rate in $rates; do
       "$runs/lr$rate-s$seed/metrics.csv"
   done
 done >> "$out"
+record_provenance gpomdp_learning_rate "$(dirname "$out")" "$runs"
 column -s, -t "$out"

@@ -8,6 +8,8 @@
 # over seeds with a 95% t-interval. About 4 minutes on two cores.
 #   bash deploy/experiments/gpomdp_rewards.sh [RUNS_DIR]
 set -euo pipefail
+# shellcheck source=deploy/experiments/provenance.sh
+source "$(dirname "$0")/provenance.sh"
 cd "$(dirname "$0")/../.."
 remps=build/bin/remps
 runs=${1:-runs/gpomdp-rewards}
@@ -44,4 +46,5 @@ summary() {  # summary VARIANT: mean and half-width of return, length, final ome
 echo "variant,return_mean,return_ci95,length_mean,length_ci95,final_omega,final_omega_ci95" > "$out"
 summary standardised >> "$out"
 summary scaled >> "$out"
+record_provenance gpomdp_rewards "$(dirname "$out")" "$runs"
 column -s, -t "$out"

@@ -13,6 +13,8 @@
 # Needs runs/cartpole-model (bash deploy/experiments/cartpole.sh runs/cartpole model).
 #   bash deploy/experiments/model_refit.sh [RUNS_DIR [SECTION...]]   (runs, report)
 set -euo pipefail
+# shellcheck source=deploy/experiments/provenance.sh
+source "$(dirname "$0")/provenance.sh"
 cd "$(dirname "$0")/../.."
 remps=build/bin/remps
 runs=${1:-runs/model-refit}
@@ -81,6 +83,7 @@ for section in $sections; do
                 printf "%s,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f\n", v, k, it[k], s[k] / n[k], lo[k], hi[k],
                        se[k] / n[k], ll[k] / n[k] }' "$runs/$variant"-s*/model.csv
     done >> "$score"
+    record_provenance model_refit "$data" "$runs"
     ;;
   *) echo "unknown section '$section' (runs, report)" >&2; exit 2 ;;
   esac

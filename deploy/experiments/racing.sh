@@ -22,6 +22,8 @@
 # start and each REMPS run's final setup there in real TORCS (berniw 4). Writes
 # docs/data/racing/ and docs/figures/racing/ for technical.
 set -euo pipefail
+# shellcheck source=deploy/experiments/provenance.sh
+source "$(dirname "$0")/provenance.sh"
 cd "$(dirname "$0")/../.."
 remps=${REMPS:-build/bin/remps}
 runs=${1:-runs/racing}
@@ -144,6 +146,7 @@ for section in $sections; do
         tail -n 1 | cut -d, -f4,5)
       echo "remps-s$s,${omega//,/ },$lap" >> "$data/lap_times.csv"
     done
+    record_provenance "racing$suffix" "$data" "$runs"
     column -s, -t "$data/final.csv"
     column -s, -t "$data/lap_times.csv"
     ;;
