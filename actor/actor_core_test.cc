@@ -2,27 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "actor/actor_test_config.h"
 #include "common/config/experiment_config.h"
 #include "common/registry/registry.h"
 
 namespace remps {
 namespace {
 
-config::ExperimentConfig ChainConfig() {
-  auto config = ParseExperimentConfig(R"pb(
-                                        name: "actor"
-                                        environment {
-                                          chain {}
-                                          initial_omega: 0.8
-                                        }
-                                        policy { chain { initial_theta: 0.2 } }
-                                        algorithm { remps {} }
-                                        seed: 5
-                                      )pb",
-                                      "test");
-  EXPECT_TRUE(config.has_value());
-  return *config;
-}
+config::ExperimentConfig ChainConfig() { return ChainTestConfig("actor"); }
 
 std::unique_ptr<ActorCore> ReadyCore(uint64_t version) {
   auto core = *ActorCore::Create(ChainConfig(), "run", 3);

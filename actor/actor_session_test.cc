@@ -5,6 +5,7 @@
 #include <atomic>
 #include <thread>
 
+#include "actor/actor_test_config.h"
 #include "common/config/experiment_config.h"
 #include "common/transport/in_process_bus.h"
 
@@ -13,21 +14,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-config::ExperimentConfig ChainConfig() {
-  auto config = ParseExperimentConfig(R"pb(
-                                        name: "session"
-                                        environment {
-                                          chain {}
-                                          initial_omega: 0.8
-                                        }
-                                        policy { chain { initial_theta: 0.2 } }
-                                        algorithm { remps {} }
-                                        seed: 5
-                                      )pb",
-                                      "test");
-  EXPECT_TRUE(config.has_value());
-  return *config;
-}
+config::ExperimentConfig ChainConfig() { return ChainTestConfig("session"); }
 
 // A subscriber whose messages never arrive: what a secured reader that lost
 // its writer's key material sees.

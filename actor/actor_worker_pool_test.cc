@@ -6,6 +6,7 @@
 #include <mutex>
 #include <vector>
 
+#include "actor/actor_test_config.h"
 #include "common/config/experiment_config.h"
 
 namespace remps {
@@ -13,21 +14,7 @@ namespace {
 
 using namespace std::chrono_literals;
 
-config::ExperimentConfig ChainConfig() {
-  auto config = ParseExperimentConfig(R"pb(
-                                        name: "pool"
-                                        environment {
-                                          chain {}
-                                          initial_omega: 0.8
-                                        }
-                                        policy { chain { initial_theta: 0.2 } }
-                                        algorithm { remps {} }
-                                        seed: 5
-                                      )pb",
-                                      "test");
-  EXPECT_TRUE(config.has_value());
-  return *config;
-}
+config::ExperimentConfig ChainConfig() { return ChainTestConfig("pool"); }
 
 ParameterMessage Parameters(uint64_t version, double theta) {
   return {.run_id = "run", .version = version, .theta = {theta}};

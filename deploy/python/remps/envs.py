@@ -81,7 +81,40 @@ def Rng(seed):
     return core().Rng(int(seed))
 
 
-class Env:
+class _Closable:
+    """What Env and VectorEnv share: the core object until close(), no
+    rendering, the context manager."""
+
+    metadata = {"render_modes": []}
+    render_mode = None
+
+    def _live(self):
+        if self._core is None:
+            raise ValueError("the environment is closed")
+        return self._core
+
+    def configure(self, omega):
+        self._live().configure(np.asarray(omega, dtype=np.float64).ravel().tolist())
+
+    @property
+    def unwrapped(self):
+        return self
+
+    def render(self):
+        return None
+
+    def close(self):
+        self._core = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+class Env(_Closable):
     """One environment, with gymnasium.Env's API.
 
     reset(seed=s) starts the episode stream of seed s (the same first
@@ -93,24 +126,16 @@ class Env:
     configuration ω of the Conf-MDP.
     """
 
-    metadata = {"render_modes": []}
-    render_mode = None
-
     def __init__(self, environment, render_mode=None, **params):
         _check_render_mode(render_mode)
-        self._env = core().Env(_environment_json(environment, params))
+        self._core = core().Env(_environment_json(environment, params))
         self.observation_space = spaces.from_description(
-            self._env.observation_space)
-        self.action_space = spaces.from_description(self._env.action_space)
+            self._core.observation_space)
+        self.action_space = spaces.from_description(self._core.action_space)
         self.configuration_space = spaces.ConfigurationSpace(
-            **self._env.configuration_space)
+            **self._core.configuration_space)
         self.spec = types.SimpleNamespace(
-            id=self._env.name, max_episode_steps=self._env.max_episode_steps or None)
-
-    def _live(self):
-        if self._env is None:
-            raise ValueError("the environment is closed")
-        return self._env
+            id=self._core.name, max_episode_steps=self._core.max_episode_steps or None)
 
     def reset(self, *, seed=None, options=None):
         env = self._live()
@@ -121,29 +146,9 @@ class Env:
         obs, reward, terminated, truncated = self._live().step(action)
         return obs, float(reward), bool(terminated), bool(truncated), {}
 
-    def configure(self, omega):
-        self._live().configure(np.asarray(omega, dtype=np.float64).ravel().tolist())
-
     @property
     def omega(self):
         return np.array(self._live().omega)
-
-    @property
-    def unwrapped(self):
-        return self
-
-    def render(self):
-        return None
-
-    def close(self):
-        self._env = None
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
 
     def __repr__(self):
         return f"<remps.Env {self.spec.id}>"
@@ -156,7 +161,7 @@ def _batched(space, n):
                       np.broadcast_to(space.high, (n,) + space.shape))
 
 
-class VectorEnv:
+class VectorEnv(_Closable):
     """num_envs copies of one environment stepped together, with
     gymnasium.vector.VectorEnv's API and same-step autoreset
     (``metadata["autoreset_mode"]``): a copy whose episode ends starts its
@@ -172,29 +177,23 @@ class VectorEnv:
     """
 
     metadata = {"render_modes": [], "autoreset_mode": "same-step"}
-    render_mode = None
 
     def __init__(self, environment, num_envs, seed=None, threads=1,
                  render_mode=None, **params):
         _check_render_mode(render_mode)
         first_seed = _seed(seed)
-        self._envs = core().VectorEnv(_environment_json(environment, params),
+        self._core = core().VectorEnv(_environment_json(environment, params),
                                       int(num_envs),
                                       1 if first_seed is None else first_seed,
                                       int(threads))
         self._seeded = first_seed is not None
         self.num_envs = int(num_envs)
         self.single_observation_space = spaces.from_description(
-            self._envs.observation_space)
-        self.single_action_space = spaces.from_description(self._envs.action_space)
+            self._core.observation_space)
+        self.single_action_space = spaces.from_description(self._core.action_space)
         self.observation_space = _batched(self.single_observation_space,
                                           self.num_envs)
         self.action_space = _batched(self.single_action_space, self.num_envs)
-
-    def _live(self):
-        if self._envs is None:
-            raise ValueError("the environment is closed")
-        return self._envs
 
     def reset(self, *, seed=None, options=None):
         envs = self._live()
@@ -215,7 +214,7 @@ class VectorEnv:
         if ended.any():
             final = np.empty(self.num_envs, dtype=object)
             final_info = np.empty(self.num_envs, dtype=object)
-            rows = np.array(self._envs.final_observations)
+            rows = np.array(self._core.final_observations)
             for k in np.flatnonzero(ended):
                 final[k] = rows[k].copy()
                 final_info[k] = {}
@@ -223,30 +222,10 @@ class VectorEnv:
                      "final_info": final_info, "_final_info": ended.copy()}
         return obs, rewards, terminated, truncated, infos
 
-    def configure(self, omega):
-        self._live().configure(np.asarray(omega, dtype=np.float64).ravel().tolist())
-
     @property
     def final_observations(self):
         """The last observation of each copy's latest ended episode."""
         return np.array(self._live().final_observations)
-
-    @property
-    def unwrapped(self):
-        return self
-
-    def render(self):
-        return None
-
-    def close(self):
-        self._envs = None
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
 
 
 class RecordEpisodeStatistics:
