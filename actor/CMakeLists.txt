@@ -1,8 +1,8 @@
 remps_library(NAME remps_actor
   SRCS actor_core.cc actor_role.cc actor_worker_pool.cc actor_id_grant.cc
-       actor_session.cc join_health.cc recording.cc
+       join_health.cc recording.cc
   HDRS actor_core.h actor_role.h actor_worker_pool.h actor_id_grant.h
-       actor_session.h join_health.h recording.h
+       join_health.h recording.h
   DEPS remps::rollout remps::registry remps::transport remps::record)
 
 remps_binary(NAME remps-actor

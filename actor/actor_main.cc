@@ -10,14 +10,11 @@
 
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <optional>
-#include <string_view>
 
 #include "actor/actor_core.h"
 #include "actor/actor_id_grant.h"
 #include "actor/actor_role.h"
-#include "actor/actor_session.h"
 #include "actor/recording.h"
 #include "common/base/logging.h"
 #include "common/base/number_list.h"
@@ -25,6 +22,7 @@
 #include "common/cli/command_line.h"
 #include "common/config/experiment_config.h"
 #include "common/transport/dds/dds_bus.h"
+#include "common/transport/rejoining_session.h"
 
 namespace remps {
 namespace {
@@ -157,12 +155,7 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
   if (granted) spdlog::info("the learner granted actor id {}", actor_id);
   if (flags.workers > 1) spdlog::info("{} rollout workers", flags.workers);
   // Only a secured handshake loses key material (join_health.h).
-  // REMPS_JOIN_HEAL=0 turns the healing off: the control of
-  // deploy/bench/secured_starts.sh.
-  const char* heal_setting = std::getenv("REMPS_JOIN_HEAL");
-  const bool heal =
-      !flags.bus.security.empty() &&
-      !(heal_setting != nullptr && std::string_view(heal_setting) == "0");
+  const bool heal = JoinHealingWanted(!flags.bus.security.empty());
   const ActorRoleOptions role_options{
       .run_id = flags.run_id,
       .actor_id = actor_id,
@@ -175,7 +168,7 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
                          ? std::optional<JoinHealthOptions>(JoinHealthOptions{})
                          : std::nullopt};
   std::unique_ptr<Bus> first_bus = std::move(*bus);
-  const auto outcome = RunActorSession(
+  const auto outcome = RunRejoiningSession<ActorRole>(
       {.connect = [&]() -> Result<std::unique_ptr<Bus>> {
          if (first_bus) return std::move(first_bus);
          return ConnectDdsBus(bus_options);
@@ -189,7 +182,7 @@ int JoinRun(const ActorFlags& flags, const config::ExperimentConfig& config) {
          return ActorRole::Create(on, std::move(core), options);
        },
        .stop = [] { return ShutdownRequested(); },
-       .max_joins = heal ? 5 : 1});
+       .max_joins = heal ? kMaxJoins : 1});
   if (!outcome) {
     spdlog::error("{}", outcome.error().message());
     return kExitFailure;

@@ -1,13 +1,13 @@
-#include "actor/actor_session.h"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <thread>
 
+#include "actor/actor_role.h"
 #include "actor/actor_test_config.h"
 #include "common/config/experiment_config.h"
 #include "common/transport/in_process_bus.h"
+#include "common/transport/rejoining_session.h"
 
 namespace remps {
 namespace {
@@ -156,7 +156,7 @@ struct Session {
   std::atomic<int> connects{0};
   std::vector<ParticipantId> participants;  // the session thread's
 
-  ActorSessionOptions Options(int dark_joins, int max_joins) {
+  RejoiningSessionOptions<ActorRole> Options(int dark_joins, int max_joins) {
     return {.connect = [this, dark_joins]() -> Result<std::unique_ptr<Bus>> {
               std::unique_ptr<Bus> bus = network.Connect();
               if (connects++ < dark_joins)
@@ -184,8 +184,9 @@ struct Session {
 TEST(ActorSessionTest, AJoinWithADarkStreamIsMadeAgainOnANewParticipant) {
   Session session;
   FakeLearner learner(session.network);
-  std::optional<Result<ActorSessionOutcome>> outcome;
-  std::thread actor([&] { outcome = RunActorSession(session.Options(1, 5)); });
+  std::optional<Result<RejoiningSessionOutcome>> outcome;
+  std::thread actor(
+      [&] { outcome = RunRejoiningSession<ActorRole>(session.Options(1, 5)); });
   const std::optional<ParticipantId> healed =
       learner.WaitForAnActorWithParameters(30s);
   session.stop = true;
@@ -201,12 +202,13 @@ TEST(ActorSessionTest, AJoinWithADarkStreamIsMadeAgainOnANewParticipant) {
 TEST(ActorSessionTest, TheLastJoinAllowedStaysUnwatched) {
   Session session;
   FakeLearner learner(session.network);
-  std::optional<Result<ActorSessionOutcome>> outcome;
+  std::optional<Result<RejoiningSessionOutcome>> outcome;
   std::atomic<bool> learner_stop{false};
   std::thread keepalives(
       [&] { (void)learner.WaitForAnActorWithParameters(30s, learner_stop); });
-  std::thread actor(
-      [&] { outcome = RunActorSession(session.Options(100, 3)); });
+  std::thread actor([&] {
+    outcome = RunRejoiningSession<ActorRole>(session.Options(100, 3));
+  });
   // Every participant loses the parameters: the third one, not watched,
   // stays until it is stopped (the run's silence rules would end it).
   const auto deadline = std::chrono::steady_clock::now() + 30s;
@@ -224,9 +226,9 @@ TEST(ActorSessionTest, TheLastJoinAllowedStaysUnwatched) {
 TEST(ActorSessionTest, AHealthyJoinIsMadeOnce) {
   Session session;
   FakeLearner learner(session.network);
-  ActorSessionOptions options = session.Options(0, 1);
-  std::optional<Result<ActorSessionOutcome>> outcome;
-  std::thread actor([&] { outcome = RunActorSession(options); });
+  RejoiningSessionOptions<ActorRole> options = session.Options(0, 1);
+  std::optional<Result<RejoiningSessionOutcome>> outcome;
+  std::thread actor([&] { outcome = RunRejoiningSession<ActorRole>(options); });
   const bool held = learner.WaitForAnActorWithParameters(30s).has_value();
   session.stop = true;
   actor.join();

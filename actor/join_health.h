@@ -42,9 +42,9 @@
 namespace remps {
 
 struct JoinHealthOptions {
-  std::chrono::milliseconds window{5000};
-  std::chrono::milliseconds keepalive_period{5000};
-  std::chrono::milliseconds undecodable_gap{3000};
+  std::chrono::milliseconds window = kJoinWindow;
+  std::chrono::milliseconds keepalive_period{5000};  // the learner's default
+  std::chrono::milliseconds undecodable_gap = kUndecodableGap;
 };
 
 class JoinHealth {

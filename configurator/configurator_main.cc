@@ -7,10 +7,8 @@
 
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
-#include <string_view>
 
 #include "common/base/logging.h"
 #include "common/base/process.h"
@@ -19,6 +17,7 @@
 #include "common/config/experiment_config.h"
 #include "common/registry/registry.h"
 #include "common/transport/dds/dds_bus.h"
+#include "common/transport/rejoining_session.h"
 #include "configurator/configurator_role.h"
 
 namespace remps {
@@ -67,66 +66,61 @@ int RunConfigurator(int argc, char** argv) {
       .identity = "configurator",
       .peers = flags.bus.peers,
       .discovery_server = flags.bus.discovery_server};
+  // The history made the run directory; any role's run directory is enough
+  // for `remps monitor RUN_DIR`, also on a machine the learner does not share
+  // its directory with.
+  const std::filesystem::path history_path =
+      std::filesystem::path(flags.run_dir) / "configurations.csv";
+  auto history = ConfigurationHistory::Open(history_path);
+  if (!history) return Fail(history.error().message(), kExitFailure);
+  auto bus = ConnectDdsBus(bus_options);
+  if (!bus) return Fail(bus.error().message(), kExitFailure);
+  if (const Status written =
+          WriteBusFile(flags.run_dir, BusAddressOf(flags.bus, flags.run_id));
+      !written) {
+    return Fail(written.error().message(), kExitFailure);
+  }
   const auto omega = (*env)->configuration();
   // A secured join is watched (the handshake can lose key material,
-  // docs/security.md) and made again on a new participant when it stalls, up
-  // to kMaxJoins participants; the last one is not watched. The history file
-  // carries every decision from one participant to the next, as across a
-  // restart. REMPS_JOIN_HEAL=0 turns this off (the control of
-  // deploy/bench/secured_starts.sh).
-  constexpr int kMaxJoins = 5;
-  const char* heal_setting = std::getenv("REMPS_JOIN_HEAL");
-  const bool heal =
-      !flags.bus.security.empty() &&
-      !(heal_setting != nullptr && std::string_view(heal_setting) == "0");
-  std::unique_ptr<Bus> bus;
-  std::unique_ptr<ConfiguratorRole> role;
-  for (int joins = 1;; ++joins) {
-    auto history = ConfigurationHistory::Open(
-        std::filesystem::path(flags.run_dir) / "configurations.csv");
-    if (!history) return Fail(history.error().message(), kExitFailure);
-    auto connected = ConnectDdsBus(bus_options);
-    if (!connected) return Fail(connected.error().message(), kExitFailure);
-    bus = std::move(*connected);
-    // Any role's run directory is enough for `remps monitor RUN_DIR`, also
-    // on a machine the learner does not share its directory with (the
-    // history made the directory).
-    if (joins == 1) {
-      if (const Status written = WriteBusFile(
-              flags.run_dir, BusAddressOf(flags.bus, flags.run_id));
-          !written) {
-        return Fail(written.error().message(), kExitFailure);
-      }
-    }
-    auto made = ConfiguratorRole::Create(
-        *bus, *policy, std::move(*history), ApprovalBox(flags.run_dir),
-        {.run_id = flags.run_id,
-         .initial_omega = {omega.begin(), omega.end()},
-         .manual_approval = config->configurator().manual_approval(),
-         .learner_silence_limit = std::chrono::milliseconds(
-             static_cast<int64_t>(flags.learner_timeout_s * 1000)),
-         .join_window = heal && joins < kMaxJoins
-                            ? std::optional<std::chrono::milliseconds>(
-                                  std::chrono::seconds(5))
-                            : std::nullopt});
-    if (!made) return Fail(made.error().message(), kExitFailure);
-    role = std::move(*made);
-    const Status ran = role->Run([] { return ShutdownRequested(); });
-    if (!ran) {
-      spdlog::error("{}", ran.error().message());
-      return kExitFailure;
-    }
-    const std::optional<std::string> stalled = role->StalledJoin();
-    if (!stalled || ShutdownRequested()) break;
-    spdlog::warn(
-        "the join stalled ({}); leaving and joining again on a new "
-        "participant ({} of {}{})",
-        *stalled, joins + 1, kMaxJoins,
-        joins + 1 == kMaxJoins ? ", the last, not watched" : "");
-    role.reset();  // before the bus, whose endpoints it holds
-    bus.reset();
+  // docs/security.md) and made again on a new participant when it stalls; the
+  // history file carries every decision from one participant to the next, as
+  // across a restart.
+  const bool heal = JoinHealingWanted(!flags.bus.security.empty());
+  std::unique_ptr<Bus> first_bus = std::move(*bus);
+  std::optional<ConfigurationHistory> first_history = std::move(*history);
+  const auto outcome = RunRejoiningSession<ConfiguratorRole>(
+      {.connect = [&]() -> Result<std::unique_ptr<Bus>> {
+         if (first_bus) return std::move(first_bus);
+         return ConnectDdsBus(bus_options);
+       },
+       .make_role = [&](Bus& on, bool watch_join)
+           -> Result<std::unique_ptr<ConfiguratorRole>> {
+         if (!first_history) {
+           REMPS_ASSIGN_OR_RETURN(auto reopened,
+                                  ConfigurationHistory::Open(history_path));
+           first_history.emplace(std::move(reopened));
+         }
+         ConfigurationHistory role_history = std::move(*first_history);
+         first_history.reset();
+         return ConfiguratorRole::Create(
+             on, *policy, std::move(role_history), ApprovalBox(flags.run_dir),
+             {.run_id = flags.run_id,
+              .initial_omega = {omega.begin(), omega.end()},
+              .manual_approval = config->configurator().manual_approval(),
+              .learner_silence_limit = std::chrono::milliseconds(
+                  static_cast<int64_t>(flags.learner_timeout_s * 1000)),
+              .join_window =
+                  watch_join
+                      ? std::optional<std::chrono::milliseconds>(kJoinWindow)
+                      : std::nullopt});
+       },
+       .stop = [] { return ShutdownRequested(); },
+       .max_joins = heal ? kMaxJoins : 1});
+  if (!outcome) {
+    spdlog::error("{}", outcome.error().message());
+    return kExitFailure;
   }
-  const auto reason = role->StopReason();
+  const std::optional<std::string>& reason = outcome->stop_reason;
   if (reason && reason->rfind("the run ended", 0) != 0) {
     spdlog::error("stopping: {}", *reason);
     return kExitFailure;

@@ -111,7 +111,7 @@ class ConfiguratorRole {
            rejected_ = 0;  // decided by this process
   std::optional<Clock::TimePoint> last_report_;
   // The join watch (with options_.join_window).
-  UndecodableStreak undecodable_{std::chrono::seconds(3)};
+  UndecodableStreak undecodable_{kUndecodableGap};
   std::optional<ParticipantId> learner_;  // the proposals' sender
   std::optional<Clock::TimePoint> first_decision_;
   bool decisions_work_ = false;

@@ -8,12 +8,18 @@
 #ifndef REMPS_COMMON_TRANSPORT_UNDECODABLE_STREAK_H_
 #define REMPS_COMMON_TRANSPORT_UNDECODABLE_STREAK_H_
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 
 #include "common/base/clock.h"
 
 namespace remps {
+
+// The bounds of the roles' join watches: a stream dark for kJoinWindow is a
+// stalled join; a pause of kUndecodableGap ends a streak.
+inline constexpr std::chrono::seconds kJoinWindow{5};
+inline constexpr std::chrono::seconds kUndecodableGap{3};
 
 class UndecodableStreak {
  public:

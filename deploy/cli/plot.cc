@@ -110,10 +110,11 @@ struct Line {
 std::vector<uint32_t> ActorIds(const std::filesystem::path& run) {
   std::set<uint32_t> ids;
   const auto table = ReadCsvTable(run / "actors.csv");
-  if (!table || !table->Column("actor_id")) return {};
+  const auto column = table ? table->Column("actor_id") : std::nullopt;
+  if (!column) return {};
   for (const auto& row : table->rows) {
-    if (*table->Column("actor_id") >= row.size()) continue;
-    const auto id = ParseUnsigned(row[*table->Column("actor_id")]);
+    if (*column >= row.size()) continue;
+    const auto id = ParseUnsigned(row[*column]);
     if (id && *id <= UINT32_MAX) ids.insert(static_cast<uint32_t>(*id));
   }
   return {ids.begin(), ids.end()};
