@@ -79,7 +79,8 @@ class ActorRole {
 
   // With `join_health`: the stream of the run this participant's join left
   // dark (join_health.h), which ends Run(); the cure is a new participant
-  // (actor_session.h). Nothing while every stream works or is not watched.
+  // (common/transport/rejoining_session.h). Nothing while every stream works or
+  // is not watched.
   std::optional<std::string> StalledJoin() const {
     return health_ ? health_->Stalled() : std::nullopt;
   }

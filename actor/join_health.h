@@ -23,7 +23,7 @@
 // learner that waits for its configurator publishes keepalives and nothing
 // else, which is no stall. Only the start is checked: a stream that worked
 // once is not checked again. The cure is a new participant: a new handshake
-// (actor_session.h).
+// (common/transport/rejoining_session.h).
 //
 // Transport-free: the role feeds it what it sees on the bus.
 // Thread safety: every method may be called from any thread.
